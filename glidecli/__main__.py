@@ -1,0 +1,3 @@
+from glidecli.cli import main
+
+main()

@@ -1,0 +1,99 @@
+"""From a spec to files: validate a figure's entry, compute it, render it, write it.
+
+Everything a run will write is computed in memory first and written only when every figure has
+succeeded, each file atomically; so a failing run leaves the output folder as it was.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from .spec import SpecError, apply_schema
+
+
+class OutputError(Exception):
+    """The output folder cannot be used (exit status 1)."""
+
+
+@dataclass
+class Rendered:
+    number: int
+    files: dict        # file name -> bytes
+
+
+def prepared(spec, number):
+    """The validated FigureSpec and the FigureDef of figure ``number``."""
+    from .figures import MODULES, figure_def
+
+    fig = spec.figure(number)
+    if number not in MODULES:
+        raise SpecError(f"figure {number} does not exist (the report has Figs. 1-31)", file=spec.file)
+    try:
+        definition = figure_def(number)
+    except (KeyError, ModuleNotFoundError):
+        raise SpecError(f"figure {number} is declared in the spec but glidecli has no "
+                        "implementation of it yet", file=spec.file, line=fig.where.line,
+                        key=fig.where.path) from None
+    return apply_schema(fig, definition.schema), definition
+
+
+def validate_all(spec, numbers):
+    """Apply every requested figure's schema before any work starts (fail fast)."""
+    for number in numbers:
+        prepared(spec, number)
+
+
+def compute(spec, number):
+    fig, definition = prepared(spec, number)
+    return fig, definition.compute(fig, spec.constants)
+
+
+def render_figure(spec, number, formats=("png",), dpi=150, overlay=False):
+    """Compute figure ``number`` and render its CSV and images into memory."""
+    from .writers.csvfile import csv_text
+    from .writers.plot import render
+
+    fig, definition = prepared(spec, number)
+    result = definition.compute(fig, spec.constants)
+    if overlay:
+        if definition.overlay is None:
+            raise SpecError(f"figure {number} has no overlay of the full equations", file=spec.file)
+        result.curves.extend(definition.overlay(fig, spec.constants))
+    stem = f"fig{number:02d}"
+    files = {f"{stem}.csv": csv_text(result).encode("utf-8")}
+    for fmt in formats:
+        files[f"{stem}.{fmt}"] = render(fig, result, fmt, dpi)
+    return Rendered(number, files)
+
+
+def check_output_dir(out):
+    """Create ``out`` if needed and make sure files can be written there (OutputError if not)."""
+    out = os.fspath(out)
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise OutputError(f"{out}: the output path exists and is not a folder")
+    try:
+        os.makedirs(out, exist_ok=True)
+    except OSError as err:
+        raise OutputError(f"{out}: cannot create the output folder: {err.strerror}") from None
+    import tempfile
+    try:
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as err:
+        raise OutputError(f"{out}: cannot write in the output folder: {err.strerror}") from None
+
+
+def write_rendered(out, rendered):
+    """Write every file of every Rendered atomically into ``out``."""
+    from .writers.atomic import atomic_write_bytes
+
+    written = []
+    for item in rendered:
+        for name, data in item.files.items():
+            path = os.path.join(out, name)
+            try:
+                atomic_write_bytes(path, data)
+            except OSError as err:
+                raise OutputError(f"{path}: cannot write: {err.strerror}") from None
+            written.append(path)
+    return written

@@ -1,0 +1,159 @@
+"""Sec. 4 of the report: homogeneous atmosphere.
+
+Zero-lift paths (Sec. 4.2, reference speed Eq. 29, equations of motion Eq. 31 with E = 0) and
+level-flight deceleration with a parabolic polar (Sec. 4.4).  Angles are in radians.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .numerics import bisect, cumulative_integral, integrate_panels
+
+HALF_PI = 0.5 * np.pi
+
+
+# --------------------------------------------------------------------------- Sec. 4.2
+def log_tan_half(gamma):
+    """ln|tan(pi/4 + gamma/2)|, the logarithm in Eq. (34) (ERRATA: read with the modulus).
+
+    Computed as asinh(tan gamma), the same function, which stays accurate near gamma = 0.
+    """
+    return np.arcsinh(np.tan(gamma))
+
+
+def asymptote_function(gamma):
+    """sin(g)/cos^2(g) + ln tan(pi/4 + g/2): the right side of the asymptote equation (Sec. 4.2,
+    after Eq. 34).  Strictly increasing from -inf to +inf on (-pi/2, pi/2)."""
+    c = np.cos(gamma)
+    return np.sin(gamma) / c**2 + log_tan_half(gamma)
+
+
+def velocity_zero_lift(gamma, C):
+    """Eq. (34): u(gamma) = 1 / sqrt([C - ln tan(pi/4 + gamma/2)] cos^2 gamma - sin gamma).
+
+    Defined for gamma in (-pi/2, gamma_a(C)); NaN beyond the asymptote.  At gamma = -pi/2 the
+    limit u = 1 (the terminal speed) is returned.
+    """
+    gamma, C = np.broadcast_arrays(np.asarray(gamma, dtype=float), np.asarray(C, dtype=float))
+    vertical = gamma <= -HALF_PI
+    g = np.where(vertical, 0.0, gamma)
+    denom = (C - log_tan_half(g)) * np.cos(g) ** 2 - np.sin(g)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = np.where(denom > 0, 1.0 / np.sqrt(np.where(denom > 0, denom, 1.0)), np.nan)
+    return np.where(vertical, 1.0, u)
+
+
+def integration_constant(u, gamma=0.0):
+    """C of Eq. (34) from a known state (u, gamma): C = 1/(u cos g)^2 + sin g/cos^2 g
+    + ln tan(pi/4 + g/2).  For a horizontal launch, C = 1/u1^2 (Sec. 4.2)."""
+    u, gamma = np.asarray(u, dtype=float), np.asarray(gamma, dtype=float)
+    return 1.0 / (u * np.cos(gamma)) ** 2 + asymptote_function(gamma)
+
+
+def asymptotic_inclination(C):
+    """gamma_a(C): the root of C = sin g / cos^2 g + ln tan(pi/4 + g/2) (Fig. 2).
+
+    The right side is strictly increasing on (-pi/2, pi/2), so the root is unique; it is found
+    by bisection in t = tan(gamma), over which the function is smooth and unbounded both ways.
+    """
+    C = np.asarray(C, dtype=float)
+
+    def f(t):   # asymptote_function written in t = tan(gamma)
+        return t * np.sqrt(1.0 + t * t) + np.arcsinh(t) - C
+
+    bound = np.sqrt(np.abs(C)) + 1.0 + np.abs(C)   # |f(t) + C| > |C| at |t| = bound
+    return np.arctan(bisect(f, -bound, bound))
+
+
+def minimum_speed_inclination(u):
+    """The inclination of minimum speed: gamma = -arcsin(u^2) (Sec. 4.2, after Eq. 34)."""
+    return -np.arcsin(np.asarray(u, dtype=float) ** 2)
+
+
+def path_horizontal_launch(gamma, u1):
+    """Eq. (35) integrated from a horizontal launch (xi1 = eta1 = 0, gamma1 = 0) down to each of
+    ``gamma`` (a decreasing array, starting at 0): xi = int_gamma^0 u^2 dg,
+    eta = int_gamma^0 u^2 tan g dg (negative), with u from Eq. (34) and C = 1/u1^2."""
+    C = 1.0 / u1**2
+    gamma = np.asarray(gamma, dtype=float)
+    xi = -cumulative_integral(lambda g: velocity_zero_lift(g, C) ** 2, gamma)
+    eta = -cumulative_integral(lambda g: velocity_zero_lift(g, C) ** 2 * np.tan(g), gamma)
+    return xi, eta
+
+
+def drop_inclination(u1, eta_cut):
+    """The inclination at which a horizontally launched body has fallen to ``eta_cut`` < 0
+    (Eq. 35-2 integrated, solved for gamma by bisection; the fall is monotonic in gamma)."""
+    C = 1.0 / np.asarray(u1, dtype=float) ** 2
+
+    def eta_at(g):
+        # eta(g) - eta_cut from 0 down to g, on 64 Gauss-Legendre panels
+        edges = np.linspace(0.0, 1.0, 65) * g[..., None]
+        vals = integrate_panels(lambda x: velocity_zero_lift(x, C[..., None, None]) ** 2 * np.tan(x),
+                                edges, order=12)
+        return -vals.sum(axis=-1) - eta_cut
+
+    lo = np.full(np.shape(C), -HALF_PI * (1 - 1e-12))
+    hi = np.zeros(np.shape(C))
+    return bisect(eta_at, lo, hi, iterations=80)
+
+
+def limiting_distance(u1, panels=40, order=16):
+    """Fig. 4: xi_lim = int_{-pi/2}^0 u^2 dgamma for a horizontal launch (Eq. 35-1, the limit of
+    gamma -> -pi/2 where the path turns vertical; ERRATA on Eq. 34), with C = 1/u1^2.
+
+    The integrand tends to 1 at -pi/2 with an s^2 ln s term (s = gamma + pi/2), and for a fast
+    launch it peaks sharply at gamma = 0 (u(0) = u1), so the panels are graded geometrically
+    towards both ends to keep the quadrature at rounding level.
+    """
+    u1 = np.asarray(u1, dtype=float)
+    C = 1.0 / u1**2
+    ramp = np.geomspace(1e-13, 0.5, panels)
+    s = HALF_PI * np.concatenate([[0.0], ramp, 1.0 - ramp[::-1][1:], [1.0]])
+    edges = -HALF_PI + s
+    vals = integrate_panels(lambda g: velocity_zero_lift(g, C[..., None, None]) ** 2,
+                            np.broadcast_to(edges, C.shape + edges.shape), order=order)
+    return vals.sum(axis=-1)
+
+
+# --------------------------------------------------------------------------- Sec. 4.4
+def A_function(u):
+    """Eq. (41): A(u) = 1/2 ln(1 + u^4)."""
+    u = np.asarray(u, dtype=float)
+    return 0.5 * np.log1p(u**4)
+
+
+def B_function(u):
+    """Eq. (42) with the continuous arctangent branch (ERRATA):
+    B(u) = (1/sqrt2) [atan2(sqrt2 u, 1 - u^2) - 1/2 ln((1 + u^2 + sqrt2 u)/(1 + u^2 - sqrt2 u))].
+
+    B(0) = 0 and B'(u) = 2u^2/(1 + u^4) > 0; the principal arctan would jump by pi/sqrt2 at u = 1.
+    """
+    u = np.asarray(u, dtype=float)
+    r2 = np.sqrt(2.0)
+    return (np.arctan2(r2 * u, 1.0 - u**2)
+            - 0.5 * np.log((1.0 + u**2 + r2 * u) / (1.0 + u**2 - r2 * u))) / r2
+
+
+def max_lift_to_drag(CD0, K):
+    """E_max = 1 / (2 sqrt(K C_D0)) (Sec. 4.4, after Eq. 38)."""
+    return 1.0 / (2.0 * np.sqrt(K * CD0))
+
+
+def reference_speed_level(wing_loading, rho, CD0, K):
+    """V_R = sqrt(2 W / (rho S)) (K / C_D0)^(1/4), the reference speed of Sec. 4.4."""
+    return np.sqrt(2.0 * wing_loading / np.asarray(rho, dtype=float)) * (K / CD0) ** 0.25
+
+
+def level_deceleration(V1, V2, rho, wing_loading, CD0, K, g):
+    """Eqs. (43)-(44): distance and time to decelerate at constant altitude from V1 to V2.
+
+    X2 - X1 = V_R^2 E_max / g [A(u1) - A(u2)],  t2 - t1 = V_R E_max / g [B(u1) - B(u2)],
+    with u = V / V_R.  Units follow the inputs (ft, s, slug/ft^3, lb/ft^2 give ft and s).
+    """
+    VR = reference_speed_level(wing_loading, rho, CD0, K)
+    E = max_lift_to_drag(CD0, K)
+    u1, u2 = V1 / VR, V2 / VR
+    distance = VR**2 * E / g * (A_function(u1) - A_function(u2))
+    time = VR * E / g * (B_function(u1) - B_function(u2))
+    return distance, time

@@ -1,0 +1,79 @@
+"""Figures as images through matplotlib's Agg backend, deterministically (no timestamps, no
+version metadata, fixed SVG ids): the same inputs give byte-identical files."""
+from __future__ import annotations
+
+import io
+import textwrap
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .atomic import atomic_write_bytes  # noqa: E402
+
+LINESTYLES = {"solid": "-", "dotted": ":", "dashdot": "-.", "dashed": "--"}
+METADATA = {
+    "png": {"Software": None},
+    "svg": {"Date": None, "Creator": None},
+    "pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
+}
+FORMATS = tuple(METADATA)
+plt.rcParams.update({"svg.hashsalt": "glidecli", "font.size": 9, "axes.titlesize": 9.5,
+                     "legend.fontsize": 8, "path.simplify": False})
+
+
+def draw(fig_spec, result):
+    """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec."""
+    plot = fig_spec.plot
+    figure = plt.figure(figsize=(7.0, 5.0))
+    ax = figure.add_subplot(111)
+    axes = [ax]
+    if any(c.axis == 1 for c in result.curves):
+        axes.append(ax.twinx())
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for curve in result.curves:
+        colour = "0.45" if curve.guide else colours[curve.group % len(colours)]
+        axes[curve.axis].plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour,
+                              lw=1.0 if curve.guide else curve.width, label=curve.label)
+    ax.set_title(f"Fig. {result.number}. " + "\n".join(textwrap.wrap(fig_spec.caption, 80)))
+    ax.set_xlabel(plot.get("xlabel", ""))
+    ax.set_ylabel(plot.get("ylabel", ""))
+    ax.set_xscale(plot.get("xscale", "linear"))
+    ax.set_yscale(plot.get("yscale", "linear"))
+    if "xlim" in plot:
+        ax.set_xlim(*plot["xlim"])
+    if "ylim" in plot:
+        ax.set_ylim(*plot["ylim"])
+    if plot.get("invert_x"):
+        ax.invert_xaxis()
+    if len(axes) > 1:
+        axes[1].set_ylabel(plot.get("y2label", ""))
+        axes[1].set_yscale(plot.get("y2scale", "linear"))
+        if "y2lim" in plot:
+            axes[1].set_ylim(*plot["y2lim"])
+    ax.grid(True, which="major", lw=0.4, alpha=0.5)
+    handles, labels = [], []
+    for a in axes:
+        h, lab = a.get_legend_handles_labels()
+        handles += h
+        labels += lab
+    if handles:
+        ax.legend(handles, labels, loc=plot.get("legend_loc", "best"), frameon=True)
+    figure.tight_layout()
+    return figure
+
+
+def render(fig_spec, result, fmt="png", dpi=150):
+    """The image bytes of a figure in ``fmt`` (png, svg or pdf)."""
+    figure = draw(fig_spec, result)
+    buffer = io.BytesIO()
+    try:
+        figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt])
+    finally:
+        plt.close(figure)
+    return buffer.getvalue()
+
+
+def write_image(fig_spec, result, path, fmt="png", dpi=150):
+    atomic_write_bytes(path, render(fig_spec, result, fmt, dpi))
