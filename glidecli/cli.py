@@ -182,8 +182,12 @@ def main(argv=None):
     except click.exceptions.Abort:
         click.echo("glidecli: aborted", err=True)
         sys.exit(1)
+    except click.UsageError as err:
+        path = err.ctx.command_path if err.ctx else "glidecli"
+        click.echo(f"glidecli: error: {err.format_message()} (see '{path} --help')", err=True)
+        sys.exit(2)
     except click.ClickException as err:
-        err.show()
+        click.echo(f"glidecli: error: {err.format_message()}", err=True)
         sys.exit(err.exit_code)
     except KeyboardInterrupt:
         click.echo("glidecli: interrupted", err=True)

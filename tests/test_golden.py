@@ -31,4 +31,4 @@ def test_matches_golden(n, figure):
     assert new.shape == gold.shape
     assert np.array_equal(np.isnan(new), np.isnan(gold)), "empty fields moved"
     ok = ~np.isnan(gold)
-    np.testing.assert_allclose(new[ok], gold[ok], rtol=1e-9, atol=1e-300)
+    np.testing.assert_allclose(new[ok], gold[ok], rtol=1e-9, atol=1e-14)

@@ -1,0 +1,92 @@
+"""The command line through click's CliRunner, and once through the installed entry point."""
+import os
+import pathlib
+import subprocess
+import sys
+
+import pytest
+from click.testing import CliRunner
+
+import glidecli
+from glidecli.cli import cli
+
+
+def run(args, **kw):
+    """Run main() as the console script would: returns (exit status, stdout, stderr)."""
+    proc = subprocess.run([sys.executable, "-m", "glidecli", *args], capture_output=True,
+                          text=True, **kw)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def test_help_and_version():
+    r = CliRunner().invoke(cli, ["--help"])
+    assert r.exit_code == 0 and "fig" in r.output and "all" in r.output
+    r = CliRunner().invoke(cli, ["--version"])
+    assert r.exit_code == 0 and glidecli.__version__ in r.output
+    for sub in ("fig", "all", "list"):
+        r = CliRunner().invoke(cli, [sub, "--help"])
+        assert r.exit_code == 0 and "Usage" in r.output
+
+
+def test_list_shows_sections_and_captions():
+    r = CliRunner().invoke(cli, ["list"])
+    assert r.exit_code == 0
+    assert "Sec. 4.4" in r.output and "typical jet transport" in r.output
+
+
+def test_fig_writes_csv_and_png(tmp_path):
+    out = tmp_path / "new" / "dir"
+    r = CliRunner().invoke(cli, ["fig", "5", "6", "--out", str(out), "--format", "png",
+                                 "--format", "svg"])
+    assert r.exit_code == 0, r.output
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["fig05.csv", "fig05.png", "fig05.svg", "fig06.csv", "fig06.png", "fig06.svg"]
+    assert (out / "fig05.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (out / "fig06.csv").read_text().splitlines()[0].startswith("h_ft,X_mi,t_s")
+
+
+@pytest.mark.parametrize("args,status,words", [
+    (["fig", "32"], 2, "does not exist"),
+    (["fig", "0"], 2, "does not exist"),
+    (["fig"], 2, "Missing argument"),
+    (["fig", "x"], 2, "is not a valid integer"),
+    (["fig", "5", "--dpi", "0"], 2, "dpi"),
+    (["fig", "5", "--format", "gif"], 2, "gif"),
+    (["fig", "5", "--spec", "/nonexistent/s.yaml"], 2, "no such spec file"),
+    (["nosuch"], 2, "No such command"),
+])
+def test_usage_errors(args, status, words, tmp_path):
+    code, out, err = run(args + ["--out", str(tmp_path / "o")] if args[:1] == ["fig"] and len(args) > 1 else args)
+    assert code == status, err
+    assert words in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) <= 3
+    assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
+
+
+def test_output_path_is_a_file(tmp_path):
+    target = tmp_path / "file"
+    target.write_text("keep")
+    code, _, err = run(["fig", "5", "--out", str(target)])
+    assert code == 1 and "not a folder" in err and "Traceback" not in err
+    assert target.read_text() == "keep"
+
+
+def test_invalid_spec_leaves_output_untouched(tmp_path):
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "fig05.csv").write_text("old")
+    bad = tmp_path / "bad.yaml"
+    src = pathlib.Path(glidecli.__file__).with_name("figures.yaml").read_text()
+    bad.write_text(src.replace("u: {start: 0, stop: 3, n: 301}", "u: {start: 0, stop: 3, n: 1}"))
+    code, _, err = run(["fig", "5", "--spec", str(bad), "--out", str(out)])
+    assert code == 2 and f"{bad}:" in err and "figures.5.grid.u.n" in err
+    assert (out / "fig05.csv").read_text() == "old" and sorted(os.listdir(out)) == ["fig05.csv"]
+
+
+def test_installed_entry_point_in_unrelated_folder(tmp_path):
+    exe = pathlib.Path(sys.executable).with_name("glidecli")
+    assert exe.exists(), "the glidecli console script is not installed"
+    proc = subprocess.run([str(exe), "fig", "6"], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    rows = (tmp_path / "out" / "fig06.csv").read_text().splitlines()
+    assert len(rows) == 402 and rows[1].split(",")[0] == "0"

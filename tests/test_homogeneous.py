@@ -1,0 +1,238 @@
+"""Figs. 1-6 (Sec. 4) against independent numerical solutions of the equations of motion.
+
+Figs. 1-4: Eq. (31) with zero lift (xi' = u cos g, eta' = u sin g, u' = -sin g - u^2,
+g' = -cos g / u), integrated in time.  Figs. 5-6: quadrature of A' and B', and the
+constant-altitude deceleration integrated in time in feet and seconds.  The ODEs are written
+here, not taken from glidecli.
+"""
+import numpy as np
+import pytest
+from scipy.integrate import quad, solve_ivp
+
+from conftest import curves_of
+
+DEG = np.pi / 180
+TIGHT = dict(method="DOP853", rtol=1e-12, atol=1e-13, dense_output=True)
+
+
+def zero_lift(t, y):
+    """Eq. (31) with E = 0 (zero lift), reference speed Eq. (29)."""
+    xi, eta, u, g = y
+    return [u * np.cos(g), u * np.sin(g), -np.sin(g) - u * u, -np.cos(g) / u]
+
+
+def integrate_zero_lift(u0, g0, t_end, direction=1):
+    return solve_ivp(zero_lift, (0.0, direction * t_end), [0.0, 0.0, u0, g0], **TIGHT)
+
+
+def state_at_inclination(sol, gammas):
+    """The dense solution at the times where gamma(t) equals each of ``gammas`` (gamma is
+    monotonic in time since g' = -cos g / u < 0): vectorised bisection on t."""
+    lo = np.full(len(gammas), sol.t[0])
+    hi = np.full(len(gammas), sol.t[-1])
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        g = sol.sol(mid)[3]
+        later = g > gammas            # gamma still above target: the target is later
+        if sol.t[-1] < sol.t[0]:
+            later = ~later
+        lo, hi = np.where(later, mid, lo), np.where(later, hi, mid)
+    return sol.sol(0.5 * (lo + hi))
+
+
+# --------------------------------------------------------------------------- Fig. 1
+@pytest.mark.parametrize("C", [0.25, 1.0, 4.0])
+def test_fig01_horizontal_launch_curves_match_time_integration(figure, C):
+    """For C > 0 the curve passes gamma = 0 at u1 = 1/sqrt(C) (Sec. 4.2): launch there and
+    compare u at the figure's inclinations below 0 (the part of the curve the launch reaches)."""
+    _, res = figure(1)
+    mask = curves_of(res, "C")[C]
+    g = res.column("gamma_deg")[mask] * DEG
+    u = res.column("u")[mask]
+    sel = (g < -1e-9) & (g > -89.5 * DEG)
+    sol = integrate_zero_lift(1 / np.sqrt(C), 0.0, 40.0)
+    ode = state_at_inclination(sol, g[sel])
+    assert sel.sum() > 50
+    assert np.max(np.abs(ode[2] / u[sel] - 1)) < 1e-8
+
+
+@pytest.mark.parametrize("C", [-2.0, -1.0, 0.0])
+def test_fig01_curves_without_horizontal_point_satisfy_the_ode(figure, C):
+    """C <= 0: the curve never reaches gamma = 0.  Start the ODE at the figure's first point
+    above -60 deg and integrate both ways; every other point of the curve must lie on it."""
+    _, res = figure(1)
+    mask = curves_of(res, "C")[C]
+    g = res.column("gamma_deg")[mask] * DEG
+    u = res.column("u")[mask]
+    k = np.argmax(g > -60 * DEG)
+    fwd = integrate_zero_lift(u[k], g[k], 40.0)            # gamma decreasing
+    back = integrate_zero_lift(u[k], g[k], 5.0, direction=-1)
+    down = (g < g[k]) & (g > -89.5 * DEG)
+    up = (g > g[k]) & (u < 2.9)
+    assert np.max(np.abs(state_at_inclination(fwd, g[down])[2] / u[down] - 1)) < 1e-8
+    assert np.max(np.abs(state_at_inclination(back, g[up])[2] / u[up] - 1)) < 1e-8
+
+
+def test_fig01_terminal_speed_and_clip(figure):
+    """Every curve starts at the vertical dive with u = 1 and ends at the clip u = 3 (report:
+    the velocity tends to the terminal speed as gamma -> -pi/2)."""
+    fig, res = figure(1)
+    for C, mask in curves_of(res, "C").items():
+        u = res.column("u")[mask]
+        assert res.column("gamma_deg")[mask][0] == -90 and u[0] == 1.0
+        assert abs(u[-1] - fig.params["u_clip"]) < 1e-9
+        assert mask.sum() >= 200
+    # and the time integration reaches the terminal speed
+    sol = integrate_zero_lift(0.5, 0.0, 40.0)
+    assert abs(sol.y[2, -1] - 1) < 1e-6
+
+
+def test_fig01_minimum_speed_lies_on_locus(figure):
+    """Sec. 4.2: the velocity is minimum where gamma = -arcsin(u^2)."""
+    _, res = figure(1)
+    for C in (0.25, 1.0, 4.0):
+        mask = curves_of(res, "C")[C]
+        g, u = res.column("gamma_deg")[mask] * DEG, res.column("u")[mask]
+        k = np.argmin(u)
+        assert 0 < k < len(u) - 1
+        assert abs(np.sin(g[k]) + u[k] ** 2) < 0.02     # grid resolution (0.2 deg)
+
+
+# --------------------------------------------------------------------------- Fig. 2
+def test_fig02_asymptote_is_the_backward_limit_of_the_motion(figure):
+    """Integrating Eq. (31) backwards in time, u -> infinity and gamma -> gamma_a(C)."""
+    _, res = figure(2)
+    C, ga = res.column("C"), res.column("gamma_a_deg") * DEG
+    for k in (0, 60, 150, 200, 300):
+        # a state on the curve of constant C: at gamma0 = ga - 10 deg, u from the first
+        # integral 1/psi^2 = C - sin g/cos^2 g - ln tan(pi/4 + g/2)
+        g0 = ga[k] - 10 * DEG
+        f = np.sin(g0) / np.cos(g0) ** 2 + np.log(np.tan(np.pi / 4 + g0 / 2))
+        u0 = 1 / (np.cos(g0) * np.sqrt(C[k] - f))
+        stop = lambda t, y: y[2] - 1e4  # noqa: E731
+        stop.terminal = True
+        sol = solve_ivp(zero_lift, (0, -50), [0, 0, u0, g0], events=stop, method="DOP853",
+                        rtol=1e-12, atol=1e-14)
+        assert sol.status == 1
+        assert abs(sol.y[3, -1] - ga[k]) < 1e-6
+
+
+def test_fig02_root_of_the_printed_equation(figure):
+    _, res = figure(2)
+    from scipy.optimize import brentq
+    for C, ga in zip(res.column("C")[::37], res.column("gamma_a_deg")[::37]):
+        f = lambda g: np.sin(g) / np.cos(g) ** 2 + np.log(np.tan(np.pi / 4 + g / 2)) - C  # noqa
+        root = brentq(f, -np.pi / 2 + 1e-9, np.pi / 2 - 1e-9, xtol=1e-15)
+        assert abs(root / DEG - ga) < 1e-9
+    assert res.column("gamma_a_deg")[np.argmin(np.abs(res.column("C")))] == pytest.approx(0, abs=1e-9)
+
+
+# --------------------------------------------------------------------------- Fig. 3
+@pytest.mark.parametrize("u1", [0.5, 1.0, 2.0])
+def test_fig03_path_matches_time_integration(figure, u1):
+    _, res = figure(3)
+    mask = curves_of(res, "u1")[u1]
+    g = res.column("gamma_deg")[mask] * DEG
+    xi, eta = res.column("xi")[mask], res.column("eta")[mask]
+    sol = integrate_zero_lift(u1, 0.0, 60.0)
+    ode = state_at_inclination(sol, g[1:])
+    assert np.max(np.abs(ode[0] - xi[1:])) < 1e-9 * max(1, np.max(xi))
+    assert np.max(np.abs(ode[1] - eta[1:])) < 1e-9 * 3
+    assert xi[0] == 0 and eta[0] == 0
+    assert eta[-1] == pytest.approx(-3, abs=1e-9)          # cut at eta = -3
+    assert np.all(np.diff(xi) > 0) and np.all(np.diff(eta) < 0)
+
+
+# --------------------------------------------------------------------------- Fig. 4
+def test_fig04_limiting_distance_is_the_range_of_the_vertical_limit(figure):
+    _, res = figure(4)
+    u1, xil = res.column("u1"), res.column("xi_lim")
+    for k in (0, 40, 120, 250, 399):
+        sol = solve_ivp(zero_lift, (0, 80), [0, 0, u1[k], 0.0], method="DOP853", rtol=1e-12,
+                        atol=1e-14)
+        assert abs(sol.y[3, -1] + np.pi / 2) < 1e-9          # the path has turned vertical
+        assert sol.y[0, -1] == pytest.approx(xil[k], rel=1e-8)
+    assert np.all(np.diff(xil) > 0)
+
+
+# --------------------------------------------------------------------------- Fig. 5
+def test_fig05_A_and_B_are_the_integrals_of_Sec_4_4(figure):
+    """A(u) = int_0^u 2v^3/(1+v^4) dv, B(u) = int_0^u 2v^2/(1+v^4) dv (Eqs. 39-40)."""
+    _, res = figure(5)
+    u, A, B = res.column("u"), res.column("A"), res.column("B")
+    for k in range(0, len(u), 25):
+        assert quad(lambda v: 2 * v**3 / (1 + v**4), 0, u[k], epsabs=1e-14)[0] == pytest.approx(A[k], rel=1e-10, abs=1e-14)
+        assert quad(lambda v: 2 * v**2 / (1 + v**4), 0, u[k], epsabs=1e-14)[0] == pytest.approx(B[k], rel=1e-10, abs=1e-14)
+    assert np.all(np.diff(B) > 0)
+
+
+def test_erratum_eq42_principal_arctan_jumps_at_u_equal_1():
+    """ERRATA Eq. (42): with the principal arctan, B jumps by -pi/sqrt(2) at u = 1, so
+    decelerations across the reference speed get negative times.  The continuous branch
+    (atan2) is the antiderivative."""
+    from glidecli.solver.homogeneous import B_function
+
+    def B_printed(u):
+        r2 = np.sqrt(2)
+        return (np.arctan(u * r2 / (1 - u**2))
+                - 0.5 * np.log((1 + u**2 + u * r2) / (1 + u**2 - u * r2))) / r2
+
+    below, above = 1 - 1e-7, 1 + 1e-7
+    assert B_printed(above) - B_printed(below) == pytest.approx(-np.pi / np.sqrt(2), rel=1e-6)
+    assert abs(B_function(above) - B_function(below)) < 1e-6
+    exact = quad(lambda v: 2 * v**2 / (1 + v**4), 0.5, 2.0)[0]
+    assert B_function(2.0) - B_function(0.5) == pytest.approx(exact, rel=1e-12)
+    assert B_printed(2.0) - B_printed(0.5) < 0           # the printed form: negative time
+
+
+# --------------------------------------------------------------------------- Fig. 6
+def _decelerate(h_rows, rho, g=32.174, WS=60.0, CD0=0.015, K=0.042, V1=750.0, V2=300.0):
+    """Level flight at constant altitude: dV/dt = -g D/W, D/W = (CD0 q + K (W/S)^2 / q)/(W/S),
+    q = rho V^2 / 2; dX/dt = V; stop at V = V2."""
+    def rhs(t, y):
+        X, V = y
+        q = 0.5 * rho * V * V
+        return [V, -g * (CD0 * q + K * WS**2 / q) / WS]
+    hit = lambda t, y: y[1] - V2  # noqa: E731
+    hit.terminal = True
+    sol = solve_ivp(rhs, (0, 5000), [0, V1], events=hit, method="DOP853", rtol=1e-12, atol=1e-9)
+    return sol.y_events[0][0][0], sol.t_events[0][0]
+
+
+def test_fig06_distance_and_time_match_time_integration(figure):
+    _, res = figure(6)
+    h, X_mi, t_s = res.column("h_ft"), res.column("X_mi"), res.column("t_s")
+    rho = res.column("rho_slug_ft3")
+    for k in (0, 100, 200, 300, 400):
+        X, t = _decelerate(h[k], rho[k])
+        assert X / 5280 == pytest.approx(X_mi[k], rel=1e-8)
+        assert t == pytest.approx(t_s[k], rel=1e-8)
+
+
+def test_fig06_standard_atmosphere_values():
+    """Density against published 1976 US Standard Atmosphere values (geopotential altitude):
+    1.2250 kg/m^3 at sea level, 0.36392 at 11 km, 0.088035 at 20 km."""
+    from glidecli.solver.atmosphere import density_slug_ft3
+    to_si = 1 / 0.0019403203
+    assert density_slug_ft3(0.0) * to_si == pytest.approx(1.2250, rel=1e-4)
+    assert density_slug_ft3(11000 / 0.3048) * to_si == pytest.approx(0.36392, rel=1e-4)
+    assert density_slug_ft3(20000 / 0.3048) * to_si == pytest.approx(0.088035, rel=1e-4)
+
+
+def test_fig06_report_claims_15_and_24_miles(figure):
+    """Report, Sec. 4.4: 'about 15 miles at sea level and about 24 miles at 30,000 ft', and
+    'both the distance and the time increase with the altitude'."""
+    _, res = figure(6)
+    h, X = res.column("h_ft"), res.column("X_mi")
+    assert X[h == 0][0] == pytest.approx(15.13, abs=0.01)
+    assert X[h == 30000][0] == pytest.approx(24.19, abs=0.01)
+    assert abs(X[h == 0][0] / 15 - 1) < 0.02 and abs(X[h == 30000][0] / 24 - 1) < 0.02
+    # 'both increase with the altitude' holds only below about 34,500 ft: above it the final
+    # speed V2 = 300 ft/s lies ever further below the reference speed of Sec. 4.4 and both
+    # turn over (time at 34,500 ft, distance at 37,800 ft, on the 100-ft grid)
+    t = res.column("t_s")
+    low = h <= 34000
+    assert np.all(np.diff(X[low]) > 0) and np.all(np.diff(t[low]) > 0)
+    assert h[np.argmax(t)] == pytest.approx(34500, abs=200)
+    assert h[np.argmax(X)] == pytest.approx(37800, abs=200)
+    assert X[-1] < X.max() and t[-1] < t.max()
