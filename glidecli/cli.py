@@ -172,6 +172,51 @@ def all_cmd(out, spec_path, jobs, formats, dpi):
     _run_guarded(action)
 
 
+@cli.command("verify")
+@click.argument("numbers", nargs=-1, type=int)
+@out_option
+@spec_option
+@click.option("--jobs", type=click.IntRange(1, 64), default=None,
+              help="Worker processes (default: the number of cores).")
+def verify_cmd(numbers, out, spec_path, jobs):
+    """Check each figure's closed forms against numerical integrations (all when no NUMBERS):
+    verification against the same simplified model, validation against the full equations.
+    Prints a table and writes DIR/verify.csv; exit 1 if any verification exceeds 1e-7."""
+    from .pipeline import check_output_dir
+    from .verify import VERIFICATION_LIMIT, csv_text, failures, run_verify, table_text
+
+    spec = _load(spec_path)
+    numbers = _numbers(spec, numbers) if numbers else list(spec.figures)
+
+    def action():
+        from .writers.atomic import atomic_write_text
+
+        check_output_dir(out)
+        checks = run_verify(spec, numbers, jobs or os.cpu_count() or 1)
+        click.echo(table_text(checks))
+        path = os.path.join(out, "verify.csv")
+        atomic_write_text(path, csv_text(checks))
+        click.echo(f"\n{path}: {len(checks)} checks")
+        bad = failures(checks)
+        if bad:
+            raise Failure(f"{len(bad)} verification(s) above {VERIFICATION_LIMIT:g}: "
+                          + ", ".join(f"fig {c.figure} {c.curve}" for c in bad[:5]), 1)
+
+    _run_guarded(action)
+
+
+@cli.command("claims")
+@spec_option
+@click.option("--format", "fmt", type=click.Choice(("text", "markdown", "csv")), default="text",
+              show_default=True)
+def claims_cmd(spec_path, fmt):
+    """Every quantitative statement of the report, with the computed number and a verdict."""
+    from .claims import evaluate_all, render
+
+    spec = _load(spec_path)
+    _run_guarded(lambda: click.echo(render(evaluate_all(spec), fmt), nl=False))
+
+
 def main(argv=None):
     """Entry point: run the CLI and map failures to exit statuses without a traceback."""
     try:
