@@ -21,6 +21,7 @@ figures:
     grid:
       gamma_deg: {start: -90, n: 400}     # stop: where u reaches u_clip (before the asymptote)
     params: {u_clip: 3}
+    validation: {reference_speed_ft_s: 300}   # V_R of Eq. (29): the density then varies over eta
     plot: {xlabel: "path inclination γ (deg)", ylabel: "velocity u", xlim: [-90, 90], ylim: [0, 3]}
     notes: Each curve runs from the vertical dive (u -> 1) up to its asymptote gamma_a(C), cut at u = 3.
 
@@ -40,6 +41,7 @@ figures:
     grid:
       gamma_deg: {start: 0, n: 400}       # stop: where eta reaches eta_cut
     params: {eta_cut: -3}
+    validation: {reference_speed_ft_s: 300}
     plot: {xlabel: "horizontal distance ξ", ylabel: "altitude η", ylim: [-3, 0]}
 
   4:
@@ -48,6 +50,7 @@ figures:
     equations: "ξlim = ∫ u² dγ from -π/2 to 0, Eqs. (34)-(35)"
     grid:
       u1: {start: 0.01, stop: 5, n: 400}
+    validation: {reference_speed_ft_s: 300}
     plot: {xlabel: "initial velocity u1", ylabel: "limiting distance ξlim", xlim: [0, 5]}
 
   5:
