@@ -1,0 +1,92 @@
+"""glidecli verify and glidecli claims: the checks catch a wrong closed form, the validation
+numbers match an integration written here, and every claim's number and verdict is asserted."""
+import csv
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+from scipy.integrate import solve_ivp
+
+from glidecli import claims
+from glidecli.cli import cli
+from glidecli.spec import load_spec
+from glidecli.verify import failures, verify_figure
+
+
+@pytest.fixture()
+def fresh_spec():
+    return load_spec()
+
+
+def test_verify_catches_a_perturbed_closed_form(monkeypatch, fresh_spec):
+    from glidecli.solver import homogeneous as hom
+
+    good = {c.curve: c.verification for c in verify_figure(fresh_spec, 5)}
+    assert max(good.values()) < 1e-12
+    original = hom.A_function
+    monkeypatch.setattr(hom, "A_function", lambda u: original(u) * (1 + 1e-4))
+    bad = {c.curve: c.verification for c in verify_figure(load_spec(), 5)}
+    assert bad["A"] > 5e-5 and bad["B"] < 1e-12
+    assert [c.curve for c in failures(verify_figure(load_spec(), 5))] == ["A"]
+
+
+def test_verify_catches_a_perturbed_velocity(monkeypatch, fresh_spec):
+    from glidecli.solver import homogeneous as hom
+
+    original = hom.velocity_zero_lift
+    monkeypatch.setattr(hom, "velocity_zero_lift", lambda g, C: original(g, C * (1 + 1e-4)))
+    checks = verify_figure(load_spec(), 3)
+    assert min(c.verification for c in checks) > 1e-6
+
+
+def test_fig04_validation_matches_an_independent_integration(fresh_spec):
+    """Validation of Fig. 4: the homogeneous-atmosphere xi_lim against the same launch in an
+    exponential atmosphere, sigma = exp(-s eta) with s = V_R^2 / (g lambda)."""
+    (check,) = verify_figure(fresh_spec, 4)
+    assert check.verification < 1e-9
+    from glidecli.pipeline import compute
+    fig, res = compute(fresh_spec, 4)
+    s = 300.0**2 / (32.174 * 23200.0)
+    u1, xil = res.column("u1"), res.column("xi_lim")
+    idx = np.linspace(0, len(u1) - 1, 9).astype(int)
+
+    def rhs(t, y):
+        xi, eta, u, g = y
+        return [u * np.cos(g), u * np.sin(g), -np.sin(g) - np.exp(-s * eta) * u * u, -np.cos(g) / u]
+
+    devs = []
+    for k in idx:
+        sol = solve_ivp(rhs, (0, 200), [0, 0, u1[k], 0], method="LSODA", rtol=1e-11, atol=1e-13)
+        devs.append(abs(xil[k] / sol.y[0, -1] - 1))
+    assert check.validation == pytest.approx(max(devs), rel=1e-4)
+    assert 0.01 < check.validation < 0.2      # the homogeneous assumption costs a few percent
+
+
+def test_verify_command_writes_the_table(tmp_path):
+    r = CliRunner().invoke(cli, ["verify", "2", "5", "6", "--out", str(tmp_path), "--jobs", "1"])
+    assert r.exit_code == 0, r.output
+    rows = list(csv.DictReader((tmp_path / "verify.csv").open()))
+    assert [row["figure"] for row in rows] == ["2", "5", "5", "6", "6"]
+    assert all(float(row["verification"]) < 1e-9 for row in rows)
+    assert "verification" in r.output and "fig" in r.output
+
+
+def test_claims_jet_transport(fresh_spec):
+    X0, X30 = claims.jet_transport_distances(fresh_spec)
+    assert X0 == pytest.approx(15.135, abs=0.002) and X30 == pytest.approx(24.193, abs=0.002)
+    f = claims.claim_jet_15_24(fresh_spec)
+    assert f.verdict == claims.HOLDS
+    hX, ht = claims.jet_transport_turnover(fresh_spec)
+    assert hX == pytest.approx(37827, abs=5) and ht == pytest.approx(34491, abs=5)
+    assert claims.claim_jet_increase(fresh_spec).verdict == claims.CONDITIONAL
+
+
+def test_claims_command_formats(fresh_spec):
+    for fmt in ("text", "markdown", "csv"):
+        r = CliRunner().invoke(cli, ["claims", "--format", fmt])
+        assert r.exit_code == 0, r.output
+        assert "jet-15-24" in r.output
+    r = CliRunner().invoke(cli, ["claims", "--format", "csv"])
+    rows = list(csv.DictReader(r.output.splitlines()))
+    assert len(rows) == len(claims.CLAIMS)
+    assert {row["verdict"] for row in rows} <= {claims.HOLDS, claims.CONDITIONAL, claims.FAILS}
