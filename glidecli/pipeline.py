@@ -77,7 +77,7 @@ def check_output_dir(out):
         raise OutputError(f"{out}: cannot create the output folder: {err.strerror}") from None
     import tempfile
     try:
-        with tempfile.TemporaryFile(dir=out):
+        with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
             pass
     except OSError as err:
         raise OutputError(f"{out}: cannot write in the output folder: {err.strerror}") from None

@@ -115,6 +115,8 @@ def parse_yaml(text, file):
         raise SpecError(f"malformed YAML: {msg}", file=file, line=line) from None
     except yaml.YAMLError as err:
         raise SpecError(f"malformed YAML: {err}", file=file) from None
+    except RecursionError:
+        raise SpecError("malformed YAML: nested too deeply", file=file) from None
 
 
 # --------------------------------------------------------------------------- validators

@@ -64,14 +64,37 @@ def draw(fig_spec, result):
     return figure
 
 
+def _check_mathtext(fig_spec):
+    """Fail (SpecError at its key) on a caption or axis label that is broken mathtext."""
+    from matplotlib import cbook
+    from matplotlib.mathtext import MathTextParser
+
+    parser = MathTextParser("path")
+    texts = [(("caption",), fig_spec.caption)]
+    texts += [(("plot", k), fig_spec.plot.get(k)) for k in ("xlabel", "ylabel", "y2label")]
+    for path, text in texts:
+        if isinstance(text, str) and cbook.is_math_text(text):
+            try:
+                parser.parse(text, dpi=72)
+            except ValueError as err:
+                reason = " ".join(str(err).split())
+                fig_spec.fail(f"not valid matplotlib mathtext (write \\$ for a dollar sign): "
+                              f"{reason}", *path)
+
+
 def render(fig_spec, result, fmt="png", dpi=150):
     """The image bytes of a figure in ``fmt`` (png, svg or pdf)."""
-    figure = draw(fig_spec, result)
     buffer = io.BytesIO()
+    figure = None
     try:
+        figure = draw(fig_spec, result)
         figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt])
+    except ValueError:
+        _check_mathtext(fig_spec)    # a spec text that matplotlib cannot parse: exit status 2
+        raise
     finally:
-        plt.close(figure)
+        if figure is not None:
+            plt.close(figure)
     return buffer.getvalue()
 
 

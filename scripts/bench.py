@@ -1,0 +1,243 @@
+#!/usr/bin/env python3
+"""``make bench``: time whole glidecli processes and print the performance table.
+
+Every measurement is a fresh process (``glidecli`` as installed in this virtual environment),
+timed from ``fork`` to ``wait``: one warm-up run, then ``--runs`` timed runs; the table gives
+the median, min and max wall-clock time.  Peak memory is measured in a separate run of
+``glidecli all`` (sampling slows a 2-core machine, so it is kept out of the timings): the
+largest sum over the process tree of RSS and of PSS (PSS shares the pages that the forked
+workers have in common with the parent fairly between them; RSS counts them once per process).
+
+The targets are those of issue 7; a row that misses its target is marked FAIL.  With
+``--strict`` the script exits 1 if any target is missed.  ``--markdown FILE`` also writes the
+table and the machine description to FILE.
+
+Usage: python scripts/bench.py [--runs 5] [--seq-rounds 3] [--quick] [--strict] [--markdown FILE]
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+EXE = Path(sys.executable).with_name("glidecli")
+
+
+def glidecli(*args):
+    return [str(EXE), *args] if EXE.exists() else [sys.executable, "-m", "glidecli", *args]
+
+
+def run_once(cmd, env=None):
+    """Wall-clock seconds of one process; raises if it fails."""
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
+    dt = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise SystemExit(f"bench: {' '.join(cmd)} failed ({proc.returncode}): "
+                         f"{proc.stderr.decode(errors='replace').strip()}")
+    return dt
+
+
+def timed(make_cmd, runs, warmup=1):
+    """[seconds] of ``runs`` processes after ``warmup`` untimed ones; make_cmd(i) -> argv."""
+    for i in range(warmup):
+        run_once(make_cmd(-1 - i))
+    return [run_once(make_cmd(i)) for i in range(runs)]
+
+
+# --------------------------------------------------------------------------- memory
+def _children_map():
+    kids = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", "rb") as handle:
+                stat = handle.read()
+        except OSError:
+            continue
+        ppid = int(stat[stat.rindex(b")") + 2:].split()[1])
+        kids.setdefault(ppid, []).append(int(entry))
+    return kids
+
+
+def _tree(pid):
+    kids, todo, out = _children_map(), [pid], []
+    while todo:
+        p = todo.pop()
+        out.append(p)
+        todo.extend(kids.get(p, ()))
+    return out
+
+
+def _mem_kb(pid):
+    """(rss_kb, pss_kb) of one process, (0, 0) if it is gone."""
+    try:
+        with open(f"/proc/{pid}/smaps_rollup") as handle:
+            fields = dict(line.split(":", 1) for line in handle if ":" in line and "-" not in line[:9])
+        return int(fields["Rss"].split()[0]), int(fields["Pss"].split()[0])
+    except (OSError, KeyError, ValueError):
+        return 0, 0
+
+
+def peak_memory(cmd):
+    """(peak RSS sum MB, peak PSS sum MB, max processes, seconds) of a process tree."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    peak_rss = peak_pss = procs = 0
+    t0 = time.perf_counter()
+    while proc.poll() is None:
+        pids = _tree(proc.pid)
+        mems = [_mem_kb(p) for p in pids]
+        peak_rss = max(peak_rss, sum(m[0] for m in mems))
+        peak_pss = max(peak_pss, sum(m[1] for m in mems))
+        procs = max(procs, sum(1 for m in mems if m[0]))
+        time.sleep(0.01)
+    dt = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise SystemExit(f"bench: {' '.join(cmd)} failed ({proc.returncode})")
+    return peak_rss / 1024, peak_pss / 1024, procs, dt
+
+
+# --------------------------------------------------------------------------- machine
+def machine():
+    cpu = platform.processor() or "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as handle:
+            for line in handle:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    mem = ""
+    try:
+        with open("/proc/meminfo") as handle:
+            kb = int(handle.readline().split()[1])
+        mem = f", {kb / 1024 / 1024:.0f} GiB RAM"
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:
+        cores = os.cpu_count()
+    versions = []
+    for mod in ("numpy", "scipy", "matplotlib"):
+        try:
+            versions.append(f"{mod} {__import__(mod).__version__}")
+        except ImportError:
+            pass
+    return (f"{cores} cores ({cpu}){mem}; {platform.system()} {platform.release()}; "
+            f"Python {platform.python_version()}; " + ", ".join(versions))
+
+
+def loadavg():
+    try:
+        return "%.2f %.2f %.2f" % os.getloadavg()
+    except OSError:
+        return "n/a"
+
+
+# --------------------------------------------------------------------------- main
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", type=int, default=5, help="timed runs per row (default 5)")
+    ap.add_argument("--seq-rounds", type=int, default=3,
+                    help="rounds of one `glidecli fig N` process per figure (default 3)")
+    ap.add_argument("--quick", action="store_true", help="3 runs, 1 sequence round")
+    ap.add_argument("--strict", action="store_true", help="exit 1 if a target is missed")
+    ap.add_argument("--markdown", metavar="FILE", help="also write the table to FILE")
+    args = ap.parse_args(argv)
+    if args.quick:
+        args.runs, args.seq_rounds = 3, 1
+
+    sys.path.insert(0, str(ROOT))
+    from glidecli.spec import load_spec
+
+    numbers = list(load_spec().figures)
+    tmp = Path(tempfile.mkdtemp(prefix="glidecli-bench-"))
+    counter = iter(range(10**9))
+
+    def fresh():
+        return str(tmp / f"o{next(counter)}")
+
+    load_before = loadavg()
+    t_start = time.perf_counter()
+    rows = []   # (what, [seconds] or None, target text, ok or None, note)
+
+    def row(what, times, target=None, note=""):
+        ok = None if target is None else statistics.median(times) <= target
+        rows.append((what, times, target, ok, note))
+        print(f"  {what}: median {statistics.median(times):.3f} s", file=sys.stderr, flush=True)
+
+    try:
+        print(f"bench: {len(numbers)} figures declared; {args.runs} runs per row after a warm-up",
+              file=sys.stderr)
+        row("`glidecli --help`", timed(lambda i: glidecli("--help"), args.runs), 0.2)
+        row("`glidecli list`", timed(lambda i: glidecli("list"), args.runs), 0.2)
+        if 19 in numbers:
+            row("`glidecli fig 19 --out DIR` (cold process)",
+                timed(lambda i: glidecli("fig", "19", "--out", fresh()), args.runs), 1.2)
+        else:
+            rows.append(("`glidecli fig 19 --out DIR` (cold process)", None, 1.2, None,
+                         "Fig. 19 not declared in the spec yet"))
+        all_times = timed(lambda i: glidecli("all", "--out", fresh()), args.runs)
+        row(f"`glidecli all --out DIR` ({len(numbers)} PNG + CSV)", all_times,
+            4.0 if len(numbers) == 31 else None,
+            "" if len(numbers) == 31 else f"target 4 s is for 31 figures; {len(numbers)} declared")
+        seq = []
+        run_once(glidecli("fig", str(numbers[0]), "--out", fresh()))      # warm-up
+        for _ in range(args.seq_rounds):
+            out = fresh()
+            seq.append(sum(run_once(glidecli("fig", str(n), "--out", out)) for n in numbers))
+        row(f"{len(numbers)} separate `glidecli fig N` processes (sum)", seq)
+        ratio = statistics.median(all_times) / statistics.median(seq)
+        rows.append(("ratio `all` / separate processes (medians)", None, 1 / 8, ratio <= 1 / 8,
+                     f"{ratio:.3f} = 1/{1 / ratio:.1f}"))
+        rss, pss, procs, dt = peak_memory(glidecli("all", "--out", fresh()))
+        rows.append(("peak memory of `glidecli all`", None, None, None,
+                     f"{pss:.0f} MB PSS, {rss:.0f} MB RSS summed over {procs} processes"))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    lines = [f"Machine: {machine()}.",
+             f"Load average before/after: {load_before} / {loadavg()}; bench took "
+             f"{time.perf_counter() - t_start:.0f} s.",
+             "",
+             "| command | median (s) | min (s) | max (s) | target | met |",
+             "|---|---:|---:|---:|---|---|"]
+    for what, times, target, ok, note in rows:
+        if target is None:
+            tgt = ""
+        elif what.startswith("ratio"):
+            tgt = "<= 1/8"
+        else:
+            tgt = f"<= {target:g} s"
+        met = {True: "yes", False: "**FAIL**", None: ""}[ok]
+        if times:
+            cells = [f"{statistics.median(times):.3f}", f"{min(times):.3f}", f"{max(times):.3f}"]
+        else:
+            cells = [note, "", ""]
+            note = ""
+        if note:
+            met = f"{met} ({note})" if met else note
+        lines.append(f"| {what} | " + " | ".join(cells) + f" | {tgt} | {met} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if args.markdown:
+        Path(args.markdown).write_text(text, encoding="utf-8")
+    if args.strict and any(r[3] is False for r in rows):
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
