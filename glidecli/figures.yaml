@@ -75,3 +75,59 @@ figures:
       V2_ft_s: 300
     plot: {xlabel: "altitude h (ft, geopotential)", ylabel: "distance X (statute miles)", y2label: "time t (s)"}
     notes: The report says about 15 miles at sea level and about 24 miles at 30,000 ft.
+
+  7:
+    caption: Relationship between flight altitude, instantaneous velocity, and lift factor for a shallow path.
+    section: "5.1"
+    equations: Eq. (49), η = ln K_L + 2 ln u (shallow path, Eqs. 48)
+    family: {K_L: [5, 10, 20, 50, 100, 200]}
+    grid:
+      u: {start: 0.1, stop: 1, n: 201}      # each curve starts where eta = eta_min if that is above 0.1
+    params: {eta_min: 0}                    # the ground: curves only where eta >= eta_min
+    validation: {E: 10, u_start: 1}         # the full Eqs. (45) run from the shallow path at u_start
+    plot: {xlabel: "velocity u", ylabel: "altitude η", xlim: [0, 1], legend_loc: upper left}
+    notes: Low subsonic regime; each curve starts at the grid start or where it reaches the ground (u = 1/sqrt(K_L)).
+
+  8:
+    caption: Relationship between path inclination, instantaneous velocity, and lift to drag ratio for a shallow path.
+    section: "5.1"
+    equations: Eq. (50), γ = -(1/E) 2/(2 + u²)
+    family: {E: [5, 10, 15, 20, 30, 40]}
+    grid:
+      u: {start: 0, stop: 1, n: 201}
+    validation: {K_L: 100, u_start: 1}      # the full Eqs. (45) run ends at the ground, u = 1/sqrt(K_L)
+    plot: {xlabel: "velocity u", ylabel: "path inclination γ (deg)", xlim: [0, 1], legend_loc: lower left}
+
+  9:
+    caption: The functions α(u) and β(u).
+    section: "5.1"
+    equations: "Eqs. (51)-(52): α = -(2 ln u + u²/2), β = 2/u - u"
+    grid:
+      u: {start: 0.1, stop: 1.5, n: 281}
+    validation: {K_L: 200, E: 10, u_start: 1.5}
+    plot: {xlabel: "velocity u", ylabel: "α, β", xlim: [0, 1.5]}
+    notes: The caption's "e(u)" is alpha(u).
+
+  10:
+    caption: Peak altitude reached by a sounding rocket versus initial velocity and drag factor.
+    section: "5.2"
+    equations: corrected Eq. (61), E1(π2) = E1(π1) + (u1²/2) exp(-π1), η2 = ln(2 K_D / π2), solved exactly
+    family: {K_D: [0, 0.01, 0.1, 1]}
+    grid:
+      u1: {start: 0, stop: 10, n: 401}
+    params: {eta1: 0}
+    validation: {n_points: 21}              # u1 values at which Eqs. (57) and (45) are integrated
+    plot: {xlabel: "initial velocity u1", ylabel: "peak altitude η2", xlim: [0, 10], ylim: [0, 50], legend_loc: upper left}
+    notes: K_D = 0 is flight in a vacuum, η2 = u1²/2. The report says about 80% of the vacuum peak for K_D = 0.1 and about 15% for K_D = 1.
+
+  11:
+    caption: Peak altitude reached by a sounding rocket versus initial velocity and initial altitude.
+    section: "5.2"
+    equations: corrected Eq. (61), solved exactly; η2 is the absolute peak altitude
+    family: {eta1: [0, 1, 2, 4]}
+    grid:
+      u1: {start: 0, stop: 10, n: 401}
+    params: {K_D: 0.1}
+    validation: {n_points: 21}
+    plot: {xlabel: "initial velocity u1", ylabel: "peak altitude η2", xlim: [0, 10], legend_title: "η1", legend_loc: upper left}
+    notes: Dotted, flight in a vacuum from the same initial altitude, η2 = η1 + u1²/2.
