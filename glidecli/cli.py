@@ -217,6 +217,32 @@ def claims_cmd(spec_path, fmt):
     _run_guarded(lambda: click.echo(render(evaluate_all(spec), fmt), nl=False))
 
 
+@cli.command("report")
+@out_option
+@spec_option
+@click.option("--jobs", type=click.IntRange(1, 64), default=None,
+              help="Worker processes (default: the number of cores).")
+def report_cmd(out, spec_path, jobs):
+    """Write DIR/report.html (one self-contained page: every figure with its caption,
+    equations and CSV, the errata, the verify and claims tables) and DIR/report.pdf.
+    Verification failures do not stop the report: it shows them."""
+    from .pipeline import check_output_dir, validate_all
+
+    spec = _load(spec_path)
+
+    def action():
+        from .report import build, write_report
+
+        validate_all(spec, list(spec.figures))   # an invalid spec must not create the folder
+        check_output_dir(out)
+        data = build(spec, list(spec.figures), jobs or os.cpu_count() or 1,
+                     log=lambda message: click.echo(message, err=True))
+        for path in write_report(out, data):
+            click.echo(path)
+
+    _run_guarded(action)
+
+
 def main(argv=None):
     """Entry point: run the CLI and map failures to exit statuses without a traceback."""
     try:
