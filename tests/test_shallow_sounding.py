@@ -9,7 +9,6 @@ path approximation costs.  Sec. 5.2: the vertical-flight equations (57) are inte
 the apex (event u = 0) and, as a second method, the peak is found by quadrature of the linear
 ODE d(u^2/2)/d eta = -1 - 2 K_D exp(-eta) u^2/2 that (57) reduces to.
 """
-import textwrap
 
 import numpy as np
 import pytest

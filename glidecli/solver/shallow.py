@@ -16,13 +16,7 @@ import numpy as np
 TIGHT = {"method": "DOP853", "rtol": 1e-12, "atol": 1e-13}
 
 
-# --------------------------------------------------------------------------- Eqs. (48)-(50)
-def shallow_density(u, K_L):
-    """Eq. (48-4) solved for the density: sigma = 1 / (K_L u^2)."""
-    u = np.asarray(u, dtype=float)
-    return 1.0 / (K_L * u * u)
-
-
+# --------------------------------------------------------------------------- Eqs. (48)-(54)
 def shallow_altitude(u, K_L):
     """Eq. (49): eta = ln K_L + 2 ln u (Fig. 7)."""
     u = np.asarray(u, dtype=float)
@@ -41,14 +35,6 @@ def shallow_inclination(u, E):
     return -2.0 / (E * (2.0 + u * u))
 
 
-def shallow_deceleration(u, E):
-    """du/dtau along a shallow path, from Eqs. (48-3) and (50): u' = -(1/E) u^2 / (2 + u^2)
-    (negative: the velocity decreases with the altitude, Sec. 5.1 after Eq. 50)."""
-    u = np.asarray(u, dtype=float)
-    return -(u * u) / (E * (2.0 + u * u))
-
-
-# --------------------------------------------------------------------------- Eqs. (51)-(54)
 def alpha_function(u):
     """alpha(u) = -(2 ln u + u^2 / 2) of Eq. (51), xi / E = alpha(u) + const (Fig. 9; the
     caption's "e(u)")."""
@@ -60,16 +46,6 @@ def beta_function(u):
     """beta(u) = 2 / u - u of Eq. (52), tau / E = beta(u) + const (Fig. 9)."""
     u = np.asarray(u, dtype=float)
     return 2.0 / u - u
-
-
-def range_shallow(u_i, u_f, E):
-    """Eq. (51) between two speeds: xi_f - xi_i = E (alpha(u_f) - alpha(u_i))."""
-    return E * (alpha_function(u_f) - alpha_function(u_i))
-
-
-def time_shallow(u_i, u_f, E):
-    """Eq. (52) between two speeds: tau_f - tau_i = E (beta(u_f) - beta(u_i))."""
-    return E * (beta_function(u_f) - beta_function(u_i))
 
 
 def energy_invariant(xi, eta, u, E):
@@ -164,6 +140,7 @@ def full_path(state, K_L, K_D, u_end=None, t_max=1e5, eta_floor=None):
                      dense_output=True, **TIGHT)
 
 
+# --------------------------------------------------------------------------- Eqs. (48) integrated
 def shallow_dae_rhs(t, y, K_L, K_D):
     """Eqs. (48) as an index-reduced differential-algebraic system, state y = (xi, sigma, u,
     tau): gamma is the algebraic variable fixed by the time derivative of the constraint
