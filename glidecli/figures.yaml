@@ -131,3 +131,148 @@ figures:
     validation: {n_points: 21}
     plot: {xlabel: "initial velocity u1", ylabel: "peak altitude η2", xlim: [0, 10], legend_title: "η1", legend_loc: upper left}
     notes: Dotted, flight in a vacuum from the same initial altitude, η2 = η1 + u1²/2.
+
+  22:
+    caption: Effect of the entrance angle on the geometry of a skipping path.
+    section: "5.4"
+    equations: Eq. (91) altitude, Eq. (94) range (report), Eq. (93) exact range (xi_exact); C = K_L sigma1 - cos gamma1
+    family: {gamma1_deg: [-5, -10, -20, -30]}
+    grid:
+      gamma_over_gamma1: {start: 1, stop: -1, n: 401}   # gamma runs from gamma1 (entry) to -gamma1 (exit)
+    params: {eta1: 10, K_L: 1}
+    validation: {V1_ft_s: 26000, E: 1}   # full Eqs. (45): near-circular entry speed (u1 = 30), L/D = 1
+    plot: {xlabel: "horizontal distance ξ", ylabel: "altitude η", ylim: [0, 10.5], legend_title: "γ1 (deg)", legend_loc: lower right}
+    notes: >-
+      Gravity neglected (Eqs. 87-88); the path leaves at eta1 with gamma2 = -gamma1 and its lowest
+      point (gamma = 0) is eta = ln(K_L/(1 + C)). xi is Eq. (94), the report's expansion in
+      phi = K_L sigma1/sin^2 gamma1; xi_exact is Eq. (93). Every path clears the ground (K_L > 1 + C;
+      the spec is rejected otherwise). Dashed (--overlay): the full Eqs. (45) at the validation speed.
+
+  23:
+    caption: Effect of the lift factor on the geometry of a skipping path.
+    section: "5.4"
+    equations: Eq. (91) altitude, Eq. (94) range (report), Eq. (93) exact range (xi_exact); C = K_L sigma1 - cos gamma1
+    family: {K_L: [0.1, 0.3, 1, 3, 10]}
+    grid:
+      gamma_over_gamma1: {start: 1, stop: -1, n: 401}   # gamma runs from gamma1 (entry) to -gamma1 (exit)
+    params: {eta1: 10, gamma1_deg: -20}
+    validation: {V1_ft_s: 26000, E: 1}
+    plot: {xlabel: "horizontal distance ξ", ylabel: "altitude η", ylim: [0, 10.5], legend_title: "K_L", legend_loc: lower right}
+    notes: >-
+      As Fig. 22 at gamma1 = -20 deg. The ground limit at this entrance angle is K_L > 0.0603
+      (K_L (1 - sigma1) > 1 - cos gamma1); K_L = 0.1 dips to eta = 0.51.
+
+  24:
+    caption: Effect of the entrance angle and the lift factor on the overall range flown during the skipping phase.
+    section: "5.4"
+    equations: Eq. (95) total range (report); Eq. (94) at the exit (xi_total_eq94); Eq. (93) exact (xi_total_exact)
+    family: {K_L: [0.1, 1, 10]}
+    grid:
+      gamma1_deg: {start: -3, stop: -40, n: 400}   # a curve stops earlier where its path would reach the ground
+    params: {eta1: 10}
+    validation: {V1_ft_s: 26000, E: 1, gamma1_deg: [-3, -5, -10, -20, -30, -40], overlay_n: 38}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "overall range ξ2", yscale: log, xlim: [0, 40], legend_title: "K_L"}
+    notes: >-
+      Ground clearance: the path's lowest point is eta_low = ln(K_L/(1 + C)) with C = K_L sigma1 -
+      cos gamma1, so it stays above the ground only while K_L (1 - sigma1) > 1 - cos gamma1. A
+      curve whose path would reach the ground stops there: its grid ends at the grazing entrance
+      angle (eta_low = 0, the last row; K_L = 0.1 ends at gamma1 = -25.84 deg), it has no rows
+      beyond. The plot shows |gamma1|, the CSV keeps the sign. Eq. (95) drops ln(1 + phi/2) from
+      Eq. (94) and both expand in phi = K_L sigma1/sin^2 gamma1 (phi = 0.17 at K_L = 10, 3 deg).
+
+  25:
+    caption: Maximum acceleration point in a skipping path.
+    section: "5.4"
+    equations: "Eq. (99), root in (γ1, 0): tan(γ*/2) = -a(1+C)/(1 + sqrt(1 + a²(1-C²))), a = 2/E, C = -cos γ1"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}          # only for the *_exact columns (K_L sigma1 kept)
+    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "|γ*| (deg)", xlim: [0, 40], ylim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: >-
+      The report's normalisation (K_L sigma1 dropped, Eq. 99 as printed): gamma* depends on gamma1
+      and E alone. gamma_star_exact_deg keeps K_L sigma1 (params eta1, K_L). gamma* lies in
+      (gamma1, 0): the maximum is on the descending branch. The plot shows magnitudes.
+
+  26:
+    caption: Maximum normal acceleration in a skipping path.
+    section: "5.4"
+    equations: "corrected Eq. (98) at γ*: αn,max/u1² = -(E/2) sin γ* exp(2(γ1 - γ*)/E)"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}
+    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αn,max / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: &accnotes >-
+      Divided by u1^2 (ERRATA on Eqs. 98 and 100) and with K_L sigma1 dropped, as in the report:
+      the plotted column depends on gamma1 and E alone. The *_exact column keeps K_L sigma1 = K_L
+      exp(-eta1) (params); the *_g column is that times u1^2 for V1 = validation.V1_ft_s
+      (u = V/sqrt(lambda g); alpha is in g). alpha_t = alpha_n/E, alpha = alpha_n sqrt(1+E^2)/E.
+      Dashed (--overlay): full Eqs. (45) at V1, aerodynamic loads.
+
+  27:
+    caption: Maximum tangential deceleration in a skipping path.
+    section: "5.4"
+    equations: "αt,max = αn,max / E"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}
+    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αt,max / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: *accnotes
+
+  28:
+    caption: Maximum total acceleration in a skipping path.
+    section: "5.4"
+    equations: "αmax = αn,max sqrt(1 + E²) / E"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}
+    validation:
+      V1_ft_s: 26000
+      gamma1_deg: [-40, -30, -20, -10, -5]
+      eta1_far: 40
+      overlay_n: 30
+      entry_speeds_ft_s: [20000, 26000]   # "20-30 g": ICBM-class and near-circular entry speeds
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αmax / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: *accnotes
+
+  29:
+    caption: Normal acceleration at the lowest point of a skipping path.
+    section: "5.4"
+    equations: "corrected Eq. (100): αn,low/u1² = (1 - cos γ1) exp(2γ1/E)"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}
+    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αn,low / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: *accnotes
+
+  30:
+    caption: Tangential deceleration at the lowest point of a skipping path.
+    section: "5.4"
+    equations: "αt,low = αn,low / E, corrected Eq. (100)"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}
+    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αt,low / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: *accnotes
+
+  31:
+    caption: Total acceleration at the lowest point of a skipping path.
+    section: "5.4"
+    equations: "αlow = αn,low sqrt(1 + E²) / E, corrected Eq. (100)"
+    family: {E: [0.5, 1, 2, 4]}
+    grid:
+      gamma1_deg: {start: -40, stop: -0.1, n: 400}
+    params: {eta1: 10, K_L: 1}
+    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αlow / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    notes: "The report's caption of Fig. 31 is missing from the OCR (ERRATA). Divided by u1^2 with K_L sigma1 dropped, as Figs. 26-30; *_exact keeps K_L sigma1, *_g is *_exact times u1^2 for V1 = validation.V1_ft_s."
