@@ -494,7 +494,8 @@ ETA1 = Number(gt=0, le=100)
 POSITIVE = Number(gt=0)
 PATH_GRID = {"gamma_over_gamma1": Grid(Number(ge=-1, le=1))}
 PATH_VALIDATION = {"V1_ft_s": POSITIVE, "E": POSITIVE}
-ACC_SCHEMA = dict(family=("E", NumberList(POSITIVE)), grid={"gamma1_deg": Grid(ANGLE)},
+ACC_SCHEMA = dict(family=("E", NumberList(POSITIVE)),
+                  grid={"gamma1_deg": Grid(ANGLE, magnitude_log=True)},
                   params={"eta1": ETA1, "K_L": POSITIVE},
                   validation={"V1_ft_s": POSITIVE, "gamma1_deg": NumberList(ANGLE),
                               "eta1_far": Number(gt=0, le=200),
@@ -507,7 +508,8 @@ FIGURES = {
     23: FigureDef(Schema(family=("K_L", NumberList(POSITIVE)), grid=PATH_GRID,
                          params={"eta1": ETA1, "gamma1_deg": ANGLE}, validation=PATH_VALIDATION,
                          check=_check_fig23), fig23, verify23, overlay23),
-    24: FigureDef(Schema(family=("K_L", NumberList(POSITIVE)), grid={"gamma1_deg": Grid(ANGLE)},
+    24: FigureDef(Schema(family=("K_L", NumberList(POSITIVE)),
+                         grid={"gamma1_deg": Grid(ANGLE, magnitude_log=True)},
                          params={"eta1": ETA1},
                          validation={**PATH_VALIDATION, "gamma1_deg": NumberList(ANGLE),
                                      "overlay_n": Number(ge=2, le=400, integer=True)},

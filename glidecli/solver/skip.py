@@ -70,7 +70,8 @@ def ground_clearance_margin(gamma1, K_L, eta1):
 
 
 def grazing_entrance_angle(K_L, eta1):
-    """The entrance angle (< 0) whose path just touches the ground, from K_L = 1 + C:
+    """The entrance angle (< 0) whose path just touches the ground, from K_L = 1 + C (Sec. 5.4,
+    after Eq. 91; ERRATA):
     cos gamma1 = 1 - K_L (1 - sigma1), i.e. gamma1 = -2 arcsin(sqrt(K_L (1 - sigma1) / 2)).
     NaN where every entrance angle above -90 deg clears the ground (K_L (1 - sigma1) >= 1)."""
     q = -np.asarray(K_L, dtype=float) * np.expm1(-np.asarray(eta1, dtype=float))
@@ -268,7 +269,7 @@ def range_peak_entrance_angle(K_L, eta1):
 
 
 def total_acceleration_max(gamma1, E, s=0.0):
-    """alpha_max / u1^2 = alpha_n,max / u1^2 * sqrt(1 + E^2)/E (Fig. 28)."""
+    """alpha_max / u1^2 = alpha_n,max / u1^2 * sqrt(1 + E^2)/E (after Eq. 97, ERRATA; Fig. 28)."""
     return total_from_normal(max_normal_acceleration(gamma1, E, s), E)
 
 
