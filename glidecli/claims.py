@@ -6,6 +6,8 @@ spec), and gives a verdict: holds, holds with a stated condition, or does not ho
 """
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 
 HOLDS, CONDITIONAL, FAILS = "holds", "holds with a condition", "does not hold"
@@ -74,11 +76,48 @@ def claim_jet_increase(spec):
                                 f"40,000 ft, where both have started to fall")
 
 
+# --------------------------------------------------------------------------- Secs. 5.1-5.2
+def claim_sounding(K_D, target):
+    """The peak as a fraction of the vacuum peak, for Fig. 10 (eta1 = 0, u1 up to its grid end)."""
+    def evaluate(spec):
+        from .solver.sounding import fraction_band, vacuum_fraction
+
+        fig = _fig_params(spec, 10)
+        u_top = fig.grid["u1"].stop
+        lo, hi = fraction_band(K_D, target, 0.05, u_top)
+        f_top = float(vacuum_fraction(u_top, K_D))
+        f_2 = float(vacuum_fraction(2.0, K_D))
+        computed = f"{f_top:.1%} at u1 = {u_top:g}, {f_2:.1%} at u1 = 2"
+        if lo != lo:       # NaN: the band is empty
+            return Finding(computed, FAILS, f"never within {target:.0%} +- 5 points on Fig. 10")
+        return Finding(computed, CONDITIONAL,
+                       f"within {target:.0%} +- 5 points only for u1 >= {lo:.2f} (Fig. 10 runs "
+                       f"from 0); the fraction tends to exp(-2 K_D) = {math.exp(-2 * K_D):.1%}")
+    return evaluate
+
+
+def claim_flattest_descent(spec):
+    from .solver.shallow import flattest_and_slowest_descent
+
+    p = _fig_params(spec, 6).params
+    d = flattest_and_slowest_descent(p["CD0"], p["K"])
+    return Finding(f"C_L = {d['CL_flattest']:.3f} (flattest) vs {d['CL_slowest']:.3f} (slowest); "
+                   f"speed ratio {d['speed_ratio']:.3f} = 3^(1/4)", HOLDS,
+                   f"parabolic polar of Fig. 6 (C_D0 = {p['CD0']:g}, K = {p['K']:g})")
+
+
 CLAIMS = [
     Claim("jet-15-24", "4.4", "the distance covered by the aircraft while gliding is about 15 "
           "miles at sea level and about 24 miles at 30,000 ft", claim_jet_15_24),
     Claim("jet-increase", "4.4", "both the distance and the time increase with the altitude",
           claim_jet_increase),
+    Claim("flattest-descent", "5.1.2", "the flattest descent requires a lower angle of attack, and "
+          "consequently, a higher flight velocity than the slowest descent", claim_flattest_descent),
+    Claim("sounding-80", "5.2", "for a sounding rocket whose drag factor is K_D = 0.1, the peak "
+          "altitude is about 80% of that which would be obtained in a vacuum",
+          claim_sounding(0.1, 0.80)),
+    Claim("sounding-15", "5.2", "for K_D = 1 the peak altitude becomes about 15% of that "
+          "corresponding to flight in a vacuum", claim_sounding(1.0, 0.15)),
 ]
 
 

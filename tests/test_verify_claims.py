@@ -90,3 +90,28 @@ def test_claims_command_formats(fresh_spec):
     rows = list(csv.DictReader(r.output.splitlines()))
     assert len(rows) == len(claims.CLAIMS)
     assert {row["verdict"] for row in rows} <= {claims.HOLDS, claims.CONDITIONAL, claims.FAILS}
+
+
+def test_claims_sounding_rocket(fresh_spec):
+    """The 80% and 15% of Sec. 5.2 hold only at the fast end of Fig. 10 (measured: within
+    +-5 points for u1 >= 3.48 with K_D = 0.1 and u1 >= 6.30 with K_D = 1)."""
+    f80 = claims.claim_sounding(0.1, 0.80)(fresh_spec)
+    f15 = claims.claim_sounding(1.0, 0.15)(fresh_spec)
+    assert f80.verdict == f15.verdict == claims.CONDITIONAL
+    assert "u1 >= 3.48" in f80.condition and "82.3% at u1 = 10" in f80.computed
+    assert "u1 >= 6.30" in f15.condition and "16.2% at u1 = 10" in f15.computed
+    # independent: the vertical climb (57) integrated in time, at u1 = 10
+    def apex(u1, K_D):
+        def rhs(t, y):
+            return [y[1], -1 - K_D * y[1] ** 2 * np.exp(-y[0])]
+        top = lambda t, y: y[1]  # noqa: E731
+        top.terminal = True
+        sol = solve_ivp(rhs, (0, 100), [0, u1], events=top, method="DOP853", rtol=1e-12, atol=1e-12)
+        return sol.y_events[0][0][0]
+    assert apex(10, 0.1) / 50 == pytest.approx(0.8225, abs=5e-4)
+    assert apex(10, 1.0) / 50 == pytest.approx(0.1617, abs=5e-4)
+
+
+def test_claim_flattest_descent(fresh_spec):
+    f = claims.claim_flattest_descent(fresh_spec)
+    assert f.verdict == claims.HOLDS and "0.598" in f.computed and "1.035" in f.computed
