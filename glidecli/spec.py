@@ -55,7 +55,7 @@ class LineList(list):
     lines: list
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):   # libyaml parser when present
     pass
 
 
@@ -110,7 +110,9 @@ def parse_yaml(text, file):
         mark = err.problem_mark or err.context_mark
         line = mark.line + 1 if mark else None
         msg = " ".join(str(p) for p in (err.context, err.problem) if p)
-        if "\t" in text and "tab" in str(err).lower() or "found character '\\t'" in str(err):
+        lines = text.splitlines()
+        bad_line = lines[mark.line] if mark and mark.line < len(lines) else ""
+        if "\t" in bad_line or "found character '\\t'" in str(err):
             msg += " (YAML forbids tabs for indentation; use spaces)"
         raise SpecError(f"malformed YAML: {msg}", file=file, line=line) from None
     except yaml.YAMLError as err:
