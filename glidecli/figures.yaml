@@ -132,6 +132,123 @@ figures:
     plot: {xlabel: "initial velocity u1", ylabel: "peak altitude η2", xlim: [0, 10], legend_title: "η1", legend_loc: upper left}
     notes: Dotted, flight in a vacuum from the same initial altitude, η2 = η1 + u1²/2.
 
+  12:
+    caption: Velocity distribution along a re-entry path.
+    section: "5.3"
+    equations: Eq. (69), heavy body (solid); Eq. (80), light body (dotted)
+    family: {C: [100]}
+    grid:
+      pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}
+    validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry for verify: h1 = 278,400 ft
+    plot: {xlabel: "π = K_B σ", ylabel: "u / √(2C)", xscale: log, xlim: [1.0e-4, 10], ylim: [0, 1.1], legend_loc: lower left}
+    notes: C = 100 is the report's intermediate-range missile.
+
+  13:
+    caption: Velocity distribution along a re-entry path.
+    section: "5.3"
+    equations: Eq. (69), heavy body (solid); Eq. (80), light body (dotted)
+    family: {C: [300]}
+    grid:
+      pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}
+    validation: {K_B: 10, eta1: 12, gamma1_deg: -30}
+    plot: {xlabel: "π = K_B σ", ylabel: "u / √(2C)", xscale: log, xlim: [1.0e-4, 10], ylim: [0, 1.1], legend_loc: lower left}
+    notes: C = 300 is the report's long-range missile.
+
+  14:
+    caption: Maximum velocity point in a re-entry path.
+    section: "5.3"
+    equations: root of Eq. (70), C = exp(π)/π − Ei(π)
+    grid:
+      C: {start: 10, stop: 1000, n: 401, spacing: log}
+    validation:
+      C: {start: 10, stop: 1000, n: 9, spacing: log}
+      K_B: 10
+      eta1: 12
+      gamma1_deg: -30
+    plot: {xlabel: "integration constant C", ylabel: "π at the velocity maximum", xscale: log, yscale: log, xlim: [10, 1000]}
+
+  15:
+    caption: Maximum velocity in a re-entry path.
+    section: "5.3"
+    equations: Eq. (71), u_max = √(2/π) at the root of Eq. (70)
+    grid:
+      C: {start: 10, stop: 1000, n: 401, spacing: log}
+    validation:
+      C: {start: 10, stop: 1000, n: 9, spacing: log}
+      K_B: 10
+      eta1: 12
+      gamma1_deg: -30
+    plot: {xlabel: "integration constant C", ylabel: "u_max / √(2C)", xscale: log, xlim: [10, 1000]}
+
+  16:
+    caption: Distribution of decelerations along a re-entry path.
+    section: "5.3"
+    equations: Eq. (73), heavy body (solid); Eq. (82), light body (dotted)
+    family: {C: [100, 300]}
+    grid:
+      pi: {start: 1.0e-3, stop: 10, n: 401, spacing: log}
+    validation: {K_B: 10, eta1: 12, gamma1_deg: -30}
+    plot: {xlabel: "π = K_B σ", ylabel: "α / C", xscale: log, xlim: [1.0e-3, 10], legend_loc: upper left}
+    notes: α = (dV/dt)/(g sin γ), the deceleration in g per |sin γ| (Eq. 72).
+
+  17:
+    caption: Maximum deceleration point in a re-entry path.
+    section: "5.3"
+    equations: root π > 1 of Eq. (74), C = exp(π)/(π − 1) − Ei(π)
+    grid:
+      C: {start: 10, stop: 1000, n: 401, spacing: log}
+    validation:
+      C: {start: 10, stop: 1000, n: 9, spacing: log}
+      K_B: 10
+      eta1: 12
+      gamma1_deg: -30
+    plot: {xlabel: "integration constant C", ylabel: "π at the deceleration maximum", xscale: log, xlim: [10, 1000]}
+
+  18:
+    caption: Maximum deceleration in a re-entry path.
+    section: "5.3"
+    equations: Eq. (75), α_max = 1/(π − 1) at the root of Eq. (74)
+    grid:
+      C: {start: 10, stop: 1000, n: 401, spacing: log}
+    validation:
+      C: {start: 10, stop: 1000, n: 9, spacing: log}
+      K_B: 10
+      eta1: 12
+      gamma1_deg: -30
+    plot: {xlabel: "integration constant C", ylabel: "maximum deceleration α_max", xscale: log, yscale: log, xlim: [10, 1000]}
+
+  19:
+    caption: Envelope of the largest decelerations occurring in a re-entry path.
+    section: "5.3"
+    equations: Eqs. (74)-(77); boundary α = 1/(K_B − 1) (dot-dash); light body Eqs. (84)-(85) (dotted)
+    family: {C: [30, 100, 300, 1000]}
+    grid:
+      K_B: {start: 0.05, stop: 50, n: 401, spacing: log}
+    validation: {eta1: 12, gamma1_deg: -30, K_B_stride: 16}
+    plot: {xlabel: "ballistic factor K_B", ylabel: "largest deceleration α", xscale: log, yscale: log, xlim: [0.05, 50], ylim: [0.1, 1000], legend_loc: lower right}
+    notes: Right of the dot-dash line the largest deceleration is an analytical maximum above sea level; left of it, the sea-level value.
+
+  20:
+    caption: Velocity-altitude diagram along a re-entry path for several values of the ballistic factor (light body approximation).
+    section: "5.3.1"
+    equations: Eq. (81)
+    family: {K_B: [0.01, 0.1, 1, 10, 100]}
+    grid:
+      eta: {start: 0, stop: 10, n: 401}
+    validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1 = 19,000 ft/s
+    plot: {xlabel: "u / √(2C)", ylabel: "altitude η", xlim: [0, 1.05], ylim: [0, 10], legend_loc: upper left}
+    notes: The report - K_B < 0.1 loses less than 5% of the velocity.
+
+  21:
+    caption: Deceleration-altitude diagram along a re-entry path for several values of the ballistic factor (light body approximation).
+    section: "5.3.1"
+    equations: Eq. (83)
+    family: {K_B: [0.01, 0.1, 1, 10, 100]}
+    grid:
+      eta: {start: 0, stop: 10, n: 401}
+    validation: {u1: 22, eta1: 12, gamma1_deg: -30}
+    plot: {xlabel: "α / C", ylabel: "altitude η", xlim: [0, 0.4], ylim: [0, 10], legend_loc: upper right}
+
   22:
     caption: Effect of the entrance angle on the geometry of a skipping path.
     section: "5.4"
