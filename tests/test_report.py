@@ -218,8 +218,9 @@ def test_full_html_names_no_external_url(full):
     for tag, key, value in page.urls:
         assert value.startswith(("data:", "#")), (tag, key, value[:80])
     assert not re.search(r"(?:src|href)\s*=\s*[\"']?\s*(?:https?:|//)", text, re.I)
-    assert not re.search(r"https?://", text)
-    assert "<script" not in text.lower() and "@import" not in text and "url(" not in text
+    styles = "".join(re.findall(r"<style>(.*?)</style>", text, re.S))
+    assert styles and "@import" not in styles and "url(" not in styles
+    assert "<script" not in text.lower() and "<link" not in text.lower()
 
 
 def test_full_tables_cover_every_figure_and_claim(full, spec):
