@@ -11,14 +11,12 @@ The entry state of a curve with constant C is eps1 = [C + Ei(pi1)] exp(-pi1) at 
 (ERRATA on Eq. 68).  Nothing here takes an expected value from glidecli's solver.
 """
 import math
-import textwrap
 
 import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
 
 from conftest import curves_of
-from glidecli.figures import reentry as fr
 from glidecli.pipeline import prepared
 from glidecli.solver import reentry as rs
 from glidecli.spec import SpecError, load_spec
@@ -217,7 +215,8 @@ def test_fig14_15_velocity_maximum_by_event_location(figure):
         assert r14.column("pi_umax")[i] == pytest.approx(K_B * math.exp(-eta_v), rel=1e-9)
         assert r15.column("C")[i] == C
         assert r15.column("u_max")[i] == pytest.approx(u_v, rel=1e-10)
-        assert r15.column("u_max_over_sqrt2C")[i] == pytest.approx(u_v / math.sqrt(2 * C), rel=1e-10)
+        assert r15.column("u_max_over_sqrt2C")[i] == pytest.approx(u_v / math.sqrt(2 * C),
+                                                                   rel=1e-10)
 
 
 def test_fig17_18_deceleration_maximum_by_event_location(figure):
@@ -340,7 +339,8 @@ def test_claim_velocity_loss_below_5_percent_for_K_B_below_0_1(figure):
     m = rows(res, "K_B", 0.1)
     assert 1 - res.column("u_over_sqrt2C")[m][0] == pytest.approx(0.0487705755, rel=1e-9)
     loss = rs.claim_velocity_loss(np.array([0.01, 0.05, 0.0999, 0.1, 0.1026, 1.0]))
-    assert np.all(loss[:4] < 0.05) and loss[4] > 0.05 and loss[5] == pytest.approx(0.393469, rel=1e-5)
+    assert np.all(loss[:4] < 0.05) and loss[4] > 0.05
+    assert loss[5] == pytest.approx(0.393469, rel=1e-5)
     run = fixed_inclination_run(100.0, 0.1, light=True)          # the ODE agrees
     assert 1 - math.exp(run.y[0][-1] - run.y[0][0]) == pytest.approx(0.04877, abs=1e-5)
 
@@ -387,7 +387,8 @@ def test_claim_x_0_4_gives_about_60_percent():
         r_fn, rule, p1 = rs.claim_variable_geometry(0.4, K_B1, u1, eta1)
         assert r_fn == pytest.approx(r, rel=1e-8) and rule == 0.6
         assert runs[0.9] / const > 5                                 # the rule fails there
-    x_max, p1 = rs.variable_geometry_rule_validity(K_B1, entry_speed(100.0, K_B1 * math.exp(-12.0)), 12.0)
+    u1 = entry_speed(100.0, K_B1 * math.exp(-12.0))
+    x_max, p1 = rs.variable_geometry_rule_validity(K_B1, u1, 12.0)
     assert 0.5 < x_max < 0.6 and 0.05 < p1 < 0.15
 
 
@@ -399,7 +400,8 @@ def test_erratum_eq86_is_the_small_pi1_form_of_the_exact_constant():
         p1 = K_B1 * math.exp(-eta1 * (1 - x)) / (1 - x)
         exact = (1 - x) * 0.5 * u1 * u1 * math.exp(p1) - ei_ref(p1)
         approx = float(rs.variable_geometry_constant_approx(u1, eta1, K_B1, x))
-        assert float(rs.variable_geometry_constant(u1, eta1, K_B1, x)) == pytest.approx(exact, rel=1e-12)
+        exact_fn = float(rs.variable_geometry_constant(u1, eta1, K_B1, x))
+        assert exact_fn == pytest.approx(exact, rel=1e-12)
         if tol:
             assert approx == pytest.approx(exact, rel=tol)
         else:

@@ -99,7 +99,8 @@ def fig17(fig, const):
 def fig18(fig, const):
     C = grid(fig.grid["C"])
     d = rs.deceleration_max_excess(C)
-    block = {"C": C, "alpha_max": 1.0 / d, "alpha_max_over_C": 1.0 / (d * C), "pi_alphamax": 1.0 + d}
+    block = {"C": C, "alpha_max": 1.0 / d, "alpha_max_over_C": 1.0 / (d * C),
+             "pi_alphamax": 1.0 + d}
     return long_table(18, tuple(block), [block], [Curve(C, 1.0 / d, "Eq. (75)")])
 
 
@@ -335,42 +336,47 @@ def _overlay_maxima(fig, const):
 def _envelope_runs(fig, C):
     """For one C of Fig. 19: the subsampled K_B, the brute-force largest alpha along the
     simplified model (Eq. 65 from the entry to sea level: events and end points) and along
-    the full Eqs. (45)."""
+    the full Eqs. (45); and the light body's largest drag deceleration along its own model."""
     v = fig.validation
     K_B = grid(fig.grid["K_B"])[::v["K_B_stride"]]
     eta1, g1 = v["eta1"], v["gamma1_deg"]
-    simp, full = [], []
+    simp, light, full = [], [], []
     for kb in K_B:
         pi1, eps1, K_D = _entry(C, kb, eta1, g1)
         run = rs.heavy_body_path(pi1, eps1, kb)
         s = np.concatenate([run.t_events[1], run.t[[0, -1]]])
         simp.append(np.max(np.exp(s) * _eps(run, s) - 1.0))
+        run = rs.heavy_body_path(pi1, C * math.exp(-pi1), kb, light=True)
+        s = np.concatenate([run.t_events[1], run.t[[0, -1]]])
+        light.append(np.max(np.exp(s) * _eps(run, s)))
         sol = rs.full_equations_path(math.sqrt(2.0 * eps1), g1 * DEG, eta1, K_D)
         e = np.concatenate([sol.t_events[1], sol.t[[0, -1]]])
         full.append(np.max(_full_alpha(sol.sol(e), e, K_D, g1 * DEG)))
-    return K_B, np.array(simp), np.array(full)
+    return K_B, np.array(simp), np.array(light), np.array(full)
 
 
 def _verify_envelope(fig, const):
     checks = []
     for C in fig.family:
-        K_B, simp, full = _envelope_runs(fig, C)
+        K_B, simp, light_num, full = _envelope_runs(fig, C)
         closed = rs.largest_deceleration(C, K_B)[0]
         checks.append(Check(19, f"C = {C:g}", "largest alpha along the path (Eqs. 74-77)",
                             _maxrel(closed, simp), _maxrel(closed, full),
                             note=f"{K_B.size} K_B from {K_B[0]:.3g} to {K_B[-1]:.3g}, brute-force "
-                                 "maximum over each integrated path"))
+                                 "maximum over each integrated path; full Eqs. (45) worst at "
+                                 f"K_B = {K_B[np.argmax(np.abs(closed / full - 1))]:.3g}"))
         light = C * rs.light_largest_deceleration_ratio(K_B)
-        checks.append(Check(19, f"C = {C:g}", "light body (Eqs. 84-85) vs heavy",
-                            None, _maxrel(light, full),
-                            note="light-body envelope against the full equations"))
+        checks.append(Check(19, f"C = {C:g}", "light body, largest alpha (Eqs. 84-85)",
+                            _maxrel(light, light_num), _maxrel(light, full),
+                            note="light-body envelope against its own model and the full "
+                                 "equations"))
     return checks
 
 
 def _overlay_envelope(fig, const):
     curves = []
     for k, C in enumerate(fig.family):
-        K_B, _, full = _envelope_runs(fig, C)
+        K_B, _, _, full = _envelope_runs(fig, C)
         curves.append(Curve(K_B, full, FULL_LABEL if k == 0 else None, style=DASHED, group=k,
                             width=0.8))
     return curves
@@ -399,10 +405,13 @@ def _verify_light(fig, const):
         eps = _eps(light, np.log(pi))
         if fig.number == 20:
             closed = rs.light_velocity_ratio_altitude(eta, K_B)
+            full = state[2] / math.sqrt(2.0 * C)
+            worst = eta[np.argmax(np.abs(closed / full - 1))]
             checks.append(Check(20, f"K_B = {K_B:g}", "u/sqrt(2C), light body (Eq. 81)",
-                                _maxrel(closed, np.sqrt(eps / C)),
-                                _maxrel(closed, state[2] / math.sqrt(2.0 * C)),
-                                note=f"C = eps1 exp(pi1) = {C:.6g} from u1 = {fig.validation['u1']:g}"))
+                                _maxrel(closed, np.sqrt(eps / C)), _maxrel(closed, full),
+                                note=f"C = eps1 exp(pi1) = {C:.6g} from "
+                                     f"u1 = {fig.validation['u1']:g}; full Eqs. (45) worst at "
+                                     f"eta = {worst:.3g}"))
         else:
             closed = rs.light_deceleration_ratio_altitude(eta, K_B)
             checks.append(Check(21, f"K_B = {K_B:g}", "alpha/C, light body (Eq. 83)",

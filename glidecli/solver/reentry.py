@@ -277,7 +277,8 @@ def light_velocity_ratio(pi):
 
 def light_velocity_ratio_altitude(eta, K_B):
     """Eq. (81): u/sqrt(2C) = exp[-(K_B/2) exp(-eta)] (Fig. 20)."""
-    return light_velocity_ratio(np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float)))
+    pi = np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float))
+    return light_velocity_ratio(pi)
 
 
 def light_deceleration_ratio(pi):
@@ -289,7 +290,8 @@ def light_deceleration_ratio(pi):
 
 def light_deceleration_ratio_altitude(eta, K_B):
     """Eq. (83): alpha/C = K_B exp(-eta) exp[-K_B exp(-eta)] (Fig. 21)."""
-    return light_deceleration_ratio(np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float)))
+    pi = np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float))
+    return light_deceleration_ratio(pi)
 
 
 def light_largest_deceleration_ratio(K_B):
