@@ -485,13 +485,18 @@ def test_claim_C_100_intermediate_and_300_long_range():
     """C = 100 means V1 = 11,850 ft/s at 200,000 ft (K_B = 10): a minimum-energy ballistic range
     of ~800 nmi on a spherical Earth; C = 300: 20,940 ft/s, ~3,470 nmi.  Holds as an
     order-of-magnitude statement (an intermediate-range missile of the time flew 1,500 nmi,
-    C ~ 150; an ICBM 5,500 nmi, C ~ 390)."""
+    C = 166 by the same measure; an ICBM 5,500 nmi, C = 383).  C >~ 440 is beyond circular
+    speed (no ballistic range: NaN)."""
     V, R = rs.claim_entry_speed(np.array([100.0, 300.0]), 8.62, 10.0, 23200, 32.174)
     unit = math.sqrt(23200 * 32.174)
     for C, v in zip((100.0, 300.0), V):
         assert v == pytest.approx(entry_speed(C, 10 * math.exp(-8.62)) * unit, rel=1e-12)
     assert V[0] == pytest.approx(11852, rel=1e-3) and V[1] == pytest.approx(20940, rel=1e-3)
     assert 700 < R[0] < 900 and 3300 < R[1] < 3600
+    # the ranges of the missiles of the time, by the same measure
+    V2, R2 = rs.claim_entry_speed(np.array([166.24, 382.61, 1000.0]), 8.62, 10.0, 23200, 32.174)
+    np.testing.assert_allclose(R2[:2], [1500, 5500], rtol=2e-3)
+    assert np.isnan(R2[2]) and V2[2] ** 2 > 32.174 * 20.9e6          # above circular speed
 
 
 def test_claim_alpha_over_C_roughly_independent_of_C(figure):

@@ -433,12 +433,14 @@ def claim_entry_speed(C, eta1, K_B, lambda_ft, g_ft_s2, earth_radius_ft=20.9e6):
     missiles" (after Eq. 68).  The entry speed V1 (ft/s) that a constant C means at entry
     altitude eta1 for ballistic factor K_B (exact relation, Eq. 66 at pi1), and, to put a range
     on it, the minimum-energy ballistic range over a spherical, airless Earth for a burnout at
-    that speed: sin(Phi/2) = nu / (2 - nu), nu = V^2 / (g R).  Returns (V1_ft_s, range_nmi)."""
+    that speed: sin(Phi/2) = nu / (2 - nu), nu = V^2 / (g R).  Returns (V1_ft_s, range_nmi);
+    the range is NaN from nu = 1 up (circular speed: no ballistic range exists)."""
     pi1 = np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta1, dtype=float))
     V1 = np.sqrt(2.0 * entry_energy(C, pi1) * lambda_ft * g_ft_s2)
     nu = V1**2 / (g_ft_s2 * earth_radius_ft)
-    phi = 2.0 * np.arcsin(nu / (2.0 - nu))
-    return V1, phi * earth_radius_ft / 6076.115
+    ok = nu < 1.0
+    phi = 2.0 * np.arcsin(np.where(ok, nu, 0.0) / (2.0 - np.where(ok, nu, 0.0)))
+    return V1, np.where(ok, phi * earth_radius_ft / 6076.115, np.nan)
 
 
 def claim_alpha_over_C_independent(C_a=100.0, C_b=300.0, pi_range=(1e-3, 10.0), n=4001):
