@@ -130,3 +130,33 @@ def test_claims_skipping_paths(fresh_spec):
     assert f.verdict == claims.HOLDS and "E_opt = 1.104 at 20 deg" in f.computed
     f = claims.claim_twenty_to_thirty_g(fresh_spec)
     assert f.verdict == claims.HOLDS and "12.3-15.8 deg" in f.computed and "17.1-22.3 deg" in f.computed
+
+
+def test_claims_reentry(fresh_spec):
+    """Sec. 5.3 claims; the numbers behind them are checked against integrations of Eq. (62-3),
+    with K_B varying for Sec. 5.3.2, in tests/test_reentry.py."""
+    f = claims.claim_entry_C(fresh_spec)
+    assert f.verdict == claims.CONDITIONAL and "11,852 ft/s" in f.computed and "20,940 ft/s" in f.computed
+    f = claims.claim_alpha_over_C(fresh_spec)
+    assert f.verdict == claims.HOLDS and "2.1% of the peak" in f.computed
+    f = claims.claim_light_body_pi(fresh_spec)
+    assert f.verdict == claims.CONDITIONAL and "7.4% (C = 100)" in f.computed
+    f = claims.claim_light_body_K_B(fresh_spec)
+    assert f.verdict == claims.CONDITIONAL and "30.0% (C = 30)" in f.computed
+    assert "C >= 100" in f.condition
+    f = claims.claim_velocity_loss(fresh_spec)
+    assert f.verdict == claims.HOLDS and "4.88%" in f.computed
+    assert 1 - np.exp(-0.05) == pytest.approx(0.04877, abs=1e-5)     # Eq. (81) at eta = 0
+    f = claims.claim_variable_geometry(fresh_spec)
+    assert f.verdict == claims.CONDITIONAL
+    assert "r = 0.635 at entry 200,000 ft" in f.computed and "r = 0.587" in f.computed
+
+
+def test_every_claim_evaluates(fresh_spec):
+    results = claims.evaluate_all(fresh_spec)
+    assert len(results) == len(claims.CLAIMS) >= 19
+    assert len({c.key for c, _ in results}) == len(results)
+    for claim, finding in results:
+        assert finding.computed and finding.verdict in (claims.HOLDS, claims.CONDITIONAL, claims.FAILS)
+        if finding.verdict == claims.CONDITIONAL:
+            assert finding.condition, claim.key
