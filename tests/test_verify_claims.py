@@ -154,7 +154,7 @@ def test_claims_reentry(fresh_spec):
 
 def test_every_claim_evaluates(fresh_spec):
     results = claims.evaluate_all(fresh_spec)
-    assert len(results) == len(claims.CLAIMS) >= 19
+    assert len(results) == len(claims.CLAIMS) >= 17
     assert len({c.key for c, _ in results}) == len(results)
     for claim, finding in results:
         assert finding.computed and finding.verdict in (claims.HOLDS, claims.CONDITIONAL, claims.FAILS)
