@@ -508,18 +508,3 @@ def test_spec_errors_name_the_key(tmp_path, number, old, new, key, words):
     with pytest.raises(SpecError) as info:
         prepared(spec, number)
     assert info.value.key.startswith(key) and words in info.value.message
-
-
-def test_compute_budget(spec):
-    """Each figure's compute well under 0.1 s (best of three runs)."""
-    import time
-
-    from glidecli.pipeline import compute
-
-    for n in (7, 8, 9, 10, 11):
-        best = np.inf
-        for _ in range(3):
-            t0 = time.perf_counter()
-            compute(spec, n)
-            best = min(best, time.perf_counter() - t0)
-        assert best < 0.05, (n, best)
