@@ -236,3 +236,22 @@ def test_fig06_report_claims_15_and_24_miles(figure):
     assert h[np.argmax(t)] == pytest.approx(34500, abs=200)
     assert h[np.argmax(X)] == pytest.approx(37800, abs=200)
     assert X[-1] < X.max() and t[-1] < t.max()
+
+
+def test_erratum_eq14_the_scale_factor_is_g(figure):
+    """ERRATA Eq. (14): xi = X g / V_R^2 (not X E / V_R^2).  Integrate the dimensional Eqs.
+    (1)-(4) at zero lift (D/W = V^2/V_R^2 by Eq. 29) in feet and seconds and scale the range
+    with g: it is Fig. 4's xi_lim.  With the printed factor E (= 0 at zero lift) xi would vanish."""
+    _, res = figure(4)
+    g, VR = 32.174, 300.0
+    for k in (50, 199, 350):
+        u1, xi_lim = res.column("u1")[k], res.column("xi_lim")[k]
+
+        def rhs(t, y):
+            X, h, V, gam = y
+            return [V * np.cos(gam), V * np.sin(gam), -g * np.sin(gam) - g * V**2 / VR**2,
+                    -g * np.cos(gam) / V]
+
+        sol = solve_ivp(rhs, (0, 200 * VR / g), [0, 0, u1 * VR, 0], method="DOP853",
+                        rtol=1e-12, atol=1e-10)
+        assert sol.y[0, -1] * g / VR**2 == pytest.approx(xi_lim, rel=1e-8)
