@@ -1,0 +1,271 @@
+"""Integrity of the output folder: atomic writes (a real ``glidecli all`` killed with SIGKILL at
+several moments leaves every figNN.* as it was or complete), two concurrent runs into one
+folder, and byte-identical CSV, PNG, SVG and PDF files from run to run.
+
+These run real processes (the installed console script); they are not timed tests.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from glidecli.cli import main
+from glidecli.spec import load_spec
+from glidecli.writers.atomic import atomic_write_bytes
+
+DECLARED = sorted(load_spec().figures)
+EXE = Path(sys.executable).with_name("glidecli")
+IEND = b"\x00\x00\x00\x00IEND\xaeB`\x82"
+VISIBLE = re.compile(r"^fig(\d\d)\.(csv|png|svg|pdf)$")
+# What a killed run may leave behind: hidden temporary files, named so (see atomic.py).
+HIDDEN_TMP = re.compile(r"^\.(fig\d\d\.(csv|png|svg|pdf)|glidecli-check)\..+\.tmp$")
+
+
+def glidecli(*args):
+    return [str(EXE), *map(str, args)] if EXE.exists() else [sys.executable, "-m", "glidecli",
+                                                               *map(str, args)]
+
+
+def env(seed):
+    return {**os.environ, "PYTHONHASHSEED": str(seed)}
+
+
+def run_ok(*args, seed=0):
+    proc = subprocess.run(glidecli(*args), capture_output=True, text=True, env=env(seed),
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    return proc
+
+
+def names(folder):
+    return sorted(p.name for p in Path(folder).iterdir())
+
+
+def expected_names(exts):
+    return sorted(f"fig{n:02d}.{e}" for n in DECLARED for e in exts)
+
+
+def png_complete(data):
+    return data.startswith(b"\x89PNG\r\n\x1a\n") and data.endswith(IEND)
+
+
+def csv_rows(data):
+    rows = list(csv.reader(io.StringIO(data.decode("utf-8"), newline="")))
+    assert rows and all(len(r) == len(rows[0]) for r in rows), "ragged CSV"
+    return rows
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """A complete ``glidecli all`` in every format: {file name: bytes}."""
+    out = tmp_path_factory.mktemp("reference")
+    run_ok("all", "--out", out, "--format", "png", "--format", "svg", "--format", "pdf", seed=0)
+    assert names(out) == expected_names(("csv", "png", "svg", "pdf"))
+    return {p.name: p.read_bytes() for p in out.iterdir()}
+
+
+# --------------------------------------------------------------------------- determinism
+def test_two_runs_are_byte_identical(reference, tmp_path):
+    """Another process, another hash seed, another split of the figures over the workers."""
+    run_ok("all", "--out", tmp_path, "--jobs", 3, "--format", "png", "--format", "svg",
+           "--format", "pdf", seed=12345)
+    assert names(tmp_path) == sorted(reference)
+    differ = [name for name in reference if (tmp_path / name).read_bytes() != reference[name]]
+    assert not differ, f"not byte-identical: {differ}"
+
+
+def test_a_figure_alone_equals_the_figure_in_all(reference, tmp_path):
+    """Rendering state does not leak between figures: ``fig N`` in this (busy) process gives
+    the bytes that ``glidecli all`` gave in a worker."""
+    picks = sorted({DECLARED[0], DECLARED[len(DECLARED) // 2], DECLARED[-1]})
+    runner = CliRunner()
+    with runner.isolation():
+        with pytest.raises(SystemExit) as info:
+            main(["fig", *map(str, picks), "--out", str(tmp_path), "--format", "svg",
+                  "--format", "pdf", "--format", "png"])
+    assert info.value.code == 0
+    for name in names(tmp_path):
+        assert (tmp_path / name).read_bytes() == reference[name], name
+
+
+def test_reference_files_are_complete(reference):
+    for name, data in reference.items():
+        kind = name.rsplit(".", 1)[1]
+        if kind == "png":
+            assert png_complete(data), name
+        elif kind == "csv":
+            rows = csv_rows(data)
+            assert len(rows) >= 2 and data.endswith(b"\n") and b"\r" not in data, name
+        elif kind == "svg":
+            assert data.rstrip().endswith(b"</svg>"), name
+        else:
+            assert data.startswith(b"%PDF-") and data.rstrip().endswith(b"%%EOF"), name
+
+
+# --------------------------------------------------------------------------- concurrency
+def test_two_concurrent_runs_into_one_folder(reference, tmp_path):
+    out = tmp_path / "shared"
+    procs = [subprocess.Popen(glidecli("all", "--out", out), stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, env=env(seed))
+             for seed in (1, 2)]
+    results = [p.communicate(timeout=600) for p in procs]
+    for proc, (stdout, stderr) in zip(procs, results):
+        assert proc.returncode == 0, stderr
+        assert "error" not in stderr and "Traceback" not in stderr
+        assert len(stdout.split()) == 2 * len(DECLARED)
+    assert names(out) == expected_names(("csv", "png"))     # and no temporary file left
+    for name in names(out):
+        assert (out / name).read_bytes() == reference[name], name
+
+
+# --------------------------------------------------------------------------- kill -9
+OLD = {"csv": b"old,csv\n1,2\n", "png": b"old png"}
+
+
+def prepare(folder):
+    """Old content for every other figure, nothing for the rest; returns {name: bytes|None}."""
+    folder.mkdir()
+    before = {}
+    for i, n in enumerate(DECLARED):
+        for ext in ("csv", "png"):
+            name = f"fig{n:02d}.{ext}"
+            if i % 2 == 0:
+                (folder / name).write_bytes(OLD[ext])
+                before[name] = OLD[ext]
+            else:
+                before[name] = None
+    (folder / "notes.txt").write_text("keep\n")
+    return before
+
+
+def inodes(folder):
+    out = {}
+    with os.scandir(folder) as it:
+        for entry in it:
+            try:
+                out[entry.name] = entry.inode()
+            except OSError:
+                pass
+    return out
+
+
+def leftover_processes(marker):
+    """Processes (other than this one) whose command line mentions ``marker``."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as handle:
+                if marker.encode() in handle.read():
+                    found.append(int(pid))
+        except OSError:
+            pass
+    return found
+
+
+def kill_run(folder, moment):
+    """Start ``glidecli all --out folder`` and SIGKILL it at ``moment``; True if it was killed
+    (False if it finished first).  Moments: a delay in seconds, or 'write:K' = once K files
+    have been replaced or created (K = 0: as soon as the write phase touches the folder)."""
+    start = inodes(folder)
+    proc = subprocess.Popen(glidecli("all", "--out", folder), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    try:
+        if isinstance(moment, float):
+            time.sleep(moment)
+        else:
+            k = int(moment.split(":")[1])
+            while proc.poll() is None:
+                now = inodes(folder)
+                touched = [n for n, ino in now.items()
+                           if start.get(n) != ino and not n.startswith(".glidecli-check.")]
+                replaced = [n for n in touched if VISIBLE.match(n)]
+                if (touched and k == 0) or (k and len(replaced) >= k):
+                    break
+                time.sleep(0.0005)
+        proc.send_signal(signal.SIGKILL)
+    finally:
+        proc.wait(timeout=600)
+    return proc.returncode == -signal.SIGKILL
+
+
+def check_after_kill(folder, before, reference):
+    """Every figNN.* is as it was or complete; only hidden, so-named temporary files added."""
+    fresh = old = 0
+    for name in os.listdir(folder):
+        if name == "notes.txt" or VISIBLE.match(name):
+            continue
+        assert HIDDEN_TMP.match(name), f"unexpected file left by a killed run: {name}"
+    assert (folder / "notes.txt").read_text() == "keep\n"
+    for name, was in before.items():
+        path = folder / name
+        if not path.exists():
+            assert was is None, f"{name} disappeared"
+            continue
+        data = path.read_bytes()
+        if data == was:
+            old += 1
+            continue
+        assert data == reference[name], f"{name} is neither its old content nor complete"
+        if name.endswith(".png"):
+            assert png_complete(data), name
+        else:
+            assert len(csv_rows(data)) == len(csv_rows(reference[name])), name
+        fresh += 1
+    return fresh, old
+
+
+def test_killed_runs_leave_old_or_complete_files(reference, tmp_path):
+    total = 2 * len(DECLARED)
+    moments = [0.3, "write:0", f"write:{max(1, total // 2)}"]
+    mixed = False
+    for i, moment in enumerate(moments):
+        for attempt in range(3):          # on a busy machine the run may finish first: retry
+            folder = tmp_path / f"k{i}-{attempt}"
+            before = prepare(folder)
+            killed = kill_run(folder, moment)
+            if killed:
+                break
+        assert killed, f"could not kill glidecli all at {moment}"
+        deadline = time.time() + 5
+        while leftover_processes(str(folder)) and time.time() < deadline:
+            time.sleep(0.05)
+        assert not leftover_processes(str(folder)), "worker processes outlived the killed run"
+        fresh, old = check_after_kill(folder, before, reference)
+        if moment == 0.3:
+            assert fresh == 0
+        if isinstance(moment, str) and moment != "write:0":
+            mixed |= fresh > 0
+    assert mixed, "no kill landed in the middle of the write phase"
+
+
+# --------------------------------------------------------------------------- atomic writes
+def test_atomic_write_failure_keeps_the_old_file(tmp_path):
+    target = tmp_path / "fig01.csv"
+    target.write_bytes(b"old\n")
+
+    class Boom(Exception):
+        pass
+
+    import glidecli.writers.atomic as atomic
+
+    with pytest.raises(Boom):
+        with atomic.atomic_open(target, "wb") as handle:
+            handle.write(b"partial")
+            raise Boom
+    assert target.read_bytes() == b"old\n"
+    assert names(tmp_path) == ["fig01.csv"]
+    atomic_write_bytes(target, b"new\n")
+    assert target.read_bytes() == b"new\n" and names(tmp_path) == ["fig01.csv"]
