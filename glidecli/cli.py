@@ -25,6 +25,11 @@ class Failure(Exception):
         self.status = status
 
 
+def _one_line(err):
+    """An error message on one line (YAML and matplotlib messages may span several)."""
+    return " ".join(str(err).split())
+
+
 def _load(spec_path):
     try:
         return load_spec(spec_path)
@@ -84,6 +89,20 @@ def list_cmd(spec_path):
         click.echo(f"    {fig.equations}")
 
 
+def _worker_init(parent_pid):
+    """In a worker process: die with the parent, so a killed run leaves no workers behind."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+        import signal
+
+        try:
+            ctypes.CDLL(None).prctl(1, signal.SIGKILL)   # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+    if os.getppid() != parent_pid:   # the parent died before prctl took effect
+        os._exit(1)
+
+
 def _render_all(spec, numbers, formats, dpi, jobs, overlay=False, progress=True):
     """Render figures (in worker processes when jobs > 1), in memory; returns Rendered items."""
     from .pipeline import render_figure, validate_all
@@ -101,7 +120,12 @@ def _render_all(spec, numbers, formats, dpi, jobs, overlay=False, progress=True)
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     context = multiprocessing.get_context("fork")
-    with ProcessPoolExecutor(max_workers=min(jobs, len(numbers)), mp_context=context) as pool:
+    # Import the plotting stack here, once: the forked workers share it instead of each
+    # importing matplotlib again (~0.3 s of CPU per worker).
+    from .writers import plot  # noqa: F401
+
+    with ProcessPoolExecutor(max_workers=min(jobs, len(numbers)), mp_context=context,
+                             initializer=_worker_init, initargs=(os.getpid(),)) as pool:
         futures = {pool.submit(render_figure, spec, n, formats, dpi, overlay): n for n in numbers}
         if show:
             with click.progressbar(length=len(futures), label="figures", file=sys.stderr) as bar:
@@ -134,12 +158,13 @@ def _write(out, rendered):
               help="Draw the numerical solution of the full equations as thin dashed lines.")
 def fig_cmd(numbers, out, spec_path, formats, dpi, overlay):
     """Write DIR/figNN.csv and DIR/figNN.png (and other formats) for figures NUMBERS."""
-    from .pipeline import check_output_dir
+    from .pipeline import check_output_dir, validate_all
 
     spec = _load(spec_path)
     numbers = _numbers(spec, numbers)
 
     def action():
+        validate_all(spec, numbers)   # an invalid spec must not even create the output folder
         check_output_dir(out)
         rendered = _render_all(spec, numbers, formats or ("png",), dpi, jobs=1, overlay=overlay,
                                progress=False)
@@ -158,13 +183,14 @@ def fig_cmd(numbers, out, spec_path, formats, dpi, overlay):
 @click.option("--dpi", type=click.IntRange(20, 1200), default=150, show_default=True)
 def all_cmd(out, spec_path, jobs, formats, dpi):
     """Write every figure that the spec declares."""
-    from .pipeline import check_output_dir
+    from .pipeline import check_output_dir, validate_all
 
     spec = _load(spec_path)
     numbers = list(spec.figures)
     jobs = jobs or os.cpu_count() or 1
 
     def action():
+        validate_all(spec, numbers)   # an invalid spec must not even create the output folder
         check_output_dir(out)
         rendered = _render_all(spec, numbers, formats or ("png",), dpi, jobs)
         _write(out, rendered)
@@ -248,7 +274,7 @@ def main(argv=None):
     try:
         cli.main(args=argv, prog_name="glidecli", standalone_mode=False)
     except Failure as err:
-        click.echo(f"glidecli: error: {err}", err=True)
+        click.echo(f"glidecli: error: {_one_line(err)}", err=True)
         sys.exit(err.status)
     except click.exceptions.Abort:
         click.echo("glidecli: aborted", err=True)
@@ -264,6 +290,6 @@ def main(argv=None):
         click.echo("glidecli: interrupted", err=True)
         sys.exit(130)
     except Exception as err:  # a bug: still one line, and a non-zero status
-        click.echo(f"glidecli: internal error: {type(err).__name__}: {err}", err=True)
+        click.echo(f"glidecli: internal error: {type(err).__name__}: {_one_line(err)}", err=True)
         sys.exit(1)
     sys.exit(0)
