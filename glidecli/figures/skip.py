@@ -172,13 +172,12 @@ def integrate_skip(u1, gamma1, K_L, K_D, eta1, gravity, dense=False, rtol=1e-12)
     """
     from scipy.integrate import solve_ivp
 
+    from ..solver.motion import exponential_rhs
+
     w = 1.0 if gravity else 0.0
 
     def rhs(t, y):
-        xi, eta, u, g = y
-        sigma = np.exp(-eta)
-        sg, cg = np.sin(g), np.cos(g)
-        return [u * cg, u * sg, -K_D * u * u * sigma - w * sg, K_L * u * sigma - w * cg / u]
+        return exponential_rhs(t, y, K_L, K_D, w)
 
     def low(t, y):
         return y[3]

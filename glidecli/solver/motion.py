@@ -48,3 +48,18 @@ def states_at_inclinations(sol, gammas):
     times = bisect(lambda t: sol.sol(t)[3] - gammas, np.full(gammas.shape, t0),
                    np.full(gammas.shape, t1), iterations=100)
     return sol.sol(times)
+
+
+def exponential_rhs(t, y, K_L, K_D, gravity=1.0):
+    """Eqs. (45), the unsimplified equations of motion in the exponential atmosphere, with the
+    state y = (xi, eta, u, gamma) (eta = -ln sigma instead of sigma):
+    xi' = u cos g, eta' = u sin g, u' = -w sin g - K_D u^2 sigma, u g' = -w cos g + K_L u^2 sigma.
+
+    ``gravity`` w = 1 keeps the weight; w = 0 gives Eqs. (87)-(88) of the skipping analysis
+    (Sec. 5.4), the same equations with the gravity components dropped.
+    """
+    xi, eta, u, g = y[:4]
+    sigma = np.exp(-eta)
+    sg, cg = np.sin(g), np.cos(g)
+    return [u * cg, u * sg, -gravity * sg - K_D * u * u * sigma,
+            K_L * u * sigma - gravity * cg / u]

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .motion import exponential_rhs
+
 TIGHT = {"method": "DOP853", "rtol": 1e-12, "atol": 1e-13}
 
 
@@ -116,10 +118,7 @@ def full_rhs(t, y, K_L, K_D):
     """Eqs. (45), the unsimplified equations of motion in the exponential atmosphere, with the
     state y = (xi, eta, u, gamma, tau) (eta instead of sigma = exp(-eta); tau rides along):
     xi' = u cos g, eta' = u sin g, u' = -sin g - K_D u^2 sigma, u g' = -cos g + K_L u^2 sigma."""
-    xi, eta, u, g, _ = y
-    sigma = np.exp(-eta)
-    return [u * np.cos(g), u * np.sin(g), -np.sin(g) - K_D * u * u * sigma,
-            (-np.cos(g) + K_L * u * u * sigma) / u, 1.0]
+    return [*exponential_rhs(t, y, K_L, K_D), 1.0]
 
 
 def full_path(state, K_L, K_D, u_end=None, t_max=1e5, eta_floor=None):
