@@ -19,14 +19,17 @@ METADATA = {
     "pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
 }
 FORMATS = tuple(METADATA)
+# zlib level 1: a PNG 5% larger, encoded in half the time (a fifth of the time of a figure).
+SAVE_KW = {"png": {"pil_kwargs": {"compress_level": 1}}}
 plt.rcParams.update({"svg.hashsalt": "glidecli", "font.size": 9, "axes.titlesize": 9.5,
                      "legend.fontsize": 8, "path.simplify": False})
 
 
-def draw(fig_spec, result):
-    """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec."""
+def draw(fig_spec, result, dpi=100):
+    """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec.
+    ``dpi`` should be the output's: the layout pass then shares the text caches of savefig."""
     plot = fig_spec.plot
-    figure = plt.figure(figsize=(7.0, 5.0))
+    figure = plt.figure(figsize=(7.0, 5.0), dpi=dpi)
     ax = figure.add_subplot(111)
     axes = [ax]
     if any(c.axis == 1 for c in result.curves):
@@ -87,8 +90,8 @@ def render(fig_spec, result, fmt="png", dpi=150):
     buffer = io.BytesIO()
     figure = None
     try:
-        figure = draw(fig_spec, result)
-        figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt])
+        figure = draw(fig_spec, result, dpi)
+        figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt], **SAVE_KW.get(fmt, {}))
     except ValueError:
         _check_mathtext(fig_spec)    # a spec text that matplotlib cannot parse: exit status 2
         raise
