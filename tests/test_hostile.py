@@ -243,7 +243,8 @@ CASES = [
          key="figures.5.grid.u.stop"),
     Case("stop-inf", 2, ("finite",), mutate=setp("figures.5.grid.u.stop", float("inf")),
          key="figures.5.grid.u.stop"),
-    Case("stop-1e400", 2, ("finite",), text=lambda t: t.replace("stop: 3\n", "stop: 1e400\n", 1)),
+    Case("stop-1e400", 2, ("finite",), mutate=setp("figures.5.grid.u.stop", "HUGE"),
+         text=lambda t: t.replace("stop: HUGE\n", "stop: 1e400\n"), key="figures.5.grid.u.stop"),
     Case("bad-spacing", 2, ("must be one of",), mutate=setp("figures.5.grid.u.spacing", "cubic"),
          key="figures.5.grid.u.spacing"),
     # ---- empty families, repeated values
@@ -369,18 +370,17 @@ def materialise(case, tmp):
     tmp = Path(tmp)
     spec = tmp / "spec.yaml"
     text = None
-    if case.mutate is not None:
-        tree = copy.deepcopy(CANONICAL_TREE)
-        case.mutate(tree)
-        text = dump(tree)
-        spec.write_text(text, encoding="utf-8")
-    elif isinstance(case.text, bytes):
+    if isinstance(case.text, bytes):
         spec.write_bytes(case.text)
-    elif case.text is not None:
-        text = case.text(CANONICAL)
-        spec.write_text(text, encoding="utf-8")
     else:
-        spec.write_text(CANONICAL, encoding="utf-8")
+        text = CANONICAL
+        if case.mutate is not None:
+            tree = copy.deepcopy(CANONICAL_TREE)
+            case.mutate(tree)
+            text = dump(tree)
+        if case.text is not None:
+            text = case.text(text)
+        spec.write_text(text, encoding="utf-8")
     (tmp / "afile").write_text("a file, not a folder\n")
     out = tmp / "out"
     argv = [a.format(fig=case.fig, spec=spec, out=out, tmp=tmp) for a in case.args]
