@@ -25,6 +25,7 @@ PLOT_KEYS = ("xlabel", "ylabel", "y2label", "xscale", "yscale", "y2scale", "xlim
 CONSTANT_KEYS = {"g_ft_s2": "acceleration of gravity (ft/s^2)",
                  "lambda_ft": "scale height of the exponential atmosphere (ft)"}
 MAX_POINTS = 1_000_000
+MAX_SPEC_CHARS = 10_000_000
 
 
 class SpecError(Exception):
@@ -332,13 +333,16 @@ def read_spec_file(path):
         raise SpecError("is a folder, not a spec file", file=path)
     try:
         with open(path, encoding="utf-8") as handle:
-            return handle.read()
+            text = handle.read(MAX_SPEC_CHARS + 1)   # /dev/zero must not fill the memory
     except FileNotFoundError:
         raise SpecError("no such spec file", file=path) from None
     except UnicodeDecodeError as err:
         raise SpecError(f"not UTF-8 text ({err.reason} at byte {err.start})", file=path) from None
     except OSError as err:
         raise SpecError(f"cannot read: {err.strerror}", file=path) from None
+    if len(text) > MAX_SPEC_CHARS:
+        raise SpecError(f"longer than {MAX_SPEC_CHARS:,} characters: not a spec file", file=path)
+    return text
 
 
 def load_spec(path=None):

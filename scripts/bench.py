@@ -36,7 +36,12 @@ def glidecli(*args):
     return [str(EXE), *args] if EXE.exists() else [sys.executable, "-m", "glidecli", *args]
 
 
-def run_once(cmd, env=None):
+# As on a user's machine, Python may cache compiled modules (__pycache__): a sandbox that sets
+# PYTHONDONTWRITEBYTECODE would otherwise recompile glidecli's modules in every process.
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+def run_once(cmd, env=ENV):
     """Wall-clock seconds of one process; raises if it fails."""
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
@@ -91,7 +96,7 @@ def _mem_kb(pid):
 
 def peak_memory(cmd):
     """(peak RSS sum MB, peak PSS sum MB, max processes, seconds) of a process tree."""
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
     peak_rss = peak_pss = procs = 0
     t0 = time.perf_counter()
     while proc.poll() is None:

@@ -297,6 +297,8 @@ CASES = [
     Case("missing-spec-file", 2, ("no such spec file",),
          args=("fig", "5", "--spec", "{tmp}/nope.yaml", "--out", "{out}")),
     Case("spec-is-a-folder", 2, ("is a folder",), args=("fig", "5", "--spec", "{tmp}", "--out", "{out}")),
+    Case("spec-is-dev-zero", 2, ("longer than",),
+         args=("fig", "5", "--spec", "/dev/zero", "--out", "{out}")),
     Case("list-missing-spec", 2, ("no such spec file",), args=("list", "--spec", "{tmp}/nope.yaml")),
     Case("all-invalid-spec", 2, ("> 0",), mutate=setp("constants.lambda_ft", 0),
          args=("all", "--spec", "{spec}", "--out", "{out}"), key="constants.lambda_ft"),
