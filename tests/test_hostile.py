@@ -432,6 +432,8 @@ def check_case(case, tmp, out_exists):
 
 @pytest.mark.parametrize("case", [pytest.param(c, id=c.id) for c in CASES] + DOMAIN)
 def test_corpus_into_existing_folder(case, tmp_path):
+    if case.id in ("out-unwritable-folder", "out-under-proc") and not os.path.isdir("/proc/self"):
+        pytest.skip("needs Linux /proc and /sys")
     if case.id == "out-unwritable-folder":
         probe_unwritable("/sys/kernel")
     check_case(case, tmp_path, out_exists=True)

@@ -227,6 +227,7 @@ def check_after_kill(folder, before, reference):
     return fresh, old
 
 
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
 def test_killed_runs_leave_old_or_complete_files(reference, tmp_path):
     total = 2 * len(DECLARED)
     moments = [0.3, "write:0", f"write:{max(1, total // 2)}"]
