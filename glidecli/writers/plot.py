@@ -43,7 +43,8 @@ def draw(fig_spec, result, dpi=100, figure=None):
         colour = "0.45" if curve.guide else colours[curve.group % len(colours)]
         axes[curve.axis].plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour,
                               lw=1.0 if curve.guide else curve.width, label=curve.label)
-    ax.set_title(f"Fig. {result.number}. " + "\n".join(textwrap.wrap(fig_spec.caption, 80)))
+    title = textwrap.wrap(fig_spec.caption, 80)
+    ax.set_title(f"Fig. {result.number}. " + "\n".join(title))
     ax.set_xlabel(plot.get("xlabel", ""))
     ax.set_ylabel(plot.get("ylabel", ""))
     ax.set_xscale(plot.get("xscale", "linear"))
@@ -67,7 +68,10 @@ def draw(fig_spec, result, dpi=100, figure=None):
         labels += lab
     if handles:
         ax.legend(handles, labels, loc=plot.get("legend_loc", "best"), frameon=True)
-    figure.tight_layout()
+    # Fixed margins instead of tight_layout(): the layout pass would draw every tick label an
+    # extra time (a third of the rendering); the margins fit the spec's labels at 9 pt.
+    figure.subplots_adjust(left=0.125, bottom=0.095, right=0.9 if len(axes) > 1 else 0.975,
+                           top=0.945 - 0.038 * len(title))
     return figure
 
 
