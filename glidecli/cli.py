@@ -89,55 +89,19 @@ def list_cmd(spec_path):
         click.echo(f"    {fig.equations}")
 
 
-def _worker_init(parent_pid):
-    """In a worker process: die with the parent, so a killed run leaves no workers behind."""
-    if sys.platform.startswith("linux"):
-        import ctypes
-        import signal
-
-        try:
-            ctypes.CDLL(None).prctl(1, signal.SIGKILL)   # 1 = PR_SET_PDEATHSIG
-        except (OSError, AttributeError):
-            pass
-    if os.getppid() != parent_pid:   # the parent died before prctl took effect
-        os._exit(1)
-
-
 def _render_all(spec, numbers, formats, dpi, jobs, overlay=False, progress=True):
     """Render figures (in worker processes when jobs > 1), in memory; returns Rendered items."""
-    from .pipeline import render_figure, validate_all
+    from .pipeline import parallel_map, render_figure, validate_all
 
     validate_all(spec, numbers)
-    done = []
-    show = progress and sys.stderr.isatty()
-    if jobs <= 1 or len(numbers) <= 1:
-        for n in numbers:
-            done.append(render_figure(spec, n, formats, dpi, overlay))
-            if not show and progress:
-                click.echo(f"fig{n:02d}: computed", err=True)
-        return done
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    context = multiprocessing.get_context("fork")
-    # Import the plotting stack here, once: the forked workers share it instead of each
-    # importing matplotlib again (~0.3 s of CPU per worker).
-    from .writers import plot  # noqa: F401
-
-    with ProcessPoolExecutor(max_workers=min(jobs, len(numbers)), mp_context=context,
-                             initializer=_worker_init, initargs=(os.getpid(),)) as pool:
-        futures = {pool.submit(render_figure, spec, n, formats, dpi, overlay): n for n in numbers}
-        if show:
-            with click.progressbar(length=len(futures), label="figures", file=sys.stderr) as bar:
-                for future in as_completed(futures):
-                    done.append(future.result())
-                    bar.update(1)
-        else:
-            for future in as_completed(futures):
-                done.append(future.result())
-                if progress:
-                    click.echo(f"fig{futures[future]:02d}: computed", err=True)
-    return sorted(done, key=lambda r: r.number)
+    items = [(spec, n, formats, dpi, overlay) for n in numbers]
+    if not progress:
+        return parallel_map(render_figure, items, jobs)
+    if sys.stderr.isatty():
+        with click.progressbar(length=len(items), label="figures", file=sys.stderr) as bar:
+            return parallel_map(render_figure, items, jobs, on_done=lambda item: bar.update(1))
+    return parallel_map(render_figure, items, jobs,
+                        on_done=lambda item: click.echo(f"fig{item[1]:02d}: computed", err=True))
 
 
 def _write(out, rendered):

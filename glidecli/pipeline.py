@@ -66,6 +66,54 @@ def render_figure(spec, number, formats=("png",), dpi=150, overlay=False):
     return Rendered(number, files)
 
 
+def worker_init(parent_pid):
+    """In a worker process: die with the parent, so a killed run leaves no workers behind."""
+    import sys
+
+    if sys.platform.startswith("linux"):
+        import ctypes
+        import signal
+
+        try:
+            ctypes.CDLL(None).prctl(1, signal.SIGKILL)   # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+    if os.getppid() != parent_pid:   # the parent died before prctl took effect
+        os._exit(1)
+
+
+def parallel_map(function, items, jobs=1, on_done=None):
+    """``[function(*item) for item in items]``, in ``jobs`` forked worker processes when
+    jobs > 1.  Results come back in the order of ``items``; ``on_done(item)`` is called as each
+    one finishes (for progress reports).  The first exception is raised in the caller."""
+    items = list(items)
+    if jobs <= 1 or len(items) <= 1:
+        results = []
+        for item in items:
+            results.append(function(*item))
+            if on_done:
+                on_done(item)
+        return results
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    # The plotting stack is imported once here, before forking: the workers share it instead
+    # of each importing matplotlib again (~0.3 s of CPU per worker).
+    from .writers import plot  # noqa: F401
+
+    context = multiprocessing.get_context("fork")
+    with ProcessPoolExecutor(max_workers=min(jobs, len(items)), mp_context=context,
+                             initializer=worker_init, initargs=(os.getpid(),)) as pool:
+        futures = {pool.submit(function, *item): k for k, item in enumerate(items)}
+        results = [None] * len(items)
+        for future in as_completed(futures):
+            k = futures[future]
+            results[k] = future.result()
+            if on_done:
+                on_done(items[k])
+    return results
+
+
 def check_output_dir(out):
     """Create ``out`` if needed and make sure files can be written there (OutputError if not)."""
     out = os.fspath(out)
@@ -83,17 +131,21 @@ def check_output_dir(out):
         raise OutputError(f"{out}: cannot write in the output folder: {err.strerror}") from None
 
 
-def write_rendered(out, rendered):
-    """Write every file of every Rendered atomically into ``out``."""
+def write_files(out, files):
+    """Write each ``{name: bytes}`` atomically into folder ``out``; returns the paths."""
     from .writers.atomic import atomic_write_bytes
 
     written = []
-    for item in rendered:
-        for name, data in item.files.items():
-            path = os.path.join(out, name)
-            try:
-                atomic_write_bytes(path, data)
-            except OSError as err:
-                raise OutputError(f"{path}: cannot write: {err.strerror}") from None
-            written.append(path)
+    for name, data in files.items():
+        path = os.path.join(os.fspath(out), name)
+        try:
+            atomic_write_bytes(path, data)
+        except OSError as err:
+            raise OutputError(f"{path}: cannot write: {err.strerror}") from None
+        written.append(path)
     return written
+
+
+def write_rendered(out, rendered):
+    """Write every file of every Rendered atomically into ``out``."""
+    return [path for item in rendered for path in write_files(out, item.files)]

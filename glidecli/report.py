@@ -82,49 +82,10 @@ def figure_entry(spec, number, dpi=DPI):
 
 def compute_figures(spec, numbers, jobs=1, dpi=DPI):
     """FigureEntry items for ``numbers`` in figure order (worker processes when jobs > 1)."""
-    from .pipeline import validate_all
+    from .pipeline import parallel_map, validate_all
 
     validate_all(spec, numbers)
-    if jobs <= 1 or len(numbers) <= 1:
-        return [figure_entry(spec, n, dpi) for n in numbers]
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    from .writers import plot  # noqa: F401  (imported once, shared by the forked workers)
-
-    context = multiprocessing.get_context("fork")
-    with ProcessPoolExecutor(max_workers=min(jobs, len(numbers)), mp_context=context) as pool:
-        return list(pool.map(figure_entry, [spec] * len(numbers), numbers, [dpi] * len(numbers)))
-
-
-def guarded_verify(spec, number):
-    """The Checks of one figure; a verify function that raises gives one failed row (NaN
-    verification) that names the error, so the report shows it instead of stopping."""
-    from .model import Check
-    from .verify import verify_figure
-
-    try:
-        return verify_figure(spec, number)
-    except Exception as err:  # noqa: BLE001 - shown in the report, as a failure
-        return [Check(number, "all", "-", float("nan"), None, measure="error",
-                      note=f"verify raised {type(err).__name__}: {err}")]
-
-
-def run_checks(spec, numbers, jobs=1):
-    """Like :func:`glidecli.verify.run_verify` (same order, same workers), but a figure whose
-    verification raises becomes a failed row instead of stopping the report."""
-    from .pipeline import validate_all
-
-    validate_all(spec, numbers)
-    if jobs <= 1 or len(numbers) <= 1:
-        return [c for n in numbers for c in guarded_verify(spec, n)]
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    context = multiprocessing.get_context("fork")
-    with ProcessPoolExecutor(max_workers=min(jobs, len(numbers)), mp_context=context) as pool:
-        parts = list(pool.map(guarded_verify, [spec] * len(numbers), numbers))
-    return [c for part in parts for c in part]
+    return parallel_map(figure_entry, [(spec, n, dpi) for n in numbers], jobs)
 
 
 def build(spec, numbers=None, jobs=1, log=None):
@@ -132,6 +93,7 @@ def build(spec, numbers=None, jobs=1, log=None):
     import time
 
     from .claims import evaluate_all
+    from .verify import run_verify
 
     start = time.perf_counter()
     say = log or (lambda message: None)
@@ -139,7 +101,7 @@ def build(spec, numbers=None, jobs=1, log=None):
     errata = errata_text()
     figures = compute_figures(spec, numbers, jobs)
     say(f"report: {len(figures)} figure(s) computed ({time.perf_counter() - start:.1f} s)")
-    checks = run_checks(spec, numbers, jobs)
+    checks = run_verify(spec, numbers, jobs, guard=True)
     errors = [c for c in checks if c.measure == "error"]
     say(f"report: {len(checks)} check(s) run ({time.perf_counter() - start:.1f} s)"
         + "".join(f"; fig {c.figure}: {c.note}" for c in errors))
@@ -559,18 +521,7 @@ def pdf_bytes(data):
 def write_report(out, data):
     """Render both files in memory, then write DIR/report.html and DIR/report.pdf atomically.
     Returns the two paths."""
-    import os
-
-    from .pipeline import OutputError
-    from .writers.atomic import atomic_write_bytes
+    from .pipeline import write_files
 
     files = {"report.html": html_text(data).encode("utf-8"), "report.pdf": pdf_bytes(data)}
-    written = []
-    for name, blob in files.items():
-        path = os.path.join(os.fspath(out), name)
-        try:
-            atomic_write_bytes(path, blob)
-        except OSError as err:
-            raise OutputError(f"{path}: cannot write: {err.strerror}") from None
-        written.append(path)
-    return written
+    return write_files(out, files)

@@ -25,19 +25,24 @@ def verify_figure(spec, number):
     return list(definition.verify(fig, spec.constants))
 
 
-def run_verify(spec, numbers, jobs=1):
-    """Checks for ``numbers``, in figure order (worker processes when jobs > 1)."""
-    from .pipeline import validate_all
+def guarded_verify(spec, number):
+    """The Checks of one figure; a verify function that raises gives one failed row (NaN
+    verification) that names the error, so a report can show it instead of stopping."""
+    try:
+        return verify_figure(spec, number)
+    except Exception as err:  # noqa: BLE001 - reported as a failed check
+        return [Check(number, "all", "-", float("nan"), None, measure="error",
+                      note=f"verify raised {type(err).__name__}: {err}")]
+
+
+def run_verify(spec, numbers, jobs=1, guard=False):
+    """Checks for ``numbers``, in figure order (worker processes when jobs > 1).  With
+    ``guard``, a figure whose verification raises becomes a failed row instead of an error."""
+    from .pipeline import parallel_map, validate_all
 
     validate_all(spec, numbers)
-    if jobs <= 1 or len(numbers) <= 1:
-        return [c for n in numbers for c in verify_figure(spec, n)]
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    context = multiprocessing.get_context("fork")
-    with ProcessPoolExecutor(max_workers=min(jobs, len(numbers)), mp_context=context) as pool:
-        parts = list(pool.map(verify_figure, [spec] * len(numbers), numbers))
+    parts = parallel_map(guarded_verify if guard else verify_figure,
+                         [(spec, n) for n in numbers], jobs)
     return [c for part in parts for c in part]
 
 

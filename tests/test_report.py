@@ -20,7 +20,7 @@ from html.parser import HTMLParser
 import pytest
 
 import glidecli
-from glidecli import report
+from glidecli import report, verify
 from glidecli.claims import evaluate_all
 from glidecli.model import Check
 from glidecli.spec import load_spec
@@ -336,7 +336,7 @@ def test_failed_and_raising_checks_are_shown_not_fatal(small, monkeypatch):
         raise RuntimeError("broken <verify>")
 
     monkeypatch.setattr(glidecli.verify, "verify_figure", boom)
-    raised = report.guarded_verify(load_spec(), data.figures[0].number)
+    raised = verify.guarded_verify(load_spec(), data.figures[0].number)
     assert len(raised) == 1 and raised[0].measure == "error" and "broken" in raised[0].note
     bad = Check(data.figures[0].number, "worse", "u", 10 * VERIFICATION_LIMIT, 0.5)
     mixed = report.ReportData(data.spec_file, data.figures, [*data.checks, bad, *raised],
