@@ -109,6 +109,9 @@ def _write(out, rendered):
 
     for path in write_rendered(out, rendered):
         click.echo(path)
+    for item in rendered:
+        for note in item.notes:
+            click.echo(f"glidecli: note: {note}", err=True)
 
 
 @cli.command("fig")

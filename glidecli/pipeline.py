@@ -19,6 +19,7 @@ class OutputError(Exception):
 class Rendered:
     number: int
     files: dict        # file name -> bytes
+    notes: tuple = ()  # remarks for the user (e.g. an overlay that does not apply)
 
 
 def prepared(spec, number):
@@ -55,15 +56,17 @@ def render_figure(spec, number, formats=("png",), dpi=150, overlay=False):
 
     fig, definition = prepared(spec, number)
     result = definition.compute(fig, spec.constants)
-    if overlay:
-        if definition.overlay is None:
-            raise SpecError(f"figure {number} has no overlay of the full equations", file=spec.file)
+    notes = []
+    if overlay and definition.overlay is None:
+        notes.append(f"fig{number:02d}: no overlay: its closed form has no trajectory of the "
+                     "full equations to draw (see `glidecli verify` for its checks)")
+    elif overlay:
         result.curves.extend(definition.overlay(fig, spec.constants))
     stem = f"fig{number:02d}"
     files = {f"{stem}.csv": csv_text(result).encode("utf-8")}
     for fmt in formats:
         files[f"{stem}.{fmt}"] = render(fig, result, fmt, dpi)
-    return Rendered(number, files)
+    return Rendered(number, files, tuple(notes))
 
 
 def worker_init(parent_pid):

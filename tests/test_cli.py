@@ -90,3 +90,14 @@ def test_installed_entry_point_in_unrelated_folder(tmp_path):
     assert proc.returncode == 0, proc.stderr
     rows = (tmp_path / "out" / "fig06.csv").read_text().splitlines()
     assert len(rows) == 402 and rows[1].split(",")[0] == "0"
+
+
+def test_overlay_draws_full_equations_and_notes_figures_without_one(tmp_path):
+    plain, over = tmp_path / "plain", tmp_path / "over"
+    assert CliRunner().invoke(cli, ["fig", "4", "--out", str(plain)]).exit_code == 0
+    r = CliRunner().invoke(cli, ["fig", "4", "5", "--overlay", "--out", str(over)])
+    assert r.exit_code == 0, r.output
+    assert "fig05: no overlay" in r.output
+    # the curve data are the same; only the picture gains the dashed full-equation curve
+    assert (plain / "fig04.csv").read_bytes() == (over / "fig04.csv").read_bytes()
+    assert (plain / "fig04.png").read_bytes() != (over / "fig04.png").read_bytes()

@@ -280,6 +280,16 @@ def overlay03(fig, const):
     return curves
 
 
+def overlay04(fig, const):
+    """Fig. 4 with the density varying (exponential atmosphere, validation speed), 40 launches."""
+    res = fig04(fig, const)
+    s = _density_scale(fig, const)
+    u1 = res.column("u1")
+    idx = np.linspace(0, len(u1) - 1, 40).astype(int)
+    full = np.array([_runs_through(u1[k], 0.0, [-np.pi / 2 + 1e-12], s)[0, 0] for k in idx])
+    return [Curve(u1[idx], full, "exponential atmosphere", style=DASHED, width=0.8)]
+
+
 VALIDATION_SPEED = {"reference_speed_ft_s": Number(gt=0)}
 POSITIVE = Number(gt=0)
 FIGURES = {
@@ -292,7 +302,7 @@ FIGURES = {
                         grid={"gamma_deg": Grid(Number(le=0, gt=-90), stop_optional=True)},
                         params={"eta_cut": Number(lt=0)}, validation=VALIDATION_SPEED,
                         check=_check_fig03), fig03, verify03, overlay03),
-    4: FigureDef(Schema(grid={"u1": Grid(POSITIVE)}, validation=VALIDATION_SPEED), fig04, verify04),
+    4: FigureDef(Schema(grid={"u1": Grid(POSITIVE)}, validation=VALIDATION_SPEED), fig04, verify04, overlay04),
     5: FigureDef(Schema(grid={"u": Grid(Number(ge=0))}), fig05, verify05),
     6: FigureDef(Schema(grid={"h_ft": Grid(Number(ge=0))},
                         params={"wing_loading_lb_ft2": POSITIVE, "CD0": POSITIVE, "K": POSITIVE,
