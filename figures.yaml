@@ -1,0 +1,1 @@
+glidecli/figures.yaml
