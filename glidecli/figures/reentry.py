@@ -131,26 +131,26 @@ def fig19(fig, const):
 
 
 # --------------------------------------------------------------------------- Figs. 20, 21
-def fig20(fig, const):
+def _light_body_altitude(fig, const, column, closed_form):
+    """Figs. 20-21: a light-body distribution against altitude, one dotted curve per K_B."""
     eta = grid(fig.grid["eta"])
     blocks, curves = [], []
     for k, K_B in enumerate(fig.family):
-        ratio = rs.light_velocity_ratio_altitude(eta, K_B)
-        blocks.append({"K_B": K_B, "eta": eta, "u_over_sqrt2C": ratio, "pi": K_B * np.exp(-eta),
+        ratio = closed_form(eta, K_B)
+        blocks.append({"K_B": K_B, "eta": eta, column: ratio, "pi": K_B * np.exp(-eta),
                        "h_ft": eta * const["lambda_ft"]})
         curves.append(Curve(ratio, eta, family_label(fig, K_B), style=DOTTED, group=k))
-    return long_table(20, tuple(blocks[0]), blocks, curves)
+    return long_table(fig.number, tuple(blocks[0]), blocks, curves)
+
+
+def fig20(fig, const):
+    """Fig. 20: u/sqrt(2C) of the light body against altitude, Eq. (81)."""
+    return _light_body_altitude(fig, const, "u_over_sqrt2C", rs.light_velocity_ratio_altitude)
 
 
 def fig21(fig, const):
-    eta = grid(fig.grid["eta"])
-    blocks, curves = [], []
-    for k, K_B in enumerate(fig.family):
-        ratio = rs.light_deceleration_ratio_altitude(eta, K_B)
-        blocks.append({"K_B": K_B, "eta": eta, "alpha_over_C": ratio, "pi": K_B * np.exp(-eta),
-                       "h_ft": eta * const["lambda_ft"]})
-        curves.append(Curve(ratio, eta, family_label(fig, K_B), style=DOTTED, group=k))
-    return long_table(21, tuple(blocks[0]), blocks, curves)
+    """Fig. 21: alpha/C of the light body against altitude, Eq. (83)."""
+    return _light_body_altitude(fig, const, "alpha_over_C", rs.light_deceleration_ratio_altitude)
 
 
 # --------------------------------------------------------------------------- verification
