@@ -24,17 +24,10 @@ class Rendered:
 
 def prepared(spec, number):
     """The validated FigureSpec and the FigureDef of figure ``number``."""
-    from .figures import MODULES, figure_def
+    from .figures import figure_def
 
-    fig = spec.figure(number)
-    if number not in MODULES:
-        raise SpecError(f"figure {number} does not exist (the report has Figs. 1-31)", file=spec.file)
-    try:
-        definition = figure_def(number)
-    except (KeyError, ModuleNotFoundError):
-        raise SpecError(f"figure {number} is declared in the spec but glidecli has no "
-                        "implementation of it yet", file=spec.file, line=fig.where.line,
-                        key=fig.where.path) from None
+    fig = spec.figure(number)        # the loader admits only Figs. 1-31, all implemented
+    definition = figure_def(number)
     return apply_schema(fig, definition.schema), definition
 
 

@@ -131,17 +131,17 @@ def _runs_through(u0, g0, gammas, density_scale):
         sol = zero_lift_path(u0, g0, 200.0, density_scale)
         keep = down & (gammas > sol.y[3, -1])
         out[:, keep] = states_at_inclinations(sol, gammas[keep])
-    if up.any():
-        stop = lambda t, y, s: y[2] - 50.0  # noqa: E731  (the asymptote: u -> infinity)
-        stop.terminal = True
-        from scipy.integrate import solve_ivp
-        from ..solver.motion import TIGHT, zero_lift_rhs
-        sol = solve_ivp(zero_lift_rhs, (0.0, -200.0), [0, 0, u0, g0], dense_output=True,
-                        events=stop, args=(density_scale,), **TIGHT)
+    if up.any():     # backwards in time, towards the asymptote (u -> infinity)
+        sol = zero_lift_path(u0, g0, -200.0, density_scale, u_stop=50.0)
         keep = up & (gammas < sol.y[3, -1])
-        from ..solver.motion import states_at_inclinations as at
-        out[:, keep] = at(sol, gammas[keep])
+        out[:, keep] = states_at_inclinations(sol, gammas[keep])
     return out
+
+
+def _start_index(g):
+    """Where a Fig. 1 curve's check starts: near gamma = 0, below the curve's end by 5 deg
+    and no lower than -60 deg (both directions are then integrated from there)."""
+    return int(np.argmin(np.abs(g - max(min(0.0, g[-1] - 5 * DEG), -60 * DEG))))
 
 
 def _max_rel(a, b):
@@ -156,7 +156,7 @@ def verify01(fig, const):
         m = res.column("C") == C
         g, u = res.column("gamma_deg")[m] * DEG, res.column("u")[m]
         inner = g > -89.5 * DEG                     # the vertical limit is approached only as t -> inf
-        k = int(np.argmin(np.abs(g - max(min(0.0, g[-1] - 5 * DEG), -60 * DEG))))
+        k = _start_index(g)
         exact = _runs_through(u[k], g[k], g[inner], 0.0)[2]
         full = _runs_through(u[k], g[k], g[inner], s)[2]
         checks.append(Check(1, f"C = {C:g}", "u(gamma)", _max_rel(u[inner], exact),
@@ -169,8 +169,7 @@ def verify01(fig, const):
 
 def verify02(fig, const):
     """gamma_a is where the backward motion goes as u -> infinity: integrate back to u = 1e6."""
-    from scipy.integrate import solve_ivp
-    from ..solver.motion import TIGHT, zero_lift_rhs
+    from ..solver.motion import zero_lift_path
 
     res = fig02(fig, const)
     C, ga = res.column("C"), res.column("gamma_a_deg") * DEG
@@ -178,9 +177,7 @@ def verify02(fig, const):
     for k in np.linspace(0, len(C) - 1, 7).astype(int):
         g0 = ga[k] - 10 * DEG
         u0 = 1.0 / (np.cos(g0) * np.sqrt(C[k] - hom.asymptote_function(g0)))
-        stop = lambda t, y, s: y[2] - 1e6  # noqa: E731
-        stop.terminal = True
-        sol = solve_ivp(zero_lift_rhs, (0, -100), [0, 0, u0, g0], events=stop, args=(0.0,), **TIGHT)
+        sol = zero_lift_path(u0, g0, -100.0, u_stop=1e6)
         worst = max(worst, abs(sol.y[3, -1] - ga[k]) / DEG)
     return [Check(2, "7 values of C", "gamma_a", worst, None, measure="max abs dev (deg)",
                   note="backward integration of Eq. (31) to u = 1e6; the asymptote belongs to "
@@ -262,7 +259,7 @@ def overlay01(fig, const):
         m = res.column("C") == C
         g, u = res.column("gamma_deg")[m] * DEG, res.column("u")[m]
         inner = g > -89.5 * DEG
-        j = int(np.argmin(np.abs(g - max(min(0.0, g[-1] - 5 * DEG), -60 * DEG))))
+        j = _start_index(g)
         full = _runs_through(u[j], g[j], g[inner], s)[2]
         curves.append(Curve(g[inner] / DEG, full, "exponential atmosphere" if k == 0 else None,
                             style=DASHED, group=k, width=0.8))

@@ -25,13 +25,20 @@ def zero_lift_rhs(t, y, density_scale=0.0):
     return [u * np.cos(g), u * np.sin(g), -np.sin(g) - sigma * u * u, -np.cos(g) / u]
 
 
-def zero_lift_path(u0, gamma0, t_end, density_scale=0.0):
+def zero_lift_path(u0, gamma0, t_end, density_scale=0.0, u_stop=None):
     """Integrate :func:`zero_lift_rhs` from (xi, eta, u, gamma) = (0, 0, u0, gamma0) for a time
-    ``t_end`` (negative: backwards); returns the solve_ivp solution with dense output."""
+    ``t_end`` (negative: backwards), stopping early where u reaches ``u_stop`` (backwards in
+    time towards the asymptote, u grows without bound); returns the solve_ivp solution with
+    dense output."""
     from scipy.integrate import solve_ivp
 
+    events = None
+    if u_stop is not None:
+        def events(t, y, s):
+            return y[2] - u_stop
+        events.terminal = True
     return solve_ivp(zero_lift_rhs, (0.0, t_end), [0.0, 0.0, u0, gamma0], dense_output=True,
-                     args=(density_scale,), **TIGHT)
+                     events=events, args=(density_scale,), **TIGHT)
 
 
 def states_at_inclinations(sol, gammas):
