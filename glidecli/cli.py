@@ -176,7 +176,9 @@ def verify_cmd(numbers, out, spec_path, jobs):
     verification against the same simplified model, validation against the full equations.
     Prints a table and writes DIR/verify.csv; exit 1 if any verification exceeds 1e-7."""
     from .pipeline import check_output_dir
-    from .verify import VERIFICATION_LIMIT, csv_text, failures, run_verify, table_text
+    from .checks import VERIFICATION_LIMIT, failures
+    from .pipeline import run_verify
+    from .writers.verify_table import csv_text, table_text
 
     spec = _load(spec_path)
     numbers = _numbers(spec, numbers) if numbers else list(spec.figures)

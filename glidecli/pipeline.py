@@ -47,14 +47,17 @@ def render_figure(spec, number, formats=("png",), dpi=150, overlay=False):
     from .writers.csvfile import csv_text
     from .writers.plot import render
 
+    from .checks import overlay_function
+
     fig, definition = prepared(spec, number)
     result = definition.compute(fig, spec.constants)
     notes = []
-    if overlay and definition.overlay is None:
+    draw_full = overlay_function(number) if overlay else None
+    if overlay and draw_full is None:
         notes.append(f"fig{number:02d}: no overlay: its closed form has no trajectory of the "
                      "full equations to draw (see `glidecli verify` for its checks)")
     elif overlay:
-        result.curves.extend(definition.overlay(fig, spec.constants))
+        result.curves.extend(draw_full(fig, spec.constants))
     stem = f"fig{number:02d}"
     files = {f"{stem}.csv": csv_text(result).encode("utf-8")}
     for fmt in formats:
@@ -108,6 +111,17 @@ def parallel_map(function, items, jobs=1, on_done=None):
             if on_done:
                 on_done(items[k])
     return results
+
+
+def run_verify(spec, numbers, jobs=1, guard=False):
+    """Checks for ``numbers``, in figure order (worker processes when jobs > 1).  With
+    ``guard``, a figure whose verification raises becomes a failed row instead of an error."""
+    from .checks import guarded_verify, verify_figure
+
+    validate_all(spec, numbers)
+    parts = parallel_map(guarded_verify if guard else verify_figure,
+                         [(spec, n) for n in numbers], jobs)
+    return [c for part in parts for c in part]
 
 
 def check_output_dir(out):

@@ -2,7 +2,7 @@
 its caption, equations and data, the errata, the verify table and the claims table.
 
 Everything is computed in memory first (figures in worker processes, the checks through
-:func:`glidecli.verify.run_verify`, the claims through :func:`glidecli.claims.evaluate_all`);
+:func:`glidecli.pipeline.run_verify`, the claims through :func:`glidecli.claims.evaluate_all`);
 :func:`write_report` then writes ``report.html`` and ``report.pdf``, each atomically.  The HTML
 embeds its images and CSV files as ``data:`` URLs, has no script and names no external URL, so it
 reads offline in any browser.  Both outputs are deterministic: no timestamps, fixed PDF metadata.
@@ -93,7 +93,7 @@ def build(spec, numbers=None, jobs=1, log=None):
     import time
 
     from .claims import evaluate_all
-    from .verify import run_verify
+    from .pipeline import run_verify
 
     start = time.perf_counter()
     say = log or (lambda message: None)
@@ -126,10 +126,9 @@ def csv_shape(data):
 
 
 def _is_failure(check):
-    from .verify import VERIFICATION_LIMIT
+    from .checks import is_failure
 
-    v = check.verification
-    return v is not None and not (v <= VERIFICATION_LIMIT)
+    return is_failure(check)
 
 
 def _verdict_counts(claims):
@@ -141,7 +140,7 @@ def _verdict_counts(claims):
 
 def summary_lines(data):
     """The summary, as plain sentences (the HTML and the PDF cover both show them)."""
-    from .verify import VERIFICATION_LIMIT
+    from .checks import VERIFICATION_LIMIT
 
     numbers = [f.number for f in data.figures]
     missing = [n for n in range(1, REPORT_FIGURES + 1) if n not in numbers]
@@ -183,7 +182,7 @@ def _ranges(numbers):
 
 
 def verify_rows(checks):
-    from .verify import rows
+    from .writers.verify_table import rows
 
     return rows(checks)
 
@@ -361,7 +360,7 @@ def _table_html(table_id, caption, head, rows, classes=None, numeric=()):
 
 def html_text(data):
     """The report as one self-contained HTML5 page."""
-    from .verify import VERIFICATION_LIMIT
+    from .checks import VERIFICATION_LIMIT
 
     numbers = [f.number for f in data.figures]
     known = set(numbers)

@@ -20,11 +20,12 @@ from html.parser import HTMLParser
 import pytest
 
 import glidecli
-from glidecli import report, verify
+from glidecli import report
 from glidecli.claims import evaluate_all
 from glidecli.model import Check
 from glidecli.spec import load_spec
-from glidecli.verify import VERIFICATION_LIMIT, rows
+from glidecli.checks import VERIFICATION_LIMIT
+from glidecli.writers.verify_table import rows
 
 ROOT = pathlib.Path(glidecli.__file__).resolve().parent.parent
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -330,13 +331,13 @@ def test_markdown_subset_escapes_and_renders():
 
 def test_failed_and_raising_checks_are_shown_not_fatal(small, monkeypatch):
     data, _, _ = small
-    import glidecli.verify
+    import glidecli.checks
 
     def boom(spec, number):
         raise RuntimeError("broken <verify>")
 
-    monkeypatch.setattr(glidecli.verify, "verify_figure", boom)
-    raised = verify.guarded_verify(load_spec(), data.figures[0].number)
+    monkeypatch.setattr(glidecli.checks, "verify_figure", boom)
+    raised = glidecli.checks.guarded_verify(load_spec(), data.figures[0].number)
     assert len(raised) == 1 and raised[0].measure == "error" and "broken" in raised[0].note
     bad = Check(data.figures[0].number, "worse", "u", 10 * VERIFICATION_LIMIT, 0.5)
     mixed = report.ReportData(data.spec_file, data.figures, [*data.checks, bad, *raised],

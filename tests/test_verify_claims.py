@@ -8,9 +8,13 @@ from click.testing import CliRunner
 from scipy.integrate import solve_ivp
 
 from glidecli import claims
+from glidecli.claims import homogeneous as claims_44
+from glidecli.claims import reentry as claims_53
+from glidecli.claims import shallow_sounding as claims_51
+from glidecli.claims import skip as claims_54
 from glidecli.cli import cli
 from glidecli.spec import load_spec
-from glidecli.verify import failures, verify_figure
+from glidecli.checks import failures, verify_figure
 
 
 @pytest.fixture()
@@ -72,13 +76,13 @@ def test_verify_command_writes_the_table(tmp_path):
 
 
 def test_claims_jet_transport(fresh_spec):
-    X0, X30 = claims.jet_transport_distances(fresh_spec)
+    X0, X30 = claims_44.jet_transport_distances(fresh_spec)
     assert X0 == pytest.approx(15.135, abs=0.002) and X30 == pytest.approx(24.193, abs=0.002)
-    f = claims.claim_jet_15_24(fresh_spec)
+    f = claims_44.claim_jet_15_24(fresh_spec)
     assert f.verdict == claims.HOLDS
-    hX, ht = claims.jet_transport_turnover(fresh_spec)
+    hX, ht = claims_44.jet_transport_turnover(fresh_spec)
     assert hX == pytest.approx(37827, abs=5) and ht == pytest.approx(34491, abs=5)
-    assert claims.claim_jet_increase(fresh_spec).verdict == claims.CONDITIONAL
+    assert claims_44.claim_jet_increase(fresh_spec).verdict == claims.CONDITIONAL
 
 
 def test_claims_command_formats(fresh_spec):
@@ -88,15 +92,15 @@ def test_claims_command_formats(fresh_spec):
         assert "jet-15-24" in r.output
     r = CliRunner().invoke(cli, ["claims", "--format", "csv"])
     rows = list(csv.DictReader(r.output.splitlines()))
-    assert len(rows) == len(claims.CLAIMS)
+    assert len(rows) == len(claims.all_claims())
     assert {row["verdict"] for row in rows} <= {claims.HOLDS, claims.CONDITIONAL, claims.FAILS}
 
 
 def test_claims_sounding_rocket(fresh_spec):
     """The 80% and 15% of Sec. 5.2 hold only at the fast end of Fig. 10 (measured: within
     +-5 points for u1 >= 3.48 with K_D = 0.1 and u1 >= 6.30 with K_D = 1)."""
-    f80 = claims.claim_sounding(0.1, 0.80)(fresh_spec)
-    f15 = claims.claim_sounding(1.0, 0.15)(fresh_spec)
+    f80 = claims_51.claim_sounding(0.1, 0.80)(fresh_spec)
+    f15 = claims_51.claim_sounding(1.0, 0.15)(fresh_spec)
     assert f80.verdict == f15.verdict == claims.CONDITIONAL
     assert "u1 >= 3.48" in f80.condition and "82.3% at u1 = 10" in f80.computed
     assert "u1 >= 6.30" in f15.condition and "16.2% at u1 = 10" in f15.computed
@@ -113,48 +117,48 @@ def test_claims_sounding_rocket(fresh_spec):
 
 
 def test_claim_flattest_descent(fresh_spec):
-    f = claims.claim_flattest_descent(fresh_spec)
+    f = claims_51.claim_flattest_descent(fresh_spec)
     assert f.verdict == claims.HOLDS and "0.598" in f.computed and "1.035" in f.computed
 
 
 def test_claims_skipping_paths(fresh_spec):
     """Sec. 5.4 claims; the numbers behind them are checked against integrated paths in
     tests/test_skip.py (ranges, optimal E, the 20-30 g band)."""
-    f = claims.claim_skip_distance(fresh_spec)
+    f = claims_54.claim_skip_distance(fresh_spec)
     assert f.verdict == claims.HOLDS and "582 mi at -5 deg" in f.computed and "146 mi at -30" in f.computed
-    f = claims.claim_skip_range(fresh_spec)
+    f = claims_54.claim_skip_range(fresh_spec)
     assert f.verdict == claims.CONDITIONAL and "2.60 deg (K_L = 10)" in f.condition
-    assert claims.claim_descending_branch(fresh_spec).verdict == claims.HOLDS
-    assert claims.claim_acceleration_trends(fresh_spec).verdict == claims.HOLDS
-    f = claims.claim_optimal_E(fresh_spec)
+    assert claims_54.claim_descending_branch(fresh_spec).verdict == claims.HOLDS
+    assert claims_54.claim_acceleration_trends(fresh_spec).verdict == claims.HOLDS
+    f = claims_54.claim_optimal_E(fresh_spec)
     assert f.verdict == claims.HOLDS and "E_opt = 1.104 at 20 deg" in f.computed
-    f = claims.claim_twenty_to_thirty_g(fresh_spec)
+    f = claims_54.claim_twenty_to_thirty_g(fresh_spec)
     assert f.verdict == claims.HOLDS and "12.3-15.8 deg" in f.computed and "17.1-22.3 deg" in f.computed
 
 
 def test_claims_reentry(fresh_spec):
     """Sec. 5.3 claims; the numbers behind them are checked against integrations of Eq. (62-3),
     with K_B varying for Sec. 5.3.2, in tests/test_reentry.py."""
-    f = claims.claim_entry_C(fresh_spec)
+    f = claims_53.claim_entry_C(fresh_spec)
     assert f.verdict == claims.CONDITIONAL and "11,852 ft/s" in f.computed and "20,940 ft/s" in f.computed
-    f = claims.claim_alpha_over_C(fresh_spec)
+    f = claims_53.claim_alpha_over_C(fresh_spec)
     assert f.verdict == claims.HOLDS and "2.1% of the peak" in f.computed
-    f = claims.claim_light_body_pi(fresh_spec)
+    f = claims_53.claim_light_body_pi(fresh_spec)
     assert f.verdict == claims.CONDITIONAL and "7.4% (C = 100)" in f.computed
-    f = claims.claim_light_body_K_B(fresh_spec)
+    f = claims_53.claim_light_body_K_B(fresh_spec)
     assert f.verdict == claims.CONDITIONAL and "30.0% (C = 30)" in f.computed
     assert "C >= 100" in f.condition
-    f = claims.claim_velocity_loss(fresh_spec)
+    f = claims_53.claim_velocity_loss(fresh_spec)
     assert f.verdict == claims.HOLDS and "4.88%" in f.computed
     assert 1 - np.exp(-0.05) == pytest.approx(0.04877, abs=1e-5)     # Eq. (81) at eta = 0
-    f = claims.claim_variable_geometry(fresh_spec)
+    f = claims_53.claim_variable_geometry(fresh_spec)
     assert f.verdict == claims.CONDITIONAL
     assert "r = 0.635 at entry 200,000 ft" in f.computed and "r = 0.587" in f.computed
 
 
 def test_every_claim_evaluates(fresh_spec):
     results = claims.evaluate_all(fresh_spec)
-    assert len(results) == len(claims.CLAIMS) >= 17
+    assert len(results) == len(claims.all_claims()) >= 17
     assert len({c.key for c, _ in results}) == len(results)
     for claim, finding in results:
         assert finding.computed and finding.verdict in (claims.HOLDS, claims.CONDITIONAL, claims.FAILS)

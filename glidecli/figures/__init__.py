@@ -1,19 +1,40 @@
-"""The registry of figures: which module holds each figure's science.
+"""The figure builders: spec -> FigureResult, one module per section of the report.
 
-Each module (one per section of the report) has a ``FIGURES`` dict: number -> FigureDef.  The
-modules are imported only when a figure is asked for, so listing figures stays instant.
+Each figure is declared beside its builder with :func:`figure` (``@figure(19, schema=...)``),
+which registers it here.  The section modules are imported only when a figure is asked for, so
+listing figures stays instant.  Adding a figure to a section touches only that section's
+modules (builder, checks, solver), the spec, its golden CSV and its test.
 """
+from __future__ import annotations
+
 from importlib import import_module
 
-MODULES = {
-    **{n: "homogeneous" for n in range(1, 7)},        # Sec. 4
-    **{n: "shallow_sounding" for n in range(7, 12)},  # Secs. 5.1-5.2
-    **{n: "reentry" for n in range(12, 22)},          # Sec. 5.3
-    **{n: "skip" for n in range(22, 32)},             # Sec. 5.4
-}
+from ..model import FigureDef
+
+SECTION_MODULES = ("homogeneous", "shallow_sounding", "reentry", "skip")
+_REGISTRY: dict[int, FigureDef] = {}
+
+
+def figure(number, schema):
+    """Decorator: register ``builder(fig, constants) -> FigureResult`` as figure ``number``."""
+    def register(builder):
+        if number in _REGISTRY:
+            raise RuntimeError(f"figure {number} is registered twice")
+        _REGISTRY[number] = FigureDef(schema, builder)
+        return builder
+    return register
+
+
+def registry():
+    """Every registered figure: {number: FigureDef}, in figure order."""
+    merged = {}
+    for name in SECTION_MODULES:
+        module = import_module(f"glidecli.figures.{name}")
+        merged.update(getattr(module, "FIGURES", {}))   # TRANSITION: old-style modules
+    merged.update(_REGISTRY)
+    return dict(sorted(merged.items()))
 
 
 def figure_def(number):
     """The FigureDef of figure ``number`` (KeyError if no module provides it)."""
-    module = import_module(f"glidecli.figures.{MODULES[number]}")
-    return module.FIGURES[number]
+    return registry()[number]

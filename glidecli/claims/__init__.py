@@ -1,0 +1,75 @@
+"""``glidecli claims``: every quantitative statement of the report, computed and judged.
+
+One module per section of the report holds its claims: the quoted statement, the analysis that
+computes the numbers behind it (from the solver, with the figure parameters of the spec) and
+the verdict (holds, holds with a stated condition, or does not hold), together.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import import_module
+
+HOLDS, CONDITIONAL, FAILS = "holds", "holds with a condition", "does not hold"
+SECTION_MODULES = ("homogeneous", "shallow_sounding", "reentry", "skip")
+
+
+@dataclass(frozen=True)
+class Finding:
+    computed: str
+    verdict: str
+    condition: str = ""
+
+
+@dataclass(frozen=True)
+class Claim:
+    key: str
+    section: str
+    statement: str          # the report's words
+    evaluate: object        # (spec) -> Finding
+
+
+def fig_params(spec, number):
+    """The validated FigureSpec of figure ``number``."""
+    from ..figures import figure_def
+    from ..spec import apply_schema
+
+    return apply_schema(spec.figure(number), figure_def(number).schema)
+
+
+def all_claims():
+    """Every claim, in the order of the report's sections."""
+    return [c for name in SECTION_MODULES
+            for c in import_module(f"glidecli.claims.{name}").CLAIMS]
+
+
+def evaluate_all(spec):
+    """[(Claim, Finding)] for every claim."""
+    return [(c, c.evaluate(spec)) for c in all_claims()]
+
+
+def render(results, fmt="text"):
+    """The claims table as text, markdown or CSV."""
+    if fmt == "csv":
+        import csv
+        import io
+
+        buffer = io.StringIO()
+        w = csv.writer(buffer, lineterminator="\n")
+        w.writerow(["claim", "section", "statement", "computed", "verdict", "condition"])
+        for c, f in results:
+            w.writerow([c.key, c.section, c.statement, f.computed, f.verdict, f.condition])
+        return buffer.getvalue()
+    if fmt == "markdown":
+        lines = ["| claim | Sec. | the report says | computed | verdict | condition |",
+                 "|---|---|---|---|---|---|"]
+        for c, f in results:
+            cells = [c.key, c.section, f"“{c.statement}”", f.computed, f.verdict, f.condition]
+            lines.append("| " + " | ".join(x.replace("|", "\\|") for x in cells) + " |")
+        return "\n".join(lines) + "\n"
+    lines = []
+    for c, f in results:
+        lines.append(f"[{f.verdict}] {c.key} (Sec. {c.section}): \"{c.statement}\"")
+        lines.append(f"    computed: {f.computed}")
+        if f.condition:
+            lines.append(f"    condition: {f.condition}")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,175 @@
+"""The one door to the numerical integrator.
+
+Every numerical integration of glidecli (verify, --overlay, claims, simulate) goes through
+:func:`integrate`.  It owns the tolerance profiles, builds the events from named
+:class:`Event` objects, and turns every run that did not really reach its end into an
+:class:`IntegrationError`: solver failure (``sol.success`` false), a required event that did not
+occur, an evaluation budget exhausted, a non-finite state.  A :class:`Trajectory` refuses to
+evaluate its dense output outside the interval it integrated (no silent extrapolation).
+
+scipy.integrate is imported inside :func:`integrate`, so importing this module stays cheap.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# The tolerance profiles, set here and nowhere else.  "tight*" check a closed form against its
+# own model (verification, ~1e-10 agreement expected); "full"/"validation" run the unsimplified
+# equations, whose deviation from a closed form is a percentage, so 1e-9 to 1e-11 is ample.
+PROFILES = {
+    "tight": {"method": "DOP853", "rtol": 1e-12, "atol": 1e-13},
+    "tight_small": {"method": "DOP853", "rtol": 1e-12, "atol": 1e-14},   # states near 0
+    "tight_dimensional": {"method": "DOP853", "rtol": 1e-12, "atol": 1e-9},   # ft, ft/s, s
+    "full": {"method": "DOP853", "rtol": 1e-11, "atol": 1e-12},
+    "overlay": {"method": "DOP853", "rtol": 1e-10, "atol": 1e-14},    # drawn, not measured
+    "validation": {"method": "DOP853", "rtol": 1e-9, "atol": 1e-14},
+}
+DEFAULT_BUDGET = 2_000_000     # right-hand-side evaluations per integration
+
+
+class IntegrationError(RuntimeError):
+    """A numerical integration that did not reach what it was asked for.  The message names
+    what was integrated (``what``: figure, curve) and the reason."""
+
+    def __init__(self, reason, what=""):
+        self.reason, self.what = reason, what
+        super().__init__(f"{what}: {reason}" if what else reason)
+
+
+@dataclass(frozen=True)
+class Event:
+    """A named event g(t, y) = 0 of an integration.
+
+    ``terminal``: stop there.  ``direction``: +1 rising, -1 falling, 0 both.  ``required``: the
+    integration must meet it, else :class:`IntegrationError`."""
+    name: str
+    function: object
+    terminal: bool = False
+    direction: float = 0.0
+    required: bool = False
+
+
+def event(name, function, terminal=False, direction=0.0, required=False):
+    """An :class:`Event` (the one factory of events)."""
+    return Event(name, function, terminal, direction, required)
+
+
+class _BudgetExceeded(Exception):
+    pass
+
+
+@dataclass
+class Trajectory:
+    """The result of :func:`integrate`: samples, named events and a guarded dense output."""
+    t: np.ndarray
+    y: np.ndarray
+    events: dict                      # name -> (times, states) arrays, in order of occurrence
+    terminated_by: str | None         # the terminal event that ended the run, or None
+    what: str = ""
+    evaluations: int = 0
+    _dense: object = field(default=None, repr=False)
+
+    @property
+    def t_final(self):
+        return float(self.t[-1])
+
+    @property
+    def y_final(self):
+        return self.y[:, -1]
+
+    def occurred(self, name):
+        return len(self.events[name][0]) > 0
+
+    def first(self, name):
+        """(t, state) of the first occurrence of event ``name``; IntegrationError if none."""
+        times, states = self.events[name]
+        if not len(times):
+            raise IntegrationError(f"event '{name}' did not occur", self.what)
+        return float(times[0]), states[0]
+
+    def __call__(self, t):
+        """The dense-output state at times ``t`` (inside the integrated interval only)."""
+        if self._dense is None:
+            raise IntegrationError("no dense output was asked for", self.what)
+        t = np.asarray(t, dtype=float)
+        lo, hi = sorted((float(self.t[0]), float(self.t[-1])))
+        slack = 1e-12 * max(1.0, abs(lo), abs(hi))
+        if t.size and (np.min(t) < lo - slack or np.max(t) > hi + slack):
+            raise IntegrationError(f"dense output asked at t outside the integrated interval "
+                                   f"[{lo:.6g}, {hi:.6g}]", self.what)
+        return self._dense(np.clip(t, lo, hi))
+
+
+def integrate(rhs, t_span, y0, *, args=(), events=(), profile="tight", dense=False,
+              what="", max_step=math.inf, budget=DEFAULT_BUDGET, require_terminal=False,
+              t_eval=None, **overrides):
+    """Integrate ``y' = rhs(t, y, *args)`` over ``t_span`` from ``y0``; a :class:`Trajectory`.
+
+    Parameters
+    ----------
+    profile : str
+        A key of :data:`PROFILES` (method and tolerances); ``overrides`` may replace single
+        settings (e.g. ``rtol``) for a documented reason.
+    events : sequence of Event
+        Named events; each ``required`` one must occur.
+    require_terminal : bool
+        The run must end on a terminal event, not at the end of ``t_span``.
+    budget : int
+        Largest number of right-hand-side evaluations; past it, IntegrationError.
+
+    Raises
+    ------
+    IntegrationError
+        Whenever the solver reports failure, the budget is exhausted, the state stops being
+        finite, a required event did not occur, or no terminal event ended a run that needed one.
+    """
+    from scipy.integrate import solve_ivp
+
+    settings = dict(PROFILES[profile])
+    settings.update(overrides)
+    count = [0]
+
+    def counted(t, y, *a):
+        count[0] += 1
+        if count[0] > budget:
+            raise _BudgetExceeded
+        return rhs(t, y, *a)
+
+    wrapped = []
+    for ev in events:
+        def fn(t, y, *a, _f=ev.function):
+            return _f(t, y, *a)
+        fn.terminal, fn.direction = ev.terminal, ev.direction
+        wrapped.append(fn)
+    try:
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            sol = solve_ivp(counted, t_span, np.asarray(y0, dtype=float), args=tuple(args),
+                            events=wrapped or None, dense_output=dense, max_step=max_step,
+                            t_eval=t_eval, **settings)
+    except _BudgetExceeded:
+        raise IntegrationError(f"more than {budget:,} evaluations of the equations (stiff or "
+                               "endless run)", what) from None
+    if not sol.success:
+        raise IntegrationError(f"the integrator failed: {sol.message}", what)
+    if not np.all(np.isfinite(sol.y)):
+        raise IntegrationError("the state became non-finite", what)
+    names = [ev.name for ev in events]
+    found = {name: (np.asarray(sol.t_events[k]), np.asarray(sol.y_events[k]))
+             for k, name in enumerate(names)} if events else {}
+    terminated = None
+    if sol.status == 1:
+        for k, ev in enumerate(events):
+            if ev.terminal and len(sol.t_events[k]) and sol.t_events[k][-1] == sol.t[-1]:
+                terminated = ev.name
+                break
+    for ev in events:
+        if ev.required and not len(found[ev.name][0]):
+            raise IntegrationError(f"the expected event '{ev.name}' did not occur by "
+                                   f"t = {sol.t[-1]:.6g}", what)
+    if require_terminal and terminated is None:
+        raise IntegrationError(f"no terminal event ({', '.join(e.name for e in events if e.terminal)}) "
+                               f"occurred by the end t = {sol.t[-1]:.6g}", what)
+    return Trajectory(sol.t, sol.y, found, terminated, what, count[0], sol.sol if dense else None)
