@@ -84,12 +84,30 @@ class Check:
 
 
 @dataclass(frozen=True)
+class Column:
+    """One CSV column of a figure, for the data dictionary: its unit ("1" when
+    nondimensional) and what it is."""
+    unit: str
+    description: str
+
+
+@dataclass(frozen=True)
 class FigureDef:
-    """A figure: its spec schema, its compute function and (optionally) its verify function."""
+    """A figure: its spec schema, its builder and the meaning of its CSV columns."""
     schema: object
     compute: object           # (FigureSpec, constants) -> FigureResult
-    verify: object = None     # (FigureSpec, constants) -> list[Check]
-    overlay: object = None    # (FigureSpec, constants) -> list[Curve], full equations of motion
+    verify: object = None     # TRANSITION: moving to glidecli.checks
+    overlay: object = None    # TRANSITION: moving to glidecli.checks
+    columns: dict = field(default_factory=dict)   # CSV column name -> Column
+
+
+OVERLAY_LABEL = "full Eqs. (45)"
+
+
+def overlay_curve(x, y, label=None, group=0):
+    """A curve of the full equations of motion drawn over a closed form (``--overlay``): thin,
+    dashed, in the colour of its family member."""
+    return Curve(np.asarray(x), np.asarray(y), label, style=DASHED, group=group, width=0.8)
 
 
 def family_label(fig, value):

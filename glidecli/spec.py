@@ -150,6 +150,9 @@ class Number:
         return int(value) if self.integer else float(value)
 
 
+POSITIVE = Number(gt=0)
+
+
 @dataclass(frozen=True)
 class Text:
     def __call__(self, value, where):

@@ -9,18 +9,22 @@ from __future__ import annotations
 
 from importlib import import_module
 
-from ..model import FigureDef
+from ..model import Column, FigureDef
 
 SECTION_MODULES = ("homogeneous", "shallow_sounding", "reentry", "skip")
 _REGISTRY: dict[int, FigureDef] = {}
 
 
-def figure(number, schema):
-    """Decorator: register ``builder(fig, constants) -> FigureResult`` as figure ``number``."""
+def figure(number, schema, columns):
+    """Decorator: register ``builder(fig, constants) -> FigureResult`` as figure ``number``.
+
+    ``columns``: {CSV column name: (unit, description)} for every column the builder writes,
+    in the CSV's order (the data dictionary; unit "1" for a nondimensional value)."""
     def register(builder):
         if number in _REGISTRY:
             raise RuntimeError(f"figure {number} is registered twice")
-        _REGISTRY[number] = FigureDef(schema, builder)
+        described = {name: Column(*spec) for name, spec in columns.items()}
+        _REGISTRY[number] = FigureDef(schema, builder, columns=described)
         return builder
     return register
 
