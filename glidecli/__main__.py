@@ -1,3 +1,3 @@
-from glidecli.cli import main
+from glidecli.entry import main
 
 main()

@@ -114,3 +114,18 @@ def family_label(fig, value):
     """The legend text of one family member: ``<legend_title or family name> = value``."""
     name = fig.plot.get("legend_title", fig.family_name)
     return f"{name} = {value:g}"
+
+
+def overlay_table(number, fig, curves):
+    """The ``--overlay`` curves as a long table (``figNN-overlay.csv``): the family value of
+    each curve (empty for a figure without a family), the point's index along it, and its
+    plotted coordinates x and y (the quantities of the figure's axes).  Rows in curve order."""
+    name = fig.family_name or "curve"
+    blocks = []
+    for curve in curves:
+        value = (fig.family[curve.group] if fig.family and curve.group < len(fig.family)
+                 else np.nan)
+        n = np.size(curve.x)
+        blocks.append({name: value, "point": np.arange(n, dtype=float),
+                       "x": np.asarray(curve.x, dtype=float), "y": np.asarray(curve.y, dtype=float)})
+    return long_table(number, (name, "point", "x", "y"), blocks)

@@ -1,12 +1,19 @@
 """From a spec to files: validate a figure's entry, compute it, render it, write it.
 
 Everything a run will write is computed in memory first and written only when every figure has
-succeeded, each file atomically; so a failing run leaves the output folder as it was.
+succeeded, in two phases (every temporary file written and flushed, then all renamed), so a
+failing run leaves the output folder as it was.  The output folder is created only when files
+are about to be written.
+
+Incremental builds: :mod:`glidecli.buildcache` keys each figure's outputs on everything that can
+change them; a figure whose key and files are unchanged is not computed again, and a file whose
+new bytes equal the old ones is not rewritten (its mtime stays).
 """
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+import signal
+from dataclasses import dataclass, field
 
 from .spec import SpecError, apply_schema
 
@@ -22,56 +29,126 @@ class Rendered:
     notes: tuple = ()  # remarks for the user (e.g. an overlay that does not apply)
 
 
+@dataclass
+class Outcome:
+    """What a run did: figures rebuilt and up to date, files written (paths), notes."""
+    rebuilt: list = field(default_factory=list)
+    up_to_date: list = field(default_factory=list)
+    written: list = field(default_factory=list)
+    unchanged: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+
+
 def prepared(spec, number):
     """The validated FigureSpec and the FigureDef of figure ``number``."""
     from .figures import figure_def
 
-    fig = spec.figure(number)        # the loader admits only Figs. 1-31, all implemented
+    fig = spec.figure(number)        # the loader admits only the report's figures
     definition = figure_def(number)
     return apply_schema(fig, definition.schema), definition
 
 
 def validate_all(spec, numbers):
-    """Apply every requested figure's schema before any work starts (fail fast)."""
+    """Apply every requested figure's schema (and the plot checks) before any work starts."""
     for number in numbers:
-        prepared(spec, number)
+        fig, _ = prepared(spec, number)
+        _validate_plot(fig)
+
+
+def _validate_plot(fig):
+    try:
+        from .writers.plot_validation import validate_plot
+    except ImportError:     # the plot checks are optional until that module lands
+        return
+    validate_plot(fig)
 
 
 def compute(spec, number):
+    """(FigureSpec, FigureResult) of figure ``number``; floating-point trouble is a spec error."""
     fig, definition = prepared(spec, number)
-    return fig, definition.compute(fig, spec.constants)
+    return fig, checked_compute(fig, definition, spec.constants)
+
+
+def checked_compute(fig, definition, constants):
+    """Run a figure's builder; a non-finite result or a numerical failure becomes a SpecError
+    at the figure (the spec's values drove the computation there)."""
+    import warnings
+
+    import numpy as np
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")        # numpy warnings never reach the terminal
+        with np.errstate(all="ignore"):
+            try:
+                return definition.compute(fig, constants)
+            except SpecError:
+                raise
+            except (ValueError, FloatingPointError, OverflowError, ZeroDivisionError,
+                    ArithmeticError) as err:
+                fig.fail(f"the figure cannot be computed with these values "
+                         f"({' '.join(str(err).split())[:200]}); check its grid, family and "
+                         f"params")
+
+
+_RENDERER = None
+
+
+def renderer():
+    """This process's :class:`glidecli.writers.plot.Renderer` (made on first use)."""
+    global _RENDERER
+    if _RENDERER is None:
+        from .writers.plot import Renderer
+
+        _RENDERER = Renderer()
+    return _RENDERER
 
 
 def render_figure(spec, number, formats=("png",), dpi=150, overlay=False):
     """Compute figure ``number`` and render its CSV and images into memory."""
-    from .writers.csvfile import csv_text
-    from .writers.plot import render
-
     from .checks import overlay_function
+    from .writers.csvfile import csv_text
 
     fig, definition = prepared(spec, number)
-    result = definition.compute(fig, spec.constants)
+    result = checked_compute(fig, definition, spec.constants)
     notes = []
     draw_full = overlay_function(number) if overlay else None
+    stem = f"fig{number:02d}"
+    files = {f"{stem}.csv": csv_text(result).encode("utf-8")}
     if overlay and draw_full is None:
         notes.append(f"fig{number:02d}: no overlay: its closed form has no trajectory of the "
                      "full equations to draw (see `glidecli verify` for its checks)")
     elif overlay:
-        result.curves.extend(draw_full(fig, spec.constants))
-    stem = f"fig{number:02d}"
-    files = {f"{stem}.csv": csv_text(result).encode("utf-8")}
+        from .model import overlay_table
+
+        curves = draw_full(fig, spec.constants)
+        result.curves.extend(curves)
+        files[f"{stem}-overlay.csv"] = csv_text(overlay_table(number, fig, curves)).encode()
     for fmt in formats:
-        files[f"{stem}.{fmt}"] = render(fig, result, fmt, dpi)
+        files[f"{stem}.{fmt}"] = renderer().render(fig, result, fmt, dpi)
     return Rendered(number, files, tuple(notes))
 
 
+def run_verify(spec, numbers, jobs=1, guard=False, on_done=None):
+    """Checks for ``numbers``, in figure order (worker processes when jobs > 1).  With
+    ``guard``, a figure whose verification raises becomes a failed row instead of an error."""
+    from .checks import guarded_verify, verify_figure
+
+    validate_all(spec, numbers)
+    parts = parallel_map(guarded_verify if guard else verify_figure,
+                         [(spec, n) for n in numbers], jobs, on_done=on_done)
+    return [c for part in parts for c in part]
+
+
+# --------------------------------------------------------------------------- processes
 def worker_init(parent_pid):
-    """In a worker process: die with the parent, so a killed run leaves no workers behind."""
+    """In a worker process: die with the parent, so a killed run leaves no workers behind, and
+    leave Ctrl-C to the parent (which stops the workers itself)."""
     import sys
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     if sys.platform.startswith("linux"):
         import ctypes
-        import signal
 
         try:
             ctypes.CDLL(None).prctl(1, signal.SIGKILL)   # 1 = PR_SET_PDEATHSIG
@@ -84,7 +161,8 @@ def worker_init(parent_pid):
 def parallel_map(function, items, jobs=1, on_done=None):
     """``[function(*item) for item in items]``, in ``jobs`` forked worker processes when
     jobs > 1.  Results come back in the order of ``items``; ``on_done(item)`` is called as each
-    one finishes (for progress reports).  The first exception is raised in the caller."""
+    one finishes (for progress reports).  The first exception is raised in the caller, and an
+    interruption (Ctrl-C, SIGTERM) kills the workers at once."""
     items = list(items)
     if jobs <= 1 or len(items) <= 1:
         results = []
@@ -101,8 +179,9 @@ def parallel_map(function, items, jobs=1, on_done=None):
     from .writers import plot  # noqa: F401
 
     context = multiprocessing.get_context("fork")
-    with ProcessPoolExecutor(max_workers=min(jobs, len(items)), mp_context=context,
-                             initializer=worker_init, initargs=(os.getpid(),)) as pool:
+    pool = ProcessPoolExecutor(max_workers=min(jobs, len(items)), mp_context=context,
+                               initializer=worker_init, initargs=(os.getpid(),))
+    try:
         futures = {pool.submit(function, *item): k for k, item in enumerate(items)}
         results = [None] * len(items)
         for future in as_completed(futures):
@@ -110,25 +189,43 @@ def parallel_map(function, items, jobs=1, on_done=None):
             results[k] = future.result()
             if on_done:
                 on_done(items[k])
+    except BaseException:
+        _kill_workers(pool)
+        raise
+    pool.shutdown(wait=True)
     return results
 
 
-def run_verify(spec, numbers, jobs=1, guard=False):
-    """Checks for ``numbers``, in figure order (worker processes when jobs > 1).  With
-    ``guard``, a figure whose verification raises becomes a failed row instead of an error."""
-    from .checks import guarded_verify, verify_figure
+def _kill_workers(pool):
+    processes = list(getattr(pool, "_processes", {}).values())
+    for process in processes:
+        try:
+            process.kill()
+        except (OSError, AttributeError):
+            pass
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        try:
+            process.join(1.0)
+        except (OSError, AttributeError, AssertionError):
+            pass
 
-    validate_all(spec, numbers)
-    parts = parallel_map(guarded_verify if guard else verify_figure,
-                         [(spec, n) for n in numbers], jobs)
-    return [c for part in parts for c in part]
+
+# --------------------------------------------------------------------------- output folder
+def check_output_path(out):
+    """Refuse an output path that can never be a folder (before any work)."""
+    out = os.fspath(out)
+    if out == "":
+        raise OutputError("--out: empty path (name an output folder, e.g. --out out)")
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise OutputError(f"{out}: the output path exists and is not a folder")
 
 
 def check_output_dir(out):
-    """Create ``out`` if needed and make sure files can be written there (OutputError if not)."""
+    """Create ``out`` if needed and make sure files can be written there (OutputError if not).
+    Called only when files are about to be written."""
     out = os.fspath(out)
-    if os.path.exists(out) and not os.path.isdir(out):
-        raise OutputError(f"{out}: the output path exists and is not a folder")
+    check_output_path(out)
     try:
         os.makedirs(out, exist_ok=True)
     except OSError as err:
@@ -142,20 +239,161 @@ def check_output_dir(out):
 
 
 def write_files(out, files):
-    """Write each ``{name: bytes}`` atomically into folder ``out``; returns the paths."""
-    from .writers.atomic import atomic_write_bytes
+    """Write ``{name: bytes}`` into folder ``out`` in two phases (all temporaries, then all
+    renames), skipping files whose bytes are already there; returns (written, unchanged)
+    paths.  On any failure the folder is left as it was."""
+    from .writers.atomic import write_all
 
-    written = []
+    out = os.fspath(out)
+    check_output_dir(out)
+    changed, unchanged = {}, []
     for name, data in files.items():
-        path = os.path.join(os.fspath(out), name)
-        try:
-            atomic_write_bytes(path, data)
-        except OSError as err:
-            raise OutputError(f"{path}: cannot write: {err.strerror}") from None
-        written.append(path)
-    return written
+        path = os.path.join(out, name)
+        if _same_bytes(path, data):
+            unchanged.append(path)
+        else:
+            changed[path] = data
+    try:
+        write_all(changed)
+    except OSError as err:
+        where = err.filename or out
+        raise OutputError(f"{where}: cannot write: {err.strerror or err}") from None
+    return list(changed), unchanged
+
+
+def _same_bytes(path, data):
+    try:
+        if os.path.getsize(path) != len(data):
+            return False
+        with open(path, "rb") as handle:
+            return handle.read() == data
+    except OSError:
+        return False
 
 
 def write_rendered(out, rendered):
-    """Write every file of every Rendered atomically into ``out``."""
-    return [path for item in rendered for path in write_files(out, item.files)]
+    """Write every file of every Rendered into ``out``; returns the paths written."""
+    files = {name: data for item in rendered for name, data in item.files.items()}
+    return write_files(out, files)[0]
+
+
+# --------------------------------------------------------------------------- produce
+def produce(spec, numbers, out, formats=("png",), dpi=150, overlay=False, jobs=1,
+            force=False, on_done=None, on_start=None):
+    """Build figures ``numbers`` into ``out``, incrementally: the one path of ``fig`` and
+    ``all`` (and of the report's figures).  Returns an :class:`Outcome`.
+
+    A figure whose key (spec entry, constants, options, code, library versions) and output
+    files match the manifest is up to date and not computed; the others are validated,
+    computed and rendered in memory (worker processes when jobs > 1), then every new or
+    changed file is written in two phases and the manifest updated.
+    """
+    from .buildcache import Manifest, figure_key
+
+    outcome = Outcome()
+    manifest = Manifest.load(out)
+    keys = {n: figure_key(spec, n, formats, dpi, overlay) for n in numbers}
+    todo = []
+    for n in numbers:
+        if not force and manifest.is_current(n, keys[n], out):
+            outcome.up_to_date.append(n)
+        else:
+            todo.append(n)
+    if on_start:
+        on_start(len(todo), len(outcome.up_to_date))
+    if todo:
+        validate_all(spec, todo)        # an invalid spec must not even create the folder
+        items = [(spec, n, tuple(formats), dpi, overlay) for n in todo]
+        rendered = parallel_map(render_figure, items, jobs, on_done=on_done)
+        files = {name: data for item in rendered for name, data in item.files.items()}
+        written, unchanged = write_files(out, files)
+        outcome.written, outcome.unchanged = written, unchanged
+        outcome.rebuilt = todo
+        for item in rendered:
+            outcome.notes.extend(item.notes)
+            manifest.record(item.number, keys[item.number], item.files)
+        manifest.save(out)
+    return outcome
+
+
+# --------------------------------------------------------------------------- verify, report
+def _check_to_dict(check):
+    from dataclasses import asdict
+
+    return asdict(check)
+
+
+def verify_cached(spec, numbers, out, jobs=1, force=False, on_done=None, on_start=None):
+    """The checks of ``numbers`` (cached in the manifest per figure, like the figures), and
+    DIR/verify.csv written (not rewritten when its bytes are unchanged).  Returns
+    (checks, Outcome)."""
+    from .buildcache import Manifest, figure_key
+    from .checks import verify_figure
+    from .model import Check
+    from .writers.verify_table import csv_text
+
+    outcome = Outcome()
+    manifest = Manifest.load(out)
+    keys = {n: figure_key(spec, n, kind="verify") for n in numbers}
+    cached, todo = {}, []
+    for n in numbers:
+        payload = manifest.payload(f"verify-{n}")
+        if not force and payload is not None and manifest.is_current(f"verify-{n}", keys[n], out):
+            cached[n] = [Check(**row) for row in payload]
+            outcome.up_to_date.append(n)
+        else:
+            todo.append(n)
+    if on_start:
+        on_start(len(todo), len(cached))
+    if todo:
+        validate_all(spec, todo)
+        parts = parallel_map(verify_figure, [(spec, n) for n in todo], jobs, on_done=on_done)
+        for n, part in zip(todo, parts):
+            cached[n] = part
+            manifest.record(f"verify-{n}", keys[n], {}, [_check_to_dict(c) for c in part])
+        outcome.rebuilt = todo
+    checks = [c for n in numbers for c in cached[n]]
+    written, unchanged = write_files(out, {"verify.csv": csv_text(checks).encode("utf-8")})
+    outcome.written, outcome.unchanged = written, unchanged
+    manifest.save(out)
+    return checks, outcome
+
+
+def report_key(spec):
+    """The key of the report: every figure's entry, the constants, the spec's name, the code."""
+    import hashlib
+
+    from .buildcache import _canonical, code_fingerprint
+
+    payload = {"figures": {str(n): _canonical(f.raw) for n, f in spec.figures.items()},
+               "constants": _canonical(spec.constants), "spec": str(spec.file),
+               "code": code_fingerprint()}
+    import json
+
+    text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def report_cached(spec, out, jobs=1, force=False, log=None):
+    """DIR/report.html and DIR/report.pdf, rebuilt only when the spec or the code changed or a
+    file is missing or edited.  Returns (paths written, rebuilt?)."""
+    from .buildcache import Manifest
+
+    manifest = Manifest.load(out)
+    key = report_key(spec)
+    if not force and manifest.is_current("report", key, out):
+        return [], False
+    from .report import build, write_report
+
+    numbers = list(spec.figures)
+    validate_all(spec, numbers)
+    data = build(spec, numbers, jobs, log=log)
+    check_output_dir(out)
+    written = write_report(out, data)
+    files = {}
+    for path in written:
+        with open(path, "rb") as handle:
+            files[os.path.basename(path)] = handle.read()
+    manifest.record("report", key, files)
+    manifest.save(out)
+    return written, True

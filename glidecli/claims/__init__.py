@@ -42,9 +42,14 @@ def all_claims():
             for c in import_module(f"glidecli.claims.{name}").CLAIMS]
 
 
-def evaluate_all(spec):
-    """[(Claim, Finding)] for every claim."""
-    return [(c, c.evaluate(spec)) for c in all_claims()]
+def evaluate_all(spec, on_done=None):
+    """[(Claim, Finding)] for every claim; ``on_done(claim)`` after each (progress)."""
+    results = []
+    for claim in all_claims():
+        results.append((claim, claim.evaluate(spec)))
+        if on_done:
+            on_done(claim)
+    return results
 
 
 def render(results, fmt="text"):

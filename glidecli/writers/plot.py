@@ -1,16 +1,18 @@
-"""Figures as images through matplotlib's Agg backend, deterministically (no timestamps, no
-version metadata, fixed SVG ids): the same inputs give byte-identical files."""
+"""Figures as images through matplotlib's Agg canvas, deterministically (no timestamps, no
+version metadata, fixed SVG ids): the same inputs give byte-identical files.
+
+No pyplot and no global matplotlib state: figures are ``matplotlib.figure.Figure`` objects
+drawn by an explicit :class:`Renderer`, and the style (:data:`RC`) is applied in an
+``rc_context`` around drawing and saving only.
+"""
 from __future__ import annotations
 
 import io
 import textwrap
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from .atomic import atomic_write_bytes  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
 LINESTYLES = {"solid": "-", "dotted": ":", "dashdot": "-.", "dashed": "--"}
 METADATA = {
@@ -21,24 +23,42 @@ METADATA = {
 FORMATS = tuple(METADATA)
 # zlib level 1: a PNG 5% larger, encoded in half the time (a fifth of the time of a figure).
 SAVE_KW = {"png": {"pil_kwargs": {"compress_level": 1}}}
-plt.rcParams.update({"svg.hashsalt": "glidecli", "font.size": 9, "axes.titlesize": 9.5,
-                     "legend.fontsize": 8, "path.simplify": False})
+RC = {"svg.hashsalt": "glidecli", "font.size": 9, "axes.titlesize": 9.5, "legend.fontsize": 8,
+      "path.simplify": False}
+FIGSIZE = (7.0, 5.0)   # inches
+
+
+def style():
+    """The context in which glidecli draws and saves its figures (:data:`RC`)."""
+    return matplotlib.rc_context(RC)
+
+
+def new_figure(dpi=100):
+    """A Figure of glidecli's size on its own Agg canvas (no pyplot)."""
+    figure = Figure(figsize=FIGSIZE, dpi=dpi)
+    FigureCanvasAgg(figure)
+    return figure
 
 
 def draw(fig_spec, result, dpi=100, figure=None):
     """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec.
     ``dpi`` should be the output's: the layout pass then shares the text caches of savefig.
     ``figure``: a Figure to clear and draw into, instead of a new one."""
+    with style():
+        return _draw(fig_spec, result, dpi, figure)
+
+
+def _draw(fig_spec, result, dpi, figure):
     plot = fig_spec.plot
     if figure is None:
-        figure = plt.figure(figsize=(7.0, 5.0), dpi=dpi)
+        figure = new_figure(dpi)
     else:
         figure.clear()
     ax = figure.add_subplot(111)
     axes = [ax]
     if any(c.axis == 1 for c in result.curves):
         axes.append(ax.twinx())
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    colours = matplotlib.rcParams["axes.prop_cycle"].by_key()["color"]
     for curve in result.curves:
         colour = "0.45" if curve.guide else colours[curve.group % len(colours)]
         axes[curve.axis].plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour,
@@ -95,29 +115,33 @@ def _check_mathtext(fig_spec):
                               f"{reason}", *path)
 
 
-_REUSED = {}   # dpi -> the Figure that render() clears and draws again in this process
+class Renderer:
+    """Renders figures to image bytes.  It keeps one Figure per dpi and clears and reuses it
+    from figure to figure, so its renderer and text caches stay warm (~15% less time per
+    figure, the same bytes as a new Figure).  One per process; not for several threads."""
+
+    def __init__(self):
+        self._figures = {}
+
+    def render(self, fig_spec, result, fmt="png", dpi=150):
+        """The image bytes of a figure in ``fmt`` (png, svg or pdf)."""
+        buffer = io.BytesIO()
+        if dpi not in self._figures:
+            self._figures[dpi] = new_figure(dpi)
+        figure = self._figures[dpi]
+        try:
+            with style():
+                _draw(fig_spec, result, dpi, figure)
+                figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt],
+                               **SAVE_KW.get(fmt, {}))
+        except ValueError:
+            _check_mathtext(fig_spec)    # a spec text that matplotlib cannot parse: exit 2
+            raise
+        finally:
+            figure.clear()
+        return buffer.getvalue()
 
 
 def render(fig_spec, result, fmt="png", dpi=150):
-    """The image bytes of a figure in ``fmt`` (png, svg or pdf).
-
-    One Figure per process (and dpi) is cleared and reused: its renderer and text caches stay
-    warm from figure to figure, ~15% less time per figure, the same bytes as a new Figure.
-    Not for use from several threads at once."""
-    buffer = io.BytesIO()
-    if dpi not in _REUSED:
-        _REUSED[dpi] = plt.figure(figsize=(7.0, 5.0), dpi=dpi)
-    figure = _REUSED[dpi]
-    try:
-        draw(fig_spec, result, dpi, figure=figure)
-        figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt], **SAVE_KW.get(fmt, {}))
-    except ValueError:
-        _check_mathtext(fig_spec)    # a spec text that matplotlib cannot parse: exit status 2
-        raise
-    finally:
-        figure.clear()
-    return buffer.getvalue()
-
-
-def write_image(fig_spec, result, path, fmt="png", dpi=150):
-    atomic_write_bytes(path, render(fig_spec, result, fmt, dpi))
+    """The image bytes of one figure with a fresh :class:`Renderer`."""
+    return Renderer().render(fig_spec, result, fmt, dpi)

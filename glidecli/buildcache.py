@@ -1,0 +1,151 @@
+"""Incremental builds: what a figure's outputs depend on, and the manifest of what was built.
+
+The key of a figure's outputs is a SHA-256 over everything that can change them: the figure's
+spec entry and the constants in canonical form (parsed values, sorted keys, numbers as floats:
+comments, layout and ``1e3`` vs ``1000`` do not matter), the formats, dpi and overlay, the
+code (glidecli's version and a hash of every source file of the package) and the versions of
+Python, numpy, scipy and matplotlib.
+
+The manifest, ``DIR/.glidecli-manifest.json``, records for each figure its key and the SHA-256
+of each file written.  A figure is up to date when its key matches and every file it lists is
+there with those bytes.  The manifest is written atomically; a missing, unreadable or corrupted
+one, or one of another format version, means "rebuild everything", never an error.  Imports
+neither numpy nor matplotlib, so a run with nothing to do stays fast.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+
+MANIFEST_NAME = ".glidecli-manifest.json"
+FORMAT_VERSION = 1
+LIBRARIES = ("numpy", "scipy", "matplotlib", "click", "PyYAML")
+_CODE = {}
+
+
+def _canonical(value):
+    """Plain JSON-able data, with every number as a float (1000 == 1e3 == 1000.0)."""
+    if isinstance(value, dict):
+        return {str(k): _canonical(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_canonical(v) for v in value]
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        return float(value) if abs(value) < 1e308 else str(value)
+    return str(value)
+
+
+def code_fingerprint():
+    """SHA-256 of glidecli's version, its source files and the library versions (cached)."""
+    if "key" not in _CODE:
+        from importlib import metadata
+
+        from . import __version__
+
+        digest = hashlib.sha256(f"glidecli {__version__}\n".encode())
+        root = os.path.dirname(os.path.abspath(__file__))
+        for folder, dirs, names in os.walk(root):
+            dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+            for name in sorted(names):
+                if name.endswith(".py"):
+                    path = os.path.join(folder, name)
+                    digest.update(os.path.relpath(path, root).encode() + b"\0")
+                    with open(path, "rb") as handle:
+                        digest.update(handle.read())
+        import sys
+
+        digest.update(f"python {sys.version}\n".encode())
+        for library in LIBRARIES:
+            try:
+                version = metadata.version(library)
+            except metadata.PackageNotFoundError:
+                version = "-"
+            digest.update(f"{library} {version}\n".encode())
+        _CODE["key"] = digest.hexdigest()
+    return _CODE["key"]
+
+
+def figure_key(spec, number, formats=("png",), dpi=150, overlay=False, kind="figure"):
+    """The key of figure ``number``'s outputs (``kind`` "figure" or "verify")."""
+    entry = spec.figures[number].raw
+    payload = {"kind": kind, "figure": number, "entry": _canonical(entry),
+               "constants": _canonical(spec.constants), "code": code_fingerprint()}
+    if kind == "figure":
+        payload.update(formats=sorted(set(formats)), dpi=dpi, overlay=bool(overlay))
+    text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def file_digest(data):
+    return hashlib.sha256(data).hexdigest()
+
+
+class Manifest:
+    """The record of what was built into a folder (see the module's docstring)."""
+
+    def __init__(self, entries=None):
+        self.entries = entries or {}
+
+    @classmethod
+    def load(cls, out):
+        path = os.path.join(os.fspath(out), MANIFEST_NAME)
+        try:
+            with open(path, encoding="utf-8") as handle:
+                data = json.load(handle)
+            if not isinstance(data, dict) or data.get("format") != FORMAT_VERSION:
+                return cls()
+            entries = data.get("entries")
+            if not isinstance(entries, dict):
+                return cls()
+            return cls({k: v for k, v in entries.items() if _well_formed(v)})
+        except (OSError, ValueError, UnicodeDecodeError, RecursionError):
+            return cls()
+
+    def is_current(self, name, key, out):
+        """True when entry ``name`` has ``key`` and its files are there, byte for byte."""
+        entry = self.entries.get(str(name))
+        if entry is None or entry["key"] != key:
+            return False
+        for file_name, digest in entry["files"].items():
+            try:
+                with open(os.path.join(os.fspath(out), file_name), "rb") as handle:
+                    if file_digest(handle.read()) != digest:
+                        return False
+            except OSError:
+                return False
+        return True
+
+    def payload(self, name):
+        """The extra data stored with entry ``name`` (e.g. verify's checks), or None."""
+        entry = self.entries.get(str(name))
+        return None if entry is None else entry.get("payload")
+
+    def record(self, name, key, files, payload=None):
+        """Remember that ``files`` ({file name: bytes}) were built with ``key``."""
+        entry = {"key": key, "files": {n: file_digest(d) for n, d in files.items()}}
+        if payload is not None:
+            entry["payload"] = payload
+        self.entries[str(name)] = entry
+
+    def save(self, out):
+        """Merge into the manifest on disk (another run may have added entries) and write it
+        atomically; a manifest that cannot be written only costs a rebuild next time."""
+        from .writers.atomic import atomic_write_text
+
+        merged = Manifest.load(out).entries
+        merged.update(self.entries)
+        text = json.dumps({"format": FORMAT_VERSION, "entries": merged}, sort_keys=True,
+                          indent=0)
+        try:
+            atomic_write_text(os.path.join(os.fspath(out), MANIFEST_NAME), text + "\n")
+        except OSError:
+            pass
+
+
+def _well_formed(entry):
+    return (isinstance(entry, dict) and isinstance(entry.get("key"), str)
+            and isinstance(entry.get("files"), dict)
+            and all(isinstance(k, str) and isinstance(v, str) and "/" not in k and k
+                    and not k.startswith("..") for k, v in entry["files"].items()))

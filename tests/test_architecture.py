@@ -1,0 +1,174 @@
+"""The architecture, frozen: the import DAG between layers, one registration per figure, and
+the integrator door that raises instead of returning a number it did not reach."""
+import ast
+import pathlib
+
+import numpy as np
+import pytest
+
+import glidecli
+from glidecli import REPORT_FIGURES
+
+PACKAGE = pathlib.Path(glidecli.__file__).parent
+
+# layer -> the glidecli layers it may import (besides itself)
+ALLOWED = {
+    "solver": set(),
+    "units": set(),
+    "motion": {"solver", "units"},
+    "model": set(),
+    "spec": {"__init__"},
+    "figures": {"solver", "units", "model", "spec"},
+    "checks": {"figures", "motion", "solver", "units", "model", "spec"},
+    "claims": {"figures", "motion", "solver", "units", "model", "spec", "checks"},
+    "writers": {"model", "spec", "checks"},
+}
+
+
+def _layer(path):
+    rel = path.relative_to(PACKAGE)
+    return rel.parts[0].removesuffix(".py")
+
+
+def _imports(path):
+    """The glidecli layers a module imports (relative and absolute imports)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    depth = len(path.relative_to(PACKAGE).parts) - 1       # folders below the package root
+    found = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                up = node.level - 1                          # 1 = this folder
+                if up > depth:
+                    continue
+                base = list(path.relative_to(PACKAGE).parts[:depth - up])
+                parts = base + (node.module.split(".") if node.module else [])
+                if parts:
+                    found.add(parts[0].removesuffix(".py"))
+                else:
+                    found.update(alias.name for alias in node.names)
+            elif node.module and node.module.split(".")[0] == "glidecli":
+                parts = node.module.split(".")
+                found.add(parts[1] if len(parts) > 1 else "__init__")
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                parts = alias.name.split(".")
+                if parts[0] == "glidecli":
+                    found.add(parts[1] if len(parts) > 1 else "__init__")
+    return found
+
+
+def test_layers_import_only_what_lies_below_them():
+    bad = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        layer = _layer(path)
+        imported = _imports(path) - {layer}
+        if "cli" in imported:
+            bad.append(f"{path.relative_to(PACKAGE)} imports cli")
+        if layer in ALLOWED:
+            extra = imported - ALLOWED[layer] - {"__init__"} if layer != "spec" else (
+                imported - ALLOWED[layer])
+            if extra:
+                bad.append(f"{path.relative_to(PACKAGE)} ({layer}) imports {sorted(extra)}")
+    assert not bad, bad
+
+
+def test_the_solver_never_integrates():
+    for path in (PACKAGE / "solver").rglob("*.py"):
+        assert "solve_ivp" not in path.read_text(encoding="utf-8"), path
+
+
+def test_every_integration_goes_through_the_one_door():
+    users = [p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*.py")
+             if "solve_ivp(" in p.read_text(encoding="utf-8")]
+    assert users == ["motion/integrate.py"]
+
+
+def test_every_report_figure_is_registered_once_with_its_columns():
+    from glidecli.figures import registry
+    from glidecli.spec import load_spec
+
+    reg = registry()
+    assert list(reg) == list(REPORT_FIGURES)
+    assert set(load_spec().figures) == set(reg)
+    for number, definition in reg.items():
+        assert definition.columns, f"fig {number} declares no CSV columns"
+        for name, column in definition.columns.items():
+            assert column.unit and column.description.strip(), (number, name)
+
+
+def test_registering_a_figure_twice_is_refused():
+    from glidecli.figures import figure
+
+    with pytest.raises(RuntimeError, match="registered twice"):
+        for _ in range(2):
+            figure(999, schema=None, columns={})(lambda fig, const: None)
+
+
+# --------------------------------------------------------------------------- the door
+def _decay(t, y):
+    return [-y[0]]
+
+
+def test_integrate_returns_named_events_and_guards_its_dense_output():
+    from glidecli.motion import IntegrationError, event, integrate
+
+    half = event("half", lambda t, y: y[0] - 0.5, terminal=True, required=True)
+    run = integrate(_decay, (0.0, 10.0), [1.0], events=[half], dense=True, what="test decay")
+    t_half, y_half = run.first("half")
+    assert run.terminated_by == "half"
+    assert t_half == pytest.approx(np.log(2.0), rel=1e-11)
+    assert run(0.3)[0] == pytest.approx(np.exp(-0.3), rel=1e-11)
+    with pytest.raises(IntegrationError, match="outside the integrated interval"):
+        run(5.0)            # beyond the terminal event: no silent extrapolation
+
+
+def test_integrate_raises_when_a_required_event_does_not_occur():
+    from glidecli.motion import IntegrationError, event, integrate
+
+    never = event("ground", lambda t, y: y[0] + 1.0, terminal=True, required=True)
+    with pytest.raises(IntegrationError, match="fig 99, C = 1: the expected event 'ground'"):
+        integrate(_decay, (0.0, 5.0), [1.0], events=[never], what="fig 99, C = 1")
+
+
+def test_integrate_raises_when_the_solver_stops_early():
+    """A stiff problem with a tiny evaluation budget stops part-way: that is an error, not a
+    solution whose dense output extrapolates (the old code returned sol.sol(5.0) = 1e112)."""
+    from glidecli.motion import IntegrationError, integrate
+
+    def stiff(t, y):
+        return [-1e6 * (y[0] - np.cos(t))]
+
+    with pytest.raises(IntegrationError, match="fig 7, stiff: more than 500 evaluations"):
+        integrate(stiff, (0.0, 5.0), [0.0], budget=500, what="fig 7, stiff")
+
+
+def test_integrate_raises_on_a_reported_solver_failure(monkeypatch):
+    import scipy.integrate
+
+    from glidecli.motion import IntegrationError, integrate
+
+    real = scipy.integrate.solve_ivp
+
+    def failing(*args, **kwargs):
+        sol = real(*args, **kwargs)
+        sol.success, sol.status, sol.message = False, -1, "Required step size is less than spacing"
+        return sol
+
+    monkeypatch.setattr(scipy.integrate, "solve_ivp", failing)
+    with pytest.raises(IntegrationError, match="fig 22, E = 1: the integrator failed: Required"):
+        integrate(_decay, (0.0, 1.0), [1.0], what="fig 22, E = 1")
+
+
+def test_verify_reports_a_failed_integration_as_a_failed_check(monkeypatch):
+    """verify turns an IntegrationError into a failed row (exit 1), never a number."""
+    import glidecli.motion.integrate as door
+    from glidecli.checks import failures, verify_figure
+    from glidecli.spec import load_spec
+
+    monkeypatch.setattr(door, "DEFAULT_BUDGET", 10)
+    monkeypatch.setitem(door.integrate.__kwdefaults__, "budget", 10)
+    rows = verify_figure(load_spec(), 1)
+    assert len(rows) == 1 and rows[0].measure == "error"
+    assert "integration failed" in rows[0].note and "evaluations" in rows[0].note
+    assert failures(rows) == rows
