@@ -35,6 +35,103 @@ Compare them with `figNN.csv` to see what each approximation of the report costs
 """
 
 
+# The contract's required leading columns of each figure (the family parameter first where the
+# figure has one, then the variable along the curve, then the plotted values).
+REQUIRED = {
+    1: "C gamma_deg u", 2: "C gamma_a_deg", 3: "u1 gamma_deg xi eta", 4: "u1 xi_lim",
+    5: "u A B", 6: "h_ft X_mi t_s", 7: "K_L u eta", 8: "E u gamma_deg", 9: "u alpha beta",
+    10: "K_D u1 eta2", 11: "eta1 u1 eta2", 12: "C pi u_over_sqrt2C u_over_sqrt2C_light",
+    13: "C pi u_over_sqrt2C u_over_sqrt2C_light", 14: "C pi_umax", 15: "C u_max u_max_over_sqrt2C",
+    16: "C pi alpha_over_C alpha_over_C_light", 17: "C pi_alphamax",
+    18: "C alpha_max alpha_max_over_C",
+    19: "C K_B alpha_env alpha_env_light at_sea_level alpha_boundary", 20: "K_B eta u_over_sqrt2C",
+    21: "K_B eta alpha_over_C", 22: "gamma1_deg gamma_deg xi eta", 23: "K_L gamma_deg xi eta",
+    24: "K_L gamma1_deg xi_total", 25: "E gamma1_deg gamma_star_deg",
+    26: "E gamma1_deg alpha_n_max_over_u1sq", 27: "E gamma1_deg alpha_t_max_over_u1sq",
+    28: "E gamma1_deg alpha_max_over_u1sq", 29: "E gamma1_deg alpha_n_low_over_u1sq",
+    30: "E gamma1_deg alpha_t_low_over_u1sq", 31: "E gamma1_deg alpha_low_over_u1sq",
+}
+# figures whose first required column is the variable along the curve (one curve, no family)
+NO_FAMILY = {2, 4, 5, 6, 9, 14, 15, 17, 18}
+MIN_POINTS = 200
+
+
+def contract_problems(number, text):
+    """What breaks the CSV contract in the text of ``figNN.csv`` (an empty list if nothing)."""
+    import csv
+    import math
+
+    if "\r" in text:
+        return ["CR line ends (the contract wants LF)"]
+    rows = list(csv.reader(text.splitlines()))
+    if not rows:
+        return ["empty file"]
+    head, body = rows[0], rows[1:]
+    want = REQUIRED[number].split()
+    if head[:len(want)] != want:
+        return [f"leading columns {head[:len(want)]}, the contract says {want}"]
+    problems = []
+    values = []
+    for line, row in enumerate(body, start=2):
+        if len(row) != len(head):
+            return [f"line {line}: {len(row)} fields, the header has {len(head)}"]
+        parsed = []
+        for cell in row:
+            if cell == "":
+                parsed.append(None)
+                continue
+            try:
+                v = float(cell)
+            except ValueError:
+                return [f"line {line}: not a number: {cell!r}"]
+            if not math.isfinite(v):
+                return [f"line {line}: {cell!r} (an empty field is the contract's missing value)"]
+            parsed.append(v)
+        values.append(parsed)
+    family = None if number in NO_FAMILY else 0
+    along = 0 if family is None else 1
+    curves, order = {}, []
+    for row in values:
+        key = row[family] if family is not None else None
+        if key not in curves:
+            if order and key in order:
+                problems.append(f"{want[0]} = {key}: rows not contiguous")
+            order.append(key)
+            curves[key] = []
+        curves[key].append(row[along])
+    keys = [k for k in order if k is not None]
+    if keys != sorted(keys) and keys != sorted(keys, reverse=True):
+        problems.append(f"family values not sorted: {keys}")
+    for key, xs in curves.items():
+        label = f"{want[0]} = {key:g}" if key is not None else "the curve"
+        if len(xs) < MIN_POINTS:
+            problems.append(f"{label}: {len(xs)} points (the contract wants {MIN_POINTS})")
+        xs = [x for x in xs if x is not None]
+        steps = [b - a for a, b in zip(xs, xs[1:])]
+        if not (all(d >= 0 for d in steps) or all(d <= 0 for d in steps)):
+            problems.append(f"{label}: {want[along]} is not sorted along the curve")
+    return problems
+
+
+def check_folder(out, numbers):
+    """{figure: problems} for the CSVs of ``numbers`` in folder ``out`` (missing files too)."""
+    import os
+
+    found = {}
+    for number in numbers:
+        path = os.path.join(out, f"fig{number:02d}.csv")
+        try:
+            with open(path, encoding="utf-8", newline="") as handle:
+                text = handle.read()
+        except OSError as err:
+            found[number] = [f"{path}: {err.strerror}"]
+            continue
+        problems = contract_problems(number, text)
+        if problems:
+            found[number] = problems
+    return found
+
+
 def columns_of(number):
     """{column name: Column} of figure ``number`` (from the registry)."""
     from .figures import figure_def
@@ -54,8 +151,9 @@ def render(numbers, fmt="text"):
         if fmt == "markdown":
             lines += [f"### {title}", "", f"`fig{number:02d}.csv`", "",
                       "| column | unit | meaning |", "|---|---|---|"]
-            lines += [f"| `{name}` | {col.unit} | {col.description.replace('|', '/')} |"
-                      for name, col in columns.items()]
+            required = REQUIRED[number].split()
+            lines += [f"| `{name}`{' (required)' if name in required else ''} | {col.unit} | "
+                      f"{col.description.replace('|', '/')} |" for name, col in columns.items()]
             lines.append("")
         else:
             lines.append(f"fig{number:02d}.csv  ({title})")
