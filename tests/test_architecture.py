@@ -17,7 +17,7 @@ ALLOWED = {
     "units": set(),
     "motion": {"solver", "units"},
     "model": set(),
-    "spec": {"__init__"},
+    "spec": set(),
     "figures": {"solver", "units", "model", "spec"},
     "checks": {"figures", "motion", "solver", "units", "model", "spec"},
     "claims": {"figures", "motion", "solver", "units", "model", "spec", "checks"},
@@ -63,11 +63,10 @@ def test_layers_import_only_what_lies_below_them():
     for path in sorted(PACKAGE.rglob("*.py")):
         layer = _layer(path)
         imported = _imports(path) - {layer}
-        if "cli" in imported:
+        if "cli" in imported and layer not in ("entry", "__main__"):   # the launchers
             bad.append(f"{path.relative_to(PACKAGE)} imports cli")
         if layer in ALLOWED:
-            extra = imported - ALLOWED[layer] - {"__init__"} if layer != "spec" else (
-                imported - ALLOWED[layer])
+            extra = imported - ALLOWED[layer] - {"__init__"}
             if extra:
                 bad.append(f"{path.relative_to(PACKAGE)} ({layer}) imports {sorted(extra)}")
     assert not bad, bad
@@ -162,11 +161,12 @@ def test_integrate_raises_on_a_reported_solver_failure(monkeypatch):
 
 def test_verify_reports_a_failed_integration_as_a_failed_check(monkeypatch):
     """verify turns an IntegrationError into a failed row (exit 1), never a number."""
-    import glidecli.motion.integrate as door
+    import importlib
+
     from glidecli.checks import failures, verify_figure
     from glidecli.spec import load_spec
 
-    monkeypatch.setattr(door, "DEFAULT_BUDGET", 10)
+    door = importlib.import_module("glidecli.motion.integrate")   # the module, not the function
     monkeypatch.setitem(door.integrate.__kwdefaults__, "budget", 10)
     rows = verify_figure(load_spec(), 1)
     assert len(rows) == 1 and rows[0].measure == "error"

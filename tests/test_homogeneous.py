@@ -7,9 +7,8 @@ here, not taken from glidecli.
 """
 import numpy as np
 import pytest
-from scipy.integrate import quad, solve_ivp
-
 from conftest import curves_of
+from scipy.integrate import quad, solve_ivp
 
 DEG = np.pi / 180
 TIGHT = dict(method="DOP853", rtol=1e-12, atol=1e-13, dense_output=True)
@@ -77,7 +76,7 @@ def test_fig01_terminal_speed_and_clip(figure):
     """Every curve starts at the vertical dive with u = 1 and ends at the clip u = 3 (report:
     the velocity tends to the terminal speed as gamma -> -pi/2)."""
     fig, res = figure(1)
-    for C, mask in curves_of(res, "C").items():
+    for mask in curves_of(res, "C").values():
         u = res.column("u")[mask]
         assert res.column("gamma_deg")[mask][0] == -90 and u[0] == 1.0
         assert abs(u[-1] - fig.params["u_clip"]) < 1e-9
@@ -124,7 +123,8 @@ def test_fig02_root_of_the_printed_equation(figure):
         f = lambda g: np.sin(g) / np.cos(g) ** 2 + np.log(np.tan(np.pi / 4 + g / 2)) - C  # noqa
         root = brentq(f, -np.pi / 2 + 1e-9, np.pi / 2 - 1e-9, xtol=1e-15)
         assert abs(root / DEG - ga) < 1e-9
-    assert res.column("gamma_a_deg")[np.argmin(np.abs(res.column("C")))] == pytest.approx(0, abs=1e-9)
+    at_zero = res.column("gamma_a_deg")[np.argmin(np.abs(res.column("C")))]
+    assert at_zero == pytest.approx(0, abs=1e-9)
 
 
 # --------------------------------------------------------------------------- Fig. 3
@@ -161,8 +161,10 @@ def test_fig05_A_and_B_are_the_integrals_of_Sec_4_4(figure):
     _, res = figure(5)
     u, A, B = res.column("u"), res.column("A"), res.column("B")
     for k in range(0, len(u), 25):
-        assert quad(lambda v: 2 * v**3 / (1 + v**4), 0, u[k], epsabs=1e-14)[0] == pytest.approx(A[k], rel=1e-10, abs=1e-14)
-        assert quad(lambda v: 2 * v**2 / (1 + v**4), 0, u[k], epsabs=1e-14)[0] == pytest.approx(B[k], rel=1e-10, abs=1e-14)
+        qa = quad(lambda v: 2 * v**3 / (1 + v**4), 0, u[k], epsabs=1e-14)[0]
+        qb = quad(lambda v: 2 * v**2 / (1 + v**4), 0, u[k], epsabs=1e-14)[0]
+        assert qa == pytest.approx(A[k], rel=1e-10, abs=1e-14)
+        assert qb == pytest.approx(B[k], rel=1e-10, abs=1e-14)
     assert np.all(np.diff(B) > 0)
 
 
@@ -255,3 +257,30 @@ def test_erratum_eq14_the_scale_factor_is_g(figure):
         sol = solve_ivp(rhs, (0, 200 * VR / g), [0, 0, u1 * VR, 0], method="DOP853",
                         rtol=1e-12, atol=1e-10)
         assert sol.y[0, -1] * g / VR**2 == pytest.approx(xi_lim, rel=1e-8)
+
+
+
+# --------------------------------------------------------------------------- the checks' door
+def test_a_failed_integration_in_the_checks_raises_naming_the_figure(figure, spec, monkeypatch):
+    """The checks of Figs. 1-6 integrate through glidecli.motion.integrate: a run that does not
+    reach its end (here: an evaluation budget far too small) is an IntegrationError that names
+    the figure and curve, and verify turns it into a failed row, never a number."""
+    import glidecli.checks.homogeneous as checks
+    from glidecli.checks import failures, verify_figure
+    from glidecli.motion import IntegrationError
+
+    fig, _ = figure(2)
+    with pytest.raises(IntegrationError, match=r"^fig 2, C = -5: more than 50 evaluations"):
+        checks.verify02(fig, spec.constants, budget=50)
+    fig, _ = figure(4)
+    with pytest.raises(IntegrationError, match=r"^fig 4, u1 = 0\.01, forwards: more than 50 "):
+        checks.verify04(fig, spec.constants, budget=50)
+    fig, _ = figure(6)
+    with pytest.raises(IntegrationError, match=r"^fig 6, h = 0 ft: more than 50 evaluations"):
+        checks.verify06(fig, spec.constants, budget=50)
+
+    door = checks.integrate
+    monkeypatch.setattr(checks, "integrate", lambda *a, **k: door(*a, **{**k, "budget": 50}))
+    rows = verify_figure(spec, 1)
+    assert len(rows) == 1 and failures(rows) == rows and rows[0].measure == "error"
+    assert "integration failed: fig 1, C = -2, forwards: more than 50 evaluations" in rows[0].note

@@ -1,22 +1,26 @@
-"""The claims of Sec. 4.4 (the jet transport of Fig. 6): each claim's analysis, numbers and verdict together."""
+"""The claims of Sec. 4.4 (the jet transport of Fig. 6): each claim's analysis, numbers and
+verdict together."""
 from __future__ import annotations
 
-import math
+from ..units import FT_PER_MILE
+from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
+from . import fig_params as _fig_params
 
-from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding, fig_params as _fig_params
 
 # --------------------------------------------------------------------------- Sec. 4.4
 def jet_transport_distances(spec):
-    """The distance of the Fig. 6 deceleration at sea level and at 30,000 ft (statute miles)."""
+    """The distance of the Fig. 6 deceleration (Eq. 43) at sea level and at 30,000 ft
+    (statute miles)."""
     import numpy as np
 
     from ..solver.atmosphere import density_slug_ft3
     from ..solver.homogeneous import level_deceleration
 
     p, g = _fig_params(spec, 6).params, spec.constants["g_ft_s2"]
-    X, _ = level_deceleration(p["V1_ft_s"], p["V2_ft_s"], density_slug_ft3(np.array([0.0, 30000.0])),
+    X, _ = level_deceleration(p["V1_ft_s"], p["V2_ft_s"],
+                              density_slug_ft3(np.array([0.0, 30000.0])),
                               p["wing_loading_lb_ft2"], p["CD0"], p["K"], g)
-    return X / 5280.0
+    return X / FT_PER_MILE
 
 
 def claim_jet_15_24(spec):
@@ -27,7 +31,8 @@ def claim_jet_15_24(spec):
 
 
 def jet_transport_turnover(spec):
-    """Altitudes (ft) at which the Fig. 6 distance and time stop increasing (dense scan)."""
+    """Altitudes (ft) at which the Fig. 6 distance and time (Eqs. 43-44) stop increasing
+    (dense scan; E28)."""
     import numpy as np
 
     from ..solver.atmosphere import density_slug_ft3

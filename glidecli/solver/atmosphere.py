@@ -17,7 +17,25 @@ RHO0 = P0 / (R_AIR * T0)         # 1.2250 kg/m^3
 
 
 def density_ratio(h_ft):
-    """sigma = rho / rho0 at geopotential altitude ``h_ft`` (ft), 0 <= h <= 65,616 ft."""
+    """sigma = rho / rho0 of the standard atmosphere (the density of Fig. 6, Sec. 4.4):
+    sigma = (T/T0)^(g0/(R L) - 1) in the troposphere (T = T0 - L H, L = 6.5 K/km), times
+    exp(-g0 (H - 11 km) / (R T11)) in the isothermal layer above it (H geopotential).
+
+    Parameters
+    ----------
+    h_ft : array_like
+        [ft] geopotential altitude, 0 <= h <= 65,616 ft (20 km).
+
+    Returns
+    -------
+    ndarray
+        [1] density ratio rho / rho0 (rho0 = 1.2250 kg/m^3 at sea level).
+
+    Raises
+    ------
+    ValueError
+        For an altitude outside 0-65,616 ft, where this model does not hold.
+    """
     H = np.asarray(h_ft, dtype=float) * FT
     if np.any(H < -1e-9) or np.any(H > H_TOP + 1e-6):
         raise ValueError("standard atmosphere: altitude outside 0-65,616 ft")
@@ -29,5 +47,16 @@ def density_ratio(h_ft):
 
 
 def density_slug_ft3(h_ft):
-    """Density in slug/ft^3 at geopotential altitude ``h_ft``."""
+    """The density of the standard atmosphere, rho = rho0 sigma (:func:`density_ratio`).
+
+    Parameters
+    ----------
+    h_ft : array_like
+        [ft] geopotential altitude, 0 <= h <= 65,616 ft.
+
+    Returns
+    -------
+    ndarray
+        [slug/ft^3] air density.
+    """
     return RHO0 * SLUG_PER_FT3 * density_ratio(h_ft)

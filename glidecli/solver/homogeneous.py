@@ -1,7 +1,9 @@
 """Sec. 4 of the report: homogeneous atmosphere.
 
 Zero-lift paths (Sec. 4.2, reference speed Eq. 29, equations of motion Eq. 31 with E = 0) and
-level-flight deceleration with a parabolic polar (Sec. 4.4).  Angles are in radians.
+level-flight deceleration with a parabolic polar (Sec. 4.4).  Angles are in radians.  Pure
+closed forms and quadratures; the numerical integrations that check them are in
+:mod:`glidecli.checks.homogeneous`.
 """
 from __future__ import annotations
 
@@ -14,25 +16,59 @@ HALF_PI = 0.5 * np.pi
 
 # --------------------------------------------------------------------------- Sec. 4.2
 def log_tan_half(gamma):
-    """ln|tan(pi/4 + gamma/2)|, the logarithm in Eq. (34) (ERRATA: read with the modulus).
+    """ln|tan(pi/4 + gamma/2)|, the logarithm in Eq. (34), read with the modulus (per E6).
 
     Computed as asinh(tan gamma), the same function, which stays accurate near gamma = 0.
+
+    Parameters
+    ----------
+    gamma : array_like
+        [rad] path inclination, in (-pi/2, pi/2).
+
+    Returns
+    -------
+    ndarray
+        [1] ln|tan(pi/4 + gamma/2)|.
     """
     return np.arcsinh(np.tan(gamma))
 
 
 def asymptote_function(gamma):
     """sin(g)/cos^2(g) + ln tan(pi/4 + g/2): the right side of the asymptote equation (Sec. 4.2,
-    after Eq. 34).  Strictly increasing from -inf to +inf on (-pi/2, pi/2)."""
+    after Eq. 34; logarithm per E6).  Strictly increasing from -inf to +inf on (-pi/2, pi/2).
+
+    Parameters
+    ----------
+    gamma : array_like
+        [rad] path inclination, in (-pi/2, pi/2).
+
+    Returns
+    -------
+    ndarray
+        [1] the value of C whose asymptotic inclination is ``gamma``.
+    """
     c = np.cos(gamma)
     return np.sin(gamma) / c**2 + log_tan_half(gamma)
 
 
 def velocity_zero_lift(gamma, C):
-    """Eq. (34): u(gamma) = 1 / sqrt([C - ln tan(pi/4 + gamma/2)] cos^2 gamma - sin gamma).
+    """Eq. (34): u(gamma) = 1 / sqrt([C - ln tan(pi/4 + gamma/2)] cos^2 gamma - sin gamma),
+    with the logarithm of the modulus (corrected per E6).
 
     Defined for gamma in (-pi/2, gamma_a(C)); NaN beyond the asymptote.  At gamma = -pi/2 the
     limit u = 1 (the terminal speed) is returned.
+
+    Parameters
+    ----------
+    gamma : array_like
+        [rad] path inclination.
+    C : array_like
+        [1] integration constant of Eq. (34) (broadcast against ``gamma``).
+
+    Returns
+    -------
+    ndarray
+        [1] speed u = V / V_R, V_R of Eq. (29); NaN where the curve does not exist.
     """
     gamma, C = np.broadcast_arrays(np.asarray(gamma, dtype=float), np.asarray(C, dtype=float))
     vertical = gamma <= -HALF_PI
@@ -43,18 +79,21 @@ def velocity_zero_lift(gamma, C):
     return np.where(vertical, 1.0, u)
 
 
-def integration_constant(u, gamma=0.0):
-    """C of Eq. (34) from a known state (u, gamma): C = 1/(u cos g)^2 + sin g/cos^2 g
-    + ln tan(pi/4 + g/2).  For a horizontal launch, C = 1/u1^2 (Sec. 4.2)."""
-    u, gamma = np.asarray(u, dtype=float), np.asarray(gamma, dtype=float)
-    return 1.0 / (u * np.cos(gamma)) ** 2 + asymptote_function(gamma)
-
-
 def asymptotic_inclination(C):
-    """gamma_a(C): the root of C = sin g / cos^2 g + ln tan(pi/4 + g/2) (Fig. 2).
+    """gamma_a(C): the root of C = sin g / cos^2 g + ln tan(pi/4 + g/2) (Sec. 4.2, Fig. 2).
 
     The right side is strictly increasing on (-pi/2, pi/2), so the root is unique; it is found
     by bisection in t = tan(gamma), over which the function is smooth and unbounded both ways.
+
+    Parameters
+    ----------
+    C : array_like
+        [1] integration constant of Eq. (34).
+
+    Returns
+    -------
+    ndarray
+        [rad] the asymptotic inclination gamma_a, in (-pi/2, pi/2).
     """
     C = np.asarray(C, dtype=float)
 
@@ -65,15 +104,25 @@ def asymptotic_inclination(C):
     return np.arctan(bisect(f, -bound, bound))
 
 
-def minimum_speed_inclination(u):
-    """The inclination of minimum speed: gamma = -arcsin(u^2) (Sec. 4.2, after Eq. 34)."""
-    return -np.arcsin(np.asarray(u, dtype=float) ** 2)
-
-
 def path_horizontal_launch(gamma, u1):
-    """Eq. (35) integrated from a horizontal launch (xi1 = eta1 = 0, gamma1 = 0) down to each of
-    ``gamma`` (a decreasing array, starting at 0): xi = int_gamma^0 u^2 dg,
-    eta = int_gamma^0 u^2 tan g dg (negative), with u from Eq. (34) and C = 1/u1^2."""
+    """Eq. (35) integrated from a horizontal launch (xi1 = eta1 = 0, gamma1 = 0) down to each
+    of ``gamma``: xi = int_gamma^0 u^2 dg, eta = int_gamma^0 u^2 tan g dg (negative), with u
+    from Eq. (34) and C = 1/u1^2.
+
+    Parameters
+    ----------
+    gamma : array_like
+        [rad] inclinations along the path, decreasing from 0.
+    u1 : float
+        [1] launch speed over V_R of Eq. (29).
+
+    Returns
+    -------
+    xi : ndarray
+        [1] horizontal distance X g / V_R^2 (scaled per E5), Eq. (35-1).
+    eta : ndarray
+        [1] altitude h g / V_R^2 relative to the launch (negative), Eq. (35-2).
+    """
     C = 1.0 / u1**2
     gamma = np.asarray(gamma, dtype=float)
     xi = -cumulative_integral(lambda g: velocity_zero_lift(g, C) ** 2, gamma)
@@ -83,14 +132,29 @@ def path_horizontal_launch(gamma, u1):
 
 def drop_inclination(u1, eta_cut):
     """The inclination at which a horizontally launched body has fallen to ``eta_cut`` < 0
-    (Eq. 35-2 integrated, solved for gamma by bisection; the fall is monotonic in gamma)."""
+    (Eq. 35-2 integrated on 64 Gauss-Legendre panels, solved for gamma by bisection; the fall
+    is monotonic in gamma).
+
+    Parameters
+    ----------
+    u1 : array_like
+        [1] launch speed over V_R of Eq. (29).
+    eta_cut : float
+        [1] the altitude below the launch, h g / V_R^2 < 0.
+
+    Returns
+    -------
+    ndarray
+        [rad] the inclination gamma where eta(gamma) = ``eta_cut``, in (-pi/2, 0).
+    """
     C = 1.0 / np.asarray(u1, dtype=float) ** 2
 
     def eta_at(g):
         # eta(g) - eta_cut from 0 down to g, on 64 Gauss-Legendre panels
         edges = np.linspace(0.0, 1.0, 65) * g[..., None]
-        vals = integrate_panels(lambda x: velocity_zero_lift(x, C[..., None, None]) ** 2 * np.tan(x),
-                                edges, order=12)
+        vals = integrate_panels(
+            lambda x: velocity_zero_lift(x, C[..., None, None]) ** 2 * np.tan(x),
+            edges, order=12)
         return -vals.sum(axis=-1) - eta_cut
 
     lo = np.full(np.shape(C), -HALF_PI * (1 - 1e-12))
@@ -99,12 +163,26 @@ def drop_inclination(u1, eta_cut):
 
 
 def limiting_distance(u1, panels=40, order=16):
-    """Fig. 4: xi_lim = int_{-pi/2}^0 u^2 dgamma for a horizontal launch (Eq. 35-1, the limit of
-    gamma -> -pi/2 where the path turns vertical; ERRATA on Eq. 34), with C = 1/u1^2.
+    """Fig. 4: xi_lim = int_{-pi/2}^0 u^2 dgamma for a horizontal launch (Eq. 35-1 in the limit
+    gamma -> -pi/2, where the path turns vertical; per E6), with C = 1/u1^2.
 
     The integrand tends to 1 at -pi/2 with an s^2 ln s term (s = gamma + pi/2), and for a fast
     launch it peaks sharply at gamma = 0 (u(0) = u1), so the panels are graded geometrically
     towards both ends to keep the quadrature at rounding level.
+
+    Parameters
+    ----------
+    u1 : array_like
+        [1] launch speed over V_R of Eq. (29).
+    panels : int, optional
+        Gauss-Legendre panels graded towards each end.
+    order : int, optional
+        Gauss-Legendre points per panel.
+
+    Returns
+    -------
+    ndarray
+        [1] the limiting horizontal distance xi_lim = X g / V_R^2 (scaled per E5).
     """
     u1 = np.asarray(u1, dtype=float)
     C = 1.0 / u1**2
@@ -118,16 +196,37 @@ def limiting_distance(u1, panels=40, order=16):
 
 # --------------------------------------------------------------------------- Sec. 4.4
 def A_function(u):
-    """Eq. (41): A(u) = 1/2 ln(1 + u^4)."""
+    """Eq. (41): A(u) = 1/2 ln(1 + u^4), the integral of 2u^3/(1 + u^4) from 0 (Eq. 39).
+
+    Parameters
+    ----------
+    u : array_like
+        [1] speed over the reference speed of Sec. 4.4.
+
+    Returns
+    -------
+    ndarray
+        [1] A(u).
+    """
     u = np.asarray(u, dtype=float)
     return 0.5 * np.log1p(u**4)
 
 
 def B_function(u):
-    """Eq. (42) with the continuous arctangent branch (ERRATA):
+    """Eq. (42) with the continuous arctangent branch (corrected per E7):
     B(u) = (1/sqrt2) [atan2(sqrt2 u, 1 - u^2) - 1/2 ln((1 + u^2 + sqrt2 u)/(1 + u^2 - sqrt2 u))].
 
     B(0) = 0 and B'(u) = 2u^2/(1 + u^4) > 0; the principal arctan would jump by pi/sqrt2 at u = 1.
+
+    Parameters
+    ----------
+    u : array_like
+        [1] speed over the reference speed of Sec. 4.4.
+
+    Returns
+    -------
+    ndarray
+        [1] B(u), the integral of 2u^2/(1 + u^4) from 0 (Eq. 40).
     """
     u = np.asarray(u, dtype=float)
     r2 = np.sqrt(2.0)
@@ -136,20 +235,67 @@ def B_function(u):
 
 
 def max_lift_to_drag(CD0, K):
-    """E_max = 1 / (2 sqrt(K C_D0)) (Sec. 4.4, after Eq. 38)."""
+    """E_max = 1 / (2 sqrt(K C_D0)) (Sec. 4.4, after Eq. 38).
+
+    Parameters
+    ----------
+    CD0 : array_like
+        [1] zero-lift drag coefficient of the parabolic polar, Eq. (20).
+    K : array_like
+        [1] induced-drag factor of the parabolic polar, Eq. (20).
+
+    Returns
+    -------
+    ndarray
+        [1] the maximum lift-to-drag ratio.
+    """
     return 1.0 / (2.0 * np.sqrt(K * CD0))
 
 
 def reference_speed_level(wing_loading, rho, CD0, K):
-    """V_R = sqrt(2 W / (rho S)) (K / C_D0)^(1/4), the reference speed of Sec. 4.4."""
+    """V_R = sqrt(2 W / (rho S)) (K / C_D0)^(1/4), the reference speed of Sec. 4.4.
+
+    Parameters
+    ----------
+    wing_loading : array_like
+        [lb/ft^2] W / S (any consistent force per area).
+    rho : array_like
+        [slug/ft^3] air density (consistent with ``wing_loading``).
+    CD0, K : array_like
+        [1] coefficients of the parabolic polar, Eq. (20).
+
+    Returns
+    -------
+    ndarray
+        [ft/s] the reference speed (in the units the inputs imply).
+    """
     return np.sqrt(2.0 * wing_loading / np.asarray(rho, dtype=float)) * (K / CD0) ** 0.25
 
 
 def level_deceleration(V1, V2, rho, wing_loading, CD0, K, g):
-    """Eqs. (43)-(44): distance and time to decelerate at constant altitude from V1 to V2.
-
+    """Eqs. (43)-(44): distance and time to decelerate at constant altitude from V1 to V2,
     X2 - X1 = V_R^2 E_max / g [A(u1) - A(u2)],  t2 - t1 = V_R E_max / g [B(u1) - B(u2)],
-    with u = V / V_R.  Units follow the inputs (ft, s, slug/ft^3, lb/ft^2 give ft and s).
+    with u = V / V_R (B per E7).  Units follow the inputs.
+
+    Parameters
+    ----------
+    V1, V2 : float
+        [ft/s] initial and final speed.
+    rho : array_like
+        [slug/ft^3] air density at the flight altitude.
+    wing_loading : float
+        [lb/ft^2] W / S.
+    CD0, K : float
+        [1] coefficients of the parabolic polar, Eq. (20).
+    g : float
+        [ft/s^2] acceleration of gravity.
+
+    Returns
+    -------
+    distance : ndarray
+        [ft] X2 - X1, Eq. (43).
+    time : ndarray
+        [s] t2 - t1, Eq. (44).
     """
     VR = reference_speed_level(wing_loading, rho, CD0, K)
     E = max_lift_to_drag(CD0, K)

@@ -1,0 +1,280 @@
+"""Checks of Figs. 1-6 (Sec. 4, homogeneous atmosphere): ``glidecli verify`` and ``--overlay``.
+
+Figs. 1-4: the closed forms of Sec. 4.2 against Eq. (31) with zero lift integrated in time
+(verification: the homogeneous atmosphere, sigma = 1; validation: the same launch in the
+exponential atmosphere, sigma = exp(-s eta) with s = V_R^2 / (g lambda)).  Fig. 5: quadrature
+of dxi/du and dtau/du (Sec. 4.4).  Fig. 6: the level-flight deceleration integrated in time in
+feet and seconds.  Every integration goes through :func:`glidecli.motion.integrate`.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..figures.homogeneous import fig01, fig02, fig03, fig04, fig05, fig06
+from ..model import Check, overlay_curve
+from ..motion import IntegrationError, event, integrate, zero_lift_rhs
+from ..solver import homogeneous as hom
+from ..solver.numerics import bisect
+from ..units import DEG, max_relative_deviation
+from . import overlays, verifies
+
+OVERLAY_TEXT = "exponential atmosphere"   # the --overlay legend of Figs. 1, 3 and 4
+VERTICAL = -np.pi / 2 + 1e-12             # "the path has turned vertical" (Fig. 4's limit)
+
+
+# --------------------------------------------------------------------------- integrations
+def zero_lift_path(u0, gamma0, t_end, density_scale=0.0, u_stop=None, require_stop=False,
+                   what="", **options):
+    """Eq. (31) with zero lift (:func:`glidecli.motion.zero_lift_rhs`) integrated from
+    (xi, eta, u, gamma) = (0, 0, u0, gamma0) for a time ``t_end`` (negative: backwards), with
+    dense output: a :class:`~glidecli.motion.Trajectory`.
+
+    ``u_stop``: stop where u reaches it (backwards in time, towards the asymptote, u grows
+    without bound); with ``require_stop`` that event ("u_stop") must occur.  ``options`` go to
+    :func:`glidecli.motion.integrate` (e.g. ``budget``, ``max_step``)."""
+    events = []
+    if u_stop is not None:
+        events.append(event("u_stop", lambda t, y, s: y[2] - u_stop, terminal=True,
+                            required=require_stop))
+    return integrate(zero_lift_rhs, (0.0, t_end), [0.0, 0.0, u0, gamma0], args=(density_scale,),
+                     events=events, profile="tight", dense=True, what=what, **options)
+
+
+def states_at_inclinations(path, gammas):
+    """The states of a zero-lift :class:`~glidecli.motion.Trajectory` where gamma equals each
+    of ``gammas``.
+
+    gamma is monotonic in time (Eq. 32: g' = -cos g / u < 0), so the time of each is found by
+    vectorised bisection on the (guarded) dense output.  Inclinations outside the run are an
+    :class:`~glidecli.motion.IntegrationError`.
+    """
+    gammas = np.asarray(gammas, dtype=float)
+    t0, t1 = path.t[0], path.t[-1]
+    g_run = path(np.array([t0, t1]))[3]
+    if gammas.size and (gammas.max() > g_run.max() + 1e-12 or gammas.min() < g_run.min() - 1e-12):
+        raise IntegrationError("inclination outside the integrated run", path.what)
+    times = bisect(lambda t: path(t)[3] - gammas, np.full(gammas.shape, t0),
+                   np.full(gammas.shape, t1), iterations=100)
+    return path(times)
+
+
+def runs_through(u0, g0, gammas, density_scale, what="", **options):
+    """States of Eq. (31), zero lift, started at (u0, g0), at each of ``gammas`` (both sides):
+    forwards in time below g0, backwards (to u = 50) above it.  A column stays NaN where an
+    inclination lies beyond the run (the backward stop u = 50 is not required)."""
+    gammas = np.asarray(gammas, dtype=float)
+    out = np.full((4, gammas.size), np.nan)
+    down, up = gammas <= g0, gammas > g0
+    if down.any():
+        path = zero_lift_path(u0, g0, 200.0, density_scale, what=f"{what}, forwards", **options)
+        keep = down & (gammas > path.y[3, -1])
+        out[:, keep] = states_at_inclinations(path, gammas[keep])
+    if up.any():     # backwards in time, towards the asymptote (u -> infinity)
+        path = zero_lift_path(u0, g0, -200.0, density_scale, u_stop=50.0,
+                              what=f"{what}, backwards", **options)
+        keep = up & (gammas < path.y[3, -1])
+        out[:, keep] = states_at_inclinations(path, gammas[keep])
+    return out
+
+
+def _density_scale(fig, const):
+    """V_R^2 / (g lambda): the exponential atmosphere in the units of Sec. 4 (validation)."""
+    VR = fig.validation["reference_speed_ft_s"]
+    return VR**2 / (const["g_ft_s2"] * const["lambda_ft"])
+
+
+def _validation_note(fig):
+    return (f"validation: exponential atmosphere, V_R = "
+            f"{fig.validation['reference_speed_ft_s']:g} ft/s")
+
+
+def _finite_max_rel(value, reference):
+    """:func:`~glidecli.units.max_relative_deviation` over the points where both are finite
+    (NaN where none is)."""
+    ok = np.isfinite(value) & np.isfinite(reference)
+    return max_relative_deviation(value[ok], reference[ok]) if ok.any() else float("nan")
+
+
+# --------------------------------------------------------------------------- Fig. 1
+def _start_index(g):
+    """Where a Fig. 1 curve's check starts: near gamma = 0, below the curve's end by 5 deg
+    and no lower than -60 deg (both directions are then integrated from there)."""
+    return int(np.argmin(np.abs(g - max(min(0.0, g[-1] - 5 * DEG), -60 * DEG))))
+
+
+def _fig01_curve(res, C):
+    """A Fig. 1 curve's inclinations [rad], speeds, the points checked (the vertical limit is
+    approached only as t -> inf) and the index of the start point."""
+    m = res.column("C") == C
+    g, u = res.column("gamma_deg")[m] * DEG, res.column("u")[m]
+    return g, u, g > -89.5 * DEG, _start_index(g)
+
+
+@verifies(1)
+def verify01(fig, const, **options):
+    """Eq. (34) against Eq. (31), zero lift, integrated both ways from a point of each curve."""
+    res, checks = fig01(fig, const), []
+    s = _density_scale(fig, const)
+    for C in fig.family:
+        g, u, inner, k = _fig01_curve(res, C)
+        what = f"fig 1, C = {C:g}"
+        exact = runs_through(u[k], g[k], g[inner], 0.0, what=what, **options)[2]
+        full = runs_through(u[k], g[k], g[inner], s, what=f"{what} (validation)", **options)[2]
+        checks.append(Check(1, f"C = {C:g}", "u(gamma)", _finite_max_rel(u[inner], exact),
+                            _finite_max_rel(u[inner], full),
+                            note=f"{_validation_note(fig)}, started at gamma = "
+                                 f"{g[k] / DEG:.1f} deg"))
+    return checks
+
+
+@overlays(1)
+def overlay01(fig, const):
+    """Fig. 1 with the density varying (exponential atmosphere, validation speed)."""
+    res, curves = fig01(fig, const), []
+    s = _density_scale(fig, const)
+    for k, C in enumerate(fig.family):
+        g, u, inner, j = _fig01_curve(res, C)
+        full = runs_through(u[j], g[j], g[inner], s, what=f"fig 1 overlay, C = {C:g}")[2]
+        curves.append(overlay_curve(g[inner] / DEG, full, OVERLAY_TEXT if k == 0 else None,
+                                    group=k))
+    return curves
+
+
+# --------------------------------------------------------------------------- Fig. 2
+@verifies(2)
+def verify02(fig, const, **options):
+    """gamma_a is where the backward motion goes as u -> infinity: integrate back to u = 1e6."""
+    res = fig02(fig, const)
+    C, ga = res.column("C"), res.column("gamma_a_deg") * DEG
+    worst = 0.0
+    for k in np.linspace(0, len(C) - 1, 7).astype(int):
+        g0 = ga[k] - 10 * DEG
+        u0 = 1.0 / (np.cos(g0) * np.sqrt(C[k] - hom.asymptote_function(g0)))
+        path = zero_lift_path(u0, g0, -100.0, u_stop=1e6, require_stop=True,
+                              what=f"fig 2, C = {C[k]:g}", **options)
+        worst = max(worst, abs(path.y[3, -1] - ga[k]) / DEG)
+    return [Check(2, "7 values of C", "gamma_a", worst, None, measure="max abs dev (deg)",
+                  note="backward integration of Eq. (31) to u = 1e6; the asymptote belongs to "
+                       "the homogeneous model, no validation")]
+
+
+# --------------------------------------------------------------------------- Fig. 3
+@verifies(3)
+def verify03(fig, const, **options):
+    """Eqs. (34)-(35) against Eq. (31), zero lift, from the horizontal launch."""
+    res, checks = fig03(fig, const), []
+    s = _density_scale(fig, const)
+    for u1 in fig.family:
+        m = res.column("u1") == u1
+        g, xi, eta = (res.column(c)[m] for c in ("gamma_deg", "xi", "eta"))
+        g = g * DEG
+        what = f"fig 3, u1 = {u1:g}"
+        exact = runs_through(u1, 0.0, g[1:], 0.0, what=what, **options)
+        full = runs_through(u1, 0.0, g[1:], s, what=f"{what} (validation)", **options)
+        scale = max(np.ptp(xi), np.ptp(eta))
+
+        def dev(st, xi=xi, eta=eta, scale=scale):
+            return float(np.nanmax(np.hypot(st[0] - xi[1:], st[1] - eta[1:])) / scale)
+
+        checks.append(Check(3, f"u1 = {u1:g}", "(xi, eta)(gamma)", dev(exact), dev(full),
+                            measure="max distance / path extent", note=_validation_note(fig)))
+    return checks
+
+
+@overlays(3)
+def overlay03(fig, const):
+    """Fig. 3 with the density varying (exponential atmosphere, validation speed)."""
+    res, curves = fig03(fig, const), []
+    s = _density_scale(fig, const)
+    for k, u1 in enumerate(fig.family):
+        m = res.column("u1") == u1
+        st = runs_through(u1, 0.0, res.column("gamma_deg")[m][1:] * DEG, s,
+                          what=f"fig 3 overlay, u1 = {u1:g}")
+        curves.append(overlay_curve(st[0], st[1], OVERLAY_TEXT if k == 0 else None, group=k))
+    return curves
+
+
+# --------------------------------------------------------------------------- Fig. 4
+def _vertical_range(u1, density_scale, what, **options):
+    """xi where the path of a horizontal launch at ``u1`` has turned vertical (Eq. 31)."""
+    return runs_through(u1, 0.0, [VERTICAL], density_scale, what=what, **options)[0, 0]
+
+
+@verifies(4)
+def verify04(fig, const, **options):
+    """xi_lim of Eq. (35-1) against the range of Eq. (31), zero lift, run to the vertical."""
+    res = fig04(fig, const)
+    s = _density_scale(fig, const)
+    u1, xil = res.column("u1"), res.column("xi_lim")
+    idx = np.linspace(0, len(u1) - 1, 9).astype(int)
+    exact = np.array([_vertical_range(u1[k], 0.0, f"fig 4, u1 = {u1[k]:g}", **options)
+                      for k in idx])
+    full = np.array([_vertical_range(u1[k], s, f"fig 4, u1 = {u1[k]:g} (validation)", **options)
+                     for k in idx])
+    return [Check(4, "9 values of u1", "xi_lim", _finite_max_rel(xil[idx], exact),
+                  _finite_max_rel(xil[idx], full), note=_validation_note(fig))]
+
+
+@overlays(4)
+def overlay04(fig, const):
+    """Fig. 4 with the density varying (exponential atmosphere, validation speed), 40 launches."""
+    res = fig04(fig, const)
+    s = _density_scale(fig, const)
+    u1 = res.column("u1")
+    idx = np.linspace(0, len(u1) - 1, 40).astype(int)
+    full = np.array([_vertical_range(u1[k], s, f"fig 4 overlay, u1 = {u1[k]:g}") for k in idx])
+    return [overlay_curve(u1[idx], full, OVERLAY_TEXT)]
+
+
+# --------------------------------------------------------------------------- Fig. 5
+@verifies(5)
+def verify05(fig, const):
+    """A(u), B(u) of Eqs. (41)-(42) against quadrature of dxi/du and dtau/du (Sec. 4.4)."""
+    from scipy.integrate import quad
+
+    res = fig05(fig, const)
+    u, A, B = res.column("u"), res.column("A"), res.column("B")
+    idx = range(0, len(u), max(1, len(u) // 20))
+    qa = np.array([quad(lambda v: 2 * v**3 / (1 + v**4), 0, u[k], epsabs=1e-15)[0] for k in idx])
+    qb = np.array([quad(lambda v: 2 * v**2 / (1 + v**4), 0, u[k], epsabs=1e-15)[0] for k in idx])
+    sel = list(idx)
+
+    def dev(q, f):
+        # relative to the quadrature, floored at 1e-12: A(0) = B(0) = 0 are exact zeros, where
+        # units.max_relative_deviation would divide 0 by 0
+        return float(np.max(np.abs(q - f[sel]) / np.maximum(np.abs(q), 1e-12)))
+
+    note = "quadrature of dxi/du, dtau/du (Sec. 4.4); exact for level flight, no validation"
+    return [Check(5, "A", "A(u)", dev(qa, A), None, note=note),
+            Check(5, "B", "B(u)", dev(qb, B), None, note=note)]
+
+
+# --------------------------------------------------------------------------- Fig. 6
+def level_flight_rhs(t, y, rho, g, wing_loading, CD0, K):
+    """Sec. 4.4 in feet and seconds (gamma = 0, L = W; Eqs. (36)-(37) before scaling):
+    dX/dt = V, dV/dt = -g D/W with D/W = (C_D0 q + K (W/S)^2 / q) / (W/S), q = rho V^2 / 2."""
+    q = 0.5 * rho * y[1] ** 2
+    return [y[1], -g * (CD0 * q + K * wing_loading**2 / q) / wing_loading]
+
+
+@verifies(6)
+def verify06(fig, const, **options):
+    """Eqs. (43)-(44) against the level-flight deceleration integrated in time, 9 altitudes."""
+    res, p, g = fig06(fig, const), fig.params, const["g_ft_s2"]
+    h, X_ft, t_s, rho = (res.column(c) for c in ("h_ft", "X_ft", "t_s", "rho_slug_ft3"))
+    idx = np.linspace(0, len(h) - 1, 9).astype(int)
+    V2 = p["V2_ft_s"]
+    X_num, t_num = [], []
+    for k in idx:
+        run = integrate(level_flight_rhs, (0, 1e5), [0, p["V1_ft_s"]],
+                        args=(rho[k], g, p["wing_loading_lb_ft2"], p["CD0"], p["K"]),
+                        events=[event("V2", lambda t, y, *a: y[1] - V2, terminal=True,
+                                      required=True)],
+                        profile="tight_dimensional", what=f"fig 6, h = {h[k]:g} ft", **options)
+        t_hit, state = run.first("V2")
+        X_num.append(state[0])
+        t_num.append(t_hit)
+    note = "level flight integrated in time, 9 altitudes; exact within the model (gamma = 0, L = W)"
+    return [Check(6, "distance", "X", max_relative_deviation(X_num, X_ft[idx]), None, note=note),
+            Check(6, "time", "t", max_relative_deviation(t_num, t_s[idx]), None, note=note)]
+
