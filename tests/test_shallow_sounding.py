@@ -12,15 +12,16 @@ ODE d(u^2/2)/d eta = -1 - 2 K_D exp(-eta) u^2/2 that (57) reduces to.
 
 import numpy as np
 import pytest
+from conftest import curves_of
 from scipy.integrate import quad, solve_ivp
 from scipy.optimize import brentq
 from scipy.special import exp1
 
-from conftest import curves_of
+from glidecli.checks import verify_function
 from glidecli.pipeline import prepared
 from glidecli.spec import SpecError, default_spec_text, load_spec
+from glidecli.units import DEG
 
-DEG = np.pi / 180
 TIGHT = dict(method="DOP853", rtol=1e-12, atol=1e-14)
 
 
@@ -166,7 +167,7 @@ def test_invariants_53_54_are_constant_along_the_dae(run):
 
 
 def test_corrected_55_56_against_the_dae_and_the_printed_forms_fail(run):
-    """Corrected Eqs. (55)-(56) (ERRATA) between every pair of run points; the printed (55)
+    """Corrected Eqs. (55)-(56) (E8, E9) between every pair of run points; the printed (55)
     (overall sign) and (56) (sign of E (u_f - u_i)) are off by the size of the quantity."""
     from glidecli.solver import shallow as sh
 
@@ -179,7 +180,8 @@ def test_corrected_55_56_against_the_dae_and_the_printed_forms_fail(run):
     assert np.max(np.abs(xi55 - dxi)) < 1e-9 * np.max(dxi)
     assert np.max(np.abs(tau56 - dtau)) < 1e-9 * np.max(dtau)
     printed55 = E_RUN * (run["eta"][f] - run["eta"][i] + (run["u"][f] ** 2 - run["u"][i] ** 2) / 2)
-    printed56 = (2 * E_RUN * np.sqrt(K_L_RUN) * (np.sqrt(run["sigma"][f]) - np.sqrt(run["sigma"][i]))
+    printed56 = (2 * E_RUN * np.sqrt(K_L_RUN)
+                 * (np.sqrt(run["sigma"][f]) - np.sqrt(run["sigma"][i]))
                  + E_RUN * (run["u"][f] - run["u"][i]))
     assert np.allclose(printed55, -dxi, rtol=1e-9)                 # exactly the wrong sign
     assert np.min(np.abs(printed56 - dtau) / dtau) > 0.05
@@ -250,12 +252,12 @@ def test_flattest_descent_is_faster_than_slowest_descent():
     """Sec. 5.1.2: range ~ E, time ~ E sqrt(C_L); the flattest descent needs a lower C_L (angle
     of attack) and a higher speed.  Parabolic polar of Fig. 6 (C_D0 = 0.015, K = 0.042):
     C_L = 0.598 (flattest) and 1.035 (slowest); speed ratio 3^(1/4) = 1.316."""
-    from glidecli.solver import shallow as sh
+    from glidecli.claims.shallow_sounding import flattest_and_slowest_descent
 
     CD0, K = 0.015, 0.042
     cl = np.linspace(0.05, 3, 600001)
     E = cl / (CD0 + K * cl**2)
-    got = sh.flattest_and_slowest_descent(CD0, K)
+    got = flattest_and_slowest_descent(CD0, K)
     assert got["CL_flattest"] == pytest.approx(cl[np.argmax(E)], abs=1e-5)
     assert got["CL_slowest"] == pytest.approx(cl[np.argmax(E * np.sqrt(cl))], abs=1e-5)
     assert got["CL_flattest"] == pytest.approx(0.5976, abs=1e-4)
@@ -281,10 +283,9 @@ def test_fig08_shallow_path_against_full_equations(figure, E, measured):
     assert dev == pytest.approx(measured, abs=5e-4)
     assert run[2, -1] == pytest.approx(0.1, abs=1e-3)       # reached the ground near u = 0.1
     if E == 10:
-        from glidecli.figures.shallow_sounding import FIGURES
-
         fig, _ = figure(8)
-        checks = {c.curve: c for c in FIGURES[8].verify(fig, {"lambda_ft": 23200, "g_ft_s2": 32.174})}
+        const = {"lambda_ft": 23200, "g_ft_s2": 32.174}
+        checks = {c.curve: c for c in verify_function(8)(fig, const)}
         assert checks["E = 10"].validation == pytest.approx(dev, rel=0.01)
         assert checks["E = 10"].verification < 1e-9
 
@@ -300,7 +301,8 @@ def test_fig07_shallow_path_against_full_equations(figure):
         devs.append(np.max(np.abs(run[1] - (np.log(K_L) + 2 * np.log(run[2])))))
     assert max(devs) < 0.0070 and min(devs) > 0.0060 and np.ptp(devs) < 1e-5
     run = full_from_shallow_state(1.0, 0.1, 100.0, 5.0)
-    assert np.max(np.abs(run[1] - (np.log(100) + 2 * np.log(run[2])))) == pytest.approx(0.0241, abs=2e-4)
+    dev = np.max(np.abs(run[1] - (np.log(100) + 2 * np.log(run[2]))))
+    assert dev == pytest.approx(0.0241, abs=2e-4)
 
 
 def test_fig09_shallow_path_against_full_equations():
@@ -317,21 +319,45 @@ def test_fig09_shallow_path_against_full_equations():
 
 
 def test_verify_catches_a_perturbed_closed_form(figure, monkeypatch):
-    from glidecli.figures.shallow_sounding import FIGURES
     from glidecli.solver import shallow as sh
     from glidecli.solver import sounding as snd
 
     const = {"lambda_ft": 23200, "g_ft_s2": 32.174}
     fig8, _ = figure(8)
     fig10, _ = figure(10)
-    good8 = max(c.verification for c in FIGURES[8].verify(fig8, const))
-    good10 = max(c.verification for c in FIGURES[10].verify(fig10, const))
+    good8 = max(c.verification for c in verify_function(8)(fig8, const))
+    good10 = max(c.verification for c in verify_function(10)(fig10, const))
     assert good8 < 1e-9 and good10 < 1e-9
     incl, climb = sh.shallow_inclination, snd.peak_climb
     monkeypatch.setattr(sh, "shallow_inclination", lambda u, E: incl(u, E) * (1 + 1e-4))
     monkeypatch.setattr(snd, "peak_climb", lambda *a: climb(*a) * (1 + 1e-4))
-    assert min(c.verification for c in FIGURES[8].verify(fig8, const)) > 1e-6
-    assert min(c.verification for c in FIGURES[10].verify(fig10, const)) > 1e-6
+    assert min(c.verification for c in verify_function(8)(fig8, const)) > 1e-6
+    assert min(c.verification for c in verify_function(10)(fig10, const)) > 1e-6
+
+
+def test_a_failed_integration_is_an_error_that_names_the_figure(figure, spec, monkeypatch):
+    """An integration of the checks that cannot finish (here: a budget of 50 evaluations of the
+    equations) raises IntegrationError naming the figure and curve, never a number; verify turns
+    it into one failed row that says so."""
+    from glidecli.checks import is_failure, verify_figure
+    from glidecli.checks import shallow_sounding as chk
+    from glidecli.motion import IntegrationError, integrate
+
+    fig8, _ = figure(8)
+    const = spec.constants
+    with pytest.raises(IntegrationError, match=r"^fig 8, E = 10: Eqs\. \(45\): more than 50 "):
+        chk.full_run(1.0, 0.1, 100.0, 10.0, 0.0, "fig 8, E = 10: Eqs. (45)", budget=50)
+    # a "climb" launched downwards (u1 < 0, vacuum) has no apex: the required event is missing
+    with pytest.raises(IntegrationError, match=r"^fig 10, u1 = -0\.5: .*'apex' did not occur"):
+        chk.vertical_apex(-0.5, 0.0, 0.0, "fig 10, u1 = -0.5: Eqs. (57)")
+    monkeypatch.setattr(chk, "integrate", lambda *a, **k: integrate(*a, **{**k, "budget": 50}))
+    with pytest.raises(IntegrationError, match=r"^fig 8, E = 5: "):
+        verify_function(8)(fig8, const)
+    for number in (7, 8, 9, 10, 11):
+        (row,) = verify_figure(spec, number)
+        assert is_failure(row) and row.measure == "error"
+        assert row.note.startswith(f"integration failed: fig {number}")
+        assert "more than 50 evaluations" in row.note
 
 
 # --------------------------------------------------------------------------- Sec. 5.2
@@ -404,7 +430,7 @@ def test_fig10_tiny_pi2_at_u1_10(figure):
         assert pi2 == pytest.approx(2 * K_D * np.exp(-eta2), rel=1e-12)
         assert eta2 == pytest.approx(apex_by_time_integration(10.0, K_D, 0.0), rel=1e-11)
         rhs = exp1(2 * K_D) + 50 * np.exp(-2 * K_D)
-        naive = brentq(lambda p: exp1(p) - rhs, 1e-300, 2 * K_D)
+        naive = brentq(lambda p, rhs=rhs: exp1(p) - rhs, 1e-300, 2 * K_D)
         assert abs(np.log(2 * K_D / naive) - eta2) > 5         # garbage: not the peak
 
 
@@ -431,7 +457,7 @@ def test_report_80_and_15_percent_of_the_vacuum_peak(figure):
     Within +-5 points it holds for u1 >= 3.479 (K_D = 0.1; 0.823 at u1 = 10) and for u1 >= 6.296
     (K_D = 1; 0.162 at u1 = 10): the claims hold for the fast end of Fig. 10, not at low u1
     (at u1 = 2 the ratios are 0.897 and 0.468)."""
-    from glidecli.solver.sounding import fraction_band
+    from glidecli.claims.shallow_sounding import fraction_band
 
     _, res = figure(10)
     for K_D, target, edge, at10, at2 in ((0.1, 0.80, 3.4793, 0.8225, 0.8975),
@@ -454,7 +480,7 @@ def test_report_80_and_15_percent_of_the_vacuum_peak(figure):
 
 
 def test_printed_eq61_has_no_solution_beyond_u1_1p7():
-    """ERRATA: with the printed sign, Eq. (61) asks E1(pi2) = E1(pi1) - (u1^2/2) e^-pi1, which
+    """E12: with the printed sign, Eq. (61) asks E1(pi2) = E1(pi1) - (u1^2/2) e^-pi1, which
     has no root once u1 > sqrt(2 E1(pi1) e^pi1) = 1.728 (K_D = 0.1, eta1 = 0); below that its
     root lies under the launch altitude (pi2 > pi1), not at the apex."""
     from glidecli.solver.sounding import printed_eq61_max_speed, printed_eq61_residual
@@ -470,7 +496,7 @@ def test_printed_eq61_has_no_solution_beyond_u1_1p7():
 
 def test_small_pi_approximation_error_is_about_pi2():
     """Sec. 5.2's eta2 ~ gamma_E + ln 2K_D + E1(pi1) + (u1^2/2) e^-pi1 (pi2 << 1) misses the
-    exact root by about pi2: 0.12 at u1 = 1 for K_D = 0.1 and 1.03 for K_D = 1 (poor, ERRATA [A]);
+    exact root by about pi2: 0.12 at u1 = 1 for K_D = 0.1 and 1.03 for K_D = 1 (poor, E30);
     below 1e-13 at u1 = 10 for K_D = 0.1."""
     from glidecli.solver.sounding import peak_small_pi
 
@@ -492,7 +518,8 @@ def spec_with(tmp_path, old, new):
 
 
 @pytest.mark.parametrize("number,old,new,key,words", [
-    (7, "K_L: [5, 10, 20, 50, 100, 200]", "K_L: [0.5, 10]", "figures.7.family.K_L", "below eta_min"),
+    (7, "K_L: [5, 10, 20, 50, 100, 200]", "K_L: [0.5, 10]", "figures.7.family.K_L",
+     "below eta_min"),
     (7, "validation: {E: 10, u_start: 1}", "validation: {E: 10, u_start: 0.3}",
      "figures.7.validation.u_start", "above the first speed"),
     (8, "E: [5, 10, 15, 20, 30, 40]", "E: [5, -10]", "figures.8.family.E[1]", "> 0"),
@@ -500,8 +527,8 @@ def spec_with(tmp_path, old, new):
      "figures.8.validation.u_start", "ground speed"),
     (10, "K_D: [0, 0.01, 0.1, 1]", "K_D: [0, -0.1]", "figures.10.family.K_D[1]", ">= 0"),
     (11, "params: {K_D: 0.1}", "params: {K_D: 200}", "figures.11.params.K_D", "<= 100"),
-    (10, "params: {eta1: 0}\n    validation: {n_points: 21}", "params: {eta1: 0}\n    validation: {n_points: 1}",
-     "figures.10.validation.n_points", ">= 2"),
+    (10, "params: {eta1: 0}\n    validation: {n_points: 21}",
+     "params: {eta1: 0}\n    validation: {n_points: 1}", "figures.10.validation.n_points", ">= 2"),
 ])
 def test_spec_errors_name_the_key(tmp_path, number, old, new, key, words):
     spec = spec_with(tmp_path, old, new)

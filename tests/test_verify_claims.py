@@ -91,7 +91,7 @@ def test_claims_command_formats(fresh_spec):
         assert r.exit_code == 0, r.output
         assert "jet-15-24" in r.output
     r = CliRunner().invoke(cli, ["claims", "--format", "csv"])
-    rows = list(csv.DictReader(r.output.splitlines()))
+    rows = list(csv.DictReader(r.stdout.splitlines()))
     assert len(rows) == len(claims.all_claims())
     assert {row["verdict"] for row in rows} <= {claims.HOLDS, claims.CONDITIONAL, claims.FAILS}
 
@@ -140,7 +140,8 @@ def test_claims_reentry(fresh_spec):
     """Sec. 5.3 claims; the numbers behind them are checked against integrations of Eq. (62-3),
     with K_B varying for Sec. 5.3.2, in tests/test_reentry.py."""
     f = claims_53.claim_entry_C(fresh_spec)
-    assert f.verdict == claims.CONDITIONAL and "11,852 ft/s" in f.computed and "20,940 ft/s" in f.computed
+    assert f.verdict == claims.CONDITIONAL
+    assert "11,852 ft/s" in f.computed and "20,940 ft/s" in f.computed
     f = claims_53.claim_alpha_over_C(fresh_spec)
     assert f.verdict == claims.HOLDS and "2.1% of the peak" in f.computed
     f = claims_53.claim_light_body_pi(fresh_spec)

@@ -1,16 +1,77 @@
-"""The claims of Secs. 5.1-5.2 (shallow paths, sounding rocket): each claim's analysis, numbers and verdict together."""
+"""The claims of Secs. 5.1-5.2 (shallow paths, sounding rocket): each claim's analysis, numbers
+and verdict together."""
 from __future__ import annotations
 
 import math
 
-from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding, fig_params as _fig_params
+import numpy as np
 
-# --------------------------------------------------------------------------- Secs. 5.1-5.2
+from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
+from . import fig_params as _fig_params
+
+
+# --------------------------------------------------------------------------- Sec. 5.1.2
+def flattest_and_slowest_descent(CD0, K):
+    """Sec. 5.1.2 with a parabolic polar C_D = C_D0 + K C_L^2: the range of a quasi-steady
+    descent is proportional to E and its time to E sqrt(C_L).  Returns the lift coefficients
+    of the flattest descent (max E: C_L = sqrt(C_D0/K)) and of the slowest descent (max
+    E sqrt(C_L) = C_L^(3/2)/C_D: C_L = sqrt(3 C_D0/K)), and the speed ratio of the two at the
+    same altitude, V_flattest / V_slowest = (C_L,slowest / C_L,flattest)^(1/2) = 3^(1/4), from
+    K_L u^2 sigma = 1 (Eq. 48-4)."""
+    cl_flat = np.sqrt(CD0 / K)
+    cl_slow = np.sqrt(3.0 * CD0 / K)
+    return {"CL_flattest": cl_flat, "CL_slowest": cl_slow,
+            "speed_ratio": np.sqrt(cl_slow / cl_flat)}
+
+
+def claim_flattest_descent(spec):
+    p = _fig_params(spec, 6).params
+    d = flattest_and_slowest_descent(p["CD0"], p["K"])
+    return Finding(f"C_L = {d['CL_flattest']:.3f} (flattest) vs {d['CL_slowest']:.3f} (slowest); "
+                   f"speed ratio {d['speed_ratio']:.3f} = 3^(1/4)", HOLDS,
+                   f"parabolic polar of Fig. 6 (C_D0 = {p['CD0']:g}, K = {p['K']:g})")
+
+
+# --------------------------------------------------------------------------- Sec. 5.2
+def vacuum_fraction(u1, K_D, eta1=0.0):
+    """(eta2 - eta1) / (u1^2 / 2) from the corrected Eq. (61) (E12): the climb as a fraction of
+    the climb in a vacuum (for eta1 = 0 the report's "peak altitude ... of that which would be
+    obtained in a vacuum", E29).  Its limit 1 is returned at u1 = 0; it falls monotonically to
+    exp(-pi1) as u1 grows (large-u1 form exp(-pi1) + (gamma_E + ln pi1 + E1(pi1)) / (u1^2/2))."""
+    from ..solver.sounding import peak_solution
+
+    return peak_solution(u1, K_D, eta1)["climb_over_vacuum"]
+
+
+def fraction_band(K_D, target, half_width, u1_max, eta1=0.0, samples=4001):
+    """The range of u1 in (0, u1_max] where the vacuum fraction lies within target +- half_width.
+
+    The fraction decreases monotonically in u1, so the band is one interval; its ends are
+    located on a dense grid and refined by bisection.  Returns (u1_low, u1_high), NaN for both
+    if the band is empty.
+    """
+    from ..solver.numerics import bisect
+
+    lo_f, hi_f = target - half_width, target + half_width
+    u = np.linspace(0.0, u1_max, samples)
+    f = vacuum_fraction(u, K_D, eta1)
+    inside = (f >= lo_f) & (f <= hi_f)
+    if not inside.any():
+        return (np.nan, np.nan)
+    i, j = np.nonzero(inside)[0][[0, -1]]
+
+    def edge(k_out, k_in, level):
+        return float(bisect(lambda x: vacuum_fraction(x, K_D, eta1) - level, u[k_out], u[k_in],
+                            iterations=100))
+
+    u_low = u[0] if i == 0 else edge(i - 1, i, hi_f)
+    u_high = u[-1] if j == samples - 1 else edge(j, j + 1, lo_f)
+    return (float(u_low), float(u_high))
+
+
 def claim_sounding(K_D, target):
     """The peak as a fraction of the vacuum peak, for Fig. 10 (eta1 = 0, u1 up to its grid end)."""
     def evaluate(spec):
-        from ..solver.sounding import fraction_band, vacuum_fraction
-
         fig = _fig_params(spec, 10)
         u_top = fig.grid["u1"].stop
         lo, hi = fraction_band(K_D, target, 0.05, u_top)
@@ -25,19 +86,10 @@ def claim_sounding(K_D, target):
     return evaluate
 
 
-def claim_flattest_descent(spec):
-    from ..solver.shallow import flattest_and_slowest_descent
-
-    p = _fig_params(spec, 6).params
-    d = flattest_and_slowest_descent(p["CD0"], p["K"])
-    return Finding(f"C_L = {d['CL_flattest']:.3f} (flattest) vs {d['CL_slowest']:.3f} (slowest); "
-                   f"speed ratio {d['speed_ratio']:.3f} = 3^(1/4)", HOLDS,
-                   f"parabolic polar of Fig. 6 (C_D0 = {p['CD0']:g}, K = {p['K']:g})")
-
-
 CLAIMS = [
     Claim("flattest-descent", "5.1.2", "the flattest descent requires a lower angle of attack, and "
-          "consequently, a higher flight velocity than the slowest descent", claim_flattest_descent),
+          "consequently, a higher flight velocity than the slowest descent",
+          claim_flattest_descent),
     Claim("sounding-80", "5.2", "for a sounding rocket whose drag factor is K_D = 0.1, the peak "
           "altitude is about 80% of that which would be obtained in a vacuum",
           claim_sounding(0.1, 0.80)),

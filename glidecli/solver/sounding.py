@@ -2,11 +2,11 @@
 
 Eqs. (57) are Eqs. (45) with gamma = pi/2 and no lift.  With pi = 2 K_D sigma and
 epsilon = u^2 / 2 they give Eq. (58), d epsilon / d pi = epsilon + 1 / pi, solved by Eq. (59).
-The peak (u2 = 0) follows from the corrected Eq. (61) (ERRATA):
+The peak (u2 = 0, E11) follows from Eq. (61), corrected per E12:
 
     E1(pi2) = E1(pi1) + (u1^2 / 2) exp(-pi1),      eta2 = ln(2 K_D / pi2),
 
-with E1 = scipy.special.exp1 (the report's Ei(-x) of Eq. 60 is -E1(x)).
+with E1 = scipy.special.exp1 (the report's Ei(-x) of Eq. 60 is -E1(x), E13).
 
 At u1 = 10 the peak pi2 is of order 1e-20, so the root is not sought in pi2.  Writing
 pi2 = pi1 exp(-Delta), Delta = eta2 - eta1 the climb, and multiplying by exp(pi1), Eq. (61)
@@ -20,6 +20,9 @@ bracketed, and Newton's method on ln G converges in a few steps.  The difference
 values is summed from their power series (no cancellation between the two large logarithms, and
 exact for small Delta) for moderate pi1, and taken from exp1 directly for large pi1.
 K_D = 0 (flight in a vacuum) is the exact Delta = u1^2 / 2.
+
+Pure numpy/scipy.special, nondimensional; no integration here (Eqs. 57 are integrated to the
+apex in :mod:`glidecli.checks.shallow_sounding`).
 """
 from __future__ import annotations
 
@@ -33,12 +36,25 @@ NEWTON_ITERATIONS = 200
 
 
 def initial_pi(K_D, eta1):
-    """pi1 = 2 K_D sigma1 = 2 K_D exp(-eta1) (Sec. 5.2)."""
+    """pi1 = 2 K_D sigma1 = 2 K_D exp(-eta1), the variable of Eq. (58) at the launch (Sec. 5.2).
+
+    Parameters
+    ----------
+    K_D : array_like
+        [1] drag factor, Eq. (46), >= 0.
+    eta1 : array_like
+        [1] launch altitude over lambda.
+
+    Returns
+    -------
+    pi1 : ndarray
+        [1] 2 K_D exp(-eta1).
+    """
     return 2.0 * np.asarray(K_D, dtype=float) * np.exp(-np.asarray(eta1, dtype=float))
 
 
 def _e1_difference(pi1, delta):
-    """E1(pi1 exp(-delta)) - E1(pi1) for delta >= 0 (elementwise).
+    """E1(pi1 exp(-delta)) - E1(pi1) for delta >= 0 (elementwise), the two E1 terms of Eq. (61).
 
     For pi1 <= SERIES_PI_MAX from E1(x) = -gamma_E - ln x - sum (-x)^n / (n n!):
     delta + sum_n (-pi1)^n (1 - exp(-n delta)) / (n n!), each term from expm1; beyond, from exp1.
@@ -58,17 +74,38 @@ def _e1_difference(pi1, delta):
 
 def _log_climb_residual(pi1, delta, eps1):
     """ln G(delta) - ln eps1 and its derivative G'/G, G'(delta) = exp(pi1 (1 - exp(-delta)))
-    (see the module docstring); delta > 0."""
+    (corrected Eq. 61 in the climb, see the module docstring); delta > 0."""
     g = np.exp(pi1) * _e1_difference(pi1, delta)
     return np.log(g) - np.log(eps1), np.exp(-pi1 * np.expm1(-delta)) / g
 
 
 def peak_climb(u1, K_D, eta1=0.0):
-    """The climb eta2 - eta1 to the peak (u2 = 0) from the corrected Eq. (61) (ERRATA), solved
-    exactly (not the pi2 << 1 approximation) in Delta = eta2 - eta1 (see the module docstring):
-    Newton's method on ln G(Delta) = ln(u1^2/2), kept inside the bracket [0, u1^2/2] (a step
-    that leaves it is replaced by bisection); vectorised over any broadcastable u1, K_D, eta1.
-    K_D = 0 is flight in a vacuum: exactly u1^2 / 2."""
+    """The climb eta2 - eta1 to the peak (u2 = 0, E11) from Eq. (61) corrected per E12, solved
+    exactly (not the pi2 << 1 approximation, E14) in Delta = eta2 - eta1.
+
+    Newton's method on ln G(Delta) = ln(u1^2/2) (see the module docstring), kept inside the
+    bracket [0, u1^2/2] (a step that leaves it is replaced by bisection); vectorised over any
+    broadcastable u1, K_D, eta1.  K_D = 0 is flight in a vacuum: exactly u1^2 / 2.
+
+    Parameters
+    ----------
+    u1 : array_like
+        [1] launch speed over sqrt(lambda g), >= 0.
+    K_D : array_like
+        [1] drag factor, Eq. (46), >= 0.
+    eta1 : array_like
+        [1] launch altitude over lambda.
+
+    Returns
+    -------
+    climb : ndarray
+        [1] eta2 - eta1, between 0 and u1^2 / 2.
+
+    Raises
+    ------
+    ValueError
+        If K_D or u1 is negative.
+    """
     u1, K_D, eta1 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (u1, K_D, eta1)))
     if np.any(K_D < 0) or np.any(u1 < 0):
         raise ValueError("peak_climb: K_D and u1 must be >= 0")
@@ -96,9 +133,25 @@ def peak_climb(u1, K_D, eta1=0.0):
 
 
 def peak_solution(u1, K_D, eta1=0.0):
-    """The peak of a vertical climb from (eta1, u1), corrected Eq. (61) (ERRATA) solved once:
-    a dict of eta2 (the absolute peak altitude), pi2 = 2 K_D exp(-eta2) (0 for K_D = 0) and
-    climb_over_vacuum = (eta2 - eta1) / (u1^2/2), whose limit 1 is returned at u1 = 0."""
+    """The peak of a vertical climb from (eta1, u1), Eq. (61) corrected per E12, solved once
+    (Figs. 10 and 11).
+
+    Parameters
+    ----------
+    u1 : array_like
+        [1] launch speed over sqrt(lambda g), >= 0.
+    K_D : array_like
+        [1] drag factor, Eq. (46), >= 0.
+    eta1 : array_like
+        [1] launch altitude over lambda.
+
+    Returns
+    -------
+    peak : dict of ndarray
+        ``eta2`` [1] the absolute peak altitude over lambda; ``pi2`` [1] 2 K_D exp(-eta2)
+        (0 for K_D = 0); ``climb_over_vacuum`` [1] (eta2 - eta1) / (u1^2/2), whose limit 1 is
+        returned at u1 = 0.
+    """
     u1, K_D, eta1 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (u1, K_D, eta1)))
     climb = peak_climb(u1, K_D, eta1)
     eps1 = 0.5 * u1 * u1
@@ -107,26 +160,43 @@ def peak_solution(u1, K_D, eta1=0.0):
             "climb_over_vacuum": fraction}
 
 
-def peak_altitude(u1, K_D, eta1=0.0):
-    """eta2, the absolute peak altitude of a vertical climb from (eta1, u1): corrected Eq. (61)
-    (ERRATA), eta2 = eta1 + peak_climb (Figs. 10 and 11)."""
-    return peak_solution(u1, K_D, eta1)["eta2"]
-
-
-def peak_pi(u1, K_D, eta1=0.0):
-    """pi2 = 2 K_D exp(-eta2) at the peak (corrected Eq. 61); 0 for K_D = 0."""
-    return peak_solution(u1, K_D, eta1)["pi2"]
-
-
 def vacuum_peak(u1, eta1=0.0):
-    """eta2 = eta1 + u1^2 / 2, the peak in a vacuum (Sec. 5.2, the K_D = 0 limit of Eq. 61)."""
+    """eta2 = eta1 + u1^2 / 2, the peak in a vacuum (Sec. 5.2, the K_D = 0 limit of Eq. 61).
+
+    Parameters
+    ----------
+    u1 : array_like
+        [1] launch speed over sqrt(lambda g).
+    eta1 : array_like
+        [1] launch altitude over lambda.
+
+    Returns
+    -------
+    eta2 : ndarray
+        [1] peak altitude over lambda without drag.
+    """
     return np.asarray(eta1, dtype=float) + 0.5 * np.square(u1)
 
 
 def peak_small_pi(u1, K_D, eta1=0.0):
-    """The report's approximation of the peak for pi2 << 1 (Sec. 5.2, after Eq. 61; gamma_2 of
-    the OCR is Euler's constant, ERRATA): eta2 = gamma_E + ln(2 K_D) - Ei(-pi1)
-    + (u1^2/2) exp(-pi1), with -Ei(-pi1) = E1(pi1).  Needs K_D > 0; its error is about pi2."""
+    """The report's approximation of the peak for pi2 << 1 (Sec. 5.2, after Eq. 61; its gamma_2
+    is Euler's constant, E4): eta2 = gamma_E + ln(2 K_D) - Ei(-pi1) + (u1^2/2) exp(-pi1), with
+    -Ei(-pi1) = E1(pi1) (E13).  Its error is about pi2 (E14, E30).
+
+    Parameters
+    ----------
+    u1 : array_like
+        [1] launch speed over sqrt(lambda g).
+    K_D : array_like
+        [1] drag factor, Eq. (46), > 0.
+    eta1 : array_like
+        [1] launch altitude over lambda.
+
+    Returns
+    -------
+    eta2 : ndarray
+        [1] approximate peak altitude over lambda.
+    """
     pi1 = initial_pi(K_D, eta1)
     return (EULER_GAMMA + np.log(2.0 * np.asarray(K_D, dtype=float)) + exp1(pi1)
             + 0.5 * np.square(u1) * np.exp(-pi1))
@@ -134,70 +204,64 @@ def peak_small_pi(u1, K_D, eta1=0.0):
 
 def printed_eq61_residual(pi2, pi1, u1):
     """Eq. (61) as printed, Ei(-pi1) - Ei(-pi2) + (u1^2/2) exp(-pi1) (wrong sign on the last
-    term, ERRATA), with Ei(-x) = -E1(x): kept to show that it has no root once
-    u1^2/2 > E1(pi1) exp(pi1)."""
+    term, E12), with Ei(-x) = -E1(x) (E13): kept to show that it has no root once
+    u1^2/2 > E1(pi1) exp(pi1).
+
+    Parameters
+    ----------
+    pi2 : array_like
+        [1] 2 K_D sigma at the candidate peak.
+    pi1 : float
+        [1] 2 K_D sigma at the launch.
+    u1 : float
+        [1] launch speed over sqrt(lambda g).
+
+    Returns
+    -------
+    residual : ndarray
+        [1] the printed left side of Eq. (61).
+    """
     return -exp1(pi1) + exp1(pi2) + 0.5 * np.square(u1) * np.exp(-pi1)
 
 
 def printed_eq61_max_speed(K_D, eta1=0.0):
-    """The largest u1 for which the printed Eq. (61) has a root: E1(pi2) = E1(pi1) - (u1^2/2)
-    exp(-pi1) needs a positive right side, so u1 < sqrt(2 E1(pi1) exp(pi1))."""
+    """The largest u1 for which Eq. (61) as printed (E12) has a root: E1(pi2) = E1(pi1)
+    - (u1^2/2) exp(-pi1) needs a positive right side, so u1 < sqrt(2 E1(pi1) exp(pi1)).
+
+    Parameters
+    ----------
+    K_D : array_like
+        [1] drag factor, Eq. (46), > 0.
+    eta1 : array_like
+        [1] launch altitude over lambda.
+
+    Returns
+    -------
+    u1_max : ndarray
+        [1] launch speed over sqrt(lambda g).
+    """
     pi1 = initial_pi(K_D, eta1)
     return np.sqrt(2.0 * exp1(pi1) * np.exp(pi1))
 
 
-# --------------------------------------------------------------------------- claims
-def vacuum_fraction(u1, K_D, eta1=0.0):
-    """(eta2 - eta1) / (u1^2 / 2): the climb as a fraction of the climb in a vacuum (for
-    eta1 = 0 the report's "peak altitude ... of that which would be obtained in a vacuum").
-    Its limit 1 is returned at u1 = 0; it falls monotonically to exp(-pi1) as u1 grows
-    (large-u1 form exp(-pi1) + (gamma_E + ln pi1 + E1(pi1)) / (u1^2/2))."""
-    return peak_solution(u1, K_D, eta1)["climb_over_vacuum"]
-
-
-def fraction_band(K_D, target, half_width, u1_max, eta1=0.0, samples=4001):
-    """The range of u1 in (0, u1_max] where the vacuum fraction lies within target +- half_width.
-
-    The fraction decreases monotonically in u1, so the band is one interval; its ends are
-    located on a dense grid and refined by bisection.  Returns (u1_low, u1_high), NaN for both
-    if the band is empty.
-    """
-    from .numerics import bisect
-
-    lo_f, hi_f = target - half_width, target + half_width
-    u = np.linspace(0.0, u1_max, samples)
-    f = vacuum_fraction(u, K_D, eta1)
-    inside = (f >= lo_f) & (f <= hi_f)
-    if not inside.any():
-        return (np.nan, np.nan)
-    i, j = np.nonzero(inside)[0][[0, -1]]
-
-    def edge(k_out, k_in, level):
-        return float(bisect(lambda x: vacuum_fraction(x, K_D, eta1) - level, u[k_out], u[k_in],
-                            iterations=100))
-
-    u_low = u[0] if i == 0 else edge(i - 1, i, hi_f)
-    u_high = u[-1] if j == samples - 1 else edge(j, j + 1, lo_f)
-    return (float(u_low), float(u_high))
-
-
 # --------------------------------------------------------------------------- Eqs. (57)
 def vertical_rhs(t, y, K_D):
-    """Eqs. (57) in eta = -ln sigma: eta' = u, u' = -1 - K_D u^2 exp(-eta)."""
+    """Eqs. (57) in eta = -ln sigma, the right-hand side for an integrator:
+    eta' = u, u' = -1 - K_D u^2 exp(-eta).
+
+    Parameters
+    ----------
+    t : float
+        [1] time tau (unused: the system is autonomous).
+    y : array_like
+        [1] state (eta, u).
+    K_D : float
+        [1] drag factor, Eq. (46).
+
+    Returns
+    -------
+    dy : list of float
+        [1] (eta', u') with respect to tau.
+    """
     eta, u = y
     return [u, -1.0 - K_D * u * u * np.exp(-eta)]
-
-
-def vertical_apex(u1, K_D, eta1=0.0):
-    """Integrate Eqs. (57) in time from (eta1, u1) to the apex (event u = 0); returns eta there."""
-    from scipy.integrate import solve_ivp
-
-    def apex(t, y, *a):
-        return y[1]
-
-    apex.terminal, apex.direction = True, -1
-    if u1 == 0:
-        return float(eta1)
-    sol = solve_ivp(vertical_rhs, (0.0, 10.0 * u1 + 10.0), [float(eta1), float(u1)],
-                    args=(float(K_D),), events=[apex], method="DOP853", rtol=1e-12, atol=1e-13)
-    return float(sol.y_events[0][0][0])

@@ -1,0 +1,268 @@
+"""Checks of Figs. 7-11 (Secs. 5.1-5.2) against numerical integrations, and their ``--overlay``
+curves.
+
+Figs. 7-9: the shallow-path closed forms (49)-(52) against Eqs. (48) integrated as a
+differential-algebraic system (verification) and against the unsimplified Eqs. (45) started on
+the shallow path (validation: what the shallow-path model costs).  Figs. 10-11: the peak of the
+corrected Eq. (61) (E12) against Eqs. (57) integrated in time to the apex (verification) and
+against Eqs. (45) with gamma = 90 deg and K_L = 0 (validation; the same model, exact for
+vertical flight).  Every integration goes through :func:`glidecli.motion.integrate`.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..figures.shallow_sounding import fig07_start, fig10, fig11, validation_low
+from ..model import OVERLAY_LABEL, Check, grid, overlay_curve
+from ..motion import event, exponential_rhs, integrate
+from ..solver import shallow as sh
+from ..solver import sounding as snd
+from ..units import DEG, max_relative_deviation
+from . import overlays, verifies
+
+SAMPLES = 3000          # dense-output samples of a run, from its start to its end
+FULL_T_MAX = 1e5        # time limit of an Eqs. (45) run from the shallow path
+DAE_T_MAX = 1e6         # time limit of an Eqs. (48) run
+
+
+# --------------------------------------------------------------------------- integrations
+def full_rhs(t, y, K_L, K_D):
+    """Eqs. (45) (:func:`glidecli.motion.exponential_rhs`) with the time tau riding along:
+    state y = (xi, eta, u, gamma, tau)."""
+    return [*exponential_rhs(t, y, K_L, K_D), 1.0]
+
+
+def _samples(traj, n=SAMPLES):
+    """The dense output of a run at n times from its start to its end."""
+    return traj(np.linspace(traj.t[0], traj.t[-1], n))
+
+
+def _full_path(state, K_L, K_D, what, u_end=None, t_max=FULL_T_MAX, eta_floor=None,
+               apex_required=False, **limits):
+    """Integrate Eqs. (45) from ``state`` = (xi, eta, u, gamma) until u falls to ``u_end``, eta
+    falls to ``eta_floor`` (the ground), or u reaches 0 (the apex of a vertical climb),
+    whichever comes first; the run must end on one of them.  ``limits`` (``budget``,
+    ``max_step``) go to :func:`integrate`."""
+    events = [event("apex", lambda t, y, *a: y[2], terminal=True, direction=-1,
+                    required=apex_required)]
+    if u_end is not None:
+        events.append(event("u_end", lambda t, y, *a: y[2] - u_end, terminal=True, direction=-1))
+    if eta_floor is not None:
+        events.append(event("ground", lambda t, y, *a: y[1] - eta_floor, terminal=True,
+                            direction=-1))
+    y0 = [*map(float, state), 0.0]
+    return integrate(full_rhs, (0.0, t_max), y0, args=(K_L, K_D), events=events,
+                     profile="tight", dense=True, what=what, require_terminal=True, **limits)
+
+
+def shallow_start(u0, K_L, E):
+    """A state (xi, eta, u, gamma) on the shallow path at speed u0: Eqs. (49), (50)."""
+    return (0.0, float(sh.shallow_altitude(u0, K_L)), u0, float(sh.shallow_inclination(u0, E)))
+
+
+def full_run(u0, u_end, K_L, E, eta_floor, what, **limits):
+    """Eqs. (45) from the shallow-path state at u0 down to u_end (or the ground), sampled:
+    rows (xi, eta, u, gamma, tau)."""
+    return _samples(_full_path(shallow_start(u0, K_L, E), K_L, K_L / E, what, u_end=u_end,
+                               eta_floor=eta_floor, **limits))
+
+
+def dae_run(u0, u_end, K_L, E, what, t_max=DAE_T_MAX, **limits):
+    """Eqs. (48) (:func:`glidecli.solver.shallow.shallow_dae_rhs`) from a consistent state at
+    speed u0 (xi = 0, sigma = 1/(K_L u0^2), tau = 0) until u falls to ``u_end`` (required),
+    sampled: rows (xi, sigma, u, tau)."""
+    reach = event("u_end", lambda t, y, *a: y[2] - u_end, terminal=True, direction=-1,
+                  required=True)
+    y0 = [0.0, 1.0 / (K_L * u0 * u0), float(u0), 0.0]
+    traj = integrate(sh.shallow_dae_rhs, (0.0, t_max), y0, args=(K_L, K_L / E), events=[reach],
+                     profile="tight", dense=True, what=what, **limits)
+    return _samples(traj)
+
+
+def vertical_apex(u1, K_D, eta1, what, **limits):
+    """Eqs. (57) (:func:`glidecli.solver.sounding.vertical_rhs`) integrated in time from
+    (eta1, u1) to the apex (event u = 0, required); eta there."""
+    if u1 == 0:
+        return float(eta1)
+    apex = event("apex", lambda t, y, *a: y[1], terminal=True, direction=-1, required=True)
+    traj = integrate(snd.vertical_rhs, (0.0, 10.0 * u1 + 10.0), [float(eta1), float(u1)],
+                     args=(float(K_D),), events=[apex], profile="tight", what=what, **limits)
+    return float(traj.first("apex")[1][0])
+
+
+def full_apex(u1, K_D, eta1, what, **limits):
+    """The apex of Eqs. (45) with gamma = 90 deg and K_L = 0 (event u = 0, required): eta
+    there."""
+    traj = _full_path((0.0, eta1, u1, np.pi / 2), 0.0, K_D, what, t_max=10.0 * u1 + 10.0,
+                      apex_required=True, **limits)
+    return float(traj.y_final[1])
+
+
+# --------------------------------------------------------------------------- Figs. 7-9
+@verifies(7)
+def verify07(fig, const):
+    """Eq. (49) against Eqs. (48) as a DAE and against Eqs. (45), one row per K_L."""
+    E, u0 = fig.validation["E"], fig.validation["u_start"]
+    checks = []
+    for K_L in fig.family:
+        low, eta_min = fig07_start(fig, K_L), fig.params["eta_min"]
+        xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 7, K_L = {K_L:g}: Eqs. (48) as a DAE")
+        ver = np.max(np.abs(-np.log(sigma) - sh.shallow_altitude(u, K_L)))
+        full = full_run(u0, low, K_L, E, eta_min, f"fig 7, K_L = {K_L:g}: Eqs. (45)")
+        val = np.max(np.abs(full[1] - sh.shallow_altitude(full[2], K_L)))
+        checks.append(Check(7, f"K_L = {K_L:g}", "eta(u)", float(ver), float(val),
+                            measure="max abs dev in eta",
+                            note=f"E = {E:g}; from u = {u0:g} on the shallow path down to "
+                                 f"u = {max(low, full[2, -1]):.3g}; verification: Eqs. (48) as a "
+                                 f"DAE, validation: Eqs. (45)"))
+    return checks
+
+
+@verifies(8)
+def verify08(fig, const):
+    """Eq. (50) against the algebraic gamma of Eqs. (48) as a DAE and against Eqs. (45), one
+    row per E."""
+    K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
+    low, checks = validation_low(fig), []
+    for E in fig.family:
+        xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 8, E = {E:g}: Eqs. (48) as a DAE")
+        gamma_dae = sh.dae_inclination(u, sigma, K_L / E)
+        ver = max_relative_deviation(gamma_dae, sh.shallow_inclination(u, E))
+        full = full_run(u0, low, K_L, E, 0.0, f"fig 8, E = {E:g}: Eqs. (45)")
+        val = max_relative_deviation(full[3], sh.shallow_inclination(full[2], E))
+        checks.append(Check(8, f"E = {E:g}", "gamma(u)", ver, val,
+                            note=f"K_L = {K_L:g}; from u = {u0:g} down to u = {low:.3g}; "
+                                 f"verification: Eqs. (48) as a DAE, validation: Eqs. (45)"))
+    return checks
+
+
+@verifies(9)
+def verify09(fig, const):
+    """Eqs. (51)-(52): xi/E and tau/E along Eqs. (48) as a DAE and along Eqs. (45) against
+    alpha(u) and beta(u), relative to the functions' range."""
+    v = fig.validation
+    K_L, E, u0 = v["K_L"], v["E"], v["u_start"]
+    low = validation_low(fig)
+    dae = dae_run(u0, low, K_L, E, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (48) as a DAE")
+    full = full_run(u0, low, K_L, E, 0.0, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (45)")
+    checks = []
+    # rows of xi and tau: (xi, sigma, u, tau) in the DAE run, (xi, eta, u, gamma, tau) in Eqs. (45)
+    for name, func, dae_row, full_row in (("alpha", sh.alpha_function, 0, 0),
+                                          ("beta", sh.beta_function, 3, 4)):
+        def dev(run, row, func=func):
+            law = func(run[2]) - func(u0)
+            return float(np.max(np.abs((run[row] - run[row][0]) / E - law)) / np.max(np.abs(law)))
+        quantity = "xi/E - alpha(u)" if name == "alpha" else "tau/E - beta(u)"
+        checks.append(Check(9, name, quantity, dev(dae, dae_row), dev(full, full_row),
+                            measure="max abs dev / range of the function",
+                            note=f"K_L = {K_L:g}, E = {E:g}; from u = {u0:g} down to "
+                                 f"u = {low:.3g}; verification: Eqs. (48) as a DAE, "
+                                 f"validation: Eqs. (45)"))
+    return checks
+
+
+@overlays(7)
+def overlay07(fig, const):
+    """Eqs. (45) from the shallow path at u_start, eta against u, one curve per K_L."""
+    E, u0 = fig.validation["E"], fig.validation["u_start"]
+    curves = []
+    for k, K_L in enumerate(fig.family):
+        run = full_run(u0, fig07_start(fig, K_L), K_L, E, fig.params["eta_min"],
+                       f"fig 7 overlay, K_L = {K_L:g}: Eqs. (45)")
+        curves.append(overlay_curve(run[2], run[1], OVERLAY_LABEL if k == 0 else None, group=k))
+    return curves
+
+
+@overlays(8)
+def overlay08(fig, const):
+    """Eqs. (45) from the shallow path at u_start, gamma (deg) against u, one curve per E."""
+    K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
+    curves = []
+    for k, E in enumerate(fig.family):
+        run = full_run(u0, validation_low(fig), K_L, E, 0.0,
+                       f"fig 8 overlay, E = {E:g}: Eqs. (45)")
+        curves.append(overlay_curve(run[2], run[3] / DEG, OVERLAY_LABEL if k == 0 else None,
+                                    group=k))
+    return curves
+
+
+@overlays(9)
+def overlay09(fig, const):
+    """Eqs. (45) from the shallow path at u_start: xi/E and tau/E shifted to alpha and beta at
+    u_start."""
+    v = fig.validation
+    u0 = v["u_start"]
+    run = full_run(u0, validation_low(fig), v["K_L"], v["E"], 0.0,
+                   f"fig 9 overlay, K_L = {v['K_L']:g}, E = {v['E']:g}: Eqs. (45)")
+    return [overlay_curve(run[2], (run[0] - run[0][0]) / v["E"] + sh.alpha_function(u0),
+                          OVERLAY_LABEL, group=0),
+            overlay_curve(run[2], (run[4] - run[4][0]) / v["E"] + sh.beta_function(u0),
+                          None, group=1)]
+
+
+# --------------------------------------------------------------------------- Figs. 10-11
+def _check_points(fig):
+    """Grid indices (u1 > 0) at which the peak is integrated for verify and the overlay."""
+    u1 = grid(fig.grid["u1"])
+    idx = np.unique(np.linspace(0, len(u1) - 1, fig.validation["n_points"]).round().astype(int))
+    return u1, idx[u1[idx] > 0]
+
+
+def _verify_peaks(number, fig, res, family_col, cases):
+    u1, idx = _check_points(fig)
+    checks = []
+    for fam, K_D, eta1 in cases:
+        m = res.column(family_col) == fam
+        table = res.column("eta2")[m][idx]
+        curve = f"fig {number}, {family_col} = {fam:g}"
+        ode = np.array([vertical_apex(u1[k], K_D, eta1,
+                                      f"{curve}, u1 = {u1[k]:g}: Eqs. (57) to the apex")
+                        for k in idx])
+        full = np.array([full_apex(u1[k], K_D, eta1,
+                                   f"{curve}, u1 = {u1[k]:g}: Eqs. (45) to the apex")
+                         for k in idx])
+        checks.append(Check(number, f"{family_col} = {fam:g}", "eta2(u1)",
+                            max_relative_deviation(table, ode),
+                            max_relative_deviation(table, full),
+                            note=f"{len(idx)} values of u1; verification: Eqs. (57) in time to "
+                                 "u = 0; validation: Eqs. (45) with gamma = 90 deg, K_L = 0, "
+                                 "the same model (exact for vertical flight, g constant)"))
+    return checks
+
+
+@verifies(10)
+def verify10(fig, const):
+    """The peak of Fig. 10 against Eqs. (57) and Eqs. (45) integrated to the apex, per K_D."""
+    eta1 = fig.params["eta1"]
+    return _verify_peaks(10, fig, fig10(fig, const), "K_D", [(K, K, eta1) for K in fig.family])
+
+
+@verifies(11)
+def verify11(fig, const):
+    """The peak of Fig. 11 against Eqs. (57) and Eqs. (45) integrated to the apex, per eta1."""
+    K_D = fig.params["K_D"]
+    return _verify_peaks(11, fig, fig11(fig, const), "eta1", [(e, K_D, e) for e in fig.family])
+
+
+def _overlay_peaks(number, fig, family_col, cases):
+    u1, idx = _check_points(fig)
+    return [overlay_curve(u1[idx], [full_apex(u1[j], K_D, eta1,
+                                              f"fig {number} overlay, {family_col} = {fam:g}, "
+                                              f"u1 = {u1[j]:g}: Eqs. (45) to the apex")
+                                    for j in idx],
+                          OVERLAY_LABEL if k == 0 else None, group=k)
+            for k, (fam, K_D, eta1) in enumerate(cases)]
+
+
+@overlays(10)
+def overlay10(fig, const):
+    """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per K_D."""
+    eta1 = fig.params["eta1"]
+    return _overlay_peaks(10, fig, "K_D", [(K, K, eta1) for K in fig.family])
+
+
+@overlays(11)
+def overlay11(fig, const):
+    """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per eta1."""
+    K_D = fig.params["K_D"]
+    return _overlay_peaks(11, fig, "eta1", [(e, K_D, e) for e in fig.family])
