@@ -22,6 +22,7 @@ ALLOWED = {
     "checks": {"figures", "motion", "solver", "units", "model", "spec"},
     "claims": {"figures", "motion", "solver", "units", "model", "spec", "checks"},
     "writers": {"model", "spec", "checks"},
+    "simulate": {"spec", "units", "motion", "solver", "writers"},
 }
 
 

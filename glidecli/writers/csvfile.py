@@ -1,4 +1,4 @@
-"""The CSV contract (../shared/FIGURES.md): UTF-8, comma-separated, one header row, LF line
+"""The CSV contract (docs/CSV.md): UTF-8, comma-separated, one header row, LF line
 ends, numbers as %.12g, an empty field where a value does not exist."""
 from __future__ import annotations
 

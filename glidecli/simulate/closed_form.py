@@ -1,0 +1,220 @@
+"""The report's predictions for a case: the case mapped onto the report's nondimensional groups
+and the closed forms of the project's solver evaluated there.
+
+The groups (the report's Sec. 5, lambda = the scale height H, g = g0; beta = m/(C_D S))::
+
+    u = V / sqrt(lambda g)          (V_R of Sec. 5)       eta = h / lambda, sigma = exp(-eta)
+    K_D = C_D rho0 S lambda g / (2 W) = rho0 H / (2 beta)               Eq. (46)
+    K_L = C_L rho0 S lambda g / (2 W) = E K_D                           Eq. (47)
+    K_B = -2 K_D / sin gamma1 = rho0 H / (beta |sin gamma1|)           Sec. 5.3, before Eq. (63)
+    pi = K_B sigma (Eq. 63), eps = u^2/2 (Eq. 64), C = eps1 exp(pi1) - Ei(pi1) (Eq. 66, per E17)
+
+Which closed form (exponential atmosphere only; the report has none for the others):
+
+- Sec. 5.3, ballistic re-entry: cl = 0 and a descending entry.  Straight path at gamma1 (the
+  report's steep-path assumption).  The largest drag per weight is eps pi |sin gamma1| =
+  (alpha + 1) |sin gamma1| (alpha of Eq. 72), largest where alpha is (Eq. 74): pi*/(pi* - 1)
+  |sin gamma1|, at sigma = pi*/K_B, speed u = sqrt(2/(pi* - 1)).  Range (h1 - h2)/tan|gamma1|
+  (Eq. 62-1 per E15), time by quadrature of dt = dh / (V(h) |sin gamma1|) with V of Eq. (69).
+- Allen-Eggers, gravity free (Sec. 5.3.1, Ref. 1), as extra rows for the same cases:
+  V = V1 exp(-(K_B/2)(sigma - sigma1)); drag/weight n = rho0 sigma V^2 / (2 beta g0), largest at
+  sigma* = 1/K_B:  n_max = V1^2 |sin gamma1| exp(K_B sigma1) / (2 e g0 H), at
+  h* = H ln(rho0 H / (beta |sin gamma1|)) and V* = V1 exp(-(1 - K_B sigma1)/2).  With
+  sigma1 -> 0 this is the classical n_max = V1^2 beta_atm sin|gamma1| / (2 e g0), beta_atm = 1/H.
+- Sec. 5.1, shallow glide: cl > 0, |gamma1| <= 5 deg and the entry within 25% of the
+  equilibrium glide K_L u^2 sigma = 1 (Eq. 49).  Range and time from corrected Eqs. (55)-(56)
+  (per E8, E9) between the entry and the stop altitude; drag/weight sqrt(1 + E^2)/E.
+- Sec. 5.4, skip: cl > 0, a descending entry whose path clears the ground (K_L > 1 + C, per
+  E21).  Gravity and the centrifugal term neglected (Eqs. 87-88); exit at the entry altitude
+  with gamma = -gamma1.  Range Eq. (93) (total, per E23); peak total acceleration from the
+  corrected Eq. (98) at the root of Eq. (99) (per E24-E26); speeds Eq. (92); time by
+  quadrature of dt = dgamma / (K_L u sigma) sqrt(lambda/g) (Eq. 88).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+GLIDE_MAX_ANGLE_DEG = 5.0
+GLIDE_EQUILIBRIUM_TOLERANCE = 0.25
+QUANTITIES = ("peak_decel", "h_peak", "V_peak", "t_peak", "x_peak", "range", "time", "V_final")
+
+
+@dataclass
+class Prediction:
+    """The report's predictions for a case (SI; NaN where none).  ``section``: which closed
+    form ('5.3', '5.4', '5.1' or None); ``reason``: why there is none, or caveats."""
+    section: str | None = None
+    values: dict = field(default_factory=lambda: dict.fromkeys(QUANTITIES, math.nan))
+    allen_eggers: dict = field(default_factory=dict)
+    groups: dict = field(default_factory=dict)
+    notes: list = field(default_factory=list)
+
+
+def _gauss_legendre(f, a, b, panels=40, order=20):
+    """Composite Gauss-Legendre quadrature of a smooth vectorised f over [a, b]."""
+    x, w = np.polynomial.legendre.leggauss(order)
+    edges = np.linspace(a, b, panels + 1)
+    total = 0.0
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+        total += half * float(np.sum(w * f(mid + half * x)))
+    return total
+
+
+def groups(case):
+    """The report's nondimensional groups for the case (exponential atmosphere): a dict."""
+    atm = case.atmosphere
+    H, g = atm.H, case.g0
+    VR = math.sqrt(H * g)
+    K_D = atm.rho0 * H / (2.0 * case.beta)                     # Eq. (46)
+    out = {"u1": case.V1 / VR, "eta1": case.h1 / H, "K_D": K_D, "E": case.E}
+    if case.E > 0:
+        out["K_L"] = case.E * K_D                              # Eq. (47)
+    if case.gamma1 < 0:
+        K_B = 2.0 * K_D / abs(math.sin(case.gamma1))           # Sec. 5.3
+        out["K_B"] = K_B
+        out["pi1"] = K_B * math.exp(-case.h1 / H)              # Eq. (63)
+    out["V1_over_circular"] = case.V1 / math.sqrt(g * case.radius)
+    return out
+
+
+def predict(case):
+    """The :class:`Prediction` for ``case`` (see the module docstring for the choice)."""
+    pred = Prediction()
+    atm = case.atmosphere
+    if atm.kind != "exponential":
+        pred.notes.append(f"no closed form: the report's solutions of Sec. 5 need the exponential "
+                          f"atmosphere (this case: {atm.kind})")
+        return pred
+    pred.groups = groups(case)
+    glide = (case.E > 0 and abs(case.gamma1) <= GLIDE_MAX_ANGLE_DEG * math.pi / 180
+             and abs(pred.groups["K_L"] * pred.groups["u1"] ** 2 * math.exp(-pred.groups["eta1"])
+                     - 1.0) <= GLIDE_EQUILIBRIUM_TOLERANCE)
+    if case.E == 0 and case.gamma1 < 0:
+        _ballistic(case, pred)
+        _allen_eggers(case, pred)
+    elif glide:
+        _glide(case, pred)
+    elif case.E > 0 and case.gamma1 < 0:
+        _skip(case, pred)
+    else:
+        pred.notes.append("no closed form: the report's Sec. 5 solutions need a descending entry "
+                          "(cl = 0: Sec. 5.3) or a lifting one (Secs. 5.1, 5.4)")
+    if pred.section and case.stop_speed is not None:
+        pred.notes.append("the closed form runs to the stop altitude; stop.speed is not used")
+    return pred
+
+
+def _ballistic(case, pred):
+    """Sec. 5.3 (Eqs. 63-75, corrected per E15-E18) on a straight path at gamma1."""
+    from ..solver import reentry as r53
+
+    G, H, g = pred.groups, case.atmosphere.H, case.g0
+    VR, s1 = math.sqrt(H * g), abs(math.sin(case.gamma1))
+    K_B, pi1 = G["K_B"], G["pi1"]
+    C = float(r53.integration_constant(0.5 * G["u1"] ** 2, pi1))
+    G["C"] = C
+    pred.section = "5.3"
+    pi2 = K_B * math.exp(-case.stop_altitude / H)
+    eps = lambda p: float(r53.energy(p, C))                     # noqa: E731 - Eq. (66)
+    pi_star = float(r53.deceleration_max_point(C)) if C > 0 else math.nan
+    if pi1 < pi_star < pi2:
+        n, p_at = pi_star / (pi_star - 1.0) * s1, pi_star
+    else:
+        p_at = max((pi1, pi2), key=lambda p: eps(p) * p)
+        n = eps(p_at) * p_at * s1
+        pred.notes.append("Sec. 5.3: the deceleration maximum of Eq. (74) is not on the path "
+                          "(below the stop altitude): the largest value is at an end point")
+    v = pred.values
+    v["peak_decel"] = n
+    v["h_peak"] = H * math.log(K_B / p_at)
+    v["V_peak"] = math.sqrt(2.0 * eps(p_at)) * VR
+    v["x_peak"] = (case.h1 - v["h_peak"]) / math.tan(abs(case.gamma1))
+    v["range"] = (case.h1 - case.stop_altitude) / math.tan(abs(case.gamma1))
+    v["V_final"] = math.sqrt(2.0 * eps(pi2)) * VR
+
+    def dt_dh(h):
+        e = np.asarray(r53.energy(K_B * np.exp(-h / H), C), dtype=float)
+        return 1.0 / (np.sqrt(2.0 * e) * VR * s1)
+
+    v["time"] = float(_gauss_legendre(dt_dh, case.stop_altitude, case.h1))
+    v["t_peak"] = float(_gauss_legendre(dt_dh, v["h_peak"], case.h1))
+    pred.notes.append("Sec. 5.3 assumes a straight path (steep entry, u^2 >> 1) and an "
+                      "unchanged gravity; it is exact for neither.")
+
+
+def _allen_eggers(case, pred):
+    """Allen and Eggers' gravity-free straight-path solution (Sec. 5.3.1, Eqs. 78-83)."""
+    H, rho0, beta = case.atmosphere.H, case.atmosphere.rho0, case.beta
+    s1 = abs(math.sin(case.gamma1))
+    K_B = pred.groups["K_B"]
+    sig1, sig2 = math.exp(-case.h1 / H), math.exp(-case.stop_altitude / H)
+    speed = lambda sig: case.V1 * math.exp(-0.5 * K_B * (sig - sig1))   # noqa: E731
+    decel = lambda sig: rho0 * sig * speed(sig) ** 2 / (2.0 * beta * case.g0)   # noqa: E731
+    sig_star = 1.0 / K_B
+    if not sig1 < sig_star < sig2:
+        sig_star = max((sig1, sig2), key=decel)
+    pred.allen_eggers = {"peak_decel": decel(sig_star), "h_peak": -H * math.log(sig_star),
+                         "V_peak": speed(sig_star), "V_final": speed(sig2)}
+    if sig_star == 1.0 / K_B:      # the formula of the brief, exactly
+        pred.allen_eggers["peak_decel"] = (case.V1 ** 2 * s1 * math.exp(K_B * sig1)
+                                           / (2.0 * math.e * case.g0 * H))
+
+
+def _skip(case, pred):
+    """Sec. 5.4 (Eqs. 87-100, corrected per E21-E26)."""
+    from ..solver import skip as s54
+
+    G, H, g = pred.groups, case.atmosphere.H, case.g0
+    K_L, eta1, E, g1 = G["K_L"], G["eta1"], case.E, case.gamma1
+    s = K_L * math.exp(-eta1)
+    G["C_skip"] = s - math.cos(g1)                              # Eq. (90)
+    if float(s54.ground_clearance_margin(g1, K_L, eta1)) <= 0 or not G["C_skip"] < 1:
+        pred.notes.append("no closed form: the Sec. 5.4 skip path of this entry does not clear "
+                          "the ground (K_L <= 1 + C, per E21)")
+        return
+    pred.section = "5.4"
+    u1, VR = G["u1"], math.sqrt(H * g)
+    speed = lambda gam: u1 * np.exp((g1 - np.asarray(gam)) / E)          # noqa: E731 - Eq. (92)
+    v = pred.values
+    v["range"] = float(s54.total_range_exact(g1, K_L, eta1)) * H
+    v["V_final"] = float(speed(-g1)) * VR
+    g_star = float(s54.max_acceleration_inclination(g1, E, s))
+    v["peak_decel"] = float(s54.total_acceleration_max(g1, E, s)) * u1 ** 2
+    v["h_peak"] = float(s54.altitude(g_star, g1, K_L, eta1)) * H
+    v["V_peak"] = float(speed(g_star)) * VR
+    v["x_peak"] = float(s54.range_exact(g_star, g1, K_L, eta1)) * H
+
+    def dtau(gam):                  # Eq. (88): dgamma/dtau = K_L u sigma, K_L sigma = C + cos
+        return 1.0 / ((s + np.cos(gam) - math.cos(g1)) * speed(gam))
+
+    T = math.sqrt(H / g)
+    v["time"] = float(_gauss_legendre(dtau, g1, -g1)) * T
+    v["t_peak"] = float(_gauss_legendre(dtau, g1, g_star)) * T
+    pred.notes.append("Sec. 5.4 neglects gravity and the centrifugal term (Eqs. 87-88): it "
+                      "predicts the skipping phase, from entry to the exit at the entry altitude")
+    if case.ceiling != case.h1:
+        pred.notes.append("the simulation's ceiling is not the entry altitude: its range and "
+                          "time are not those of the Sec. 5.4 skipping phase")
+
+
+def _glide(case, pred):
+    """Sec. 5.1, the shallow quasi-equilibrium glide (Eqs. 48-56, corrected per E8-E9)."""
+    from ..solver import shallow as s51
+
+    G, H, g = pred.groups, case.atmosphere.H, case.g0
+    K_L, E = G["K_L"], case.E
+    eta_f = case.stop_altitude / H
+    u_f = math.exp(eta_f / 2.0) / math.sqrt(K_L)               # Eq. (49) at the stop
+    pred.section = "5.1"
+    v = pred.values
+    v["range"] = float(s51.range_between(G["eta1"], eta_f, G["u1"], u_f, E)) * H
+    v["time"] = float(s51.time_between(math.exp(-G["eta1"]), math.exp(-eta_f), G["u1"], u_f,
+                                       E, K_L)) * math.sqrt(H / g)
+    v["V_final"] = u_f * math.sqrt(H * g)
+    v["peak_decel"] = math.sqrt(1.0 + E * E) / E              # lift = weight on the glide
+    pred.notes.append("Sec. 5.1: on the equilibrium glide lift equals weight, so the "
+                      "deceleration is sqrt(1 + E^2)/E all along (no peak altitude or speed)")

@@ -1,0 +1,85 @@
+"""Equations of motion of ``glidecli simulate`` (SI, dimensional), state y = (x, h, V, gamma):
+downrange along the surface x [m], altitude h [m], speed V [m/s], flight-path angle gamma [rad]
+(negative descending).  Point mass, constant lift-to-drag ratio E and ballistic coefficient
+beta = m / (C_D S), so that D/m = rho V^2 / (2 beta) and L/m = E D/m.
+
+Flat Earth (the report's Eqs. 1-4 as they stand, constant g = g0)::
+
+    dx/dt = V cos gamma,  dh/dt = V sin gamma,
+    dV/dt = -D/m - g0 sin gamma,  V dgamma/dt = L/m - g0 cos gamma.
+
+Spherical, non-rotating Earth of radius R (r = R + h, g = g0 (R/r)^2, x = R theta)::
+
+    dx/dt = R V cos gamma / r,  dh/dt = V sin gamma,
+    dV/dt = -D/m - g sin gamma,  V dgamma/dt = L/m - (g - V^2/r) cos gamma.
+
+The flat model is the R -> infinity limit of the spherical one; their difference is of order
+V^2/(g R) (centrifugal relief) and h/R (gravity, downrange), i.e. ~ 1/R.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .atmospheres import Atmosphere
+
+
+@dataclass(frozen=True)
+class Params:
+    """Everything the right-hand sides need, SI.  ``gravity``: g0 in the equations (0 allowed
+    for the gravity-free limit); ``g_unit``: the g of "deceleration in g"; ``radius``: the
+    planet's radius (spherical model only)."""
+    beta: float              # m / (C_D S) [kg/m^2]
+    E: float                 # L / D [1]
+    gravity: float           # [m/s^2]
+    g_unit: float            # [m/s^2]
+    radius: float            # [m]
+    atmosphere: Atmosphere
+
+
+def drag_accel(h, V, p):
+    """D/m = rho V^2 / (2 beta) [m/s^2]."""
+    return p.atmosphere.density(h) * V * V / (2.0 * p.beta)
+
+
+def flat_rhs(t, y, p):
+    """The report's Eqs. (1)-(4) (flat Earth, constant gravity), dimensional."""
+    _, h, V, gam = y
+    d = drag_accel(h, V, p)
+    c, s = math.cos(gam), math.sin(gam)
+    return [V * c, V * s, -d - p.gravity * s, (p.E * d - p.gravity * c) / V]
+
+
+def spherical_rhs(t, y, p):
+    """Non-rotating spherical Earth: inverse-square gravity and the centrifugal term V^2/r."""
+    _, h, V, gam = y
+    r = p.radius + h
+    g = p.gravity * (p.radius / r) ** 2
+    d = drag_accel(h, V, p)
+    c, s = math.cos(gam), math.sin(gam)
+    return [p.radius * V * c / r, V * s, -d - g * s, (p.E * d - (g - V * V / r) * c) / V]
+
+
+RHS = {"flat": flat_rhs, "spherical": spherical_rhs}
+
+
+def deceleration_g(h, V, p):
+    """|aerodynamic force| / (m g_unit) = (rho V^2 / (2 beta)) sqrt(1 + E^2) / g_unit [g]."""
+    return drag_accel(h, V, p) * math.sqrt(1.0 + p.E * p.E) / p.g_unit
+
+
+def deceleration_rate(model, y, p):
+    """d ln(decel)/dt = (d ln rho/dh) V sin gamma + 2 (dV/dt) / V, from the state derivatives:
+    the event function whose falling zero is a maximum of the deceleration [1/s]."""
+    _, h, V, gam = y
+    dV = RHS[model](0.0, y, p)[2]
+    return p.atmosphere.dlog_density(h) * V * math.sin(gam) + 2.0 * dV / V
+
+
+def specific_energy(model, y, p):
+    """Mechanical energy per unit mass [J/kg]: V^2/2 + g0 h (flat), V^2/2 - g0 R^2 / r
+    (spherical); constant when there is no drag."""
+    _, h, V, _ = y
+    if model == "flat":
+        return 0.5 * V * V + p.gravity * h
+    return 0.5 * V * V - p.gravity * p.radius ** 2 / (p.radius + h)

@@ -1,0 +1,205 @@
+"""The flat-Earth validity map: how far the report's flat-Earth closed forms are from the full
+equations over a spherical Earth, over entry speed (fraction of circular speed) and angle.
+
+Reference vehicles (stated in docs/SIMULATE.md), SI, exponential atmosphere rho0 = 1.225 kg/m^3,
+H = 7200 m, R = 6371 km, g0 = 9.80665 m/s^2, entry at 120 km:
+
+- re-entry: zero lift, m/(C_D S) = 1000 kg/m^2; the quantity is the peak deceleration, the
+  report's Sec. 5.3 (Eq. 74, via :func:`.closed_form.predict`) against the spherical model;
+- skip: L/D = 1.5, m/(C_D S) = 400 kg/m^2; the quantity is the range of the skipping phase,
+  Sec. 5.4 Eq. (93) against the spherical model flown until it climbs back through the entry
+  altitude.  Where the closed form has no skip (the path would not clear the ground) or the
+  spherical vehicle does not skip out, the cell is empty and ``status`` says why.
+
+Long-format CSV ``flat-earth-validity.csv``: quantity, speed_ratio (V1 / sqrt(g0 (R + h1))),
+gamma1_deg, V1_m_s, closed_form, spherical, flat, rel_closed_vs_spherical (closed/spherical -
+1), rel_flat_vs_spherical (the flat full equations, for reference), status.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..writers.csvfile import format_number
+
+SPEED_RATIOS = tuple(np.round(np.linspace(0.3, 1.0, 8), 6))
+ANGLES_DEG = (-1.0, -2.0, -3.0, -5.0, -8.0, -12.0, -18.0, -27.0, -40.0, -60.0)
+ENTRY_ALTITUDE_M = 120000.0
+REENTRY_BETA, SKIP_BETA, SKIP_E = 1000.0, 400.0, 1.5
+HEADER = ("quantity", "speed_ratio", "gamma1_deg", "V1_m_s", "closed_form", "spherical", "flat",
+          "rel_closed_vs_spherical", "rel_flat_vs_spherical", "status")
+QUANTITIES = ("reentry_peak_deceleration_g", "skip_range_km")
+
+
+def _case_text(V1, gamma_deg, beta, E):
+    return (f"atmosphere: {{model: exponential, rho0: 1.225, scale_height: 7200}}\n"
+            f"vehicle: {{ballistic_coefficient: {beta!r}, lift_to_drag: {E!r}}}\n"
+            f"entry: {{altitude: {ENTRY_ALTITUDE_M!r}, speed: {V1!r}, "
+            f"flight_path_angle_deg: {gamma_deg!r}}}\n"
+            f"stop: {{altitude: 0, time: 10800}}\n")
+
+
+def circular_speed(h=ENTRY_ALTITUDE_M, R=6371000.0, g0=9.80665):
+    """sqrt(g0 R^2 / r) [m/s] at altitude h, the speed of a circular orbit there."""
+    return math.sqrt(g0 * R * R / (R + h))
+
+
+def _cell(args):
+    """Both quantities at one (speed ratio, angle): a list of two row tuples."""
+    from ..motion.integrate import IntegrationError
+    from .case import parse_case
+    from .closed_form import predict
+    from .run import run_model
+
+    ratio, gamma_deg = args
+    V1 = ratio * circular_speed()
+    rows = []
+    case = parse_case(_case_text(V1, gamma_deg, REENTRY_BETA, 0.0), "<validity map>")
+    closed = predict(case).values["peak_decel"]
+    try:
+        sph = run_model(case, "spherical", samples=2, profile="validation").peak["decel"]
+        flat = run_model(case, "flat", samples=2, profile="validation").peak["decel"]
+        status = "ok"
+    except IntegrationError as err:
+        sph = flat = math.nan
+        status = f"integration failed: {err.reason}"
+    rows.append(("reentry_peak_deceleration_g", ratio, gamma_deg, V1, closed, sph, flat, status))
+
+    case = parse_case(_case_text(V1, gamma_deg, SKIP_BETA, SKIP_E), "<validity map>")
+    pred = predict(case)
+    closed = pred.values["range"] / 1000.0 if pred.section == "5.4" else math.nan
+    sph = flat = math.nan
+    status = "ok"
+    if pred.section != "5.4":
+        status = "no Sec. 5.4 closed form (the skip path would not clear the ground)"
+    else:
+        try:
+            rs = run_model(case, "spherical", samples=2, profile="validation")
+            rf = run_model(case, "flat", samples=2, profile="validation")
+            if rs.terminated_by == "ceiling":
+                sph = rs.end["x"] / 1000.0
+            else:
+                status = "the spherical vehicle does not skip out"
+            if rf.terminated_by == "ceiling":
+                flat = rf.end["x"] / 1000.0
+        except IntegrationError as err:
+            status = f"integration failed: {err.reason}"
+    rows.append(("skip_range_km", ratio, gamma_deg, V1, closed, sph, flat, status))
+    return rows
+
+
+def validity_map(speed_ratios=SPEED_RATIOS, angles_deg=ANGLES_DEG, jobs=1):
+    """The validity table: a list of rows (HEADER order, NaN where no value), by quantity,
+    then angle, then speed ratio."""
+    cells = [(float(r), float(g)) for g in angles_deg for r in speed_ratios]
+    if jobs > 1:
+        import multiprocessing
+
+        with multiprocessing.get_context("spawn").Pool(jobs) as pool:
+            results = pool.map(_cell, cells)
+    else:
+        results = [_cell(c) for c in cells]
+    table = []
+    for q in QUANTITIES:
+        for rows in results:
+            for row in rows:
+                if row[0] == q:
+                    name, ratio, g, V1, closed, sph, flat, status = row
+                    rel = closed / sph - 1 if sph == sph and closed == closed else math.nan
+                    relf = flat / sph - 1 if sph == sph and flat == flat else math.nan
+                    table.append((name, ratio, g, V1, closed, sph, flat, rel, relf, status))
+    return table
+
+
+def table_csv(table):
+    lines = [",".join(HEADER)]
+    for row in table:
+        lines.append(",".join([row[0]] + [format_number(v) for v in row[1:9]]
+                              + [row[9].replace(",", ";")]))
+    return "\n".join(lines) + "\n"
+
+
+def boundaries(table, quantity, tol):
+    """{gamma1_deg: the speed ratios whose |rel_closed_vs_spherical| <= tol}."""
+    out = {}
+    for row in table:
+        if row[0] == quantity:
+            out.setdefault(row[2], [])
+            if row[7] == row[7] and abs(row[7]) <= tol:
+                out[row[2]].append(row[1])
+    return out
+
+
+def map_text(table):
+    """A readable matrix of the relative errors (percent), one block per quantity."""
+    lines = []
+    ratios = sorted({r[1] for r in table})
+    for q in QUANTITIES:
+        lines.append(f"{q}: closed form / spherical full equations - 1 [%]")
+        lines.append("gamma1_deg " + " ".join(f"{r:>8.3g}" for r in ratios) + "   (V1/V_circ)")
+        for g in sorted({r[2] for r in table}, reverse=True):
+            cells = {r[1]: r[7] for r in table if r[0] == q and r[2] == g}
+            lines.append(f"{g:>10g} " + " ".join(
+                f"{100 * cells[r]:>8.2f}" if cells.get(r) == cells.get(r) else f"{'':>8}"
+                for r in ratios))
+        lines.append("")
+    return "\n".join(lines)
+
+
+def render_map(table, fmt="png", dpi=120):
+    """Two panels of log10 |relative error| with the 1% and 10% contours (deterministic bytes)."""
+    import io
+
+    import matplotlib
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from ..writers.plot import METADATA
+
+    ratios = sorted({r[1] for r in table})
+    angles = sorted({-r[2] for r in table})
+    with matplotlib.rc_context({"svg.hashsalt": "glidecli-validity", "font.size": 8}):
+        fig = Figure(figsize=(10.0, 4.2), dpi=dpi)
+        FigureCanvasAgg(fig)
+        axes = fig.subplots(1, 2)
+        for ax, q in zip(axes, QUANTITIES):
+            Z = np.full((len(angles), len(ratios)), np.nan)
+            for r in table:
+                if r[0] == q and r[7] == r[7]:
+                    Z[angles.index(-r[2]), ratios.index(r[1])] = math.log10(max(abs(r[7]), 1e-6))
+            mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
+                                 vmin=-4, vmax=1, cmap="viridis")
+            if np.sum(np.isfinite(Z)) >= 4:
+                ax.contour(ratios, angles, np.ma.masked_invalid(Z), levels=[-2, -1],
+                           colors=["w", "r"], linewidths=1.0)
+            ax.set_yscale("log")
+            ax.set_xlabel("entry speed / circular speed")
+            ax.set_ylabel("|entry angle| [deg]")
+            ax.set_title({"reentry_peak_deceleration_g": "Sec. 5.3 peak deceleration",
+                          "skip_range_km": "Sec. 5.4 skip range"}[q]
+                         + " against the spherical model\nlog10 |relative error| "
+                         "(contours: 1% white, 10% red; blank: no value)")
+            fig.colorbar(mesh, ax=ax)
+        fig.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.88, wspace=0.25)
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
+    return buf.getvalue()
+
+
+def map_outputs(out_dir, fmt="png", jobs=1, summary="text", **grid):
+    """({path: data}, stdout text) of the validity map."""
+    import json
+    import os
+
+    table = validity_map(jobs=jobs, **grid)
+    base = os.path.join(out_dir, "flat-earth-validity")
+    outputs = {f"{base}.csv": table_csv(table), f"{base}.{fmt}": render_map(table, fmt)}
+    if summary == "csv":
+        text = outputs[f"{base}.csv"]
+    elif summary == "json":
+        text = json.dumps([dict(zip(HEADER, (None if isinstance(v, float) and v != v else v
+                                             for v in row))) for row in table], indent=1) + "\n"
+    else:
+        text = map_text(table)
+    return outputs, text
