@@ -7,6 +7,9 @@ solutions written here:
 * the unsimplified Eqs. (45) (gamma free, zero lift) integrated in time;
 * Ei(x) by quadrature, gamma_E + ln x + int_0^x (e^t - 1)/t dt (not scipy.special.expi).
 
+The right-hand sides are written here; they are integrated through glidecli's one door to the
+integrator, :func:`glidecli.motion.integrate` (DOP853, named events, no silent failure).
+
 The entry state of a curve with constant C is eps1 = [C + Ei(pi1)] exp(-pi1) at pi1 = K_B sigma1
 (ERRATA on Eq. 68).  Nothing here takes an expected value from glidecli's solver.
 """
@@ -14,14 +17,17 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import quad, solve_ivp
-
 from conftest import curves_of
+from scipy.integrate import quad
+
+from glidecli.checks import overlay_function, verify_function
+from glidecli.claims import reentry as claims_53
+from glidecli.motion import IntegrationError, event, integrate
 from glidecli.pipeline import prepared
 from glidecli.solver import reentry as rs
 from glidecli.spec import SpecError, load_spec
 
-TIGHT = dict(method="DOP853", rtol=1e-12, atol=1e-14)
+TIGHT = "tight_small"     # DOP853, rtol 1e-12, atol 1e-14
 ETA1 = 14.0               # entry altitude of the fixed-inclination runs: pi1 = K_B e^-14
 GAMMA1 = math.radians(-30.0)
 
@@ -40,7 +46,8 @@ def fixed_inclination_run(C, K_B, eta1=ETA1, gamma1=GAMMA1, x=0.0, light=False):
     """Eq. (62-3) in altitude, inclination fixed at gamma1, K_B = K_B1 / sigma^x (x = 0:
     constant), from the entry state of constant C (pi1 = K_B1 sigma1^(1-x)/(1-x) for x > 0);
     the state is ln u (relative accuracy where a light body's speed falls to e^-50).
-    Events: 0 velocity maximum, 1 extremum of K_B(sigma) sigma u^2 (the deceleration)."""
+    Events: "vmax" velocity maximum, "amax" extremum of K_B(sigma) sigma u^2 (the
+    deceleration)."""
     s1 = math.exp(-eta1)
     if x == 0.0:
         u1 = entry_speed(C, K_B * s1)
@@ -61,13 +68,14 @@ def fixed_inclination_run(C, K_B, eta1=ETA1, gamma1=GAMMA1, x=0.0, light=False):
     def amax(eta, y):            # d/d eta of ln(sigma^(1-x) u^2)
         return 2.0 * rhs(eta, y)[0] - (1.0 - x)
 
-    return solve_ivp(rhs, (eta1, 0.0), [math.log(u1)], dense_output=True, events=(vmax, amax),
-                     **TIGHT)
+    return integrate(rhs, (eta1, 0.0), [math.log(u1)], dense=True, profile=TIGHT,
+                     events=[event("vmax", vmax), event("amax", amax)],
+                     what=f"test: Eq. (62-3), C = {C:g}, K_B = {K_B:g}, x = {x:g}")
 
 
 def speed(run, eta):
     """u at altitudes ``eta`` of a :func:`fixed_inclination_run`."""
-    return np.exp(run.sol(np.asarray(eta, dtype=float))[0])
+    return np.exp(run(np.asarray(eta, dtype=float))[0])
 
 
 def alpha_of(run, eta, K_B, x=0.0):
@@ -79,7 +87,7 @@ def alpha_of(run, eta, K_B, x=0.0):
 def largest_alpha(run, K_B, x=0.0):
     """Brute force: the largest alpha over the events and both ends of a run; also whether it
     lies at the sea-level end."""
-    etas = np.concatenate([run.t_events[1], [run.t[0], run.t[-1]]])
+    etas = np.concatenate([run.events["amax"][0], [run.t[0], run.t[-1]]])
     vals = alpha_of(run, etas, K_B, x)
     k = int(np.argmax(vals))
     return float(vals[k]), etas[k] == run.t[-1]
@@ -88,7 +96,7 @@ def largest_alpha(run, K_B, x=0.0):
 def full_run(C, K_B, gamma1, eta1=12.0, t_end=200.0):
     """Eqs. (45), zero lift, gamma free, in time: xi' = u cos g, eta' = u sin g,
     u' = -sin g - K_D u^2 sigma, u g' = -cos g; from the entry state of C, to the ground.
-    Events: 0 ground, 1 velocity maximum, 2 extremum of the deceleration."""
+    Events: ground (terminal), velocity maximum, extremum of the deceleration."""
     K_D = -0.5 * K_B * math.sin(gamma1)
     u1 = entry_speed(C, K_B * math.exp(-eta1))
 
@@ -99,7 +107,6 @@ def full_run(C, K_B, gamma1, eta1=12.0, t_end=200.0):
 
     def ground(t, y):
         return y[1]
-    ground.terminal = True
 
     def vmax(t, y):
         return rhs(t, y)[2]
@@ -109,12 +116,14 @@ def full_run(C, K_B, gamma1, eta1=12.0, t_end=200.0):
         sigma, up = math.exp(-eta), rhs(t, y)[2]
         return math.cos(g) ** 2 / u - K_D * sigma * (2 * u * up - u**3 * math.sin(g))
 
-    sol = solve_ivp(rhs, (0.0, t_end), [0.0, eta1, u1, gamma1], dense_output=True,
-                    events=(ground, vmax, decel_rate), **TIGHT)
-    assert sol.status == 1, "the run did not reach the ground"
+    # require_terminal: an IntegrationError if the run did not reach the ground
+    sol = integrate(rhs, (0.0, t_end), [0.0, eta1, u1, gamma1], dense=True, profile=TIGHT,
+                    events=[event("ground", ground, terminal=True), event("vmax", vmax),
+                            event("decel", decel_rate)],
+                    require_terminal=True, what=f"test: Eqs. (45), C = {C:g}, K_B = {K_B:g}")
     decel = [(math.sin(y[3]) + K_D * y[2] ** 2 * math.exp(-y[1])) / -math.sin(gamma1)
-             for y in sol.y_events[2]]
-    return sol, max(y[2] for y in sol.y_events[1]), max(decel)
+             for y in sol.events["decel"][1]]
+    return sol, max(y[2] for y in sol.events["vmax"][1]), max(decel)
 
 
 def rows(res, family_col, value):
@@ -128,10 +137,12 @@ def test_scaled_exponential_integral_is_accurate_to_the_far_end():
     of the solver takes over at 50)."""
     for x in (1e-4, 0.2, 0.3725, 1.0, 3.0, 10.0, 40.0):
         assert rs.expi_scaled(x) == pytest.approx(ei_ref(x) * math.exp(-x), rel=2e-14, abs=1e-300)
-    sol = solve_ivp(lambda x, y: [1.0 / x - y[0]], (40.0, 1000.0), [ei_ref(40.0) * math.exp(-40.0)],
-                    dense_output=True, method="DOP853", rtol=1e-13, atol=1e-16)
+    # tighter than every profile: the values fall to 1e-3 and are compared at 1e-11
+    sol = integrate(lambda x, y: [1.0 / x - y[0]], (40.0, 1000.0), [ei_ref(40.0) * math.exp(-40.0)],
+                    dense=True, profile="tight", rtol=1e-13, atol=1e-16,
+                    what="test: y' = 1/x - y, y = exp(-x) Ei(x)")
     xs = np.array([49.0, 50.0, 51.0, 80.0, 300.0, 1000.0])
-    np.testing.assert_allclose(rs.expi_scaled(xs), sol.sol(xs)[0], rtol=1e-11)
+    np.testing.assert_allclose(rs.expi_scaled(xs), sol(xs)[0], rtol=1e-11)
     # the gravity part of Eq. (73) where it would cancel: x e^-x Ei(x) - 1 -> 1/x + 2/x^2 + 6/x^3
     big = np.array([200.0, 1000.0, 1e5])
     np.testing.assert_allclose(rs.expi_scaled_excess(big),
@@ -191,7 +202,7 @@ def test_fig16_deceleration_matches_eq62_integrated_from_high_entry(figure):
         np.testing.assert_allclose(res.column("alpha_over_C_light")[m], alpha_l / C,
                                    rtol=0, atol=1e-10)
         # alpha vanishes where the velocity is largest (alpha = eps pi - 1, eps = 1/pi there)
-        eta_v = run.t_events[0][0]
+        eta_v = run.events["vmax"][0][0]
         assert abs(alpha_of(run, eta_v, K_B)) < 1e-9
 
 
@@ -211,7 +222,7 @@ def test_fig14_15_velocity_maximum_by_event_location(figure):
     for i in _csv_C_points(r14):
         C = r14.column("C")[i]
         run = fixed_inclination_run(C, K_B, eta1=math.log(K_B * C / 1e-2))   # pi1 = 0.01/C
-        eta_v, u_v = run.t_events[0][0], math.exp(run.y_events[0][0][0])
+        eta_v, u_v = run.events["vmax"][0][0], math.exp(run.events["vmax"][1][0][0])
         assert r14.column("pi_umax")[i] == pytest.approx(K_B * math.exp(-eta_v), rel=1e-9)
         assert r15.column("C")[i] == C
         assert r15.column("u_max")[i] == pytest.approx(u_v, rel=1e-10)
@@ -228,7 +239,7 @@ def test_fig17_18_deceleration_maximum_by_event_location(figure):
     for i in _csv_C_points(r17):
         C = r17.column("C")[i]
         run = fixed_inclination_run(C, K_B, eta1=math.log(K_B * C / 1e-2))
-        (eta_a,) = run.t_events[1]
+        (eta_a,) = run.events["amax"][0]
         pi_a = K_B * math.exp(-eta_a)
         a = float(alpha_of(run, eta_a, K_B))
         assert pi_a > 1
@@ -270,7 +281,7 @@ def test_fig19_just_below_and_just_above_the_knee(C):
     at sea level / aloft, and equals the envelope; at the knee it lies on the boundary line
     alpha = 1/(K_B - 1) (ERRATA on Eq. 76)."""
     run = fixed_inclination_run(C, 20.0)
-    knee = 20.0 * math.exp(-run.t_events[1][0])
+    knee = 20.0 * math.exp(-run.events["amax"][0][0])
     for K_B, sea in ((knee * (1 - 1e-4), True), (knee * (1 + 1e-4), False)):
         alpha, at_sea = largest_alpha(fixed_inclination_run(C, K_B), K_B)
         env, flag, _ = rs.largest_deceleration(C, K_B)
@@ -289,10 +300,11 @@ def test_fig19_light_envelope_against_the_light_body_ode(figure):
         K_B = res.column("K_B")[m]
         for i in (0, 120, 180, 300, K_B.size - 1):
             run = fixed_inclination_run(C, K_B[i], light=True)
-            etas = np.concatenate([run.t_events[1], [run.t[-1]]])     # maximum aloft, or sea level
+            # the maximum aloft, or sea level
+            etas = np.concatenate([run.events["amax"][0], [run.t[-1]]])
             best = np.max(0.5 * K_B[i] * np.exp(-etas) * speed(run, etas) ** 2)
             assert res.column("alpha_env_light")[m][i] == pytest.approx(best, rel=1e-9)
-            assert (run.t_events[1].size == 1) == (K_B[i] > 1)
+            assert (run.events["amax"][0].size == 1) == (K_B[i] > 1)
 
 
 def test_erratum_inequality_76_alone_also_holds_without_a_maximum_aloft():
@@ -338,7 +350,7 @@ def test_claim_velocity_loss_below_5_percent_for_K_B_below_0_1(figure):
     _, res = figure(20)
     m = rows(res, "K_B", 0.1)
     assert 1 - res.column("u_over_sqrt2C")[m][0] == pytest.approx(0.0487705755, rel=1e-9)
-    loss = rs.claim_velocity_loss(np.array([0.01, 0.05, 0.0999, 0.1, 0.1026, 1.0]))
+    loss = claims_53.sea_level_velocity_loss(np.array([0.01, 0.05, 0.0999, 0.1, 0.1026, 1.0]))
     assert np.all(loss[:4] < 0.05) and loss[4] > 0.05
     assert loss[5] == pytest.approx(0.393469, rel=1e-5)
     run = fixed_inclination_run(100.0, 0.1, light=True)          # the ODE agrees
@@ -384,11 +396,11 @@ def test_claim_x_0_4_gives_about_60_percent():
         r = runs[0.4] / const
         assert r == pytest.approx(expect, rel=1e-4)
         assert abs(r - 0.6) < 0.04
-        r_fn, rule, p1 = rs.claim_variable_geometry(0.4, K_B1, u1, eta1)
+        r_fn, rule, p1 = claims_53.variable_geometry_rule(0.4, K_B1, u1, eta1)
         assert r_fn == pytest.approx(r, rel=1e-8) and rule == 0.6
         assert runs[0.9] / const > 5                                 # the rule fails there
     u1 = entry_speed(100.0, K_B1 * math.exp(-12.0))
-    x_max, p1 = rs.variable_geometry_rule_validity(K_B1, u1, 12.0)
+    x_max, p1 = claims_53.variable_geometry_rule_validity(K_B1, u1, 12.0)
     assert 0.5 < x_max < 0.6 and 0.05 < p1 < 0.15
 
 
@@ -447,25 +459,25 @@ def test_cost_of_the_fixed_inclination_assumption(C, gamma1_deg, u_dev, a_dev):
 
 # --------------------------------------------------------------------------- verify / overlay
 def test_verify_numbers_are_small_and_catch_a_perturbed_closed_form(spec, monkeypatch):
-    fig, definition = prepared(spec, 12)
-    checks = definition.verify(fig, spec.constants)
+    fig, _ = prepared(spec, 12)
+    checks = verify_function(12)(fig, spec.constants)
     assert all(c.verification < 1e-8 for c in checks)
     original = rs.velocity_ratio
     monkeypatch.setattr(rs, "velocity_ratio", lambda pi, C: original(pi, C) * (1 + 1e-4))
-    perturbed = definition.verify(fig, spec.constants)
+    perturbed = verify_function(12)(fig, spec.constants)
     assert perturbed[0].verification > 1e-6
     monkeypatch.undo()
-    fig, definition = prepared(spec, 18)
+    fig, _ = prepared(spec, 18)
     original = rs.deceleration_max_excess
     monkeypatch.setattr(rs, "deceleration_max_excess", lambda C: original(C) * (1 + 1e-4))
-    assert max(c.verification for c in definition.verify(fig, spec.constants)) > 1e-6
+    assert max(c.verification for c in verify_function(18)(fig, spec.constants)) > 1e-6
 
 
 def test_verify_validation_number_matches_an_integration_here(spec):
     """Fig. 18, C = 100: the validation number is |closed/full - 1| of alpha_max with the full
     Eqs. (45) from (eta1 = 12, gamma1 = -30 deg, K_B = 10): 0.1178 here too."""
-    fig, definition = prepared(spec, 18)
-    checks = {c.curve: c for c in definition.verify(fig, spec.constants)}
+    fig, _ = prepared(spec, 18)
+    checks = {c.curve: c for c in verify_function(18)(fig, spec.constants)}
     _, _, a_full = full_run(100.0, 10.0, math.radians(-30.0))
     expect = abs(float(rs.deceleration_max(100.0)) / a_full - 1)
     assert checks["C = 100"].validation == pytest.approx(expect, rel=1e-6)
@@ -474,10 +486,31 @@ def test_verify_validation_number_matches_an_integration_here(spec):
 
 def test_overlay_curves_are_dashed_and_finite(spec):
     for n in (12, 16, 19, 20):
-        fig, definition = prepared(spec, n)
-        curves = definition.overlay(fig, spec.constants)
+        fig, _ = prepared(spec, n)
+        curves = overlay_function(n)(fig, spec.constants)
         assert curves and all(c.style == "dashed" and c.width == 0.8 for c in curves)
         assert all(np.all(np.isfinite(c.y)) for c in curves)
+
+
+def test_a_failed_integration_of_the_checks_names_the_figure(spec, monkeypatch):
+    """An integration of the checks that does not reach its end raises IntegrationError naming
+    the figure, the curve and the equations; ``glidecli verify`` shows it as one failed row
+    (never as a number).  Here: a budget of 50 evaluations, and a run that ends (pi = 1e-3)
+    before the velocity maximum that a maxima check requires."""
+    from glidecli.checks import is_failure, verify_figure
+    from glidecli.checks import reentry as checks_53
+
+    fig, _ = prepared(spec, 18)
+    with pytest.raises(IntegrationError, match=r"^fig 18, C = 10: Eq\. \(65\): more than 50 "):
+        checks_53._maxima_runs(fig, budget=50)
+    with pytest.raises(IntegrationError, match=r"fig 14, C = 100: .*'velocity maximum' did not"):
+        checks_53.simplified_path(1e-5, 100.0, 1e-3, "fig 14, C = 100: Eq. (65)",
+                                  require=checks_53.BOTH_MAXIMA)
+    original = checks_53.full_path
+    monkeypatch.setattr(checks_53, "full_path", lambda *a, **k: original(*a, budget=50, **k))
+    (row,) = verify_figure(spec, 12)
+    assert is_failure(row) and row.measure == "error"
+    assert row.note.startswith("integration failed: fig 12, C = 100: full Eqs. (45): more than 50")
 
 
 # --------------------------------------------------------------------------- claims
@@ -487,14 +520,15 @@ def test_claim_C_100_intermediate_and_300_long_range():
     order-of-magnitude statement (an intermediate-range missile of the time flew 1,500 nmi,
     C = 166 by the same measure; an ICBM 5,500 nmi, C = 383).  C >~ 440 is beyond circular
     speed (no ballistic range: NaN)."""
-    V, R = rs.claim_entry_speed(np.array([100.0, 300.0]), 8.62, 10.0, 23200, 32.174)
+    const = {"lambda_ft": 23200, "g_ft_s2": 32.174}
+    V, R = claims_53.entry_speed_and_range(np.array([100.0, 300.0]), 8.62, 10.0, const)
     unit = math.sqrt(23200 * 32.174)
     for C, v in zip((100.0, 300.0), V):
         assert v == pytest.approx(entry_speed(C, 10 * math.exp(-8.62)) * unit, rel=1e-12)
     assert V[0] == pytest.approx(11852, rel=1e-3) and V[1] == pytest.approx(20940, rel=1e-3)
     assert 700 < R[0] < 900 and 3300 < R[1] < 3600
     # the ranges of the missiles of the time, by the same measure
-    V2, R2 = rs.claim_entry_speed(np.array([166.24, 382.61, 1000.0]), 8.62, 10.0, 23200, 32.174)
+    V2, R2 = claims_53.entry_speed_and_range(np.array([166.24, 382.61, 1000.0]), 8.62, 10.0, const)
     np.testing.assert_allclose(R2[:2], [1500, 5500], rtol=2e-3)
     assert np.isnan(R2[2]) and V2[2] ** 2 > 32.174 * 20.9e6          # above circular speed
 
@@ -505,7 +539,7 @@ def test_claim_alpha_over_C_roughly_independent_of_C(figure):
     _, res = figure(16)
     a = {C: res.column("alpha_over_C")[m] for C, m in curves_of(res, "C").items()}
     diff = np.max(np.abs(a[100.0] - a[300.0])) * math.e
-    frac, m100, m300 = rs.claim_alpha_over_C_independent()
+    frac, m100, m300 = claims_53.alpha_over_C_spread()
     assert diff == pytest.approx(frac, rel=2e-2) and 0.015 < frac < 0.025
     assert m100 == pytest.approx(0.364987, rel=1e-5) and m300 == pytest.approx(0.366885, rel=1e-5)
 
@@ -518,8 +552,8 @@ def test_claim_light_body_precise_for_pi_above_0_2():
     bound in the terminal phase (80% at pi = 10, where the light body stops and the heavy one
     falls at terminal speed).  Holds graphically; relatively only up to pi ~ 4.7 (C = 300,
     5% tolerance) and, for C = 100, not even at pi = 0.2 for the deceleration."""
-    r100 = rs.claim_light_body_distribution(100.0)
-    r300 = rs.claim_light_body_distribution(300.0)
+    r100 = claims_53.light_body_distribution_error(100.0)
+    r300 = claims_53.light_body_distribution_error(300.0)
     assert r100["velocity_abs"] == pytest.approx(0.02757, rel=1e-3)
     assert r100["decel_abs"] == pytest.approx(0.011346, rel=1e-3)
     assert r100["decel_rel_at_pi_min"] == pytest.approx(0.07445, rel=1e-3)
@@ -541,11 +575,11 @@ def test_claim_light_body_envelope_for_K_B_above_0_2():
     and by under 3% for K_B >= 1 at every C.  Holds for C >~ 100 (long-range missiles)."""
     expect = {30.0: 0.3003, 100.0: 0.07445, 300.0: 0.02364, 1000.0: 0.006977}
     for C, dev in expect.items():
-        got, at = rs.claim_light_body_envelope(C)
+        got, at = claims_53.light_body_envelope_error(C)
         assert got == pytest.approx(dev, rel=2e-3) and at == pytest.approx(0.2)
         alpha, _ = largest_alpha(fixed_inclination_run(C, 0.2), 0.2)
         assert C * 0.2 * math.exp(-0.2) / alpha - 1 == pytest.approx(dev, rel=2e-3)
-        assert rs.claim_light_body_envelope(C, K_B_min=1.0)[0] < 0.03
+        assert claims_53.light_body_envelope_error(C, K_B_min=1.0)[0] < 0.03
 
 
 # --------------------------------------------------------------------------- spec validation

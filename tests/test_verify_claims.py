@@ -125,7 +125,8 @@ def test_claims_skipping_paths(fresh_spec):
     """Sec. 5.4 claims; the numbers behind them are checked against integrated paths in
     tests/test_skip.py (ranges, optimal E, the 20-30 g band)."""
     f = claims_54.claim_skip_distance(fresh_spec)
-    assert f.verdict == claims.HOLDS and "582 mi at -5 deg" in f.computed and "146 mi at -30" in f.computed
+    assert f.verdict == claims.HOLDS
+    assert "582 mi at -5 deg" in f.computed and "146 mi at -30" in f.computed
     f = claims_54.claim_skip_range(fresh_spec)
     assert f.verdict == claims.CONDITIONAL and "2.60 deg (K_L = 10)" in f.condition
     assert claims_54.claim_descending_branch(fresh_spec).verdict == claims.HOLDS
@@ -133,7 +134,8 @@ def test_claims_skipping_paths(fresh_spec):
     f = claims_54.claim_optimal_E(fresh_spec)
     assert f.verdict == claims.HOLDS and "E_opt = 1.104 at 20 deg" in f.computed
     f = claims_54.claim_twenty_to_thirty_g(fresh_spec)
-    assert f.verdict == claims.HOLDS and "12.3-15.8 deg" in f.computed and "17.1-22.3 deg" in f.computed
+    assert f.verdict == claims.HOLDS
+    assert "12.3-15.8 deg" in f.computed and "17.1-22.3 deg" in f.computed
 
 
 def test_claims_reentry(fresh_spec):

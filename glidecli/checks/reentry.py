@@ -1,0 +1,364 @@
+"""Checks of Figs. 12-21 (Sec. 5.3, re-entry of a ballistic missile): ``glidecli verify`` and
+the ``--overlay`` curves.
+
+``verify`` compares each closed form with a numerical integration of its own simplified model
+(Eq. 65 or its light-body form, in ln pi: :func:`simplified_path`) and with the unsimplified
+equations (Eqs. 62 with gamma free, i.e. Eqs. 45 at zero lift, in altitude: :func:`full_path`)
+from the entry state given in the figure's ``validation`` mapping; ``overlay`` draws the latter
+as thin dashed curves.  For the full equations the deceleration is -u'/|sin gamma1|
+(deceleration in g per |sin gamma1|, the alpha of Eq. 72 at the entry inclination).
+
+Every integration goes through :func:`glidecli.motion.integrate`; the ``**options`` of the run
+helpers (e.g. ``budget``, ``max_step``) are passed on to it.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..model import OVERLAY_LABEL, Check, grid, overlay_curve
+from ..motion import event, integrate
+from ..solver import reentry as rs
+from ..units import DEG, max_relative_deviation, relative_deviation
+from . import overlays, verifies
+
+VELOCITY_MAX, DECELERATION_MAX = "velocity maximum", "deceleration maximum"
+BOTH_MAXIMA = (VELOCITY_MAX, DECELERATION_MAX)
+
+
+# --------------------------------------------------------------------------- integrations
+def simplified_path(pi1, eps1, pi_end, what, light=False, require=(), **options):
+    """Eq. (65), d eps/ds = 1 - pi eps (heavy body), or d eps/ds = -pi eps (light body,
+    Sec. 5.3.1), integrated in s = ln pi and y = ln eps from (pi1, eps1 > 0) to ``pi_end``.
+
+    Events :data:`VELOCITY_MAX` (pi eps = 1) and :data:`DECELERATION_MAX`
+    (eps (1 - pi) + 1 = 0, i.e. d alpha/ds = 0); those named in ``require`` must occur.
+    Returns the :class:`~glidecli.motion.Trajectory` in s with dense output of ln eps."""
+    gravity = 0.0 if light else 1.0
+    events = [event(VELOCITY_MAX, rs.simplified_velocity_max_condition,
+                    required=VELOCITY_MAX in require),
+              event(DECELERATION_MAX, rs.simplified_deceleration_max_condition,
+                    required=DECELERATION_MAX in require)]
+    return integrate(rs.simplified_rhs, (math.log(pi1), math.log(pi_end)), [math.log(eps1)],
+                     args=(gravity,), events=events, profile="tight_small", dense=True,
+                     what=what, **options)
+
+
+def full_path(u1, gamma1, eta1, K_D, what, require=(), **options):
+    """Eqs. (62) with gamma free (Eqs. 45, zero lift) from the entry state (eta1, u1, gamma1)
+    down to sea level, in altitude eta; events :data:`VELOCITY_MAX` (u' = 0) and
+    :data:`DECELERATION_MAX` (d/dtau of -u' = 0), those named in ``require`` must occur.
+    Returns the :class:`~glidecli.motion.Trajectory` in eta with dense output."""
+    events = [event(VELOCITY_MAX, rs.full_equations_speed_rate,
+                    required=VELOCITY_MAX in require),
+              event(DECELERATION_MAX, rs.full_equations_deceleration_rate,
+                    required=DECELERATION_MAX in require)]
+    return integrate(rs.full_equations_altitude_rhs, (eta1, 0.0), [0.0, 0.0, u1, gamma1],
+                     args=(K_D,), events=events, profile="full", dense=True, what=what,
+                     **options)
+
+
+def _entry(C, K_B, eta1, gamma1_deg):
+    """The entry state of the heavy body with constant C: pi1 = K_B exp(-eta1),
+    eps1 from Eq. (66) at pi1, and the drag factor K_D = -K_B sin(gamma1)/2."""
+    pi1 = K_B * math.exp(-eta1)
+    eps1 = float(rs.entry_energy(C, pi1))
+    K_D = -0.5 * K_B * math.sin(gamma1_deg * DEG)
+    return pi1, eps1, K_D
+
+
+def _eps(run, s):
+    """eps at s = ln pi from a :func:`simplified_path` run (its state is ln eps)."""
+    return np.exp(run(np.asarray(s, dtype=float))[0])
+
+
+def _maxabs(a, b):
+    return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
+
+
+def _full_alpha(state, eta, K_D, gamma1):
+    """-u'/|sin gamma1| of Eqs. (45) at the states ``state`` (deceleration in g per |sin g1|)."""
+    return rs.full_equations_deceleration(eta, state, K_D) / -math.sin(gamma1)
+
+
+# --------------------------------------------------------------------------- Figs. 12, 13, 16
+def _distribution_runs(fig, C, **options):
+    """For one C of Figs. 12, 13, 16: the grid points on the path (pi1 <= pi <= K_B), the
+    simplified-model runs (heavy, light) and the full-equation states from the entry state."""
+    v = fig.validation
+    K_B, eta1, g1 = v["K_B"], v["eta1"], v["gamma1_deg"]
+    pi1, eps1, K_D = _entry(C, K_B, eta1, g1)
+    pi = grid(fig.grid["pi"])
+    pi = pi[(pi >= pi1) & (pi <= K_B)]
+    what = f"fig {fig.number}, C = {C:g}"
+    heavy = simplified_path(pi1, eps1, K_B, f"{what}: Eq. (65), heavy body", **options)
+    light = simplified_path(pi1, C * math.exp(-pi1), K_B, f"{what}: light body", light=True,
+                            **options)
+    full = full_path(math.sqrt(2.0 * eps1), g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)",
+                     **options)
+    state = full(np.log(K_B / pi))
+    return pi, heavy, light, state, K_D, g1 * DEG
+
+
+@verifies(12, 13)
+def verify_velocity(fig, const):
+    """Figs. 12-13: Eqs. (69) and (80) against Eq. (65) and the full Eqs. (45)."""
+    checks = []
+    for C in fig.family:
+        pi, heavy, light, state, _, _ = _distribution_runs(fig, C)
+        s = np.log(pi)
+        scale = math.sqrt(2.0 * C)
+        full = state[2] / scale
+        closed, closed_light = rs.velocity_ratio(pi, C), rs.light_velocity_ratio(pi)
+        worst = pi[np.argmax(relative_deviation(closed, full))]
+        checks.append(Check(fig.number, f"C = {C:g}", "u/sqrt(2C), heavy body (Eq. 69)",
+                            max_relative_deviation(closed, np.sqrt(_eps(heavy, s) / C)),
+                            max_relative_deviation(closed, full),
+                            note=f"{pi.size} points, pi {pi[0]:.3g}-{pi[-1]:.3g}; full Eqs. (45) "
+                                 f"worst at pi = {worst:.3g}"))
+        worst = pi[np.argmax(relative_deviation(closed_light, full))]
+        checks.append(Check(fig.number, f"C = {C:g}", "u/sqrt(2C), light body (Eq. 80)",
+                            max_relative_deviation(closed_light, np.sqrt(_eps(light, s) / C)),
+                            max_relative_deviation(closed_light, full),
+                            note=f"full Eqs. (45) worst at pi = {worst:.3g} (terminal phase)"))
+    return checks
+
+
+@overlays(12, 13)
+def overlay_velocity(fig, const):
+    """Figs. 12-13: u/sqrt(2C) along the full Eqs. (45)."""
+    curves = []
+    for k, C in enumerate(fig.family):
+        pi, _, _, state, _, _ = _distribution_runs(fig, C)
+        curves.append(overlay_curve(pi, state[2] / math.sqrt(2.0 * C),
+                                    OVERLAY_LABEL if k == 0 else None, group=k))
+    return curves
+
+
+@verifies(16)
+def verify_deceleration(fig, const):
+    """Fig. 16: Eqs. (73) and (82) against Eq. (65) and the full Eqs. (45)."""
+    checks = []
+    for C in fig.family:
+        pi, heavy, light, state, K_D, g1 = _distribution_runs(fig, C)
+        s = np.log(pi)
+        eta = np.log(fig.validation["K_B"] / pi)
+        full = _full_alpha(state, eta, K_D, g1) / C
+        closed = rs.deceleration(pi, C) / C
+        closed_light = rs.light_deceleration_ratio(pi)
+        checks.append(Check(16, f"C = {C:g}", "alpha/C, heavy body (Eq. 73)",
+                            _maxabs(closed, (pi * _eps(heavy, s) - 1.0) / C), _maxabs(closed, full),
+                            measure="max abs. dev. of alpha/C (peak ~ 1/e)"))
+        checks.append(Check(16, f"C = {C:g}", "alpha/C, light body (Eq. 82)",
+                            _maxabs(closed_light, pi * _eps(light, s) / C),
+                            _maxabs(closed_light, full),
+                            measure="max abs. dev. of alpha/C (peak ~ 1/e)"))
+    return checks
+
+
+@overlays(16)
+def overlay_deceleration(fig, const):
+    """Fig. 16: alpha/C along the full Eqs. (45)."""
+    curves = []
+    for k, C in enumerate(fig.family):
+        pi, _, _, state, K_D, g1 = _distribution_runs(fig, C)
+        eta = np.log(fig.validation["K_B"] / pi)
+        curves.append(overlay_curve(pi, _full_alpha(state, eta, K_D, g1) / C,
+                                    OVERLAY_LABEL if k == 0 else None, group=k))
+    return curves
+
+
+# --------------------------------------------------------------------------- Figs. 14, 15, 17, 18
+def _best_event(run, name, value):
+    """The occurrence of event ``name`` of a run where ``value(t, y)`` is largest (a run of
+    the full equations also meets the deceleration minimum of the early, gravity-driven
+    phase).  Returns (t, y)."""
+    ts, ys = run.events[name]
+    k = int(np.argmax([value(t, y) for t, y in zip(ts, ys)]))
+    return ts[k], ys[k]
+
+
+def _maxima_runs(fig, **options):
+    """For Figs. 14, 15, 17, 18: per validation C, the simplified model's maxima (events of
+    Eq. 65 in ln pi) and the full equations' maxima (events of Eqs. 45), from the entry state.
+    Returns arrays C, and dicts of pi_umax, u_max, pi_alphamax, alpha_max for both."""
+    v = fig.validation
+    Cs = grid(v["C"])
+    K_B, eta1, g1 = v["K_B"], v["eta1"], v["gamma1_deg"]
+    simp = {k: [] for k in ("pi_umax", "u_max", "pi_alphamax", "alpha_max")}
+    full = {k: [] for k in simp}
+    for C in Cs:
+        pi1, eps1, K_D = _entry(C, K_B, eta1, g1)
+        what = f"fig {fig.number}, C = {C:g}"
+        run = simplified_path(pi1, eps1, K_B, f"{what}: Eq. (65)", require=BOTH_MAXIMA,
+                              **options)
+        s_u, y_u = _best_event(run, VELOCITY_MAX, lambda t, y: y[0])
+        s_a, y_a = _best_event(run, DECELERATION_MAX, lambda t, y: t + y[0])
+        simp["pi_umax"].append(math.exp(s_u))
+        simp["u_max"].append(math.sqrt(2.0 * math.exp(y_u[0])))
+        simp["pi_alphamax"].append(math.exp(s_a))
+        simp["alpha_max"].append(math.exp(s_a + y_a[0]) - 1.0)
+        sol = full_path(math.sqrt(2.0 * eps1), g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)",
+                        require=BOTH_MAXIMA, **options)
+        e_u, y_u = _best_event(sol, VELOCITY_MAX, lambda t, y: y[2])
+        e_a, y_a = _best_event(sol, DECELERATION_MAX,
+                               lambda t, y, K_D=K_D: rs.full_equations_deceleration(t, y, K_D))
+        full["pi_umax"].append(K_B * math.exp(-e_u))
+        full["u_max"].append(y_u[2])
+        full["pi_alphamax"].append(K_B * math.exp(-e_a))
+        full["alpha_max"].append(float(_full_alpha(y_a, e_a, K_D, g1 * DEG)))
+    return Cs, {k: np.array(x) for k, x in simp.items()}, {k: np.array(x) for k, x in full.items()}
+
+
+def _closed_maxima(C):
+    pi_u = rs.velocity_max_point(C)
+    d = rs.deceleration_max_excess(C)
+    return {"pi_umax": pi_u, "u_max": np.sqrt(2.0 / pi_u), "pi_alphamax": 1.0 + d,
+            "alpha_max": 1.0 / d}
+
+
+_MAXIMA = {14: ("pi_umax", "pi at the velocity maximum (Eq. 70)"),
+           15: ("u_max", "u_max (Eq. 71)"),
+           17: ("pi_alphamax", "pi at the deceleration maximum (Eq. 74)"),
+           18: ("alpha_max", "alpha_max (Eq. 75)")}
+
+
+@verifies(14, 15, 17, 18)
+def verify_maxima(fig, const):
+    """Figs. 14-15, 17-18: the roots of Eqs. (70), (74) and Eqs. (71), (75) against events."""
+    key, what = _MAXIMA[fig.number]
+    Cs, simp, full = _maxima_runs(fig)
+    closed = _closed_maxima(Cs)[key]
+    return [Check(fig.number, f"C = {C:g}", what,
+                  max_relative_deviation(closed[i], simp[key][i]),
+                  max_relative_deviation(closed[i], full[key][i]),
+                  note="events on Eq. (65) and on Eqs. (45), entry eta1 = "
+                       f"{fig.validation['eta1']:g}, gamma1 = {fig.validation['gamma1_deg']:g} deg")
+            for i, C in enumerate(Cs)]
+
+
+@overlays(14, 15, 17, 18)
+def overlay_maxima(fig, const):
+    """Figs. 14-15, 17-18: the maxima of the full Eqs. (45)."""
+    key, _ = _MAXIMA[fig.number]
+    Cs, _, full = _maxima_runs(fig)
+    y = full[key]
+    if fig.number == 15:
+        y = y / np.sqrt(2.0 * Cs)
+    return [overlay_curve(Cs, y, OVERLAY_LABEL)]
+
+
+# --------------------------------------------------------------------------- Fig. 19
+def _envelope_runs(fig, C, **options):
+    """For one C of Fig. 19: the subsampled K_B, the brute-force largest alpha along the
+    simplified model (Eq. 65 from the entry to sea level: events and end points) and along
+    the full Eqs. (45); and the light body's largest drag deceleration along its own model."""
+    v = fig.validation
+    K_B = grid(fig.grid["K_B"])[::v["K_B_stride"]]
+    eta1, g1 = v["eta1"], v["gamma1_deg"]
+    simp, light, full = [], [], []
+    for kb in K_B:
+        pi1, eps1, K_D = _entry(C, kb, eta1, g1)
+        what = f"fig 19, C = {C:g}, K_B = {kb:.4g}"
+        run = simplified_path(pi1, eps1, kb, f"{what}: Eq. (65), heavy body", **options)
+        s = np.concatenate([run.events[DECELERATION_MAX][0], run.t[[0, -1]]])
+        simp.append(np.max(np.exp(s) * _eps(run, s) - 1.0))
+        run = simplified_path(pi1, C * math.exp(-pi1), kb, f"{what}: light body", light=True,
+                              **options)
+        s = np.concatenate([run.events[DECELERATION_MAX][0], run.t[[0, -1]]])
+        light.append(np.max(np.exp(s) * _eps(run, s)))
+        sol = full_path(math.sqrt(2.0 * eps1), g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)",
+                        **options)
+        e = np.concatenate([sol.events[DECELERATION_MAX][0], sol.t[[0, -1]]])
+        full.append(np.max(_full_alpha(sol(e), e, K_D, g1 * DEG)))
+    return K_B, np.array(simp), np.array(light), np.array(full)
+
+
+@verifies(19)
+def verify_envelope(fig, const):
+    """Fig. 19: Eqs. (74)-(77) and (84)-(85) against brute-force maxima of integrated paths."""
+    checks = []
+    for C in fig.family:
+        K_B, simp, light_num, full = _envelope_runs(fig, C)
+        closed = rs.largest_deceleration(C, K_B)[0]
+        checks.append(Check(19, f"C = {C:g}", "largest alpha along the path (Eqs. 74-77)",
+                            max_relative_deviation(closed, simp),
+                            max_relative_deviation(closed, full),
+                            note=f"{K_B.size} K_B from {K_B[0]:.3g} to {K_B[-1]:.3g}, brute-force "
+                                 "maximum over each integrated path; full Eqs. (45) worst at "
+                                 f"K_B = {K_B[np.argmax(relative_deviation(closed, full))]:.3g}"))
+        light = C * rs.light_largest_deceleration_ratio(K_B)
+        checks.append(Check(19, f"C = {C:g}", "light body, largest alpha (Eqs. 84-85)",
+                            max_relative_deviation(light, light_num),
+                            max_relative_deviation(light, full),
+                            note="light-body envelope against its own model and the full "
+                                 "equations"))
+    return checks
+
+
+@overlays(19)
+def overlay_envelope(fig, const):
+    """Fig. 19: the largest deceleration along the full Eqs. (45)."""
+    curves = []
+    for k, C in enumerate(fig.family):
+        K_B, _, _, full = _envelope_runs(fig, C)
+        curves.append(overlay_curve(K_B, full, OVERLAY_LABEL if k == 0 else None, group=k))
+    return curves
+
+
+# --------------------------------------------------------------------------- Figs. 20, 21
+def _light_runs(fig, K_B, **options):
+    """For one K_B of Figs. 20-21: the light-body constant C = eps1 exp(pi1) of the entry
+    state, the grid eta below the entry, the light-body run (in ln pi) and the full states."""
+    v = fig.validation
+    u1, eta1, g1 = v["u1"], v["eta1"], v["gamma1_deg"]
+    eta = grid(fig.grid["eta"])
+    eta = eta[eta <= eta1]
+    pi1, eps1 = K_B * math.exp(-eta1), 0.5 * u1 * u1
+    C = float(rs.light_integration_constant(eps1, pi1))
+    what = f"fig {fig.number}, K_B = {K_B:g}"
+    light = simplified_path(pi1, eps1, K_B, f"{what}: light body", light=True, **options)
+    K_D = -0.5 * K_B * math.sin(g1 * DEG)
+    full = full_path(u1, g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)", **options)
+    return C, eta, light, full(eta), K_D, g1 * DEG
+
+
+@verifies(20, 21)
+def verify_light(fig, const):
+    """Figs. 20-21: Eqs. (81), (83) against the light-body model and the full Eqs. (45)."""
+    checks = []
+    for K_B in fig.family:
+        C, eta, light, state, K_D, g1 = _light_runs(fig, K_B)
+        pi = K_B * np.exp(-eta)
+        eps = _eps(light, np.log(pi))
+        if fig.number == 20:
+            closed = rs.light_velocity_ratio_altitude(eta, K_B)
+            full = state[2] / math.sqrt(2.0 * C)
+            worst = eta[np.argmax(relative_deviation(closed, full))]
+            checks.append(Check(20, f"K_B = {K_B:g}", "u/sqrt(2C), light body (Eq. 81)",
+                                max_relative_deviation(closed, np.sqrt(eps / C)),
+                                max_relative_deviation(closed, full),
+                                note=f"C = eps1 exp(pi1) = {C:.6g} from "
+                                     f"u1 = {fig.validation['u1']:g}; full Eqs. (45) worst at "
+                                     f"eta = {worst:.3g}"))
+        else:
+            closed = rs.light_deceleration_ratio_altitude(eta, K_B)
+            checks.append(Check(21, f"K_B = {K_B:g}", "alpha/C, light body (Eq. 83)",
+                                _maxabs(closed, pi * eps / C),
+                                _maxabs(closed, _full_alpha(state, eta, K_D, g1) / C),
+                                measure="max abs. dev. of alpha/C (peak 1/e)",
+                                note=f"C = eps1 exp(pi1) = {C:.6g}"))
+    return checks
+
+
+@overlays(20, 21)
+def overlay_light(fig, const):
+    """Figs. 20-21: u/sqrt(2C) or alpha/C along the full Eqs. (45), against altitude."""
+    curves = []
+    for k, K_B in enumerate(fig.family):
+        C, eta, _, state, K_D, g1 = _light_runs(fig, K_B)
+        y = (state[2] / math.sqrt(2.0 * C) if fig.number == 20
+             else _full_alpha(state, eta, K_D, g1) / C)
+        curves.append(overlay_curve(y, eta, OVERLAY_LABEL if k == 0 else None, group=k))
+    return curves
