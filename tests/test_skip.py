@@ -2,29 +2,37 @@
 written here.
 
 The model of Sec. 5.4 is Eqs. (87)-(88) with the kinematics (45-1)-(45-2); the full model is
-Eqs. (45).  Both are integrated below in time with solve_ivp (DOP853, rtol 1e-12), with events
-for the lowest point (gamma = 0), the largest aerodynamic load (d ln(sigma u^2)/dt = 0), the exit
-(eta back to eta1) and the ground.  The CSV columns of the computed figures are compared with
-these integrations at several points of every curve.
+Eqs. (45).  Both are written below and integrated in time through the one door of glidecli
+(:func:`glidecli.motion.integrate`, with the settings given here: DOP853, rtol 1e-12, atol
+1e-14), with events for the lowest point (gamma = 0), the largest aerodynamic load
+(d ln(sigma u^2)/dt = 0), the exit (eta back to eta1) and the ground.  The CSV columns of the
+computed figures are compared with these integrations at several points of every curve.
 """
 
 import numpy as np
 import pytest
-from scipy.integrate import quad, solve_ivp
+from conftest import curves_of
+from scipy.integrate import quad
 from scipy.optimize import brentq, minimize_scalar
 
-from conftest import curves_of
+from glidecli.checks import is_failure, overlay_function, verify_figure, verify_function
+from glidecli.checks.skip import skip_path
+from glidecli.claims import skip as claims_54
+from glidecli.motion import IntegrationError, event
+from glidecli.motion import integrate as door
 from glidecli.pipeline import prepared
 from glidecli.solver import skip as sk
 from glidecli.spec import SpecError, default_spec_text, load_spec
+from glidecli.units import DEG
 
-DEG = np.pi / 180
 LAMBDA, G = 23200.0, 32.174
+CONST = {"lambda_ft": LAMBDA, "g_ft_s2": G}
 
 
 # --------------------------------------------------------------------------- the integrator
-def integrate(u1, g1, K_L, K_D, eta1, gravity=False, rtol=1e-12):
-    """(xi, eta, u, gamma) from (0, eta1, u1, g1) until the exit, the ground or t_end."""
+def integrate(u1, g1, K_L, K_D, eta1, gravity=False):
+    """(xi, eta, u, gamma) from (0, eta1, u1, g1) until the exit, the ground or t_end: a
+    Trajectory with the events "lowest", "peak", "leave" (the exit) and "ground"."""
     w = 1.0 if gravity else 0.0
 
     def rhs(t, y):
@@ -46,25 +54,26 @@ def integrate(u1, g1, K_L, K_D, eta1, gravity=False, rtol=1e-12):
     def ground(t, y):
         return y[1]
 
-    lowest.direction, peak.direction = 1, -1
-    leave.direction, leave.terminal = 1, True
-    ground.direction, ground.terminal = -1, True
     t_end = 100 * (eta1 / (u1 * abs(np.sin(g1))) + 10 / u1) * np.exp(-2 * g1 * K_D / K_L)
-    return solve_ivp(rhs, (0, t_end), [0.0, eta1, u1, g1], method="DOP853", rtol=rtol,
-                     atol=1e-14, dense_output=True, events=(lowest, peak, leave, ground))
+    # the tolerances of this test, spelled out (not taken from the package's profiles)
+    return door(rhs, (0, t_end), [0.0, eta1, u1, g1], method="DOP853", rtol=1e-12, atol=1e-14,
+                dense=True, what="test_skip integration",
+                events=[event("lowest", lowest, direction=1), event("peak", peak, direction=-1),
+                        event("leave", leave, terminal=True, direction=1),
+                        event("ground", ground, terminal=True, direction=-1)])
 
 
 def brute_force_peak(sol, n=20001):
     """Largest sigma u^2 along the integrated path by a dense scan of the solution, refined by a
     bounded scalar search between the neighbouring samples: (t, state)."""
     t = np.linspace(0, sol.t[-1], n)
-    y = sol.sol(t)
+    y = sol(t)
     load = np.exp(-y[1]) * y[2] ** 2
     i = int(np.argmax(load))
-    res = minimize_scalar(lambda s: -np.exp(-sol.sol(s)[1]) * sol.sol(s)[2] ** 2,
+    res = minimize_scalar(lambda s: -np.exp(-sol(s)[1]) * sol(s)[2] ** 2,
                           bounds=(t[max(i - 1, 0)], t[min(i + 1, n - 1)]), method="bounded",
                           options={"xatol": 1e-13})
-    return res.x, sol.sol(res.x)
+    return res.x, sol(res.x)
 
 
 def state_at_gamma(sol, gamma):
@@ -73,8 +82,8 @@ def state_at_gamma(sol, gamma):
         return sol.y[:, 0]
     if gamma >= sol.y[3, -1]:                 # the exit (gamma2 = -gamma1 to ~1e-13)
         return sol.y[:, -1]
-    t = brentq(lambda s: sol.sol(s)[3] - gamma, 0, sol.t[-1], xtol=1e-15, rtol=1e-15)
-    return sol.sol(t)
+    t = brentq(lambda s: sol(s)[3] - gamma, 0, sol.t[-1], xtol=1e-15, rtol=1e-15)
+    return sol(t)
 
 
 def rows_along(mask, k=9):
@@ -98,9 +107,9 @@ def test_path_geometry_against_integration(n, figure):
         g1_deg = value if n == 22 else fig.params["gamma1_deg"]
         K_L = fig.params["K_L"] if n == 22 else value
         eta1, g1 = fig.params["eta1"], g1_deg * DEG
-        E = 1.7                                           # any E: the geometry does not depend on it
+        E = 1.7                                   # any E: the geometry does not depend on it
         sol = integrate(1.0, g1, K_L, K_L / E, eta1)
-        xi_exit, eta_exit, u_exit, g_exit = sol.y_events[2][0]
+        xi_exit, eta_exit, u_exit, g_exit = sol.events["leave"][1][0]
         assert g_exit == pytest.approx(-g1, rel=1e-10)
         assert u_exit == pytest.approx(np.exp(2 * g1 / E), rel=1e-10)
         phi = K_L * np.exp(-eta1) / np.sin(g1) ** 2
@@ -115,8 +124,9 @@ def test_path_geometry_against_integration(n, figure):
         dev94 = res.column("xi")[last] / xi_exit - 1
         assert 0.5 * phi < dev94 < 1.5 * phi              # the expansion's error is real, O(phi)
         # lowest point: gamma = 0, eta = ln(K_L/(1 + C)) (Eq. 91), above the ground
-        low = sol.y_events[0][0]
-        assert low[1] == pytest.approx(np.log(K_L / (K_L * np.exp(-eta1) + 1 - np.cos(g1))), rel=1e-10)
+        low = sol.events["lowest"][1][0]
+        assert low[1] == pytest.approx(np.log(K_L / (K_L * np.exp(-eta1) + 1 - np.cos(g1))),
+                                       rel=1e-10)
         assert low[1] > 0
         assert np.allclose(res.column("h_ft")[mask], res.column("eta")[mask] * LAMBDA, rtol=1e-14)
 
@@ -132,10 +142,10 @@ def test_range_closed_forms_against_quadrature():
         g1 = g1_deg * DEG
         s = K_L * np.exp(-eta1)
 
-        def dxi(y):
+        def dxi(y, g1=g1, s=s):
             return np.cos(g1 + y) / (s - 2 * np.sin(g1 + y / 2) * np.sin(y / 2))
 
-        def from_entry(g):
+        def from_entry(g, g1=g1, dxi=dxi):
             edges = np.concatenate([[0.0], (g - g1) * np.geomspace(1e-18, 1, 60)])
             return sum(quad(dxi, a, b, epsabs=0, epsrel=1e-13, limit=200)[0]
                        for a, b in zip(edges[:-1], edges[1:]))
@@ -160,7 +170,7 @@ def test_total_range_against_integration(figure):
         assert mask.sum() >= 200
         for i in rows_along(mask, 7):
             g1 = res.column("gamma1_deg")[i] * DEG
-            xi_exit = integrate(1.0, g1, K_L, K_L, eta1).y_events[2][0][0]
+            xi_exit = integrate(1.0, g1, K_L, K_L, eta1).events["leave"][1][0][0]
             assert res.column("xi_total_exact")[i] == pytest.approx(xi_exit, rel=1e-10)
             phi = res.column("phi")[i]
             d = res.column("xi_total")[i] / xi_exit - 1
@@ -171,7 +181,8 @@ def test_total_range_against_integration(figure):
     # xi94(-g1) - xi95 = -2 cot(g1) ln(1 + phi/2), an approximation of its own
     g1 = res.column("gamma1_deg") * DEG
     diff = res.column("xi_total_eq94") - res.column("xi_total")
-    assert np.allclose(diff, -2 / np.tan(g1) * np.log1p(res.column("phi") / 2), rtol=1e-7, atol=1e-12)
+    assert np.allclose(diff, -2 / np.tan(g1) * np.log1p(res.column("phi") / 2), rtol=1e-7,
+                       atol=1e-12)
 
 
 def test_fig24_curve_stops_where_the_path_would_reach_the_ground(figure):
@@ -185,8 +196,8 @@ def test_fig24_curve_stops_where_the_path_would_reach_the_ground(figure):
     assert np.all(res.column("eta_low")[m][:-1] > 0)
     inside = integrate(1.0, g_end * (1 - 1e-3) * DEG, 0.1, 0.1, eta1)
     beyond = integrate(1.0, g_end * (1 + 1e-3) * DEG, 0.1, 0.1, eta1)
-    assert len(inside.y_events[2]) == 1 and len(inside.y_events[3]) == 0
-    assert len(beyond.y_events[3]) == 1 and len(beyond.y_events[2]) == 0   # hits the ground
+    assert len(inside.events["leave"][0]) == 1 and len(inside.events["ground"][0]) == 0
+    assert len(beyond.events["ground"][0]) == 1 and len(beyond.events["leave"][0]) == 0  # ground
     for K_L in (1.0, 10.0):                                # these clear the ground at 40 deg
         assert res.column("gamma1_deg")[res.column("K_L") == K_L][-1] == -40
     assert any("grazes the ground" in note for note in res.notes)
@@ -224,15 +235,16 @@ def test_maxima_against_brute_force(n, figure, peak_runs):
         for sol, col in ((far, name), (near, name.replace("_deg", "_exact_deg") if n == 25
                                        else name + "_exact")):
             t_pk, y = brute_force_peak(sol)
-            ev = sol.y_events[1][0]                       # the event d(sigma u^2)/dt = 0
-            assert t_pk < sol.t_events[0][0]              # before the lowest point: descending
+            ev = sol.events["peak"][1][0]                 # the event d(sigma u^2)/dt = 0
+            assert t_pk < sol.events["lowest"][0][0]      # before the lowest point: descending
             if n == 25:
                 # a scan locates a flat maximum only to ~sqrt(eps) in time: 1e-9 rad in gamma
                 assert res.column(col)[i] * DEG == pytest.approx(y[3], rel=1e-6, abs=1e-9)
                 assert res.column(col)[i] * DEG == pytest.approx(ev[3], rel=1e-9)
                 assert g1 < ev[3] < 0
             else:
-                assert res.column(col)[i] == pytest.approx(factor * np.exp(-y[1]) * y[2] ** 2, rel=1e-9)
+                assert res.column(col)[i] == pytest.approx(factor * np.exp(-y[1]) * y[2] ** 2,
+                                                           rel=1e-9)
 
 
 @pytest.mark.parametrize("n", [29, 30, 31])
@@ -240,12 +252,13 @@ def test_lowest_point_values(n, figure, peak_runs):
     fig, res = figure(n)
     K_L = fig.params["K_L"]
     name = {29: "alpha_n_low_over_u1sq", 30: "alpha_t_low_over_u1sq", 31: "alpha_low_over_u1sq"}[n]
-    for (E, g), (g1, far, near) in peak_runs.items():
+    for (E, g), (_g1, far, near) in peak_runs.items():
         i = nearest_row(res, E, g)
         factor = {29: K_L, 30: K_L / E, 31: np.hypot(K_L, K_L / E)}[n]
         for sol, col in ((far, name), (near, name + "_exact")):
-            low = sol.y_events[0][0]
-            assert res.column(col)[i] == pytest.approx(factor * np.exp(-low[1]) * low[2] ** 2, rel=1e-9)
+            low = sol.events["lowest"][1][0]
+            assert res.column(col)[i] == pytest.approx(factor * np.exp(-low[1]) * low[2] ** 2,
+                                                       rel=1e-9)
 
 
 def test_dropping_K_L_sigma1_matters_only_for_shallow_entries(figure, peak_runs):
@@ -272,7 +285,7 @@ def test_normalisation_independent_of_u1_and_K_L():
     g1, E = -20 * DEG, 1.0
 
     def peak_over_u1sq(u1, K_L, eta1):
-        y = integrate(u1, g1, K_L, K_L / E, eta1).y_events[1][0]
+        y = integrate(u1, g1, K_L, K_L / E, eta1).events["peak"][1][0]
         return K_L * np.exp(-y[1]) * y[2] ** 2 / u1**2
 
     by_u1 = [peak_over_u1sq(u1, 1.0, 10.0) for u1 in (0.3, 3.0, 30.0)]
@@ -300,10 +313,11 @@ def test_cost_of_neglecting_gravity():
     for V in (15000, 20000, 26000):
         u1 = V / np.sqrt(LAMBDA * G)
         sol = integrate(u1, g1, K_L, K_L / E, eta1, gravity=True)
-        pk = max(sol.y_events[1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
-        ex = sol.y_events[2][0] if len(sol.y_events[2]) else None
+        pk = max(sol.events["peak"][1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
+        exits = sol.events["leave"][1]
+        ex = exits[0] if len(exits) else None
         measured[V] = (K_L * np.exp(-pk[1]) * pk[2] ** 2 / u1**2 / closed - 1,
-                       sol.y_events[0][0][1] / eta_low - 1,
+                       sol.events["lowest"][1][0][1] / eta_low - 1,
                        None if ex is None else ex[0] / xi2 - 1,
                        None if ex is None else ex[3] / DEG)
     a15, a20, a26 = (measured[V][0] for V in (15000, 20000, 26000))
@@ -324,8 +338,8 @@ def fresh_spec():
 
 
 def _verify(spec, n):
-    fig, definition = prepared(spec, n)
-    return definition.verify(fig, spec.constants)
+    fig, _ = prepared(spec, n)
+    return verify_function(n)(fig, spec.constants)
 
 
 def test_verify_is_tight_and_validation_matches_the_test_integration(fresh_spec, figure):
@@ -337,7 +351,7 @@ def test_verify_is_tight_and_validation_matches_the_test_integration(fresh_spec,
     for g in fig.validation["gamma1_deg"]:
         i = nearest_row(res, 1.0, g)
         sol = integrate(u1, res.column("gamma1_deg")[i] * DEG, 1.0, 1.0, 10.0, gravity=True)
-        pk = max(sol.y_events[1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
+        pk = max(sol.events["peak"][1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
         devs.append(abs(res.column("alpha_n_max_over_u1sq")[i]
                         / (np.exp(-pk[1]) * pk[2] ** 2 / u1**2) - 1))
     (check,) = [c for c in checks if c.curve == "E = 1" and "plotted" in c.quantity]
@@ -365,58 +379,80 @@ def test_verify_catches_perturbed_closed_forms(monkeypatch, fresh_spec):
 
 
 def test_overlay_curves(fresh_spec):
-    fig, definition = prepared(fresh_spec, 22)
-    curves = definition.overlay(fig, fresh_spec.constants)
+    fig, _ = prepared(fresh_spec, 22)
+    curves = overlay_function(22)(fig, fresh_spec.constants)
     assert len(curves) == 4 and all(c.style == "dashed" and c.width == 0.8 for c in curves)
     assert [c.group for c in curves] == [0, 1, 2, 3]
     assert [c.label for c in curves].count("full Eqs. (45)") == 1
     assert np.all(np.isfinite(curves[2].y)) and curves[2].y[0] == pytest.approx(10.0)
 
 
+def test_a_failed_integration_names_its_figure(monkeypatch, fresh_spec):
+    """An integration of the checks that does not reach its end raises IntegrationError naming
+    the figure and the curve (here: the evaluation budget of the one integration door cut to
+    50), and ``verify`` turns it into one failed row that says so.  A required event that does
+    not occur (the exit of a path that hits the ground) is an IntegrationError too."""
+    monkeypatch.setitem(door.__kwdefaults__, "budget", 50)
+    fig, _ = prepared(fresh_spec, 22)
+    with pytest.raises(IntegrationError, match=r"^fig 22, .* = -5: Eqs\. \(87\)-\(88\): ") as err:
+        verify_function(22)(fig, fresh_spec.constants)
+    assert "more than 50 evaluations" in err.value.reason
+    (row,) = verify_figure(fresh_spec, 22)
+    assert is_failure(row) and "integration failed: fig 22, " in row.note
+    monkeypatch.undo()
+    graze = float(sk.grazing_entrance_angle(0.1, 10.0))
+    with pytest.raises(IntegrationError, match="fig 24, K_L = 0.1: .*'exit' did not occur"):
+        skip_path(1.0, graze * (1 + 1e-3), 0.1, 0.1, 10.0, gravity=False, need=("exit",),
+                  what="fig 24, K_L = 0.1: Eqs. (87)-(88)")
+    assert skip_path(1.0, graze * (1 + 1e-3), 0.1, 0.1, 10.0, gravity=False,
+                     what="fig 24").ground                  # without the need: ends on the ground
+
+
 # --------------------------------------------------------------------------- claims
 def test_claim_range_decreases_with_K_L_and_entrance_angle(figure):
     fig, res = figure(24)
     g = -np.linspace(3, 40, 400) * DEG
-    out = sk.claim_range_trends(g, np.geomspace(0.1, 10, 41), fig.params["eta1"])
+    out = claims_54.range_trends(g, np.geomspace(0.1, 10, 41), fig.params["eta1"])
     assert all(v < 0 for v in out.values())                # holds on the figure's range
     # ... but only above the entrance angle of largest range (holds with a condition)
-    peaks = [np.degrees(sk.range_peak_entrance_angle(K, 10.0)) for K in (0.1, 1.0, 10.0)]
+    peaks = [np.degrees(claims_54.range_peak_entrance_angle(K, 10.0)) for K in (0.1, 1.0, 10.0)]
     assert peaks == pytest.approx([0.2605, 0.8237, 2.6024], abs=2e-4)
     below = [float(sk.total_range_exact(-a * DEG, 10.0, 10.0)) for a in (1.0, 2.0, 2.6)]
     assert below[0] < below[1] < below[2]                  # increases with |gamma1| below it
     # independent: the integrated range also increases from 1 to 2 deg at K_L = 10
-    r = [integrate(1.0, -a * DEG, 10.0, 10.0, 10.0).y_events[2][0][0] for a in (1.0, 2.0)]
+    r = [integrate(1.0, -a * DEG, 10.0, 10.0, 10.0).events["leave"][1][0][0] for a in (1.0, 2.0)]
     assert r[0] < r[1]
-    miles = sk.skip_distance_miles(np.array([-5, -10, -20, -30, -40]) * DEG, 1.0, 10.0, LAMBDA)
+    miles = claims_54.skip_distance_miles(np.array([-5, -10, -20, -30, -40]) * DEG, 1.0, 10.0,
+                                          LAMBDA)
     assert miles == pytest.approx([581.8, 359.5, 209.4, 146.2, 108.9], abs=0.1)   # "10^2 miles"
 
 
 def test_claim_acceleration_trends_in_E():
-    out = sk.claim_acceleration_trends(-np.linspace(0.1, 40, 400) * DEG, np.geomspace(0.5, 4, 50))
+    out = claims_54.acceleration_trends(-np.linspace(0.1, 40, 400) * DEG, np.geomspace(0.5, 4, 50))
     assert out["min_rel_step_alpha_n_max"] > 0 and out["max_rel_step_alpha_t_max"] < 0
 
 
 def test_claim_optimal_E_about_one():
-    E_opt, a_opt = sk.optimal_lift_to_drag(-20 * DEG)
+    E_opt, a_opt = claims_54.optimal_lift_to_drag(-20 * DEG)
     assert E_opt == pytest.approx(1.1043, abs=1e-4) and a_opt == pytest.approx(0.047528, abs=1e-6)
     # independent: scan E on integrated paths (eta1 = 40) for the smallest alpha_max / u1^2
     Es = np.arange(0.9, 1.32, 0.02)
     amax = []
     for E in Es:
-        y = integrate(1.0, -20 * DEG, 1.0, 1.0 / E, 40.0).y_events[1][0]
+        y = integrate(1.0, -20 * DEG, 1.0, 1.0 / E, 40.0).events["peak"][1][0]
         amax.append(np.hypot(1.0, 1.0 / E) * np.exp(-y[1]) * y[2] ** 2)
     assert abs(Es[int(np.argmin(amax))] - E_opt) <= 0.011
     assert min(amax) == pytest.approx(a_opt, rel=1e-5)
-    opt = [sk.optimal_lift_to_drag(-g * DEG)[0] for g in (10, 30, 40)]
+    opt = [claims_54.optimal_lift_to_drag(-g * DEG)[0] for g in (10, 30, 40)]
     assert opt == pytest.approx([2.690, 0.5757, 0.3576], abs=1e-3)     # it is not one elsewhere
 
 
 def test_claim_twenty_to_thirty_g(figure):
     fig, res = figure(28)
-    for E, mask in curves_of(res, "E").items():            # grows with |gamma1| (and as u1^2)
+    for mask in curves_of(res, "E").values():              # grows with |gamma1| (and as u1^2)
         assert np.all(np.diff(res.column("alpha_max_over_u1sq")[mask]) < 0)
     speeds = fig.validation["entry_speeds_ft_s"]
-    band = {V: sk.claim_twenty_to_thirty_g(V, 1.0, LAMBDA, G) for V in speeds}
+    band = {V: claims_54.twenty_to_thirty_g_band(V, 1.0, CONST) for V in speeds}
     lo20, hi20 = band[20000]["abs_gamma1_deg_at_band"]
     lo26, hi26 = band[26000]["abs_gamma1_deg_at_band"]
     assert (lo20, hi20) == pytest.approx((17.06, 22.33), abs=0.01)
@@ -429,12 +465,12 @@ def test_claim_twenty_to_thirty_g(figure):
                   res.column("alpha_max_over_u1sq")[m][::-1]) * u1sq
     assert a == pytest.approx(20.0, abs=2e-3)
     # keeping K_L sigma1 (the *_g column) moves the band by 0.2% only
-    exact = sk.claim_twenty_to_thirty_g(26000, 1.0, LAMBDA, G, s=np.exp(-10.0))
+    exact = claims_54.twenty_to_thirty_g_band(26000, 1.0, CONST, s=np.exp(-10.0))
     assert exact["abs_gamma1_deg_at_band"] == pytest.approx((lo26, hi26), rel=2e-3)
 
 
 def test_claim_maximum_on_descending_branch():
-    out = sk.claim_descending_branch(-np.linspace(0.1, 40, 400) * DEG, [0.25, 0.5, 1, 2, 4, 16])
+    out = claims_54.descending_branch(-np.linspace(0.1, 40, 400) * DEG, [0.25, 0.5, 1, 2, 4, 16])
     assert out["max_gamma_star"] < 0 and out["min_gamma_star_minus_gamma1"] > 0
 
 
@@ -471,8 +507,10 @@ def test_spec_rejects_unphysical_entries(tmp_path, n, old, new, key):
 
 def test_spec_rejects_dense_entry(tmp_path):
     """C = K_L sigma1 - cos gamma1 >= 1: the entry is not in the thin outer atmosphere."""
-    text = default_spec_text().replace("family: {K_L: [0.1, 0.3, 1, 3, 10]}", "family: {K_L: [10]}")
-    text = text.replace("params: {eta1: 10, gamma1_deg: -20}", "params: {eta1: 0.5, gamma1_deg: -20}")
+    text = default_spec_text().replace("family: {K_L: [0.1, 0.3, 1, 3, 10]}",
+                                       "family: {K_L: [10]}")
+    text = text.replace("params: {eta1: 10, gamma1_deg: -20}",
+                        "params: {eta1: 0.5, gamma1_deg: -20}")
     path = tmp_path / "spec.yaml"
     path.write_text(text, encoding="utf-8")
     with pytest.raises(SpecError, match="must be below 1") as err:

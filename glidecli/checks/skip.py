@@ -1,0 +1,373 @@
+"""Checks of Figs. 22-31 (skipping paths, Sec. 5.4): ``glidecli verify`` and ``--overlay``.
+
+Verification integrates the model of Sec. 5.4, Eqs. (87)-(88) with the kinematics (45-1)-(45-2)
+(gravity dropped), from the same entry; validation integrates the full Eqs. (45) (gravity kept)
+from the entry state of the spec's ``validation`` (speed V1, lift-to-drag ratio E).  Every run
+goes through :func:`glidecli.motion.integrate` (:func:`skip_path`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..figures.skip import KIND, QUANTITY, curve_end_fig24
+from ..model import OVERLAY_LABEL, Check, family_label, overlay_curve
+from ..motion import Trajectory, event, exponential_rhs, integrate
+from ..solver import skip as sk
+from ..units import DEG, reference_speed_sec5, relative_deviation
+from . import overlays, verifies
+
+
+# --------------------------------------------------------------------------- integration
+def _lowest(t, y, K_L, K_D, w):          # gamma = 0, rising: the lowest point
+    return y[3]
+
+
+def _load_rate(t, y, K_L, K_D, w):
+    """d ln(sigma u^2) / dt = -eta' + 2 u'/u by Eqs. (45-2), (45-3) (w = 1) or (87) (w = 0): it
+    falls through 0 at the largest aerodynamic load K_L sigma u^2 (Eq. 97)."""
+    xi, eta, u, g = y
+    return -u * np.sin(g) + 2.0 * (-K_D * u * u * np.exp(-eta) - w * np.sin(g)) / u
+
+
+def _ground(t, y, K_L, K_D, w):
+    return y[1]
+
+
+@dataclass
+class SkipRun:
+    """One integrated skipping path: the states (xi, eta, u, gamma) at its events (None where
+    it did not occur) and the :class:`~glidecli.motion.Trajectory`."""
+    exit: np.ndarray | None      # eta back to eta1, climbing (the end of a skip)
+    low: np.ndarray | None       # the first gamma = 0 crossing upwards (the lowest point)
+    peak: np.ndarray | None      # the largest aerodynamic load K_L sigma u^2
+    ground: bool                 # ended on the ground (eta = 0)
+    apex: bool                   # ended at an apex below eta1: the skip failed
+    path: Trajectory
+
+
+def skip_path(u1, gamma1, K_L, K_D, eta1, *, gravity, what, need=(), profile="tight_small",
+              dense=False):
+    """Integrate a skipping path in time from (xi, eta, u, gamma) = (0, eta1, u1, gamma1).
+
+    The right-hand side is :func:`glidecli.motion.exponential_rhs`: with ``gravity`` False,
+    Eqs. (87)-(88) with (45-1)-(45-2) (the model of Sec. 5.4); with ``gravity`` True, the full
+    Eqs. (45).  The run stops at the exit (eta back to eta1, climbing), at an apex below eta1
+    (gamma back to 0 from above: the vehicle does not leave the atmosphere, the skip has
+    failed) or on the ground (eta = 0); one of them must end it.
+
+    Parameters
+    ----------
+    u1 : float
+        [1] entry speed V1 / sqrt(lambda g).
+    gamma1 : float
+        [rad] entrance angle (< 0).
+    K_L, K_D : float
+        [1] lift and drag factors, Eqs. (46)-(47).
+    eta1 : float
+        [1] entry altitude h1 / lambda.
+    gravity : bool
+        Keep the weight (full Eqs. 45) or drop it (Eqs. 87-88).
+    what : str
+        Names figure and curve in an :class:`~glidecli.motion.IntegrationError`.
+    need : tuple of str
+        The events ("exit", "low", "peak") the caller relies on: they must occur.
+    profile : str
+        "tight_small" (rtol 1e-12, atol 1e-14) for checks; "overlay" or "validation" for the
+        drawn curves.
+    dense : bool
+        Keep the dense output (``SkipRun.path(t)``).
+
+    Returns
+    -------
+    SkipRun
+    """
+    w = 1.0 if gravity else 0.0
+
+    def leave(t, y, *args):            # eta back to eta1, climbing: the exit
+        return y[1] - eta1
+
+    # time scale: the descent in near vacuum plus the turn at the lowest point's speed
+    t_end = 50.0 * (eta1 / (u1 * max(abs(np.sin(gamma1)), 1e-3)) + 10.0 / u1) / min(
+        1.0, np.exp(2.0 * gamma1 * K_D / K_L))
+    events = [event("low", _lowest, direction=1, required="low" in need),
+              event("peak", _load_rate, direction=-1, required="peak" in need),
+              event("exit", leave, terminal=True, direction=1, required="exit" in need),
+              event("ground", _ground, terminal=True, direction=-1),
+              event("apex", _lowest, terminal=True, direction=-1)]
+    run = integrate(exponential_rhs, (0.0, t_end), [0.0, eta1, u1, gamma1], args=(K_L, K_D, w),
+                    events=events, profile=profile, dense=dense, what=what,
+                    require_terminal=True)
+    peaks = run.events["peak"][1]
+    peak = None
+    if len(peaks):
+        loads = np.exp(-peaks[:, 1]) * peaks[:, 2] ** 2
+        peak = peaks[int(np.argmax(loads))]
+    exit_, low = run.events["exit"][1], run.events["low"][1]
+    return SkipRun(exit_[0] if len(exit_) else None, low[0] if len(low) else None, peak,
+                   run.occurred("ground"), run.occurred("apex"), run)
+
+
+def _validation_state(fig, const, K_L, E):
+    """(u1, K_D) of the validation entry: V1 / sqrt(lambda g) and K_L / E."""
+    return float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)), K_L / E
+
+
+def _rel(a, b):
+    return float(relative_deviation(a, b))
+
+
+def _model(number, curve):
+    return f"fig {number}, {curve}: Eqs. (87)-(88)"
+
+
+def _full(number, curve, fig):
+    return f"fig {number}, {curve}: full Eqs. (45), V1 = {fig.validation['V1_ft_s']:g} ft/s"
+
+
+# --------------------------------------------------------------------------- Figs. 22-23
+def _verify_path(number, fig, const, label, gamma1_deg, K_L):
+    eta1, E = fig.params["eta1"], fig.validation["E"]
+    g1 = gamma1_deg * DEG
+    model = skip_path(1.0, g1, K_L, K_L / E, eta1, gravity=False, dense=True, need=("exit",),
+                      what=_model(number, label))
+    path = model.path
+    t = np.linspace(0.0, path.t[-1], 4001)
+    xi_n, eta_n, _, g_n = path(t)
+    g_n = np.clip(g_n, g1, -g1)
+    xi2 = float(sk.total_range_exact(g1, K_L, eta1))
+    d_eta = float(np.max(np.abs(sk.altitude(g_n, g1, K_L, eta1) / eta_n - 1)))
+    d_xi93 = float(np.max(np.abs(sk.range_exact(g_n, g1, K_L, eta1) - xi_n))) / xi2
+    d_xi94 = float(np.max(np.abs(sk.range_report(g_n, g1, K_L, eta1) - xi_n))) / xi2
+    d_exit = _rel(-model.exit[3], g1)
+
+    u1, K_D = _validation_state(fig, const, K_L, E)
+    full = skip_path(u1, g1, K_L, K_D, eta1, gravity=True, what=_full(number, label, fig))
+    where = (f"full Eqs. (45) from the same entry state, V1 = {fig.validation['V1_ft_s']:g} ft/s "
+             f"(u1 = {u1:.4g}), E = {E:g}")
+    fex, flow = full.exit, full.low
+    eta_low = float(sk.lowest_altitude(g1, K_L, eta1))
+    v_low = _rel(flow[1], eta_low) if flow is not None else None
+    v_exit = _rel(-fex[3], g1) if fex is not None else None
+    v93 = _rel(fex[0], xi2) if fex is not None else None
+    v94 = _rel(fex[0], float(sk.total_range_eq94(g1, K_L, eta1))) if fex is not None else None
+    lost = "" if fex is not None else ("; the full path does not leave the atmosphere (apex "
+                                       "below eta1)")
+    phi = float(sk.phi_parameter(g1, K_L, eta1))
+    return [
+        Check(number, label, "eta(gamma), Eq. (91)", d_eta, v_low,
+              note=f"verification along the integrated path; validation: lowest altitude, "
+                   f"{where}{lost}"),
+        Check(number, label, "xi(gamma), exact Eq. (93)", d_xi93, v93, measure="max |dev| / xi2",
+              note=f"validation: total range at the exit (eta = eta1), {where}{lost}"),
+        Check(number, label, "xi(gamma), Eq. (94) (plotted)", None, v94,
+              measure="rel. dev. of xi2",
+              note=f"Eq. (94) expands Eq. (93) in phi = {phi:.3g}: it differs from the "
+                   f"integrated model by {d_xi94:.3g} of xi2 (not a bug); "
+                   f"validation: {where}{lost}"),
+        Check(number, label, "exit angle gamma2 = -gamma1", d_exit, v_exit,
+              note=f"exit where eta returns to eta1; validation: {where}{lost}"),
+    ]
+
+
+@verifies(22)
+def verify22(fig, const):
+    return [c for g1 in fig.family
+            for c in _verify_path(22, fig, const, family_label(fig, g1), g1, fig.params["K_L"])]
+
+
+@verifies(23)
+def verify23(fig, const):
+    return [c for K_L in fig.family
+            for c in _verify_path(23, fig, const, family_label(fig, K_L),
+                                  fig.params["gamma1_deg"], K_L)]
+
+
+def _overlay_path(number, fig, const, cases):
+    curves = []
+    for k, (label, g1_deg, K_L) in enumerate(cases):
+        u1, K_D = _validation_state(fig, const, K_L, fig.validation["E"])
+        run = skip_path(u1, g1_deg * DEG, K_L, K_D, fig.params["eta1"], gravity=True,
+                        dense=True, profile="overlay", what=_full(number, label, fig))
+        t = np.linspace(0.0, run.path.t[-1], 600)
+        xi, eta = run.path(t)[:2]
+        curves.append(overlay_curve(xi, eta, OVERLAY_LABEL if k == 0 else None, group=k))
+    return curves
+
+
+@overlays(22)
+def overlay22(fig, const):
+    return _overlay_path(22, fig, const, [(family_label(fig, g1), g1, fig.params["K_L"])
+                                          for g1 in fig.family])
+
+
+@overlays(23)
+def overlay23(fig, const):
+    return _overlay_path(23, fig, const, [(family_label(fig, K), fig.params["gamma1_deg"], K)
+                                          for K in fig.family])
+
+
+# --------------------------------------------------------------------------- Fig. 24
+@verifies(24)
+def verify24(fig, const):
+    eta1, E = fig.params["eta1"], fig.validation["E"]
+    checks = []
+    for K_L in fig.family:
+        label = family_label(fig, K_L)
+        end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
+        sample = [g for g in fig.validation["gamma1_deg"] if abs(g) <= abs(end)]
+        u1, K_D = _validation_state(fig, const, K_L, E)
+        d93, d95, v93, v95, lost = [], [], [], [], []
+        for g1_deg in sample:
+            g1 = g1_deg * DEG
+            curve = f"{label}, gamma1 = {g1_deg:g} deg"
+            xi_m = skip_path(1.0, g1, K_L, K_L / E, eta1, gravity=False, need=("exit",),
+                             what=_model(24, curve)).exit[0]
+            x93 = float(sk.total_range_exact(g1, K_L, eta1))
+            x95 = float(sk.total_range_report(g1, K_L, eta1))
+            d93.append(_rel(x93, xi_m))
+            d95.append(_rel(x95, xi_m))
+            fex = skip_path(u1, g1, K_L, K_D, eta1, gravity=True,
+                            what=_full(24, curve, fig)).exit
+            if fex is None:
+                lost.append(g1_deg)
+                continue
+            v93.append(_rel(x93, fex[0]))
+            v95.append(_rel(x95, fex[0]))
+        where = (f"{len(sample)} entrance angles {sample} deg; validation: full Eqs. (45), "
+                 f"V1 = {fig.validation['V1_ft_s']:g} ft/s, E = {E:g}")
+        if lost:
+            where += f"; no exit from the atmosphere at {lost} deg"
+        checks.append(Check(24, label, "xi_total_exact, Eq. (93)", max(d93),
+                            max(v93) if v93 else None, note=where))
+        checks.append(Check(24, label, "xi_total, Eq. (95) (plotted)", None,
+                            max(v95) if v95 else None,
+                            note=f"Eq. (95) differs from the integrated model by up to "
+                                 f"{max(d95):.3g} (its phi expansion, not a bug); {where}"))
+    return checks
+
+
+@overlays(24)
+def overlay24(fig, const):
+    eta1, E, n = fig.params["eta1"], fig.validation["E"], fig.validation["overlay_n"]
+    curves = []
+    for k, K_L in enumerate(fig.family):
+        end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
+        g1_deg = np.linspace(fig.grid["gamma1_deg"].start, end, n)
+        u1, K_D = _validation_state(fig, const, K_L, E)
+        xi = []
+        for g in g1_deg:
+            curve = f"{family_label(fig, K_L)}, gamma1 = {g:g} deg"
+            fex = skip_path(u1, g * DEG, K_L, K_D, eta1, gravity=True, profile="validation",
+                            what=_full(24, curve, fig)).exit
+            xi.append(np.nan if fex is None else fex[0])
+        curves.append(overlay_curve(-g1_deg, np.array(xi), OVERLAY_LABEL if k == 0 else None,
+                                    group=k))
+    return curves
+
+
+# --------------------------------------------------------------------------- Figs. 25-31
+def _needed(q):
+    """The event a figure's quantity is measured at."""
+    return ("low",) if q != "gamma_star" and q[1] == "low" else ("peak",)
+
+
+def _measured(run, K_L, K_D, kind):
+    """What a figure plots, measured on an integrated path (aerodynamic loads, Eq. 97, per u1^2)."""
+    u1 = run.path.y[2, 0]
+    if kind == "gamma_star":
+        return None if run.peak is None else run.peak[3]
+    state = run.low if kind[1] == "low" else run.peak
+    if state is None:
+        return None
+    factor = {"n": K_L, "t": K_D, "": np.hypot(K_L, K_D)}[kind[0]]
+    return factor * np.exp(-state[1]) * state[2] ** 2 / u1**2
+
+
+def _closed(number, g1, E, s):
+    q = QUANTITY[number]
+    if q == "gamma_star":
+        return float(sk.max_acceleration_inclination(g1, E, s))
+    an = (sk.max_normal_acceleration(g1, E, s) if q[1] == "max"
+          else sk.lowest_point_normal_acceleration(g1, E, s))
+    return float(KIND[q[0]](an, E))
+
+
+_WHAT = {25: "gamma*, Eq. (99)", 26: "alpha_n,max/u1^2", 27: "alpha_t,max/u1^2",
+         28: "alpha_max/u1^2", 29: "alpha_n,low/u1^2, Eq. (100)", 30: "alpha_t,low/u1^2",
+         31: "alpha_low/u1^2"}
+
+
+@verifies(*QUANTITY)
+def verify_acceleration(fig, const):
+    """Figs. 25-31: the plotted value (K_L sigma1 dropped) against Eqs. (87)-(88) integrated
+    from far outside (eta1_far, sigma1 -> 0), the exact column from the spec's eta1, and the
+    plotted value against the full Eqs. (45) (validation)."""
+    number = fig.number
+    p, val = fig.params, fig.validation
+    s = float(sk.entry_lift(p["K_L"], p["eta1"]))
+    q = QUANTITY[number]
+    what = _WHAT[number]
+    far = val["eta1_far"]
+    checks = []
+    for E in fig.family:
+        K_L = p["K_L"]
+        K_D = K_L / E
+        label = family_label(fig, E)
+        u1, _ = _validation_state(fig, const, K_L, E)
+        d_rep, d_exact, v_rep, per = [], [], [], []
+        for g1_deg in val["gamma1_deg"]:
+            g1 = g1_deg * DEG
+            curve = f"{label}, gamma1 = {g1_deg:g} deg"
+            # the report's normalisation is the limit sigma1 -> 0: an entry from far outside
+            m_far = _measured(skip_path(1.0, g1, K_L, K_D, far, gravity=False, need=_needed(q),
+                                        what=_model(number, f"{curve}, eta1 = {far:g}")),
+                              K_L, K_D, q)
+            m_exact = _measured(skip_path(1.0, g1, K_L, K_D, p["eta1"], gravity=False,
+                                          need=_needed(q), what=_model(number, curve)),
+                                K_L, K_D, q)
+            d_rep.append(_rel(_closed(number, g1, E, 0.0), m_far))
+            d_exact.append(_rel(_closed(number, g1, E, s), m_exact))
+            m_full = _measured(skip_path(u1, g1, K_L, K_D, p["eta1"], gravity=True,
+                                         what=_full(number, curve, fig)), K_L, K_D, q)
+            if m_full is not None:
+                v = _rel(_closed(number, g1, E, 0.0), m_full)
+                v_rep.append(v)
+                per.append(f"{g1_deg:g}: {v:.3g}")
+        where = (f"gamma1 = {list(val['gamma1_deg'])} deg, K_L = {K_L:g}; validation: full "
+                 f"Eqs. (45) from eta1 = {p['eta1']:g}, V1 = {val['V1_ft_s']:g} ft/s "
+                 f"(u1 = {u1:.4g}), aerodynamic loads (Eq. 97); by gamma1: {', '.join(per)}")
+        checks.append(Check(number, label, f"{what} (plotted, K_L sigma1 dropped)", max(d_rep),
+                            max(v_rep) if v_rep else None,
+                            note=f"verification: Eqs. (87)-(88) integrated from eta1 = {far:g} "
+                                 f"(sigma1 -> 0); {where}"))
+        checks.append(Check(number, label, f"{what} (exact column, with K_L sigma1)",
+                            max(d_exact), None,
+                            note=f"Eqs. (87)-(88) integrated from eta1 = {p['eta1']:g}"))
+    return checks
+
+
+@overlays(*QUANTITY)
+def overlay_acceleration(fig, const):
+    """Figs. 25-31: the plotted quantity measured on the full Eqs. (45), at overlay_n entrance
+    angles across the grid."""
+    number = fig.number
+    p, val = fig.params, fig.validation
+    g = fig.grid["gamma1_deg"]
+    g1_deg = np.linspace(g.start, g.stop, val["overlay_n"])
+    q = QUANTITY[number]
+    curves = []
+    for k, E in enumerate(fig.family):
+        K_L = p["K_L"]
+        u1, K_D = _validation_state(fig, const, K_L, E)
+        label = family_label(fig, E)
+        y = []
+        for gd in g1_deg:
+            run = skip_path(u1, gd * DEG, K_L, K_D, p["eta1"], gravity=True, profile="validation",
+                            what=_full(number, f"{label}, gamma1 = {gd:g} deg", fig))
+            m = _measured(run, K_L, K_D, q)
+            y.append(np.nan if m is None else (-m / DEG if q == "gamma_star" else m))
+        curves.append(overlay_curve(-g1_deg, np.array(y), OVERLAY_LABEL if k == 0 else None,
+                                    group=k))
+    return curves
