@@ -96,8 +96,6 @@ class FigureDef:
     """A figure: its spec schema, its builder and the meaning of its CSV columns."""
     schema: object
     compute: object           # (FigureSpec, constants) -> FigureResult
-    verify: object = None     # TRANSITION: moving to glidecli.checks
-    overlay: object = None    # TRANSITION: moving to glidecli.checks
     columns: dict = field(default_factory=dict)   # CSV column name -> Column
 
 
@@ -127,5 +125,6 @@ def overlay_table(number, fig, curves):
                  else np.nan)
         n = np.size(curve.x)
         blocks.append({name: value, "point": np.arange(n, dtype=float),
-                       "x": np.asarray(curve.x, dtype=float), "y": np.asarray(curve.y, dtype=float)})
+                       "x": np.asarray(curve.x, dtype=float),
+                       "y": np.asarray(curve.y, dtype=float)})
     return long_table(number, (name, "point", "x", "y"), blocks)

@@ -24,7 +24,6 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
@@ -88,7 +87,8 @@ def _mem_kb(pid):
     """(rss_kb, pss_kb) of one process, (0, 0) if it is gone."""
     try:
         with open(f"/proc/{pid}/smaps_rollup") as handle:
-            fields = dict(line.split(":", 1) for line in handle if ":" in line and "-" not in line[:9])
+            fields = dict(line.split(":", 1) for line in handle
+                          if ":" in line and "-" not in line[:9])
         return int(fields["Rss"].split()[0]), int(fields["Pss"].split()[0])
     except (OSError, KeyError, ValueError):
         return 0, 0

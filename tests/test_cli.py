@@ -56,7 +56,8 @@ def test_fig_writes_csv_and_png(tmp_path):
     (["nosuch"], 2, "No such command"),
 ])
 def test_usage_errors(args, status, words, tmp_path):
-    code, out, err = run(args + ["--out", str(tmp_path / "o")] if args[:1] == ["fig"] and len(args) > 1 else args)
+    with_out = args[:1] == ["fig"] and len(args) > 1
+    code, out, err = run(args + ["--out", str(tmp_path / "o")] if with_out else args)
     assert code == status, err
     assert words in err
     assert "Traceback" not in err and len(err.strip().splitlines()) <= 3

@@ -8,13 +8,13 @@ from click.testing import CliRunner
 from scipy.integrate import solve_ivp
 
 from glidecli import claims
+from glidecli.checks import failures, verify_figure
 from glidecli.claims import homogeneous as claims_44
 from glidecli.claims import reentry as claims_53
 from glidecli.claims import shallow_sounding as claims_51
 from glidecli.claims import skip as claims_54
 from glidecli.cli import cli
 from glidecli.spec import load_spec
-from glidecli.checks import failures, verify_figure
 
 
 @pytest.fixture()
@@ -164,6 +164,7 @@ def test_every_claim_evaluates(fresh_spec):
     assert len(results) == len(claims.all_claims()) >= 17
     assert len({c.key for c, _ in results}) == len(results)
     for claim, finding in results:
-        assert finding.computed and finding.verdict in (claims.HOLDS, claims.CONDITIONAL, claims.FAILS)
+        assert finding.computed
+        assert finding.verdict in (claims.HOLDS, claims.CONDITIONAL, claims.FAILS)
         if finding.verdict == claims.CONDITIONAL:
             assert finding.condition, claim.key

@@ -44,29 +44,19 @@ def overlays(*numbers):
 
 def _load():
     for name in SECTION_MODULES:
-        try:
-            import_module(f"glidecli.checks.{name}")
-        except ModuleNotFoundError as err:      # TRANSITION: section not yet moved here
-            if err.name != f"glidecli.checks.{name}":
-                raise
-
-
-def _legacy(number, attribute):   # TRANSITION: old FigureDef.verify / .overlay
-    from ..figures import figure_def
-
-    return getattr(figure_def(number), attribute, None)
+        import_module(f"glidecli.checks.{name}")
 
 
 def verify_function(number):
     """The verify function of figure ``number``, or None."""
     _load()
-    return _VERIFY.get(number) or _legacy(number, "verify")
+    return _VERIFY.get(number)
 
 
 def overlay_function(number):
     """The overlay function of figure ``number``, or None."""
     _load()
-    return _OVERLAY.get(number) or _legacy(number, "overlay")
+    return _OVERLAY.get(number)
 
 
 def is_failure(check, limit=VERIFICATION_LIMIT):

@@ -31,12 +31,9 @@ def figure(number, schema, columns):
 
 def registry():
     """Every registered figure: {number: FigureDef}, in figure order."""
-    merged = {}
     for name in SECTION_MODULES:
-        module = import_module(f"glidecli.figures.{name}")
-        merged.update(getattr(module, "FIGURES", {}))   # TRANSITION: old-style modules
-    merged.update(_REGISTRY)
-    return dict(sorted(merged.items()))
+        import_module(f"glidecli.figures.{name}")
+    return dict(sorted(_REGISTRY.items()))
 
 
 def figure_def(number):

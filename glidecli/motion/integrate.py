@@ -170,6 +170,7 @@ def integrate(rhs, t_span, y0, *, args=(), events=(), profile="tight", dense=Fal
             raise IntegrationError(f"the expected event '{ev.name}' did not occur by "
                                    f"t = {sol.t[-1]:.6g}", what)
     if require_terminal and terminated is None:
-        raise IntegrationError(f"no terminal event ({', '.join(e.name for e in events if e.terminal)}) "
+        names = ", ".join(e.name for e in events if e.terminal)
+        raise IntegrationError(f"no terminal event ({names}) "
                                f"occurred by the end t = {sol.t[-1]:.6g}", what)
     return Trajectory(sol.t, sol.y, found, terminated, what, count[0], sol.sol if dense else None)
