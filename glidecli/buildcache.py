@@ -24,16 +24,30 @@ LIBRARIES = ("numpy", "scipy", "matplotlib", "click", "PyYAML")
 _CODE = {}
 
 
-def _canonical(value):
-    """Plain JSON-able data, with every number as a float (1000 == 1e3 == 1000.0)."""
+MAX_NODES = 100_000     # a spec entry is a few hundred values; more is an alias bomb
+
+
+class TooLarge(Exception):
+    """A spec entry too large to key (e.g. nested YAML aliases): never cached."""
+
+
+def _canonical(value, budget=None):
+    """Plain JSON-able data, with every number as a float (1000 == 1e3 == 1000.0).  Walks at
+    most MAX_NODES values (TooLarge past that), so an alias bomb costs nothing here."""
+    budget = [MAX_NODES] if budget is None else budget
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise TooLarge
     if isinstance(value, dict):
-        return {str(k): _canonical(v) for k, v in value.items()}
+        return {str(k): _canonical(v, budget) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_canonical(v) for v in value]
+        return [_canonical(v, budget) for v in value]
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return value
-    if isinstance(value, (int, float)):
-        return float(value) if abs(value) < 1e308 else str(value)
+    if isinstance(value, int):
+        return float(value) if value.bit_length() < 1000 else str(value)
+    if isinstance(value, float):
+        return value
     return str(value)
 
 
@@ -68,10 +82,14 @@ def code_fingerprint():
 
 
 def figure_key(spec, number, formats=("png",), dpi=150, overlay=False, kind="figure"):
-    """The key of figure ``number``'s outputs (``kind`` "figure" or "verify")."""
+    """The key of figure ``number``'s outputs (``kind`` "figure" or "verify"); None when the
+    entry is too large to key (it is then always rebuilt, i.e. validated)."""
     entry = spec.figures[number].raw
-    payload = {"kind": kind, "figure": number, "entry": _canonical(entry),
-               "constants": _canonical(spec.constants), "code": code_fingerprint()}
+    try:
+        payload = {"kind": kind, "figure": number, "entry": _canonical(entry),
+                   "constants": _canonical(spec.constants), "code": code_fingerprint()}
+    except TooLarge:
+        return None
     if kind == "figure":
         payload.update(formats=sorted(set(formats)), dpi=dpi, overlay=bool(overlay))
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
@@ -106,7 +124,7 @@ class Manifest:
     def is_current(self, name, key, out):
         """True when entry ``name`` has ``key`` and its files are there, byte for byte."""
         entry = self.entries.get(str(name))
-        if entry is None or entry["key"] != key:
+        if key is None or entry is None or entry["key"] != key:
             return False
         for file_name, digest in entry["files"].items():
             try:
@@ -124,6 +142,8 @@ class Manifest:
 
     def record(self, name, key, files, payload=None):
         """Remember that ``files`` ({file name: bytes}) were built with ``key``."""
+        if key is None:
+            return
         entry = {"key": key, "files": {n: file_digest(d) for n, d in files.items()}}
         if payload is not None:
             entry["payload"] = payload

@@ -152,7 +152,9 @@ class Progress:
         self.label, self.quiet, self.bar, self.start = label, quiet, None, time.perf_counter()
 
     def begin(self, total, skipped=0):
-        if self.quiet or total == 0:
+        if total <= 1:          # one item: the summary line says it all
+            self.quiet = True
+        if self.quiet:
             return
         if sys.stderr.isatty():
             self.bar = click.progressbar(length=total, label=self.label, file=sys.stderr)
@@ -185,9 +187,16 @@ def _summary(what, outcome, out, progress, quiet):
                f"date -> {out}{os.sep} in {progress.elapsed():.1f} s", err=True)
 
 
+def _check_out(out):
+    """``--out ''`` is a usage error (exit 2), before any work."""
+    if out == "":
+        raise Failure("--out: empty path (name an output folder, e.g. --out out)", 2)
+
+
 def _produce(spec, numbers, out, formats, dpi, overlay, jobs, force, quiet, verbose):
     from .pipeline import check_output_path, produce
 
+    _check_out(out)
     check_output_path(out)
     progress = Progress("figures", quiet)
     try:
@@ -297,6 +306,7 @@ def verify_cmd(numbers, out, spec_path, jobs, fmt, force, quiet, verbose):
         from .pipeline import check_output_path, verify_cached
         from .writers import verify_table
 
+        _check_out(out)
         check_output_path(out)
         progress = Progress("verify", quiet)
         try:
@@ -365,6 +375,7 @@ def report_cmd(out, spec_path, jobs, force, quiet, verbose):
     def action():
         from .pipeline import check_output_path, report_cached
 
+        _check_out(out)
         check_output_path(out)
         progress = Progress("report", quiet)
         log = (lambda message: None) if quiet else (

@@ -56,10 +56,8 @@ def validate_all(spec, numbers):
 
 
 def _validate_plot(fig):
-    try:
-        from .writers.plot_validation import validate_plot
-    except ImportError:     # the plot checks are optional until that module lands
-        return
+    from .writers.plot_validation import validate_plot
+
     validate_plot(fig)
 
 
@@ -213,12 +211,24 @@ def _kill_workers(pool):
 
 # --------------------------------------------------------------------------- output folder
 def check_output_path(out):
-    """Refuse an output path that can never be a folder (before any work)."""
+    """Refuse, before any work, an output path where files could not be written: a file, a
+    folder without write permission, or a missing folder whose nearest existing parent is
+    not a writable folder.  Creates nothing."""
     out = os.fspath(out)
-    if out == "":
-        raise OutputError("--out: empty path (name an output folder, e.g. --out out)")
     if os.path.exists(out) and not os.path.isdir(out):
         raise OutputError(f"{out}: the output path exists and is not a folder")
+    probe = os.path.abspath(out)
+    while not os.path.exists(probe):
+        parent = os.path.dirname(probe)
+        if parent == probe:
+            break
+        probe = parent
+    if not os.path.isdir(probe):
+        raise OutputError(f"{out}: cannot create the output folder: {probe} is not a folder")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        what = "write in the output folder" if probe == os.path.abspath(out) else (
+            f"create the output folder in {probe}")
+        raise OutputError(f"{out}: cannot {what}: Permission denied")
 
 
 def check_output_dir(out):
@@ -363,12 +373,16 @@ def report_key(spec):
     """The key of the report: every figure's entry, the constants, the spec's name, the code."""
     import hashlib
 
-    from .buildcache import _canonical, code_fingerprint
-
-    payload = {"figures": {str(n): _canonical(f.raw) for n, f in spec.figures.items()},
-               "constants": _canonical(spec.constants), "spec": str(spec.file),
-               "code": code_fingerprint()}
     import json
+
+    from .buildcache import TooLarge, _canonical, code_fingerprint
+
+    try:
+        payload = {"figures": {str(n): _canonical(f.raw) for n, f in spec.figures.items()},
+                   "constants": _canonical(spec.constants), "spec": str(spec.file),
+                   "code": code_fingerprint()}
+    except TooLarge:
+        return None
 
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()

@@ -12,7 +12,10 @@ import copy
 import math
 import os
 import re
+import signal
+import socket
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -102,6 +105,36 @@ def line_of(text, keypath):
     return line
 
 
+class Hung(BaseException):
+    """Raised by the alarm of :class:`no_hang`; not an OSError (which a loader would catch)."""
+
+
+class no_hang:
+    """Fail a test that blocks (a FIFO opened for reading) instead of hanging the suite."""
+
+    def __init__(self, seconds):
+        self.seconds = seconds
+
+    def __enter__(self):
+        def alarm(signum, frame):
+            raise Hung(f"blocked for {self.seconds} s")
+
+        self.old = signal.signal(signal.SIGALRM, alarm)
+        signal.alarm(self.seconds)
+
+    def __exit__(self, *exc):
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, self.old)
+
+
+def bind_socket(path):
+    """A Unix socket file at ``path`` (AF_UNIX paths have at most 107 bytes)."""
+    if len(os.fsencode(path)) > 100:
+        pytest.skip("the temporary path is too long for a Unix socket")
+    with socket.socket(socket.AF_UNIX) as sock:
+        sock.bind(str(path))
+
+
 def one_error_line(err):
     lines = err.strip().splitlines()
     assert len(lines) == 1, f"expected one line on stderr, got:\n{err}"
@@ -150,6 +183,8 @@ class Case:
     at: tuple | None = None           # (substring, occurrence): the line the error must name
     has_line: bool = False            # the error names a line (where the exact one is moot)
     spec_named: bool = True           # the error line names the spec file
+    setup: object = None              # tmp folder -> None (a FIFO, a socket...)
+    words_key: str | None = None      # the key path the error names (where parse_yaml fails)
 
 
 def xfail_unless(n):
@@ -179,11 +214,43 @@ CASES = [
     Case("unclosed-flow-mapping", 2, ("malformed YAML",), text=lambda t: t + "extra: {a: 1\n"),
     Case("tab-indentation", 2, ("malformed YAML", "tab"),
          text=lambda t: t.replace("\n  g_ft_s2:", "\n\tg_ft_s2:", 1), at=("\tg_ft_s2", 1)),
-    Case("duplicate-constant", 2, ("duplicate key 'lambda_ft'",),
+    Case("duplicate-constant", 2, ("constants.lambda_ft: duplicate key (first on line 2)",),
          text=lambda t: t.replace("constants:\n", "constants:\n  lambda_ft: 1\n", 1),
          at=("lambda_ft:", 2)),
-    Case("duplicate-figure", 2, ("duplicate key 5",), fig=1,
+    Case("duplicate-figure", 2, ("figures.5: duplicate key (first on line",), fig=1,
          text=lambda t: t + "  5:\n    caption: again\n", at=("  5:\n", 2)),
+    Case("duplicate-figure-leading-zero", 2, ("figures.5: duplicate key (first on line",),
+         fig=1, text=lambda t: t + "  05:\n    caption: again\n", at=("  05:\n", 1)),
+    Case("duplicate-grid-key", 2, ("figures.5.grid.u.n: duplicate key (first on line",),
+         text=lambda t: re.sub(r"(\n  5:\n(?:    .*\n)*?        n: .*\n)",
+                               r"\g<1>        n: 1234567\n", t, count=1), at=("n: 1234567", 1)),
+    # ---- huge integers (OverflowError in math.isfinite; ValueError of the int-string limit)
+    Case("constant-2-to-the-1024", 2, ("number too large",),
+         mutate=setp("constants.lambda_ft", 2**1024), key="constants.lambda_ft"),
+    Case("param-huge-negative", 2, ("number too large",), fig=6,
+         mutate=setp("figures.6.params.CD0", -(2**1100)), key="figures.6.params.CD0"),
+    Case("family-item-huge", 2, ("number too large",), fig=1,
+         mutate=setp("figures.1.family.C", [1, 2**1024]), key="figures.1.family.C[1]"),
+    Case("xlim-item-huge", 2, ("number too large",),
+         mutate=setp("figures.5.plot.xlim", [0, 2**1024]), key="figures.5.plot.xlim[1]"),
+    Case("n-huge", 2, ("number too large",), mutate=setp("figures.5.grid.u.n", 2**1500),
+         key="figures.5.grid.u.n"),
+    Case("constant-5000-digits", 2, ("number too large",),
+         text=lambda t: t.replace("lambda_ft: 23200", "lambda_ft: " + "7" * 5000, 1),
+         at=("lambda_ft: 7", 1), words_key="constants.lambda_ft"),
+    Case("caption-4301-digits", 2, ("number too large",),
+         text=lambda t: t.replace("caption: ", "caption: " + "1" * 4301 + " #", 1),
+         at=("caption: 1", 1), words_key="figures.1.caption"),
+    Case("family-item-5000-digits", 2, ("number too large",), fig=1,
+         text=lambda t: re.sub(r"(\n    family:\n      C:\n      - )", r"\g<1>" + "9" * 5000
+                               + r"\n      - ", t, count=1),
+         at=("- 9999", 1), words_key="figures.1.family.C[0]"),
+    Case("hex-integer-huge", 2, ("number too large",),
+         text=lambda t: t.replace("lambda_ft: 23200", "lambda_ft: 0x" + "f" * 4000, 1),
+         at=("lambda_ft: 0x", 1), words_key="constants.lambda_ft"),
+    Case("section-hex-huge", 2, ("number too large",),
+         text=lambda t: re.sub(r"section: '?[0-9.]+'?", "section: 0x" + "f" * 40, t, count=1),
+         at=("section: 0x", 1), words_key="figures.1.section"),
     Case("python-tag-not-evaluated", 2, ("malformed YAML",), text=tag),
     Case("billion-laughs", 2, ("unknown key",), text=lambda t: BILLION_LAUGHS + t, key="a"),
     Case("recursive-alias", 2, ("malformed YAML",), text=lambda t: "a: &x [*x]\n" + t),
@@ -296,10 +363,24 @@ CASES = [
     # ---- spec files that are not files
     Case("missing-spec-file", 2, ("no such spec file",),
          args=("fig", "5", "--spec", "{tmp}/nope.yaml", "--out", "{out}")),
-    Case("spec-is-a-folder", 2, ("is a folder",), args=("fig", "5", "--spec", "{tmp}", "--out", "{out}")),
-    Case("spec-is-dev-zero", 2, ("longer than",),
+    Case("spec-is-a-folder", 2, ("is a folder",),
+         args=("fig", "5", "--spec", "{tmp}", "--out", "{out}")),
+    Case("spec-is-dev-zero", 2, ("is a device",),
          args=("fig", "5", "--spec", "/dev/zero", "--out", "{out}")),
-    Case("list-missing-spec", 2, ("no such spec file",), args=("list", "--spec", "{tmp}/nope.yaml")),
+    Case("spec-is-dev-null", 2, ("is a device",),
+         args=("fig", "5", "--spec", "/dev/null", "--out", "{out}")),
+    Case("spec-is-a-fifo", 2, ("named pipe (FIFO)",), setup=lambda tmp: os.mkfifo(tmp / "fifo"),
+         args=("fig", "5", "--spec", "{tmp}/fifo", "--out", "{out}")),
+    Case("list-spec-is-a-fifo", 2, ("named pipe (FIFO)",),
+         setup=lambda tmp: os.mkfifo(tmp / "fifo"), args=("list", "--spec", "{tmp}/fifo")),
+    Case("spec-is-a-socket", 2, ("is a socket",), setup=lambda tmp: bind_socket(tmp / "sock"),
+         args=("fig", "5", "--spec", "{tmp}/sock", "--out", "{out}")),
+    Case("spec-empty-path", 2, ("--spec: empty path",),
+         args=("fig", "5", "--spec", "", "--out", "{out}"), spec_named=False),
+    Case("list-spec-empty-path", 2, ("--spec: empty path",), args=("list", "--spec", ""),
+         spec_named=False),
+    Case("list-missing-spec", 2, ("no such spec file",),
+         args=("list", "--spec", "{tmp}/nope.yaml")),
     Case("all-invalid-spec", 2, ("> 0",), mutate=setp("constants.lambda_ft", 0),
          args=("all", "--spec", "{spec}", "--out", "{out}"), key="constants.lambda_ft"),
     Case("all-malformed-spec", 2, ("malformed YAML",),
@@ -322,7 +403,8 @@ CASES = [
          spec_named=False),
     Case("format-gif", 2, ("gif",), args=("fig", "5", "--format", "gif", "--out", "{out}"),
          spec_named=False),
-    Case("jobs-zero", 2, ("jobs",), args=("all", "--jobs", "0", "--out", "{out}"), spec_named=False),
+    Case("jobs-zero", 2, ("jobs",), args=("all", "--jobs", "0", "--out", "{out}"),
+         spec_named=False),
     Case("jobs-word", 2, ("jobs",), args=("all", "--jobs", "many", "--out", "{out}"),
          spec_named=False),
     Case("unknown-option", 2, ("No such option",), args=("all", "--bogus", "--out", "{out}"),
@@ -335,7 +417,8 @@ CASES = [
          spec_named=False),
     Case("out-name-too-long", 1, ("cannot create",),
          args=("fig", "5", "--out", "{tmp}/" + "x" * 300), spec_named=False),
-    Case("out-under-proc", 1, ("cannot create",), args=("fig", "5", "--out", "/proc/glidecli-out/x"),
+    Case("out-under-proc", 1, ("cannot create",),
+         args=("fig", "5", "--out", "/proc/glidecli-out/x"),
          spec_named=False),
     Case("out-unwritable-folder", 1, ("cannot write",), args=("fig", "5", "--out", "/sys/kernel"),
          spec_named=False),
@@ -343,7 +426,7 @@ CASES = [
          spec_named=False),
 ]
 
-# Domain checks of Secs. 5.1-5.4 (FIGURES.md): zero or negative K_B, C, K_L; entrance angles
+# Domain checks of Secs. 5.1-5.4 of the report: zero or negative K_B, C, K_L; entrance angles
 # >= 0; K_L below the ground-clearance limit; C too small for the maxima to exist.
 DOMAIN = [
     fig_case(7, "shallow-K_L-zero", "family.K_L", [5, 0], "family.K_L[1]", ("> 0",)),
@@ -384,6 +467,8 @@ def materialise(case, tmp):
             text = case.text(text)
         spec.write_text(text, encoding="utf-8")
     (tmp / "afile").write_text("a file, not a folder\n")
+    if case.setup is not None:
+        case.setup(tmp)
     out = tmp / "out"
     argv = [a.format(fig=case.fig, spec=spec, out=out, tmp=tmp) for a in case.args]
     return argv, spec, text, out
@@ -399,7 +484,8 @@ def check_case(case, tmp, out_exists):
     cwd = os.getcwd()
     os.chdir(tmp)      # a relative path that a spec could smuggle in would land here
     try:
-        status, stdout, stderr = run(argv)
+        with no_hang(30):
+            status, stdout, stderr = run(argv)
     finally:
         os.chdir(cwd)
     assert status == case.status, f"exit {status}, stderr: {stderr}"
@@ -419,12 +505,15 @@ def check_case(case, tmp, out_exists):
             assert reported_line is not None, line
             if text is not None:
                 assert int(reported_line) == line_of(text, reported_key), line
+        if case.words_key is not None:
+            assert reported_key == case.words_key, line
         if case.at is not None:
             sub, nth = case.at
             pos = -1
             for _ in range(nth):
                 pos = text.index(sub, pos + 1)
-            assert reported_line is not None and int(reported_line) == text[:pos].count("\n") + 1, line
+            assert reported_line is not None, line
+            assert int(reported_line) == text[:pos].count("\n") + 1, line
     for path, before in watched.items():
         assert snapshot(path) == before, f"{path} changed"
     assert not (tmp / "PWNED").exists() and not Path("PWNED").exists()
@@ -560,6 +649,331 @@ def test_random_mutations_of_the_default_spec(data):
         assert not [n for n in after if n.startswith(".")], "temporary files left behind"
         csv = after[f"fig{fig:02d}.csv"][0].decode()
         assert csv.endswith("\n") and "\r" not in csv and len(csv.splitlines()) >= 2
-        assert "nan" not in csv.lower().split("\n", 1)[1] and "inf" not in csv.lower().split("\n", 1)[1]
+        body = csv.lower().split("\n", 1)[1]
+        assert "nan" not in body and "inf" not in body
         assert after[f"fig{fig:02d}.png"][0].endswith(b"IEND\xaeB`\x82")
         assert after["notes.txt"] == before["notes.txt"]
+
+
+# --------------------------------------------------------------------------- alias bombs
+def alias_bomb(levels=9, width=9):
+    """A flow sequence whose last item has ``width**levels`` leaves, in ~400 bytes: anchors
+    make it a small DAG in memory, but its full repr would need gigabytes."""
+    names = [chr(97 + i) for i in range(levels)]
+    items = [f"&{names[0]} [{', '.join(['lol'] * width)}]"]
+    items += [f"&{n} [{', '.join(['*' + p] * width)}]" for p, n in zip(names, names[1:])]
+    return "[" + ", ".join(items) + "]"
+
+
+BOMB_FIELDS = [   # (figure asked for, field set to the bomb, key path the error must name)
+    (5, "figures.5.caption", "figures.5.caption"),
+    (5, "figures.5.notes", "figures.5.notes"),
+    (5, "figures.5.equations", "figures.5.equations"),
+    (5, "figures.5.section", "figures.5.section"),
+    (5, "figures.5", "figures.5"),
+    (5, "figures.5.plot.xlim", "figures.5.plot.xlim"),
+    (1, "figures.1.plot.xlim.1", "figures.1.plot.xlim[1]"),
+    (5, "figures.5.plot.xlabel", "figures.5.plot.xlabel"),
+    (5, "figures.5.plot.xscale", "figures.5.plot.xscale"),
+    (5, "figures.5.plot.legend_loc", "figures.5.plot.legend_loc"),
+    (5, "figures.5.plot.invert_x", "figures.5.plot.invert_x"),
+    (1, "figures.1.family.C", "figures.1.family.C[0]"),
+    (1, "figures.1.family.C.1", "figures.1.family.C[1]"),
+    (5, "constants.lambda_ft", "constants.lambda_ft"),
+    (5, "constants.g_ft_s2", "constants.g_ft_s2"),
+    (5, "figures.5.grid.u", "figures.5.grid.u"),
+    (5, "figures.5.grid.u.start", "figures.5.grid.u.start"),
+    (5, "figures.5.grid.u.n", "figures.5.grid.u.n"),
+    (5, "figures.5.grid.u.spacing", "figures.5.grid.u.spacing"),
+    (6, "figures.6.params.CD0", "figures.6.params.CD0"),
+    (1, "figures.1.validation.reference_speed_ft_s", "figures.1.validation.reference_speed_ft_s"),
+]
+
+
+def bomb_spec(path):
+    """The canonical spec with ``path`` (``a.b.1`` indexes a list) replaced by an alias bomb."""
+    tree = copy.deepcopy(CANONICAL_TREE)
+    *parents, last = [int(p) if p.isdigit() else p for p in path.split(".")]
+    node = tree
+    for p in parents:
+        node = node[p]
+    node[last] = "BOMB_HERE"
+    text = dump(tree)
+    assert text.count("BOMB_HERE") == 1
+    return text.replace("BOMB_HERE", alias_bomb())
+
+
+class memory_cap:
+    """Cap this process's address space at its current size + ``extra`` bytes (Linux), so
+    that a regression raises MemoryError instead of swapping the shared machine to death."""
+
+    def __init__(self, extra=1 << 30):
+        self.extra = extra
+
+    def __enter__(self):
+        self.old = None
+        try:
+            import resource
+
+            with open("/proc/self/status") as status:
+                size = next(int(line.split()[1]) * 1024 for line in status
+                            if line.startswith("VmSize:"))
+        except (ImportError, OSError, StopIteration):
+            return
+        self.old = resource.getrlimit(resource.RLIMIT_AS)
+        hard = self.old[1]
+        cap = size + self.extra
+        if hard == resource.RLIM_INFINITY or cap <= hard:
+            resource.setrlimit(resource.RLIMIT_AS, (cap, hard))
+
+    def __exit__(self, *exc):
+        if self.old is not None:
+            import resource
+
+            resource.setrlimit(resource.RLIMIT_AS, self.old)
+
+
+def test_alias_bombs_under_typed_fields_are_one_short_line(tmp_path):
+    """A 417-byte spec used to exhaust the memory through its error message: every validator
+    put ``{value!r}`` of a 9**9-leaf DAG of aliases into it.  All fields, under 2 s in all."""
+    assert len(alias_bomb()) < 420
+    cases = []
+    for k, (fig, path, key) in enumerate(BOMB_FIELDS):
+        spec, out = tmp_path / f"bomb{k}.yaml", tmp_path / f"out{k}"
+        text = bomb_spec(path)
+        spec.write_text(text, encoding="utf-8")
+        cases.append((fig, spec, out, key, line_of(text, key)))
+    fig, spec, out, _, _ = cases[0]
+    with memory_cap(), no_hang(20):
+        run(["fig", 1, "--spec", spec, "--out", out])    # imports, outside the timing
+        start = time.perf_counter()
+        results = [run(["fig", fig, "--spec", spec, "--out", out])
+                   for fig, spec, out, _, _ in cases]
+        elapsed = time.perf_counter() - start
+    for (_, spec, out, key, line), (status, _, stderr) in zip(cases, results):
+        assert status == 2, stderr[:500]
+        error = one_error_line(stderr)
+        assert len(error) < len(str(spec)) + 450, error
+        assert error.startswith(f"glidecli: error: {spec}:{line}: {key}: "), error
+        assert not out.exists()
+    assert elapsed < 2.0, f"{len(cases)} alias bombs took {elapsed:.2f} s"
+
+
+# --------------------------------------------------------------------------- control characters
+ESCAPES = '"\\e[2J\\e]0;pwn\\a"'          # YAML for ESC [2J ESC ]0;pwn BEL
+
+
+def spec_with(tmp_path, mutate=None, text=None):
+    tree = copy.deepcopy(CANONICAL_TREE)
+    if mutate is not None:
+        mutate(tree)
+    body = dump(tree)
+    if text is not None:
+        body = text(body)
+    path = tmp_path / "spec.yaml"
+    path.write_text(body, encoding="utf-8")
+    return path
+
+
+def assert_no_control(text):
+    bad = sorted({c for c in text if (ord(c) < 32 and c != "\n") or 0x7f <= ord(c) <= 0x9f})
+    assert not bad, f"raw control characters {bad} in {text!r}"
+
+
+def test_control_characters_in_a_key_are_escaped_in_the_error(tmp_path):
+    spec = spec_with(tmp_path, text=lambda t: t.replace(
+        "\n    plot:\n", f"\n    {ESCAPES}: red\n    plot:\n", 1))
+    status, stdout, stderr = run(["fig", 1, "--spec", spec, "--out", tmp_path / "out"])
+    assert status == 2
+    assert_no_control(stderr)
+    line = one_error_line(stderr)
+    assert ".\\x1b[2J\\x1b]0;pwn\\x07: unknown key" in line, line
+
+
+def test_control_characters_in_a_value_are_escaped_in_the_error(tmp_path):
+    spec = spec_with(tmp_path, setp("figures.5.plot.xscale", "\x1b[2J\x1b]0;pwn\x07\u2028\x9b"))
+    status, stdout, stderr = run(["fig", 5, "--spec", spec, "--out", tmp_path / "out"])
+    assert status == 2
+    assert_no_control(stderr)
+    assert "\u2028" not in stderr
+    assert "figures.5.plot.xscale: must be one of linear, log" in one_error_line(stderr)
+
+
+def test_control_characters_in_the_spec_path_are_escaped(tmp_path):
+    status, stdout, stderr = run(["list", "--spec", tmp_path / "no\x1b[2Jpe\n.yaml"])
+    assert status == 2
+    assert_no_control(stderr)
+    assert "no\\x1b[2Jpe\\x0a.yaml: no such spec file" in one_error_line(stderr)
+
+
+def test_escape_control_of_a_caption():
+    from glidecli.spec import escape_control
+
+    spec_text = CANONICAL.replace("caption: ", f"caption: {ESCAPES} # ", 1)
+    caption = plain(parse_yaml(spec_text, "<t>"))["figures"][DECLARED[0]]["caption"]
+    assert caption == "\x1b[2J\x1b]0;pwn\x07"
+    assert escape_control(caption) == "\\x1b[2J\\x1b]0;pwn\\x07"
+
+
+def test_list_escapes_control_characters(tmp_path):
+    spec = spec_with(tmp_path, text=lambda t: t.replace("caption: ", f"caption: {ESCAPES} # ", 1)
+                     .replace("equations: ", "equations: \"\\e[31m\" # ", 1))
+    status, stdout, stderr = run(["list", "--spec", spec])
+    assert status == 0, stderr
+    assert_no_control(stdout)
+    assert "\\x1b[2J\\x1b]0;pwn\\x07" in stdout and "\\x1b[31m" in stdout
+
+
+# --------------------------------------------------------------------------- stdin, '' path
+def test_spec_from_standard_input_through_the_cli():
+    runner = CliRunner()
+    with runner.isolation(input=CANONICAL.encode("utf-8")) as (out, err, _):
+        try:
+            main(["list", "--spec", "-"])
+        except SystemExit as exc:
+            assert exc.code == 0, err.getvalue()
+    assert out.getvalue().decode().count("Sec. ") == len(DECLARED)
+
+
+# --------------------------------------------------------------------------- plot fields
+def prepared_fig(tmp_path, n, mutate=None, text=None):
+    """Figure ``n`` of a mutated canonical spec, loaded and schema-checked (not plotted)."""
+    from glidecli.pipeline import prepared
+
+    return prepared(load_spec(spec_with(tmp_path, mutate, text)), n)[0]
+
+
+def with_legend_title():
+    for n in DECLARED:
+        fig = CANONICAL_TREE["figures"][n]
+        if "legend_title" in fig.get("plot", {}) and fig.get("family"):
+            return n
+    pytest.skip("no declared figure has a family with a legend title")
+
+
+SQRT_30 = "$" + "\\sqrt{" * 30 + "x" + "}" * 30 + "$"      # 212 characters
+BRACES_60 = "$" + "{" * 60 + "x" + "}" * 60 + "$"            # 123 characters
+NINE_LINES = " ".join(["w" * 41] * 9)
+
+PLOT_CASES = [   # (id, figure, path, value, key, words)
+    ("legend-loc-unknown", 5, "plot.legend_loc", "top left", "plot.legend_loc",
+     "not a legend location"),
+    ("legend-loc-figure-only", 5, "plot.legend_loc", "outside upper right", "plot.legend_loc",
+     "one of: best, upper right"),
+    ("caption-broken-mathtext", 5, "caption", "speed $\\frac$ here", "caption",
+     "not valid matplotlib mathtext"),
+    ("caption-nested-sqrt", 5, "caption", SQRT_30, "caption", "nested too deeply"),
+    ("xlabel-broken-mathtext", 5, "plot.xlabel", "$x^$", "plot.xlabel", "mathtext"),
+    ("ylabel-unknown-symbol", 5, "plot.ylabel", "$\\foo$", "plot.ylabel", "Unknown symbol"),
+    ("y2label-nested-braces", 5, "plot.y2label", BRACES_60, "plot.y2label", "nested too deeply"),
+    ("legend-title-broken", None, "plot.legend_title", "$\\alpha_$", "plot.legend_title",
+     "mathtext"),
+    ("caption-too-long", 5, "caption", "x " * 201, "caption", "at most 400"),
+    ("caption-too-many-lines", 5, "caption", NINE_LINES, "caption", "wraps to 9 lines"),
+    ("xlabel-too-long", 5, "plot.xlabel", "x" * 201, "plot.xlabel", "at most 200"),
+]
+
+
+@pytest.mark.parametrize("case", [pytest.param(c, id=c[0]) for c in PLOT_CASES])
+def test_validate_plot_fails_at_the_key(tmp_path, case):
+    """Fields that only matplotlib checked, at draw time (after the computation), or never:
+    a RecursionError for nested mathtext, an unusable legend location, an overlong title."""
+    from glidecli.spec import SpecError
+    from glidecli.writers.plot_validation import validate_plot
+
+    _, n, path, value, key, words = case
+    n = n or with_legend_title()
+    fig = prepared_fig(tmp_path, n, setp(f"figures.{n}.{path}", value))
+    with pytest.raises(SpecError) as info:
+        validate_plot(fig)
+    err = info.value
+    assert err.key == f"figures.{n}.{key}" and words in err.message, str(err)
+    text = (tmp_path / "spec.yaml").read_text(encoding="utf-8")
+    assert err.line == line_of(text, err.key)
+    assert len(str(err).splitlines()) == 1 and len(str(err)) < 500
+
+
+def test_mathtext_recursion_is_a_message_not_a_crash():
+    """400 nested ``\\sqrt{`` raised RecursionError out of matplotlib's parser."""
+    from glidecli.writers.plot_validation import mathtext_error
+
+    deep = "$" + "\\sqrt{" * 400 + "x" + "}" * 400 + "$"
+    assert mathtext_error(deep) == "mathtext nested too deeply for matplotlib"
+    assert mathtext_error("$\\sqrt{x}$ costs \\$5") is None
+    assert mathtext_error("5 $ and 6") is None           # one $: not math, drawn as is
+    assert "mathtext" in mathtext_error("$x_$")
+
+
+@pytest.mark.parametrize("key,limits,scale,words", [
+    ("xlim", (0.0, math.inf), None, "finite"),
+    ("ylim", (2.0, 2.0), None, "low must be below high"),
+    ("ylim", (3.0, 1.0), None, "low must be below high"),
+    ("xlim", (-1e13, 0.0), None, "within +-1e+12"),
+    ("ylim", (0.0, 10.0), "yscale", "both limits must be > 0"),
+    ("y2lim", (-1.0, 10.0), "y2scale", "both limits must be > 0"),
+])
+def test_validate_plot_limits(key, limits, scale, words):
+    """The limits again, for a FigureSpec whose plot was set in code (not through the loader)."""
+    from glidecli.pipeline import prepared
+    from glidecli.spec import SpecError
+    from glidecli.writers.plot_validation import validate_plot
+
+    fig = prepared(load_spec(), 5)[0]
+    fig.plot[key] = limits
+    if scale:
+        fig.plot[scale] = "log"
+    with pytest.raises(SpecError) as info:
+        validate_plot(fig)
+    assert info.value.key == f"figures.5.plot.{key}" and words in info.value.message
+
+
+def test_validate_plot_checks_family_labels():
+    """``<legend_title or family name> = value``, as writers.plot draws each family member."""
+    from glidecli.pipeline import prepared
+    from glidecli.spec import SpecError
+    from glidecli.writers.plot_validation import validate_plot
+
+    fig = prepared(load_spec(), 1)[0]
+    assert fig.family and "legend_title" not in fig.plot
+    fig.family_name = "$\\foo$"
+    with pytest.raises(SpecError) as info:
+        validate_plot(fig)
+    assert info.value.key == "figures.1.family.$\\foo$" and "legend entry" in info.value.message
+
+
+def test_validate_plot_passes_the_default_spec_in_milliseconds():
+    from glidecli.pipeline import prepared
+    from glidecli.writers.plot_validation import validate_plot
+
+    spec = load_spec()
+    figs = [prepared(spec, n)[0] for n in spec.figures]
+    validate_plot(figs[0])                      # imports matplotlib's legend and mathtext
+    start = time.perf_counter()
+    for fig in figs:
+        validate_plot(fig)
+    assert time.perf_counter() - start < 0.02 * len(figs)
+    fig = figs[0]
+    fig.plot["xlabel"] = "$\\alpha_{max} / u_1^2$ and \\$5"
+    validate_plot(fig)
+
+
+def test_alias_bombs_fail_fast_at_load_and_schema(tmp_path):
+    """The same bombs through the spec layer alone (load_spec, then the schema checks)."""
+    from glidecli.pipeline import validate_all
+    from glidecli.spec import SpecError
+
+    validate_all(load_spec(), [1])                    # imports, outside the timing
+    elapsed = 0.0
+    for fig, path, key in BOMB_FIELDS:
+        spec = tmp_path / "bomb.yaml"
+        text = bomb_spec(path)
+        spec.write_text(text, encoding="utf-8")
+        with memory_cap(), no_hang(20):
+            start = time.perf_counter()
+            with pytest.raises(SpecError) as info:
+                validate_all(load_spec(spec), [fig])
+            elapsed += time.perf_counter() - start
+        err = info.value
+        assert err.key == key and err.line == line_of(text, key), str(err)
+        assert len(str(err)) < len(str(spec)) + 420 and "\n" not in str(err)
+    assert elapsed < 2.0, f"{len(BOMB_FIELDS)} alias bombs took {elapsed:.2f} s"

@@ -1,10 +1,11 @@
 """The spec loader: safe YAML, line numbers and key paths in every error, 1e3 as a number."""
+import os
 import textwrap
 
 import pytest
 
 from glidecli.pipeline import prepared
-from glidecli.spec import SpecError, load_spec, parse_yaml
+from glidecli.spec import SpecError, load_spec
 
 GOOD = textwrap.dedent("""\
     constants:
@@ -70,8 +71,10 @@ def test_errors_name_line_and_key(tmp_path, old, new, line, key, words):
 
 
 def test_duplicate_key_names_both_lines(tmp_path):
-    err = error_of(tmp_path, GOOD.replace("  lambda_ft: 23200", "  lambda_ft: 23200\n  lambda_ft: 1"))
-    assert err.line == 4 and "duplicate key 'lambda_ft'" in err.message and "line 3" in err.message
+    err = error_of(tmp_path, GOOD.replace("  lambda_ft: 23200",
+                                          "  lambda_ft: 23200\n  lambda_ft: 1"))
+    assert err.line == 4 and err.key == "constants.lambda_ft"
+    assert err.message == "duplicate key (first on line 3)"
 
 
 def test_tabs_and_malformed_yaml(tmp_path):
@@ -107,3 +110,214 @@ def test_cross_field_check_names_key(tmp_path):
     with pytest.raises(SpecError) as info:
         prepared(spec, 6)
     assert info.value.key == "figures.6.params.V2_ft_s" and "below V1_ft_s" in info.value.message
+
+
+# --------------------------------------------------------------------------- hardening
+def test_describe_is_short_and_never_builds_the_whole_repr():
+    """A DAG of shared lists with 9**12 leaves: its repr would need terabytes."""
+    from glidecli.spec import describe, short_repr
+
+    node = ["lol"] * 9
+    for _ in range(12):
+        node = [node] * 9
+    text = describe(node)
+    assert text.startswith("list of 9 items [[[") and text.endswith("...") and len(text) < 120
+    assert describe("x" * 10**6).startswith("text of 1,000,000 characters 'xxx")
+    assert len(describe("x" * 10**6)) < 130
+    assert describe(None) == "null None" and describe(True) == "boolean True"
+    assert describe({"a": 1}) == "mapping of 1 key {'a': 1}"
+    assert describe(2.5) == "number 2.5" and describe([]) == "list of 0 items []"
+    huge = 1 << 100_000                  # str() of it raises ValueError (int-string limit)
+    assert describe(huge) == "integer <integer of 100001 bits>"
+    assert short_repr([1, [2, (3, {4})]]) == "[1, [2, (3, {4})]]"
+
+
+def test_spec_error_is_one_short_escaped_line():
+    from glidecli.spec import MAX_MESSAGE_CHARS, escape_control
+
+    err = SpecError("bad \x1b[2J\n" + "x" * 5000, file="f\x07.yaml", line=3,
+                    key="figures.5.\x1b[31m" + "k" * 500)
+    text = str(err)
+    assert "\x1b" not in text and "\x07" not in text and "\n" not in text
+    assert text.startswith("f\\x07.yaml:3: figures.5.\\x1b[31mkkk")
+    assert len(text) < 20 + 120 + MAX_MESSAGE_CHARS + 5 and text.endswith("...")
+    assert escape_control("\x1b[2J\x1b]0;pwn\x07") == "\\x1b[2J\\x1b]0;pwn\\x07"
+    assert escape_control("\t\n\r\x00\x7f\x85\x9f") == "\\x09\\x0a\\x0d\\x00\\x7f\\x85\\x9f"
+    assert escape_control("a\u2028b\u202ec") == "a\\u2028b\\u202ec"
+    assert escape_control("γ1 = -2° \\$ ü") == "γ1 = -2° \\$ ü"
+
+
+@pytest.mark.parametrize("old,new,line,key", [
+    ("lambda_ft: 23200", f"lambda_ft: {2**1024}", 3, "constants.lambda_ft"),
+    ("lambda_ft: 23200", f"lambda_ft: -{2**1030}", 3, "constants.lambda_ft"),
+    ("lambda_ft: 23200", "lambda_ft: 0x" + "f" * 300, 3, "constants.lambda_ft"),
+    ("lambda_ft: 23200", "lambda_ft: " + "9" * 5000, 3, "constants.lambda_ft"),
+    ("caption: Asymptotic value", "caption: " + "1" * 4301, 6, "figures.2.caption"),
+    ("n: 301", "n: " + "7" * 400, 10, "figures.2.grid.C.n"),
+    ("start: -5", "start: " + "7" * 5000, 10, "figures.2.grid.C"),
+    ("  2:", "  ? " + "2" * 5000 + "\n  :", 5, "figures"),   # (a plain key has <= 1024)
+])
+def test_huge_integers_are_too_large_numbers(tmp_path, old, new, line, key):
+    """2**1024 made math.isfinite raise OverflowError; 4,300+ digits made PyYAML's int()
+    raise ValueError (Python's int-string limit): both escaped as internal errors."""
+    err = error_of(tmp_path, GOOD.replace(old, new), figure=2)
+    assert err.line == line and err.key.startswith(key) and "number too large" in err.message
+    assert len(str(err)) < 500
+
+
+def test_huge_integers_in_lists_and_limits(tmp_path):
+    from glidecli.spec import NumberList, Pair, Where
+
+    w = Where("f", 7, "figures.1.family.C")
+    for rule, value, key in ((NumberList(), [1, 2**1024], "figures.1.family.C[1]"),
+                             (Pair(), [0, 2**2000], "figures.1.family.C[1]")):
+        with pytest.raises(SpecError, match="number too large") as info:
+            rule(value, w)
+        assert info.value.key == key
+    text = GOOD.replace("    grid:", "    plot: {xlim: [0, " + "1" * 4400 + "]}\n    grid:")
+    err = error_of(tmp_path, text)
+    assert err.line == 9 and err.key == "figures.2.plot.xlim[1]"
+    assert "number too large" in err.message
+
+
+@pytest.mark.parametrize("plot,key,words", [
+    ("{xlim: [0, 1e13]}", "figures.2.plot.xlim[1]", "within +-1e+12"),
+    ("{ylim: [-2e12, 0]}", "figures.2.plot.ylim[0]", "within +-1e+12"),
+    ("{xscale: log, xlim: [0, 10]}", "figures.2.plot.xlim", "both limits must be > 0"),
+    ("{xlim: [-1, 10], xscale: log}", "figures.2.plot.xlim", "both limits must be > 0"),
+    ("{y2scale: log, y2lim: [-3, 1]}", "figures.2.plot.y2lim", "y2scale is log"),
+    ("{yscale: symlog}", "figures.2.plot.yscale", "must be one of linear, log"),
+    ("{ylim: [1, 1]}", "figures.2.plot.ylim", "low must be below high"),
+    ("{ylim: [0, .inf]}", "figures.2.plot.ylim[1]", "finite"),
+])
+def test_plot_limits_without_matplotlib(tmp_path, plot, key, words):
+    err = error_of(tmp_path, GOOD.replace("    grid:", f"    plot: {plot}\n    grid:"))
+    assert err.line == 9 and err.key == key and words in err.message, str(err)
+
+
+def test_log_scale_with_positive_limits_is_fine(tmp_path):
+    spec, _ = load_text(tmp_path, GOOD.replace(
+        "    grid:", "    plot: {xscale: log, xlim: [1.0e-4, 10], ylim: [-3, 0]}\n    grid:"))
+    assert spec.figures[2].plot["xlim"] == (1e-4, 10.0)
+
+
+FIFTH = GOOD.replace("  2:", "  5:")
+
+
+@pytest.mark.parametrize("first,second,key", [
+    ("5", "05", "figures.5"),
+    ("5", "5", "figures.5"),
+    ("10", "010", "figures.10"),      # YAML 1.1 alone reads 010 as octal 8
+    ("8", "0_8", "figures.8"),
+])
+def test_duplicate_figures_name_the_key_path(tmp_path, first, second, key):
+    entry = FIFTH.split("figures:\n")[1]
+    text = FIFTH.split("figures:\n")[0] + "figures:\n" + entry.replace("  5:", f"  {first}:") \
+        + entry.replace("  5:", f"  {second}:")
+    err = error_of(tmp_path, text)
+    assert err.key == key and err.message == "duplicate key (first on line 5)", str(err)
+    assert err.line == 5 + entry.count("\n")
+    assert str(err).endswith(f"{key}: duplicate key (first on line 5)")
+
+
+@pytest.mark.parametrize("written,number", [("05", 5), ("08", 8), ("010", 10), ("031", 31)])
+def test_figure_numbers_with_leading_zeros_read_as_decimal(tmp_path, written, number):
+    spec, _ = load_text(tmp_path, FIFTH.replace("  5:", f"  {written}:"))
+    assert list(spec.figures) == [number]
+
+
+def test_nested_duplicate_names_the_full_path(tmp_path):
+    err = error_of(tmp_path, GOOD.replace("C: {start: -5,", "C: {start: -5, start: 1,"))
+    assert err.key == "figures.2.grid.C.start" and err.line == 10
+    assert err.message == "duplicate key (first on line 10)"
+
+
+def test_empty_spec_path_is_named(tmp_path):
+    from glidecli.spec import read_spec_file
+
+    for call in (lambda: load_spec(""), lambda: read_spec_file("")):
+        with pytest.raises(SpecError) as info:
+            call()
+        assert str(info.value).startswith("--spec: empty path")
+
+
+def _socket_file(tmp_path):
+    import socket
+
+    path = tmp_path / "sock"
+    with socket.socket(socket.AF_UNIX) as sock:
+        sock.bind(str(path))
+    return path
+
+
+@pytest.mark.parametrize("make,words", [
+    (lambda tmp: (os.mkfifo(tmp / "fifo"), tmp / "fifo")[1], "named pipe (FIFO)"),
+    (lambda tmp: "/dev/null", "is a device"),
+    (lambda tmp: "/dev/zero", "is a device"),
+    (_socket_file, "is a socket"),
+    (lambda tmp: tmp, "is a folder"),
+    (lambda tmp: (os.mkfifo(tmp / "fifo"), os.symlink(tmp / "fifo", tmp / "link"),
+                  tmp / "link")[2], "named pipe (FIFO)"),
+])
+def test_only_regular_files_are_read(tmp_path, make, words):
+    """A FIFO used to block open() forever; now every non-regular file is refused at once."""
+    path = make(tmp_path)
+    if not os.path.exists(path):
+        pytest.skip(f"{path} does not exist here")
+    with no_hang():
+        with pytest.raises(SpecError) as info:
+            load_spec(path)
+    assert words in info.value.message and info.value.file == str(path)
+    assert str(info.value) == f"{path}: {info.value.message}"
+
+
+class Hung(BaseException):
+    """Raised by the alarm of :func:`no_hang` (not an OSError, which the loader would catch)."""
+
+
+class no_hang:
+    """Fail the test (instead of blocking it forever) if the body takes over ``seconds``."""
+
+    def __init__(self, seconds=5):
+        self.seconds = seconds
+
+    def __enter__(self):
+        import signal
+
+        def alarm(signum, frame):
+            raise Hung(f"blocked for {self.seconds} s")
+
+        self.old = signal.signal(signal.SIGALRM, alarm)
+        signal.alarm(self.seconds)
+
+    def __exit__(self, *exc):
+        import signal
+
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, self.old)
+
+
+def test_spec_from_standard_input(monkeypatch):
+    import io
+    import sys
+
+    from glidecli.spec import default_spec_text
+
+    monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(
+        default_spec_text().encode("utf-8"))))
+    spec = load_spec("-")
+    assert spec.file == "<stdin>" and list(spec.figures) == list(load_spec().figures)
+    monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(b"\xff")))
+    with pytest.raises(SpecError, match="^<stdin>: not UTF-8"):
+        load_spec("-")
+
+
+def test_a_file_named_dash_is_read_as_a_file(tmp_path, monkeypatch):
+    (tmp_path / "-").write_text(GOOD, encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    assert list(load_spec("./-").figures) == [2]
+
+
+def test_quoted_figure_key_with_leading_zero_stays_text(tmp_path):
+    err = error_of(tmp_path, FIFTH.replace("  5:", "  '010':"))
+    assert err.key == "figures.010" and "integer 1-31, got text '010'" in err.message
