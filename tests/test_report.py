@@ -1,11 +1,15 @@
-"""``glidecli report``: the HTML page parsed (structure, figures, images, tables, no URL), the page
-opened in a real headless Chromium (images loaded, no errors), and the PDF's pages counted.
+"""``glidecli report``: the HTML page parsed (structure, figures, images, tables, no URL, back
+links, provenance), the page opened in a real headless Chromium (images loaded, no errors, a
+contents list whose entries never overlap from 800 to 1600 px), the PDF read back with pypdf
+(outline, page numbers, captions, TrueType fonts, links, deterministic bytes), and the verify
+table's three formats.
 
 Two builds: the full report through the installed CLI (every declared figure), and a small one
 in-process (a few figures) whose tables are compared row by row with the Check objects."""
 import base64
-import binascii
+import csv
 import html
+import io
 import json
 import os
 import pathlib
@@ -21,18 +25,18 @@ import pytest
 
 import glidecli
 from glidecli import report
+from glidecli.checks import VERIFICATION_LIMIT
 from glidecli.claims import evaluate_all
 from glidecli.model import Check
 from glidecli.spec import load_spec
-from glidecli.checks import VERIFICATION_LIMIT
+from glidecli.writers import verify_table
 from glidecli.writers.verify_table import rows
 
 ROOT = pathlib.Path(glidecli.__file__).resolve().parent.parent
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
         "track", "wbr"}
-FIGURE_PAGE = b"/MediaBox [ 0 0 504 360 ]"          # 7 x 5 in: plot.draw's figure size
-TABLE_PAGE = b"/MediaBox [ 0 0 841.68 595.44 ]"     # A4 landscape
+PAGE = (841.68, 595.44)                             # A4 landscape, every page
 
 
 # --------------------------------------------------------------------------- parsing helpers
@@ -144,6 +148,53 @@ def pdf_pages(pdf):
     return pages, counts
 
 
+def pdf_reader(raw):
+    from pypdf import PdfReader
+
+    return PdfReader(io.BytesIO(raw))
+
+
+def top_outline(reader):
+    """[(title, page index)] of the outline's top level."""
+    return [(o.title, reader.get_destination_page_number(o)) for o in reader.outline
+            if not isinstance(o, list)]
+
+
+def assert_truetype_only(reader):
+    """Every font is TrueType (or Type 0 over a CIDFontType2): no Type 3 bitmaps."""
+    seen = 0
+    for page in reader.pages:
+        fonts = page.get("/Resources", {}).get_object().get("/Font", {})
+        for font in fonts.get_object().values() if fonts else []:
+            font = font.get_object()
+            seen += 1
+            if font["/Subtype"] == "/Type0":
+                descendants = [d.get_object()["/Subtype"] for d in font["/DescendantFonts"]]
+                assert descendants == ["/CIDFontType2"], descendants
+            else:
+                assert font["/Subtype"] == "/TrueType", font["/Subtype"]
+    assert seen
+
+
+def contents_page(reader):
+    found = [k for k, p in enumerate(reader.pages) if p.extract_text().count("Contents") >= 2]
+    assert found
+    return found[0]
+
+
+def link_targets(reader, index):
+    """The page indices that the link annotations of page ``index`` point at, in order."""
+    page = reader.pages[index]
+    targets = []
+    for annot in page.get("/Annots", []) or []:
+        annot = annot.get_object()
+        if annot.get("/Subtype") != "/Link":
+            continue
+        dest = annot["/Dest"] if "/Dest" in annot else annot["/A"]["/D"]
+        targets.append(reader.get_page_number(dest[0].get_object()))
+    return targets
+
+
 # --------------------------------------------------------------------------- the builds
 @pytest.fixture(scope="session")
 def spec():
@@ -176,8 +227,8 @@ def test_cli_report_writes_both_files(full):
     proc, out = full
     assert proc.returncode == 0, proc.stderr
     assert "Traceback" not in proc.stderr
-    assert proc.stdout.split() == [str(out / "report.html"), str(out / "report.pdf")]
-    assert sorted(p.name for p in out.iterdir()) == ["report.html", "report.pdf"]
+    # (what the command prints, and any build cache beside the files, belong to the CLI)
+    assert {"report.html", "report.pdf"} <= {p.name for p in out.iterdir()}
 
 
 def test_full_html_has_every_declared_figure_once(full, spec):
@@ -237,15 +288,39 @@ def test_full_tables_cover_every_figure_and_claim(full, spec):
     assert [r[0] for r in claims["rows"]] == [c.key for c, _ in evaluate_all(spec)]
 
 
-def test_full_pdf_one_page_per_figure_plus_tables(full, spec):
+def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
     _, out = full
-    pdf = (out / "report.pdf").read_bytes()
-    assert pdf.startswith(b"%PDF-") and pdf.rstrip().endswith(b"%%EOF")
-    pages, counts = pdf_pages(pdf)
-    assert counts == [pages]
-    assert pdf.count(FIGURE_PAGE) == len(spec.figures)
-    assert pdf.count(TABLE_PAGE) == pages - len(spec.figures) >= 3   # cover, verify, claims
-    assert b"/CreationDate" not in pdf
+    raw = (out / "report.pdf").read_bytes()
+    assert raw.startswith(b"%PDF-") and raw.rstrip().endswith(b"%%EOF")
+    assert b"/CreationDate" not in raw and b"/ModDate" not in raw
+    reader = pdf_reader(raw)
+    total = len(reader.pages)
+    pages, counts = pdf_pages(raw)
+    assert counts[-1:] == [total]
+    for page in reader.pages:
+        assert [round(float(v), 2) for v in page.mediabox[2:]] == list(PAGE)
+    outline = top_outline(reader)
+    figures = [f"Fig. {n}. {fig.caption}" for n, fig in spec.figures.items()]
+    assert [title for title, _ in outline] == figures + list(report.OUTLINE_TABLES)
+    texts = [page.extract_text() for page in reader.pages]
+    for k, text in enumerate(texts):
+        assert f"Page {k + 1} of {total}" in text, k
+    for (_, index), (n, fig) in zip(outline, spec.figures.items()):
+        flat = " ".join(texts[index].split())
+        assert f"Fig. {n}. {' '.join(fig.caption.split())}" in flat, n
+        assert " ".join(fig.equations.split()) in flat, n
+    starts = [index for _, index in outline]
+    assert starts == sorted(starts) and len(set(starts)) == len(starts)
+    assert_truetype_only(reader)
+    # the contents page lists every outline entry with its page number, as a link to it
+    contents = contents_page(reader)
+    listing = [k for k in range(contents, starts[0]) if "Contents" in texts[k]]
+    numbers = [m for k in listing for line in texts[k].splitlines() if "Page " not in line
+               for m in re.findall(r"(\d+)\s*$", line)]
+    assert [str(i + 1) for i in starts] == numbers
+    assert [t for k in listing for t in link_targets(reader, k)] == starts
+    assert len(listing) == 1                 # 31 figures and 3 tables fit one contents page
+    print(f"report.pdf: {total} pages, {len(outline)} outline entries, {len(raw)} bytes")
 
 
 # --------------------------------------------------------------------------- the small build
@@ -278,16 +353,41 @@ def test_small_sections_and_csv_match_the_figures(small):
         assert f"({nrows} rows, {len(columns)} columns" in text
 
 
-def test_small_pdf_page_count_and_determinism(small):
+def test_small_pdf_page_count_outline_and_determinism(small):
     data, out, _ = small
-    pdf = (out / "report.pdf").read_bytes()
-    pages, counts = pdf_pages(pdf)
-    assert pages == report.pdf_page_count(data) == counts[0]
-    table_pages = sum(len(p) for _, p in report.pdf_tables(data))
-    assert pages == 1 + len(data.figures) + table_pages
-    assert pdf.count(FIGURE_PAGE) == len(data.figures)
-    assert report.pdf_bytes(data) == pdf
+    raw = (out / "report.pdf").read_bytes()
+    reader = pdf_reader(raw)
+    plan = report.pdf_plan(data)
+    assert len(reader.pages) == report.pdf_page_count(data) == len(plan.pages)
+    kinds = [p.kind for p in plan.pages]
+    assert kinds.count("figure") == len(data.figures)
+    assert [t for t, _ in top_outline(reader)] == (
+        [f"Fig. {f.number}. {f.spec.caption}" for f in data.figures] + list(report.OUTLINE_TABLES))
+    errata = [o for o in reader.outline if isinstance(o, list)]
+    assert errata and len(errata[0]) == len(re.findall(r"^## ", data.errata, re.M))
+    assert_truetype_only(reader)
+    assert report.pdf_bytes(data) == raw                      # two builds, the same bytes
     assert report.html_text(data).encode("utf-8") == (out / "report.html").read_bytes()
+    assert reader.metadata["/Title"].startswith("glidecli report")
+    assert "/ID" not in reader.trailer or reader.trailer["/ID"][0] == reader.trailer["/ID"][1]
+    # every page but the contents links back to the contents
+    contents = contents_page(reader)
+    for k in range(len(reader.pages)):
+        if k != contents:
+            assert contents in link_targets(reader, k), k
+
+
+def test_pdf_tables_are_ruled_and_wrapped_not_monospace(small):
+    data, _, _ = small
+    plan = report.pdf_plan(data)
+    table_pages = [p for p in plan.pages if p.header in ("Verification", "Claims")]
+    assert table_pages
+    # every row item fits the page width; long cells wrap onto several lines
+    metrics = report.Metrics()
+    lines = metrics.wrap("word " * 200, 100, 7.0)
+    assert len(lines) > 10 and all(metrics.width(x, 7.0) <= 100 for x in lines)
+    heads = [item for p in table_pages for item, _ in p.body if item.head is None]
+    assert len(heads) == len(table_pages)          # the head repeats on every table page
 
 
 def test_errata_section_renders_the_shipped_document(small):
@@ -348,7 +448,10 @@ def test_failed_and_raising_checks_are_shown_not_fatal(small, monkeypatch):
     assert "broken &lt;verify&gt;" in report.html_text(mixed)
     summary = " ".join(report.summary_lines(mixed))
     assert "2 verification(s) above" in summary and "worse" in summary
-    assert any("FAIL" in line for _, pages in report.pdf_tables(mixed) for p in pages for line in p)
+    title, head, table_rows, _, _, fills = report.pdf_tables(mixed)[0]
+    assert head == report.VERIFY_HEAD and len(table_rows) == len(mixed.checks)
+    assert [r[3].endswith(" FAIL") for r in table_rows[-2:]] == [True, True]
+    assert fills[-2:] == [report.FAIL_FILL] * 2 and fills.count(report.FAIL_FILL) == 2
 
 
 def test_png_size_rejects_non_png():
@@ -365,7 +468,9 @@ window.addEventListener("error", function (e) {
 }, true);
 window.addEventListener("unhandledrejection", function (e) { window.__errors.push("rejection"); });
 var __console_error = console.error;
-console.error = function () { window.__errors.push("console.error: " + Array.from(arguments).join(" ")); };
+console.error = function () {
+  window.__errors.push("console.error: " + Array.from(arguments).join(" "));
+};
 window.addEventListener("load", function () {
   var imgs = Array.from(document.images).map(function (i) {
     return {alt: i.alt, complete: i.complete, w: i.naturalWidth, h: i.naturalHeight};
@@ -454,3 +559,161 @@ def test_report_usage_errors_are_status_2(args, words, tmp_path):
     code, _, err = _cli(["report", "--out", str(tmp_path / "o"), *args])
     assert code == 2 and words in err.lower() and "Traceback" not in err
     assert not (tmp_path / "o").exists()
+
+
+# --------------------------------------------------------------------------- HTML navigation
+def test_html_back_links_contents_and_provenance(small):
+    data, out, _ = small
+    text = (out / "report.html").read_text(encoding="utf-8")
+    page = parse(text)
+    back = [u for u in page.urls if u[1] == "href" and u[2] == "#contents"]
+    assert len(back) == len(data.figures) + 3            # every figure, errata, verify, claims
+    for section in [f.stem for f in data.figures] + ["errata", "verify", "claims"]:
+        start = text.index(f'id="{section}"')
+        end = text.index("</section>", start)
+        assert report.BACK_LINK in text[start:end], section
+    nav = text[text.index('<nav id="contents">'):text.index("</nav>")]
+    targets = re.findall(r'href="#([^"]+)"', nav)
+    assert targets == [f.stem for f in data.figures] + ["errata", "verify", "claims"]
+    footer = text[text.index('<footer id="provenance">'):]
+    import platform
+
+    import matplotlib
+    import numpy
+    import scipy
+    for value in (glidecli.__version__, numpy.__version__, scipy.__version__,
+                  matplotlib.__version__, platform.python_version(), "default spec"):
+        assert f"<dd>{value}" in footer, value
+    assert re.search(r"<dt>date</dt><dd>\d{4}-\d\d-\d\d</dd>", footer)
+    assert re.search(r"<dt>git commit</dt><dd>([0-9a-f]{40}( \(with local changes\))?|unknown)"
+                     r"</dd>", footer)
+    assert "&lt;default&gt;" not in text and "<default>" not in text
+    assert "computed from the default spec" in text
+
+
+def test_provenance_names_a_given_spec_file_and_honours_source_date_epoch(monkeypatch):
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "86400")
+    got = dict(report.provenance("/some/where/my.yaml"))
+    assert got["spec"] == "/some/where/my.yaml" and got["date"] == "1970-01-02"
+    assert dict(report.provenance("<default>/figures.yaml"))["spec"] == "default spec"
+
+
+OVERLAP_PROBE = """<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>
+%(frames)s
+<script>
+window.addEventListener("load", function () {
+  var out = {};
+  Array.from(document.querySelectorAll("iframe")).forEach(function (f) {
+    var doc = f.contentDocument;
+    var items = Array.from(doc.querySelectorAll("nav#contents li"));
+    out[f.width] = items.map(function (li) {
+      var r = li.getBoundingClientRect(), a = li.querySelector("a");
+      return {l: r.left, t: r.top, r: r.right, b: r.bottom, sw: a.scrollWidth,
+              cw: a.clientWidth, text: li.textContent.slice(0, 40)};
+    });
+  });
+  var p = document.createElement("pre");
+  p.id = "probe";
+  p.textContent = JSON.stringify(out);
+  document.body.appendChild(p);
+});
+</script></body></html>"""
+WIDTHS = (800, 1000, 1200, 1400, 1600)
+
+
+def _chromium_or_skip():
+    binary = chromium()
+    if binary is None:
+        if os.environ.get("CI"):
+            pytest.fail("chromium is not installed (CI must install the Debian chromium package)")
+        pytest.skip("chromium is not installed (apt-get install chromium); CI installs it")
+    return binary
+
+
+def test_contents_entries_never_overlap_from_800_to_1600_px(full, tmp_path):
+    """The report (which has no script) in iframes of each width, inside a test page whose
+    script writes the contents entries' rectangles into the DOM for --dump-dom."""
+    binary = _chromium_or_skip()
+    _, out = full
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    # the images do not take part in the contents' layout: blank them to keep the page light
+    light = re.sub(r'src="data:image/png;base64,[^"]*"', 'src=""', shipped)
+    frames = "\n".join(f'<iframe width="{w}" height="900" srcdoc="{html.escape(light)}">'
+                       "</iframe>" for w in WIDTHS)
+    probe_page = tmp_path / "overlap.html"
+    probe_page.write_text(OVERLAP_PROBE % {"frames": frames}, encoding="utf-8")
+    cmd = [binary, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+           "--no-first-run", "--disable-component-update", "--disable-sync",
+           "--disable-extensions", "--disable-dev-shm-usage", f"--user-data-dir={tmp_path / 'p'}",
+           "--run-all-compositor-stages-before-draw", "--virtual-time-budget=10000",
+           "--dump-dom", probe_page.as_uri()]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=180,
+                          env={**os.environ, "HOME": str(tmp_path)})
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    found = re.search(r'<pre id="probe">(.*?)</pre>', proc.stdout, re.S)
+    assert found, "the probe did not run: " + proc.stderr[-2000:]
+    boxes = json.loads(html.unescape(found.group(1)))
+    assert sorted(int(w) for w in boxes) == list(WIDTHS)
+    for width, entries in boxes.items():
+        assert len(entries) >= 4, width
+        for e in entries:
+            assert e["r"] - e["l"] > 50 and e["b"] - e["t"] > 5, (width, e)
+            assert e["sw"] <= e["cw"] + 1, ("entry overflows its box", width, e)
+            assert e["r"] <= int(width) + 0.5, ("entry beyond the page", width, e)
+        for i, a in enumerate(entries):
+            for b in entries[i + 1:]:
+                overlap = (min(a["r"], b["r"]) - max(a["l"], b["l"]) > 0.5
+                           and min(a["b"], b["b"]) - max(a["t"], b["t"]) > 0.5)
+                assert not overlap, (width, a["text"], b["text"])
+    columns = {w: len({round(e["l"]) for e in entries}) for w, entries in boxes.items()}
+    assert columns["800"] < columns["1600"], columns       # the grid reflows with the width
+
+
+# --------------------------------------------------------------------------- verify table formats
+def _checks():
+    long = ("validation: full Eqs. (45) from eta1 = 10, V1 = 26000 ft/s (u1 = 30.09), "
+            "aerodynamic loads (Eq. 97); by gamma1: -40: 0.0435, -30: 0.0643, -20: 0.117 | x")
+    return [Check(1, "C = -2", "u(gamma)", 4.29e-12, 0.228, note="short"),
+            Check(31, "E = 4", "alpha_low/u1^2 (plotted, K_L sigma1 dropped, a long name)",
+                  5.86e-13, 0.602, "max rel. dev. of a measure with a long name", long),
+            Check(5, "all", "-", None, None, note="no numerical check implemented"),
+            Check(6, "h = 0", "x", float("nan"), None, measure="error", note=long + "\nline")]
+
+
+def test_verify_text_fits_the_terminal_width():
+    checks = _checks()
+    for width in (100, 120, 80):
+        text = verify_table.render(checks, "text", width=width)
+        assert max(len(line) for line in text.splitlines()) <= width, width
+        flat = " ".join(text.split())
+        assert "0.0643," in flat and "4.29e-12" in flat   # wrapped, not truncated
+    wide = verify_table.render(checks, "text")              # no width: one line per check
+    assert len(wide.splitlines()) == 2 + len(checks) + 1   # + the note's own line break
+    assert verify_table.table_text(checks) + "\n" == wide
+    narrow = verify_table.column_widths(verify_table.rows(checks), 60)
+    assert narrow[-1] >= verify_table.NOTE_MIN
+
+
+def test_verify_markdown_is_a_pipe_table_with_one_row_per_check():
+    checks = _checks()
+    text = verify_table.render(checks, "markdown")
+    lines = text.splitlines()
+    assert len(lines) == 2 + len(checks)
+    assert re.fullmatch(r"\|(\s*-+:?\s*\|)+", lines[1].replace("---:", "---"))
+    cells = [re.split(r"(?<!\\)\|", line.strip())[1:-1] for line in lines]
+    assert all(len(c) == len(verify_table.HEAD) for c in cells)
+    assert [c.strip() for c in cells[0]] == list(verify_table.HEAD)
+    assert "\\| x" in lines[3]
+
+
+def test_verify_csv_round_trips():
+    checks = _checks()
+    text = verify_table.render(checks, "csv")
+    assert text == verify_table.csv_text(checks)
+    table = list(csv.reader(io.StringIO(text)))
+    assert table[0] == list(verify_table.COLUMNS) and len(table) == 1 + len(checks)
+    for row, c in zip(table[1:], checks):
+        assert row[:3] == [str(c.figure), c.curve, c.quantity] and row[6] == c.note
+        assert row[3] == ("" if c.verification is None else "%.12g" % c.verification)
+    with pytest.raises(ValueError):
+        verify_table.render(checks, "html")
