@@ -1,11 +1,14 @@
 # glidecli figure spec: every number that shapes a figure of Miele (1960).
-# Defaults follow ../shared/FIGURES.md.  Each figure entry holds:
+# The families and ranges are the project's defaults (docs/CSV.md says what each CSV column
+# holds).  Each figure entry holds:
 #   caption, section, equations   what `glidecli list` shows, and the plot title
 #   family    the parameter that labels each curve, with its values
 #   grid      the variable along the curve: {start, stop, n, spacing: linear|log}
 #   params    fixed parameters of the figure
 #   plot      xlabel, ylabel, y2label, xscale, yscale, y2scale, xlim, ylim, y2lim, legend_title,
-#             legend_loc, invert_x
+#             legend_loc (inside the axes; default: the legend sits outside, on the right),
+#             invert_x, note (one line under the axes: normalisation, reference speed);
+#             texts may use matplotlib mathtext ($K_B$, $\gamma_1$)
 #   validation  inputs for `glidecli verify` (the full equations of motion need them)
 #   notes     free text shown in the report
 constants:

@@ -26,14 +26,77 @@ class Curve:
 
 
 @dataclass
+class Mark:
+    """A point worth seeing (computed by the solver, never typed into the spec): a marker at
+    (x, y) with an optional text; ``group`` colours it as a family member (None: black)."""
+    x: float
+    y: float
+    text: str | None = None
+    group: int | None = None
+    marker: str = "o"
+    axis: int = 0
+    offset: tuple = (4.0, 4.0)     # of the text from the marker, in points
+    align: str = "left"
+
+
+@dataclass
+class Span:
+    """A shaded band of x values (``axis`` "x") or y values ("y"), with an optional text."""
+    lo: float
+    hi: float
+    axis: str = "x"
+    text: str | None = None
+
+
+@dataclass
+class Annotation:
+    """A text at (x, y) in axes coordinates (0-1), e.g. the name of a region."""
+    x: float
+    y: float
+    text: str
+    align: str = "center"
+
+
+@dataclass
+class SecondaryAxis:
+    """A second, physical scale on an axis: physical = factor * value.  ``side`` "x" puts it
+    on top, "y" on the right."""
+    side: str
+    factor: float
+    label: str
+
+
+@dataclass
+class Inset:
+    """A small second plot inside the axes, at ``bounds`` (x0, y0, width, height in axes
+    coordinates, placed where it covers no data)."""
+    bounds: tuple
+    curves: list
+    xlabel: str = ""
+    ylabel: str = ""
+    marks: list = field(default_factory=list)
+    xscale: str = "linear"
+    yscale: str = "linear"
+
+
+@dataclass
 class FigureResult:
     """A figure's data.  ``columns`` are the CSV header (contract columns first); ``data`` has
-    one row per plotted point, NaN where a value does not exist (written as an empty field)."""
+    one row per plotted point, NaN where a value does not exist (written as an empty field).
+    The rest is presentation: marks, shaded spans, annotations, physical secondary scales,
+    insets, a one-line note under the axes (normalisation, reference speed) and the aspect."""
     number: int
     columns: tuple
     data: np.ndarray
     curves: list = field(default_factory=list)
     notes: list = field(default_factory=list)
+    marks: list = field(default_factory=list)
+    spans: list = field(default_factory=list)
+    annotations: list = field(default_factory=list)
+    secondary: list = field(default_factory=list)
+    insets: list = field(default_factory=list)
+    note: str = ""
+    aspect: str | None = None
 
     def column(self, name):
         return self.data[:, self.columns.index(name)]
@@ -108,10 +171,25 @@ def overlay_curve(x, y, label=None, group=0):
     return Curve(np.asarray(x), np.asarray(y), label, style=DASHED, group=group, width=0.8)
 
 
+# The family parameters as typeset symbols (matplotlib mathtext) and their units.
+SYMBOLS = {"C": ("$C$", ""), "K_L": ("$K_L$", ""), "K_D": ("$K_D$", ""), "K_B": ("$K_B$", ""),
+           "E": ("$E$", ""), "u1": ("$u_1$", ""), "eta1": (r"$\eta_1$", ""),
+           "gamma1_deg": (r"$\gamma_1$", "\u00b0")}
+MINUS = "\u2212"
+
+
+def format_number(value, digits=6):
+    """``value`` as ``%g`` text with a true minus sign (U+2212), as the tick labels have."""
+    return f"{value:.{digits}g}".replace("-", MINUS)
+
+
 def family_label(fig, value):
-    """The legend text of one family member: ``<legend_title or family name> = value``."""
-    name = fig.plot.get("legend_title", fig.family_name)
-    return f"{name} = {value:g}"
+    """The legend text of one family member, one convention for every figure:
+    ``<symbol> = <value><unit>`` (e.g. "$\\gamma_1$ = \u22125\u00b0"); the symbol is the spec's
+    ``legend_title`` when it gives one."""
+    symbol, unit = SYMBOLS.get(fig.family_name, (fig.family_name, ""))
+    symbol = fig.plot.get("legend_title", symbol)
+    return f"{symbol} = {format_number(value)}{unit}"
 
 
 def overlay_table(number, fig, curves):

@@ -22,7 +22,7 @@ DEFAULT_SPEC_NAME = "figures.yaml"
 FIGURE_KEYS = ("caption", "section", "equations", "family", "grid", "params", "plot",
                "validation", "notes")
 PLOT_KEYS = ("xlabel", "ylabel", "y2label", "xscale", "yscale", "y2scale", "xlim", "ylim",
-             "y2lim", "legend_title", "legend_loc", "invert_x")
+             "y2lim", "legend_title", "legend_loc", "invert_x", "note")
 CONSTANT_KEYS = {"g_ft_s2": "acceleration of gravity (ft/s^2)",
                  "lambda_ft": "scale height of the exponential atmosphere (ft)"}
 MAX_POINTS = 1_000_000

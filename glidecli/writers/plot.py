@@ -23,8 +23,10 @@ METADATA = {
 FORMATS = tuple(METADATA)
 # zlib level 1: a PNG 5% larger, encoded in half the time (a fifth of the time of a figure).
 SAVE_KW = {"png": {"pil_kwargs": {"compress_level": 1}}}
+# Embedded TrueType in PDF (fonttype 42: text stays selectable, no Type 3), text as text in SVG.
 RC = {"svg.hashsalt": "glidecli", "font.size": 9, "axes.titlesize": 9.5, "legend.fontsize": 8,
-      "path.simplify": False}
+      "path.simplify": False, "pdf.fonttype": 42, "ps.fonttype": 42, "svg.fonttype": "none",
+      "axes.unicode_minus": True}
 FIGSIZE = (7.0, 5.0)   # inches
 
 
@@ -48,6 +50,55 @@ def draw(fig_spec, result, dpi=100, figure=None):
         return _draw(fig_spec, result, dpi, figure)
 
 
+# Layout (figure fractions).  Fixed margins instead of tight_layout(): the layout pass would
+# draw every tick label an extra time (a third of the rendering).  The legend sits outside the
+# axes, on the right, so it never covers data, whatever the curves do.
+LEFT, BOTTOM, NOTE_HEIGHT = 0.105, 0.095, 0.035
+RIGHT_PLAIN, RIGHT_WITH_LEGEND, RIGHT_AXIS_ROOM = 0.975, 0.77, 0.075
+TITLE_LINE, SECONDARY_X_ROOM = 0.038, 0.055
+
+
+LEGEND_WRAP = 24            # characters of a legend line (mathtext counted as drawn, roughly)
+CHAR_WIDTH = 0.0088         # figure fraction per legend character at 8 pt on a 7 in figure
+HANDLE_WIDTH = 0.075        # figure fraction of the line sample, its padding and the gap
+
+
+def _visible_length(text):
+    """About how many characters ``text`` takes when drawn (math markup not counted)."""
+    import re
+
+    plain = re.sub(r"\\[a-zA-Z]+", "x", text)      # \gamma -> one glyph
+    return len(re.sub(r"[${}_^]", "", plain))
+
+
+def wrap_label(text, width=LEGEND_WRAP):
+    """A legend label wrapped at spaces outside $...$ math, to lines of about ``width``."""
+    import re
+
+    if _visible_length(text) <= width:
+        return text
+    words = re.findall(r"(?:\$[^$]*\$|[^\s$])+", text)
+    lines, line = [], ""
+    for word in words:
+        trial = f"{line} {word}" if line else word
+        if line and _visible_length(trial) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = trial
+    lines.append(line)
+    return "\n".join(lines)
+
+
+def _legend_entries(axes):
+    handles, labels = [], []
+    for a in axes:
+        h, lab = a.get_legend_handles_labels()
+        handles += h
+        labels += lab
+    return handles, labels
+
+
 def _draw(fig_spec, result, dpi, figure):
     plot = fig_spec.plot
     if figure is None:
@@ -59,14 +110,46 @@ def _draw(fig_spec, result, dpi, figure):
     if any(c.axis == 1 for c in result.curves):
         axes.append(ax.twinx())
     colours = matplotlib.rcParams["axes.prop_cycle"].by_key()["color"]
+
+    def colour_of(group):
+        return "black" if group is None else colours[group % len(colours)]
+
+    for span in result.spans:
+        if span.axis == "x":
+            ax.axvspan(span.lo, span.hi, color="0.88", zorder=0, lw=0)
+        else:
+            ax.axhspan(span.lo, span.hi, color="0.88", zorder=0, lw=0)
     for curve in result.curves:
-        colour = "0.45" if curve.guide else colours[curve.group % len(colours)]
+        colour = "0.45" if curve.guide else colour_of(curve.group)
         axes[curve.axis].plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour,
                               lw=1.0 if curve.guide else curve.width, label=curve.label)
+    for mark in result.marks:
+        target = axes[mark.axis]
+        target.plot([mark.x], [mark.y], mark.marker, color=colour_of(mark.group), ms=4.5,
+                    mfc="white" if mark.marker == "o" else None, mew=1.2, zorder=5)
+        if mark.text:
+            target.annotate(mark.text, (mark.x, mark.y), xytext=mark.offset,
+                            textcoords="offset points", fontsize=7.5, ha=mark.align,
+                            color=colour_of(mark.group))
+    for note in result.annotations:
+        ax.text(note.x, note.y, note.text, transform=ax.transAxes, ha=note.align,
+                va="center", fontsize=8, color="0.25", style="italic")
+    for span in result.spans:
+        if span.text:
+            x = 0.5 * (span.lo + span.hi) if span.axis == "x" else None
+            if span.axis == "x":
+                ax.text(x, 0.97, span.text, transform=ax.get_xaxis_transform(), ha="center",
+                        va="top", fontsize=7.5, color="0.3")
+            else:
+                ax.text(0.5, 0.5 * (span.lo + span.hi), span.text,
+                        transform=ax.get_yaxis_transform(), ha="center", va="center",
+                        fontsize=7.5, color="0.3")
     title = textwrap.wrap(fig_spec.caption, 80)
     # an explicit y switches off matplotlib's automatic title placement, which measures every
     # tick label of the axes at draw time (15% of the rendering); nothing sits above the axes
-    ax.set_title(f"Fig. {result.number}. " + "\n".join(title), y=1.0)
+    secondary_x = [a for a in result.secondary if a.side == "x"]
+    ax.set_title(f"Fig. {result.number}. " + "\n".join(title),
+                 y=1.09 if secondary_x else 1.0)
     ax.set_xlabel(plot.get("xlabel", ""))
     ax.set_ylabel(plot.get("ylabel", ""))
     ax.set_xscale(plot.get("xscale", "linear"))
@@ -77,23 +160,69 @@ def _draw(fig_spec, result, dpi, figure):
         ax.set_ylim(*plot["ylim"])
     if plot.get("invert_x"):
         ax.invert_xaxis()
+    if result.aspect:
+        ax.set_aspect(result.aspect, adjustable="datalim")
     if len(axes) > 1:
         axes[1].set_ylabel(plot.get("y2label", ""))
         axes[1].set_yscale(plot.get("y2scale", "linear"))
         if "y2lim" in plot:
             axes[1].set_ylim(*plot["y2lim"])
+    right_axis = len(axes) > 1
+    for extra in result.secondary:
+        k = extra.factor
+        functions = (lambda v, k=k: v * k, lambda v, k=k: v / k)
+        if extra.side == "x":
+            sec = ax.secondary_xaxis("top", functions=functions)
+            sec.set_xlabel(extra.label)
+        else:
+            sec = ax.secondary_yaxis("right", functions=functions)
+            sec.set_ylabel(extra.label)
+            right_axis = True
+    for inset in result.insets:
+        sub = ax.inset_axes(inset.bounds)
+        for curve in inset.curves:
+            sub.plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour_of(curve.group),
+                     lw=1.0)
+        for mark in inset.marks:
+            sub.plot([mark.x], [mark.y], mark.marker, color=colour_of(mark.group), ms=4,
+                     mfc="white", mew=1.0)
+            if mark.text:
+                sub.annotate(mark.text, (mark.x, mark.y), xytext=mark.offset,
+                             textcoords="offset points", fontsize=7, ha=mark.align)
+        sub.set_xscale(inset.xscale)
+        sub.set_yscale(inset.yscale)
+        sub.set_xlabel(inset.xlabel, fontsize=7, labelpad=1)
+        sub.set_ylabel(inset.ylabel, fontsize=7, labelpad=1)
+        sub.tick_params(labelsize=6.5, pad=1.5)
+        sub.grid(True, lw=0.3, alpha=0.5)
+    log_axis = any(plot.get(k) == "log" for k in ("xscale", "yscale"))
     ax.grid(True, which="major", lw=0.4, alpha=0.5)
-    handles, labels = [], []
-    for a in axes:
-        h, lab = a.get_legend_handles_labels()
-        handles += h
-        labels += lab
-    if handles:
-        ax.legend(handles, labels, loc=plot.get("legend_loc", "best"), frameon=True)
-    # Fixed margins instead of tight_layout(): the layout pass would draw every tick label an
-    # extra time (a third of the rendering); the margins fit the spec's labels at 9 pt.
-    figure.subplots_adjust(left=0.125, bottom=0.095, right=0.9 if len(axes) > 1 else 0.975,
-                           top=0.945 - 0.038 * len(title))
+    if log_axis:
+        ax.grid(True, which="minor", lw=0.25, alpha=0.3)
+    handles, labels = _legend_entries(axes)
+    labels = [wrap_label(label) for label in labels]
+    legend = len(handles) > 1 or "legend_loc" in plot
+    right = RIGHT_PLAIN
+    if legend and "legend_loc" not in plot:
+        longest = max((_visible_length(line) for label in labels for line in label.split("\n")),
+                      default=0)
+        right = min(RIGHT_WITH_LEGEND, 0.985 - HANDLE_WIDTH - CHAR_WIDTH * longest)
+    if right_axis:
+        right -= RIGHT_AXIS_ROOM
+    if legend and handles:
+        if "legend_loc" in plot:      # the spec asked for a place inside the axes
+            ax.legend(handles, labels, loc=plot["legend_loc"], frameon=True)
+        else:
+            anchor = 1.02 + (RIGHT_AXIS_ROOM / (right - LEFT) if right_axis else 0.0)
+            ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(anchor, 1.0),
+                      borderaxespad=0.0, frameon=False, handlelength=2.2)
+    note = " ".join(t for t in (plot.get("note", ""), result.note) if t)
+    bottom = BOTTOM
+    if note:
+        figure.text(LEFT, 0.012, note, fontsize=7.5, color="0.25", ha="left", va="bottom")
+        bottom += NOTE_HEIGHT
+    top = 0.945 - TITLE_LINE * len(title) - (SECONDARY_X_ROOM if secondary_x else 0.0)
+    figure.subplots_adjust(left=LEFT, bottom=bottom, right=right, top=top)
     return figure
 
 

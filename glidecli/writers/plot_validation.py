@@ -16,7 +16,7 @@ from ..spec import LOG_SCALED, MAX_CAPTION_CHARS, MAX_LIMIT, check_plot_limits, 
 TITLE_WIDTH = 80          # writers.plot wraps the caption at 80 characters a line
 MAX_TITLE_LINES = 8       # the axes keep a usable height below 8 title lines
 MAX_LABEL_CHARS = 200     # an axis label or legend text (matplotlib does not wrap them)
-LABEL_KEYS = ("xlabel", "ylabel", "y2label", "legend_title")
+LABEL_KEYS = ("xlabel", "ylabel", "y2label", "legend_title", "note")
 
 _PARSER = []   # one MathTextParser per process, made on first use
 

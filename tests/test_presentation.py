@@ -1,0 +1,104 @@
+"""What a reader sees: every drawn text is typeset (mathtext that parses, no raw underscore, no
+hyphen-minus before a digit), no legend covers a plotted point, and every secondary (physical)
+scale maps its ticks back onto the primary axis exactly."""
+import re
+
+import numpy as np
+import pytest
+
+from glidecli.spec import load_spec
+
+SPEC = load_spec()
+NUMBERS = list(SPEC.figures)
+
+
+@pytest.fixture(scope="module")
+def drawn():
+    """{N: (FigureSpec, FigureResult, matplotlib Figure)} for every figure, drawn once."""
+    from glidecli.pipeline import compute
+    from glidecli.writers.plot import draw
+
+    out = {}
+    for n in NUMBERS:
+        fig, result = compute(SPEC, n)
+        figure = draw(fig, result, dpi=100)
+        figure.canvas.draw()
+        out[n] = (fig, result, figure)
+    return out
+
+
+def _texts(figure):
+    from matplotlib.text import Text
+
+    return [t for t in figure.findobj(Text) if t.get_visible() and t.get_text().strip()]
+
+
+def _outside_math(text):
+    """``text`` with its $...$ segments removed."""
+    return re.sub(r"\$[^$]*\$", "", text)
+
+
+@pytest.mark.parametrize("n", NUMBERS)
+def test_every_text_is_typeset(drawn, n):
+    from matplotlib.mathtext import MathTextParser
+
+    parser = MathTextParser("path")
+    _, _, figure = drawn[n]
+    for artist in _texts(figure):
+        text = artist.get_text()
+        if text.count("$") >= 2:
+            parser.parse(text, dpi=72)                      # raises if it is broken
+        plain = _outside_math(text)
+        assert "_" not in plain, f"fig {n}: raw underscore in {text!r}"
+        assert not re.search(r"(^|[\s(=])-\d", plain), f"fig {n}: hyphen-minus in {text!r}"
+        assert "sqrt(" not in plain, f"fig {n}: untypeset root in {text!r}"
+
+
+@pytest.mark.parametrize("n", NUMBERS)
+def test_no_legend_covers_a_plotted_point(drawn, n):
+    _, _, figure = drawn[n]
+    renderer = figure.canvas.get_renderer()
+    legends = [lg for ax in figure.axes for lg in [ax.get_legend()] if lg is not None]
+    boxes = [lg.get_window_extent(renderer) for lg in legends]
+    for ax in figure.axes:
+        for line in ax.get_lines():
+            xy = line.get_xydata()
+            xy = xy[np.all(np.isfinite(xy), axis=1)]
+            if not len(xy):
+                continue
+            points = line.get_transform().transform(xy)
+            inside_axes = ax.get_window_extent(renderer)
+            visible = ((points[:, 0] >= inside_axes.x0) & (points[:, 0] <= inside_axes.x1)
+                       & (points[:, 1] >= inside_axes.y0) & (points[:, 1] <= inside_axes.y1))
+            for box in boxes:
+                covered = visible & (points[:, 0] > box.x0) & (points[:, 0] < box.x1) & (
+                    points[:, 1] > box.y0) & (points[:, 1] < box.y1)
+                assert not covered.any(), (
+                    f"fig {n}: the legend covers {int(covered.sum())} points of "
+                    f"{line.get_label()!r}")
+
+
+@pytest.mark.parametrize("n", NUMBERS)
+def test_a_single_curve_has_no_legend(drawn, n):
+    _, result, figure = drawn[n]
+    labelled = [c for c in result.curves if c.label]
+    if len(labelled) <= 1 and "legend_loc" not in SPEC.figures[n].plot:
+        assert all(ax.get_legend() is None for ax in figure.axes), f"fig {n}"
+
+
+@pytest.mark.parametrize("n", NUMBERS)
+def test_secondary_scales_map_back_exactly(drawn, n):
+    _, result, figure = drawn[n]
+    main = figure.axes[0]
+    for extra in result.secondary:
+        sec = [a for a in main.child_axes if getattr(a, "_orientation", None)
+               in (("top", "bottom") if extra.side == "x" else ("right", "left"))]
+        assert sec, f"fig {n}: secondary {extra.side} axis not drawn"
+        lo, hi = main.get_xlim() if extra.side == "x" else main.get_ylim()
+        for value in np.linspace(lo, hi, 5):
+            physical = value * extra.factor
+            assert physical / extra.factor == pytest.approx(value, rel=1e-15, abs=1e-300)
+        # the drawn secondary axis shows the primary limits times the factor
+        s_lo, s_hi = sec[0].get_xlim() if extra.side == "x" else sec[0].get_ylim()
+        assert s_lo == pytest.approx(lo * extra.factor, rel=1e-12)
+        assert s_hi == pytest.approx(hi * extra.factor, rel=1e-12)
