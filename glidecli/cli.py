@@ -412,8 +412,15 @@ def main(argv=None):
     """Run the CLI and map failures to exit statuses without a traceback."""
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, _on_sigterm)
+    if argv is None:
+        argv = sys.argv[1:]
     try:
-        cli.main(args=argv, prog_name="glidecli", standalone_mode=False)
+        # make_context + invoke instead of cli.main: click's main turns Ctrl-C into Abort and
+        # prints a blank line first; here Ctrl-C stays a KeyboardInterrupt (one line, 130)
+        with cli.make_context("glidecli", list(argv)) as ctx:
+            cli.invoke(ctx)
+    except click.exceptions.Exit as done:
+        sys.exit(done.exit_code)
     except click.exceptions.Abort:
         click.echo("glidecli: interrupted", err=True)
         sys.exit(130)

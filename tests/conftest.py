@@ -32,3 +32,38 @@ def curves_of(result, family_column):
 def rel(a, b):
     a, b = np.asarray(a, float), np.asarray(b, float)
     return np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-300))
+
+
+def run_cli(*args):
+    """Run ``glidecli ARGS`` in this process as the console script would (main() with its
+    error mapping): returns (exit status, stdout, stderr).  The process is not the point of
+    such a test; tests about the process itself start a real one."""
+    import contextlib
+    import io
+    import signal
+
+    from glidecli.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    handlers = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                main([str(a) for a in args])
+                status = 0
+            except SystemExit as exit_:
+                status = exit_.code if isinstance(exit_.code, int) else 1
+    finally:
+        signal.signal(signal.SIGINT, handlers[0])
+        signal.signal(signal.SIGTERM, handlers[1])
+    return status, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="session")
+def rendered(tmp_path_factory):
+    """One ``glidecli all`` of the default spec for the whole session (2 workers): the folder.
+    Tests that only read outputs share it instead of rendering again."""
+    out = tmp_path_factory.mktemp("rendered")
+    status, _, err = run_cli("all", "--out", out, "--jobs", 2, "-q")
+    assert status == 0, err
+    return out

@@ -1,4 +1,5 @@
-"""The command line through click's CliRunner, and once through the installed entry point."""
+"""The command line in-process (main() with its error mapping, click's CliRunner), and once
+through the installed entry point in a real process."""
 import os
 import pathlib
 import subprocess
@@ -6,16 +7,20 @@ import sys
 
 import pytest
 from click.testing import CliRunner
+from conftest import run_cli
 
 import glidecli
 from glidecli.cli import cli
 
+MANIFEST = ".glidecli-manifest.json"
+
 
 def run(args, **kw):
-    """Run main() as the console script would: returns (exit status, stdout, stderr)."""
-    proc = subprocess.run([sys.executable, "-m", "glidecli", *args], capture_output=True,
-                          text=True, **kw)
-    return proc.returncode, proc.stdout, proc.stderr
+    return run_cli(*args)
+
+
+def visible(folder):
+    return sorted(p.name for p in pathlib.Path(folder).iterdir() if p.name != MANIFEST)
 
 
 def test_help_and_version():
@@ -39,7 +44,7 @@ def test_fig_writes_csv_and_png(tmp_path):
     r = CliRunner().invoke(cli, ["fig", "5", "6", "--out", str(out), "--format", "png",
                                  "--format", "svg"])
     assert r.exit_code == 0, r.output
-    names = sorted(p.name for p in out.iterdir())
+    names = visible(out)
     assert names == ["fig05.csv", "fig05.png", "fig05.svg", "fig06.csv", "fig06.png", "fig06.svg"]
     assert (out / "fig05.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (out / "fig06.csv").read_text().splitlines()[0].startswith("h_ft,X_mi,t_s")
@@ -49,7 +54,7 @@ def test_fig_writes_csv_and_png(tmp_path):
     (["fig", "32"], 2, "does not exist"),
     (["fig", "0"], 2, "does not exist"),
     (["fig"], 2, "Missing argument"),
-    (["fig", "x"], 2, "is not a valid integer"),
+    (["fig", "x"], 2, "is not a figure number"),
     (["fig", "5", "--dpi", "0"], 2, "dpi"),
     (["fig", "5", "--format", "gif"], 2, "gif"),
     (["fig", "5", "--spec", "/nonexistent/s.yaml"], 2, "no such spec file"),
@@ -84,6 +89,21 @@ def test_invalid_spec_leaves_output_untouched(tmp_path):
     assert (out / "fig05.csv").read_text() == "old" and sorted(os.listdir(out)) == ["fig05.csv"]
 
 
+def test_internal_errors_are_one_line_or_a_traceback_when_debugging(monkeypatch, tmp_path):
+    import glidecli.pipeline as pipeline
+
+    def broken(*args, **kwargs):
+        raise ZeroDivisionError("a bug")
+
+    monkeypatch.setattr(pipeline, "produce", broken)
+    code, _, err = run(["fig", "5", "--out", str(tmp_path)])
+    assert code == 1 and "internal error: ZeroDivisionError: a bug" in err
+    assert "GLIDECLI_DEBUG=1" in err and "Traceback" not in err
+    monkeypatch.setenv("GLIDECLI_DEBUG", "1")
+    with pytest.raises(ZeroDivisionError):
+        run(["fig", "5", "--out", str(tmp_path)])
+
+
 def test_installed_entry_point_in_unrelated_folder(tmp_path):
     exe = pathlib.Path(sys.executable).with_name("glidecli")
     assert exe.exists(), "the glidecli console script is not installed"
@@ -99,6 +119,10 @@ def test_overlay_draws_full_equations_and_notes_figures_without_one(tmp_path):
     r = CliRunner().invoke(cli, ["fig", "4", "5", "--overlay", "--out", str(over)])
     assert r.exit_code == 0, r.output
     assert "fig05: no overlay" in r.output
-    # the curve data are the same; only the picture gains the dashed full-equation curve
+    # the curve data are the same; the picture gains the dashed full-equation curve, and its
+    # points are written to fig04-overlay.csv
     assert (plain / "fig04.csv").read_bytes() == (over / "fig04.csv").read_bytes()
     assert (plain / "fig04.png").read_bytes() != (over / "fig04.png").read_bytes()
+    rows = (over / "fig04-overlay.csv").read_text().splitlines()
+    assert rows[0] == "curve,point,x,y" and len(rows) > 10
+    assert not (over / "fig05-overlay.csv").exists()

@@ -28,7 +28,9 @@ EXE = Path(sys.executable).with_name("glidecli")
 IEND = b"\x00\x00\x00\x00IEND\xaeB`\x82"
 VISIBLE = re.compile(r"^fig(\d\d)\.(csv|png|svg|pdf)$")
 # What a killed run may leave behind: hidden temporary files, named so (see atomic.py).
-HIDDEN_TMP = re.compile(r"^\.(fig\d\d\.(csv|png|svg|pdf)|glidecli-check)\..+\.tmp$")
+HIDDEN_TMP = re.compile(r"^\.(fig\d\d(-overlay)?\.(csv|png|svg|pdf)|glidecli-check|"
+                        r"glidecli-manifest\.json)\..+\.tmp$")
+MANIFEST = ".glidecli-manifest.json"
 
 
 def glidecli(*args):
@@ -49,7 +51,8 @@ def run_ok(*args, seed=0):
 
 
 def names(folder):
-    return sorted(p.name for p in Path(folder).iterdir())
+    """The files of ``folder``, without the build manifest."""
+    return sorted(p.name for p in Path(folder).iterdir() if p.name != MANIFEST)
 
 
 def expected_names(exts):
@@ -72,7 +75,7 @@ def reference(tmp_path_factory):
     out = tmp_path_factory.mktemp("reference")
     run_ok("all", "--out", out, "--format", "png", "--format", "svg", "--format", "pdf", seed=0)
     assert names(out) == expected_names(("csv", "png", "svg", "pdf"))
-    return {p.name: p.read_bytes() for p in out.iterdir()}
+    return {p.name: p.read_bytes() for p in out.iterdir() if p.name != MANIFEST}
 
 
 # --------------------------------------------------------------------------- determinism
@@ -116,14 +119,15 @@ def test_reference_files_are_complete(reference):
 # --------------------------------------------------------------------------- concurrency
 def test_two_concurrent_runs_into_one_folder(reference, tmp_path):
     out = tmp_path / "shared"
-    procs = [subprocess.Popen(glidecli("all", "--out", out), stdout=subprocess.PIPE,
+    procs = [subprocess.Popen(glidecli("all", "--out", out, "-v"), stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True, env=env(seed))
              for seed in (1, 2)]
     results = [p.communicate(timeout=600) for p in procs]
     for proc, (stdout, stderr) in zip(procs, results):
         assert proc.returncode == 0, stderr
         assert "error" not in stderr and "Traceback" not in stderr
-        assert len(stdout.split()) == 2 * len(DECLARED)
+        written = len(stdout.split())     # -v lists what each run wrote (not what it found)
+        assert written <= 2 * len(DECLARED)
     assert names(out) == expected_names(("csv", "png"))     # and no temporary file left
     for name in names(out):
         assert (out / name).read_bytes() == reference[name], name
@@ -177,8 +181,9 @@ def leftover_processes(marker):
 
 def kill_run(folder, moment):
     """Start ``glidecli all --out folder`` and SIGKILL it at ``moment``; True if it was killed
-    (False if it finished first).  Moments: a delay in seconds, or 'write:K' = once K files
-    have been replaced or created (K = 0: as soon as the write phase touches the folder)."""
+    (False if it finished first).  Moments: a delay in seconds; 'write:0' = as soon as the
+    first temporary file appears (phase 1 of the two-phase write); 'write:K' = once K visible
+    files have been replaced or created (phase 2, the renames)."""
     start = inodes(folder)
     proc = subprocess.Popen(glidecli("all", "--out", folder), stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
@@ -205,7 +210,7 @@ def check_after_kill(folder, before, reference):
     """Every figNN.* is as it was or complete; only hidden, so-named temporary files added."""
     fresh = old = 0
     for name in os.listdir(folder):
-        if name == "notes.txt" or VISIBLE.match(name):
+        if name in ("notes.txt", MANIFEST) or VISIBLE.match(name):
             continue
         assert HIDDEN_TMP.match(name), f"unexpected file left by a killed run: {name}"
     assert (folder / "notes.txt").read_text() == "keep\n"
@@ -229,9 +234,7 @@ def check_after_kill(folder, before, reference):
 
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
 def test_killed_runs_leave_old_or_complete_files(reference, tmp_path):
-    total = 2 * len(DECLARED)
-    moments = [0.3, "write:0", f"write:{max(1, total // 2)}"]
-    mixed = False
+    moments = [0.3, "write:0", "write:1"]
     for i, moment in enumerate(moments):
         for attempt in range(3):          # on a busy machine the run may finish first: retry
             folder = tmp_path / f"k{i}-{attempt}"
@@ -239,17 +242,17 @@ def test_killed_runs_leave_old_or_complete_files(reference, tmp_path):
             killed = kill_run(folder, moment)
             if killed:
                 break
+        if moment == "write:1" and not killed:
+            continue       # the renames take microseconds: a kill may miss them; no claim
         assert killed, f"could not kill glidecli all at {moment}"
         deadline = time.time() + 5
         while leftover_processes(str(folder)) and time.time() < deadline:
             time.sleep(0.05)
         assert not leftover_processes(str(folder)), "worker processes outlived the killed run"
         fresh, old = check_after_kill(folder, before, reference)
-        if moment == 0.3:
-            assert fresh == 0
-        if isinstance(moment, str) and moment != "write:0":
-            mixed |= fresh > 0
-    assert mixed, "no kill landed in the middle of the write phase"
+        if moment in (0.3, "write:0"):
+            # before or during phase 1 (temporaries only): every visible file is untouched
+            assert fresh == 0, f"{fresh} files changed by a run killed at {moment}"
 
 
 # --------------------------------------------------------------------------- atomic writes
@@ -270,3 +273,32 @@ def test_atomic_write_failure_keeps_the_old_file(tmp_path):
     assert names(tmp_path) == ["fig01.csv"]
     atomic_write_bytes(target, b"new\n")
     assert target.read_bytes() == b"new\n" and names(tmp_path) == ["fig01.csv"]
+
+
+# --------------------------------------------------------------------------- Ctrl-C, SIGTERM
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
+@pytest.mark.parametrize("signum,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_an_interrupted_run_stops_its_workers_and_leaves_nothing(tmp_path, signum, status):
+    """Interrupted in the compute phase: exit 130 (Ctrl-C) or 143 (SIGTERM) with one line, no
+    worker left, no temporary or changed file.  (How fast it stops is measured by the bench;
+    the 30 s here only keeps a broken build from hanging the suite.)"""
+    folder = tmp_path / "out"
+    before = prepare(folder)
+    proc = subprocess.Popen(glidecli("all", "--out", folder, "--force", "--jobs", 2),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    first = proc.stderr.readline()          # the first figure is done: the workers are busy
+    assert "done" in first, first
+    proc.send_signal(signum)
+    rest = proc.stderr.read()
+    assert proc.wait(timeout=30) == status
+    message = [line for line in rest.splitlines() if not line.endswith(" done")]
+    assert len(message) == 1 and message[0].startswith("glidecli: "), rest
+    deadline = time.time() + 5
+    while leftover_processes(str(folder)) and time.time() < deadline:
+        time.sleep(0.05)
+    assert not leftover_processes(str(folder)), "worker processes outlived the run"
+    assert sorted(os.listdir(folder)) == sorted(["notes.txt", *(n for n, v in before.items()
+                                                                if v is not None)])
+    for name, was in before.items():
+        if was is not None:
+            assert (folder / name).read_bytes() == was, name

@@ -1,0 +1,179 @@
+"""Incremental builds: a figure is rebuilt only when something its outputs depend on changed,
+and a file whose bytes would be identical is never rewritten (its mtime and inode stay)."""
+import json
+import os
+import pathlib
+
+import pytest
+from conftest import run_cli
+
+import glidecli
+from glidecli import buildcache
+
+DEFAULT = pathlib.Path(glidecli.__file__).with_name("figures.yaml").read_text(encoding="utf-8")
+MANIFEST = buildcache.MANIFEST_NAME
+PICK = (5, 6, 9, 20)          # cheap figures of three sections: Sec. 4, 5.1, 5.3
+
+
+def small_spec(tmp_path, text=None):
+    """A spec copy (the default's text, comments and all) that declares only PICK's figures."""
+    import re
+
+    text = text or DEFAULT
+    head, body = text.split("\nfigures:\n", 1)
+    blocks = re.split(r"(?m)^(?=  \d+:\s*$)", body)
+    keep = [blk for blk in blocks if re.match(r"  (\d+):", blk)
+            and int(re.match(r"  (\d+):", blk).group(1)) in PICK]
+    path = tmp_path / "spec.yaml"
+    path.write_text(head + "\nfigures:\n" + "".join(keep), encoding="utf-8")
+    return path
+
+
+def stamps(folder):
+    """{file: (inode, mtime_ns)} of the visible files: what a rewrite would change."""
+    out = {}
+    for entry in os.scandir(folder):
+        if not entry.name.startswith("."):
+            st = entry.stat()
+            out[entry.name] = (st.st_ino, st.st_mtime_ns)
+    return out
+
+
+def build(spec, out, *extra):
+    status, stdout, err = run_cli("all", "--spec", spec, "--out", out, "--jobs", 1, *extra)
+    assert status == 0, err
+    return err.strip().splitlines()[-1]          # the summary line
+
+
+@pytest.fixture()
+def built(tmp_path):
+    spec = small_spec(tmp_path)
+    out = tmp_path / "out"
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: {len(PICK)} rebuilt, 0 up to date")
+    return spec, out
+
+
+def test_nothing_changed_nothing_rebuilt_nothing_rewritten(built):
+    spec, out = built
+    before = stamps(out)
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: 0 rebuilt, {len(PICK)} up to date")
+    assert stamps(out) == before
+
+
+def test_an_edited_caption_rebuilds_only_that_figure(built, tmp_path):
+    spec, out = built
+    before = stamps(out)
+    text = spec.read_text(encoding="utf-8")
+    edited = text.replace("The functions A(u) and B(u).", "The functions A(u) and B(u), edited.")
+    assert edited != text
+    spec.write_text(edited, encoding="utf-8")
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: 1 rebuilt, {len(PICK) - 1} up to date")
+    after = stamps(out)
+    changed = sorted(name for name in before if after[name] != before[name])
+    # the picture shows the caption; the CSV's bytes are the same, so it is not rewritten
+    assert changed == ["fig05.png"]
+
+
+def test_an_edited_constant_rebuilds_every_figure_that_uses_it(built):
+    spec, out = built
+    text = spec.read_text(encoding="utf-8")
+    spec.write_text(text.replace("lambda_ft: 23200", "lambda_ft: 24000"), encoding="utf-8")
+    old = (out / "fig20.csv").read_bytes()
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: {len(PICK)} rebuilt, 0 up to date")
+    assert (out / "fig20.csv").read_bytes() != old     # h_ft = eta lambda changed
+
+
+def test_a_deleted_png_comes_back_alone_and_identical(built):
+    spec, out = built
+    original = (out / "fig06.png").read_bytes()
+    (out / "fig06.png").unlink()
+    before = stamps(out)
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: 1 rebuilt, {len(PICK) - 1} up to date")
+    assert (out / "fig06.png").read_bytes() == original
+    after = stamps(out)
+    assert {n for n in after if after[n] != before.get(n)} == {"fig06.png"}
+
+
+def test_an_edited_output_file_is_rebuilt(built):
+    spec, out = built
+    original = (out / "fig09.csv").read_bytes()
+    (out / "fig09.csv").write_bytes(original.replace(b"0.1,", b"0.2,", 1))
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: 1 rebuilt")
+    assert (out / "fig09.csv").read_bytes() == original
+
+
+@pytest.mark.parametrize("damage", [b"", b"{not json", b'{"format": 99}', b"[1, 2]",
+                                    b'{"format": 1, "entries": {"5": {"key": 3}}}'])
+def test_a_corrupted_manifest_means_a_full_rebuild(built, damage):
+    spec, out = built
+    (out / MANIFEST).write_bytes(damage)
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: {len(PICK)} rebuilt, 0 up to date")
+    assert json.loads((out / MANIFEST).read_text())["format"] == buildcache.FORMAT_VERSION
+
+
+def test_a_change_of_the_code_means_a_full_rebuild(built, monkeypatch):
+    spec, out = built
+    monkeypatch.setitem(buildcache._CODE, "key", "another version of the code")
+    summary = build(spec, out)
+    assert summary.startswith(f"{len(PICK)} figures: {len(PICK)} rebuilt, 0 up to date")
+
+
+def test_the_code_fingerprint_covers_every_source_file(monkeypatch):
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    first = buildcache.code_fingerprint()
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    assert buildcache.code_fingerprint() == first          # deterministic
+    source = pathlib.Path(glidecli.__file__).with_name("units.py")
+    real_open = open
+
+    def patched(path, *args, **kwargs):
+        handle = real_open(path, *args, **kwargs)
+        if os.fspath(path) == os.fspath(source):
+            import io
+
+            return io.BytesIO(handle.read() + b"# edited\n")
+        return handle
+
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    monkeypatch.setattr("builtins.open", patched)
+    assert buildcache.code_fingerprint() != first
+
+
+def test_force_and_options_rebuild(built):
+    spec, out = built
+    assert build(spec, out, "--force").startswith(f"{len(PICK)} figures: {len(PICK)} rebuilt")
+    summary = build(spec, out, "--format", "svg")        # another format: another key
+    assert summary.startswith(f"{len(PICK)} figures: {len(PICK)} rebuilt")
+    assert (out / "fig05.svg").exists()
+
+
+def test_key_ignores_layout_but_not_values(tmp_path):
+    from glidecli.spec import load_spec
+
+    spec_a = load_spec(small_spec(tmp_path))
+    text = small_spec(tmp_path).read_text(encoding="utf-8")
+    (tmp_path / "b.yaml").write_text("# a comment\n" + text.replace("n: 301", "n: 301.0"),
+                                     encoding="utf-8")
+    spec_b = load_spec(tmp_path / "b.yaml")
+    assert buildcache.figure_key(spec_a, 5) == buildcache.figure_key(spec_b, 5)
+    (tmp_path / "c.yaml").write_text(text.replace("n: 301", "n: 302"), encoding="utf-8")
+    assert buildcache.figure_key(load_spec(tmp_path / "c.yaml"), 5) != buildcache.figure_key(
+        spec_a, 5)
+
+
+def test_verify_is_cached_like_the_figures(tmp_path):
+    spec = small_spec(tmp_path)
+    out = tmp_path / "v"
+    status, first, err = run_cli("verify", "5", "9", "--spec", spec, "--out", out, "--jobs", 1)
+    assert status == 0, err and "2 computed, 0 up to date" in err
+    stamp = (out / "verify.csv").stat().st_mtime_ns
+    status, second, err = run_cli("verify", "5", "9", "--spec", spec, "--out", out, "--jobs", 1)
+    assert status == 0 and "0 computed, 2 up to date" in err
+    assert second == first and (out / "verify.csv").stat().st_mtime_ns == stamp
