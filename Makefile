@@ -30,6 +30,9 @@ lint: $(STAMP)                 ## ruff (pycodestyle, pyflakes, isort, bugbear)
 docs: $(STAMP)                 ## regenerate docs/CSV.md from the column declarations
 	$(BIN)/python scripts/make_docs.py
 
+gallery: $(STAMP)              ## README thumbnails in docs/gallery
+	$(BIN)/python scripts/make_gallery.py
+
 golden: $(STAMP)               ## regenerate tests/golden (deliberately!)
 	$(BIN)/python scripts/make_golden.py
 

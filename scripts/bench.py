@@ -8,7 +8,9 @@ the median, min and max wall-clock time.  Peak memory is measured in a separate 
 largest sum over the process tree of RSS and of PSS (PSS shares the pages that the forked
 workers have in common with the parent fairly between them; RSS counts them once per process).
 
-The targets are those of issue 7; a row that misses its target is marked FAIL.  With
+The targets are the project's (the fast-feedback issue's among them: a no-change ``all`` and
+``report`` within 4x of ``--help``, a cold ``verify`` within 4x of a cold ``all``, Ctrl-C acted
+on within 1 s); a row that misses its target is marked FAIL.  With
 ``--strict`` the script exits 1 if any target is missed.  ``--markdown FILE`` also writes the
 table and the machine description to FILE.
 
@@ -48,6 +50,23 @@ def run_once(cmd, env=ENV):
     if proc.returncode != 0:
         raise SystemExit(f"bench: {' '.join(cmd)} failed ({proc.returncode}): "
                          f"{proc.stderr.decode(errors='replace').strip()}")
+    return dt
+
+
+def interrupt_latency(cmd):
+    """Seconds from SIGINT to the exit of a process interrupted in its compute phase (after
+    its first progress line); the exit status must be 130."""
+    import signal
+
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=ENV)
+    proc.stderr.readline()
+    t0 = time.perf_counter()
+    proc.send_signal(signal.SIGINT)
+    proc.stderr.read()
+    status = proc.wait()
+    dt = time.perf_counter() - t0
+    if status != 130:
+        raise SystemExit(f"bench: {' '.join(cmd)} interrupted exited {status}, not 130")
     return dt
 
 
@@ -205,8 +224,39 @@ def main(argv=None):
             seq.append(sum(run_once(glidecli("fig", str(n), "--out", out)) for n in numbers))
         row(f"{len(numbers)} separate `glidecli fig N` processes (sum)", seq)
         ratio = statistics.median(all_times) / statistics.median(seq)
-        rows.append(("ratio `all` / separate processes (medians)", None, 1 / 8, ratio <= 1 / 8,
-                     f"{ratio:.3f} = 1/{1 / ratio:.1f}"))
+        rows.append(("ratio `all` / separate processes (medians)", None, "<= 1/8",
+                     ratio <= 1 / 8, f"{ratio:.3f} = 1/{1 / ratio:.1f}"))
+        help_median = statistics.median(rows[0][1])
+
+        built = fresh()
+        run_once(glidecli("all", "--out", built))
+        nochange = timed(lambda i: glidecli("all", "--out", built), args.runs)
+        row("`glidecli all` with nothing changed (incremental)", nochange)
+        ratio = statistics.median(nochange) / help_median
+        rows.append(("ratio no-change `all` / `--help` (medians)", None, "<= 4", ratio <= 4,
+                     f"{ratio:.2f}"))
+
+        verify_runs = max(1, min(args.runs, 2))
+        cold_verify = timed(lambda i: glidecli("verify", "--out", fresh()), verify_runs, 0)
+        row("`glidecli verify` cold (all figures, all cores)", cold_verify)
+        ratio = statistics.median(cold_verify) / statistics.median(all_times)
+        rows.append(("ratio cold `verify` / cold `all` (medians)", None, "<= 4", ratio <= 4,
+                     f"{ratio:.2f}"))
+
+        report_out = fresh()
+        t0 = time.perf_counter()
+        run_once(glidecli("report", "--out", report_out))
+        rows.append(("`glidecli report` cold (one run)", [time.perf_counter() - t0], None, None,
+                     ""))
+        nochange_report = timed(lambda i: glidecli("report", "--out", report_out), args.runs)
+        row("`glidecli report` with nothing changed", nochange_report)
+        ratio = statistics.median(nochange_report) / help_median
+        rows.append(("ratio no-change `report` / `--help` (medians)", None, "<= 4", ratio <= 4,
+                     f"{ratio:.2f}"))
+
+        latencies = [interrupt_latency(glidecli("all", "--out", fresh(), "--force"))
+                     for _ in range(args.runs)]
+        row("Ctrl-C during `glidecli all`: signal to exit", latencies, 1.0)
         rss, pss, procs, dt = peak_memory(glidecli("all", "--out", fresh()))
         rows.append(("peak memory of `glidecli all`", None, None, None,
                      f"{pss:.0f} MB PSS, {rss:.0f} MB RSS summed over {procs} processes"))
@@ -222,8 +272,8 @@ def main(argv=None):
     for what, times, target, ok, note in rows:
         if target is None:
             tgt = ""
-        elif what.startswith("ratio"):
-            tgt = "<= 1/8"
+        elif isinstance(target, str):
+            tgt = target
         else:
             tgt = f"<= {target:g} s"
         met = {True: "yes", False: "**FAIL**", None: ""}[ok]

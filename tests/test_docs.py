@@ -1,0 +1,89 @@
+"""The documents that are generated or checked from the code: docs/CSV.md (the data
+dictionary), the gallery target, and no pointer outside the repository."""
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def test_csv_doc_is_up_to_date():
+    from glidecli.datadict import csv_markdown
+
+    path = ROOT / "docs" / "CSV.md"
+    assert path.read_text(encoding="utf-8") == csv_markdown(), (
+        "docs/CSV.md is out of date: run `make docs`")
+
+
+def test_every_csv_column_is_described(rendered):
+    """The declared columns are exactly each CSV's header, in order."""
+    from glidecli.datadict import columns_of
+    from glidecli.spec import load_spec
+
+    for n in load_spec().figures:
+        header = (rendered / f"fig{n:02d}.csv").read_text(encoding="utf-8").split("\n", 1)[0]
+        assert header.split(",") == list(columns_of(n)), f"fig {n}"
+
+
+def test_every_csv_keeps_the_contract(rendered):
+    from glidecli.datadict import check_folder
+    from glidecli.spec import load_spec
+
+    assert check_folder(rendered, list(load_spec().figures)) == {}
+
+
+def test_the_contract_check_catches_a_broken_file(rendered):
+    from glidecli.datadict import contract_problems
+
+    text = (rendered / "fig01.csv").read_text(encoding="utf-8")
+    assert contract_problems(1, text) == []
+    assert contract_problems(1, text.replace("\n-2,", "\nnan,", 1))
+    lines = text.split("\n")
+    assert contract_problems(1, "\n".join(lines[:100]) + "\n")          # too few points
+    assert contract_problems(1, "C,u,gamma_deg\n" + "\n".join(lines[1:]))  # wrong columns
+
+
+def test_columns_command_prints_the_dictionary():
+    from conftest import run_cli
+
+    status, out, err = run_cli("columns", "19")
+    assert status == 0, err
+    assert "fig19.csv" in out and "alpha_boundary" in out and "[1]" in out
+
+
+def test_gallery_target_runs_and_names_only_declared_figures(tmp_path):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    try:
+        import make_gallery
+    finally:
+        sys.path.pop(0)
+    from glidecli.spec import load_spec
+
+    paths = make_gallery.make(tmp_path)
+    declared = set(load_spec().figures)
+    assert {int(p.stem[3:]) for p in paths} <= declared and paths
+    for path in paths:
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(SystemExit, match="not declared"):
+        make_gallery.make(tmp_path, (99,))
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    shown = {int(name) for name in __import__("re").findall(r"docs/gallery/fig(\d\d)\.png",
+                                                             readme)}
+    assert shown and shown <= declared
+
+
+def test_nothing_points_outside_the_repository():
+    tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
+    if tracked.returncode != 0:
+        pytest.skip("not a git checkout")
+    offenders = []
+    for name in tracked.stdout.split():
+        path = ROOT / name
+        if path.suffix in (".png", ".pdf", ".csv") or not path.is_file():
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        if "shared/" in text.replace("tests/test_docs.py", "") and name != "tests/test_docs.py":
+            offenders.append(name)
+    assert not offenders, offenders
