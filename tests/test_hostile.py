@@ -393,7 +393,7 @@ CASES = [
          spec_named=False),
     Case("figure-negative", 2, ("No such option",), args=("fig", "-3", "--out", "{out}"),
          spec_named=False),
-    Case("figure-a-word", 2, ("not a valid integer",), args=("fig", "five", "--out", "{out}"),
+    Case("figure-a-word", 2, ("is not a figure number",), args=("fig", "five", "--out", "{out}"),
          spec_named=False),
     Case("figure-missing", 2, ("Missing argument",), args=("fig", "--out", "{out}"),
          spec_named=False),
@@ -585,7 +585,8 @@ def test_spec_strings_never_become_paths(tmp_path):
     assert not (out / f"fig{n:02d}.csv").is_symlink()
     after = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
     new = set(after) - set(before)
-    assert new == {Path("a/out") / f"fig{n:02d}.png"}, new
+    assert new == {Path("a/out") / f"fig{n:02d}.png", Path("a/out") / ".glidecli-manifest.json"}, \
+        new
 
 
 # --------------------------------------------------------------------------- random mutations
@@ -646,7 +647,8 @@ def test_random_mutations_of_the_default_spec(data):
         after = snapshot(out)
         names = {n for n in after if not n.startswith(".")}
         assert names == set(before), names        # only figNN.csv/png, replaced in place
-        assert not [n for n in after if n.startswith(".")], "temporary files left behind"
+        assert not [n for n in after if n.startswith(".") and n != ".glidecli-manifest.json"], \
+            "temporary files left behind"
         csv = after[f"fig{fig:02d}.csv"][0].decode()
         assert csv.endswith("\n") and "\r" not in csv and len(csv.splitlines()) >= 2
         body = csv.lower().split("\n", 1)[1]
