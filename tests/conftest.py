@@ -67,3 +67,19 @@ def rendered(tmp_path_factory):
     status, _, err = run_cli("all", "--out", out, "--jobs", 2, "-q")
     assert status == 0, err
     return out
+
+
+# `make test-fast` runs `pytest -m "not slow"`: the tests below cost most of the suite's CPU
+# (real processes, the whole report, every figure in every format); `make test` runs them all.
+SLOW_MODULES = {"test_integrity.py"}
+SLOW_FIXTURES = {"full"}
+SLOW_TESTS = {"test_overlay_draws_full_equations_and_notes_figures_without_one",
+              "test_random_mutations_of_the_default_spec",
+              "test_installed_entry_point_in_unrelated_folder"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if (item.path.name in SLOW_MODULES or SLOW_FIXTURES & set(item.fixturenames)
+                or item.originalname in SLOW_TESTS):
+            item.add_marker(pytest.mark.slow)
