@@ -354,7 +354,7 @@ def test_verify_is_tight_and_validation_matches_the_test_integration(fresh_spec,
         pk = max(sol.events["peak"][1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
         devs.append(abs(res.column("alpha_n_max_over_u1sq")[i]
                         / (np.exp(-pk[1]) * pk[2] ** 2 / u1**2) - 1))
-    (check,) = [c for c in checks if c.curve == "E = 1" and "plotted" in c.quantity]
+    (check,) = [c for c in checks if c.curve == "$E$ = 1" and "plotted" in c.quantity]
     assert check.validation == pytest.approx(max(devs), rel=1e-6)
     assert check.validation == pytest.approx(0.574, abs=0.002)        # at 5 deg: gravity matters
     path = _verify(fresh_spec, 22)
@@ -389,12 +389,15 @@ def test_overlay_curves(fresh_spec):
 
 def test_a_failed_integration_names_its_figure(monkeypatch, fresh_spec):
     """An integration of the checks that does not reach its end raises IntegrationError naming
-    the figure and the curve (here: the evaluation budget of the one integration door cut to
-    50), and ``verify`` turns it into one failed row that says so.  A required event that does
-    not occur (the exit of a path that hits the ground) is an IntegrationError too."""
-    monkeypatch.setitem(door.__kwdefaults__, "budget", 50)
+    the figure and the curve (here: the evaluation budget of a skipping path cut to 50), and
+    ``verify`` turns it into one failed row that says so.  A required event that does not occur
+    (the exit of a path that hits the ground) is an IntegrationError too."""
+    from glidecli.checks import skip as checks_skip
+
+    monkeypatch.setattr(checks_skip, "BUDGET", 50)
     fig, _ = prepared(fresh_spec, 22)
-    with pytest.raises(IntegrationError, match=r"^fig 22, .* = -5: Eqs\. \(87\)-\(88\): ") as err:
+    what = "^fig 22, .* = \u22125\u00b0: Eqs\\. \\(87\\)-\\(88\\): "
+    with pytest.raises(IntegrationError, match=what) as err:
         verify_function(22)(fig, fresh_spec.constants)
     assert "more than 50 evaluations" in err.value.reason
     (row,) = verify_figure(fresh_spec, 22)
@@ -524,3 +527,235 @@ def test_every_value_exists(fresh_spec):
         fig, definition = prepared(fresh_spec, n)
         res = definition.compute(fig, fresh_spec.constants)
         assert not np.isinf(res.data).any() and not np.isnan(res.data).any()
+
+
+# --------------------------------------------------------------------------- presentation
+def test_fig24_grazing_mark_is_the_solvers(figure):
+    """The K_L = 0.1 curve ends where its path grazes the ground: the mark sits at the solver's
+    grazing entrance angle (25.84 deg) on the Eq. (95) curve; the exact Eq. (93) is drawn."""
+    fig, res = figure(24)
+    (mark,) = res.marks
+    graze = float(sk.grazing_entrance_angle(0.1, 10.0))
+    assert mark.x == -graze / DEG and mark.x == pytest.approx(25.8413, abs=1e-4)
+    assert mark.y == float(sk.total_range_report(graze, 0.1, 10.0)) == pytest.approx(
+        47.7108, abs=1e-4)
+    assert mark.text == "grazes the ground" and mark.group == 0
+    m = res.column("K_L") == 0.1
+    assert res.column("gamma1_deg")[m][-1] == -mark.x
+    dashdot = [c for c in res.curves if c.style == "dashdot" and c.x.size]
+    assert len(dashdot) == 3
+    np.testing.assert_array_equal(dashdot[0].y, res.column("xi_total_exact")[m])
+    assert "8.9% above Eq. (93)" in res.note          # Eq. (95) at 3 deg, K_L = 10
+
+
+def test_fig28_inset_marks_the_solvers_optimum(figure):
+    """The inset: alpha_max/u1^2 against E at 20 deg, its minimum (E = 1.104, the report's
+    'about one') marked where the solver puts it and where the claim finds it."""
+    fig, res = figure(28)
+    (inset,) = res.insets
+    (mark,) = inset.marks
+    E_opt, a_opt = sk.optimal_lift_to_drag(-20 * DEG)
+    assert (mark.x, mark.y) == (E_opt, a_opt)
+    assert (E_opt, a_opt) == claims_54.optimal_lift_to_drag(-20 * DEG)
+    assert E_opt == pytest.approx(1.1043, abs=1e-4)
+    (curve,) = inset.curves
+    assert curve.x[0] <= E_opt <= curve.x[-1] and curve.y.min() >= a_opt
+    assert "1.10" in inset.xlabel
+    # placed in the upper left, where no curve of the main plot is: below it every curve stays
+    x0, y0, w, h = inset.bounds
+    lo, hi = 0.0, 40.0                                   # plot xlim
+    top = max(c.y.max() for c in res.curves)
+    for c in res.curves:
+        inside = (c.x >= lo + x0 * (hi - lo)) & (c.x <= lo + (x0 + w) * (hi - lo))
+        assert np.all(c.y[inside] < y0 * top)
+
+
+def test_secondary_scales_physical_units(figure):
+    """Figs. 22-23: X in miles on top (xi = 1 is 4.394 mi), h in thousands of ft on the right
+    (eta = 1 is 23,200 ft); Figs. 26-31: g at V1 = 26,000 ft/s (alpha/u1^2 = 0.1 is 90.56 g)."""
+    for n in (22, 23):
+        _, res = figure(n)
+        top, right = res.secondary
+        assert (top.side, right.side) == ("x", "y")
+        assert 1.0 * top.factor == 23200 / 5280 and 1.0 * right.factor * 1000 == 23200.0
+        assert 4.0 * right.factor / right.factor == 4.0
+    assert not figure(24)[1].secondary and not figure(25)[1].secondary
+    for n in range(26, 32):
+        _, res = figure(n)
+        (right,) = res.secondary
+        assert right.side == "y" and "26000 ft/s" in right.label
+        assert right.factor == (26000 / np.sqrt(LAMBDA * G)) ** 2
+        assert 0.1 * right.factor == pytest.approx(90.563, abs=1e-3)
+        # the g column is the exact column times the same factor
+        _, base = figure(n)
+        name = [c for c in base.columns if c.endswith("_g")][0]
+        np.testing.assert_allclose(base.column(name),
+                                   base.column(name.replace("_g", "_over_u1sq_exact"))
+                                   * right.factor, rtol=1e-15)
+
+
+def test_notes_state_the_reference_speed_from_the_constants(tmp_path):
+    """The note under Figs. 25-31 gives sqrt(lambda g) = 864 ft/s, computed: another lambda
+    changes it (and Figs. 22-24 state lambda)."""
+    from glidecli.pipeline import compute
+
+    spec = load_spec()
+    for n in range(25, 32):
+        assert "= 864 ft/s" in compute(spec, n)[1].note
+    assert "23200 ft" in compute(spec, 22)[1].note
+    path = tmp_path / "spec.yaml"
+    path.write_text(default_spec_text().replace("lambda_ft: 23200", "lambda_ft: 20000"),
+                    encoding="utf-8")
+    other = load_spec(path)
+    assert f"= {round(np.sqrt(20000 * G))} ft/s" in compute(other, 26)[1].note
+    assert "20000 ft" in compute(other, 23)[1].note
+
+
+# --------------------------------------------------------------------------- exact zeros
+def test_exact_zeros_at_the_ends_of_the_path(figure):
+    """xi = 0 at the entry by Eq. (94) exactly (its logarithm is formed as ln(1 + x) with x = 0
+    there, not ln((2+phi)/phi) + ln(phi/(2+phi)), which left ~1e-14), and by Eq. (93); eta
+    returns to eta1 exactly at the exit."""
+    for g in np.linspace(-0.5, -80, 120):
+        for K in (0.1, 0.3, 1, 3, 10, 100):
+            for e in (5, 10, 20):
+                g1 = g * DEG
+                if sk.ground_clearance_margin(g1, K, e) <= 0:
+                    continue
+                assert sk.range_report(g1, g1, K, e) == 0.0, (g, K, e)
+                assert sk.range_exact(g1, g1, K, e) == 0.0
+                assert sk.altitude(-g1, g1, K, e) == e == sk.altitude(g1, g1, K, e)
+    for n in (22, 23):
+        _, res = figure(n)
+        entry = res.column("gamma_deg") == res.column("gamma_deg")[0]
+        first = np.r_[True, np.diff(res.column(res.columns[0])) != 0]
+        for col in ("xi", "xi_exact", "X_mi", "X_exact_mi"):
+            assert np.all(res.column(col)[first] == 0.0), col
+        assert np.all(res.column("eta")[first] == 10.0) and entry[0]
+        last = np.r_[first[1:], True]
+        assert np.all(res.column("eta")[last] == 10.0)
+
+
+def test_exact_zero_at_the_grazing_entry(tmp_path):
+    """Where a Fig. 24 curve ends on the ground, eta_low is exactly 0 (the row is defined by
+    eta_low = 0); before, the angle's trip through degrees and a logarithm left 9e-16 for some
+    K_L (e.g. 0.1553 at eta1 = 5).  Near the ground eta_low keeps its relative accuracy."""
+    from glidecli.pipeline import compute
+
+    text = default_spec_text().replace("family: {K_L: [0.1, 1, 10]}",
+                                       "family: {K_L: [0.02, 0.05, 0.1, 0.1553, 0.2]}")
+    text = text.replace("gamma1_deg: {start: -3, stop: -40, n: 400}",
+                        "gamma1_deg: {start: -10, stop: -40, n: 400}")
+    text = text.replace("    params: {eta1: 10}\n    validation: {V1_ft_s: 26000, E: 1, gamma1",
+                        "    params: {eta1: 5}\n    validation: {V1_ft_s: 26000, E: 1, gamma1")
+    path = tmp_path / "spec.yaml"
+    path.write_text(text, encoding="utf-8")
+    _, res = compute(load_spec(path), 24)
+    ends = 0
+    for K, mask in curves_of(res, "K_L").items():
+        if res.column("gamma1_deg")[mask][-1] != -40:
+            ends += 1
+            assert res.column("eta_low")[mask][-1] == 0.0, K
+            assert np.all(res.column("eta_low")[mask][:-1] > 0)
+    assert ends == 5
+    g = -1e-3 + float(sk.grazing_entrance_angle(0.1, 10.0))    # just before the ground
+    eta = float(sk.lowest_altitude(g + 2e-3, 0.1, 10.0))
+    s = 0.1 * np.exp(-10.0)
+    ref = np.log(0.1 / (s + 2 * np.sin(0.5 * (g + 2e-3)) ** 2))
+    assert eta == pytest.approx(ref, rel=1e-13)
+
+
+# --------------------------------------------------------------------------- bounds
+@pytest.mark.parametrize("n, old, new, key, says", [
+    (24, "gamma1_deg: {start: -3, stop: -40, n: 400}",
+     "gamma1_deg: {start: -1e-300, stop: -40, n: 400}", "figures.24.grid.gamma1_deg.start",
+     "(-90, -0.1]"),
+    (24, "gamma1_deg: {start: -3, stop: -40, n: 400}",
+     "gamma1_deg: {start: -0.5, stop: -40, n: 400}", "figures.24.grid.gamma1_deg.start",
+     "phi = K_L sigma1/sin^2 gamma1"),
+    (22, "{V1_ft_s: 26000, E: 1}   # full", "{V1_ft_s: 26000, E: 1e-6}   # full",
+     "figures.22.validation.E", "[0.1, 100]"),
+    (22, "{V1_ft_s: 26000, E: 1}   # full", "{V1_ft_s: 1e300, E: 1}   # full",
+     "figures.22.validation.V1_ft_s", "escape speed"),
+    (23, "family: {K_L: [0.1, 0.3, 1, 3, 10]}", "family: {K_L: [0.1, 0.3, 1, 3, 1e300]}",
+     "figures.23.family.K_L[4]", "(0, 1000]"),
+    (22, "family: {gamma1_deg: [-5, -10, -20, -30]}", "family: {gamma1_deg: [-0.2, -10]}",
+     "figures.22.family.gamma1_deg", "phi"),
+    (22, "gamma_over_gamma1: {start: 1, stop: -1, n: 401}",
+     "gamma_over_gamma1: {start: 1, stop: -1, n: 1000000}",
+     "figures.22.grid.gamma_over_gamma1.n", "20,000 points"),
+    (22, "family: {gamma1_deg: [-5, -10, -20, -30]}",
+     "family: {gamma1_deg: [" + ", ".join(str(-5 - 0.1 * i) for i in range(60)) + "]}",
+     "figures.22.family.gamma1_deg", "at most 50 curves"),
+    (25, "family: {E: [0.5, 1, 2, 4]}", "family: {E: [0.01, 1, 2, 4]}", "figures.25.family.E[0]",
+     "stiff"),
+    (25, "validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5]",
+     "validation: {V1_ft_s: 26000, gamma1_deg: [" + ", ".join(str(-1 - i) for i in range(25))
+     + "]", "figures.25.validation.gamma1_deg", "at most 20"),
+    (25, "gamma1_deg: {start: -40, stop: -0.1, n: 400}",
+     "gamma1_deg: {start: -40, stop: -1e-300, n: 400}", "figures.25.grid.gamma1_deg.stop",
+     "underflow"),
+    (28, "entry_speeds_ft_s: [20000, 26000]", "entry_speeds_ft_s: [20000, 1e300]",
+     "figures.28.validation.entry_speeds_ft_s[1]", "[2000, 40000]"),
+    (28, "inset_gamma1_deg: -20", "inset_gamma1_deg: -1e-300", "figures.28.params.inset_gamma1_deg",
+     "[-60, -1]"),
+    (26, "params: {eta1: 10, K_L: 1}\n    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, "
+         "-20, -10, -5], eta1_far: 40", "params: {eta1: 10, K_L: 1}\n    validation: {V1_ft_s: "
+         "26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 1e300",
+     "figures.26.validation.eta1_far", "(0, 200]"),
+])
+def test_spec_bounds(tmp_path, n, old, new, key, says):
+    spec, line = _spec_with(tmp_path, old, new)
+    with pytest.raises(SpecError) as err:
+        prepared(spec, n)
+    assert err.value.key == key and says in err.value.message
+    assert line - 2 <= err.value.line <= line + 2
+
+
+def test_spec_bounds_the_overlay_work(tmp_path):
+    """--overlay integrates the full Eqs. (45) overlay_n times per curve: at most 2,000 runs."""
+    text = default_spec_text().replace("family: {E: [0.5, 1, 2, 4]}",
+                                       "family: {E: [0.5, 1, 2, 4, 8, 16]}", 1)
+    text = text.replace("eta1_far: 40, overlay_n: 30}", "eta1_far: 40, overlay_n: 334}", 1)
+    path = tmp_path / "spec.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(SpecError, match="2,004 integrations") as err:
+        prepared(load_spec(path), 25)
+    assert err.value.key == "figures.25.validation.overlay_n"
+    path.write_text(text.replace("overlay_n: 334}", "overlay_n: 333}", 1), encoding="utf-8")
+    prepared(load_spec(path), 25)                             # 1,998 runs: accepted
+
+
+@pytest.mark.parametrize("args, old, new, key", [
+    (["fig", "24"], "gamma1_deg: {start: -3, stop: -40, n: 400}",
+     "gamma1_deg: {start: -1e-300, stop: -40, n: 400}", "figures.24.grid.gamma1_deg.start"),
+    (["fig", "22", "--overlay"], "validation: {V1_ft_s: 26000, E: 1}   # full",
+     "validation: {V1_ft_s: 26000, E: 1e-6}   # full", "figures.22.validation.E"),
+])
+def test_cli_refuses_the_reproductions(tmp_path, capsys, args, old, new, key):
+    """The issue's reproductions of Sec. 5.4: exit 2, one line naming the key, no warning,
+    no file written (fig 22 --overlay with E = 1e-6 ran past 300 s)."""
+    from glidecli.cli import main
+
+    path = tmp_path / "spec.yaml"
+    path.write_text(default_spec_text().replace(old, new, 1), encoding="utf-8")
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as done:
+        main([*args, "--spec", str(path), "--out", str(out), "-q"])
+    assert done.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and key in err[0]
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_integration_budget_and_message_name_the_key(monkeypatch, fresh_spec):
+    """Every skipping path has a budget of its own (200,000 evaluations); an exhausted run of the
+    full equations names the spec section to change."""
+    from glidecli.checks import skip as checks_skip
+
+    assert checks_skip.BUDGET == 200_000
+    monkeypatch.setattr(checks_skip, "BUDGET", 50)
+    fig, _ = prepared(fresh_spec, 24)
+    with pytest.raises(IntegrationError, match="more than 50 evaluations") as err:
+        overlay_function(24)(fig, fresh_spec.constants)
+    assert "change figures.24.validation" in str(err.value)

@@ -35,6 +35,11 @@ def _ground(t, y, K_L, K_D, w):
     return y[1]
 
 
+# evaluations of one skipping path: the spec's bounds (E >= 0.1, V1 <= 40,000 ft/s, eta1 <= 200)
+# keep every run below ~2,000; a run past this is a bug, stopped in well under a second
+BUDGET = 200_000
+
+
 @dataclass
 class SkipRun:
     """One integrated skipping path: the states (xi, eta, u, gamma) at its events (None where
@@ -97,7 +102,7 @@ def skip_path(u1, gamma1, K_L, K_D, eta1, *, gravity, what, need=(), profile="ti
               event("ground", _ground, terminal=True, direction=-1),
               event("apex", _lowest, terminal=True, direction=-1)]
     run = integrate(exponential_rhs, (0.0, t_end), [0.0, eta1, u1, gamma1], args=(K_L, K_D, w),
-                    events=events, profile=profile, dense=dense, what=what,
+                    events=events, profile=profile, dense=dense, what=what, budget=BUDGET,
                     require_terminal=True)
     peaks = run.events["peak"][1]
     peak = None
@@ -123,7 +128,9 @@ def _model(number, curve):
 
 
 def _full(number, curve, fig):
-    return f"fig {number}, {curve}: full Eqs. (45), V1 = {fig.validation['V1_ft_s']:g} ft/s"
+    """The ``what`` of a run of the full Eqs. (45): it names the validation keys to change."""
+    return (f"fig {number}, {curve}: full Eqs. (45), V1 = {fig.validation['V1_ft_s']:g} ft/s "
+            f"(change figures.{number}.validation)")
 
 
 # --------------------------------------------------------------------------- Figs. 22-23

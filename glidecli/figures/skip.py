@@ -10,11 +10,81 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import Curve, family_label, grid, long_table
+from ..model import (
+    DASHDOT,
+    Curve,
+    Inset,
+    Mark,
+    SecondaryAxis,
+    family_label,
+    format_number,
+    grid,
+    long_table,
+)
 from ..solver import skip as sk
-from ..spec import POSITIVE, Grid, Number, NumberList, Schema
+from ..spec import Grid, Number, NumberList, Schema, SpecError
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
 from . import figure
+
+# --------------------------------------------------------------------------- bounds
+MAX_GRID_POINTS = 20_000      # points of one curve
+MAX_FAMILY = 50               # curves of one figure
+MAX_SAMPLES = 20              # entrance angles (or speeds) of verify: 3 integrations each
+MAX_OVERLAY_RUNS = 2_000      # integrations of the full Eqs. (45) for --overlay (~10 ms each)
+MAX_PHI = 1.0                 # Eqs. (94)-(95) expand in phi = K_L sigma1 / sin^2 gamma1
+
+
+class Bounded:
+    """A :class:`~glidecli.spec.Number` whose failure says why the range is what it is."""
+
+    def __init__(self, why, **bounds):
+        self.number, self.why = Number(**bounds), why
+
+    def __call__(self, value, where):
+        try:
+            return self.number(value, where)
+        except SpecError as err:
+            raise SpecError(f"{err.message} ({self.why})", file=err.file, line=err.line,
+                            key=err.key) from None
+
+
+ANGLE = Bounded("an entrance angle in (-90, -0.1] deg: shallower, the closed forms "
+                "lose their meaning (phi = K_L sigma1/sin^2 gamma1 grows without bound)",
+                gt=-90, le=-0.1)
+ACC_ANGLE = Bounded("an entrance angle in (-90, -0.01] deg: shallower, the loads underflow",
+                    gt=-90, le=-0.01)
+ETA1 = Bounded("eta1 = h1/lambda in (0, 100]: an entry above the sensible atmosphere",
+               gt=0, le=100)
+LIFT = Bounded("K_L in (0, 1000]: beyond it the entry lies in dense air", gt=0, le=1000)
+RATIO = Bounded("E = K_L/K_D in [0.1, 100]: below 0.1 the integrations get stiff (their "
+                "time grows as 1/E)", ge=0.1, le=100)
+SPEED = Bounded("an entry speed in [2000, 40000] ft/s: a skip needs u1 >> 1, and beyond "
+                "escape speed (36,700 ft/s) a flat Earth means nothing", ge=2000, le=40000)
+OVERLAY_N = Bounded("2 to 400 integrations of the full Eqs. (45) per curve", ge=2, le=400,
+                    integer=True)
+PATH_GRID = {"gamma_over_gamma1": Grid(Bounded("gamma/gamma1 runs from 1 (entry) to -1 (exit)",
+                                               ge=-1, le=1))}
+PATH_VALIDATION = {"V1_ft_s": SPEED, "E": RATIO}
+
+
+def _check_work(fig):
+    """Bounds on work: points per curve, curves per figure, integrations of verify/overlay."""
+    for name, g in fig.grid.items():
+        if g.n > MAX_GRID_POINTS:
+            fig.fail(f"at most {MAX_GRID_POINTS:,} points per curve, got {g.n:,}", "grid", name,
+                     "n")
+    if len(fig.family) > MAX_FAMILY:
+        fig.fail(f"at most {MAX_FAMILY} curves per figure, got {len(fig.family):,}", "family",
+                 fig.family_name)
+    for key in ("gamma1_deg", "entry_speeds_ft_s"):
+        if len(fig.validation.get(key, ())) > MAX_SAMPLES:
+            fig.fail(f"at most {MAX_SAMPLES} values (each costs integrations of verify), got "
+                     f"{len(fig.validation[key]):,}", "validation", key)
+    n = fig.validation.get("overlay_n")
+    if n is not None and n * len(fig.family) > MAX_OVERLAY_RUNS:
+        fig.fail(f"overlay_n x {len(fig.family)} curves = {n * len(fig.family):,} integrations "
+                 f"of the full Eqs. (45); at most {MAX_OVERLAY_RUNS:,}", "validation",
+                 "overlay_n")
 
 
 # --------------------------------------------------------------------------- schemas
@@ -31,17 +101,31 @@ def _check_entry(fig, gamma1_deg, K_L, eta1, *path):
                  "in the thin outer atmosphere (K_L sigma1 < 1 + cos gamma1)", *path)
 
 
+def _check_phi(fig, gamma1_deg, K_L, eta1, *path):
+    """phi = K_L sigma1 / sin^2 gamma1 <= 1: Eqs. (94)-(95) are expansions in phi (E22)."""
+    phi = float(sk.phi_parameter(gamma1_deg * DEG, K_L, eta1))
+    if phi > MAX_PHI:
+        fig.fail(f"phi = K_L sigma1/sin^2 gamma1 = {phi:.3g} at gamma1 = {gamma1_deg:g} deg, "
+                 f"K_L = {K_L:g}: Eqs. (94)-(95) expand in phi and need phi <= {MAX_PHI:g} "
+                 "(a steeper entry, a smaller K_L or a higher eta1)", *path)
+
+
 def _check_fig22(fig):
+    _check_work(fig)
     for g1 in fig.family:
         _check_entry(fig, g1, fig.params["K_L"], fig.params["eta1"], "family", "gamma1_deg")
+        _check_phi(fig, g1, fig.params["K_L"], fig.params["eta1"], "family", "gamma1_deg")
 
 
 def _check_fig23(fig):
+    _check_work(fig)
     for K_L in fig.family:
         _check_entry(fig, fig.params["gamma1_deg"], K_L, fig.params["eta1"], "family", "K_L")
+        _check_phi(fig, fig.params["gamma1_deg"], K_L, fig.params["eta1"], "family", "K_L")
 
 
 def _check_fig24(fig):
+    _check_work(fig)
     g = fig.grid["gamma1_deg"]
     if abs(g.start) >= abs(g.stop):
         fig.fail("start must be the shallower end (|start| < |stop|): a curve runs from start "
@@ -49,11 +133,13 @@ def _check_fig24(fig):
                  "start")
     for K_L in fig.family:
         _check_entry(fig, g.start, K_L, fig.params["eta1"], "family", "K_L")
+        _check_phi(fig, g.start, K_L, fig.params["eta1"], "grid", "gamma1_deg", "start")
         end = curve_end_fig24(g, K_L, fig.params["eta1"])
         _check_entry(fig, end * (1 - 1e-12), K_L, fig.params["eta1"], "family", "K_L")
 
 
 def _check_acceleration(fig):
+    _check_work(fig)
     g = fig.grid["gamma1_deg"]
     p = fig.params
     for g1 in (g.start, g.stop, *fig.validation["gamma1_deg"]):
@@ -63,22 +149,34 @@ def _check_acceleration(fig):
                  "validation", "eta1_far")
 
 
-ANGLE = Number(gt=-90, lt=0, what="an entrance angle (deg)")
-ETA1 = Number(gt=0, le=100)
-OVERLAY_N = Number(ge=2, le=400, integer=True)
-PATH_GRID = {"gamma_over_gamma1": Grid(Number(ge=-1, le=1))}
-PATH_VALIDATION = {"V1_ft_s": POSITIVE, "E": POSITIVE}
-
-
-def _acceleration_schema(**extra_validation):
-    """The schema of Figs. 25-31 (Fig. 28 adds the entry speeds of its 20-30 g claim)."""
-    return Schema(family=("E", NumberList(POSITIVE)),
-                  grid={"gamma1_deg": Grid(ANGLE, magnitude_log=True)},
-                  params={"eta1": ETA1, "K_L": POSITIVE},
-                  validation={"V1_ft_s": POSITIVE, "gamma1_deg": NumberList(ANGLE),
-                              "eta1_far": Number(gt=0, le=200), "overlay_n": OVERLAY_N,
-                              **extra_validation},
+def _acceleration_schema(params=None, **extra_validation):
+    """The schema of Figs. 25-31 (Fig. 28 adds the entry speeds of its 20-30 g claim and the
+    entrance angle of its optimum E)."""
+    return Schema(family=("E", NumberList(RATIO)),
+                  grid={"gamma1_deg": Grid(ACC_ANGLE, magnitude_log=True)},
+                  params={"eta1": ETA1, "K_L": LIFT, **(params or {})},
+                  validation={"V1_ft_s": SPEED, "gamma1_deg": NumberList(ACC_ANGLE),
+                              "eta1_far": Bounded("eta1_far in (0, 200]: the entry of the "
+                                                  "sigma1 -> 0 check", gt=0, le=200),
+                              "overlay_n": OVERLAY_N, **extra_validation},
                   check=_check_acceleration)
+
+
+# --------------------------------------------------------------------------- presentation
+def _lam_text(const):
+    return f"$\\lambda$ = {format_number(const['lambda_ft'])} ft"
+
+
+def _path_scales(const):
+    """Figs. 22-23: range X in miles on top, altitude h in thousands of ft on the right."""
+    lam = const["lambda_ft"]
+    return [SecondaryAxis("x", lam / FT_PER_MILE, "range $X = \\xi\\lambda$ (mi)"),
+            SecondaryAxis("y", lam / 1000.0, "altitude $h = \\eta\\lambda$ (1000 ft)")]
+
+
+def _path_note(const, fixed):
+    return (f"Gravity neglected (Eqs. 87\u201388), {fixed}; independent of the speed; "
+            f"{_lam_text(const)}.")
 
 
 # --------------------------------------------------------------------------- Figs. 22-23
@@ -108,7 +206,7 @@ def _path_block(gamma1_deg, K_L, eta1, ratio, const):
 
 
 @figure(22, schema=Schema(family=("gamma1_deg", NumberList(ANGLE)), grid=PATH_GRID,
-                          params={"eta1": ETA1, "K_L": POSITIVE}, validation=PATH_VALIDATION,
+                          params={"eta1": ETA1, "K_L": LIFT}, validation=PATH_VALIDATION,
                           check=_check_fig22),
         columns={"gamma1_deg": ("deg", "gamma1, entrance angle of the path (the family)"),
                  **PATH_COLUMNS})
@@ -119,10 +217,14 @@ def fig22(fig, const):
         block = {"gamma1_deg": g1, **_path_block(g1, p["K_L"], p["eta1"], ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, g1), group=k))
-    return long_table(22, ("gamma1_deg",) + tuple(PATH_COLUMNS), blocks, curves)
+    result = long_table(22, ("gamma1_deg",) + tuple(PATH_COLUMNS), blocks, curves)
+    result.secondary = _path_scales(const)
+    result.note = _path_note(const, f"$K_L$ = {format_number(p['K_L'])}, "
+                                    f"$\\eta_1$ = {format_number(p['eta1'])}")
+    return result
 
 
-@figure(23, schema=Schema(family=("K_L", NumberList(POSITIVE)), grid=PATH_GRID,
+@figure(23, schema=Schema(family=("K_L", NumberList(LIFT)), grid=PATH_GRID,
                           params={"eta1": ETA1, "gamma1_deg": ANGLE}, validation=PATH_VALIDATION,
                           check=_check_fig23),
         columns={"K_L": ("1", "K_L, lift factor of Eq. (47) (the family)"), **PATH_COLUMNS})
@@ -133,7 +235,11 @@ def fig23(fig, const):
         block = {"K_L": K_L, **_path_block(p["gamma1_deg"], K_L, p["eta1"], ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, K_L), group=k))
-    return long_table(23, ("K_L",) + tuple(PATH_COLUMNS), blocks, curves)
+    result = long_table(23, ("K_L",) + tuple(PATH_COLUMNS), blocks, curves)
+    result.secondary = _path_scales(const)
+    result.note = _path_note(const, f"$\\gamma_1$ = {format_number(p['gamma1_deg'])}\u00b0, "
+                                    f"$\\eta_1$ = {format_number(p['eta1'])}")
+    return result
 
 
 # --------------------------------------------------------------------------- Fig. 24
@@ -146,7 +252,10 @@ def curve_end_fig24(spec_grid, K_L, eta1):
     return graze
 
 
-@figure(24, schema=Schema(family=("K_L", NumberList(POSITIVE)),
+GRAZE_TEXT = "grazes the ground"
+
+
+@figure(24, schema=Schema(family=("K_L", NumberList(LIFT)),
                           grid={"gamma1_deg": Grid(ANGLE, magnitude_log=True)},
                           params={"eta1": ETA1},
                           validation={**PATH_VALIDATION, "gamma1_deg": NumberList(ANGLE),
@@ -168,26 +277,49 @@ def curve_end_fig24(spec_grid, K_L, eta1):
         })
 def fig24(fig, const):
     eta1, lam = fig.params["eta1"], const["lambda_ft"]
-    blocks, curves, notes = [], [], []
+    blocks, curves, exact, notes, marks = [], [], [], [], []
+    worst = (-np.inf, None, None)         # (Eq. 95 / Eq. 93 - 1, gamma1_deg, K_L)
     for k, K_L in enumerate(fig.family):
         end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
-        if end != fig.grid["gamma1_deg"].stop:
+        grazes = end != fig.grid["gamma1_deg"].stop
+        if grazes:
             notes.append(f"K_L = {K_L:g}: the curve ends at gamma1 = {end:.6g} deg, where the "
                          "path grazes the ground (K_L = 1 + C); steeper entries hit it")
         g1_deg = grid(fig.grid["gamma1_deg"], stop=end)
         g1 = g1_deg * DEG
         xi = sk.total_range_report(g1, K_L, eta1)
         xi_exact = sk.total_range_exact(g1, K_L, eta1)
+        eta_low = sk.lowest_altitude(g1, K_L, eta1)
+        if grazes:
+            # the last row is the grazing entry, defined by eta_low = 0 (K_L = 1 + C): exactly
+            # zero there, not the round-off of the angle's trip through degrees
+            eta_low[-1] = 0.0
+            marks.append(Mark(-end, float(xi[-1]), GRAZE_TEXT, group=k, offset=(4.0, 5.0)))
+        dev = xi / xi_exact - 1.0
+        i = int(np.argmax(dev))
+        if dev[i] > worst[0]:
+            worst = (float(dev[i]), float(g1_deg[i]), K_L)
         block = {"K_L": K_L, "gamma1_deg": g1_deg, "xi_total": xi,
                  "xi_total_eq94": sk.total_range_eq94(g1, K_L, eta1),
                  "xi_total_exact": xi_exact,
-                 "eta_low": sk.lowest_altitude(g1, K_L, eta1),
+                 "eta_low": eta_low,
                  "phi": sk.phi_parameter(g1, K_L, eta1),
                  "X_total_mi": xi * lam / FT_PER_MILE,
                  "X_total_exact_mi": xi_exact * lam / FT_PER_MILE}
         blocks.append(block)
         curves.append(Curve(-g1_deg, xi, family_label(fig, K_L), group=k))
-    return long_table(24, tuple(blocks[0]), blocks, curves, notes)
+        exact.append(Curve(-g1_deg, xi_exact, style=DASHDOT, group=k, width=1.1))
+    # the two line styles, explained once in the legend (grey samples, no data)
+    styles = [Curve(np.empty(0), np.empty(0), "Eq. (95)", guide=True),
+              Curve(np.empty(0), np.empty(0), "exact, Eq. (93)", style=DASHDOT, guide=True)]
+    result = long_table(24, tuple(blocks[0]), blocks, curves + exact + styles, notes)
+    result.marks = marks
+    dev, at, K_L = worst
+    result.note = (f"Eq. (95) is {100 * dev:.1f}% above Eq. (93) at "
+                   f"$|\\gamma_1|$ = {format_number(abs(at))}\u00b0, $K_L$ = "
+                   f"{format_number(K_L)}. $\\eta_1$ = {format_number(eta1)}; $\\xi_2$ = 1 is "
+                   f"{lam / FT_PER_MILE:.3g} mi; gravity neglected.")
+    return result
 
 
 # --------------------------------------------------------------------------- Figs. 25-31
@@ -197,6 +329,9 @@ QUANTITY = {25: "gamma_star", 26: ("n", "max"), 27: ("t", "max"), 28: ("", "max"
             29: ("n", "low"), 30: ("t", "low"), 31: ("", "low")}
 # alpha_n -> the plotted kind of acceleration (after Eq. 97, E24)
 KIND = {"n": lambda a, E: a, "t": sk.tangential_from_normal, "": sk.total_from_normal}
+# the plotted acceleration as mathtext (the right-hand scale in g)
+TEX = {26: r"\alpha_{n,\max}", 27: r"\alpha_{t,\max}", 28: r"\alpha_{\max}",
+       29: r"\alpha_{n,\mathrm{low}}", 30: r"\alpha_{t,\mathrm{low}}", 31: r"\alpha_{\mathrm{low}}"}
 
 
 def _max_values(g1, E, s):
@@ -205,12 +340,27 @@ def _max_values(g1, E, s):
             sk.max_acceleration_inclination(g1, E, s), sk.max_normal_acceleration(g1, E, s))
 
 
+def entry_speed_factor(fig, const):
+    """u1^2 = (V1 / sqrt(lambda g))^2 at the validation entry speed V1: alpha [g] =
+    (alpha/u1^2) u1^2 (Eq. 96, alpha in g)."""
+    return float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)) ** 2
+
+
+def _acceleration_note(number, const):
+    ref = format_number(round(reference_speed_sec5(const)))
+    if number == 25:
+        return ("Eq. (99) with $K_L\\sigma_1$ dropped (E25): $\\gamma^*$ depends on "
+                f"$\\gamma_1$ and $E$ alone; $\\sqrt{{\\lambda g}}$ = {ref} ft/s.")
+    return ("Divided by $u_1^2$ with $K_L\\sigma_1$ dropped (corrected per E25); "
+            f"$u_1 = V_1/\\sqrt{{\\lambda g}}$, $\\sqrt{{\\lambda g}}$ = {ref} ft/s.")
+
+
 def _acceleration_figure(number, fig, const):
     """Figs. 25-31 against gamma1 for each E (the quantity is :data:`QUANTITY` [number])."""
     quantity = QUANTITY[number]
     p = fig.params
     s = float(sk.entry_lift(p["K_L"], p["eta1"]))
-    u1sq = float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)) ** 2
+    u1sq = entry_speed_factor(fig, const)
     g1_deg = grid(fig.grid["gamma1_deg"])
     g1 = g1_deg * DEG
     blocks, curves = [], []
@@ -236,7 +386,13 @@ def _acceleration_figure(number, fig, const):
         blocks.append({"E": E, "gamma1_deg": g1_deg, **block})
         curves.append(Curve(-g1_deg, -block[name] if quantity == "gamma_star" else block[name],
                             family_label(fig, E), group=k))
-    return long_table(number, tuple(blocks[0]), blocks, curves)
+    result = long_table(number, tuple(blocks[0]), blocks, curves)
+    result.note = _acceleration_note(number, const)
+    if number in TEX:
+        V1 = format_number(fig.validation["V1_ft_s"])
+        result.secondary = [SecondaryAxis(
+            "y", u1sq, f"${TEX[number]}$ (g) at $V_1$ = {V1} ft/s")]
+    return result
 
 
 ACC_FAMILY = {"E": ("1", "E = K_L/K_D, lift-to-drag ratio (the family)"),
@@ -284,12 +440,36 @@ def fig27(fig, const):
     return _acceleration_figure(27, fig, const)
 
 
-@figure(28, schema=_acceleration_schema(entry_speeds_ft_s=NumberList(POSITIVE)),
+def optimum_inset(fig):
+    """Fig. 28's inset: alpha_max/u1^2 against E at the entrance angle params.inset_gamma1_deg
+    (the report: at 20 deg the minimum lies near E = 1, E34), its minimum marked
+    (:func:`glidecli.solver.skip.optimal_lift_to_drag`).  Upper left, above the curves."""
+    g1_deg = fig.params["inset_gamma1_deg"]
+    g1 = g1_deg * DEG
+    E_opt, a_opt = sk.optimal_lift_to_drag(g1)
+    lo, hi = min(min(fig.family), E_opt / 2.0), max(max(fig.family), 2.0 * E_opt)
+    E = np.linspace(lo, hi, 200)
+    curve = Curve(E, sk.total_acceleration_max(g1, E), group=None)
+    angle = format_number(abs(g1_deg))
+    return Inset((0.09, 0.56, 0.36, 0.36), [curve],
+                 xlabel=(f"$\\alpha_{{\\max}}/u_1^2$ against $E$ at $|\\gamma_1|$ = {angle}\u00b0;"
+                         f"\nminimum at $E$ = {E_opt:.2f}"),
+                 marks=[Mark(E_opt, a_opt, group=None)])
+
+
+INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1] deg",
+                      ge=-60, le=-1)
+
+
+@figure(28, schema=_acceleration_schema(params={"inset_gamma1_deg": INSET_ANGLE},
+                                        entry_speeds_ft_s=NumberList(SPEED)),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_max", "alpha_max", "maximum total acceleration",
             "alpha_n,max sqrt(1 + E^2)/E (after Eq. 97)"), **GAMMA_STAR})
 def fig28(fig, const):
-    return _acceleration_figure(28, fig, const)
+    result = _acceleration_figure(28, fig, const)
+    result.insets = [optimum_inset(fig)]
+    return result
 
 
 @figure(29, schema=_acceleration_schema(),

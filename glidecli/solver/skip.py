@@ -146,8 +146,16 @@ def lowest_altitude(gamma1, K_L, eta1):
     -------
     ndarray
         [1] eta at the lowest point of the path.
+
+    Notes
+    -----
+    Computed as ln(1 + m / (1 + C)) with the ground clearance margin m = K_L - (1 + C)
+    (:func:`ground_clearance_margin`): accurate to the last digits near the ground, where
+    eta1 - ln(1 + (1 - cos gamma1)/(K_L sigma1)) loses them to cancellation.
     """
-    return altitude(0.0, gamma1, K_L, eta1)
+    gamma1 = np.asarray(gamma1, dtype=float)
+    one_plus_C = entry_lift(K_L, eta1) + 2.0 * np.sin(0.5 * gamma1) ** 2
+    return np.log1p(ground_clearance_margin(gamma1, K_L, eta1) / one_plus_C)
 
 
 def ground_clearance_margin(gamma1, K_L, eta1):
@@ -272,7 +280,10 @@ def range_report(gamma, gamma1, K_L, eta1):
     """Eq. (94), the report's approximation of Eq. (93) for phi << 1 (xi1 = 0; per E22):
     xi = gamma - gamma1 - cot(gamma1) ln| (2+phi)/phi * ((1+phi) T1 - T)/((1+phi) T1 + T) |,
     T = tan(gamma/2), T1 = tan(gamma1/2).  The sums are formed as phi T1 + (T1 -+ T) with
-    T1 -+ T = sin((gamma1 -+ gamma)/2) / (cos(gamma1/2) cos(gamma/2)), stable at both ends.
+    T1 -+ T = sin((gamma1 -+ gamma)/2) / (cos(gamma1/2) cos(gamma/2)), stable at both ends, and
+    the logarithm as ln(1 + R - 1) with R - 1 = 2 (1+phi)(T1 - T) / (phi ((1+phi) T1 + T)),
+    the argument minus one in closed form: xi is exactly 0 at the entry (gamma = gamma1), not
+    the round-off of ln((2+phi)/phi) + ln(phi/(2+phi)).
 
     Parameters
     ----------
@@ -294,9 +305,10 @@ def range_report(gamma, gamma1, K_L, eta1):
     phi = phi_parameter(gamma1, K_L, eta1)
     T1 = np.tan(0.5 * gamma1)
     cc = np.cos(0.5 * gamma1) * np.cos(0.5 * gamma)
-    num = phi * T1 + np.sin(0.5 * (gamma1 - gamma)) / cc
-    den = phi * T1 + np.sin(0.5 * (gamma1 + gamma)) / cc
-    return (gamma - gamma1) - (np.log1p(2.0 / phi) + np.log(num / den)) / np.tan(gamma1)
+    diff = np.sin(0.5 * (gamma1 - gamma)) / cc            # T1 - T, exactly 0 at the entry
+    den = phi * T1 + np.sin(0.5 * (gamma1 + gamma)) / cc  # (1+phi) T1 + T, < 0 on the path
+    log_ratio = np.log1p(2.0 * (1.0 + phi) * diff / (phi * den))
+    return (gamma - gamma1) - log_ratio / np.tan(gamma1)
 
 
 def total_range_report(gamma1, K_L, eta1):
@@ -500,3 +512,30 @@ def total_acceleration_max(gamma1, E, s=0.0):
         [1] alpha_max / u1^2, the largest total acceleration over u1^2.
     """
     return total_from_normal(max_normal_acceleration(gamma1, E, s), E)
+
+
+def optimal_lift_to_drag(gamma1, E_bounds=(0.02, 50.0)):
+    """The lift-to-drag ratio E that minimises alpha_max / u1^2 at the entrance angle
+    ``gamma1`` (Eq. 98 at the root of Eq. 99 with the relation after Eq. 97, corrected per
+    E24-E25; the report's "for an entrance angle of twenty degrees, this minimum occurs for a
+    lift to drag ratio of about one", E34): a bounded scalar search in ln E.
+
+    Parameters
+    ----------
+    gamma1 : float
+        [rad] entrance angle (< 0).
+    E_bounds : tuple of float
+        [1] the interval of E searched.
+
+    Returns
+    -------
+    tuple of float
+        ([1] E_opt, [1] alpha_max / u1^2 there).
+    """
+    from scipy.optimize import minimize_scalar
+
+    res = minimize_scalar(lambda lnE: float(total_acceleration_max(gamma1, np.exp(lnE))),
+                          bounds=tuple(np.log(E_bounds)), method="bounded",
+                          options={"xatol": 1e-12})
+    E_opt = float(np.exp(res.x))
+    return E_opt, float(total_acceleration_max(gamma1, E_opt))
