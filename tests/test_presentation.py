@@ -92,7 +92,7 @@ def test_secondary_scales_map_back_exactly(drawn, n):
     main = figure.axes[0]
     for extra in result.secondary:
         sec = [a for a in main.child_axes if getattr(a, "_orientation", None)
-               in (("top", "bottom") if extra.side == "x" else ("right", "left"))]
+               in (("x", "top", "bottom") if extra.side == "x" else ("y", "right", "left"))]
         assert sec, f"fig {n}: secondary {extra.side} axis not drawn"
         lo, hi = main.get_xlim() if extra.side == "x" else main.get_ylim()
         for value in np.linspace(lo, hi, 5):
