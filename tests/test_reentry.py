@@ -501,7 +501,8 @@ def test_a_failed_integration_of_the_checks_names_the_figure(spec, monkeypatch):
     from glidecli.checks import reentry as checks_53
 
     fig, _ = prepared(spec, 18)
-    with pytest.raises(IntegrationError, match=r"^fig 18, C = 10: Eq\. \(65\): more than 50 "):
+    with pytest.raises(IntegrationError, match=r"^fig 18, C = 10 \(change figures\.18\.validation"
+                       r": C, K_B, eta1, gamma1_deg\): Eq\. \(65\): more than 50 "):
         checks_53._maxima_runs(fig, budget=50)
     with pytest.raises(IntegrationError, match=r"fig 14, C = 100: .*'velocity maximum' did not"):
         checks_53.simplified_path(1e-5, 100.0, 1e-3, "fig 14, C = 100: Eq. (65)",
@@ -510,7 +511,8 @@ def test_a_failed_integration_of_the_checks_names_the_figure(spec, monkeypatch):
     monkeypatch.setattr(checks_53, "full_path", lambda *a, **k: original(*a, budget=50, **k))
     (row,) = verify_figure(spec, 12)
     assert is_failure(row) and row.measure == "error"
-    assert row.note.startswith("integration failed: fig 12, C = 100: full Eqs. (45): more than 50")
+    assert row.note.startswith("integration failed: fig 12, C = 100 (change figures.12.validation: "
+                               "K_B, eta1, gamma1_deg): full Eqs. (45): more than 50")
 
 
 # --------------------------------------------------------------------------- claims
@@ -604,3 +606,163 @@ def test_spec_errors_name_the_key(tmp_path, number, old, new, key):
     with pytest.raises(SpecError) as info:
         prepared(spec, number)
     assert key in str(info.value) and "spec.yaml:" in str(info.value)
+
+
+# --------------------------------------------------------------------------- presentation
+def test_marks_are_the_solvers_points(figure):
+    """Every mark is a solver value: the velocity maximum (Figs. 12-13), the deceleration
+    maxima, the zero of alpha at the velocity maximum and the light body's 1/e (Fig. 16),
+    the knees of Fig. 19 (on the boundary alpha = 1/(K_B - 1)) and the light-body maxima of
+    Fig. 21 (1/e at eta = ln K_B)."""
+    for n in (12, 13):
+        fig, res = figure(n)
+        (C,) = fig.family
+        (m,) = res.marks
+        assert (m.x, m.y) == (float(rs.velocity_max_point(C)),
+                              float(rs.velocity_max(C)) / math.sqrt(2 * C))
+        # against Eq. (70) with the quadrature Ei: the mark is where the speed is largest
+        assert math.exp(m.x) / m.x - ei_ref(m.x) == pytest.approx(C, rel=1e-12)
+    fig, res = figure(16)
+    marks = iter(res.marks)
+    for C in fig.family:
+        top, zero = next(marks), next(marks)
+        assert (top.x, top.y) == (float(rs.deceleration_max_point(C)),
+                                  float(rs.deceleration_max(C)) / C)
+        assert top.y == pytest.approx(1 / ((top.x - 1) * C), rel=1e-12)       # Eq. (75)
+        assert zero.x == float(rs.velocity_max_point(C)) and zero.y == 0.0
+        assert abs(float(rs.deceleration(zero.x, C))) < 1e-12           # alpha = 0 there
+    light = next(marks)
+    assert (light.x, light.y) == (1.0, math.exp(-1.0))
+    fig, res = figure(19)
+    assert len(res.marks) == len(fig.family)
+    for C, m in zip(fig.family, res.marks):
+        assert m.x == float(rs.deceleration_max_point(C)) == rows_value(res, C, "K_B_knee")
+        assert m.y == float(rs.deceleration_max(C))
+        assert m.y == pytest.approx(1 / (m.x - 1), rel=1e-12)      # on the boundary line
+    fig, res = figure(21)
+    assert [m.y for m in res.marks] == [math.log(k) for k in fig.family if k >= 1]
+    assert all(m.x == math.exp(-1.0) for m in res.marks)
+
+
+def rows_value(res, C, column):
+    (value,) = np.unique(res.column(column)[rows(res, "C", C)])
+    return value
+
+
+def test_exact_zeros(figure):
+    """Values that are zero in the mathematics are written as 0, not as a rounding residue:
+    the altitude of a sea-level maximum (Fig. 19), the zero of alpha at the velocity maximum
+    (Fig. 16), the K_B = 1 light-body maximum at sea level (Fig. 21), h at eta = 0."""
+    _, res = figure(19)
+    sea = res.column("at_sea_level") == 1
+    assert sea.any() and (~sea).any()
+    assert np.all(res.column("eta_at_max")[sea] == 0.0)
+    assert np.all(res.column("h_at_max_ft")[sea] == 0.0)
+    assert np.all(res.column("eta_at_max")[~sea] > 0)
+    assert float(rs.altitude_of(3.0, 3.0)) == 0.0 and rs.light_deceleration_max_altitude(1) == 0
+    _, res = figure(16)
+    assert sum(m.y == 0.0 for m in res.marks) == 2
+    fig, res = figure(21)
+    assert res.marks[0].y == 0.0 and fig.family[2] == 1.0
+    for n in (20, 21):
+        _, res = figure(n)
+        ground = res.column("eta") == 0
+        assert ground.sum() == 5 and np.all(res.column("h_ft")[ground] == 0.0)
+        np.testing.assert_array_equal(res.column("pi")[ground], res.column("K_B")[ground])
+
+
+def test_secondary_scales_are_physical(figure):
+    """Figs. 14-15: the entry energy height lambda C on top (C = 100 is 2,320,000 ft);
+    Figs. 20-21: the altitude in thousands of ft on the right (eta = 1 is 23,200 ft)."""
+    for n in (14, 15):
+        _, res = figure(n)
+        (top,) = res.secondary
+        assert top.side == "x" and 100 * top.factor == 2_320_000
+    for n in (20, 21):
+        _, res = figure(n)
+        (right,) = res.secondary
+        assert right.side == "y" and 1 * right.factor * 1000 == pytest.approx(23_200, rel=1e-15)
+        assert (10 * right.factor) / right.factor == 10
+
+
+def test_notes_follow_the_constants(spec):
+    """The reference speed in the notes is computed from the constants: sqrt(lambda g) =
+    864 ft/s by default, 1,000 ft/s with g = 1e6/23200; Fig. 20's V1 from validation u1."""
+    from glidecli.pipeline import compute
+
+    assert "= 864 ft/s" in compute(spec, 12)[1].note
+    assert "19,007 ft/s" in compute(spec, 20)[1].note
+    changed = load_spec()
+    changed.constants["g_ft_s2"] = 1e6 / 23200
+    assert "= 1,000 ft/s" in compute(changed, 14)[1].note
+    assert "22,000 ft/s" in compute(changed, 20)[1].note
+
+
+# --------------------------------------------------------------------------- bounds
+_WIDE_C = "family: {C: [" + ", ".join(str(10 + i) for i in range(51)) + "]}"
+
+
+@pytest.mark.parametrize("number, old, new, key", [
+    (12, "pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}",
+     "pi: {start: 1.0e-4, stop: 10, n: 1000000, spacing: log}", "figures.12.grid.pi.n"),
+    (12, "pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}",
+     "pi: {start: 1.0e-300, stop: 10, n: 401, spacing: log}", "figures.12.grid.pi.start"),
+    (12, "family: {C: [100]}", "family: {C: [1.0e+300]}", "figures.12.family.C[0]"),
+    (16, "family: {C: [100, 300]}", _WIDE_C, "figures.16.family.C"),
+    (12, "validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
+     "validation: {K_B: 1.0e+300, eta1: 12, gamma1_deg: -30}   # entry",
+     "figures.12.validation.K_B"),
+    (12, "validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
+     "validation: {K_B: 10, eta1: 1.0e+300, gamma1_deg: -30}   # entry",
+     "figures.12.validation.eta1"),
+    (12, "validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
+     "validation: {K_B: 10, eta1: 1.0e-6, gamma1_deg: -30}   # entry",
+     "figures.12.validation.eta1"),
+    (12, "validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
+     "validation: {K_B: 10, eta1: 12, gamma1_deg: -1.0e-300}   # entry",
+     "figures.12.validation.gamma1_deg"),
+    (20, "validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1",
+     "validation: {u1: 1.0e+300, eta1: 12, gamma1_deg: -30}   # V1", "figures.20.validation.u1"),
+    (20, "eta: {start: 0, stop: 10, n: 401}", "eta: {start: 0, stop: 1.0e+300, n: 401}",
+     "figures.20.grid.eta.stop"),
+    (20, "family: {K_B: [0.01, 0.1, 1, 10, 100]}", "family: {K_B: [0.01, 1.0e+300]}",
+     "figures.20.family.K_B[1]"),
+    (19, "validation: {eta1: 12, gamma1_deg: -30, K_B_stride: 16}",
+     "validation: {eta1: 12, gamma1_deg: -30, K_B_stride: 1}", "figures.19.validation.K_B_stride"),
+    (19, "family: {C: [30, 100, 300, 1000]}\n    grid:\n      K_B: {start: 0.05,",
+     "family: {C: [5, 100, 300, 1000]}\n    grid:\n      K_B: {start: 1.0e-3,",
+     "figures.19.grid.K_B.start"),
+    (14, "C: {start: 10, stop: 1000, n: 9, spacing: log}",
+     "C: {start: 10, stop: 1000, n: 1000, spacing: log}", "figures.14.validation.C.n"),
+])
+def test_bounds_fail_at_their_key(tmp_path, number, old, new, key):
+    spec = _spec_with(tmp_path, old, new)
+    with pytest.raises(SpecError) as info:
+        prepared(spec, number)
+    assert f" {key}: " in str(info.value), str(info.value)
+
+
+def test_a_pi_grid_above_the_real_states_fails_at_its_start(tmp_path):
+    """C = 20 has no real speed at pi = 1e-12 (C + Ei(pi) < 0): the grid's start is named."""
+    spec = _spec_with(tmp_path, "pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}\n"
+                      "    validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
+                      "pi: {start: 1.0e-12, stop: 10, n: 401, spacing: log}\n"
+                      "    validation: {K_B: 10, eta1: 1, gamma1_deg: -30}   # entry")
+    spec.figures[12].raw["family"]["C"][0] = 20
+    with pytest.raises(SpecError, match=r"figures\.12\.grid\.pi\.start: C = 20 has no real"):
+        prepared(spec, 12)
+
+
+def test_cli_exits_2_with_one_line_naming_the_key(tmp_path, capsys):
+    from glidecli.cli import main
+
+    old = "validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1"
+    from glidecli.spec import default_spec_text
+    path = tmp_path / "spec.yaml"
+    path.write_text(default_spec_text().replace(
+        old, "validation: {u1: 1.0e-300, eta1: 12, gamma1_deg: -30}   # V1", 1), "utf-8")
+    with pytest.raises(SystemExit) as done:
+        main(["fig", "20", "--spec", str(path), "--out", str(tmp_path / "out"), "-q"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert done.value.code == 2 and len(err) == 1 and "figures.20.validation.u1" in err[0]
+    assert not (tmp_path / "out").exists()

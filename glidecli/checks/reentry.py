@@ -25,6 +25,14 @@ from . import overlays, verifies
 
 VELOCITY_MAX, DECELERATION_MAX = "velocity maximum", "deceleration maximum"
 BOTH_MAXIMA = (VELOCITY_MAX, DECELERATION_MAX)
+# Evaluations per run: the runs of the default spec take under 10,000, those at the schemas'
+# bounds (K_B = 1e3, eta1 = 30) under 40,000; a run past this is stiff or wrong (~4 s).
+CHECK_BUDGET = 200_000
+
+
+def _label(fig, curve, keys):
+    """The start of an IntegrationError message: figure, curve and the spec keys to change."""
+    return f"fig {fig.number}, {curve} (change figures.{fig.number}.{keys})"
 
 
 # --------------------------------------------------------------------------- integrations
@@ -42,7 +50,7 @@ def simplified_path(pi1, eps1, pi_end, what, light=False, require=(), **options)
                     required=DECELERATION_MAX in require)]
     return integrate(rs.simplified_rhs, (math.log(pi1), math.log(pi_end)), [math.log(eps1)],
                      args=(gravity,), events=events, profile="tight_small", dense=True,
-                     what=what, **options)
+                     what=what, **{"budget": CHECK_BUDGET, **options})
 
 
 def full_path(u1, gamma1, eta1, K_D, what, require=(), **options):
@@ -56,7 +64,7 @@ def full_path(u1, gamma1, eta1, K_D, what, require=(), **options):
                     required=DECELERATION_MAX in require)]
     return integrate(rs.full_equations_altitude_rhs, (eta1, 0.0), [0.0, 0.0, u1, gamma1],
                      args=(K_D,), events=events, profile="full", dense=True, what=what,
-                     **options)
+                     **{"budget": CHECK_BUDGET, **options})
 
 
 def _entry(C, K_B, eta1, gamma1_deg):
@@ -91,7 +99,7 @@ def _distribution_runs(fig, C, **options):
     pi1, eps1, K_D = _entry(C, K_B, eta1, g1)
     pi = grid(fig.grid["pi"])
     pi = pi[(pi >= pi1) & (pi <= K_B)]
-    what = f"fig {fig.number}, C = {C:g}"
+    what = _label(fig, f"C = {C:g}", "validation: K_B, eta1, gamma1_deg")
     heavy = simplified_path(pi1, eps1, K_B, f"{what}: Eq. (65), heavy body", **options)
     light = simplified_path(pi1, C * math.exp(-pi1), K_B, f"{what}: light body", light=True,
                             **options)
@@ -190,7 +198,7 @@ def _maxima_runs(fig, **options):
     full = {k: [] for k in simp}
     for C in Cs:
         pi1, eps1, K_D = _entry(C, K_B, eta1, g1)
-        what = f"fig {fig.number}, C = {C:g}"
+        what = _label(fig, f"C = {C:g}", "validation: C, K_B, eta1, gamma1_deg")
         run = simplified_path(pi1, eps1, K_B, f"{what}: Eq. (65)", require=BOTH_MAXIMA,
                               **options)
         s_u, y_u = _best_event(run, VELOCITY_MAX, lambda t, y: y[0])
@@ -260,7 +268,8 @@ def _envelope_runs(fig, C, **options):
     simp, light, full = [], [], []
     for kb in K_B:
         pi1, eps1, K_D = _entry(C, kb, eta1, g1)
-        what = f"fig 19, C = {C:g}, K_B = {kb:.4g}"
+        what = _label(fig, f"C = {C:g}, K_B = {kb:.4g}",
+                      "validation: eta1, gamma1_deg, or grid.K_B")
         run = simplified_path(pi1, eps1, kb, f"{what}: Eq. (65), heavy body", **options)
         s = np.concatenate([run.events[DECELERATION_MAX][0], run.t[[0, -1]]])
         simp.append(np.max(np.exp(s) * _eps(run, s) - 1.0))
@@ -317,7 +326,7 @@ def _light_runs(fig, K_B, **options):
     eta = eta[eta <= eta1]
     pi1, eps1 = K_B * math.exp(-eta1), 0.5 * u1 * u1
     C = float(rs.light_integration_constant(eps1, pi1))
-    what = f"fig {fig.number}, K_B = {K_B:g}"
+    what = _label(fig, f"K_B = {K_B:g}", "validation: u1, eta1, gamma1_deg")
     light = simplified_path(pi1, eps1, K_B, f"{what}: light body", light=True, **options)
     K_D = -0.5 * K_B * math.sin(g1 * DEG)
     full = full_path(u1, g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)", **options)

@@ -7,37 +7,131 @@ decelerations against K_B (Eqs. 74-77, boundary alpha = 1/(K_B - 1), light body 
 Figs. 20-21 the light body against altitude (Eqs. 81, 83).  The science is in
 :mod:`glidecli.solver.reentry`; the checks against numerical integrations (``verify``,
 ``--overlay``) are in :mod:`glidecli.checks.reentry`.
+
+Presentation: every text is matplotlib mathtext; the marks (velocity and deceleration maxima,
+the knees of Fig. 19, the light-body maxima of Fig. 21) are computed by the solver; the
+physical scales (energy height, altitude, speed, deceleration at the validation entry speed)
+and the note under the axes (reference speed sqrt(lambda g), the normalisation of alpha) are
+computed from the spec's constants and validation inputs, so a changed constant changes them.
+
+Bounds: every number of these figures' spec entries is bounded where the closed forms lose
+meaning or the checks' integrations would run long (see the ``Ranged`` validators below);
+conditions between fields are the schemas' ``check`` functions; all fail as SpecError at the
+key (exit 2).
 """
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..model import DASHDOT, DOTTED, Curve, family_label, grid, long_table
+from ..model import (
+    DASHDOT,
+    DOTTED,
+    Annotation,
+    Curve,
+    Mark,
+    SecondaryAxis,
+    family_label,
+    format_number,
+    grid,
+    long_table,
+)
 from ..solver import reentry as rs
-from ..spec import POSITIVE, Grid, Number, NumberList, Schema
+from ..spec import Grid, GridSpec, Number, NumberList, Schema, SpecError
 from ..units import reference_speed_sec5
 from . import figure
 
+MAX_GRID_POINTS = 20_000      # points per curve
+MAX_FAMILY = 50               # curves per figure
+MAX_VALIDATION_C = 50         # validation C of Figs. 14-18 (two integrations each)
+MAX_ENVELOPE_RUNS = 200       # (C, K_B) pairs of Fig. 19's check (three integrations each)
+
+
+# --------------------------------------------------------------------------- validators
+@dataclass(frozen=True)
+class Ranged:
+    """A validator whose error also says why the range is what it is."""
+    rule: object
+    why: str
+
+    def __call__(self, value, where):
+        try:
+            return self.rule(value, where)
+        except SpecError as err:
+            err.message = f"{err.message} ({self.why})"
+            raise
+
+
+@dataclass(frozen=True)
+class Capped:
+    """A Grid (at most ``most`` points) or a NumberList (at most ``most`` values)."""
+    rule: object
+    most: int
+
+    def __call__(self, value, where):
+        if isinstance(value, list) and len(value) > self.most:
+            where.fail(f"at most {self.most} values (one curve each), got {len(value)}")
+        out = self.rule(value, where)
+        if isinstance(out, GridSpec) and out.n > self.most:
+            where.key(value, "n").fail(f"at most {self.most:,} points per curve, got {out.n:,}")
+        return out
+
+
+C_VALUE = Ranged(Number(ge=1, le=1e4),
+                 "C of Eq. (66), about u1^2/2: from 1 to 1e4 the roots of Eqs. (70) and (74) are "
+                 "bracketed and u1 stays below ~140 sqrt(lambda g)")
+PI_VALUE = Ranged(Number(ge=1e-12, le=1e4),
+                  "pi = K_B sigma: K_B at most 1e4, sigma = exp(-eta) above 1e-12 (eta < 28)")
+K_B_VALUE = Ranged(Number(ge=1e-3, le=1e3),
+                   "ballistic factor from 1e-3 to 1e3: beyond, the full-equation checks get "
+                   "stiff in the terminal phase")
+ETA1 = Ranged(Number(gt=0, le=30),
+              "entry altitude eta1 = h1/lambda above sea level, at most 30 (sigma1 ~ 1e-13)")
+ENTRY_ANGLE = Ranged(Number(gt=-90, le=-1),
+                     "a re-entry descends steeply (Sec. 5.3): -90 < gamma1 <= -1 deg; at "
+                     "gamma1 -> 0 the integration in altitude is singular")
+U1 = Ranged(Number(ge=0.1, le=50),
+            "u1 = V1/sqrt(lambda g) from 0.1 to 50 (escape speed is about 42)")
+ETA_VALUE = Ranged(Number(ge=0, le=30), "altitude eta = h/lambda from sea level to 30")
+ENTRY = {"K_B": K_B_VALUE, "eta1": ETA1, "gamma1_deg": ENTRY_ANGLE}
+PI_GRID = Capped(Grid(PI_VALUE, default_spacing="log"), MAX_GRID_POINTS)
+K_B_GRID = Capped(Grid(K_B_VALUE, default_spacing="log"), MAX_GRID_POINTS)
+C_GRID = Capped(Grid(C_VALUE, default_spacing="log"), MAX_GRID_POINTS)
+VALIDATION_C_GRID = Capped(Grid(C_VALUE, default_spacing="log"), MAX_VALIDATION_C)
+C_FAMILY = Capped(NumberList(C_VALUE), MAX_FAMILY)
+
 
 # --------------------------------------------------------------------------- spec checks
-def _check_entry(fig, Cs, K_B_min, key_path):
+def _check_entry(fig, Cs, K_B, key_path, remedy="raise C or lower eta1"):
     """Every C must give a real entry speed at the validation entry point (eps1 > 0)."""
-    pi1 = K_B_min * math.exp(-fig.validation["eta1"])
+    pi1 = K_B * math.exp(-fig.validation["eta1"])
     eps1 = rs.entry_energy(np.asarray(Cs, dtype=float), pi1)
     if np.any(eps1 <= 0):
         bad = np.asarray(Cs)[eps1 <= 0][0]
         fig.fail(f"C = {bad:g} has no real entry speed at eta1 = {fig.validation['eta1']:g} "
-                 f"(C + Ei(pi1) <= 0): raise C or lower eta1", *key_path)
+                 f"with K_B = {K_B:g} (C + Ei(pi1) <= 0): {remedy}", *key_path)
 
 
 def _check_distribution(fig):
-    _check_entry(fig, fig.family, fig.validation["K_B"], ("validation", "eta1"))
-    g = fig.grid["pi"]
-    if min(g.start, g.stop) >= fig.validation["K_B"]:
+    v, g = fig.validation, fig.grid["pi"]
+    _check_entry(fig, fig.family, v["K_B"], ("validation", "eta1"))
+    lo = min(g.start, g.stop)
+    if lo >= v["K_B"]:
         fig.fail("validation K_B (sea level, pi = K_B) must lie above the grid's first pi",
                  "validation", "K_B")
+    eps = rs.energy(lo, np.asarray(fig.family, dtype=float))
+    if np.any(eps <= 0):
+        bad = np.asarray(fig.family)[eps <= 0][0]
+        fig.fail(f"C = {bad:g} has no real speed at pi = {lo:g} (C + Ei(pi) <= 0: the body "
+                 "would have had no speed that high): raise the grid's smallest pi or C",
+                 "grid", "pi", "start" if g.start <= g.stop else "stop")
+    pi, pi1 = grid(g), v["K_B"] * math.exp(-v["eta1"])
+    if np.count_nonzero((pi >= pi1) & (pi <= v["K_B"])) < 2:
+        fig.fail(f"fewer than 2 grid points lie on the checked path, pi from pi1 = "
+                 f"K_B exp(-eta1) = {pi1:.3g} to K_B = {v['K_B']:g}: raise eta1 or widen the "
+                 "grid", "validation", "eta1")
 
 
 def _check_maxima(fig):
@@ -55,7 +149,15 @@ def _check_maxima(fig):
 
 def _check_envelope(fig):
     g = fig.grid["K_B"]
-    _check_entry(fig, fig.family, min(g.start, g.stop), ("validation", "eta1"))
+    low_end = "start" if g.start <= g.stop else "stop"
+    _check_entry(fig, fig.family, min(g.start, g.stop), ("grid", "K_B", low_end),
+                 remedy="raise the grid's smallest K_B, raise C or lower validation.eta1")
+    stride = fig.validation["K_B_stride"]
+    runs = len(fig.family) * -(-g.n // stride)
+    if runs > MAX_ENVELOPE_RUNS:
+        fig.fail(f"the check integrates 3 paths for each C and every K_B_stride-th K_B: at "
+                 f"most {MAX_ENVELOPE_RUNS} (C, K_B) pairs (~30 s), got {runs}: raise "
+                 "K_B_stride", "validation", "K_B_stride")
 
 
 def _check_light(fig):
@@ -65,22 +167,47 @@ def _check_light(fig):
                  "validation", "eta1")
 
 
-C_VALUE = Number(ge=1, le=1e4)            # the roots of Eqs. (70), (74) are bracketed for these
-ENTRY_ANGLE = Number(gt=-90, lt=0)        # a re-entry descends
-ENTRY = {"K_B": POSITIVE, "eta1": POSITIVE, "gamma1_deg": ENTRY_ANGLE}
-PI_GRID = Grid(POSITIVE, default_spacing="log")
-C_GRID = Grid(C_VALUE, default_spacing="log")
-
-DISTRIBUTION = Schema(family=("C", NumberList(C_VALUE)), grid={"pi": PI_GRID},
-                      validation=ENTRY, check=_check_distribution)
-MAXIMA = Schema(grid={"C": C_GRID}, validation={"C": C_GRID, **ENTRY}, check=_check_maxima)
-ENVELOPE = Schema(family=("C", NumberList(C_VALUE)), grid={"K_B": PI_GRID},
-                  validation={"eta1": POSITIVE, "gamma1_deg": ENTRY_ANGLE,
-                              "K_B_stride": Number(ge=1, integer=True)},
+DISTRIBUTION = Schema(family=("C", C_FAMILY), grid={"pi": PI_GRID}, validation=ENTRY,
+                      check=_check_distribution)
+MAXIMA = Schema(grid={"C": C_GRID}, validation={"C": VALIDATION_C_GRID, **ENTRY},
+                check=_check_maxima)
+ENVELOPE = Schema(family=("C", C_FAMILY), grid={"K_B": K_B_GRID},
+                  validation={"eta1": ETA1, "gamma1_deg": ENTRY_ANGLE,
+                              "K_B_stride": Number(ge=1, le=MAX_GRID_POINTS, integer=True)},
                   check=_check_envelope)
-LIGHT = Schema(family=("K_B", NumberList(POSITIVE)), grid={"eta": Grid(Number(ge=0))},
-               validation={"u1": POSITIVE, "eta1": POSITIVE, "gamma1_deg": ENTRY_ANGLE},
+LIGHT = Schema(family=("K_B", Capped(NumberList(K_B_VALUE), MAX_FAMILY)),
+               grid={"eta": Capped(Grid(ETA_VALUE), MAX_GRID_POINTS)},
+               validation={"u1": U1, "eta1": ETA1, "gamma1_deg": ENTRY_ANGLE},
                check=_check_light)
+
+
+# --------------------------------------------------------------------------- presentation
+def _speed_note(const):
+    """The reference speed of Sec. 5 from the constants, for the note under the axes."""
+    return (r"$u = V/\sqrt{\lambda g}$, $\sqrt{\lambda g}$ = "
+            f"{reference_speed_sec5(const):,.0f} ft/s")
+
+
+ALPHA_NOTE = r"$\alpha$ = deceleration/($g\,|\sin\gamma|$), Eq. (72)"
+LIGHT_CURVES = "light body (gravity neglected): solid curves"
+HEAVY_LIGHT = "solid: heavy body; dotted: light body"
+
+
+def _energy_height_axis(const):
+    """Top axis of Figs. 14-15: lambda C, the entry energy height V1^2/(2g) (C ~ u1^2/2,
+    Eq. 68), in ft."""
+    return SecondaryAxis("x", const["lambda_ft"],
+                         r"entry energy height $\lambda C \approx V_1^2/2g$ (ft)")
+
+
+def _altitude_axis(const):
+    """Right axis of Figs. 20-21: h = eta lambda in thousands of ft."""
+    return SecondaryAxis("y", const["lambda_ft"] / 1000.0, "altitude $h$ (1000 ft)")
+
+
+def _entry_speed(fig, const):
+    """V1 = u1 sqrt(lambda g) [ft/s] of the validation entry (Figs. 20-21)."""
+    return fig.validation["u1"] * reference_speed_sec5(const)
 
 
 # --------------------------------------------------------------------------- CSV columns
@@ -116,21 +243,28 @@ LIGHT_ALTITUDE_TAIL = {
 @figure(12, schema=DISTRIBUTION, columns=VELOCITY_COLUMNS)
 @figure(13, schema=DISTRIBUTION, columns=VELOCITY_COLUMNS)
 def velocity_distribution(fig, const):
-    """Figs. 12 and 13 (one C each): u/sqrt(2C) of Eq. (69) and the light body Eq. (80)."""
+    """Figs. 12 and 13 (one C each): u/sqrt(2C) of Eq. (69) and the light body Eq. (80); the
+    velocity maximum (root of Eq. 70, Eq. 71) marked on each heavy-body curve."""
     pi = grid(fig.grid["pi"])
     unit = reference_speed_sec5(const)
     light = rs.light_velocity_ratio(pi)
-    blocks, curves = [], []
+    blocks, curves, marks = [], [], []
     for k, C in enumerate(fig.family):
         ratio = rs.velocity_ratio(pi, C)
         scale = math.sqrt(2.0 * C)
         blocks.append({"C": C, "pi": pi, "u_over_sqrt2C": ratio, "u_over_sqrt2C_light": light,
                        "u": ratio * scale, "u_light": light * scale,
                        "V_ft_s": ratio * scale * unit, "V_light_ft_s": light * scale * unit})
-        curves.append(Curve(pi, ratio, family_label(fig, C) + ", heavy body (Eq. 69)", group=k))
+        curves.append(Curve(pi, ratio, family_label(fig, C) + ", Eq. (69)", group=k))
+        pi_u = float(rs.velocity_max_point(C))
+        marks.append(Mark(pi_u, float(rs.velocity_max(C)) / scale,
+                          r"$u_{\max}$ (Eq. 71)" if k == 0 else None, group=k,
+                          offset=(0.0, -13.0), align="center"))
     # the light body does not depend on C: one dotted curve for the whole family
-    curves.append(Curve(pi, light, "light body (Eq. 80)", style=DOTTED, guide=True))
-    return long_table(fig.number, tuple(blocks[0]), blocks, curves)
+    curves.append(Curve(pi, light, "light body, Eq. (80)", style=DOTTED, guide=True))
+    result = long_table(fig.number, tuple(blocks[0]), blocks, curves)
+    result.marks, result.note = marks, f"{HEAVY_LIGHT}; {_speed_note(const)}"
+    return result
 
 
 # --------------------------------------------------------------------------- Figs. 14, 15
@@ -143,7 +277,10 @@ def velocity_maximum_point(fig, const):
     u_max = np.sqrt(2.0 / pi_umax)
     block = {"C": C, "pi_umax": pi_umax, "u_max": u_max,
              "V_max_ft_s": u_max * reference_speed_sec5(const)}
-    return long_table(14, tuple(block), [block], [Curve(C, pi_umax, "root of Eq. (70)")])
+    result = long_table(14, tuple(block), [block], [Curve(C, pi_umax, "root of Eq. (70)")])
+    result.secondary = [_energy_height_axis(const)]
+    result.note = _speed_note(const) + r"; $C \approx u_1^2/2$ (Eq. 68)"
+    return result
 
 
 @figure(15, schema=MAXIMA, columns={
@@ -158,7 +295,11 @@ def velocity_maximum(fig, const):
     ratio = u_max / np.sqrt(2.0 * C)
     block = {"C": C, "u_max": u_max, "u_max_over_sqrt2C": ratio, "pi_umax": pi_umax,
              "V_max_ft_s": u_max * reference_speed_sec5(const)}
-    return long_table(15, tuple(block), [block], [Curve(C, ratio, "Eq. (71)")])
+    result = long_table(15, tuple(block), [block], [Curve(C, ratio, "Eq. (71)")])
+    result.secondary = [_energy_height_axis(const)]
+    result.note = (_speed_note(const) + r"; $C \approx u_1^2/2$ (Eq. 68), so "
+                   r"$u_{\max}/\sqrt{2C} \approx V_{\max}/V_1$")
+    return result
 
 
 # --------------------------------------------------------------------------- Fig. 16
@@ -171,18 +312,31 @@ def velocity_maximum(fig, const):
                    "Eqs. (72)-(73)"),
     "alpha_light": ("1", "alpha = C pi exp(-pi) of the light body, Eq. (82)")})
 def deceleration_distribution(fig, const):
-    """Fig. 16: alpha/C of Eq. (73) for each C and the light body Eq. (82) (corrected, E19)."""
+    """Fig. 16: alpha/C of Eq. (73) for each C and the light body Eq. (82) (corrected, E19).
+    Marked: each deceleration maximum (Eqs. 74-75), the zero of alpha at the velocity maximum
+    (Eq. 70: alpha = eps pi - 1 = 0 exactly there) and the light body's maximum 1/e at pi = 1
+    (Eq. 84)."""
     pi = grid(fig.grid["pi"])
     light = rs.light_deceleration_ratio(pi)
-    blocks, curves = [], []
+    blocks, curves, marks = [], [], []
     for k, C in enumerate(fig.family):
         alpha = rs.deceleration(pi, C)
         blocks.append({"C": C, "pi": pi, "alpha_over_C": alpha / C, "alpha_over_C_light": light,
                        "alpha": alpha, "alpha_light": light * C})
-        curves.append(Curve(pi, alpha / C, family_label(fig, C) + ", heavy body (Eq. 73)", group=k))
-    curves.append(Curve(pi, light, "light body (Eq. 82), every C", style=DOTTED, guide=True))
-
-    return long_table(16, tuple(blocks[0]), blocks, curves)
+        curves.append(Curve(pi, alpha / C, family_label(fig, C) + ", Eq. (73)", group=k))
+        first = k == 0
+        marks.append(Mark(float(rs.deceleration_max_point(C)), float(rs.deceleration_max(C)) / C,
+                          r"$\alpha_{\max}$ (Eq. 75)" if first else None, group=k,
+                          offset=(-6.0, 5.0), align="right"))
+        marks.append(Mark(float(rs.velocity_max_point(C)), 0.0,
+                          r"$\alpha = 0$ at $u_{\max}$" if first else None, group=k,
+                          offset=(4.0, -11.0)))
+    curves.append(Curve(pi, light, "light body, Eq. (82)", style=DOTTED, guide=True))
+    marks.append(Mark(1.0, float(rs.light_deceleration_ratio(1.0)), "$1/e$ (Eq. 84)",
+                      offset=(5.0, 4.0)))
+    result = long_table(16, tuple(blocks[0]), blocks, curves)
+    result.marks, result.note = marks, f"{HEAVY_LIGHT} (every $C$); {ALPHA_NOTE}"
+    return result
 
 
 # --------------------------------------------------------------------------- Figs. 17, 18
@@ -193,7 +347,10 @@ def deceleration_maximum_point(fig, const):
     C = grid(fig.grid["C"])
     d = rs.deceleration_max_excess(C)
     block = {"C": C, "pi_alphamax": 1.0 + d, "alpha_max": 1.0 / d}
-    return long_table(17, tuple(block), [block], [Curve(C, 1.0 + d, "root π > 1 of Eq. (74)")])
+    result = long_table(17, tuple(block), [block],
+                        [Curve(C, 1.0 + d, r"root $\pi > 1$ of Eq. (74)")])
+    result.note = ALPHA_NOTE + r"; $C \approx u_1^2/2$ (Eq. 68)"
+    return result
 
 
 @figure(18, schema=MAXIMA, columns={
@@ -206,7 +363,9 @@ def deceleration_maximum(fig, const):
     d = rs.deceleration_max_excess(C)
     block = {"C": C, "alpha_max": 1.0 / d, "alpha_max_over_C": 1.0 / (d * C),
              "pi_alphamax": 1.0 + d}
-    return long_table(18, tuple(block), [block], [Curve(C, 1.0 / d, "Eq. (75)")])
+    result = long_table(18, tuple(block), [block], [Curve(C, 1.0 / d, "Eq. (75)")])
+    result.note = ALPHA_NOTE + r"; $C \approx u_1^2/2$ (Eq. 68)"
+    return result
 
 
 # --------------------------------------------------------------------------- Fig. 19
@@ -221,47 +380,60 @@ def deceleration_maximum(fig, const):
     "alpha_boundary": ("1", "alpha = 1/(K_B - 1) on the dot-dash boundary line, empty for "
                             "K_B <= 1 (per E18)"),
     "pi_at_max": ("1", "pi = K_B sigma where the largest deceleration occurs (K_B at sea level)"),
-    "eta_at_max": ("1", "eta = h/lambda = ln(K_B/pi) where the largest deceleration occurs"),
+    "eta_at_max": ("1", "eta = h/lambda = ln(K_B/pi) where the largest deceleration occurs "
+                        "(exactly 0 at sea level)"),
     "h_at_max_ft": ("ft", "h = eta lambda, altitude of the largest deceleration"),
     "K_B_knee": ("1", "K_B where this C's maximum reaches sea level: root pi > 1 of Eq. (74)")})
 def largest_deceleration_envelope(fig, const):
     """Fig. 19: the largest deceleration against K_B (Eqs. 74-77), the boundary line (E18) and
-    the light body (Eqs. 84-85)."""
+    the light body (Eqs. 84-85); marked: each C's knee, where its maximum reaches sea level
+    (K_B = root pi > 1 of Eq. 74, alpha = Eq. 75 = 1/(K_B - 1) on the boundary)."""
     K_B = grid(fig.grid["K_B"])
     boundary = rs.boundary_deceleration(K_B)
-    blocks, curves = [], []
+    blocks, curves, marks = [], [], []
     for k, C in enumerate(fig.family):
         alpha, at_sea, pi_at = rs.largest_deceleration(C, K_B)
         light = C * rs.light_largest_deceleration_ratio(K_B)
-        eta_at = np.log(K_B / pi_at)
+        eta_at = rs.altitude_of(pi_at, K_B)
+        knee = float(rs.deceleration_max_point(C))
         blocks.append({"C": C, "K_B": K_B, "alpha_env": alpha, "alpha_env_light": light,
                        "at_sea_level": at_sea.astype(float), "alpha_boundary": boundary,
                        "pi_at_max": pi_at, "eta_at_max": eta_at,
-                       "h_at_max_ft": eta_at * const["lambda_ft"],
-                       "K_B_knee": rs.deceleration_max_point(C)})
+                       "h_at_max_ft": eta_at * const["lambda_ft"], "K_B_knee": knee})
         curves.append(Curve(K_B, alpha, family_label(fig, C), group=k))
-        curves.append(Curve(K_B, light, "light body (Eqs. 84-85)" if k == 0 else None,
+        curves.append(Curve(K_B, light, "light body (Eqs. 84–85)" if k == 0 else None,
                             style=DOTTED, group=k))
+        if K_B.min() <= knee <= K_B.max():
+            marks.append(Mark(knee, float(rs.deceleration_max(C)),
+                              "knee: maximum reaches sea level" if k == 0 else None, group=k,
+                              offset=(6.0, -10.0)))
     # the boundary is drawn through the knees too (where it meets each envelope), which the
     # K_B grid does not hit exactly
     knees = rs.deceleration_max_point(np.asarray(fig.family, dtype=float))
     K_line = np.union1d(K_B[K_B > 1.0], knees[(knees >= K_B.min()) & (knees <= K_B.max())])
-    curves.append(Curve(K_line, rs.boundary_deceleration(K_line), "boundary α = 1/(K_B − 1)",
-                        style=DASHDOT, guide=True))
-    return long_table(19, tuple(blocks[0]), blocks, curves)
+    curves.append(Curve(K_line, rs.boundary_deceleration(K_line),
+                        r"boundary $\alpha = 1/(K_B - 1)$", style=DASHDOT, guide=True))
+    result = long_table(19, tuple(blocks[0]), blocks, curves)
+    result.marks, result.note = marks, ALPHA_NOTE
+    result.annotations = [Annotation(0.2, 0.05, "highest deceleration\nat sea level"),
+                          Annotation(0.8, 0.35, "maximum above\nsea level")]
+    return result
 
 
 # --------------------------------------------------------------------------- Figs. 20, 21
 def _light_body_altitude(fig, const, column, closed_form):
-    """Figs. 20-21: a light-body distribution against altitude, one dotted curve per K_B."""
+    """Figs. 20-21: a light-body distribution against altitude, one solid curve per K_B, with
+    the altitude h in thousands of ft on the right."""
     eta = grid(fig.grid["eta"])
     blocks, curves = [], []
     for k, K_B in enumerate(fig.family):
         ratio = closed_form(eta, K_B)
         blocks.append({"K_B": K_B, "eta": eta, column: ratio, "pi": K_B * np.exp(-eta),
                        "h_ft": eta * const["lambda_ft"]})
-        curves.append(Curve(ratio, eta, family_label(fig, K_B), style=DOTTED, group=k))
-    return long_table(fig.number, tuple(blocks[0]), blocks, curves)
+        curves.append(Curve(ratio, eta, family_label(fig, K_B), group=k))
+    result = long_table(fig.number, tuple(blocks[0]), blocks, curves)
+    result.secondary = [_altitude_axis(const)]
+    return result
 
 
 @figure(20, schema=LIGHT, columns={
@@ -269,8 +441,13 @@ def _light_body_altitude(fig, const, column, closed_form):
     "u_over_sqrt2C": ("1", "u/sqrt(2C) of the light body against altitude, Eq. (81)"),
     **LIGHT_ALTITUDE_TAIL})
 def light_velocity_altitude(fig, const):
-    """Fig. 20: u/sqrt(2C) of the light body against altitude, Eq. (81)."""
-    return _light_body_altitude(fig, const, "u_over_sqrt2C", rs.light_velocity_ratio_altitude)
+    """Fig. 20: u/sqrt(2C) of the light body against altitude, Eq. (81); the note gives V1
+    of the validation entry (sqrt(2C) ~ u1, Eq. 79): the abscissa times V1 is V."""
+    result = _light_body_altitude(fig, const, "u_over_sqrt2C", rs.light_velocity_ratio_altitude)
+    V1 = _entry_speed(fig, const)
+    result.note = (f"{LIGHT_CURVES}; $V \\approx (u/\\sqrt{{2C}})\\,V_1$, $V_1$ = {V1:,.0f} ft/s "
+                   f"(validation $u_1$ = {format_number(fig.validation['u1'])}, Eq. 79)")
+    return result
 
 
 @figure(21, schema=LIGHT, columns={
@@ -278,5 +455,18 @@ def light_velocity_altitude(fig, const):
     "alpha_over_C": ("1", "alpha/C of the light body against altitude, Eq. (83) (alpha per E19)"),
     **LIGHT_ALTITUDE_TAIL})
 def light_deceleration_altitude(fig, const):
-    """Fig. 21: alpha/C of the light body against altitude, Eq. (83)."""
-    return _light_body_altitude(fig, const, "alpha_over_C", rs.light_deceleration_ratio_altitude)
+    """Fig. 21: alpha/C of the light body against altitude, Eq. (83); marked: the maximum 1/e
+    at pi = 1, eta = ln K_B (Eq. 84) for K_B >= 1 (at sea level, eta = 0 exactly, for
+    K_B = 1), on the dotted line alpha/C = 1/e."""
+    result = _light_body_altitude(fig, const, "alpha_over_C",
+                                  rs.light_deceleration_ratio_altitude)
+    eta = grid(fig.grid["eta"])
+    peak = float(rs.light_deceleration_ratio(1.0))
+    for k, K_B in enumerate(fig.family):
+        eta_max = rs.light_deceleration_max_altitude(K_B)
+        if eta.min() <= eta_max <= eta.max():
+            result.marks.append(Mark(peak, eta_max, group=k))
+    result.curves.append(Curve(np.array([peak, peak]), np.array([eta.min(), eta.max()]),
+                               r"maxima $1/e$, Eq. (84)", style=DOTTED, guide=True))
+    result.note = f"{LIGHT_CURVES}; {ALPHA_NOTE}"
+    return result

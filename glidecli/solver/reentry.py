@@ -625,6 +625,46 @@ def light_largest_deceleration_ratio(K_B):
     return np.where(K_B >= 1.0, np.exp(-1.0), light_deceleration_ratio(np.minimum(K_B, 1.0)))
 
 
+def light_deceleration_max_altitude(K_B):
+    """Eq. (84): the altitude of the light body's deceleration maximum, pi = K_B sigma = 1,
+    i.e. eta = ln K_B for K_B >= 1 (exactly 0 for K_B = 1: the maximum reaches sea level);
+    NaN for K_B < 1, where the largest deceleration is the sea-level value (Eq. 85).
+
+    Parameters
+    ----------
+    K_B : float [1]
+        Ballistic factor.
+
+    Returns
+    -------
+    float [1]
+        eta = h/lambda of the maximum alpha/C = 1/e, or NaN.
+    """
+    K_B = float(K_B)
+    return math.log(K_B) if K_B >= 1.0 else math.nan
+
+
+def altitude_of(pi, K_B):
+    """Eq. (63) solved for the altitude: eta = ln(K_B / pi), with eta = 0 exactly where
+    pi = K_B (sea level; not rounded through the logarithm of a quotient).
+
+    Parameters
+    ----------
+    pi : array_like [1]
+        pi = K_B sigma, Eq. (63), 0 < pi <= K_B.
+    K_B : array_like [1]
+        Ballistic factor.
+
+    Returns
+    -------
+    ndarray [1]
+        eta = h/lambda.
+    """
+    pi, K_B = np.broadcast_arrays(np.asarray(pi, dtype=float), np.asarray(K_B, dtype=float))
+    sea = pi == K_B
+    return np.where(sea, 0.0, np.log(K_B / np.where(sea, 1.0, pi)))
+
+
 def light_integration_constant(eps1, pi1):
     """The light-body constant of Eq. (78) from the entry state: C = eps1 exp(pi1); Eq. (79)
     C ~ u1^2/2 is its limit pi1 -> 0 (per E19).
