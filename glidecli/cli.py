@@ -412,6 +412,12 @@ def main(argv=None):
     """Run the CLI and map failures to exit statuses without a traceback."""
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, _on_sigterm)
+    if os.environ.get("GLIDECLI_DEBUG", "") in ("", "0"):
+        import warnings
+
+        # numpy's floating-point warnings and library deprecations are not the user's business:
+        # a value that matters is checked and reported at its spec key instead
+        warnings.simplefilter("ignore")
     if argv is None:
         argv = sys.argv[1:]
     try:

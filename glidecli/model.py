@@ -59,11 +59,29 @@ class Annotation:
 
 @dataclass
 class SecondaryAxis:
-    """A second, physical scale on an axis: physical = factor * value.  ``side`` "x" puts it
-    on top, "y" on the right."""
+    """A second, physical scale on an axis: physical = factor * value ** power (power 1: a
+    plain factor; 0.5: e.g. an entry speed from an energy).  ``side`` "x" puts it on top, "y"
+    on the right."""
     side: str
     factor: float
     label: str
+    power: float = 1.0
+
+    def forward(self, value):
+        """The physical value of a primary-axis value."""
+        value = np.asarray(value, dtype=float)
+        if self.power == 1.0:
+            return value * self.factor
+        with np.errstate(invalid="ignore"):
+            return self.factor * np.sign(value) * np.abs(value) ** self.power
+
+    def inverse(self, physical):
+        """The primary-axis value of a physical value."""
+        physical = np.asarray(physical, dtype=float)
+        if self.power == 1.0:
+            return physical / self.factor
+        ratio = physical / self.factor
+        return np.sign(ratio) * np.abs(ratio) ** (1.0 / self.power)
 
 
 @dataclass
@@ -142,6 +160,7 @@ class Check:
     quantity: str
     verification: float | None
     validation: float | None
+    spherical: float | None = None
     measure: str = "max rel. dev."
     note: str = ""
 

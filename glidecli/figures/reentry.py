@@ -194,10 +194,10 @@ HEAVY_LIGHT = "solid: heavy body; dotted: light body"
 
 
 def _energy_height_axis(const):
-    """Top axis of Figs. 14-15: lambda C, the entry energy height V1^2/(2g) (C ~ u1^2/2,
-    Eq. 68), in ft."""
-    return SecondaryAxis("x", const["lambda_ft"],
-                         r"entry energy height $\lambda C \approx V_1^2/2g$ (ft)")
+    """Top axis of Figs. 14-15: the entry speed V1 = sqrt(2 C lambda g) [ft/s] that the
+    constant C stands for (C ~ u1^2/2, Eq. 68, its kinetic-energy term)."""
+    return SecondaryAxis("x", math.sqrt(2.0 * const["lambda_ft"] * const["g_ft_s2"]),
+                         r"entry speed $V_1 \approx \sqrt{2C\lambda g}$ (ft/s)", power=0.5)
 
 
 def _altitude_axis(const):

@@ -55,7 +55,7 @@ def draw(fig_spec, result, dpi=100, figure=None):
 # axes, on the right, so it never covers data, whatever the curves do.
 LEFT, BOTTOM, NOTE_HEIGHT = 0.105, 0.095, 0.035
 RIGHT_PLAIN, RIGHT_WITH_LEGEND, RIGHT_AXIS_ROOM = 0.975, 0.77, 0.075
-TITLE_LINE, SECONDARY_X_ROOM = 0.038, 0.055
+TITLE_LINE, SECONDARY_X_ROOM = 0.038, 0.085
 
 
 LEGEND_WRAP = 24            # characters of a legend line (mathtext counted as drawn, roughly)
@@ -88,6 +88,35 @@ def wrap_label(text, width=LEGEND_WRAP):
             line = trial
     lines.append(line)
     return "\n".join(lines)
+
+
+def _label_short_log_axes(ax):
+    """On a log axis spanning at most three decades, label the minor ticks too (2, 5 of each
+    decade): with decade labels alone such an axis cannot be read."""
+    import math
+
+    from matplotlib.ticker import FuncFormatter
+
+    from ..model import format_number
+
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        if axis.get_scale() != "log" or lo <= 0 or hi <= 0:
+            continue
+        decades = abs(math.log10(hi / lo))
+        if decades > 3.0:
+            continue
+        keep = {2, 3, 5} if decades > 1.5 else {2, 3, 4, 5, 6, 8}
+
+        def label(value, pos, keep=keep):
+            if value <= 0:
+                return ""
+            mantissa = round(value / 10.0 ** math.floor(math.log10(value) + 1e-9))
+            return format_number(value, 6) if mantissa in keep | {1} else ""
+
+        # plain numbers (20, 0.002) on the decades and on some minor ticks
+        axis.set_major_formatter(FuncFormatter(label))
+        axis.set_minor_formatter(FuncFormatter(label))
+        axis.set_tick_params(which="minor", labelsize=7)
 
 
 def _legend_entries(axes):
@@ -148,8 +177,14 @@ def _draw(fig_spec, result, dpi, figure):
     # an explicit y switches off matplotlib's automatic title placement, which measures every
     # tick label of the axes at draw time (15% of the rendering); nothing sits above the axes
     secondary_x = [a for a in result.secondary if a.side == "x"]
-    ax.set_title(f"Fig. {result.number}. " + "\n".join(title),
-                 y=1.09 if secondary_x else 1.0)
+    note = " ".join(t for t in (plot.get("note", ""), result.note) if t)
+    bottom = BOTTOM + (NOTE_HEIGHT if note else 0.0)
+    top = 0.945 - TITLE_LINE * len(title) - (SECONDARY_X_ROOM if secondary_x else 0.0)
+    # the title is centred on the figure (its whole width, whatever the legend and the right
+    # axis take), at a fixed place: no automatic title placement, which measures every tick
+    # label at draw time
+    figure.text(0.5, 0.975, f"Fig. {result.number}. " + "\n".join(title), ha="center",
+                va="top", fontsize=matplotlib.rcParams["axes.titlesize"])
     ax.set_xlabel(plot.get("xlabel", ""))
     ax.set_ylabel(plot.get("ylabel", ""))
     ax.set_xscale(plot.get("xscale", "linear"))
@@ -169,8 +204,7 @@ def _draw(fig_spec, result, dpi, figure):
             axes[1].set_ylim(*plot["y2lim"])
     right_axis = len(axes) > 1
     for extra in result.secondary:
-        k = extra.factor
-        functions = (lambda v, k=k: v * k, lambda v, k=k: v / k)
+        functions = (extra.forward, extra.inverse)
         if extra.side == "x":
             sec = ax.secondary_xaxis("top", functions=functions)
             sec.set_xlabel(extra.label)
@@ -199,6 +233,7 @@ def _draw(fig_spec, result, dpi, figure):
     ax.grid(True, which="major", lw=0.4, alpha=0.5)
     if log_axis:
         ax.grid(True, which="minor", lw=0.25, alpha=0.3)
+        _label_short_log_axes(ax)
     handles, labels = _legend_entries(axes)
     labels = [wrap_label(label) for label in labels]
     legend = len(handles) > 1 or "legend_loc" in plot
@@ -216,12 +251,8 @@ def _draw(fig_spec, result, dpi, figure):
             anchor = 1.02 + (RIGHT_AXIS_ROOM / (right - LEFT) if right_axis else 0.0)
             ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(anchor, 1.0),
                       borderaxespad=0.0, frameon=False, handlelength=2.2)
-    note = " ".join(t for t in (plot.get("note", ""), result.note) if t)
-    bottom = BOTTOM
     if note:
         figure.text(LEFT, 0.012, note, fontsize=7.5, color="0.25", ha="left", va="bottom")
-        bottom += NOTE_HEIGHT
-    top = 0.945 - TITLE_LINE * len(title) - (SECONDARY_X_ROOM if secondary_x else 0.0)
     figure.subplots_adjust(left=LEFT, bottom=bottom, right=right, top=top)
     return figure
 
