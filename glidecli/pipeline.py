@@ -372,7 +372,6 @@ def verify_cached(spec, numbers, out, jobs=1, force=False, on_done=None, on_star
 def report_key(spec):
     """The key of the report: every figure's entry, the constants, the spec's name, the code."""
     import hashlib
-
     import json
 
     from .buildcache import TooLarge, _canonical, code_fingerprint
