@@ -96,8 +96,8 @@ def test_fig07_curves_only_above_the_ground(figure):
         u, eta = res.column("u")[m], res.column("eta")[m]
         assert m.sum() >= 200 and np.all(eta >= 0) and np.all(np.diff(u) > 0)
         assert u[0] == pytest.approx(max(0.1, 1 / np.sqrt(K_L)), rel=1e-14) and u[-1] == 1
-        if K_L <= 100:
-            assert eta[0] == pytest.approx(0, abs=1e-15)
+        if K_L <= 100:              # starts on the ground: exactly 0, not a logarithm's residue
+            assert eta[0] == 0 and res.column("h_ft")[m][0] == 0
         assert eta[-1] == pytest.approx(np.log(K_L), rel=1e-14)     # at u = 1, sigma = 1/K_L
     m = curves_of(res, "K_L")[200]
     assert res.column("eta")[m][0] == pytest.approx(np.log(2), rel=1e-14)   # 200 * 0.1^2 = 2
@@ -522,7 +522,7 @@ def spec_with(tmp_path, old, new):
      "below eta_min"),
     (7, "validation: {E: 10, u_start: 1}", "validation: {E: 10, u_start: 0.3}",
      "figures.7.validation.u_start", "above the first speed"),
-    (8, "E: [5, 10, 15, 20, 30, 40]", "E: [5, -10]", "figures.8.family.E[1]", "> 0"),
+    (8, "E: [5, 10, 15, 20, 30, 40]", "E: [5, -10]", "figures.8.family.E[1]", ">= 1"),
     (8, "validation: {K_L: 100, u_start: 1}", "validation: {K_L: 100, u_start: 0.05}",
      "figures.8.validation.u_start", "ground speed"),
     (10, "K_D: [0, 0.01, 0.1, 1]", "K_D: [0, -0.1]", "figures.10.family.K_D[1]", ">= 0"),
@@ -535,3 +535,256 @@ def test_spec_errors_name_the_key(tmp_path, number, old, new, key, words):
     with pytest.raises(SpecError) as info:
         prepared(spec, number)
     assert info.value.key.startswith(key) and words in info.value.message
+
+
+# --------------------------------------------------------------------------- exact zeros
+def test_fig07_ground_starts_are_exact_zeros(figure):
+    """A curve that starts on the ground starts at eta = 0 and h = 0 exactly (Eq. 49 through
+    its logarithms gave 4.4e-16 for K_L = 10 and 8.9e-16 for K_L = 100, h = 1e-11 ft), at the
+    ground speed 1/sqrt(K_L) to rounding; K_L = 200 starts at the grid start, above ground."""
+    _, res = figure(7)
+    for K_L, m in curves_of(res, "K_L").items():
+        u, eta, h = res.column("u")[m], res.column("eta")[m], res.column("h_ft")[m]
+        if K_L <= 100:
+            assert eta[0] == 0.0 and h[0] == 0.0, K_L
+            assert u[0] == pytest.approx(max(0.1, 1 / np.sqrt(K_L)), rel=2e-16)
+        else:
+            assert eta[0] == pytest.approx(np.log(K_L * 0.01), rel=1e-15)
+        assert np.all(eta[1:] > 0)
+
+
+def test_exact_altitude_above_a_floor():
+    """shallow_altitude_above: exactly the floor at the floor speed (also for eta_min > 0),
+    Eq. (49) above it, never below the floor."""
+    from glidecli.solver import shallow as sh
+
+    for K_L in (5.0, 10.0, 100.0, 3.7):
+        for floor in (0.0, 0.5, 2.0):
+            uf = float(sh.shallow_speed_at_altitude(floor, K_L))
+            u = np.linspace(uf, 3 * uf, 7)
+            eta = sh.shallow_altitude_above(u, K_L, floor)
+            assert eta[0] == floor and np.all(eta >= floor)
+            assert np.array_equal(eta[1:], sh.shallow_altitude(u[1:], K_L))
+
+
+def test_sounding_exact_at_u1_zero(figure):
+    """u1 = 0: no climb at all, exactly (eta2 = eta1, climb 0, fraction of the vacuum climb 1,
+    pi2 = pi1); the solver's climb is returned as solved, never eta2 - eta1 recomputed."""
+    from glidecli.solver import sounding as snd
+
+    for number, fam in ((10, "K_D"), (11, "eta1")):
+        fig, res = figure(number)
+        for value, m in curves_of(res, fam).items():
+            k = np.nonzero(m)[0][0]
+            assert res.column("u1")[k] == 0
+            eta1 = value if fam == "eta1" else fig.params["eta1"]
+            assert res.column("eta2")[k] == eta1 and res.column("h2_ft")[k] == eta1 * 23200
+            assert res.column("climb_over_vacuum")[k] == 1.0
+    peak = snd.peak_solution(np.array([0.0, 3.0]), 0.1, 1.7)
+    assert peak["climb"][0] == 0.0
+    assert peak["climb"][1] == snd.peak_climb(3.0, 0.1, 1.7)
+    assert peak["eta2"][1] == 1.7 + peak["climb"][1]
+
+
+# --------------------------------------------------------------------------- presentation
+CONST = {"lambda_ft": 23200, "g_ft_s2": 32.174}
+
+
+def test_fig07_marks_are_the_solvers_ground_speeds(figure):
+    """One mark per curve that starts on the ground, at (1/sqrt(K_L), 0): the CSV's first
+    point of that curve, and Eq. (49) gives 0 there to rounding."""
+    fig, res = figure(7)
+    curves = curves_of(res, "K_L")
+    assert len(res.marks) == 5
+    for mark in res.marks:
+        K_L = fig.family[mark.group]
+        assert mark.x == pytest.approx(1 / np.sqrt(K_L), rel=2e-16) and mark.y == 0.0
+        m = curves[K_L]
+        assert res.column("u")[m][0] == mark.x and res.column("eta")[m][0] == mark.y
+        assert abs(np.log(K_L) + 2 * np.log(mark.x)) < 1e-15
+    assert 200 not in [fig.family[mark.group] for mark in res.marks]
+    assert "1/\\sqrt{K_L}" in res.annotations[0].text
+
+
+def test_fig09_marks_are_the_zeros_of_alpha_and_beta(figure):
+    """alpha = 0 at u = sqrt(2 W(1/2)) = 0.83873 (checked by bracketing 2 ln u + u^2/2 = 0),
+    beta = 0 at sqrt(2); the marks sit on the CSV's curves."""
+    _, res = figure(9)
+    a, b = res.marks
+    root = brentq(lambda u: 2 * np.log(u) + u * u / 2, 0.5, 1.0, xtol=1e-16, rtol=1e-15)
+    assert a.x == pytest.approx(root, rel=3e-15) and a.x == pytest.approx(0.8387296, abs=1e-7)
+    assert b.x == np.sqrt(2) and a.y == b.y == 0.0
+    assert abs(2 * np.log(a.x) + a.x**2 / 2) < 1e-15 and abs(2 / b.x - b.x) < 1e-15
+    u = res.column("u")
+    assert np.interp(a.x, u, res.column("alpha")) == pytest.approx(0, abs=1e-4)
+    assert np.interp(b.x, u, res.column("beta")) == pytest.approx(0, abs=1e-4)
+
+
+@pytest.mark.parametrize("number", [7, 8, 9, 10, 11])
+def test_physical_scales_and_note_from_the_constants(spec, number):
+    """V on top (u = 1 is 863.97 ft/s), h in thousands of ft on the right where the y axis is
+    eta (eta = 1 is 23,200 ft); the note names sqrt(lambda g) = 864 ft/s; a changed constant
+    changes both."""
+    from dataclasses import replace
+
+    from glidecli.pipeline import compute
+
+    fig, res = compute(spec, number)
+    sides = {extra.side: extra for extra in res.secondary}
+    assert 1.0 * sides["x"].factor == pytest.approx(863.9657, abs=1e-4)
+    assert "(ft/s)" in sides["x"].label
+    assert "864 ft/s" in res.note and "$\\sqrt{\\lambda g}$" in res.note
+    if number != 8 and number != 9:
+        assert 1.0 * sides["y"].factor * 1000 == pytest.approx(23200, rel=1e-15)
+        assert "(1000 ft)" in sides["y"].label and "23,200 ft" in res.note
+    else:
+        assert "y" not in sides          # gamma in degrees, alpha and beta: no altitude
+    other = replace(spec, constants={"lambda_ft": 30000.0, "g_ft_s2": 32.174})
+    _, changed = compute(other, number)
+    assert changed.secondary[0].factor == pytest.approx(np.sqrt(30000 * 32.174), rel=1e-15)
+    assert f"{np.sqrt(30000 * 32.174):,.0f} ft/s" in changed.note
+
+
+@pytest.mark.parametrize("number,fam", [(10, "K_D"), (11, "eta1")])
+def test_fig10_11_inset_is_the_climb_fraction(figure, number, fam):
+    """The second panel: each curve is the CSV's climb_over_vacuum of its family member (Fig.
+    11: eta1 = 0 ends at 0.8225 at u1 = 10, eta1 = 4 at 0.9963); Fig. 11 adds the vacuum 1."""
+    fig, res = figure(number)
+    (inset,) = res.insets
+    curves = curves_of(res, fam)
+    for curve in inset.curves[:len(fig.family)]:
+        m = curves[fig.family[curve.group]]
+        assert np.array_equal(curve.y, res.column("climb_over_vacuum")[m])
+        assert np.array_equal(curve.x, res.column("u1")[m])
+    if number == 11:
+        assert len(inset.curves) == 5 and np.all(inset.curves[-1].y == 1)
+        assert inset.curves[0].y[-1] == pytest.approx(0.8225, abs=1e-4)
+        assert inset.curves[3].y[-1] == pytest.approx(0.99634, abs=1e-4)
+    else:
+        assert len(inset.curves) == 4 and np.all(inset.curves[0].y == 1)    # K_D = 0: vacuum
+
+
+# --------------------------------------------------------------------------- bounds
+FIG10_GRID = "K_D: [0, 0.01, 0.1, 1]}\n    grid:\n      u1: {start: 0, stop: 10, n: 401}"
+FIG11_GRID = "eta1: [0, 1, 2, 4]}\n    grid:\n      u1: {start: 0, stop: 10, n: 401}"
+FIG7_GRID = "u: {start: 0.1, stop: 1, n: 201}"
+FIG7_VALIDATION = "validation: {E: 10, u_start: 1}"
+FIG8_VALIDATION = "validation: {K_L: 100, u_start: 1}"
+FIG9_VALIDATION = "validation: {K_L: 200, E: 10, u_start: 1.5}"
+MANY = "[" + ", ".join(str(k + 1) for k in range(51)) + "]"
+
+BOUNDS = [
+    (7, FIG7_GRID, "u: {start: 1e-300, stop: 1, n: 201}", "grid.u.start", (">= 0.05", "E/u^2")),
+    (7, FIG7_GRID, "u: {start: 0.1, stop: 1e300, n: 201}", "grid.u.stop", ("<= 30", "orbital")),
+    (7, FIG7_GRID, "u: {start: 0.1, stop: 1, n: 20001}", "grid.u.n", ("at most 20,000",)),
+    (7, "K_L: [5, 10, 20, 50, 100, 200]", "K_L: [5, 1e300]", "family.K_L[1]",
+     ("<= 10000", "wing loading")),
+    (7, "K_L: [5, 10, 20, 50, 100, 200]", f"K_L: {MANY}", "family.K_L", ("at most 50",)),
+    (7, "params: {eta_min: 0}", "params: {eta_min: 1e300}", "params.eta_min", ("<= 50",)),
+    (7, FIG7_VALIDATION, "validation: {E: 1e-6, u_start: 1}", "validation.E", (">= 1", "shallow")),
+    (7, FIG7_VALIDATION, "validation: {E: 1e6, u_start: 1}", "validation.E", ("<= 100",)),
+    (7, FIG7_VALIDATION, "validation: {E: 10, u_start: 1e300}", "validation.u_start", ("<= 30",)),
+    (8, "u: {start: 0, stop: 1, n: 201}", "u: {start: 0, stop: 1e300, n: 201}", "grid.u.stop",
+     ("<= 30",)),
+    (8, "E: [5, 10, 15, 20, 30, 40]", "E: [5, 1e300]", "family.E[1]", ("<= 100",)),
+    (8, FIG8_VALIDATION, "validation: {K_L: 2500, u_start: 1}", "validation.K_L",
+     ("<= 400", "1/sqrt(K_L)")),
+    (9, "u: {start: 0.1, stop: 1.5, n: 281}", "u: {start: 1e-300, stop: 1.5, n: 281}",
+     "grid.u.start", (">= 0.05",)),
+    (9, FIG9_VALIDATION, "validation: {K_L: 200, E: 0.5, u_start: 1.5}", "validation.E",
+     (">= 1",)),
+    (9, FIG9_VALIDATION, "validation: {K_L: 1e300, E: 10, u_start: 1.5}", "validation.K_L",
+     ("<= 10000",)),
+    (10, FIG10_GRID, FIG10_GRID.replace("stop: 10", "stop: 1e300"), "grid.u1.stop",
+     ("<= 30", "orbital")),
+    (10, FIG10_GRID, FIG10_GRID.replace("n: 401", "n: 1000000"), "grid.u1.n", ("at most 20,000",)),
+    (10, "K_D: [0, 0.01, 0.1, 1]", "K_D: [0, 1e300]", "family.K_D[1]", ("<= 100", "overflow")),
+    (10, "params: {eta1: 0}", "params: {eta1: 1e300}", "params.eta1", ("<= 50",)),
+    (10, "params: {eta1: 0}\n    validation: {n_points: 21}",
+     "params: {eta1: 0}\n    validation: {n_points: 1000}", "validation.n_points", ("<= 101",)),
+    (11, "eta1: [0, 1, 2, 4]", "eta1: [0, -1]", "family.eta1[1]", (">= 0",)),
+    (11, "eta1: [0, 1, 2, 4]", f"eta1: {MANY}", "family.eta1", ("at most 50",)),
+    (11, FIG11_GRID, FIG11_GRID.replace("stop: 10", "stop: 31"), "grid.u1.stop", ("<= 30",)),
+]
+
+
+@pytest.mark.parametrize("number,old,new,key,words", BOUNDS)
+def test_bounds_fail_at_their_key(tmp_path, number, old, new, key, words):
+    """Each bound: a SpecError at figures.N.<key> saying the range and why, on one line."""
+    spec = spec_with(tmp_path, old, new)
+    with pytest.raises(SpecError) as info:
+        prepared(spec, number)
+    err = info.value
+    assert err.key == f"figures.{number}.{key}", str(err)
+    for word in words:
+        assert word in err.message, str(err)
+    assert "\n" not in str(err) and not str(err).endswith("...")
+
+
+@pytest.mark.parametrize("number,old,new", [
+    (7, FIG7_GRID, "u: {start: 0.05, stop: 30, n: 20000}"),
+    (7, FIG7_VALIDATION, "validation: {E: 100, u_start: 30}"),
+    (8, FIG8_VALIDATION, "validation: {K_L: 400, u_start: 30}"),
+    (10, FIG10_GRID, FIG10_GRID.replace("stop: 10", "stop: 30")),
+    (10, "K_D: [0, 0.01, 0.1, 1]", "K_D: [0, 100]"),
+    (11, "eta1: [0, 1, 2, 4]", "eta1: [0, 50]"),
+])
+def test_values_at_the_bounds_compute_finite_figures(tmp_path, number, old, new):
+    """The bounds themselves are accepted, and the figure is finite there (the other side of
+    each bound test: the validators do not refuse what they allow)."""
+    from glidecli.pipeline import compute
+
+    spec = spec_with(tmp_path, old, new)
+    with np.errstate(all="raise", under="ignore"):
+        _, res = compute(spec, number)
+    assert np.all(np.isfinite(res.data))
+
+
+def test_cli_bad_bound_is_exit_2_on_one_line(tmp_path, capsys):
+    """`u1.stop: 1e300` on Fig. 10 (it failed a bisect bracket with numpy warnings, exit 1):
+    exit 2, one line naming figures.10.grid.u1.stop, no warning lines, nothing written."""
+    from glidecli.cli import main
+
+    text = default_spec_text()
+    path = tmp_path / "spec.yaml"
+    path.write_text(text.replace(FIG10_GRID, FIG10_GRID.replace("stop: 10", "stop: 1e300")),
+                    encoding="utf-8")
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as done:
+        main(["fig", "10", "--spec", str(path), "--out", str(out), "-q"])
+    assert done.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "figures.10.grid.u1.stop" in err[0] and "<= 30" in err[0]
+    assert not out.exists()
+
+
+def test_worst_validation_run_within_the_bounds_fits_its_budget():
+    """The costliest Eqs. (45) run the bounds allow (E = 100 down to u = 0.05, K_L = 400)
+    needs ~390,000 evaluations (~4 s), under SHALLOW_BUDGET; an exhausted budget names the
+    spec keys to change."""
+    from glidecli.checks import shallow_sounding as chk
+    from glidecli.motion import IntegrationError
+
+    traj = chk._full_path(chk.shallow_start(1.0, 400.0, 100.0), 400.0, 4.0, "worst",
+                          u_end=0.05, eta_floor=0.0)
+    assert traj.terminated_by in ("u_end", "ground")
+    assert 1e5 < traj.evaluations < chk.SHALLOW_BUDGET / 2
+    what = "fig 8, E = 100: Eqs. (45)" + chk.keys(8, "family.E", "validation")
+    with pytest.raises(IntegrationError, match=r"keys: figures\.8\.family\.E, "
+                                               r"figures\.8\.validation\): more than 1,000"):
+        chk.full_run(1.0, 0.05, 400.0, 100.0, 0.0, what, budget=1000)
+
+
+def test_verify_failure_names_the_keys(figure, spec, monkeypatch):
+    """A verify row of a failed integration says which spec keys set the run's length."""
+    from glidecli.checks import shallow_sounding as chk
+    from glidecli.checks import verify_figure
+    from glidecli.motion import integrate
+
+    monkeypatch.setattr(chk, "integrate", lambda *a, **k: integrate(*a, **{**k, "budget": 50}))
+    for number, words in ((7, "figures.7.validation, figures.7.grid.u.start"),
+                          (8, "figures.8.family.E, figures.8.validation"),
+                          (10, "figures.10.grid.u1, figures.10.family.K_D"),
+                          (11, "figures.11.grid.u1, figures.11.params.K_D")):
+        (row,) = verify_figure(spec, number)
+        assert words in row.note, row.note

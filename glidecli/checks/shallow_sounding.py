@@ -6,7 +6,9 @@ differential-algebraic system (verification) and against the unsimplified Eqs. (
 the shallow path (validation: what the shallow-path model costs).  Figs. 10-11: the peak of the
 corrected Eq. (61) (E12) against Eqs. (57) integrated in time to the apex (verification) and
 against Eqs. (45) with gamma = 90 deg and K_L = 0 (validation; the same model, exact for
-vertical flight).  Every integration goes through :func:`glidecli.motion.integrate`.
+vertical flight).  Every integration goes through :func:`glidecli.motion.integrate`, with an
+evaluation budget fitted to what the bounded spec needs, and a ``what`` that names the spec keys
+which set the run's length (an IntegrationError then says which key to change).
 """
 from __future__ import annotations
 
@@ -23,6 +25,16 @@ from . import overlays, verifies
 SAMPLES = 3000          # dense-output samples of a run, from its start to its end
 FULL_T_MAX = 1e5        # time limit of an Eqs. (45) run from the shallow path
 DAE_T_MAX = 1e6         # time limit of an Eqs. (48) run
+# Right-hand-side evaluations: a run of Eqs. (45) from the shallow path needs about
+# 4,000 E / u_low^2 (390,000 at the spec's bounds E = 100, u_low = 0.05; ~110,000 a second);
+# a vertical climb to the apex at most ~1,500 (u1 = 30, K_D = 100).
+SHALLOW_BUDGET = 1_000_000
+APEX_BUDGET = 100_000
+
+
+def keys(number, *names):
+    """The suffix of an integration's ``what`` naming the spec keys that set its length."""
+    return " (keys: " + ", ".join(f"figures.{number}.{name}" for name in names) + ")"
 
 
 # --------------------------------------------------------------------------- integrations
@@ -51,6 +63,7 @@ def _full_path(state, K_L, K_D, what, u_end=None, t_max=FULL_T_MAX, eta_floor=No
         events.append(event("ground", lambda t, y, *a: y[1] - eta_floor, terminal=True,
                             direction=-1))
     y0 = [*map(float, state), 0.0]
+    limits.setdefault("budget", SHALLOW_BUDGET)
     return integrate(full_rhs, (0.0, t_max), y0, args=(K_L, K_D), events=events,
                      profile="tight", dense=True, what=what, require_terminal=True, **limits)
 
@@ -74,6 +87,7 @@ def dae_run(u0, u_end, K_L, E, what, t_max=DAE_T_MAX, **limits):
     reach = event("u_end", lambda t, y, *a: y[2] - u_end, terminal=True, direction=-1,
                   required=True)
     y0 = [0.0, 1.0 / (K_L * u0 * u0), float(u0), 0.0]
+    limits.setdefault("budget", SHALLOW_BUDGET)
     traj = integrate(sh.shallow_dae_rhs, (0.0, t_max), y0, args=(K_L, K_L / E), events=[reach],
                      profile="tight", dense=True, what=what, **limits)
     return _samples(traj)
@@ -85,6 +99,7 @@ def vertical_apex(u1, K_D, eta1, what, **limits):
     if u1 == 0:
         return float(eta1)
     apex = event("apex", lambda t, y, *a: y[1], terminal=True, direction=-1, required=True)
+    limits.setdefault("budget", APEX_BUDGET)
     traj = integrate(snd.vertical_rhs, (0.0, 10.0 * u1 + 10.0), [float(eta1), float(u1)],
                      args=(float(K_D),), events=[apex], profile="tight", what=what, **limits)
     return float(traj.first("apex")[1][0])
@@ -93,6 +108,7 @@ def vertical_apex(u1, K_D, eta1, what, **limits):
 def full_apex(u1, K_D, eta1, what, **limits):
     """The apex of Eqs. (45) with gamma = 90 deg and K_L = 0 (event u = 0, required): eta
     there."""
+    limits.setdefault("budget", APEX_BUDGET)
     traj = _full_path((0.0, eta1, u1, np.pi / 2), 0.0, K_D, what, t_max=10.0 * u1 + 10.0,
                       apex_required=True, **limits)
     return float(traj.y_final[1])
@@ -103,12 +119,13 @@ def full_apex(u1, K_D, eta1, what, **limits):
 def verify07(fig, const):
     """Eq. (49) against Eqs. (48) as a DAE and against Eqs. (45), one row per K_L."""
     E, u0 = fig.validation["E"], fig.validation["u_start"]
-    checks = []
+    checks, why = [], keys(7, "validation", "grid.u.start")
     for K_L in fig.family:
         low, eta_min = fig07_start(fig, K_L), fig.params["eta_min"]
-        xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 7, K_L = {K_L:g}: Eqs. (48) as a DAE")
+        xi, sigma, u, tau = dae_run(u0, low, K_L, E,
+                                    f"fig 7, K_L = {K_L:g}: Eqs. (48) as a DAE{why}")
         ver = np.max(np.abs(-np.log(sigma) - sh.shallow_altitude(u, K_L)))
-        full = full_run(u0, low, K_L, E, eta_min, f"fig 7, K_L = {K_L:g}: Eqs. (45)")
+        full = full_run(u0, low, K_L, E, eta_min, f"fig 7, K_L = {K_L:g}: Eqs. (45){why}")
         val = np.max(np.abs(full[1] - sh.shallow_altitude(full[2], K_L)))
         checks.append(Check(7, f"K_L = {K_L:g}", "eta(u)", float(ver), float(val),
                             measure="max abs dev in eta",
@@ -123,12 +140,12 @@ def verify08(fig, const):
     """Eq. (50) against the algebraic gamma of Eqs. (48) as a DAE and against Eqs. (45), one
     row per E."""
     K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
-    low, checks = validation_low(fig), []
+    low, checks, why = validation_low(fig), [], keys(8, "family.E", "validation")
     for E in fig.family:
-        xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 8, E = {E:g}: Eqs. (48) as a DAE")
+        xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 8, E = {E:g}: Eqs. (48) as a DAE{why}")
         gamma_dae = sh.dae_inclination(u, sigma, K_L / E)
         ver = max_relative_deviation(gamma_dae, sh.shallow_inclination(u, E))
-        full = full_run(u0, low, K_L, E, 0.0, f"fig 8, E = {E:g}: Eqs. (45)")
+        full = full_run(u0, low, K_L, E, 0.0, f"fig 8, E = {E:g}: Eqs. (45){why}")
         val = max_relative_deviation(full[3], sh.shallow_inclination(full[2], E))
         checks.append(Check(8, f"E = {E:g}", "gamma(u)", ver, val,
                             note=f"K_L = {K_L:g}; from u = {u0:g} down to u = {low:.3g}; "
@@ -142,9 +159,9 @@ def verify09(fig, const):
     alpha(u) and beta(u), relative to the functions' range."""
     v = fig.validation
     K_L, E, u0 = v["K_L"], v["E"], v["u_start"]
-    low = validation_low(fig)
-    dae = dae_run(u0, low, K_L, E, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (48) as a DAE")
-    full = full_run(u0, low, K_L, E, 0.0, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (45)")
+    low, why = validation_low(fig), keys(9, "validation", "grid.u.start")
+    dae = dae_run(u0, low, K_L, E, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (48) as a DAE{why}")
+    full = full_run(u0, low, K_L, E, 0.0, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (45){why}")
     checks = []
     # rows of xi and tau: (xi, sigma, u, tau) in the DAE run, (xi, eta, u, gamma, tau) in Eqs. (45)
     for name, func, dae_row, full_row in (("alpha", sh.alpha_function, 0, 0),
@@ -168,7 +185,8 @@ def overlay07(fig, const):
     curves = []
     for k, K_L in enumerate(fig.family):
         run = full_run(u0, fig07_start(fig, K_L), K_L, E, fig.params["eta_min"],
-                       f"fig 7 overlay, K_L = {K_L:g}: Eqs. (45)")
+                       f"fig 7 overlay, K_L = {K_L:g}: Eqs. (45)"
+                       + keys(7, "validation", "grid.u.start"))
         curves.append(overlay_curve(run[2], run[1], OVERLAY_LABEL if k == 0 else None, group=k))
     return curves
 
@@ -180,7 +198,7 @@ def overlay08(fig, const):
     curves = []
     for k, E in enumerate(fig.family):
         run = full_run(u0, validation_low(fig), K_L, E, 0.0,
-                       f"fig 8 overlay, E = {E:g}: Eqs. (45)")
+                       f"fig 8 overlay, E = {E:g}: Eqs. (45)" + keys(8, "family.E", "validation"))
         curves.append(overlay_curve(run[2], run[3] / DEG, OVERLAY_LABEL if k == 0 else None,
                                     group=k))
     return curves
@@ -193,7 +211,8 @@ def overlay09(fig, const):
     v = fig.validation
     u0 = v["u_start"]
     run = full_run(u0, validation_low(fig), v["K_L"], v["E"], 0.0,
-                   f"fig 9 overlay, K_L = {v['K_L']:g}, E = {v['E']:g}: Eqs. (45)")
+                   f"fig 9 overlay, K_L = {v['K_L']:g}, E = {v['E']:g}: Eqs. (45)"
+                   + keys(9, "validation", "grid.u.start"))
     return [overlay_curve(run[2], (run[0] - run[0][0]) / v["E"] + sh.alpha_function(u0),
                           OVERLAY_LABEL, group=0),
             overlay_curve(run[2], (run[4] - run[4][0]) / v["E"] + sh.beta_function(u0),
@@ -208,18 +227,23 @@ def _check_points(fig):
     return u1, idx[u1[idx] > 0]
 
 
+def _peak_keys(number, family_col):
+    drag = "family.K_D" if family_col == "K_D" else "params.K_D"
+    return keys(number, "grid.u1", drag)
+
+
 def _verify_peaks(number, fig, res, family_col, cases):
     u1, idx = _check_points(fig)
-    checks = []
+    checks, why = [], _peak_keys(number, family_col)
     for fam, K_D, eta1 in cases:
         m = res.column(family_col) == fam
         table = res.column("eta2")[m][idx]
         curve = f"fig {number}, {family_col} = {fam:g}"
         ode = np.array([vertical_apex(u1[k], K_D, eta1,
-                                      f"{curve}, u1 = {u1[k]:g}: Eqs. (57) to the apex")
+                                      f"{curve}, u1 = {u1[k]:g}: Eqs. (57) to the apex{why}")
                         for k in idx])
         full = np.array([full_apex(u1[k], K_D, eta1,
-                                   f"{curve}, u1 = {u1[k]:g}: Eqs. (45) to the apex")
+                                   f"{curve}, u1 = {u1[k]:g}: Eqs. (45) to the apex{why}")
                          for k in idx])
         checks.append(Check(number, f"{family_col} = {fam:g}", "eta2(u1)",
                             max_relative_deviation(table, ode),
@@ -248,7 +272,8 @@ def _overlay_peaks(number, fig, family_col, cases):
     u1, idx = _check_points(fig)
     return [overlay_curve(u1[idx], [full_apex(u1[j], K_D, eta1,
                                               f"fig {number} overlay, {family_col} = {fam:g}, "
-                                              f"u1 = {u1[j]:g}: Eqs. (45) to the apex")
+                                              f"u1 = {u1[j]:g}: Eqs. (45) to the apex"
+                                              + _peak_keys(number, family_col))
                                     for j in idx],
                           OVERLAY_LABEL if k == 0 else None, group=k)
             for k, (fam, K_D, eta1) in enumerate(cases)]

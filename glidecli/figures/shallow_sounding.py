@@ -1,32 +1,139 @@
 """Figs. 7-11: exponential atmosphere, shallow paths (Sec. 5.1) and the sounding rocket (Sec. 5.2).
 
 Figs. 7-9: the shallow quasi-steady path, Eqs. (48)-(52).  Figs. 10-11: the peak altitude of a
-vertical climb from Eq. (61) corrected per E12, solved exactly.  The science is in
+vertical climb from Eq. (61) corrected per E12, solved exactly, with a second panel (inset) of
+the climb as a fraction of the climb in a vacuum, where the curves separate.  The science is in
 :mod:`glidecli.solver.shallow` and :mod:`glidecli.solver.sounding`; the numerical checks and
 the ``--overlay`` curves in :mod:`glidecli.checks.shallow_sounding`.
 
-Extra CSV columns after the contract's give physical units: V = u sqrt(lambda g) in ft/s and
-h = eta lambda in ft.
+Presentation: every text is matplotlib mathtext; the marks (where the curves of Fig. 7 start
+on the ground, the zeros of alpha and beta in Fig. 9) are computed by the solver; the physical
+scales (V in ft/s on top, h in thousands of ft on the right) and the note under the axes
+(sqrt(lambda g), lambda) are computed from the spec's constants, so a changed constant changes
+them.  Extra CSV columns after the contract's give physical units: V = u sqrt(lambda g) in ft/s
+and h = eta lambda in ft.
+
+Bounds: every number of these figures' spec entries is bounded where the closed forms lose
+meaning or the checks' integrations would run long (the ``Ranged`` validators below: a
+validation run of Eqs. (45) from the shallow path costs about E / u_low^2, so u_low >= 0.05
+and E <= 100 keep one run under ~5 s); conditions between fields are the schemas' ``check``
+functions; all fail as SpecError at the key (exit 2).
 """
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..model import DOTTED, Curve, family_label, grid, long_table
+from ..model import (
+    DOTTED,
+    Annotation,
+    Curve,
+    Inset,
+    Mark,
+    SecondaryAxis,
+    family_label,
+    format_number,
+    grid,
+    long_table,
+)
 from ..solver import shallow as sh
 from ..solver import sounding as snd
-from ..spec import POSITIVE, Grid, Number, NumberList, Schema
+from ..spec import Grid, GridSpec, Number, NumberList, Schema, SpecError
 from ..units import DEG, reference_speed_sec5
 from . import figure
 
-DRAG = Number(ge=0, le=100)        # pi1 = 2 K_D sigma1 <= 200: exp(pi1) stays far from overflow
-SPEED_GRID = {"u": Grid(POSITIVE)}
-PEAK_CHECKS = {"n_points": Number(ge=2, le=1000, integer=True)}
+MAX_GRID_POINTS = 20_000      # points per curve
+MAX_FAMILY = 50               # curves per figure (each one validation run, or n_points pairs)
+MAX_CHECK_POINTS = 101        # u1 values per curve at which Figs. 10-11 integrate two paths
+U_LOW = 0.05                  # lowest end of a Figs. 7-9 validation run (see the docstring)
+U_MAX = 30                    # about orbital speed, 26,000 ft/s
+K_L_GROUND_MAX = 400          # 1/sqrt(400) = U_LOW: the ground speed of a validation run
+
+
+# --------------------------------------------------------------------------- validators
+@dataclass(frozen=True)
+class Ranged:
+    """A validator whose error also says why the range is what it is."""
+    rule: object
+    why: str
+
+    def __call__(self, value, where):
+        try:
+            return self.rule(value, where)
+        except SpecError as err:
+            err.message = f"{err.message} ({self.why})"
+            raise
+
+
+@dataclass(frozen=True)
+class Capped:
+    """A Grid (at most ``most`` points) or a NumberList (at most ``most`` values)."""
+    rule: object
+    most: int
+
+    def __call__(self, value, where):
+        if isinstance(value, list) and len(value) > self.most:
+            where.fail(f"at most {self.most} values (one curve and its checks each), "
+                       f"got {len(value)}")
+        out = self.rule(value, where)
+        if isinstance(out, GridSpec) and out.n > self.most:
+            where.key(value, "n").fail(f"at most {self.most:,} points per curve, got {out.n:,}")
+        return out
+
+
+_FLAT = "above 30 (orbital speed, 26,000 ft/s) a flat Earth is meaningless"
+SPEED_LOG = Ranged(Number(ge=U_LOW, le=U_MAX),
+                   f"u = V/sqrt(lambda g) from {U_LOW} to 30: below {U_LOW} the validation runs "
+                   f"of Eqs. (45) take minutes (their cost grows as E/u^2); {_FLAT}")
+SPEED_ZERO = Ranged(Number(ge=0, le=U_MAX), f"u = V/sqrt(lambda g) from 0 to 30: {_FLAT}")
+START_SPEED = Ranged(Number(gt=0, le=U_MAX),
+                     f"the validation run starts on the shallow path at this u, at most 30: "
+                     f"{_FLAT}")
+LAUNCH_SPEED = Ranged(Number(ge=0, le=U_MAX), f"u1 = V1/sqrt(lambda g) from 0 to 30: {_FLAT}")
+LIFT = Ranged(Number(gt=0, le=10_000),
+              "K_L of Eq. (47) up to 10,000, a wing loading near 0.1 lb/ft^2 at C_L = 1 (the "
+              "report's curves: 5 to 200)")
+LIFT_GROUND = Ranged(Number(gt=0, le=K_L_GROUND_MAX),
+                     f"K_L of Eq. (47) up to {K_L_GROUND_MAX}: the validation run ends on the "
+                     f"ground at u = 1/sqrt(K_L), which must stay >= {U_LOW} (below, the runs "
+                     "take minutes)")
+LIFT_DRAG = Ranged(Number(ge=1, le=100),
+                   "E = K_L/K_D from 1 to 100: below 1 the path is not shallow (|gamma| near "
+                   "1/E rad), above 100 the validation runs of Eqs. (45) take minutes")
+DRAG = Ranged(Number(ge=0, le=100),
+              "K_D of Eq. (46) from 0 (vacuum) to 100: pi1 = 2 K_D sigma1 <= 200 keeps exp(pi1) "
+              "of Eq. (61) far from overflow")
+ALTITUDE = Ranged(Number(ge=0, le=50),
+                  "eta = h/lambda from 0 (the ground) to 50 (sigma = 2e-22: no atmosphere left)")
+SPEED_GRID = {"u": Capped(Grid(SPEED_LOG), MAX_GRID_POINTS)}
+LAUNCH_GRID = {"u1": Capped(Grid(LAUNCH_SPEED), MAX_GRID_POINTS)}
+PEAK_CHECKS = {"n_points": Ranged(Number(ge=2, le=MAX_CHECK_POINTS, integer=True),
+                                  f"u1 values per curve at which two paths are integrated to "
+                                  f"the apex: 2 to {MAX_CHECK_POINTS}")}
 
 SPEED = ("1", "u = V / sqrt(lambda g), nondimensional velocity (Sec. 5)")
 V_FT_S = ("ft/s", "V = u sqrt(lambda g), the velocity")
+
+
+# --------------------------------------------------------------------------- presentation
+def speed_note(const):
+    """The note under the axes: the reference speed and the scale height of Sec. 5, from the
+    constants."""
+    return (r"$u = V/\sqrt{\lambda g}$, $\sqrt{\lambda g}$ = "
+            f"{reference_speed_sec5(const):,.0f} ft/s; "
+            rf"$\eta = h/\lambda$, $\lambda$ = {const['lambda_ft']:,.0f} ft")
+
+
+def speed_axis(const, symbol="V"):
+    """Top axis: V = u sqrt(lambda g) in ft/s."""
+    return SecondaryAxis("x", reference_speed_sec5(const), f"velocity ${symbol}$ (ft/s)")
+
+
+def altitude_axis(const, label="altitude $h$ (1000 ft)"):
+    """Right axis: h = eta lambda in thousands of ft."""
+    return SecondaryAxis("y", const["lambda_ft"] / 1000.0, label)
 
 
 # --------------------------------------------------------------------------- checks of the spec
@@ -36,11 +143,16 @@ def _check_increasing(fig, name):
         fig.fail("stop must be above start", "grid", name, "stop")
 
 
+def floor_speed(fig, K_L):
+    """Fig. 7: the speed where the shallow path of ``K_L`` is at eta_min, Eq. (49) inverted."""
+    return float(sh.shallow_speed_at_altitude(fig.params["eta_min"], K_L))
+
+
 def _check_fig07(fig):
     _check_increasing(fig, "u")
     stop = fig.grid["u"].stop
     for i, K_L in enumerate(fig.family):
-        u0 = float(sh.shallow_speed_at_altitude(fig.params["eta_min"], K_L))
+        u0 = floor_speed(fig, K_L)
         if u0 >= stop:
             fig.fail(f"K_L = {K_L:g}: the shallow path is below eta_min over the whole grid "
                      f"(eta >= eta_min needs u >= {u0:.4g})", "family", "K_L", i)
@@ -75,39 +187,57 @@ def _check_fig10_11(fig):
 # --------------------------------------------------------------------------- Fig. 7
 def fig07_start(fig, K_L):
     """The first speed of the K_L curve of Fig. 7: the grid start, or the speed where the
-    shallow path is at eta_min (the ground, Eq. 49 inverted) if that is higher; nudged up by
-    rounding steps so that Eq. (49) gives eta >= eta_min there exactly."""
+    shallow path is at eta_min (Eq. 49 inverted: the ground for eta_min = 0) if that is
+    higher."""
+    return max(fig.grid["u"].start, floor_speed(fig, K_L))
+
+
+def fig07_floor_marks(fig):
+    """Fig. 7: the points (u, eta_min) where a curve starts on the floor, Eq. (49) inverted
+    (not where the grid start cuts it): {family index: Mark}."""
     eta_min = fig.params["eta_min"]
-    u0 = max(fig.grid["u"].start, float(sh.shallow_speed_at_altitude(eta_min, K_L)))
-    while sh.shallow_altitude(u0, K_L) < eta_min:
-        u0 = float(np.nextafter(u0, np.inf))
-    return u0
+    return {k: Mark(floor_speed(fig, K_L), eta_min, group=k)
+            for k, K_L in enumerate(fig.family) if floor_speed(fig, K_L) >= fig.grid["u"].start}
 
 
 FIG07_COLUMNS = {
     "K_L": ("1", "K_L, the lift factor of Eq. (47): one curve each"),
     "u": SPEED,
-    "eta": ("1", "eta = h / lambda, nondimensional altitude of the shallow path, Eq. (49)"),
+    "eta": ("1", "eta = h / lambda, nondimensional altitude of the shallow path, Eq. (49); "
+                 "exactly eta_min where a curve starts on it"),
     "V_ft_s": V_FT_S,
     "h_ft": ("ft", "h = eta lambda, the altitude"),
 }
 
 
-@figure(7, schema=Schema(family=("K_L", NumberList(POSITIVE)), grid=SPEED_GRID,
-                         params={"eta_min": Number(ge=0)},
-                         validation={"E": POSITIVE, "u_start": POSITIVE}, check=_check_fig07),
+@figure(7, schema=Schema(family=("K_L", Capped(NumberList(LIFT), MAX_FAMILY)), grid=SPEED_GRID,
+                         params={"eta_min": ALTITUDE},
+                         validation={"E": LIFT_DRAG, "u_start": START_SPEED}, check=_check_fig07),
         columns=FIG07_COLUMNS)
 def fig07(fig, const):
-    """Eq. (49), eta(u) of the shallow path, one curve per K_L, only where eta >= eta_min."""
-    g, VR = fig.grid["u"], reference_speed_sec5(const)
+    """Eq. (49), eta(u) of the shallow path, one curve per K_L, only where eta >= eta_min; a
+    curve that starts on the floor starts at exactly eta = eta_min
+    (:func:`glidecli.solver.shallow.shallow_altitude_above`)."""
+    g, VR, eta_min = fig.grid["u"], reference_speed_sec5(const), fig.params["eta_min"]
     blocks, curves = [], []
     for k, K_L in enumerate(fig.family):
         u = grid(dataclasses.replace(g, start=fig07_start(fig, K_L)))
-        eta = sh.shallow_altitude(u, K_L)
+        eta = sh.shallow_altitude_above(u, K_L, eta_min)
         blocks.append({"K_L": K_L, "u": u, "eta": eta, "V_ft_s": u * VR,
                        "h_ft": eta * const["lambda_ft"]})
         curves.append(Curve(u, eta, family_label(fig, K_L), group=k))
-    return long_table(7, tuple(FIG07_COLUMNS), blocks, curves)
+    result = long_table(7, tuple(FIG07_COLUMNS), blocks, curves)
+    result.marks = list(fig07_floor_marks(fig).values())
+    if result.marks:
+        where = (r"on the ground, $u = 1/\sqrt{K_L}$" if eta_min == 0 else
+                 rf"at $\eta_{{\min}}$ = {format_number(eta_min)}, "
+                 r"$u = e^{\eta_{\min}/2}/\sqrt{K_L}$")
+        # upper left: above every curve (eta rises with u, the lowest speeds are low)
+        result.annotations.append(Annotation(0.03, 0.94, f"○ start {where} (Eq. 49)",
+                                             align="left"))
+    result.secondary = [speed_axis(const), altitude_axis(const)]
+    result.note = speed_note(const)
+    return result
 
 
 # --------------------------------------------------------------------------- Fig. 8
@@ -119,8 +249,10 @@ FIG08_COLUMNS = {
 }
 
 
-@figure(8, schema=Schema(family=("E", NumberList(POSITIVE)), grid={"u": Grid(Number(ge=0))},
-                         validation={"K_L": POSITIVE, "u_start": POSITIVE}, check=_check_low_end),
+@figure(8, schema=Schema(family=("E", Capped(NumberList(LIFT_DRAG), MAX_FAMILY)),
+                         grid={"u": Capped(Grid(SPEED_ZERO), MAX_GRID_POINTS)},
+                         validation={"K_L": LIFT_GROUND, "u_start": START_SPEED},
+                         check=_check_low_end),
         columns=FIG08_COLUMNS)
 def fig08(fig, const):
     """Eq. (50), gamma(u) of the shallow path in degrees, one curve per E."""
@@ -130,7 +262,10 @@ def fig08(fig, const):
         gamma_deg = sh.shallow_inclination(u, E) / DEG
         blocks.append({"E": E, "u": u, "gamma_deg": gamma_deg, "V_ft_s": u * VR})
         curves.append(Curve(u, gamma_deg, family_label(fig, E), group=k))
-    return long_table(8, tuple(FIG08_COLUMNS), blocks, curves)
+    result = long_table(8, tuple(FIG08_COLUMNS), blocks, curves)
+    result.secondary = [speed_axis(const)]
+    result.note = speed_note(const).split(";")[0] + r"; $\gamma \to -1/E$ rad as $u \to 0$"
+    return result
 
 
 # --------------------------------------------------------------------------- Fig. 9
@@ -142,18 +277,33 @@ FIG09_COLUMNS = {
 }
 
 
+def fig09_marks():
+    """Fig. 9: the zeros of alpha (u = sqrt(2 W(1/2))) and beta (u = sqrt 2), from the
+    solver."""
+    ua, ub = sh.alpha_zero(), sh.beta_zero()
+    return [Mark(ua, 0.0, rf"$\alpha = 0$ at $u$ = {ua:.3f}", group=0, offset=(-5.0, -11.0),
+                 align="right"),
+            Mark(ub, 0.0, r"$\beta(\sqrt{2}) = 0$", group=1, offset=(-5.0, 9.0), align="right")]
+
+
 @figure(9, schema=Schema(grid=SPEED_GRID,
-                         validation={"K_L": POSITIVE, "E": POSITIVE, "u_start": POSITIVE},
+                         validation={"K_L": LIFT, "E": LIFT_DRAG, "u_start": START_SPEED},
                          check=_check_low_end),
         columns=FIG09_COLUMNS)
 def fig09(fig, const):
     """Eqs. (51)-(52), the range and time functions alpha(u) and beta(u)."""
     u = grid(fig.grid["u"])
     alpha, beta = sh.alpha_function(u), sh.beta_function(u)
-    curves = [Curve(u, alpha, "α(u), Eq. (51)", group=0),
-              Curve(u, beta, "β(u), Eq. (52)", group=1)]
+    curves = [Curve(u, alpha, r"$\alpha(u)$, Eq. (51)", group=0),
+              Curve(u, beta, r"$\beta(u)$, Eq. (52)", group=1)]
     block = {"u": u, "alpha": alpha, "beta": beta, "V_ft_s": u * reference_speed_sec5(const)}
-    return long_table(9, tuple(FIG09_COLUMNS), [block], curves)
+    result = long_table(9, tuple(FIG09_COLUMNS), [block], curves)
+    lo, hi = u[0], u[-1]
+    result.marks = [m for m in fig09_marks() if lo <= m.x <= hi]
+    result.secondary = [speed_axis(const)]
+    result.note = (speed_note(const).split(";")[0]
+                   + r"; $\xi/E = \alpha(u)$ + const, $\tau/E = \beta(u)$ + const")
+    return result
 
 
 # --------------------------------------------------------------------------- Figs. 10-11
@@ -184,8 +334,25 @@ def _peak_block(u1, K_D, eta1, const):
             "climb_over_vacuum": peak["climb_over_vacuum"]}
 
 
-@figure(10, schema=Schema(family=("K_D", NumberList(DRAG)), grid={"u1": Grid(Number(ge=0))},
-                          params={"eta1": Number(ge=0)}, validation=PEAK_CHECKS,
+INSET_BOUNDS = (0.09, 0.5, 0.38, 0.42)   # upper left: every curve is below 40% of its top there
+
+
+def fraction_inset(u1, fractions, vacuum_guide):
+    """Figs. 10-11, the second panel: the climb as a fraction of the climb in a vacuum against
+    u1 (the report's "about 80%" and "about 15%" of Sec. 5.2), one curve per family member
+    (``fractions``: (group, values)); ``vacuum_guide`` adds the vacuum, fraction 1, dotted."""
+    curves = [Curve(u1, values, group=k) for k, values in fractions]
+    if vacuum_guide:
+        curves.append(Curve(u1, np.ones_like(u1), style=DOTTED, group=None))
+    # no ylabel: the inset's label lands on its tick labels; the note under the axes says it
+    return Inset(INSET_BOUNDS, curves, xlabel=r"$u_1$")
+
+
+LAUNCH_NOTE = r"inset: $(\eta_2 - \eta_1)/(u_1^2/2)$, climb over vacuum climb"
+
+
+@figure(10, schema=Schema(family=("K_D", Capped(NumberList(DRAG), MAX_FAMILY)),
+                          grid=LAUNCH_GRID, params={"eta1": ALTITUDE}, validation=PEAK_CHECKS,
                           check=_check_fig10_11),
         columns=FIG10_COLUMNS)
 def fig10(fig, const):
@@ -197,23 +364,34 @@ def fig10(fig, const):
         blocks.append({"K_D": K_D, **block})
         label = family_label(fig, K_D) + (" (vacuum)" if K_D == 0 else "")
         curves.append(Curve(u1, block["eta2"], label, group=k))
-    return long_table(10, tuple(FIG10_COLUMNS), blocks, curves, notes=[PEAK_NOTE])
+    result = long_table(10, tuple(FIG10_COLUMNS), blocks, curves, notes=[PEAK_NOTE])
+    result.insets = [fraction_inset(u1, [(k, b["climb_over_vacuum"]) for k, b in
+                                         enumerate(blocks)], vacuum_guide=False)]
+    result.secondary = [speed_axis(const, "V_1"),
+                        altitude_axis(const, "peak altitude $h_2$ (1000 ft)")]
+    result.note = f"{speed_note(const)}; {LAUNCH_NOTE}"
+    return result
 
 
-@figure(11, schema=Schema(family=("eta1", NumberList(Number(ge=0))),
-                          grid={"u1": Grid(Number(ge=0))}, params={"K_D": DRAG},
+@figure(11, schema=Schema(family=("eta1", Capped(NumberList(ALTITUDE), MAX_FAMILY)),
+                          grid=LAUNCH_GRID, params={"K_D": DRAG},
                           validation=PEAK_CHECKS, check=_check_fig10_11),
         columns=FIG11_COLUMNS)
 def fig11(fig, const):
-    """Corrected Eq. (61): absolute peak altitude against launch speed, one curve per launch
-    altitude eta1, with the vacuum peak dotted."""
+    """Corrected Eq. (61): the absolute peak altitude against launch speed, one curve per
+    launch altitude eta1; the second panel (inset) the climb as a fraction of the vacuum climb,
+    where the curves separate (the vacuum peaks eta1 + u1^2/2 of the old dotted curves crowd
+    the main panel into eta2 = 41-54; in the inset the vacuum is the dotted line 1)."""
     u1, K_D = grid(fig.grid["u1"]), fig.params["K_D"]
     blocks, curves = [], []
     for k, eta1 in enumerate(fig.family):
         block = _peak_block(u1, K_D, eta1, const)
         blocks.append({"eta1": eta1, **block})
         curves.append(Curve(u1, block["eta2"], family_label(fig, eta1), group=k))
-        curves.append(Curve(u1, block["eta2_vacuum"],
-                            "vacuum, η2 = η1 + u1²/2" if k == 0 else None, style=DOTTED,
-                            group=k, width=0.9))
-    return long_table(11, tuple(FIG11_COLUMNS), blocks, curves, notes=[PEAK_NOTE])
+    result = long_table(11, tuple(FIG11_COLUMNS), blocks, curves, notes=[PEAK_NOTE])
+    result.insets = [fraction_inset(u1, [(k, b["climb_over_vacuum"]) for k, b in
+                                         enumerate(blocks)], vacuum_guide=True)]
+    result.secondary = [speed_axis(const, "V_1"),
+                        altitude_axis(const, "peak altitude $h_2$ (1000 ft)")]
+    result.note = f"{speed_note(const)}; {LAUNCH_NOTE} (dotted: 1)"
+    return result

@@ -57,6 +57,34 @@ def shallow_speed_at_altitude(eta, K_L):
     return np.exp(0.5 * np.asarray(eta, dtype=float)) / np.sqrt(K_L)
 
 
+def shallow_altitude_above(u, K_L, eta_floor):
+    """Eq. (49) along a curve that starts where the shallow path meets a floor (Fig. 7).
+
+    At the floor speed u_f = exp(eta_floor / 2) / sqrt(K_L) (Eq. 49 inverted) the altitude is
+    eta_floor by construction, so every u <= u_f gets exactly eta_floor: Eq. (49) through
+    its two logarithms gives a rounding residue there instead (ln 10 + 2 ln(1/sqrt 10) =
+    4.4e-16, not 0).  Above u_f it is Eq. (49), never below the floor.
+
+    Parameters
+    ----------
+    u : array_like
+        [1] speed over sqrt(lambda g), >= u_f (the curve's speeds, rising from its start).
+    K_L : float
+        [1] lift factor, Eq. (47), > 0.
+    eta_floor : float
+        [1] the lowest altitude over lambda drawn (0: the ground).
+
+    Returns
+    -------
+    eta : ndarray
+        [1] altitude over lambda, >= eta_floor, exactly eta_floor at u <= u_f.
+    """
+    u = np.asarray(u, dtype=float)
+    floor_speed = shallow_speed_at_altitude(eta_floor, K_L)
+    eta = np.maximum(shallow_altitude(u, K_L), eta_floor)
+    return np.where(u <= floor_speed, float(eta_floor), eta)
+
+
 def shallow_inclination(u, E):
     """Eq. (50): the inclination of the shallow path, gamma = -(1/E) 2 / (2 + u^2) (Fig. 8).
 
@@ -111,6 +139,31 @@ def beta_function(u):
     """
     u = np.asarray(u, dtype=float)
     return 2.0 / u - u
+
+
+def alpha_zero():
+    """The speed where alpha(u) of Eq. (51) vanishes: 2 ln u + u^2/2 = 0, i.e. w e^(w/2) = 1
+    with w = u^2, so u = sqrt(2 W(1/2)) = 0.83873 (W the Lambert function, principal branch).
+
+    Returns
+    -------
+    u : float
+        [1] speed over sqrt(lambda g).
+    """
+    from scipy.special import lambertw
+
+    return float(np.sqrt(2.0 * lambertw(0.5).real))
+
+
+def beta_zero():
+    """The speed where beta(u) = 2/u - u of Eq. (52) vanishes: u = sqrt(2).
+
+    Returns
+    -------
+    u : float
+        [1] speed over sqrt(lambda g).
+    """
+    return float(np.sqrt(2.0))
 
 
 def energy_invariant(xi, eta, u, E):

@@ -148,15 +148,17 @@ def peak_solution(u1, K_D, eta1=0.0):
     Returns
     -------
     peak : dict of ndarray
-        ``eta2`` [1] the absolute peak altitude over lambda; ``pi2`` [1] 2 K_D exp(-eta2)
-        (0 for K_D = 0); ``climb_over_vacuum`` [1] (eta2 - eta1) / (u1^2/2), whose limit 1 is
-        returned at u1 = 0.
+        ``eta2`` [1] the absolute peak altitude over lambda; ``climb`` [1] eta2 - eta1, the
+        climb from :func:`peak_climb` itself (not eta2 - eta1 recomputed, which rounds: it is
+        exactly 0 at u1 = 0); ``pi2`` [1] 2 K_D exp(-eta2) (0 for K_D = 0);
+        ``climb_over_vacuum`` [1] (eta2 - eta1) / (u1^2/2), whose limit 1 is returned at
+        u1 = 0.
     """
     u1, K_D, eta1 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (u1, K_D, eta1)))
     climb = peak_climb(u1, K_D, eta1)
     eps1 = 0.5 * u1 * u1
     fraction = np.where(eps1 > 0, climb / np.where(eps1 > 0, eps1, 1.0), 1.0)
-    return {"eta2": eta1 + climb, "pi2": initial_pi(K_D, eta1) * np.exp(-climb),
+    return {"eta2": eta1 + climb, "climb": climb, "pi2": initial_pi(K_D, eta1) * np.exp(-climb),
             "climb_over_vacuum": fraction}
 
 
