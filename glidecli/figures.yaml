@@ -25,7 +25,7 @@ figures:
       gamma_deg: {start: -90, n: 400}     # stop: where u reaches u_clip (before the asymptote)
     params: {u_clip: 3}
     validation: {reference_speed_ft_s: 300}   # V_R of Eq. (29): the density then varies over eta
-    plot: {xlabel: "path inclination γ (deg)", ylabel: "velocity u", xlim: [-90, 90], ylim: [0, 3]}
+    plot: {xlabel: 'path inclination $\gamma$ (deg)', ylabel: 'velocity $u = V/V_R$', xlim: [-90, 90], ylim: [0, 3]}
     notes: Each curve runs from the vertical dive (u -> 1) up to its asymptote gamma_a(C), cut at u = 3.
 
   2:
@@ -34,7 +34,7 @@ figures:
     equations: C = sin(γa)/cos²(γa) + ln tan(π/4 + γa/2)
     grid:
       C: {start: -5, stop: 10, n: 301}
-    plot: {xlabel: "integration constant C", ylabel: "asymptotic inclination γa (deg)"}
+    plot: {xlabel: 'integration constant $C$', ylabel: 'asymptotic inclination $\gamma_a$ (deg)'}
 
   3:
     caption: Geometry of the flight path (zero lift, homogeneous atmosphere).
@@ -45,7 +45,8 @@ figures:
       gamma_deg: {start: 0, n: 400}       # stop: where eta reaches eta_cut
     params: {eta_cut: -3}
     validation: {reference_speed_ft_s: 300}
-    plot: {xlabel: "horizontal distance ξ", ylabel: "altitude η", ylim: [-3, 0]}
+    # drawn with equal scales (xi and eta share the unit V_R^2/g): the x limits follow the axes' shape
+    plot: {xlabel: 'horizontal distance $\xi = Xg/V_R^2$', ylabel: 'altitude $\eta = hg/V_R^2$', ylim: [-3.1, 0.1]}
 
   4:
     caption: Limiting distance traveled by an object launched horizontally (zero lift, homogeneous atmosphere).
@@ -54,7 +55,7 @@ figures:
     grid:
       u1: {start: 0.01, stop: 5, n: 400}
     validation: {reference_speed_ft_s: 300}
-    plot: {xlabel: "initial velocity u1", ylabel: "limiting distance ξlim", xlim: [0, 5]}
+    plot: {xlabel: 'initial velocity $u_1 = V_1/V_R$', ylabel: 'limiting distance $\xi_\mathrm{lim}$', xlim: [0, 5]}
 
   5:
     caption: The functions A(u) and B(u).
@@ -62,7 +63,7 @@ figures:
     equations: Eqs. (41)-(42), continuous arctangent branch
     grid:
       u: {start: 0, stop: 3, n: 301}
-    plot: {xlabel: "velocity u", ylabel: "A, B"}
+    plot: {xlabel: 'velocity $u = V/V_R$', ylabel: '$A$, $B$'}
 
   6:
     caption: Level flight deceleration distance and deceleration time of a typical jet transport at different altitudes.
@@ -76,7 +77,8 @@ figures:
       K: 0.042
       V1_ft_s: 750
       V2_ft_s: 300
-    plot: {xlabel: "altitude h (ft, geopotential)", ylabel: "distance X (statute miles)", y2label: "time t (s)"}
+      CL_max: 1.5            # a transport's maximum lift coefficient (clean): shaded above it at V2
+    plot: {xlabel: 'altitude $h$ (ft, geopotential)', ylabel: 'distance $X_2 - X_1$ (statute miles)', y2label: 'time $t_2 - t_1$ (s)'}
     notes: The report says about 15 miles at sea level and about 24 miles at 30,000 ft.
 
   7:
@@ -88,7 +90,7 @@ figures:
       u: {start: 0.1, stop: 1, n: 201}      # each curve starts where eta = eta_min if that is above 0.1
     params: {eta_min: 0}                    # the ground: curves only where eta >= eta_min
     validation: {E: 10, u_start: 1}         # the full Eqs. (45) run from the shallow path at u_start
-    plot: {xlabel: "velocity u", ylabel: "altitude η", xlim: [0, 1], legend_loc: upper left}
+    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'altitude $\eta = h/\lambda$ (Eq. 49)', xlim: [0, 1]}
     notes: Low subsonic regime; each curve starts at the grid start or where it reaches the ground (u = 1/sqrt(K_L)).
 
   8:
@@ -99,7 +101,7 @@ figures:
     grid:
       u: {start: 0, stop: 1, n: 201}
     validation: {K_L: 100, u_start: 1}      # the full Eqs. (45) run ends at the ground, u = 1/sqrt(K_L)
-    plot: {xlabel: "velocity u", ylabel: "path inclination γ (deg)", xlim: [0, 1], legend_loc: lower left}
+    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'path inclination $\gamma$ (deg, Eq. 50)', xlim: [0, 1]}
 
   9:
     caption: The functions α(u) and β(u).
@@ -108,7 +110,7 @@ figures:
     grid:
       u: {start: 0.1, stop: 1.5, n: 281}
     validation: {K_L: 200, E: 10, u_start: 1.5}
-    plot: {xlabel: "velocity u", ylabel: "α, β", xlim: [0, 1.5]}
+    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: '$\alpha(u)$, $\beta(u)$', xlim: [0, 1.5]}
     notes: The caption's "e(u)" is alpha(u).
 
   10:
@@ -120,7 +122,7 @@ figures:
       u1: {start: 0, stop: 10, n: 401}
     params: {eta1: 0}
     validation: {n_points: 21}              # u1 values at which Eqs. (57) and (45) are integrated
-    plot: {xlabel: "initial velocity u1", ylabel: "peak altitude η2", xlim: [0, 10], ylim: [0, 50], legend_loc: upper left}
+    plot: {xlabel: 'initial velocity $u_1 = V_1/\sqrt{\lambda g}$', ylabel: 'peak altitude $\eta_2 = h_2/\lambda$', xlim: [0, 10], ylim: [0, 52]}
     notes: K_D = 0 is flight in a vacuum, η2 = u1²/2. The report says about 80% of the vacuum peak for K_D = 0.1 and about 15% for K_D = 1.
 
   11:
@@ -132,8 +134,8 @@ figures:
       u1: {start: 0, stop: 10, n: 401}
     params: {K_D: 0.1}
     validation: {n_points: 21}
-    plot: {xlabel: "initial velocity u1", ylabel: "peak altitude η2", xlim: [0, 10], legend_title: "η1", legend_loc: upper left}
-    notes: Dotted, flight in a vacuum from the same initial altitude, η2 = η1 + u1²/2.
+    plot: {xlabel: 'initial velocity $u_1 = V_1/\sqrt{\lambda g}$', ylabel: 'peak altitude $\eta_2 = h_2/\lambda$', xlim: [0, 10], legend_title: '$\eta_1$'}
+    notes: The inset gives the climb as a fraction of the climb in a vacuum, (η2 - η1)/(u1²/2) (CSV column climb_over_vacuum); the vacuum is its dotted line 1. The vacuum peaks η1 + u1²/2 are the CSV column eta2_vacuum.
 
   12:
     caption: Velocity distribution along a re-entry path.
@@ -143,7 +145,7 @@ figures:
     grid:
       pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}
     validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry for verify: h1 = 278,400 ft
-    plot: {xlabel: "π = K_B σ", ylabel: "u / √(2C)", xscale: log, xlim: [1.0e-4, 10], ylim: [0, 1.1], legend_loc: lower left}
+    plot: {xlabel: "$\\pi = K_B\\,\\sigma$", ylabel: "$u/\\sqrt{2C}$", xscale: log, xlim: [1.0e-4, 10], ylim: [0, 1.1]}
     notes: C = 100 is the report's intermediate-range missile.
 
   13:
@@ -154,7 +156,7 @@ figures:
     grid:
       pi: {start: 1.0e-4, stop: 10, n: 401, spacing: log}
     validation: {K_B: 10, eta1: 12, gamma1_deg: -30}
-    plot: {xlabel: "π = K_B σ", ylabel: "u / √(2C)", xscale: log, xlim: [1.0e-4, 10], ylim: [0, 1.1], legend_loc: lower left}
+    plot: {xlabel: "$\\pi = K_B\\,\\sigma$", ylabel: "$u/\\sqrt{2C}$", xscale: log, xlim: [1.0e-4, 10], ylim: [0, 1.1]}
     notes: C = 300 is the report's long-range missile.
 
   14:
@@ -168,7 +170,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant C", ylabel: "π at the velocity maximum", xscale: log, yscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "$\\pi$ at the velocity maximum (root of Eq. 70)", xscale: log, yscale: log, xlim: [10, 1000]}
 
   15:
     caption: Maximum velocity in a re-entry path.
@@ -181,7 +183,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant C", ylabel: "u_max / √(2C)", xscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "$u_{\\max}/\\sqrt{2C}$ (Eq. 71)", xscale: log, xlim: [10, 1000]}
 
   16:
     caption: Distribution of decelerations along a re-entry path.
@@ -191,7 +193,7 @@ figures:
     grid:
       pi: {start: 1.0e-3, stop: 10, n: 401, spacing: log}
     validation: {K_B: 10, eta1: 12, gamma1_deg: -30}
-    plot: {xlabel: "π = K_B σ", ylabel: "α / C", xscale: log, xlim: [1.0e-3, 10], legend_loc: upper left}
+    plot: {xlabel: "$\\pi = K_B\\,\\sigma$", ylabel: "$\\alpha/C$", xscale: log, xlim: [1.0e-3, 10]}
     notes: α = (dV/dt)/(g sin γ), the deceleration in g per |sin γ| (Eq. 72).
 
   17:
@@ -205,7 +207,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant C", ylabel: "π at the deceleration maximum", xscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "$\\pi$ at the deceleration maximum (root $\\pi > 1$ of Eq. 74)", xscale: log, xlim: [10, 1000]}
 
   18:
     caption: Maximum deceleration in a re-entry path.
@@ -218,7 +220,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant C", ylabel: "maximum deceleration α_max", xscale: log, yscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "maximum deceleration $\\alpha_{\\max}$ (Eq. 75)", xscale: log, yscale: log, xlim: [10, 1000]}
 
   19:
     caption: Envelope of the largest decelerations occurring in a re-entry path.
@@ -228,7 +230,7 @@ figures:
     grid:
       K_B: {start: 0.05, stop: 50, n: 401, spacing: log}
     validation: {eta1: 12, gamma1_deg: -30, K_B_stride: 16}
-    plot: {xlabel: "ballistic factor K_B", ylabel: "largest deceleration α", xscale: log, yscale: log, xlim: [0.05, 50], ylim: [0.1, 1000], legend_loc: lower right}
+    plot: {xlabel: "ballistic factor $K_B$", ylabel: "largest deceleration $\\alpha$", xscale: log, yscale: log, xlim: [0.05, 50], ylim: [0.1, 1000]}
     notes: Right of the dot-dash line the largest deceleration is an analytical maximum above sea level; left of it, the sea-level value.
 
   20:
@@ -239,7 +241,7 @@ figures:
     grid:
       eta: {start: 0, stop: 10, n: 401}
     validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1 = 19,000 ft/s
-    plot: {xlabel: "u / √(2C)", ylabel: "altitude η", xlim: [0, 1.05], ylim: [0, 10], legend_loc: upper left}
+    plot: {xlabel: "$u/\\sqrt{2C}$ (Eq. 81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [0, 1.05], ylim: [0, 10]}
     notes: The report - K_B < 0.1 loses less than 5% of the velocity.
 
   21:
@@ -250,7 +252,7 @@ figures:
     grid:
       eta: {start: 0, stop: 10, n: 401}
     validation: {u1: 22, eta1: 12, gamma1_deg: -30}
-    plot: {xlabel: "α / C", ylabel: "altitude η", xlim: [0, 0.4], ylim: [0, 10], legend_loc: upper right}
+    plot: {xlabel: "$\\alpha/C$ (Eq. 83)", ylabel: "altitude $\\eta = h/\\lambda$", xscale: log, xlim: [1.0e-7, 1], ylim: [0, 10]}
 
   22:
     caption: Effect of the entrance angle on the geometry of a skipping path.
@@ -261,7 +263,7 @@ figures:
       gamma_over_gamma1: {start: 1, stop: -1, n: 401}   # gamma runs from gamma1 (entry) to -gamma1 (exit)
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, E: 1}   # full Eqs. (45): near-circular entry speed (u1 = 30), L/D = 1
-    plot: {xlabel: "horizontal distance ξ", ylabel: "altitude η", ylim: [0, 10.5], legend_title: "γ1 (deg)", legend_loc: lower right}
+    plot: {xlabel: 'horizontal distance $\xi = X/\lambda$ (Eq. 94)', ylabel: 'altitude $\eta = h/\lambda$ (Eq. 91)', ylim: [0, 10.5]}
     notes: >-
       Gravity neglected (Eqs. 87-88); the path leaves at eta1 with gamma2 = -gamma1 and its lowest
       point (gamma = 0) is eta = ln(K_L/(1 + C)). xi is Eq. (94), the report's expansion in
@@ -277,7 +279,7 @@ figures:
       gamma_over_gamma1: {start: 1, stop: -1, n: 401}   # gamma runs from gamma1 (entry) to -gamma1 (exit)
     params: {eta1: 10, gamma1_deg: -20}
     validation: {V1_ft_s: 26000, E: 1}
-    plot: {xlabel: "horizontal distance ξ", ylabel: "altitude η", ylim: [0, 10.5], legend_title: "K_L", legend_loc: lower right}
+    plot: {xlabel: 'horizontal distance $\xi = X/\lambda$ (Eq. 94)', ylabel: 'altitude $\eta = h/\lambda$ (Eq. 91)', ylim: [0, 10.5]}
     notes: >-
       As Fig. 22 at gamma1 = -20 deg. The ground limit at this entrance angle is K_L > 0.0603
       (K_L (1 - sigma1) > 1 - cos gamma1); K_L = 0.1 dips to eta = 0.51.
@@ -291,7 +293,7 @@ figures:
       gamma1_deg: {start: -3, stop: -40, n: 400}   # a curve stops earlier where its path would reach the ground
     params: {eta1: 10}
     validation: {V1_ft_s: 26000, E: 1, gamma1_deg: [-3, -5, -10, -20, -30, -40], overlay_n: 38}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "overall range ξ2", yscale: log, xlim: [0, 40], legend_title: "K_L"}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: 'overall range $\xi_2 = X_2/\lambda$', yscale: log, xlim: [0, 40]}
     notes: >-
       Ground clearance: the path's lowest point is eta_low = ln(K_L/(1 + C)) with C = K_L sigma1 -
       cos gamma1, so it stays above the ground only while K_L (1 - sigma1) > 1 - cos gamma1. A
@@ -309,7 +311,7 @@ figures:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
     params: {eta1: 10, K_L: 1}          # only for the *_exact columns (K_L sigma1 kept)
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "|γ*| (deg)", xlim: [0, 40], ylim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: 'inclination of the maximum load $|\gamma^*|$ (deg)', xlim: [0, 40], ylim: [0, 40]}
     notes: >-
       The report's normalisation (K_L sigma1 dropped, Eq. 99 as printed): gamma* depends on gamma1
       and E alone. gamma_star_exact_deg keeps K_L sigma1 (params eta1, K_L). gamma* lies in
@@ -324,7 +326,7 @@ figures:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αn,max / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{n,\max}/u_1^2$', xlim: [0, 40]}
     notes: &accnotes >-
       Divided by u1^2 (ERRATA on Eqs. 98 and 100) and with K_L sigma1 dropped, as in the report:
       the plotted column depends on gamma1 and E alone. The *_exact column keeps K_L sigma1 = K_L
@@ -341,7 +343,7 @@ figures:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αt,max / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{t,\max}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
   28:
@@ -351,14 +353,14 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
+    params: {eta1: 10, K_L: 1, inset_gamma1_deg: -20}   # inset: alpha_max/u1^2 against E at this angle
     validation:
       V1_ft_s: 26000
       gamma1_deg: [-40, -30, -20, -10, -5]
       eta1_far: 40
       overlay_n: 30
       entry_speeds_ft_s: [20000, 26000]   # "20-30 g": ICBM-class and near-circular entry speeds
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αmax / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{\max}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
   29:
@@ -370,7 +372,7 @@ figures:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αn,low / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{n,\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
   30:
@@ -382,7 +384,7 @@ figures:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αt,low / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{t,\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
   31:
@@ -394,5 +396,5 @@ figures:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
-    plot: {xlabel: "entrance angle |γ1| (deg)", ylabel: "αlow / u1²", xlim: [0, 40], legend_title: "E", legend_loc: upper left}
+    plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: "The report's caption of Fig. 31 is missing from the OCR (ERRATA). Divided by u1^2 with K_L sigma1 dropped, as Figs. 26-30; *_exact keeps K_L sigma1, *_g is *_exact times u1^2 for V1 = validation.V1_ft_s."
