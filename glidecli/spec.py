@@ -25,7 +25,8 @@ PLOT_KEYS = ("xlabel", "ylabel", "y2label", "xscale", "yscale", "y2scale", "xlim
              "y2lim", "legend_title", "legend_loc", "invert_x", "note")
 CONSTANT_KEYS = {"g_ft_s2": "acceleration of gravity (ft/s^2)",
                  "lambda_ft": "scale height of the exponential atmosphere (ft)"}
-MAX_POINTS = 1_000_000
+MAX_GRID_POINTS = 20_000   # points of one curve (a figure: at most 50 curves, 1e6 rows)
+MAX_FAMILY = 50            # values of a family (curves of one figure)
 MAX_SPEC_CHARS = 10_000_000
 MAX_MESSAGE_CHARS = 300       # the message of a SpecError, once escaped
 MAX_KEY_CHARS = 120           # a key path in a SpecError
@@ -309,6 +310,7 @@ class Number:
     le: float | None = None
     integer: bool = False
     what: str = "a number"
+    why: str = ""          # said after a bound's failure: why the range is what it is
 
     def __call__(self, value, where):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -328,7 +330,8 @@ class Number:
                                 (self.lt, lambda b: value < b, "< {}"),
                                 (self.le, lambda b: value <= b, "<= {}")):
             if bound is not None and not ok(bound):
-                where.fail(f"must be {text.format(bound)}, got {short_repr(value)}")
+                why = f" ({self.why})" if self.why else ""
+                where.fail(f"must be {text.format(bound)}, got {short_repr(value)}{why}")
         return int(value) if self.integer else float(value)
 
 
@@ -359,10 +362,14 @@ class NumberList:
     """A non-empty list of numbers, each checked by ``item``; no repeats."""
     item: Number = Number()
     min_len: int = 1
+    max_len: int = MAX_FAMILY
 
     def __call__(self, value, where):
         if not isinstance(value, list):
             where.fail(f"expected a list of numbers, got {describe(value)}")
+        if len(value) > self.max_len:
+            where.fail(f"at most {self.max_len} curves per figure (one per value), got "
+                       f"{len(value)}")
         if len(value) < self.min_len:
             where.fail(f"needs at least {self.min_len} value(s), got {len(value)}")
         out = [self.item(v, where.item(value, i)) for i, v in enumerate(value)]
@@ -403,6 +410,7 @@ class Grid:
     stop_optional: bool = False
     default_spacing: str = "linear"
     magnitude_log: bool = False   # log spacing in |value| (negative angles)
+    max_n: int = MAX_GRID_POINTS
 
     def __call__(self, value, where):
         if not isinstance(value, dict):
@@ -421,7 +429,9 @@ class Grid:
             stop = self.item(stop, where.key(value, "stop"))
             if stop == start:
                 where.key(value, "stop").fail("stop must differ from start")
-        n = Number(ge=2, le=MAX_POINTS, integer=True)(value["n"], where.key(value, "n"))
+        n = Number(ge=2, integer=True)(value["n"], where.key(value, "n"))
+        if n > self.max_n:
+            where.key(value, "n").fail(f"at most {self.max_n:,} points per curve, got {n:,}")
         spacing = Choice(("linear", "log"))(value.get("spacing", self.default_spacing),
                                             where.key(value, "spacing"))
         if spacing == "log":

@@ -284,3 +284,260 @@ def test_a_failed_integration_in_the_checks_raises_naming_the_figure(figure, spe
     rows = verify_figure(spec, 1)
     assert len(rows) == 1 and failures(rows) == rows and rows[0].measure == "error"
     assert "integration failed: fig 1, C = -2, forwards: more than 50 evaluations" in rows[0].note
+
+
+# --------------------------------------------------------------------------- exact zeros
+def test_fig02_asymptote_is_exactly_zero_at_C_0(figure):
+    """Issue "The newcomer's path": gamma_a(0) = 0 exactly (the right side of the asymptote
+    equation is odd in gamma), not -3.6e-59 from a bisection bracket closing around it; and
+    the CSV writes it as 0."""
+    from glidecli.solver.homogeneous import asymptotic_inclination
+    from glidecli.writers.csvfile import csv_text
+
+    _, res = figure(2)
+    C, ga = res.column("C"), res.column("gamma_a_deg")
+    assert C[100] == 0.0 and ga[100] == 0.0
+    assert np.all(ga[C < 0] < 0) and np.all(ga[C > 0] > 0)
+    assert asymptotic_inclination(0.0) == 0.0
+    assert asymptotic_inclination(np.array([-0.0, 0.0, 1.0]))[:2].tolist() == [0.0, 0.0]
+    assert "\n0,0\n" in csv_text(res).replace("\r\n", "\n")
+
+
+def test_other_exact_zeros_of_the_section(figure):
+    """The other points of Figs. 1-6 that are exactly 0 (or 1) by construction: the launch
+    point of Fig. 3, A(0) = B(0) = 0 in Fig. 5, u = 1 at the vertical dive of Fig. 1."""
+    _, res = figure(3)
+    for mask in curves_of(res, "u1").values():
+        assert res.column("xi")[mask][0] == 0.0 and res.column("eta")[mask][0] == 0.0
+        assert res.column("gamma_deg")[mask][0] == 0.0
+    _, res = figure(5)
+    assert res.column("u")[0] == 0 and res.column("A")[0] == 0.0 and res.column("B")[0] == 0.0
+    _, res = figure(1)
+    locus = [c for c in res.curves if c.label and c.label.startswith("minimum speed")][0]
+    assert locus.y[-1] == 0.0 and not np.signbit(locus.y[-1])      # sqrt(-sin 0), not -0.0
+
+
+# --------------------------------------------------------------------------- presentation
+def test_fig01_asymptote_guides_at_gamma_a_of_each_curve(figure):
+    """Fig. 1: a thin vertical line in each curve's colour at its asymptote gamma_a(C), the
+    solver's value (Fig. 2), and every curve ends left of it."""
+    from glidecli.solver.homogeneous import asymptotic_inclination
+
+    fig, res = figure(1)
+    lines = [c for c in res.curves if c.label is None]
+    assert len(lines) == len(fig.family)
+    for k, (C, line) in enumerate(zip(fig.family, lines)):
+        assert line.group == k and line.width < 1 and line.style == "dotted"
+        assert np.all(line.x == asymptotic_inclination(C) / DEG)
+        assert res.column("gamma_deg")[res.column("C") == C][-1] < line.x[0]
+    assert "asymptotes" in res.note and "300 ft/s" in res.note
+
+
+def test_fig03_is_drawn_with_equal_scales(figure):
+    _, res = figure(3)
+    assert res.aspect == "equal"
+
+
+def test_fig06_marks_are_the_solvers_maxima(figure, spec):
+    """Fig. 6: the marked maxima of the distance and the time are the solver's
+    (deceleration_maxima: roots of the derivative of Eqs. 43-44 over V_R), they are maxima of
+    the closed form, and they agree with the claims' dense 1-ft scan (37,827 and 34,491 ft)."""
+    from glidecli.claims.homogeneous import jet_transport_turnover
+    from glidecli.solver.atmosphere import density_slug_ft3
+    from glidecli.solver.homogeneous import deceleration_maxima, level_deceleration
+
+    fig, res = figure(6)
+    p = fig.params
+    hX, ht = deceleration_maxima(p["V1_ft_s"], p["V2_ft_s"], p["wing_loading_lb_ft2"], p["CD0"],
+                                 p["K"])
+    mX, mt = res.marks
+    assert (mX.x, mX.axis, mX.group) == (hX, 0, 0) and (mt.x, mt.axis, mt.group) == (ht, 1, 1)
+
+    def Xt(h):
+        return level_deceleration(p["V1_ft_s"], p["V2_ft_s"], density_slug_ft3(np.asarray(h)),
+                                  p["wing_loading_lb_ft2"], p["CD0"], p["K"], 32.174)
+
+    assert mX.y == Xt(hX)[0] / 5280 and mt.y == Xt(ht)[1]
+    X, _ = Xt([hX - 10, hX, hX + 10])
+    _, t = Xt([ht - 10, ht, ht + 10])
+    assert X[1] > X[0] and X[1] > X[2] and t[1] > t[0] and t[1] > t[2]
+    scan_X, scan_t = jet_transport_turnover(spec)
+    assert abs(hX - scan_X) <= 1 and abs(ht - scan_t) <= 1
+    assert hX == pytest.approx(37827, abs=1) and ht == pytest.approx(34491, abs=1)
+    assert np.max(res.column("X_mi")) <= mX.y and np.max(res.column("t_s")) <= mt.y
+
+
+def test_fig06_shading_where_CL_at_V2_exceeds_CL_max(figure):
+    """Fig. 6: the band above the altitude where level flight at V2 needs C_L = CL_max
+    (Eq. 38); the new CSV column CL2 is that lift coefficient, 2 (W/S)/(rho V2^2)."""
+    from glidecli.solver.atmosphere import density_slug_ft3
+    from glidecli.solver.homogeneous import stall_altitude
+
+    fig, res = figure(6)
+    p = fig.params
+    assert p["CL_max"] == 1.5
+    h, rho, CL2 = res.column("h_ft"), res.column("rho_slug_ft3"), res.column("CL2")
+    assert res.columns[-1] == "CL2"
+    np.testing.assert_allclose(CL2, 2 * 60 / (rho * 300.0**2), rtol=1e-14)
+    (span,) = res.spans
+    h_stall = stall_altitude(p["V2_ft_s"], p["wing_loading_lb_ft2"], p["CL_max"])
+    assert (span.lo, span.hi, span.axis) == (h_stall, h[-1], "x")
+    assert 2 * 60 / (density_slug_ft3(h_stall) * 300.0**2) == pytest.approx(1.5, rel=1e-12)
+    assert h_stall == pytest.approx(30012, abs=1)
+    assert np.all(CL2[h > h_stall] > 1.5) and np.all(CL2[h < h_stall] < 1.5)
+
+
+def test_notes_state_the_reference_speed(figure, tmp_path):
+    """Each figure states its normalisation and reference speed; the number comes from the
+    spec (a changed validation speed changes the note)."""
+    for n in (1, 2, 3, 4, 5, 6):
+        assert figure(n)[1].note
+    assert "V_R$ = 300 ft/s" in figure(4)[1].note
+    assert "291 ft/s at 0 ft" in figure(6)[1].note
+    _, res = _compute_with(tmp_path, 4, "    validation: {reference_speed_ft_s: 300}\n    plot: "
+                           "{xlabel: 'initial", "    validation: {reference_speed_ft_s: 250}\n"
+                           "    plot: {xlabel: 'initial")
+    assert "V_R$ = 250 ft/s" in res.note
+
+
+# --------------------------------------------------------------------------- hardening
+def _spec_with(tmp_path, old, new):
+    from glidecli.spec import default_spec_text, load_spec
+
+    text = default_spec_text()
+    assert text.count(old) == 1, old
+    path = tmp_path / "spec.yaml"
+    path.write_text(text.replace(old, new), encoding="utf-8")
+    return load_spec(path), path
+
+
+def _compute_with(tmp_path, n, old, new):
+    from glidecli.pipeline import compute
+
+    spec, _ = _spec_with(tmp_path, old, new)
+    return compute(spec, n)
+
+
+FAMILY1 = "    family: {C: [-2, -1, 0, 0.25, 1, 4]}"
+GRID1 = "      gamma_deg: {start: -90, n: 400}"
+BAD = [
+    (1, FAMILY1, "    family: {C: [1e300]}", "family.C[0]", "<= 100"),
+    (1, FAMILY1, "    family: {C: [%s]}" % ", ".join(str(i / 10) for i in range(51)), "family.C",
+     "at most 50 curves"),
+    (1, GRID1, "      gamma_deg: {start: -90, n: 1000000}", "grid.gamma_deg.n", "at most 20,000"),
+    (1, GRID1, "      gamma_deg: {start: 0, n: 400}", "grid.gamma_deg.start", "C = -2 ends at"),
+    (1, "    params: {u_clip: 3}", "    params: {u_clip: 1e6}", "params.u_clip", "<= 100"),
+    (1, "    validation: {reference_speed_ft_s: 300}   #", "    validation: "
+     "{reference_speed_ft_s: 1e6}   #", "validation.reference_speed_ft_s", "<= 1000"),
+    (2, "      C: {start: -5, stop: 10, n: 301}", "      C: {start: -5, stop: 1e300, n: 301}",
+     "grid.C.stop", "<= 10000"),
+    (3, "    params: {eta_cut: -3}", "    params: {eta_cut: -1e300}", "params.eta_cut", ">= -4"),
+    (3, "    family: {u1: [0.5, 1, 2]}", "    family: {u1: [1e-300]}", "family.u1[0]", ">= 0.3"),
+    (3, "      gamma_deg: {start: 0, n: 400}", "      gamma_deg: {start: 0, n: 5}",
+     "grid.gamma_deg.n", "at least 20"),
+    (4, "      u1: {start: 0.01, stop: 5, n: 400}", "      u1: {start: 0.01, stop: 1e300, n: 400}",
+     "grid.u1.stop", "<= 100"),
+    (5, "      u: {start: 0, stop: 3, n: 301}", "      u: {start: 0, stop: 1e300, n: 301}",
+     "grid.u.stop", "<= 100"),
+    (6, "      CD0: 0.015", "      CD0: 1e-320", "params.CD0", ">= 0.001"),
+    (6, "      K: 0.042", "      K: 1e300", "params.K", "<= 1"),
+    (6, "      V1_ft_s: 750", "      V1_ft_s: 1e300", "params.V1_ft_s", "<= 3000"),
+    (6, "      V2_ft_s: 300", "      V2_ft_s: 1e-300", "params.V2_ft_s", ">= 1"),
+    (6, "      wing_loading_lb_ft2: 60", "      wing_loading_lb_ft2: 1e-300",
+     "params.wing_loading_lb_ft2", ">= 1"),
+    (6, "      CL_max: 1.5 ", "      CL_max: 0 ", "params.CL_max", "> 0"),
+    (6, "      h_ft: {start: 0, stop: 40000, n: 401}", "      h_ft: {start: 0, stop: 40000, "
+     "n: 30000}", "grid.h_ft.n", "at most 20,000"),
+]
+
+
+@pytest.mark.parametrize("n, old, new, key, text", BAD, ids=[f"{b[0]}-{b[3]}" for b in BAD])
+def test_bounds_are_spec_errors_at_their_key(tmp_path, n, old, new, key, text):
+    """Issue "Hardening": each value where the closed forms overflow or lose their accuracy, or
+    the work explodes, is a SpecError at its key that says the range (and the default spec
+    passes: see the figure tests above)."""
+    from glidecli.pipeline import compute
+    from glidecli.spec import SpecError
+
+    spec, _ = _spec_with(tmp_path, old, new)
+    with pytest.raises(SpecError) as info:
+        compute(spec, n)
+    assert info.value.key == f"figures.{n}.{key}"
+    assert text in info.value.message
+
+
+def test_a_bad_value_exits_2_with_one_line_naming_the_key(tmp_path, capsys):
+    from glidecli.cli import main
+
+    _, path = _spec_with(tmp_path, "      wing_loading_lb_ft2: 60",
+                         "      wing_loading_lb_ft2: 1e-300")
+    with pytest.raises(SystemExit) as done:
+        main(["fig", "6", "--spec", str(path), "--out", str(tmp_path / "out"), "-q"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert done.value.code == 2 and len(err) == 1
+    assert "figures.6.params.wing_loading_lb_ft2: must be >= 1" in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("n, old, new", [
+    (1, FAMILY1 + "\n    grid:\n" + GRID1 + "     # stop: where u reaches u_clip (before the "
+     "asymptote)\n    params: {u_clip: 3}", "    family: {C: [-100, 100]}\n    grid:\n"
+     "      gamma_deg: {start: -90, n: 400}\n    params: {u_clip: 100}"),
+    (2, "      C: {start: -5, stop: 10, n: 301}", "      C: {start: -10000, stop: 10000, n: 21}"),
+    (3, "    family: {u1: [0.5, 1, 2]}\n    grid:\n      gamma_deg: {start: 0, n: 400}       "
+     "# stop: where eta reaches eta_cut\n    params: {eta_cut: -3}",
+     "    family: {u1: [0.3, 10]}\n    grid:\n      gamma_deg: {start: 0, n: 20}\n"
+     "    params: {eta_cut: -4}"),
+    (4, "      u1: {start: 0.01, stop: 5, n: 400}", "      u1: {start: 0.01, stop: 100, n: 50}"),
+    (5, "      u: {start: 0, stop: 3, n: 301}", "      u: {start: 0, stop: 100, n: 50}"),
+    (6, "      wing_loading_lb_ft2: 60\n      CD0: 0.015\n      K: 0.042\n      V1_ft_s: 750\n"
+     "      V2_ft_s: 300", "      wing_loading_lb_ft2: 1\n      CD0: 1\n      K: 0.001\n"
+     "      V1_ft_s: 3000\n      V2_ft_s: 1"),
+    (6, "      wing_loading_lb_ft2: 60\n      CD0: 0.015\n      K: 0.042\n      V1_ft_s: 750\n"
+     "      V2_ft_s: 300", "      wing_loading_lb_ft2: 500\n      CD0: 0.001\n      K: 1\n"
+     "      V1_ft_s: 3000\n      V2_ft_s: 2999"),
+], ids=["1", "2", "3", "4", "5", "6-light", "6-heavy"])
+def test_the_corners_of_the_bounds_compute(tmp_path, n, old, new):
+    """At the ends of the admitted ranges every figure still computes finite values."""
+    _, res = _compute_with(tmp_path, n, old, new)
+    assert np.isfinite(res.data[~np.isnan(res.data)]).all() and len(res.data)
+    if n == 3:       # eta reaches the cut to 1e-8 even at the corners
+        for mask in curves_of(res, "u1").values():
+            assert res.column("eta")[mask][-1] == pytest.approx(-4, abs=1e-8)
+    if n == 2:
+        assert np.all(np.abs(res.column("gamma_a_deg")) < 90)
+
+
+def test_fig04_overlay_stops_at_the_vertical_and_matches_verify(figure, spec):
+    """'fig 4 --overlay made fast': each overlay run stops at the vertical (an event) instead
+    of integrating to t = 200 (about 1,300 evaluations instead of 46,000), and gives the
+    range of verify's runs to plot accuracy (1e-8)."""
+    import glidecli.checks.homogeneous as checks
+
+    fig, _ = figure(4)
+    s = checks._density_scale(fig, spec.constants)
+    for u1 in (0.01, 1.0, 5.0):
+        fast = checks._vertical_range_overlay(u1, s, "test")
+        assert fast == pytest.approx(checks._vertical_range(u1, s, "test"), rel=1e-8)
+    # a budget of 3,000 evaluations is enough for one overlay run
+    monkey = checks.OVERLAY_BUDGET
+    try:
+        checks.OVERLAY_BUDGET = 3000
+        checks._vertical_range_overlay(5.0, s, "test")
+    finally:
+        checks.OVERLAY_BUDGET = monkey
+    curves = checks.overlay04(fig, spec.constants)
+    assert len(curves) == 1 and len(curves[0].x) == 40
+
+
+def test_a_given_grid_stop_cuts_the_curves(tmp_path):
+    """Figs. 1 and 3 compute where each curve ends; a stop in the spec cuts them earlier
+    (it was silently ignored before)."""
+    _, res = _compute_with(tmp_path, 1, GRID1, "      gamma_deg: {start: -90, stop: -50, n: 50}")
+    for C, mask in curves_of(res, "C").items():
+        end = res.column("gamma_deg")[mask][-1]
+        assert end == -50 or (C == -2 and end < -50)
+    _, res = _compute_with(tmp_path, 3, "      gamma_deg: {start: 0, n: 400}",
+                           "      gamma_deg: {start: 0, stop: -45, n: 400}")
+    for mask in curves_of(res, "u1").values():
+        assert res.column("gamma_deg")[mask][-1] == -45

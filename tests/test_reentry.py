@@ -672,12 +672,16 @@ def test_exact_zeros(figure):
 
 
 def test_secondary_scales_are_physical(figure):
-    """Figs. 14-15: the entry energy height lambda C on top (C = 100 is 2,320,000 ft);
-    Figs. 20-21: the altitude in thousands of ft on the right (eta = 1 is 23,200 ft)."""
+    """Figs. 14-15: the entry speed V1 = sqrt(2 C lambda g) on top (C = 100 is 12,218 ft/s,
+    and back); Figs. 20-21: the altitude in thousands of ft on the right (eta = 1 is 23,200
+    ft)."""
     for n in (14, 15):
         _, res = figure(n)
         (top,) = res.secondary
-        assert top.side == "x" and 100 * top.factor == 2_320_000
+        v1 = float(top.forward(100.0))
+        assert top.side == "x" and v1 == pytest.approx((2 * 100 * 23200 * 32.174) ** 0.5,
+                                                        rel=1e-14)
+        assert round(v1) == 12218 and float(top.inverse(v1)) == pytest.approx(100.0, rel=1e-14)
     for n in (20, 21):
         _, res = figure(n)
         (right,) = res.secondary

@@ -51,7 +51,7 @@ def test_default_spec_declares_valid_figures():
 
 @pytest.mark.parametrize("old,new,line,key,words", [
     ("n: 301", "n: 1", 10, "figures.2.grid.C.n", ">= 2"),
-    ("n: 301", "n: 2000000", 10, "figures.2.grid.C.n", "<= 1000000"),
+    ("n: 301", "n: 2000000", 10, "figures.2.grid.C.n", "at most 20,000 points per curve"),
     ("n: 301", "n: many", 10, "figures.2.grid.C.n", "expected an integer"),
     ("n: 301", "n: 30.5", 10, "figures.2.grid.C.n", "expected an integer"),
     ("stop: 1e1", "stop: -5", 10, "figures.2.grid.C.stop", "differ"),

@@ -19,6 +19,7 @@ from ..units import DEG, max_relative_deviation
 from . import overlays, verifies
 
 OVERLAY_TEXT = "exponential atmosphere"   # the --overlay legend of Figs. 1, 3 and 4
+VALIDATION_KEY = "figures.{}.validation.reference_speed_ft_s"   # named by a failed run
 VERTICAL = -np.pi / 2 + 1e-12             # "the path has turned vertical" (Fig. 4's limit)
 
 
@@ -119,7 +120,8 @@ def verify01(fig, const, **options):
         g, u, inner, k = _fig01_curve(res, C)
         what = f"fig 1, C = {C:g}"
         exact = runs_through(u[k], g[k], g[inner], 0.0, what=what, **options)[2]
-        full = runs_through(u[k], g[k], g[inner], s, what=f"{what} (validation)", **options)[2]
+        full = runs_through(u[k], g[k], g[inner], s,
+                            what=f"{what} (validation, {VALIDATION_KEY.format(1)})", **options)[2]
         checks.append(Check(1, f"C = {C:g}", "u(gamma)", _finite_max_rel(u[inner], exact),
                             _finite_max_rel(u[inner], full),
                             note=f"{_validation_note(fig)}, started at gamma = "
@@ -134,7 +136,8 @@ def overlay01(fig, const):
     s = _density_scale(fig, const)
     for k, C in enumerate(fig.family):
         g, u, inner, j = _fig01_curve(res, C)
-        full = runs_through(u[j], g[j], g[inner], s, what=f"fig 1 overlay, C = {C:g}")[2]
+        full = runs_through(u[j], g[j], g[inner], s,
+                            what=f"fig 1 overlay, C = {C:g} ({VALIDATION_KEY.format(1)})")[2]
         curves.append(overlay_curve(g[inner] / DEG, full, OVERLAY_TEXT if k == 0 else None,
                                     group=k))
     return curves
@@ -170,7 +173,8 @@ def verify03(fig, const, **options):
         g = g * DEG
         what = f"fig 3, u1 = {u1:g}"
         exact = runs_through(u1, 0.0, g[1:], 0.0, what=what, **options)
-        full = runs_through(u1, 0.0, g[1:], s, what=f"{what} (validation)", **options)
+        full = runs_through(u1, 0.0, g[1:], s,
+                            what=f"{what} (validation, {VALIDATION_KEY.format(3)})", **options)
         scale = max(np.ptp(xi), np.ptp(eta))
 
         def dev(st, xi=xi, eta=eta, scale=scale):
@@ -189,7 +193,7 @@ def overlay03(fig, const):
     for k, u1 in enumerate(fig.family):
         m = res.column("u1") == u1
         st = runs_through(u1, 0.0, res.column("gamma_deg")[m][1:] * DEG, s,
-                          what=f"fig 3 overlay, u1 = {u1:g}")
+                          what=f"fig 3 overlay, u1 = {u1:g} ({VALIDATION_KEY.format(3)})")
         curves.append(overlay_curve(st[0], st[1], OVERLAY_TEXT if k == 0 else None, group=k))
     return curves
 
@@ -209,20 +213,37 @@ def verify04(fig, const, **options):
     idx = np.linspace(0, len(u1) - 1, 9).astype(int)
     exact = np.array([_vertical_range(u1[k], 0.0, f"fig 4, u1 = {u1[k]:g}", **options)
                       for k in idx])
-    full = np.array([_vertical_range(u1[k], s, f"fig 4, u1 = {u1[k]:g} (validation)", **options)
-                     for k in idx])
+    full = np.array([_vertical_range(u1[k], s, f"fig 4, u1 = {u1[k]:g} (validation, "
+                                     f"{VALIDATION_KEY.format(4)})", **options) for k in idx])
     return [Check(4, "9 values of u1", "xi_lim", _finite_max_rel(xil[idx], exact),
                   _finite_max_rel(xil[idx], full), note=_validation_note(fig))]
 
 
+OVERLAY_BUDGET = 100_000     # evaluations of one --overlay run of Fig. 4 (about 1,300 needed)
+
+
+def _vertical_range_overlay(u1, density_scale, what):
+    """xi where the path of a horizontal launch at ``u1`` has turned vertical (Eq. 31), for
+    ``--overlay``: the run stops at gamma = -pi/2 + 1e-12 (an event) instead of integrating on
+    to t = 200 and bisecting the dense output as verify does, about 40 times fewer
+    evaluations; the overlay profile (rtol 1e-10) is far below plot resolution."""
+    run = integrate(zero_lift_rhs, (0.0, 200.0), [0.0, 0.0, u1, 0.0], args=(density_scale,),
+                    events=[event("vertical", lambda t, y, s: y[3] - VERTICAL, terminal=True,
+                                  required=True)],
+                    profile="overlay", what=what, budget=OVERLAY_BUDGET)
+    return float(run.first("vertical")[1][0])
+
+
 @overlays(4)
 def overlay04(fig, const):
-    """Fig. 4 with the density varying (exponential atmosphere, validation speed), 40 launches."""
+    """Fig. 4 with the density varying (exponential atmosphere, validation speed), 40 launches,
+    each run only until the path has turned vertical."""
     res = fig04(fig, const)
     s = _density_scale(fig, const)
     u1 = res.column("u1")
-    idx = np.linspace(0, len(u1) - 1, 40).astype(int)
-    full = np.array([_vertical_range(u1[k], s, f"fig 4 overlay, u1 = {u1[k]:g}") for k in idx])
+    idx = np.unique(np.linspace(0, len(u1) - 1, 40).astype(int))
+    full = np.array([_vertical_range_overlay(u1[k], s, f"fig 4 overlay, u1 = {u1[k]:g} "
+                                             f"({VALIDATION_KEY.format(4)})") for k in idx])
     return [overlay_curve(u1[idx], full, OVERLAY_TEXT)]
 
 

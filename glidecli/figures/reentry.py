@@ -22,7 +22,6 @@ key (exit 2).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -39,68 +38,37 @@ from ..model import (
     long_table,
 )
 from ..solver import reentry as rs
-from ..spec import Grid, GridSpec, Number, NumberList, Schema, SpecError
+from ..spec import MAX_GRID_POINTS, Grid, Number, NumberList, Schema
 from ..units import reference_speed_sec5
 from . import figure
 
-MAX_GRID_POINTS = 20_000      # points per curve
-MAX_FAMILY = 50               # curves per figure
 MAX_VALIDATION_C = 50         # validation C of Figs. 14-18 (two integrations each)
 MAX_ENVELOPE_RUNS = 200       # (C, K_B) pairs of Fig. 19's check (three integrations each)
 
 
 # --------------------------------------------------------------------------- validators
-@dataclass(frozen=True)
-class Ranged:
-    """A validator whose error also says why the range is what it is."""
-    rule: object
-    why: str
-
-    def __call__(self, value, where):
-        try:
-            return self.rule(value, where)
-        except SpecError as err:
-            err.message = f"{err.message} ({self.why})"
-            raise
-
-
-@dataclass(frozen=True)
-class Capped:
-    """A Grid (at most ``most`` points) or a NumberList (at most ``most`` values)."""
-    rule: object
-    most: int
-
-    def __call__(self, value, where):
-        if isinstance(value, list) and len(value) > self.most:
-            where.fail(f"at most {self.most} values (one curve each), got {len(value)}")
-        out = self.rule(value, where)
-        if isinstance(out, GridSpec) and out.n > self.most:
-            where.key(value, "n").fail(f"at most {self.most:,} points per curve, got {out.n:,}")
-        return out
-
-
-C_VALUE = Ranged(Number(ge=1, le=1e4),
-                 "C of Eq. (66), about u1^2/2: from 1 to 1e4 the roots of Eqs. (70) and (74) are "
+C_VALUE = Number(ge=1, le=1e4,
+                 why="C of Eq. (66), about u1^2/2: from 1 to 1e4 the roots of Eqs. (70) and (74) "
+                 "are "
                  "bracketed and u1 stays below ~140 sqrt(lambda g)")
-PI_VALUE = Ranged(Number(ge=1e-12, le=1e4),
-                  "pi = K_B sigma: K_B at most 1e4, sigma = exp(-eta) above 1e-12 (eta < 28)")
-K_B_VALUE = Ranged(Number(ge=1e-3, le=1e3),
-                   "ballistic factor from 1e-3 to 1e3: beyond, the full-equation checks get "
+PI_VALUE = Number(ge=1e-12, le=1e4,
+                  why="pi = K_B sigma: K_B at most 1e4, sigma = exp(-eta) above 1e-12 (eta < 28)")
+K_B_VALUE = Number(ge=1e-3, le=1e3,
+                   why="ballistic factor from 1e-3 to 1e3: beyond, the full-equation checks get "
                    "stiff in the terminal phase")
-ETA1 = Ranged(Number(gt=0, le=30),
-              "entry altitude eta1 = h1/lambda above sea level, at most 30 (sigma1 ~ 1e-13)")
-ENTRY_ANGLE = Ranged(Number(gt=-90, le=-1),
-                     "a re-entry descends steeply (Sec. 5.3): -90 < gamma1 <= -1 deg; at "
+ETA1 = Number(gt=0, le=30,
+              why="entry altitude eta1 = h1/lambda above sea level, at most 30 (sigma1 ~ 1e-13)")
+ENTRY_ANGLE = Number(gt=-90, le=-1,
+                     why="a re-entry descends steeply (Sec. 5.3): -90 < gamma1 <= -1 deg; at "
                      "gamma1 -> 0 the integration in altitude is singular")
-U1 = Ranged(Number(ge=0.1, le=50),
-            "u1 = V1/sqrt(lambda g) from 0.1 to 50 (escape speed is about 42)")
-ETA_VALUE = Ranged(Number(ge=0, le=30), "altitude eta = h/lambda from sea level to 30")
+U1 = Number(ge=0.1, le=50, why="u1 = V1/sqrt(lambda g) from 0.1 to 50 (escape speed is about 42)")
+ETA_VALUE = Number(ge=0, le=30, why="altitude eta = h/lambda from sea level to 30")
 ENTRY = {"K_B": K_B_VALUE, "eta1": ETA1, "gamma1_deg": ENTRY_ANGLE}
-PI_GRID = Capped(Grid(PI_VALUE, default_spacing="log"), MAX_GRID_POINTS)
-K_B_GRID = Capped(Grid(K_B_VALUE, default_spacing="log"), MAX_GRID_POINTS)
-C_GRID = Capped(Grid(C_VALUE, default_spacing="log"), MAX_GRID_POINTS)
-VALIDATION_C_GRID = Capped(Grid(C_VALUE, default_spacing="log"), MAX_VALIDATION_C)
-C_FAMILY = Capped(NumberList(C_VALUE), MAX_FAMILY)
+PI_GRID = Grid(PI_VALUE, default_spacing="log")
+K_B_GRID = Grid(K_B_VALUE, default_spacing="log")
+C_GRID = Grid(C_VALUE, default_spacing="log")
+VALIDATION_C_GRID = Grid(C_VALUE, default_spacing="log", max_n=MAX_VALIDATION_C)
+C_FAMILY = NumberList(C_VALUE)
 
 
 # --------------------------------------------------------------------------- spec checks
@@ -175,8 +143,8 @@ ENVELOPE = Schema(family=("C", C_FAMILY), grid={"K_B": K_B_GRID},
                   validation={"eta1": ETA1, "gamma1_deg": ENTRY_ANGLE,
                               "K_B_stride": Number(ge=1, le=MAX_GRID_POINTS, integer=True)},
                   check=_check_envelope)
-LIGHT = Schema(family=("K_B", Capped(NumberList(K_B_VALUE), MAX_FAMILY)),
-               grid={"eta": Capped(Grid(ETA_VALUE), MAX_GRID_POINTS)},
+LIGHT = Schema(family=("K_B", NumberList(K_B_VALUE)),
+               grid={"eta": Grid(ETA_VALUE)},
                validation={"u1": U1, "eta1": ETA1, "gamma1_deg": ENTRY_ANGLE},
                check=_check_light)
 

@@ -22,7 +22,6 @@ functions; all fail as SpecError at the key (exit 2).
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -40,12 +39,10 @@ from ..model import (
 )
 from ..solver import shallow as sh
 from ..solver import sounding as snd
-from ..spec import Grid, GridSpec, Number, NumberList, Schema, SpecError
+from ..spec import Grid, Number, NumberList, Schema
 from ..units import DEG, reference_speed_sec5
 from . import figure
 
-MAX_GRID_POINTS = 20_000      # points per curve
-MAX_FAMILY = 50               # curves per figure (each one validation run, or n_points pairs)
 MAX_CHECK_POINTS = 101        # u1 values per curve at which Figs. 10-11 integrate two paths
 U_LOW = 0.05                  # lowest end of a Figs. 7-9 validation run (see the docstring)
 U_MAX = 30                    # about orbital speed, 26,000 ft/s
@@ -53,64 +50,37 @@ K_L_GROUND_MAX = 400          # 1/sqrt(400) = U_LOW: the ground speed of a valid
 
 
 # --------------------------------------------------------------------------- validators
-@dataclass(frozen=True)
-class Ranged:
-    """A validator whose error also says why the range is what it is."""
-    rule: object
-    why: str
-
-    def __call__(self, value, where):
-        try:
-            return self.rule(value, where)
-        except SpecError as err:
-            err.message = f"{err.message} ({self.why})"
-            raise
-
-
-@dataclass(frozen=True)
-class Capped:
-    """A Grid (at most ``most`` points) or a NumberList (at most ``most`` values)."""
-    rule: object
-    most: int
-
-    def __call__(self, value, where):
-        if isinstance(value, list) and len(value) > self.most:
-            where.fail(f"at most {self.most} values (one curve and its checks each), "
-                       f"got {len(value)}")
-        out = self.rule(value, where)
-        if isinstance(out, GridSpec) and out.n > self.most:
-            where.key(value, "n").fail(f"at most {self.most:,} points per curve, got {out.n:,}")
-        return out
-
-
 _FLAT = "above 30 (orbital speed, 26,000 ft/s) a flat Earth is meaningless"
-SPEED_LOG = Ranged(Number(ge=U_LOW, le=U_MAX),
-                   f"u = V/sqrt(lambda g) from {U_LOW} to 30: below {U_LOW} the validation runs "
+SPEED_LOG = Number(ge=U_LOW, le=U_MAX,
+                   why=f"u = V/sqrt(lambda g) from {U_LOW} to 30: below {U_LOW} the validation "
+                   f"runs "
                    f"of Eqs. (45) take minutes (their cost grows as E/u^2); {_FLAT}")
-SPEED_ZERO = Ranged(Number(ge=0, le=U_MAX), f"u = V/sqrt(lambda g) from 0 to 30: {_FLAT}")
-START_SPEED = Ranged(Number(gt=0, le=U_MAX),
-                     f"the validation run starts on the shallow path at this u, at most 30: "
+SPEED_ZERO = Number(ge=0, le=U_MAX, why=f"u = V/sqrt(lambda g) from 0 to 30: {_FLAT}")
+START_SPEED = Number(gt=0, le=U_MAX,
+                     why=f"the validation run starts on the shallow path at this u, at most 30: "
                      f"{_FLAT}")
-LAUNCH_SPEED = Ranged(Number(ge=0, le=U_MAX), f"u1 = V1/sqrt(lambda g) from 0 to 30: {_FLAT}")
-LIFT = Ranged(Number(gt=0, le=10_000),
-              "K_L of Eq. (47) up to 10,000, a wing loading near 0.1 lb/ft^2 at C_L = 1 (the "
+LAUNCH_SPEED = Number(ge=0, le=U_MAX, why=f"u1 = V1/sqrt(lambda g) from 0 to 30: {_FLAT}")
+LIFT = Number(gt=0, le=10_000,
+              why="K_L of Eq. (47) up to 10,000, a wing loading near 0.1 lb/ft^2 at C_L = 1 (the "
               "report's curves: 5 to 200)")
-LIFT_GROUND = Ranged(Number(gt=0, le=K_L_GROUND_MAX),
-                     f"K_L of Eq. (47) up to {K_L_GROUND_MAX}: the validation run ends on the "
+LIFT_GROUND = Number(gt=0, le=K_L_GROUND_MAX,
+                     why=f"K_L of Eq. (47) up to {K_L_GROUND_MAX}: the validation run ends on the "
                      f"ground at u = 1/sqrt(K_L), which must stay >= {U_LOW} (below, the runs "
                      "take minutes)")
-LIFT_DRAG = Ranged(Number(ge=1, le=100),
-                   "E = K_L/K_D from 1 to 100: below 1 the path is not shallow (|gamma| near "
+LIFT_DRAG = Number(ge=1, le=100,
+                   why="E = K_L/K_D from 1 to 100: below 1 the path is not shallow (|gamma| near "
                    "1/E rad), above 100 the validation runs of Eqs. (45) take minutes")
-DRAG = Ranged(Number(ge=0, le=100),
-              "K_D of Eq. (46) from 0 (vacuum) to 100: pi1 = 2 K_D sigma1 <= 200 keeps exp(pi1) "
+DRAG = Number(ge=0, le=100,
+              why="K_D of Eq. (46) from 0 (vacuum) to 100: pi1 = 2 K_D sigma1 <= 200 keeps "
+              "exp(pi1) "
               "of Eq. (61) far from overflow")
-ALTITUDE = Ranged(Number(ge=0, le=50),
-                  "eta = h/lambda from 0 (the ground) to 50 (sigma = 2e-22: no atmosphere left)")
-SPEED_GRID = {"u": Capped(Grid(SPEED_LOG), MAX_GRID_POINTS)}
-LAUNCH_GRID = {"u1": Capped(Grid(LAUNCH_SPEED), MAX_GRID_POINTS)}
-PEAK_CHECKS = {"n_points": Ranged(Number(ge=2, le=MAX_CHECK_POINTS, integer=True),
-                                  f"u1 values per curve at which two paths are integrated to "
+ALTITUDE = Number(ge=0, le=50,
+                  why="eta = h/lambda from 0 (the ground) to 50 (sigma = 2e-22: no atmosphere "
+                  "left)")
+SPEED_GRID = {"u": Grid(SPEED_LOG)}
+LAUNCH_GRID = {"u1": Grid(LAUNCH_SPEED)}
+PEAK_CHECKS = {"n_points": Number(ge=2, le=MAX_CHECK_POINTS, integer=True,
+                                  why=f"u1 values per curve at which two paths are integrated to "
                                   f"the apex: 2 to {MAX_CHECK_POINTS}")}
 
 SPEED = ("1", "u = V / sqrt(lambda g), nondimensional velocity (Sec. 5)")
@@ -210,7 +180,7 @@ FIG07_COLUMNS = {
 }
 
 
-@figure(7, schema=Schema(family=("K_L", Capped(NumberList(LIFT), MAX_FAMILY)), grid=SPEED_GRID,
+@figure(7, schema=Schema(family=("K_L", NumberList(LIFT)), grid=SPEED_GRID,
                          params={"eta_min": ALTITUDE},
                          validation={"E": LIFT_DRAG, "u_start": START_SPEED}, check=_check_fig07),
         columns=FIG07_COLUMNS)
@@ -249,8 +219,8 @@ FIG08_COLUMNS = {
 }
 
 
-@figure(8, schema=Schema(family=("E", Capped(NumberList(LIFT_DRAG), MAX_FAMILY)),
-                         grid={"u": Capped(Grid(SPEED_ZERO), MAX_GRID_POINTS)},
+@figure(8, schema=Schema(family=("E", NumberList(LIFT_DRAG)),
+                         grid={"u": Grid(SPEED_ZERO)},
                          validation={"K_L": LIFT_GROUND, "u_start": START_SPEED},
                          check=_check_low_end),
         columns=FIG08_COLUMNS)
@@ -351,7 +321,7 @@ def fraction_inset(u1, fractions, vacuum_guide):
 LAUNCH_NOTE = r"inset: $(\eta_2 - \eta_1)/(u_1^2/2)$, climb over vacuum climb"
 
 
-@figure(10, schema=Schema(family=("K_D", Capped(NumberList(DRAG), MAX_FAMILY)),
+@figure(10, schema=Schema(family=("K_D", NumberList(DRAG)),
                           grid=LAUNCH_GRID, params={"eta1": ALTITUDE}, validation=PEAK_CHECKS,
                           check=_check_fig10_11),
         columns=FIG10_COLUMNS)
@@ -373,7 +343,7 @@ def fig10(fig, const):
     return result
 
 
-@figure(11, schema=Schema(family=("eta1", Capped(NumberList(ALTITUDE), MAX_FAMILY)),
+@figure(11, schema=Schema(family=("eta1", NumberList(ALTITUDE)),
                           grid=LAUNCH_GRID, params={"K_D": DRAG},
                           validation=PEAK_CHECKS, check=_check_fig10_11),
         columns=FIG11_COLUMNS)

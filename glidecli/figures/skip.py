@@ -22,30 +22,19 @@ from ..model import (
     long_table,
 )
 from ..solver import skip as sk
-from ..spec import Grid, Number, NumberList, Schema, SpecError
+from ..spec import Grid, Number, NumberList, Schema
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
 from . import figure
 
 # --------------------------------------------------------------------------- bounds
-MAX_GRID_POINTS = 20_000      # points of one curve
-MAX_FAMILY = 50               # curves of one figure
 MAX_SAMPLES = 20              # entrance angles (or speeds) of verify: 3 integrations each
 MAX_OVERLAY_RUNS = 2_000      # integrations of the full Eqs. (45) for --overlay (~10 ms each)
 MAX_PHI = 1.0                 # Eqs. (94)-(95) expand in phi = K_L sigma1 / sin^2 gamma1
 
 
-class Bounded:
-    """A :class:`~glidecli.spec.Number` whose failure says why the range is what it is."""
-
-    def __init__(self, why, **bounds):
-        self.number, self.why = Number(**bounds), why
-
-    def __call__(self, value, where):
-        try:
-            return self.number(value, where)
-        except SpecError as err:
-            raise SpecError(f"{err.message} ({self.why})", file=err.file, line=err.line,
-                            key=err.key) from None
+def Bounded(why, **bounds):
+    """A :class:`~glidecli.spec.Number` whose failure also says why the range is what it is."""
+    return Number(**bounds, why=why)
 
 
 ANGLE = Bounded("an entrance angle in (-90, -0.1] deg: shallower, the closed forms "
@@ -68,14 +57,8 @@ PATH_VALIDATION = {"V1_ft_s": SPEED, "E": RATIO}
 
 
 def _check_work(fig):
-    """Bounds on work: points per curve, curves per figure, integrations of verify/overlay."""
-    for name, g in fig.grid.items():
-        if g.n > MAX_GRID_POINTS:
-            fig.fail(f"at most {MAX_GRID_POINTS:,} points per curve, got {g.n:,}", "grid", name,
-                     "n")
-    if len(fig.family) > MAX_FAMILY:
-        fig.fail(f"at most {MAX_FAMILY} curves per figure, got {len(fig.family):,}", "family",
-                 fig.family_name)
+    """Bounds on the integrations of verify and --overlay (points per curve and curves per
+    figure are bounded for every figure by spec.Grid and spec.NumberList)."""
     for key in ("gamma1_deg", "entry_speeds_ft_s"):
         if len(fig.validation.get(key, ())) > MAX_SAMPLES:
             fig.fail(f"at most {MAX_SAMPLES} values (each costs integrations of verify), got "

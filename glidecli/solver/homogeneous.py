@@ -9,9 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from .atmosphere import FT as M_PER_FT
+from .atmosphere import H_TOP, density_slug_ft3
 from .numerics import bisect, cumulative_integral, integrate_panels
 
 HALF_PI = 0.5 * np.pi
+H_TOP_FT = H_TOP / M_PER_FT       # 65,616.8 ft: the top of the standard atmosphere of Fig. 6
 
 
 # --------------------------------------------------------------------------- Sec. 4.2
@@ -93,7 +96,7 @@ def asymptotic_inclination(C):
     Returns
     -------
     ndarray
-        [rad] the asymptotic inclination gamma_a, in (-pi/2, pi/2).
+        [rad] the asymptotic inclination gamma_a, in (-pi/2, pi/2); exactly 0 at C = 0.
     """
     C = np.asarray(C, dtype=float)
 
@@ -101,7 +104,10 @@ def asymptotic_inclination(C):
         return t * np.sqrt(1.0 + t * t) + np.arcsinh(t) - C
 
     bound = np.sqrt(np.abs(C)) + 1.0 + np.abs(C)   # |f(t) + C| > |C| at |t| = bound
-    return np.arctan(bisect(f, -bound, bound))
+    root = bisect(f, -bound, bound)
+    # The right side is odd in gamma, so C = 0 has the exact root gamma_a = 0; bisection only
+    # closes a bracket around a root (it returned -3.6e-59 there), so that point is set exactly.
+    return np.arctan(np.where(C == 0, 0.0, root))
 
 
 def path_horizontal_launch(gamma, u1):
@@ -303,3 +309,146 @@ def level_deceleration(V1, V2, rho, wing_loading, CD0, K, g):
     distance = VR**2 * E / g * (A_function(u1) - A_function(u2))
     time = VR * E / g * (B_function(u1) - B_function(u2))
     return distance, time
+
+
+
+def lift_coefficient_level(wing_loading, rho, V):
+    """Eq. (38): the lift coefficient of level flight, C_L u^2 sqrt(K/C_D0) = 1, that is
+    C_L = 2 (W/S) / (rho V^2) (lift equal to the weight).
+
+    Parameters
+    ----------
+    wing_loading : array_like
+        [lb/ft^2] W / S.
+    rho : array_like
+        [slug/ft^3] air density.
+    V : array_like
+        [ft/s] flight speed.
+
+    Returns
+    -------
+    ndarray
+        [1] the lift coefficient that holds the altitude at speed ``V``.
+    """
+    return 2.0 * wing_loading / (np.asarray(rho, dtype=float) * np.asarray(V, dtype=float) ** 2)
+
+
+def altitude_of_density(rho):
+    """The geopotential altitude [ft] at which the standard atmosphere of Fig. 6 has the
+    density ``rho`` [slug/ft^3] (bisection on :func:`.atmosphere.density_slug_ft3`, which
+    decreases with the altitude); NaN outside 0-65,616 ft.
+
+    Parameters
+    ----------
+    rho : array_like
+        [slug/ft^3] air density.
+
+    Returns
+    -------
+    ndarray
+        [ft] altitude h with density_slug_ft3(h) = ``rho``; NaN where no altitude of the model
+        has that density.
+    """
+    rho = np.asarray(rho, dtype=float)
+    lo, hi = 0.0, H_TOP_FT
+    inside = (rho <= density_slug_ft3(lo)) & (rho >= density_slug_ft3(hi))
+    target = np.where(inside, rho, density_slug_ft3(0.5 * (lo + hi)))
+    h = bisect(lambda x: density_slug_ft3(x) - target, np.full(rho.shape, lo),
+               np.full(rho.shape, hi))
+    return np.where(inside, h, np.nan)
+
+
+def _slope_A(u):
+    """d/dV_R [V_R^2 A(V/V_R)] / V_R = 2 A(u) - u A'(u) = ln(1 + u^4) - 2 u^4/(1 + u^4)
+    (Eq. 41); it falls on (0, 1) and rises beyond, its minimum ln 2 - 1 at u = 1."""
+    u4 = np.asarray(u, dtype=float) ** 4
+    return np.log1p(u4) - 2.0 * u4 / (1.0 + u4)
+
+
+def _slope_B(u):
+    """d/dV_R [V_R B(V/V_R)] = B(u) - u B'(u) = B(u) - 2 u^3/(1 + u^4) (Eq. 42, per E7); it
+    falls on (0, 1) and rises beyond, its minimum at u = 1."""
+    u = np.asarray(u, dtype=float)
+    return B_function(u) - 2.0 * u**3 / (1.0 + u**4)
+
+
+def optimal_final_speed_ratio(V1, V2):
+    """The u2 = V2/V_R at which the deceleration distance (Eq. 43) and time (Eq. 44) from V1
+    to V2 are largest over V_R, i.e. over the altitude (V_R of Sec. 4.4 grows as the density
+    falls).
+
+    d/dV_R of V_R^2 [A(u1) - A(u2)] and of V_R [B(u1) - B(u2)] vanish where
+    S(r u2) = S(u2), r = V1/V2 > 1, with S = 2A - u A' (distance) or B - u B' (time): both S
+    fall on (0, 1) and rise beyond, so each root is unique and lies in [1/r, 1], where the
+    difference goes from negative to positive.  It depends on r alone.
+
+    Parameters
+    ----------
+    V1, V2 : float
+        [ft/s] initial and final speed, V1 > V2 > 0.
+
+    Returns
+    -------
+    u2_distance : float
+        [1] V2/V_R at the largest distance, Eq. (43).
+    u2_time : float
+        [1] V2/V_R at the largest time, Eq. (44).
+    """
+    r = float(V1) / float(V2)
+    out = []
+    for slope in (_slope_A, _slope_B):
+        out.append(float(bisect(lambda u2, s=slope: s(r * u2) - s(u2), 1.0 / r, 1.0)))
+    return tuple(out)
+
+
+def deceleration_maxima(V1, V2, wing_loading, CD0, K):
+    """The altitudes [ft] of the standard atmosphere at which the level-flight deceleration
+    distance (Eq. 43) and time (Eq. 44) from V1 to V2 are largest (:func:
+    `optimal_final_speed_ratio`, then V_R = V2/u2 and the density of that V_R).
+
+    Parameters
+    ----------
+    V1, V2 : float
+        [ft/s] initial and final speed, V1 > V2.
+    wing_loading : float
+        [lb/ft^2] W / S.
+    CD0, K : float
+        [1] coefficients of the parabolic polar, Eq. (20).
+
+    Returns
+    -------
+    h_distance, h_time : float
+        [ft] altitude of the largest distance and of the largest time; NaN where it lies
+        outside 0-65,616 ft (the distance or time is then monotonic in the altitude there).
+    """
+    u2 = np.array(optimal_final_speed_ratio(V1, V2))
+    VR = V2 / u2
+    # V_R = sqrt(2 W/(rho S)) (K/C_D0)^(1/4), solved for rho
+    rho = 2.0 * wing_loading * np.sqrt(K / CD0) / VR**2
+    h = altitude_of_density(rho)
+    return float(h[0]), float(h[1])
+
+
+def stall_altitude(V2, wing_loading, CL_max):
+    """The altitude [ft] above which level flight at V2 needs C_L > ``CL_max`` (Eq. 38: C_L
+    grows as the density falls): where rho = 2 (W/S) / (C_L,max V2^2).
+
+    Parameters
+    ----------
+    V2 : float
+        [ft/s] final speed of the deceleration.
+    wing_loading : float
+        [lb/ft^2] W / S.
+    CL_max : float
+        [1] the largest lift coefficient the aircraft can fly.
+
+    Returns
+    -------
+    float
+        [ft] that altitude; 0 when C_L > CL_max already at sea level, NaN when C_L stays
+        below CL_max up to 65,616 ft.
+    """
+    rho = 2.0 * wing_loading / (CL_max * V2**2)
+    if rho >= float(density_slug_ft3(0.0)):
+        return 0.0
+    return float(altitude_of_density(rho))
