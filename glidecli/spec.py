@@ -18,6 +18,8 @@ from importlib import resources
 
 import yaml
 
+from . import FIRST_FIGURE, LAST_FIGURE, REPORT_FIGURES
+
 DEFAULT_SPEC_NAME = "figures.yaml"
 FIGURE_KEYS = ("caption", "section", "equations", "family", "grid", "params", "plot",
                "validation", "notes")
@@ -649,8 +651,10 @@ def load_spec(path=None):
     figures = {}
     for number, entry in figs.items():
         where = figs_where.key(figs, number)
-        if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= 31:
-            where.fail(f"a figure number must be an integer 1-31, got {describe(number)}")
+        if isinstance(number, bool) or not isinstance(number, int) or (
+                number not in REPORT_FIGURES):
+            where.fail(f"a figure number must be an integer {FIRST_FIGURE}-{LAST_FIGURE}, got "
+                       f"{describe(number)}")
         figures[number] = _figure(number, entry, where)
     return Spec(file=file, constants=constants, figures=dict(sorted(figures.items())))
 

@@ -196,7 +196,7 @@ def _draw(fig_spec, result, dpi, figure):
     if plot.get("invert_x"):
         ax.invert_xaxis()
     if result.aspect:
-        ax.set_aspect(result.aspect, adjustable="datalim")
+        ax.set_aspect(result.aspect, adjustable="box")   # shrink the box, keep the limits
     if len(axes) > 1:
         axes[1].set_ylabel(plot.get("y2label", ""))
         axes[1].set_yscale(plot.get("y2scale", "linear"))
