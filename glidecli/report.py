@@ -1,5 +1,7 @@
 """``glidecli report``: one self-contained HTML page and one PDF with every figure of the spec,
-its caption, equations and data, the errata, the verify table and the claims table.
+its caption, equations and data, the errata, the verify table, the claims table and, beyond the
+report, "Where the flat Earth holds" (the flat-Earth validity map of ``glidecli simulate --map``
+on its default grid, with its 1% / 10% statements computed from the map's table).
 
 Everything is computed in memory first (figures in worker processes, the checks through
 :func:`glidecli.pipeline.run_verify`, the claims through :func:`glidecli.claims.evaluate_all`);
@@ -12,10 +14,10 @@ every figure and table, and a provenance footer (date, versions, git commit, spe
 The PDF (A4 landscape) has a cover with the summary and the provenance, a contents page with
 page numbers (each entry a link), one page per figure (the plot as vector graphics, its caption
 below, equations and notes beside), the errata, and the verify and claims tables as ruled tables
-with wrapped cells; every page carries its number, and the outline (bookmarks) has one entry per
-figure and per table.  Matplotlib draws the pages (TrueType fonts, ``pdf.fonttype`` 42); pypdf
-adds the outline and the links.  Same data, same bytes: no timestamps in the metadata, a file
-identifier derived from the content.
+with wrapped cells, and the validity map's page; every page carries its number, and the
+outline (bookmarks) has one entry per figure, per table and for the map.  Matplotlib draws the
+pages (TrueType fonts, ``pdf.fonttype`` 42); pypdf adds the outline and the links.  Same
+data, same bytes: no timestamps in the metadata, a file identifier derived from the content.
 
 This module knows nothing of click; :mod:`glidecli.cli` is the command.
 """
@@ -31,6 +33,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 
 from . import __version__
+from .units import EARTH_RADIUS_FT
 
 TITLE = "Analytical Theory of the Flight Paths of a Glider over a Flat Earth"
 AUTHOR = "A. Miele (1960)"
@@ -44,9 +47,14 @@ PDF_METADATA = {"Title": f"glidecli report: {TITLE}", "Author": None, "Subject":
                 "CreationDate": None, "ModDate": None}
 PAGE_SIZE = (11.69, 8.27)             # A4 landscape, inches: every page of the PDF
 TABLE_PAGE_SIZE = PAGE_SIZE           # (the old name)
-VERIFY_HEAD = ("fig", "curve", "quantity", "verification", "validation", "measure", "note")
+VERIFY_HEAD = ("fig", "curve", "quantity", "verification", "validation", "spherical", "measure",
+               "note")
 CLAIMS_HEAD = ("claim", "Sec.", "the report says", "computed", "verdict", "condition")
 OUTLINE_TABLES = ("Errata", "Verification (glidecli verify)", "Claims (glidecli claims)")
+VALIDITY_TITLE = "Where the flat Earth holds"     # the last outline entry, when computed
+VALIDITY_FIGURES = range(12, 32)     # a report with one of these gets the validity map
+VALIDITY_DPI = 120
+MAP_CSV = "flat-earth-validity.csv"
 
 
 # --------------------------------------------------------------------------- the data
@@ -73,6 +81,13 @@ class ReportData:
     errata: str                             # Markdown text
     notes: list = field(default_factory=list)
     provenance: list = field(default_factory=list)   # [(label, value)]; empty: made when shown
+    validity: object = None     # glidecli.simulate.validity.ValidityMap, or None: not shown
+
+
+def outline_tables(data):
+    """The titles of the report's parts after the figures: the tables, then the validity map
+    when it was computed."""
+    return list(OUTLINE_TABLES) + ([VALIDITY_TITLE] if data.validity is not None else [])
 
 
 def errata_text():
@@ -100,9 +115,11 @@ def compute_figures(spec, numbers, jobs=1, dpi=DPI):
     return parallel_map(figure_entry, [(spec, n, dpi) for n in numbers], jobs)
 
 
-def build(spec, numbers=None, jobs=1, log=None):
-    """Everything the report shows, computed in memory: figures, checks, claims, errata and
-    the provenance."""
+def build(spec, numbers=None, jobs=1, log=None, validity=None):
+    """Everything the report shows, computed in memory: figures, checks, claims, errata, the
+    flat-Earth validity map (its default, coarse grid) and the provenance.  ``validity``: None
+    computes the map when the report has a figure of Secs. 5.3-5.4 (Figs. 12-31, whose closed
+    forms it judges), True always, False never."""
     import time
 
     from .claims import evaluate_all
@@ -120,8 +137,18 @@ def build(spec, numbers=None, jobs=1, log=None):
         + "".join(f"; fig {c.figure}: {c.note}" for c in errors))
     claims = evaluate_all(spec)
     say(f"report: {len(claims)} claim(s) evaluated ({time.perf_counter() - start:.1f} s)")
+    where = None
+    if validity or (validity is None and any(n in VALIDITY_FIGURES for n in numbers)):
+        from .pipeline import parallel_map
+        from .simulate.validity import validity_report
+
+        def mapper(function, cells):        # the report's forked workers, not a spawned pool
+            return parallel_map(function, [(c,) for c in cells], jobs)
+
+        where = validity_report(jobs=jobs, dpi=VALIDITY_DPI, mapper=mapper)
+        say(f"report: flat-Earth validity map computed ({time.perf_counter() - start:.1f} s)")
     return ReportData(spec_file=str(spec.file), figures=figures, checks=checks, claims=claims,
-                      errata=errata, provenance=provenance(str(spec.file)))
+                      errata=errata, provenance=provenance(str(spec.file)), validity=where)
 
 
 # --------------------------------------------------------------------------- provenance
@@ -237,6 +264,9 @@ def summary_lines(data):
     if finite:
         text += f" (largest deviation {max(finite):.3g})"
     text += f", {len(val)} validations against the unsimplified equations of motion"
+    sph = [c for c in data.checks if c.spherical is not None]
+    if sph:
+        text += f" and {len(sph)} against them over a spherical Earth"
     lines.append(text + ".")
     if bad:
         lines.append(f"{len(bad)} verification(s) above {VERIFICATION_LIMIT:g} "
@@ -484,6 +514,8 @@ def _contents_html(data):
     parts = (("errata", "Errata", "the printed equations glidecli corrects"),
              ("verify", "Verification", f"{len(data.checks)} numerical checks"),
              ("claims", "Claims", f"{len(data.claims)} statements of the report"))
+    if data.validity is not None:
+        parts += (("validity", "Flat Earth", VALIDITY_WHAT),)
     tables = [f'<li><a href="#{anchor}"><span class="toc-num">{_e(name)}</span> '
               f'<span class="toc-title">{_e(what)}</span></a></li>' for anchor, name, what in parts]
     return ('<nav id="contents"><h2>Contents</h2><ol class="toc">' + "".join(items) + "</ol>"
@@ -495,6 +527,52 @@ def _footer_html(data):
     return ('<footer id="provenance"><h2>Provenance</h2><dl class="meta">' + rows + "</dl>"
             f"<p>{len(data.figures)} figures · {len(data.checks)} checks · "
             f"{len(data.claims)} claims</p></footer>")
+
+
+SPHERE = ("a spherical, non-rotating Earth (inverse-square gravity, centrifugal term, "
+          f"R = {EARTH_RADIUS_FT:,.0f} ft)")
+VALIDITY_WHAT = "the closed forms of Secs. 5.3-5.4 against a spherical Earth"
+
+
+def validity_intro():
+    """What the validity map is, in one paragraph (HTML and PDF)."""
+    from .simulate.validity import ANGLES_DEG, ENTRY_ALTITUDE_M, SPEED_RATIOS
+
+    return ("Beyond the report: how far its flat-Earth closed forms are from the unsimplified "
+            "equations of motion over a spherical, non-rotating Earth (R = 6371 km, "
+            "g0 = 9.80665 m/s^2, exponential atmosphere rho0 = 1.225 kg/m^3, H = 7200 m), "
+            f"entering at {ENTRY_ALTITUDE_M / 1000:g} km with {len(SPEED_RATIOS)} speeds "
+            f"({SPEED_RATIOS[0]:g} to {SPEED_RATIOS[-1]:g} of the circular speed) and "
+            f"{len(ANGLES_DEG)} angles ({ANGLES_DEG[0]:g} to {ANGLES_DEG[-1]:g} deg).  Re-entry: "
+            "zero lift, m/(C_D S) = 1000 kg/m^2, the Sec. 5.3 peak deceleration (Eq. 74).  "
+            "Skip: L/D = 1.5, m/(C_D S) = 400 kg/m^2, the Sec. 5.4 skip range (Eq. 93) against "
+            "the spherical vehicle flown until it climbs back through the entry altitude.  "
+            "The same map: glidecli simulate --map.")
+
+
+def _validity_html(validity):
+    """The section "Where the flat Earth holds": the map (PNG), its statements (computed from
+    its table) and its CSV, embedded."""
+    if validity is None:
+        return ""
+    width, height = png_size(validity.png)
+    png64 = base64.b64encode(validity.png).decode("ascii")
+    csv = validity.csv.encode("utf-8")
+    csv64 = base64.b64encode(csv).decode("ascii")
+    columns, nrows = csv_shape(csv)
+    return "\n".join([
+        f'<section id="validity"><h2>{_e(VALIDITY_TITLE)}</h2>',
+        f"<p>{_e(validity_intro())}</p>",
+        f'<figure><img src="data:image/png;base64,{png64}" alt="{_e(VALIDITY_TITLE)}: the '
+        f'flat-Earth validity map" width="{width}" height="{height}">',
+        "<figcaption>The relative error of the closed forms against the spherical Earth, "
+        "log10 |closed/spherical - 1|, over entry speed and angle.</figcaption></figure>",
+        '<ul class="validity">' + "".join(f"<li>{_e(t)}</li>" for t in validity.statements)
+        + "</ul>",
+        f'<p>Data: <a download="{MAP_CSV}" href="data:text/csv;base64,{csv64}">{MAP_CSV}</a> '
+        f"({nrows} rows, {len(columns)} columns: {_e(', '.join(columns))})</p>",
+        BACK_LINK,
+        "</section>"])
 
 
 def html_text(data):
@@ -538,9 +616,11 @@ def html_text(data):
         f"<p>For every curve: <em>verification</em> is the closed form against a numerical "
         f"integration of the same simplified model (above {VERIFICATION_LIMIT:g} is a bug and the "
         "row is marked); <em>validation</em> is the closed form against the unsimplified "
-        "equations of motion (what the report's approximation costs).</p>",
+        "equations of motion (what the report's approximation costs); <em>spherical</em> "
+        f"(Figs. 12-31) is the same against the unsimplified equations over {_e(SPHERE)}, "
+        "from the same entry state.</p>",
         _table_html("verify-table", f"{len(data.checks)} checks", VERIFY_HEAD, vrows, classes,
-                    numeric=(3, 4)),
+                    numeric=(3, 4, 5)),
         BACK_LINK,
         "</section>",
         '<section id="claims"><h2>Claims</h2>',
@@ -550,6 +630,7 @@ def html_text(data):
                     [[_e(v) for v in row] for row in claims_rows(data.claims)]),
         BACK_LINK,
         "</section>",
+        _validity_html(data.validity),
         _footer_html(data),
         "</body>",
         "</html>",
@@ -573,7 +654,7 @@ MONO = "DejaVu Sans Mono"
 GREY, RULE, HEAD_FILL, FAIL_FILL = "0.4", "0.55", "0.9", "#fde2e2"
 PDF_RC = {"pdf.fonttype": 42, "ps.fonttype": 42, "font.family": "sans-serif",
           "font.sans-serif": [FONT], "pdf.compression": 6}
-VERIFY_FRACTIONS = (0.035, 0.095, 0.17, 0.075, 0.07, 0.11, 0.445)
+VERIFY_FRACTIONS = (0.035, 0.09, 0.16, 0.07, 0.065, 0.065, 0.1, 0.415)
 CLAIMS_FRACTIONS = (0.12, 0.045, 0.31, 0.22, 0.085, 0.22)
 TABLE_SIZE = 7.0
 TEXT_SIZE = 9.0
@@ -819,7 +900,7 @@ def pdf_tables(data):
     PDF's two result tables."""
     fills = [FAIL_FILL if _is_failure(c) else None for c in data.checks]
     return [(OUTLINE_TABLES[1], VERIFY_HEAD, _marked_rows(data.checks), VERIFY_FRACTIONS,
-             (3, 4), fills),
+             (3, 4, 5), fills),
             (OUTLINE_TABLES[2], CLAIMS_HEAD, claims_rows(data.claims), CLAIMS_FRACTIONS, (),
              None)]
 
@@ -842,7 +923,7 @@ def cover_items(metrics, data):
 @dataclass
 class PdfPage:
     """One page of report.pdf: its running header and what it holds."""
-    kind: str                # "flow" or "figure"
+    kind: str                # "flow", "figure" or "validity" (the flat-Earth map)
     header: str
     title: str = ""          # printed above the body of a flowing page
     body: list = field(default_factory=list)   # flow: [(Item, offset)]
@@ -859,8 +940,10 @@ class PdfPlan:
 
 def _contents_items(metrics, entries, numbers=None):
     """One Item per contents entry (label, title, key): the title, dot leaders and its page
-    number; the whole line is a link to that page."""
-    size, height = 9.0, 13.5
+    number; the whole line is a link to that page.  The lines close up (down to 12 points) so
+    that the 31 figures and the report's parts fit one page."""
+    size = 9.0
+    height = max(12.0, min(13.5, (BODY_TOP - BODY_BOTTOM - 9.0) / max(len(entries), 1)))
     items = []
     for label, title, key in entries:
         page = "" if numbers is None else str(numbers[key] + 1)
@@ -885,11 +968,14 @@ def pdf_plan(data, metrics=None):
     the verify table, the claims table.  Every page's content is laid out here (so the
     contents can give page numbers before anything is drawn)."""
     metrics = metrics or Metrics()
+    parts = outline_tables(data)
     entries = [(f"Fig. {f.number}", f.spec.caption, ("fig", f.number)) for f in data.figures]
-    entries += [(t.split(" (")[0], {"Errata": "the printed equations glidecli corrects",
-                                    "Verification": f"{len(data.checks)} numerical checks",
-                                    "Claims": f"{len(data.claims)} statements of the report"}
-                 [t.split(" (")[0]], ("table", t)) for t in OUTLINE_TABLES]
+    entries += [(t.split(" (")[0] if t != VALIDITY_TITLE else "Flat Earth",
+                 {"Errata": "the printed equations glidecli corrects",
+                  "Verification": f"{len(data.checks)} numerical checks",
+                  "Claims": f"{len(data.claims)} statements of the report",
+                  VALIDITY_TITLE: f"{VALIDITY_TITLE}: {VALIDITY_WHAT}"}[t.split(" (")[0]],
+                 ("table", t)) for t in parts]
     contents_pages = len(paginate(_contents_items(metrics, entries), BODY_TOP - BODY_BOTTOM))
     pages = [PdfPage("flow", "", body=body) for body in
              paginate(cover_items(metrics, data), PAGE_H - 90 - BODY_BOTTOM)]
@@ -912,6 +998,9 @@ def pdf_plan(data, metrics=None):
                 if item.anchor is not None:
                     children.setdefault(title, []).append((item.anchor[1], len(pages)))
             pages.append(PdfPage("flow", header, title + (" (continued)" if k else ""), body))
+    if data.validity is not None:
+        where[("table", VALIDITY_TITLE)] = len(pages)
+        pages.append(PdfPage("validity", "Flat Earth", VALIDITY_TITLE, entry=data.validity))
     contents = paginate(_contents_items(metrics, entries, where), BODY_TOP - BODY_BOTTOM)
     assert len(contents) == contents_pages
     for k, body in enumerate(contents):
@@ -919,7 +1008,7 @@ def pdf_plan(data, metrics=None):
         pages[first_contents + k].title = "Contents" + (" (continued)" if k else "")
     outline = [(f"Fig. {f.number}. {f.spec.caption}", where[("fig", f.number)], [])
                for f in data.figures]
-    outline += [(t, where[("table", t)], children.get(t, [])) for t in OUTLINE_TABLES]
+    outline += [(t, where[("table", t)], children.get(t, [])) for t in parts]
     return PdfPlan(pages, outline, first_contents, where)
 
 
@@ -977,6 +1066,36 @@ def _figure_page(figure, entry, metrics):
         y -= 6
 
 
+def _validity_page(figure, validity, metrics):
+    """The validity map (vector graphics, across the page under the title), then what it is
+    and its statements (computed from its table)."""
+    import matplotlib
+
+    from .simulate.validity import draw_map
+
+    width, height = PAGE_SIZE
+    top, map_h = (PAGE_H - TITLE_Y + 10) / 72, 4.0
+    grid = figure.add_gridspec(3, 3, width_ratios=[LEFT / 72, BODY_W / 72, width - RIGHT / 72],
+                               height_ratios=[top, map_h, height - top - map_h])
+    with matplotlib.rc_context({"font.size": 7.5}):
+        draw_map(figure.add_subfigure(grid[1, 1]), validity.table)
+    y = (height - top - map_h) * 72 - 8
+    for size in (8.5, 8.0, 7.4, 6.8):
+        laid = [metrics.wrap(validity_intro(), BODY_W, size)]
+        laid += [metrics.wrap(t, BODY_W - 12, size) for t in validity.statements]
+        laid += [[f"Data: {MAP_CSV} (embedded in report.html; also glidecli simulate --map)."]]
+        if sum(len(lines) * size * 1.3 + 4 for lines in laid) <= y - BODY_BOTTOM:
+            break
+    for k, lines in enumerate(laid):
+        bullet = 0 < k < len(laid) - 1
+        for n, line in enumerate(lines):
+            y -= size * 1.3
+            if bullet and n == 0:
+                _text(figure, LEFT, y, "•", size)
+            _text(figure, LEFT + (12 if bullet else 0), y, line, size)
+        y -= 4
+
+
 def _page_frame(figure, page, number, total, metrics):
     """Running header and footer: the page number on every page, a link to the contents."""
     _text(figure, LEFT, HEADER_Y, f"glidecli report · {AUTHOR}, {TITLE}", 7.5, color=GREY)
@@ -1002,6 +1121,9 @@ def _draw_page(plan, index, metrics):
     links = _page_frame(figure, page, index + 1, len(plan.pages), metrics)
     if page.kind == "figure":
         _figure_page(figure, page.entry, metrics)
+    elif page.kind == "validity":
+        _text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
+        _validity_page(figure, page.entry, metrics)
     else:
         top = PAGE_H - 90 if not page.header else BODY_TOP
         if page.title:

@@ -22,7 +22,7 @@ ALLOWED = {
     "checks": {"figures", "motion", "solver", "units", "model", "spec"},
     "claims": {"figures", "motion", "solver", "units", "model", "spec", "checks"},
     "writers": {"model", "spec", "checks"},
-    "simulate": {"spec", "units", "motion", "solver", "writers"},
+    "simulate": {"spec", "units", "motion", "solver", "writers", "model"},
 }
 
 
@@ -46,8 +46,11 @@ def _imports(path):
                 parts = base + (node.module.split(".") if node.module else [])
                 if parts:
                     found.add(parts[0].removesuffix(".py"))
-                else:
-                    found.update(alias.name for alias in node.names)
+                else:       # from . import X at the root: X is a module, or a name of __init__
+                    for alias in node.names:
+                        is_module = ((PACKAGE / f"{alias.name}.py").exists()
+                                     or (PACKAGE / alias.name).is_dir())
+                        found.add(alias.name if is_module else "__init__")
             elif node.module and node.module.split(".")[0] == "glidecli":
                 parts = node.module.split(".")
                 found.add(parts[1] if len(parts) > 1 else "__init__")

@@ -243,24 +243,25 @@ def test_full_html_has_every_declared_figure_once(full, spec):
     for n, fig in spec.figures.items():
         assert html.escape(fig.caption, quote=False) in text, f"caption of Fig. {n}"
         assert html.escape(fig.equations, quote=False) in text, f"equations of Fig. {n}"
-    for name in ("summary", "errata", "verify", "claims"):
+    for name in ("summary", "errata", "verify", "claims", "validity"):
         assert name in page.sections
 
 
 def test_full_html_images_decode_and_csvs_are_embedded(full, spec):
     _, out = full
     page = parse((out / "report.html").read_text(encoding="utf-8"))
-    assert len(page.images) == len(spec.figures)
+    assert len(page.images) == len(spec.figures) + 1        # and the flat-Earth validity map
     for img in page.images:
         width, height = png_info(data_url(img["src"], "image/png"))
         assert width > 300 and height > 200, (img["alt"], width, height)
         assert (int(img["width"]), int(img["height"])) == (width, height)
         assert img.get("alt")
     csvs = {u[2] for u in page.urls if u[2].startswith("data:text/csv")}
-    assert len(csvs) == len(spec.figures)
+    assert len(csvs) == len(spec.figures) + 1               # and flat-earth-validity.csv
     for url in csvs:
         lines = data_url(url, "text/csv").decode("utf-8").split("\n")
-        assert lines[-1] == "" and len(lines) > 200 and "," in lines[0]
+        assert lines[-1] == "" and "," in lines[0]
+        assert len(lines) > 200 or lines[0].startswith("quantity,speed_ratio")
 
 
 def test_full_html_names_no_external_url(full):
@@ -301,7 +302,8 @@ def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
         assert [round(float(v), 2) for v in page.mediabox[2:]] == list(PAGE)
     outline = top_outline(reader)
     figures = [f"Fig. {n}. {fig.caption}" for n, fig in spec.figures.items()]
-    assert [title for title, _ in outline] == figures + list(report.OUTLINE_TABLES)
+    assert [title for title, _ in outline] == (figures + list(report.OUTLINE_TABLES)
+                                               + [report.VALIDITY_TITLE])
     texts = [page.extract_text() for page in reader.pages]
     for k, text in enumerate(texts):
         assert f"Page {k + 1} of {total}" in text, k
@@ -675,7 +677,8 @@ def _checks():
             "aerodynamic loads (Eq. 97); by gamma1: -40: 0.0435, -30: 0.0643, -20: 0.117 | x")
     return [Check(1, "C = -2", "u(gamma)", 4.29e-12, 0.228, note="short"),
             Check(31, "E = 4", "alpha_low/u1^2 (plotted, K_L sigma1 dropped, a long name)",
-                  5.86e-13, 0.602, "max rel. dev. of a measure with a long name", long),
+                  5.86e-13, 0.602, measure="max rel. dev. of a measure with a long name",
+                  note=long),
             Check(5, "all", "-", None, None, note="no numerical check implemented"),
             Check(6, "h = 0", "x", float("nan"), None, measure="error", note=long + "\nline")]
 
@@ -713,7 +716,7 @@ def test_verify_csv_round_trips():
     table = list(csv.reader(io.StringIO(text)))
     assert table[0] == list(verify_table.COLUMNS) and len(table) == 1 + len(checks)
     for row, c in zip(table[1:], checks):
-        assert row[:3] == [str(c.figure), c.curve, c.quantity] and row[6] == c.note
+        assert row[:3] == [str(c.figure), c.curve, c.quantity] and row[-1] == c.note
         assert row[3] == ("" if c.verification is None else "%.12g" % c.verification)
     with pytest.raises(ValueError):
         verify_table.render(checks, "html")

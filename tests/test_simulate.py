@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from glidecli.simulate.atmospheres import US1976_BASE_PRESSURES, us1976_state
+from glidecli.motion.atmospheres import US1976_BASE_PRESSURES, us1976_state
+from glidecli.motion.planet import specific_energy
 from glidecli.simulate.case import UNITS, parse_case
 from glidecli.simulate.closed_form import predict
 from glidecli.simulate.command import simulate_command
-from glidecli.simulate.models import specific_energy
 from glidecli.simulate.output import summary_rows
 from glidecli.simulate.run import params_for, run_model, simulate_case
 
@@ -237,3 +237,27 @@ def test_validity_map_small_grid(tmp_path):
     assert abs(steep[7]) < 0.01 < 0.1 < abs(shallow[7])
     text = table_csv(table)
     assert text.splitlines()[0] == ",".join(HEADER) and "nan" not in text.lower()
+
+
+@pytest.mark.parametrize("model", ["flat", "spherical"])
+def test_speed_acceleration_is_the_time_derivative_of_dV_dt(model):
+    """models.speed_acceleration (the deceleration-maximum event of the spherical verify
+    column) against a central difference of dV/dt along the right-hand side."""
+    from glidecli.motion.planet import RHS, report_units_params, speed_acceleration
+
+    p = report_units_params(0.4, 1.5, 900.0)
+    y = np.array([0.0, 3.0, 25.0, -0.3])
+    f = np.array(RHS[model](0.0, y, p))
+    h = 1e-6
+    numeric = (RHS[model](0.0, y + h * f, p)[2] - RHS[model](0.0, y - h * f, p)[2]) / (2 * h)
+    assert speed_acceleration(model, y, p) == pytest.approx(numeric, rel=1e-7)
+
+
+def test_report_units_params_give_eqs_45_on_the_flat_earth():
+    """In the report's units the flat model is Eqs. (45): D/m = K_D u^2 sigma, L/D = K_L/K_D."""
+    from glidecli.motion import exponential_rhs
+    from glidecli.motion.planet import flat_rhs, report_units_params
+
+    y = [1.0, 2.0, 20.0, -0.2]
+    p = report_units_params(0.3, 2.0, 900.0)
+    assert flat_rhs(0.0, y, p) == pytest.approx(exponential_rhs(0.0, y, 0.6, 0.3), rel=1e-14)

@@ -81,10 +81,13 @@ def verify_figure(spec, number):
     if function is None:
         return [Check(number, "all", "-", None, None, note="no numerical check implemented")]
     try:
-        return list(function(fig, spec.constants))
+        checks = list(function(fig, spec.constants))
     except IntegrationError as err:
         return [Check(number, "all", "-", float("nan"), None, measure="error",
                       note=f"integration failed: {err}")]
+    from .spherical import add_spherical
+
+    return add_spherical(number, fig, spec.constants, checks)
 
 
 def guarded_verify(spec, number):

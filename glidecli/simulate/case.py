@@ -15,9 +15,9 @@ import math
 import os
 from dataclasses import dataclass, field
 
+from ..motion.atmospheres import US1976_TOP_M, Atmosphere
 from ..spec import SpecError, Where, parse_yaml
 from ..units import DEG, M_PER_FT, N_PER_LBF
-from .atmospheres import US1976_TOP_M, Atmosphere
 
 MAX_CASE_CHARS = 1_000_000
 KG_PER_SLUG_EXACT = N_PER_LBF / M_PER_FT
@@ -205,7 +205,7 @@ def parse_case(text, file="<case>", name="case"):
     elif kind == "homogeneous":
         atmosphere = Atmosphere("homogeneous", _number(atm_node, "rho", aw, None, gt=0) * u.density)
     elif kind == "us1976":
-        from .atmospheres import us1976_state
+        from ..motion.atmospheres import us1976_state
         atmosphere = Atmosphere("us1976", us1976_state(0.0)[2])
     else:
         atmosphere = Atmosphere("none", 0.0)

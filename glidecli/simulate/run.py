@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..motion.integrate import event, integrate
-from .models import RHS, Params, deceleration_g, deceleration_rate
+from ..motion.planet import RHS, Params, deceleration_g, deceleration_rate
 
 STOP_REASONS = {
     "ground": "reached the stop altitude",

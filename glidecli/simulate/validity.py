@@ -18,6 +18,7 @@ gamma1_deg, V1_m_s, closed_form, spherical, flat, rel_closed_vs_spherical (close
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -89,11 +90,14 @@ def _cell(args):
     return rows
 
 
-def validity_map(speed_ratios=SPEED_RATIOS, angles_deg=ANGLES_DEG, jobs=1):
+def validity_map(speed_ratios=SPEED_RATIOS, angles_deg=ANGLES_DEG, jobs=1, mapper=None):
     """The validity table: a list of rows (HEADER order, NaN where no value), by quantity,
-    then angle, then speed ratio."""
+    then angle, then speed ratio.  ``mapper(function, cells)`` -> results in order replaces
+    the process pool (the report passes its forked workers)."""
     cells = [(float(r), float(g)) for g in angles_deg for r in speed_ratios]
-    if jobs > 1:
+    if mapper is not None:
+        results = list(mapper(_cell, cells))
+    elif jobs > 1:
         import multiprocessing
 
         with multiprocessing.get_context("spawn").Pool(jobs) as pool:
@@ -147,6 +151,37 @@ def map_text(table):
     return "\n".join(lines)
 
 
+TITLES = {"reentry_peak_deceleration_g": "Sec. 5.3 peak deceleration",
+          "skip_range_km": "Sec. 5.4 skip range"}
+TOLERANCES = (0.01, 0.10)
+
+
+def draw_map(figure, table):
+    """Draw the two panels of the map (log10 |relative error|, 1% and 10% contours) into a
+    matplotlib Figure or SubFigure."""
+    ratios = sorted({r[1] for r in table})
+    angles = sorted({-r[2] for r in table})
+    axes = figure.subplots(1, 2)
+    for ax, q in zip(axes, QUANTITIES):
+        Z = np.full((len(angles), len(ratios)), np.nan)
+        for r in table:
+            if r[0] == q and r[7] == r[7]:
+                Z[angles.index(-r[2]), ratios.index(r[1])] = math.log10(max(abs(r[7]), 1e-6))
+        mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
+                             vmin=-4, vmax=1, cmap="viridis")
+        if np.sum(np.isfinite(Z)) >= 4 and len(ratios) > 1 and len(angles) > 1:
+            ax.contour(ratios, angles, np.ma.masked_invalid(Z), levels=[-2, -1],
+                       colors=["w", "r"], linewidths=1.0)
+        ax.set_yscale("log")
+        ax.set_xlabel("entry speed / circular speed")
+        ax.set_ylabel("|entry angle| [deg]")
+        ax.set_title(TITLES[q] + " against the spherical model\nlog10 |relative error| "
+                     "(contours: 1% white, 10% red; blank: no value)")
+        figure.colorbar(mesh, ax=ax)
+    figure.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.88, wspace=0.25)
+    return axes
+
+
 def render_map(table, fmt="png", dpi=120):
     """Two panels of log10 |relative error| with the 1% and 10% contours (deterministic bytes)."""
     import io
@@ -157,34 +192,65 @@ def render_map(table, fmt="png", dpi=120):
 
     from ..writers.plot import METADATA
 
-    ratios = sorted({r[1] for r in table})
-    angles = sorted({-r[2] for r in table})
     with matplotlib.rc_context({"svg.hashsalt": "glidecli-validity", "font.size": 8}):
         fig = Figure(figsize=(10.0, 4.2), dpi=dpi)
         FigureCanvasAgg(fig)
-        axes = fig.subplots(1, 2)
-        for ax, q in zip(axes, QUANTITIES):
-            Z = np.full((len(angles), len(ratios)), np.nan)
-            for r in table:
-                if r[0] == q and r[7] == r[7]:
-                    Z[angles.index(-r[2]), ratios.index(r[1])] = math.log10(max(abs(r[7]), 1e-6))
-            mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
-                                 vmin=-4, vmax=1, cmap="viridis")
-            if np.sum(np.isfinite(Z)) >= 4:
-                ax.contour(ratios, angles, np.ma.masked_invalid(Z), levels=[-2, -1],
-                           colors=["w", "r"], linewidths=1.0)
-            ax.set_yscale("log")
-            ax.set_xlabel("entry speed / circular speed")
-            ax.set_ylabel("|entry angle| [deg]")
-            ax.set_title({"reentry_peak_deceleration_g": "Sec. 5.3 peak deceleration",
-                          "skip_range_km": "Sec. 5.4 skip range"}[q]
-                         + " against the spherical model\nlog10 |relative error| "
-                         "(contours: 1% white, 10% red; blank: no value)")
-            fig.colorbar(mesh, ax=ax)
-        fig.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.88, wspace=0.25)
+        draw_map(fig, table)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
     return buf.getvalue()
+
+
+def _spans(values, grid):
+    """Grid values as runs of neighbours on ``grid``: "0.6-1", "1" (sorted)."""
+    index = sorted(grid.index(v) for v in values)
+    runs, start = [], None
+    for k, i in enumerate(index):
+        start = i if start is None else start
+        if k + 1 == len(index) or index[k + 1] != i + 1:
+            runs.append(f"{grid[start]:g}" if start == i else f"{grid[start]:g}-{grid[i]:g}")
+            start = None
+    return ", ".join(runs)
+
+
+def statements(table, tolerances=TOLERANCES):
+    """The map in sentences, computed from the table: for each quantity and each tolerance,
+    how many cells have the closed form within it of the spherical full equations, and where
+    (by |entry angle|, the runs of speed ratios V1/V_circ)."""
+    ratios = sorted({r[1] for r in table})
+    out = []
+    for q in QUANTITIES:
+        rows = [r for r in table if r[0] == q]
+        valued = [r for r in rows if r[7] == r[7]]
+        for tol in tolerances:
+            good = boundaries(rows, q, tol)
+            where = [f"{abs(g):g} deg at {_spans(good[g], ratios)}"
+                     for g in sorted(good, key=abs) if good[g]]
+            count = sum(len(v) for v in good.values())
+            text = (f"{TITLES[q]}: within {100 * tol:g}% of the full equations over a "
+                    f"spherical Earth in {count} of {len(valued)} cells")
+            text += (": |gamma1| = " + "; ".join(where) + " (V1/V_circ)") if where else ""
+            out.append(text + ".")
+        empty = len(rows) - len(valued)
+        if empty:
+            out.append(f"{TITLES[q]}: {empty} of {len(rows)} cells have no value (no closed "
+                       "form, or the spherical vehicle does not skip out).")
+    return out
+
+
+@dataclass
+class ValidityMap:
+    """The map as the report shows it: its table, CSV text, PNG image and sentences."""
+    table: list
+    csv: str
+    png: bytes
+    statements: list
+
+
+def validity_report(jobs=1, dpi=120, mapper=None, **grid):
+    """The :class:`ValidityMap` of the default (coarse) grid, or of ``grid``."""
+    table = validity_map(jobs=jobs, mapper=mapper, **grid)
+    return ValidityMap(table, table_csv(table), render_map(table, "png", dpi), statements(table))
 
 
 def map_outputs(out_dir, fmt="png", jobs=1, summary="text", **grid):

@@ -4,19 +4,29 @@ pipe table, or as CSV (verify.csv).
 :func:`render` is the one entry point (``fmt`` = "text", "markdown" or "csv"); the text table
 fits a terminal ``width`` by wrapping its text columns, the note column last and never narrower
 than :data:`NOTE_MIN` characters.  Markdown and CSV always carry the full text.
+
+The numbers: ``verification`` (the closed form against its own simplified model),
+``validation`` (against the full equations over the flat Earth) and ``spherical`` (against the
+full equations over a spherical, non-rotating Earth, Figs. 12-31: see
+:mod:`glidecli.checks.spherical`); empty where a row has no such number.
 """
 from __future__ import annotations
 
 import math
 import textwrap
 
-COLUMNS = ("figure", "curve", "quantity", "verification", "validation", "measure", "note")
-HEAD = ("fig", "curve", "quantity", "verification", "validation", "measure", "note")
+COLUMNS = ("figure", "curve", "quantity", "verification", "validation", "spherical", "measure",
+           "note")
+HEAD = ("fig", "curve", "quantity", "verification", "validation", "spherical", "measure", "note")
+NUMERIC = ("verification", "validation", "spherical")
+# the text table's headings when the full ones do not fit the terminal (80 columns)
+SHORT_HEAD = ("fig", "curve", "quantity", "verif.", "valid.", "spher.", "measure", "note")
 FORMATS = ("text", "markdown", "csv")
 GAP = "  "
 NOTE_MIN = 20          # the note column is never wrapped narrower than this
-WRAPPABLE = (1, 2, 5)  # curve, quantity, measure: wrapped (after the note) when space is short
-WRAP_MIN = 8           # ... but never narrower than this
+NOTE = len(HEAD) - 1   # the note column, last
+WRAPPABLE = (1, 2, 6)  # curve, quantity, measure: wrapped (after the note) when space is short
+WRAP_MIN = 6           # ... but never narrower than this
 
 
 def _fmt(value):
@@ -30,7 +40,7 @@ def _fmt(value):
 def rows(checks):
     """One tuple of display strings per check (numbers to 3 significant digits)."""
     return [(str(c.figure), c.curve, c.quantity, _fmt(c.verification), _fmt(c.validation),
-             c.measure, c.note) for c in checks]
+             _fmt(c.spherical), c.measure, c.note) for c in checks]
 
 
 def _fill(natural, budget, minimum):
@@ -57,26 +67,27 @@ def _typical(cells, head, natural):
     return min(natural, max(WRAP_MIN, len(head), lengths[(9 * (len(lengths) - 1)) // 10]))
 
 
-def column_widths(body, width=None):
-    """Widths of the seven text columns for ``body`` (display rows) within ``width``
+def column_widths(body, width=None, head=HEAD):
+    """Widths of the eight text columns for ``body`` (display rows) within ``width``
     characters (None: no limit, every column at its natural width).
 
     The numeric columns keep their natural widths.  When the row does not fit, curve, quantity
     and measure shrink to the width that holds nine cells in ten (narrower still, down to
     :data:`WRAP_MIN`, if the note would get fewer than :data:`NOTE_MIN` characters) and the
-    note takes the rest; width the note does not need goes back to the other columns."""
-    natural = [max(len(r[i]) for r in [HEAD, *body]) for i in range(len(HEAD))]
+    note takes the rest; width the note does not need goes back to the other columns.
+    ``head``: the headings (:data:`HEAD`, or :data:`SHORT_HEAD` for a narrow terminal)."""
+    natural = [max(len(r[i]) for r in [head, *body]) for i in range(len(head))]
     if width is None:
         return natural
-    fixed = sum(w for i, w in enumerate(natural[:6]) if i not in WRAPPABLE)
-    room = width - fixed - len(GAP) * (len(HEAD) - 1)
-    if sum(natural[i] for i in WRAPPABLE) + natural[6] <= room:
+    fixed = sum(w for i, w in enumerate(natural[:NOTE]) if i not in WRAPPABLE)
+    room = width - fixed - len(GAP) * (len(head) - 1)
+    if sum(natural[i] for i in WRAPPABLE) + natural[NOTE] <= room:
         return natural
-    others = [_typical([r[i] for r in body], HEAD[i], natural[i]) for i in WRAPPABLE]
+    others = [_typical([r[i] for r in body], head[i], natural[i]) for i in WRAPPABLE]
     if sum(others) + NOTE_MIN > room:
         others = _fill(others, room - NOTE_MIN, WRAP_MIN)
     note = max(NOTE_MIN, room - sum(others))
-    while note > natural[6]:               # the note is short: widen the others again
+    while note > natural[NOTE]:               # the note is short: widen the others again
         short = [k for k, i in enumerate(WRAPPABLE) if others[k] < natural[i]]
         if not short:
             break
@@ -86,7 +97,7 @@ def column_widths(body, width=None):
     widths = list(natural)
     for i, w in zip(WRAPPABLE, others):
         widths[i] = w
-    widths[6] = min(note, natural[6])
+    widths[NOTE] = min(note, natural[NOTE])
     return widths
 
 
@@ -97,11 +108,16 @@ def _wrap(text, width):
 def table_text(checks, width=None):
     """A plain-text table for the terminal, at most ``width`` characters wide when given
     (text columns wrapped onto continuation lines; wider only if even the narrowest columns
-    cannot fit)."""
+    cannot fit); the numeric columns get their short headings (:data:`SHORT_HEAD`) when the
+    full ones do not fit."""
     body = rows(checks)
-    widths = column_widths(body, width)
+    head = HEAD
+    widths = column_widths(body, width, head)
+    if width is not None and sum(widths) + len(GAP) * (len(head) - 1) > width:
+        head = SHORT_HEAD
+        widths = column_widths(body, width, head)
     lines = []
-    for row in [HEAD, None, *body]:
+    for row in [head, None, *body]:
         if row is None:
             lines.append(GAP.join("-" * w for w in widths))
             continue
@@ -119,7 +135,7 @@ def _md_cell(text):
 def markdown_text(checks):
     """A Markdown pipe table, one row per check, with the full text of every cell."""
     lines = ["| " + " | ".join(HEAD) + " |",
-             "|" + "|".join("---:" if h in ("fig", "verification", "validation") else "---"
+             "|" + "|".join("---:" if h == "fig" or h in NUMERIC else "---"
                             for h in HEAD) + "|"]
     lines.extend("| " + " | ".join(_md_cell(v) for v in row) + " |" for row in rows(checks))
     return "\n".join(lines) + "\n"
@@ -137,6 +153,7 @@ def csv_text(checks):
         writer.writerow([c.figure, c.curve, c.quantity,
                          "" if c.verification is None else "%.12g" % c.verification,
                          "" if c.validation is None else "%.12g" % c.validation,
+                         "" if c.spherical is None else "%.12g" % c.spherical,
                          c.measure, c.note])
     return buffer.getvalue()
 

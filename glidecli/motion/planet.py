@@ -1,4 +1,6 @@
-"""Equations of motion of ``glidecli simulate`` (SI, dimensional), state y = (x, h, V, gamma):
+"""Equations of motion of a point mass over a flat and a spherical Earth (SI, dimensional),
+used by ``glidecli simulate`` and by the spherical column of ``glidecli verify``; the state is
+y = (x, h, V, gamma):
 downrange along the surface x [m], altitude h [m], speed V [m/s], flight-path angle gamma [rad]
 (negative descending).  Point mass, constant lift-to-drag ratio E and ballistic coefficient
 beta = m / (C_D S), so that D/m = rho V^2 / (2 beta) and L/m = E D/m.
@@ -83,3 +85,32 @@ def specific_energy(model, y, p):
     if model == "flat":
         return 0.5 * V * V + p.gravity * h
     return 0.5 * V * V - p.gravity * p.radius ** 2 / (p.radius + h)
+
+
+def speed_acceleration(model, y, p):
+    """d^2V/dt^2 along the equations of ``model``, from the state: with dV/dt = -D/m - g sin g,
+    d(D/m)/dt = (D/m) ((d ln rho/dh) V sin gamma + 2 (dV/dt)/V), dg/dt = -2 g V sin gamma / r
+    (spherical; 0 flat) and dgamma/dt from the right-hand side.  Its zero is an extremum of the
+    deceleration -dV/dt (gravity component included) [m/s^3]."""
+    _, h, V, gam = y
+    f = RHS[model](0.0, y, p)
+    d = drag_accel(h, V, p)
+    s, c = math.sin(gam), math.cos(gam)
+    d_rate = d * (p.atmosphere.dlog_density(h) * V * s + 2.0 * f[2] / V)
+    if model == "flat":
+        g, g_rate = p.gravity, 0.0
+    else:
+        r = p.radius + h
+        g = p.gravity * (p.radius / r) ** 2
+        g_rate = -2.0 * g * V * s / r
+    return -d_rate - g_rate * s - g * c * f[3]
+
+
+def report_units_params(K_D, E, radius):
+    """:class:`Params` in the units of the report's Sec. 5 (lengths over lambda, speeds over
+    sqrt(lambda g), times over sqrt(lambda/g)): the exponential atmosphere sigma = exp(-eta)
+    (rho0 = 1, H = 1), unit gravity, beta = 1/(2 K_D) so that D/m = K_D u^2 sigma (Eqs. 45-47),
+    E = K_L/K_D, and ``radius`` = R/lambda [1].  With these, :func:`flat_rhs` is Eqs. (45)
+    and :func:`spherical_rhs` their spherical-Earth form in the state (xi, eta, u, gamma)."""
+    return Params(beta=0.5 / K_D, E=E, gravity=1.0, g_unit=1.0, radius=radius,
+                  atmosphere=Atmosphere("exponential", 1.0, 1.0))

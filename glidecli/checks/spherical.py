@@ -1,0 +1,442 @@
+"""The spherical-Earth column of ``glidecli verify`` (Figs. 12-31): the closed forms of Secs. 5.3
+and 5.4 against the full equations of motion over a *spherical*, non-rotating Earth, from the
+same entry state as the figure's validation row.
+
+The equations are those of :func:`glidecli.motion.planet.spherical_rhs` (inverse-square
+gravity g = g0 (R/r)^2, the centrifugal term V^2/r, downrange measured along the surface),
+written in the units of the report's Sec. 5 by :func:`glidecli.motion.planet.report_units_params`:
+the only new number is R/lambda, with the report-era Earth radius R = 20.9e6 ft
+(:data:`glidecli.units.EARTH_RADIUS_FT`) and the spec's lambda (23,200 ft: R/lambda = 900.9).
+Each figure's entry state is its validation state: (eta1, gamma1, u1 from C or u1) for Sec. 5.3,
+(eta1, gamma1, u1 = V1/sqrt(lambda g), E) for Sec. 5.4.  Every quantity is measured on the
+spherical path exactly as the validation row measures it on the flat one, with the same
+measure; as R -> infinity the column tends to the validation column.
+
+:func:`add_spherical` is the hook of :func:`glidecli.checks.verify_figure`: it fills
+``Check.spherical`` on the rows it knows (by figure, family value and quantity) and leaves None
+elsewhere.  A spherical run is cached per (entry state, R/lambda) within a process, so that
+figures sharing entries (14, 15, 17, 18; 20, 21; 22, 23; 25-31) integrate each path once.
+Every integration goes through :func:`glidecli.motion.integrate`.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, replace
+from functools import lru_cache
+
+import numpy as np
+
+from ..model import grid
+from ..motion import IntegrationError, event, integrate
+from ..motion.planet import (
+    deceleration_rate,
+    report_units_params,
+    speed_acceleration,
+    spherical_rhs,
+)
+from ..solver import reentry as rs
+from ..solver import skip as sk
+from ..units import DEG, EARTH_RADIUS_FT, max_relative_deviation, reference_speed_sec5
+
+REENTRY, SKIP = tuple(range(12, 22)), tuple(range(22, 32))
+FIGURES = REENTRY + SKIP
+PROFILE = "full"          # rtol 1e-11, atol 1e-12: as the flat validation of Sec. 5.3
+SKIP_PROFILE = "tight_small"     # as checks.skip.skip_path runs the flat validation
+
+
+def radius_ratio(const):
+    """R/lambda [1]: the Earth radius :data:`glidecli.units.EARTH_RADIUS_FT` over the spec's
+    lambda."""
+    return EARTH_RADIUS_FT / const["lambda_ft"]
+
+
+def describe(const):
+    """The spherical Earth of the column, in words (for notes and the report)."""
+    return (f"spherical Earth, R = {EARTH_RADIUS_FT:,.0f} ft (R/lambda = "
+            f"{radius_ratio(const):.4g})")
+
+
+# --------------------------------------------------------------------------- Sec. 5.3 runs
+def _altitude_rhs(eta, z, p):
+    """The spherical equations (:func:`~glidecli.motion.planet.spherical_rhs`) with the
+    altitude eta as the independent variable (eta' = u sin gamma < 0 on a re-entry), state
+    z = (xi, tau, u, gamma), as Eqs. (45) are integrated for the flat validation of Sec. 5.3."""
+    xi, tau, u, g = z
+    f = spherical_rhs(tau, (xi, eta, u, g), p)
+    rate = 1.0 / f[1]
+    return [f[0] * rate, rate, f[2] * rate, f[3] * rate]
+
+
+def _state(eta, z):
+    return (z[0], eta, z[2], z[3])
+
+
+def _speed_rate(eta, z, p):            # du/dtau = 0: a velocity extremum
+    return spherical_rhs(0.0, _state(eta, z), p)[2]
+
+
+def _deceleration_rate(eta, z, p):     # d(du/dtau)/dtau = 0: an extremum of the deceleration
+    return speed_acceleration("spherical", _state(eta, z), p)
+
+
+def deceleration(eta, z, p):
+    """-du/dtau on the spherical Earth: the deceleration in g0 (gravity component included),
+    the quantity whose value per |sin gamma1| is the report's alpha (Eq. 72)."""
+    z = np.asarray(z, dtype=float)
+    if z.ndim == 1:
+        return -spherical_rhs(0.0, _state(eta, z), p)[2]
+    return np.array([-spherical_rhs(0.0, _state(e, z[:, k]), p)[2]
+                     for k, e in enumerate(np.atleast_1d(eta))])
+
+
+@lru_cache(maxsize=256)
+def reentry_run(u1, gamma1, eta1, K_D, radius):
+    """The zero-lift spherical path from (eta1, u1, gamma1) down to sea level, in altitude:
+    the :class:`~glidecli.motion.Trajectory` (dense) with the events "velocity maximum" and
+    "deceleration maximum", and its Params.  Cached per entry state and R/lambda."""
+    p = report_units_params(K_D, 0.0, radius)
+    events = [event("velocity maximum", _speed_rate),
+              event("deceleration maximum", _deceleration_rate)]
+    what = (f"spherical Earth (R/lambda = {radius:.4g}), zero lift, u1 = {u1:.6g}, "
+            f"gamma1 = {gamma1 / DEG:.4g} deg, K_D = {K_D:.6g}")
+    run = integrate(_altitude_rhs, (eta1, 0.0), [0.0, 0.0, u1, gamma1], args=(p,),
+                    events=events, profile=PROFILE, dense=True, what=what)
+    return run, p
+
+
+def _entry(C, K_B, eta1, gamma1_deg):
+    """(u1, K_D) of the heavy body with constant C entering at eta1 (Eq. 66 at pi1)."""
+    pi1 = K_B * math.exp(-eta1)
+    return math.sqrt(2.0 * float(rs.entry_energy(C, pi1))), -0.5 * K_B * math.sin(gamma1_deg * DEG)
+
+
+def _reentry_from(C, K_B, v, radius):
+    u1, K_D = _entry(C, K_B, v["eta1"], v["gamma1_deg"])
+    return reentry_run(u1, v["gamma1_deg"] * DEG, v["eta1"], K_D, radius)
+
+
+def _maxabs(a, b):
+    return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
+
+
+def _distribution(fig, const):
+    """Figs. 12, 13, 16: u/sqrt(2C) and alpha/C along the path at the grid pi."""
+    v, radius = fig.validation, radius_ratio(const)
+    K_B, s1 = v["K_B"], abs(math.sin(v["gamma1_deg"] * DEG))
+    out = {}
+    for C in fig.family:
+        run, p = _reentry_from(C, K_B, v, radius)
+        pi1 = K_B * math.exp(-v["eta1"])
+        pi = grid(fig.grid["pi"])
+        pi = pi[(pi >= pi1) & (pi <= K_B)]
+        eta = np.log(K_B / pi)
+        state = run(eta)
+        if fig.number in (12, 13):
+            u = state[2] / math.sqrt(2.0 * C)
+            out[(C, "heavy")] = max_relative_deviation(rs.velocity_ratio(pi, C), u)
+            out[(C, "light")] = max_relative_deviation(rs.light_velocity_ratio(pi), u)
+        else:
+            alpha = deceleration(eta, state, p) / s1 / C
+            out[(C, "heavy")] = _maxabs(rs.deceleration(pi, C) / C, alpha)
+            out[(C, "light")] = _maxabs(rs.light_deceleration_ratio(pi), alpha)
+    return out
+
+
+def _best(run, name, value):
+    """The occurrence of event ``name`` where ``value(eta, z)`` is largest (eta, z)."""
+    etas, states = run.events[name]
+    if not len(etas):
+        raise IntegrationError(f"the event '{name}' did not occur", run.what)
+    k = int(np.argmax([value(e, z) for e, z in zip(etas, states)]))
+    return etas[k], states[k]
+
+
+_MAXIMA = {14: "pi_umax", 15: "u_max", 17: "pi_alphamax", 18: "alpha_max"}
+
+
+def _maxima(fig, const):
+    """Figs. 14, 15, 17, 18: the maxima of the spherical path against Eqs. (70)-(75)."""
+    v, radius = fig.validation, radius_ratio(const)
+    K_B, s1 = v["K_B"], abs(math.sin(v["gamma1_deg"] * DEG))
+    key = _MAXIMA[fig.number]
+    out = {}
+    for C in grid(v["C"]):
+        run, p = _reentry_from(C, K_B, v, radius)
+        e_u, z_u = _best(run, "velocity maximum", lambda e, z: z[2])
+        e_a, z_a = _best(run, "deceleration maximum", lambda e, z, p=p: deceleration(e, z, p))
+        pi_u = float(rs.velocity_max_point(C))
+        excess = float(rs.deceleration_max_excess(C))
+        closed = {"pi_umax": pi_u, "u_max": math.sqrt(2.0 / pi_u), "pi_alphamax": 1.0 + excess,
+                  "alpha_max": 1.0 / excess}[key]
+        found = {"pi_umax": K_B * math.exp(-e_u), "u_max": z_u[2],
+                 "pi_alphamax": K_B * math.exp(-e_a),
+                 "alpha_max": deceleration(e_a, z_a, p) / s1}[key]
+        out[(float(C), None)] = max_relative_deviation(closed, found)
+    return out
+
+
+def _envelope(fig, const):
+    """Fig. 19: the brute-force largest alpha of each spherical path (deceleration-maximum
+    events and end points) against Eqs. (74)-(77) and (84)-(85)."""
+    v, radius = fig.validation, radius_ratio(const)
+    K_B = grid(fig.grid["K_B"])[::v["K_B_stride"]]
+    s1 = abs(math.sin(v["gamma1_deg"] * DEG))
+    out = {}
+    for C in fig.family:
+        largest = []
+        for kb in K_B:
+            run, p = _reentry_from(C, kb, v, radius)
+            e = np.concatenate([run.events["deceleration maximum"][0], run.t[[0, -1]]])
+            largest.append(np.max(deceleration(e, run(e), p)) / s1)
+        largest = np.array(largest)
+        out[(C, "heavy")] = max_relative_deviation(rs.largest_deceleration(C, K_B)[0], largest)
+        out[(C, "light")] = max_relative_deviation(C * rs.light_largest_deceleration_ratio(K_B),
+                                                   largest)
+    return out
+
+
+def _light(fig, const):
+    """Figs. 20, 21: u/sqrt(2C) and alpha/C of the spherical path at the grid eta."""
+    v, radius = fig.validation, radius_ratio(const)
+    u1, eta1, g1 = v["u1"], v["eta1"], v["gamma1_deg"] * DEG
+    out = {}
+    for K_B in fig.family:
+        eta = grid(fig.grid["eta"])
+        eta = eta[eta <= eta1]
+        C = float(rs.light_integration_constant(0.5 * u1 * u1, K_B * math.exp(-eta1)))
+        run, p = reentry_run(u1, g1, eta1, -0.5 * K_B * math.sin(g1), radius)
+        state = run(eta)
+        if fig.number == 20:
+            out[(K_B, None)] = max_relative_deviation(
+                rs.light_velocity_ratio_altitude(eta, K_B), state[2] / math.sqrt(2.0 * C))
+        else:
+            alpha = deceleration(eta, state, p) / abs(math.sin(g1)) / C
+            out[(K_B, None)] = _maxabs(rs.light_deceleration_ratio_altitude(eta, K_B), alpha)
+    return out
+
+
+# --------------------------------------------------------------------------- Sec. 5.4 runs
+@dataclass(frozen=True)
+class SkipEnd:
+    """What a spherical skipping path gives the checks: the states (xi, eta, u, gamma) at the
+    exit (eta back to eta1, climbing), at the lowest point (gamma = 0 rising) and at the largest
+    aerodynamic load (Eq. 97), each None where it did not occur."""
+    exit: tuple | None
+    low: tuple | None
+    peak: tuple | None
+    ended_by: str
+
+
+def _lowest(t, y, p):
+    return y[3]
+
+
+def _ground(t, y, p):
+    return y[1]
+
+
+def _load_rate(t, y, p):               # d ln(sigma u^2)/dtau falls through 0 at the peak load
+    return deceleration_rate("spherical", y, p)
+
+
+@lru_cache(maxsize=512)
+def skip_run(u1, gamma1, K_L, K_D, eta1, radius):
+    """The lifting spherical path from (0, eta1, u1, gamma1) in time tau, ended by the exit
+    (eta = eta1 climbing), an apex below eta1 (gamma back to 0 from above: no exit) or the
+    ground, as :func:`glidecli.checks.skip.skip_path` runs the flat one.  Cached."""
+    p = report_units_params(K_D, K_L / K_D, radius)
+
+    def leave(t, y, p):
+        return y[1] - eta1
+
+    t_end = 50.0 * (eta1 / (u1 * max(abs(math.sin(gamma1)), 1e-3)) + 10.0 / u1) / min(
+        1.0, math.exp(2.0 * gamma1 * K_D / K_L))
+    events = [event("low", _lowest, direction=1), event("peak", _load_rate, direction=-1),
+              event("exit", leave, terminal=True, direction=1),
+              event("ground", _ground, terminal=True, direction=-1),
+              event("apex", _lowest, terminal=True, direction=-1)]
+    what = (f"spherical Earth (R/lambda = {radius:.4g}), u1 = {u1:.6g}, "
+            f"gamma1 = {gamma1 / DEG:.4g} deg, K_L = {K_L:g}, E = {K_L / K_D:g}")
+    run = integrate(spherical_rhs, (0.0, t_end), [0.0, eta1, u1, gamma1], args=(p,),
+                    events=events, profile=SKIP_PROFILE, what=what, require_terminal=True)
+    peaks = run.events["peak"][1]
+    peak = None
+    if len(peaks):
+        peak = tuple(peaks[int(np.argmax(np.exp(-peaks[:, 1]) * peaks[:, 2] ** 2))])
+
+    def first(name):
+        states = run.events[name][1]
+        return tuple(states[0]) if len(states) else None
+
+    return SkipEnd(first("exit"), first("low"), peak, run.terminated_by)
+
+
+def _skip_entry(fig, const, K_L, E, gamma1_deg, eta1):
+    u1 = float(fig.validation["V1_ft_s"] / reference_speed_sec5(const))
+    return skip_run(u1, gamma1_deg * DEG, K_L, K_L / E, eta1, radius_ratio(const))
+
+
+def _rel(a, b):
+    return abs(float(a) / float(b) - 1.0)
+
+
+def _paths(fig, const):
+    """Figs. 22, 23: lowest altitude, total range (Eqs. 93, 94) and exit angle."""
+    eta1, E = fig.params["eta1"], fig.validation["E"]
+    out = {}
+    for value in fig.family:
+        g1_deg, K_L = ((value, fig.params["K_L"]) if fig.number == 22
+                       else (fig.params["gamma1_deg"], value))
+        g1 = g1_deg * DEG
+        end = _skip_entry(fig, const, K_L, E, g1_deg, eta1)
+        if end.low is not None:
+            out[(value, "low")] = _rel(end.low[1], sk.lowest_altitude(g1, K_L, eta1))
+        if end.exit is not None:
+            out[(value, "range93")] = _rel(end.exit[0], sk.total_range_exact(g1, K_L, eta1))
+            out[(value, "range94")] = _rel(end.exit[0], sk.total_range_eq94(g1, K_L, eta1))
+            out[(value, "exit")] = _rel(-end.exit[3], g1)
+    return out
+
+
+def _total_range(fig, const):
+    """Fig. 24: total range at the validation entrance angles (Eqs. 93, 95)."""
+    from ..figures.skip import curve_end_fig24
+
+    eta1, E = fig.params["eta1"], fig.validation["E"]
+    out = {}
+    for K_L in fig.family:
+        end_angle = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
+        d93, d95 = [], []
+        for g1_deg in [g for g in fig.validation["gamma1_deg"] if abs(g) <= abs(end_angle)]:
+            end = _skip_entry(fig, const, K_L, E, g1_deg, eta1)
+            if end.exit is None:
+                continue
+            g1 = g1_deg * DEG
+            d93.append(_rel(sk.total_range_exact(g1, K_L, eta1), end.exit[0]))
+            d95.append(_rel(sk.total_range_report(g1, K_L, eta1), end.exit[0]))
+        if d93:
+            out[(K_L, "range93")], out[(K_L, "range95")] = max(d93), max(d95)
+    return out
+
+
+def _accelerations(fig, const):
+    """Figs. 25-31: the plotted quantity (K_L sigma1 dropped) against its value measured on
+    the spherical path (aerodynamic loads, Eq. 97, per u1^2; gamma at the peak load)."""
+    from ..figures.skip import KIND, QUANTITY
+
+    q = QUANTITY[fig.number]
+    p, val = fig.params, fig.validation
+    out = {}
+    for E in fig.family:
+        K_L = p["K_L"]
+        K_D = K_L / E
+        devs = []
+        for g1_deg in val["gamma1_deg"]:
+            g1 = g1_deg * DEG
+            end = _skip_entry(fig, const, K_L, E, g1_deg, p["eta1"])
+            u1 = float(val["V1_ft_s"] / reference_speed_sec5(const))
+            if q == "gamma_star":
+                closed = float(sk.max_acceleration_inclination(g1, E, 0.0))
+                found = None if end.peak is None else end.peak[3]
+            else:
+                an = (sk.max_normal_acceleration(g1, E, 0.0) if q[1] == "max"
+                      else sk.lowest_point_normal_acceleration(g1, E, 0.0))
+                closed = float(KIND[q[0]](an, E))
+                state = end.low if q[1] == "low" else end.peak
+                factor = {"n": K_L, "t": K_D, "": math.hypot(K_L, K_D)}[q[0]]
+                found = (None if state is None
+                         else factor * math.exp(-state[1]) * state[2] ** 2 / u1 ** 2)
+            if found is not None:
+                devs.append(_rel(closed, found))
+        if devs:
+            out[(E, "plotted")] = max(devs)
+    return out
+
+
+# --------------------------------------------------------------------------- the rows
+def _kind(number, quantity):
+    """Which spherical quantity a check row of figure ``number`` is (None: no column), from
+    the row's quantity text."""
+    q = quantity.lower()
+    if number in (12, 13, 16, 19):
+        return "light" if "light" in q else "heavy"
+    if number in (14, 15, 17, 18, 20, 21):
+        return None if "exact" in q else "only"
+    if number in (22, 23):
+        for tag, key in (("(91)", "low"), ("(93)", "range93"), ("(94)", "range94"),
+                         ("exit angle", "exit")):
+            if tag in q:
+                return key
+        return None
+    if number == 24:
+        return "range93" if "(93)" in q else "range95" if "(95)" in q else None
+    if number in range(25, 32):
+        return "plotted" if "plotted" in q else None
+    return None
+
+
+_NUMBER = re.compile(r"=\s*([-+\u2212]?\d[\d.]*(?:e[-+\u2212]?\d+)?)\s*(?:\u00b0|deg)?\s*$",
+                     re.I)
+
+
+def family_value(curve):
+    """The family value a check row names ("C = 17.7828", "$\\gamma_1$ = \u22125\u00b0"), or
+    None."""
+    m = _NUMBER.search(curve.strip())
+    return float(m.group(1).replace("\u2212", "-")) if m else None
+
+
+_COMPUTE = {**dict.fromkeys((12, 13, 16), _distribution), **dict.fromkeys(_MAXIMA, _maxima),
+            19: _envelope, 20: _light, 21: _light, 22: _paths, 23: _paths, 24: _total_range,
+            **dict.fromkeys(range(25, 32), _accelerations)}
+
+
+def spherical_table(number, fig, constants):
+    """{(family value, kind): relative deviation} of figure ``number`` (kind None where the
+    figure has one quantity); an empty dict for a figure without the column."""
+    compute = _COMPUTE.get(number)
+    if compute is None:
+        return {}
+    table = compute(fig, constants)
+    return {(k, "only" if kind is None else kind): v for (k, kind), v in table.items()}
+
+
+def _lookup(table, value, kind):
+    for (k, kd), dev in table.items():
+        if kd == kind and math.isclose(k, value, rel_tol=1e-5, abs_tol=1e-12):
+            return dev
+    return None
+
+
+def spherical_deviation(number, fig, constants, check, table=None):
+    """The spherical-Earth deviation of one check row (its validation measure, on the
+    spherical path), or None where the row has no such column."""
+    kind = _kind(number, check.quantity)
+    value = family_value(check.curve)
+    if kind is None or value is None:
+        return None
+    table = spherical_table(number, fig, constants) if table is None else table
+    return _lookup(table, value, kind)
+
+
+def add_spherical(number, fig, constants, checks):
+    """``checks`` with ``Check.spherical`` filled where it applies (Figs. 12-31; None
+    elsewhere).  A spherical integration that fails gives NaN on the figure's rows and names
+    the error in their notes; a figure whose checks already failed is left as it is."""
+    checks = list(checks)
+    if number not in FIGURES or any(c.measure == "error" for c in checks):
+        return checks
+    if not any(_kind(number, c.quantity) for c in checks):
+        return checks
+    try:
+        table = spherical_table(number, fig, constants)
+    except IntegrationError as err:
+        return [replace(c, spherical=math.nan, note=f"{c.note}; spherical Earth: integration "
+                        f"failed: {err}".lstrip("; "))
+                if _kind(number, c.quantity) else c for c in checks]
+    out = []
+    for c in checks:
+        dev = spherical_deviation(number, fig, constants, c, table)
+        out.append(replace(c, spherical=None if dev is None else float(dev)))
+    return out
