@@ -515,7 +515,7 @@ def test_page_loads_in_headless_chromium(full, spec, tmp_path):
     assert found, "the probe did not run (no load event before the dump): " + proc.stderr[-2000:]
     result = json.loads(html.unescape(found.group(1)))
     assert result["errors"] == []
-    assert len(result["images"]) == len(spec.figures)
+    assert len(result["images"]) == len(spec.figures) + 1     # and the validity map
     for img in result["images"]:
         assert img["complete"] and img["w"] > 300 and img["h"] > 200, img
     assert result["sections"] >= len(spec.figures) + 4
