@@ -79,13 +79,14 @@ def checked_compute(fig, definition, constants):
         with np.errstate(all="ignore"):
             try:
                 return definition.compute(fig, constants)
-            except SpecError:
+            except (SpecError, MemoryError):
                 raise
-            except (ValueError, FloatingPointError, OverflowError, ZeroDivisionError,
-                    ArithmeticError) as err:
-                fig.fail(f"the figure cannot be computed with these values "
-                         f"({' '.join(str(err).split())[:200]}); check its grid, family and "
-                         f"params")
+            except Exception as err:   # values the schema let through but the closed forms
+                if os.environ.get("GLIDECLI_DEBUG", "") not in ("", "0"):   # cannot take
+                    raise
+                reason = " ".join(f"{type(err).__name__}: {err}".split())[:200]
+                fig.fail(f"the figure cannot be computed with these values ({reason}); "
+                         "check its grid, family and params")
 
 
 _RENDERER = None
@@ -338,7 +339,7 @@ def verify_cached(spec, numbers, out, jobs=1, force=False, on_done=None, on_star
     DIR/verify.csv written (not rewritten when its bytes are unchanged).  Returns
     (checks, Outcome)."""
     from .buildcache import Manifest, figure_key
-    from .checks import verify_figure
+    from .checks import guarded_verify
     from .model import Check
     from .writers.verify_table import csv_text
 
@@ -357,7 +358,8 @@ def verify_cached(spec, numbers, out, jobs=1, force=False, on_done=None, on_star
         on_start(len(todo), len(cached))
     if todo:
         validate_all(spec, todo)
-        parts = parallel_map(verify_figure, [(spec, n) for n in todo], jobs, on_done=on_done)
+        # a check that raises is a failed row (exit 1) naming the error, not an internal error
+        parts = parallel_map(guarded_verify, [(spec, n) for n in todo], jobs, on_done=on_done)
         for n, part in zip(todo, parts):
             cached[n] = part
             manifest.record(f"verify-{n}", keys[n], {}, [_check_to_dict(c) for c in part])

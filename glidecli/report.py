@@ -32,12 +32,11 @@ import struct
 from dataclasses import dataclass, field
 from importlib import resources
 
-from . import __version__
+from . import REPORT_FIGURES, __version__
 from .units import EARTH_RADIUS_FT
 
 TITLE = "Analytical Theory of the Flight Paths of a Glider over a Flat Earth"
 AUTHOR = "A. Miele (1960)"
-REPORT_FIGURES = 31
 ERRATA_RESOURCE = ("data", "ERRATA.md")
 PREVIEW_ROWS = 5
 DPI = 150
@@ -250,10 +249,11 @@ def summary_lines(data):
     from .checks import VERIFICATION_LIMIT
 
     numbers = [f.number for f in data.figures]
-    missing = [n for n in range(1, REPORT_FIGURES + 1) if n not in numbers]
+    missing = [n for n in REPORT_FIGURES if n not in numbers]
     label = spec_label(data.spec_file)
     source = "the default spec" if label == "default spec" else f"the spec {label}"
-    lines = [f"{len(numbers)} of the report's {REPORT_FIGURES} figures, computed from {source}."]
+    lines = [f"{len(numbers)} of the report's {len(REPORT_FIGURES)} figures, computed from "
+             f"{source}."]
     if missing:
         lines.append("Not in this report: " + _ranges(missing) + ".")
     ver = [c.verification for c in data.checks if c.verification is not None]

@@ -93,9 +93,17 @@ def verify_figure(spec, number):
 def guarded_verify(spec, number):
     """The Checks of one figure; any exception gives one failed row (NaN verification) that
     names the error, so a report can show it instead of stopping."""
+    import os
+
+    from ..spec import SpecError
+
     try:
         return verify_figure(spec, number)
+    except (SpecError, MemoryError):
+        raise                 # the spec's values are the problem: exit 2 at their key
     except Exception as err:  # noqa: BLE001 - reported as a failed check
+        if os.environ.get("GLIDECLI_DEBUG", "") not in ("", "0"):
+            raise
         return [Check(number, "all", "-", float("nan"), None, measure="error",
                       note=f"verify raised {type(err).__name__}: {err}")]
 
