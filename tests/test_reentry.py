@@ -770,3 +770,27 @@ def test_cli_exits_2_with_one_line_naming_the_key(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert done.value.code == 2 and len(err) == 1 and "figures.20.validation.u1" in err[0]
     assert not (tmp_path / "out").exists()
+
+
+def test_fig19_entry_must_lie_above_every_deceleration_maximum(tmp_path):
+    """With the entry below a maximum (pi1 = K_B exp(-eta1) >= 1), the envelope of Eqs.
+    (74)-(77) does not describe the integrated path (verification 22x off at eta1 = 2): a spec
+    error at the key, not a failed verification.  eta1 = 4 (pi1 = 0.92 at K_B = 50) passes."""
+    import pathlib
+
+    import glidecli
+    from glidecli.pipeline import validate_all
+    from glidecli.spec import SpecError
+
+    text = pathlib.Path(glidecli.__file__).with_name("figures.yaml").read_text(encoding="utf-8")
+    line = "    validation: {eta1: 12, gamma1_deg: -30, K_B_stride: 16}"
+    assert line in text
+    for eta1, ok in ((2, False), (3, False), (4, True)):
+        path = tmp_path / f"s{eta1}.yaml"
+        path.write_text(text.replace(line, line.replace("eta1: 12", f"eta1: {eta1}")),
+                        encoding="utf-8")
+        if ok:
+            validate_all(load_spec(path), [19])
+        else:
+            with pytest.raises(SpecError, match=r"figures\.19\.validation\.eta1: .*pi1"):
+                validate_all(load_spec(path), [19])

@@ -120,6 +120,13 @@ def _check_envelope(fig):
     low_end = "start" if g.start <= g.stop else "stop"
     _check_entry(fig, fig.family, min(g.start, g.stop), ("grid", "K_B", low_end),
                  remedy="raise the grid's smallest K_B, raise C or lower validation.eta1")
+    # the checks integrate from the entry down: it must lie above every deceleration maximum,
+    # which is at pi > 1 (E18), so pi1 = K_B exp(-eta1) < 1 for the grid's largest K_B
+    pi1 = max(abs(g.start), abs(g.stop)) * math.exp(-fig.validation["eta1"])
+    if pi1 >= 1.0:
+        fig.fail(f"the entry must lie above the deceleration maxima (pi1 = K_B exp(-eta1) < 1 "
+                 f"for the largest K_B, per E18), got pi1 = {pi1:.3g}: raise eta1",
+                 "validation", "eta1")
     stride = fig.validation["K_B_stride"]
     runs = len(fig.family) * -(-g.n // stride)
     if runs > MAX_ENVELOPE_RUNS:
