@@ -759,3 +759,28 @@ def test_integration_budget_and_message_name_the_key(monkeypatch, fresh_spec):
     with pytest.raises(IntegrationError, match="more than 50 evaluations") as err:
         overlay_function(24)(fig, fresh_spec.constants)
     assert "change figures.24.validation" in str(err.value)
+
+
+def test_figs25_31_entry_too_deep_for_the_checks_is_a_spec_error(tmp_path):
+    """At eta1 = 3 (K_L = 1, E = 0.5) the load falls from the entry on at the checked angles,
+    so verify's integration meets no maximum: a spec error at params.eta1, not a failed check.
+    At eta1 = 4 the condition 2 K_L sigma1 / E < sin|gamma1| holds and verify passes."""
+    import pathlib
+
+    import glidecli
+    from glidecli.pipeline import validate_all
+    from glidecli.spec import SpecError, load_spec
+
+    text = pathlib.Path(glidecli.__file__).with_name("figures.yaml").read_text(encoding="utf-8")
+    head, tail = text.split("\n  26:\n", 1)
+    block, rest = tail.split("\n  27:\n", 1)
+    for eta1, ok in ((3, False), (4, True)):
+        path = tmp_path / f"s{eta1}.yaml"
+        edited = block.replace("params: {eta1: 10, K_L: 1}", f"params: {{eta1: {eta1}, K_L: 1}}")
+        assert edited != block
+        path.write_text(head + "\n  26:\n" + edited + "\n  27:\n" + rest, encoding="utf-8")
+        if ok:
+            validate_all(load_spec(path), [26])
+        else:
+            with pytest.raises(SpecError, match=r"figures\.26\.params\.eta1: the entry is too"):
+                validate_all(load_spec(path), [26])

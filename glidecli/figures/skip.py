@@ -127,6 +127,16 @@ def _check_acceleration(fig):
     p = fig.params
     for g1 in (g.start, g.stop, *fig.validation["gamma1_deg"]):
         _check_entry(fig, g1, p["K_L"], p["eta1"], "params", "K_L")
+    # verify integrates Eqs. (87)-(88) from the spec's eta1 to the load's maximum: the load
+    # K_L sigma u^2 must still rise after the entry, d ln(sigma u^2)/dt = u (sin|gamma1| -
+    # 2 K_D sigma1) > 0 with K_D = K_L/E, at every checked entrance angle
+    sigma1 = float(np.exp(-p["eta1"]))
+    for E in fig.family:
+        for g1 in fig.validation["gamma1_deg"]:
+            if 2.0 * p["K_L"] / E * sigma1 >= np.sin(abs(g1) * DEG):
+                fig.fail(f"the entry is too deep for the checked entry at gamma1 = {g1:g} deg "
+                         f"(E = {E:g}): the load would fall from the start (2 K_L sigma1 / E >= "
+                         f"sin|gamma1|, Eqs. 87-88): raise eta1 or lower K_L", "params", "eta1")
     if fig.validation["eta1_far"] < p["eta1"] + 20:
         fig.fail("must be at least params.eta1 + 20 (K_L sigma1 negligible there)",
                  "validation", "eta1_far")
