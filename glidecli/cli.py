@@ -349,13 +349,18 @@ def claims_cmd(spec_path, fmt, quiet, verbose):
     def action():
         progress = Progress("claims", quiet)
         progress.begin(len(all_claims()))
+        skipped = []
         try:
-            results = evaluate_all(spec, on_done=lambda claim: progress.done(claim.key))
+            results = evaluate_all(spec, on_done=lambda claim: progress.done(claim.key),
+                                   skipped=skipped)
         finally:
             progress.end()
         click.echo(render(results, fmt), nl=False)
         if not quiet:
-            click.echo(f"{len(results)} claims evaluated in {progress.elapsed():.1f} s", err=True)
+            more = (f" ({len(skipped)} skipped: their figures are not in the spec: "
+                    + ", ".join(c.key for c in skipped) + ")") if skipped else ""
+            click.echo(f"{len(results)} claims evaluated in {progress.elapsed():.1f} s{more}",
+                       err=True)
 
     _guarded(action)
 
@@ -378,9 +383,16 @@ def report_cmd(out, spec_path, jobs, force, quiet, verbose):
         _check_out(out)
         check_output_path(out)
         progress = Progress("report", quiet)
-        log = (lambda message: None) if quiet else (
+        # on a terminal the bar shows the progress; in a log, one line per stage
+        log = (lambda message: None) if quiet or sys.stderr.isatty() else (
             lambda message: click.echo(_one_line(message), err=True))
-        written, rebuilt = report_cached(spec, out, _jobs(jobs), force, log=log)
+        try:
+            written, rebuilt = report_cached(spec, out, _jobs(jobs), force, log=log,
+                                             on_start=progress.begin,
+                                             on_done=progress.done if sys.stderr.isatty()
+                                             else None)
+        finally:
+            progress.end()
         if verbose and not quiet:
             for path in written:
                 click.echo(path)

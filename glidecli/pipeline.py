@@ -389,7 +389,7 @@ def report_key(spec):
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def report_cached(spec, out, jobs=1, force=False, log=None):
+def report_cached(spec, out, jobs=1, force=False, log=None, on_start=None, on_done=None):
     """DIR/report.html and DIR/report.pdf, rebuilt only when the spec or the code changed or a
     file is missing or edited.  Returns (paths written, rebuilt?)."""
     from .buildcache import Manifest
@@ -398,11 +398,13 @@ def report_cached(spec, out, jobs=1, force=False, log=None):
     key = report_key(spec)
     if not force and manifest.is_current("report", key, out):
         return [], False
-    from .report import build, write_report
+    from .report import build, work_items, write_report
 
     numbers = list(spec.figures)
     validate_all(spec, numbers)
-    data = build(spec, numbers, jobs, log=log)
+    if on_start:
+        on_start(work_items(spec, numbers))
+    data = build(spec, numbers, jobs, log=log, on_done=on_done)
     check_output_dir(out)
     written = write_report(out, data)
     files = {}

@@ -106,15 +106,24 @@ def figure_entry(spec, number, dpi=DPI):
                        csv_text(result).encode("utf-8"))
 
 
-def compute_figures(spec, numbers, jobs=1, dpi=DPI):
+def compute_figures(spec, numbers, jobs=1, dpi=DPI, on_done=None):
     """FigureEntry items for ``numbers`` in figure order (worker processes when jobs > 1)."""
     from .pipeline import parallel_map, validate_all
 
     validate_all(spec, numbers)
-    return parallel_map(figure_entry, [(spec, n, dpi) for n in numbers], jobs)
+    return parallel_map(figure_entry, [(spec, n, dpi) for n in numbers], jobs, on_done=on_done)
 
 
-def build(spec, numbers=None, jobs=1, log=None, validity=None):
+def work_items(spec, numbers=None):
+    """How many steps :func:`build` reports through ``on_done``: each figure computed, each
+    figure verified, each claim evaluated."""
+    from .claims import all_claims
+
+    numbers = list(spec.figures) if numbers is None else list(numbers)
+    return 2 * len(numbers) + len(all_claims())
+
+
+def build(spec, numbers=None, jobs=1, log=None, validity=None, on_done=None):
     """Everything the report shows, computed in memory: figures, checks, claims, errata, the
     flat-Earth validity map (its default, coarse grid) and the provenance.  ``validity``: None
     computes the map when the report has a figure of Secs. 5.3-5.4 (Figs. 12-31, whose closed
@@ -128,13 +137,13 @@ def build(spec, numbers=None, jobs=1, log=None, validity=None):
     say = log or (lambda message: None)
     numbers = list(spec.figures) if numbers is None else list(numbers)
     errata = errata_text()
-    figures = compute_figures(spec, numbers, jobs)
+    figures = compute_figures(spec, numbers, jobs, on_done=on_done)
     say(f"report: {len(figures)} figure(s) computed ({time.perf_counter() - start:.1f} s)")
-    checks = run_verify(spec, numbers, jobs, guard=True)
+    checks = run_verify(spec, numbers, jobs, guard=True, on_done=on_done)
     errors = [c for c in checks if c.measure == "error"]
     say(f"report: {len(checks)} check(s) run ({time.perf_counter() - start:.1f} s)"
         + "".join(f"; fig {c.figure}: {c.note}" for c in errors))
-    claims = evaluate_all(spec)
+    claims = evaluate_all(spec, on_done=(lambda claim: on_done(claim.key)) if on_done else None)
     say(f"report: {len(claims)} claim(s) evaluated ({time.perf_counter() - start:.1f} s)")
     where = None
     if validity or (validity is None and any(n in VALIDITY_FIGURES for n in numbers)):
@@ -439,6 +448,7 @@ table{border-collapse:collapse;margin:.6em 0;font-size:.9em}
 th,td{border:1px solid #ccc;padding:.2em .5em;vertical-align:top;text-align:left}
 thead th{background:#f0f0f0}
 table.csv-preview td{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:.8em}
+table.columns{font-size:.82em}table.columns td:first-child{white-space:nowrap}
 tr.fail td{background:#fde2e2}
 td.num{text-align:right;white-space:nowrap}
 nav#contents ol.toc{list-style:none;margin:.6em 0;padding:0;display:grid;
@@ -457,6 +467,16 @@ BACK_LINK = '<p class="back"><a href="#contents">Back to contents</a></p>'
 
 def _e(text):
     return html.escape(str(text), quote=True)
+
+
+def _column_meanings(number):
+    """The data dictionary of figure ``number`` ({column: Column}), or {} if it has none."""
+    from .datadict import columns_of
+
+    try:
+        return columns_of(number)
+    except KeyError:
+        return {}
 
 
 def _figure_html(entry):
@@ -482,6 +502,14 @@ def _figure_html(entry):
                  f'href="data:text/csv;base64,{csv64}">{stem}.csv</a> '
                  f"({nrows} rows, {len(columns)} columns: {_e(', '.join(columns))})</dd>")
     parts.append("</dl>")
+    described = _column_meanings(entry.number)
+    if described:
+        parts.append(f'<table class="columns" aria-label="the columns of {stem}.csv"><thead>'
+                     "<tr><th>column</th><th>unit</th><th>meaning</th></tr></thead><tbody>"
+                     + "".join(f"<tr><td><code>{_e(name)}</code></td><td>{_e(col.unit)}</td>"
+                               f"<td>{_e(col.description)}</td></tr>"
+                               for name, col in described.items())
+                     + "</tbody></table>")
     lines = entry.csv.decode("utf-8").splitlines()[1:PREVIEW_ROWS + 1]
     if lines:
         parts.append(f'<table class="csv-preview" aria-label="first rows of {stem}.csv"><thead><tr>'
@@ -1041,8 +1069,11 @@ def _figure_page(figure, entry, metrics):
         blocks.append(("Notes", " ".join(str(fig.notes).split())))
     for note in getattr(entry.result, "notes", None) or []:
         blocks.append(("Computed", str(note)))
+    described = _column_meanings(entry.number)
     blocks.append(("Data", f"{entry.stem}.csv: {nrows} rows, {len(columns)} columns: "
-                   + ", ".join(columns)))
+                   + ", ".join(f"{c} [{described[c].unit}]" if c in described else c
+                               for c in columns)
+                   + " (units; the meanings: docs/CSV.md, glidecli columns N)"))
     x0 = (px + pw + 0.1) * 72
     room_w, top, bottom = RIGHT - x0, PAGE_H - 52, BODY_BOTTOM
     for size in (8.5, 7.8, 7.0, 6.3):

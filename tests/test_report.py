@@ -720,3 +720,19 @@ def test_verify_csv_round_trips():
         assert row[3] == ("" if c.verification is None else "%.12g" % c.verification)
     with pytest.raises(ValueError):
         verify_table.render(checks, "html")
+
+
+def test_small_figures_show_their_column_meanings(small):
+    """Each figure's section carries its data dictionary (column, unit, meaning) from the
+    declarations beside its builder, the same that docs/CSV.md and `glidecli columns` show."""
+    from glidecli.datadict import columns_of
+
+    data, _, _ = small
+    text = report.html_text(data)
+    for entry in data.figures:
+        section = text.split(f'id="{entry.stem}"', 1)[1].split("</section>", 1)[0]
+        assert f'aria-label="the columns of {entry.stem}.csv"' in section
+        for name, col in columns_of(entry.number).items():
+            assert f"<code>{html.escape(name)}</code></td><td>{html.escape(col.unit)}</td>" \
+                in section, (entry.number, name)
+            assert html.escape(col.description) in section, (entry.number, name)

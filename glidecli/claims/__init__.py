@@ -42,11 +42,20 @@ def all_claims():
             for c in import_module(f"glidecli.claims.{name}").CLAIMS]
 
 
-def evaluate_all(spec, on_done=None):
-    """[(Claim, Finding)] for every claim; ``on_done(claim)`` after each (progress)."""
+def evaluate_all(spec, on_done=None, skipped=None):
+    """[(Claim, Finding)] for every claim whose figures the spec declares; the others are
+    appended to ``skipped`` (a list) when given.  ``on_done(claim)`` after each (progress)."""
+    from ..spec import SpecError
+
     results = []
     for claim in all_claims():
-        results.append((claim, claim.evaluate(spec)))
+        try:
+            results.append((claim, claim.evaluate(spec)))
+        except SpecError as err:
+            if "is not declared in the spec" not in err.message:
+                raise
+            if skipped is not None:
+                skipped.append(claim)
         if on_done:
             on_done(claim)
     return results

@@ -85,6 +85,9 @@ def predict(case):
     """The :class:`Prediction` for ``case`` (see the module docstring for the choice)."""
     pred = Prediction()
     atm = case.atmosphere
+    if atm.kind == "homogeneous":
+        _homogeneous(case, pred)
+        return pred
     if atm.kind != "exponential":
         pred.notes.append(f"no closed form: the report's solutions of Sec. 5 need the exponential "
                           f"atmosphere (this case: {atm.kind})")
@@ -218,3 +221,178 @@ def _glide(case, pred):
     v["peak_decel"] = math.sqrt(1.0 + E * E) / E              # lift = weight on the glide
     pred.notes.append("Sec. 5.1: on the equilibrium glide lift equals weight, so the "
                       "deceleration is sqrt(1 + E^2)/E all along (no peak altitude or speed)")
+
+
+# --------------------------------------------------------------------------- Sec. 4
+HALF_PI = 0.5 * math.pi
+QUAD_RTOL = 1e-12
+QUAD_ATOL = 1e-15          # the integrals are O(1) in the nondimensional units
+
+
+def homogeneous_groups(case):
+    """The groups of Sec. 4 for a homogeneous atmosphere (density rho everywhere), a dict.
+
+    Reference speed Eq. (29), V_R = sqrt(2 W / (C_D rho S)) = sqrt(2 beta g / rho), the terminal
+    speed; u = V / V_R, eta = h g / V_R^2 and xi = X g / V_R^2 (Eq. 14 per E5), tau = t g / V_R.
+    D / (m g) = u^2 (Eq. 31-3).  For zero lift off the vertical, ``C`` is the constant of
+    Eq. (34) solved at the entry (Eq. 33's first integral):
+    C = 1/(u1 cos gamma1)^2 + sin gamma1 / cos^2 gamma1 + ln|tan(pi/4 + gamma1/2)| (per E6).
+    """
+    g = case.g0
+    length = 2.0 * case.beta / case.atmosphere.rho0            # V_R^2 / g
+    VR = math.sqrt(length * g)                                 # Eq. (29)
+    u1 = case.V1 / VR
+    out = {"u1": u1, "eta1": case.h1 / length, "E": case.E,
+           "V1_over_circular": case.V1 / math.sqrt(g * case.radius)}
+    if case.E == 0 and abs(case.gamma1) < HALF_PI:
+        c, s = math.cos(case.gamma1), math.sin(case.gamma1)
+        out["C"] = 1.0 / (u1 * c) ** 2 + s / c ** 2 + math.asinh(math.tan(case.gamma1))
+    return out
+
+
+def _u2_minus_1(s, C):
+    """u^2 - 1 of Eq. (34) written in s = gamma + pi/2 (cos gamma = sin s, sin gamma = -cos s,
+    ln|tan(pi/4 + gamma/2)| = asinh(tan gamma) = -asinh(cot s)), so that the approach to the
+    vertical (s -> 0, u -> 1) loses no digits: u^2 = 1/D, D = (C + asinh(cot s)) sin^2 s +
+    cos s, 1 - D = 2 sin^2(s/2) - (C + asinh(cot s)) sin^2 s."""
+    sn = np.sin(s)
+    a = (C + np.arcsinh(np.cos(s) / sn)) * sn * sn
+    one_minus_D = 2.0 * np.sin(0.5 * s) ** 2 - a
+    return one_minus_D / (1.0 - one_minus_D)
+
+
+class ZeroLiftPath:
+    """The Sec. 4.2 zero-lift path through the entry (gamma1, u1), as functions of
+    s = gamma + pi/2 in (0, s1], s1 = gamma1 + pi/2 (gamma falls monotonically, Eq. 32:
+    dgamma/dtau = -cos gamma / u).  Eq. (35) from the entry, with the logarithmic parts of
+    the vertical limit taken out in closed form:
+
+    - xi(s)  = int_s^s1 u^2 ds'                                     (Eq. 35-1)
+    - eta(s) = eta1 - int_s^s1 u^2 cot s' ds'                        (Eq. 35-2)
+             = eta1 - int_s^s1 (u^2 - 1) cot s' ds' - ln(sin s1 / sin s)
+    - tau(s) = int_s^s1 u / sin s' ds'                               (Eq. 35-3)
+             = int_s^s1 (u - 1) / sin s' ds' + ln(tan(s1/2) / tan(s/2))
+
+    The remaining integrands are bounded (u - 1 = O(s^2 ln s)); scipy's adaptive quadrature.
+    """
+
+    def __init__(self, gamma1, u1, C):
+        self.s1, self.u1, self.C = gamma1 + HALF_PI, u1, C
+
+    def u(self, s):
+        """Eq. (34) at s = gamma + pi/2."""
+        return math.sqrt(1.0 + float(_u2_minus_1(s, self.C)))
+
+    def _quad(self, f, s):
+        from scipy.integrate import quad
+        return quad(f, s, self.s1, epsabs=QUAD_ATOL, epsrel=QUAD_RTOL, limit=400)[0]
+
+    def xi(self, s):
+        return self._quad(lambda x: 1.0 + _u2_minus_1(x, self.C), s)
+
+    def eta_drop(self, s):
+        """eta(s) - eta1 (Eq. 35-2)."""
+        rest = self._quad(lambda x: _u2_minus_1(x, self.C) * math.cos(x) / math.sin(x), s)
+        return -rest - math.log(math.sin(self.s1) / math.sin(s))
+
+    def tau(self, s):
+        def f(x):
+            w = _u2_minus_1(x, self.C)
+            return w / (math.sqrt(1.0 + w) + 1.0) / math.sin(x)
+        return self._quad(f, s) + math.log(math.tan(0.5 * self.s1) / math.tan(0.5 * s))
+
+    def crossing(self, deta, lo, hi):
+        """The s in [lo, hi] where eta - eta1 = ``deta`` (brentq on the closed form)."""
+        from scipy.optimize import brentq
+        return brentq(lambda s: self.eta_drop(s) - deta, lo, hi, xtol=1e-300,
+                      rtol=4 * np.finfo(float).eps, maxiter=200)
+
+    def descent_to(self, deta):
+        """The s where the descending branch (gamma <= min(gamma1, 0)) reaches eta - eta1 =
+        ``deta``: eta falls monotonically there, to -inf at the vertical (per E6)."""
+        hi = min(self.s1, HALF_PI)
+        lo = 0.5 * hi
+        while self.eta_drop(lo) > deta:
+            hi, lo = lo, 0.5 * lo
+        return self.crossing(deta, lo, hi)
+
+
+def _homogeneous(case, pred):
+    """Sec. 4 for a homogeneous atmosphere: zero lift only.  Off the vertical Sec. 4.2: u(gamma)
+    of Eq. (34) with C from the entry, path and time of Eq. (35) (:class:`ZeroLiftPath`), the
+    stop where eta(gamma) reaches the stop altitude (a root of the closed form), or the ceiling
+    for a climbing entry whose apex (gamma = 0) lies above it.  Vertically downwards Sec. 4.3
+    (:func:`_vertical`).  The deceleration is D/(m g) = u^2 (Eq. 31-3); u has no interior
+    maximum along the path (du/dgamma = u (sin gamma + u^2)/cos gamma from Eq. 33 vanishes
+    only where d2u/dgamma2 = u > 0, the minimum "gamma = -arcsin u^2" of Sec. 4.2), so the peak
+    is at the entry or at the stop, whichever has the larger u."""
+    G = pred.groups = homogeneous_groups(case)
+    if case.E > 0:
+        pred.notes.append("no closed form: Sec. 4 has closed forms for zero lift only "
+                          "(Sec. 4.2); Sec. 4.4's level flight needs a varying C_L")
+        return
+    length = 2.0 * case.beta / case.atmosphere.rho0             # V_R^2 / g
+    VR, T = math.sqrt(length * case.g0), math.sqrt(length / case.g0)   # V_R, V_R / g
+    deta_stop = (case.stop_altitude - case.h1) / length
+    if case.gamma1 <= -HALF_PI:
+        _vertical(case, pred, G["u1"], deta_stop, length, VR, T)
+    elif case.gamma1 >= HALF_PI:
+        pred.notes.append("no closed form: a vertical climb stops at u = 0 and turns over "
+                          "(Sec. 4.3 gives the climb only); not mapped")
+        return
+    else:
+        path = ZeroLiftPath(case.gamma1, G["u1"], G["C"])
+        pred.section = "4.2"
+        s_end, h_end = None, case.stop_altitude
+        if case.gamma1 > 0:
+            deta_ceiling = (case.ceiling - case.h1) / length
+            if path.eta_drop(HALF_PI) > deta_ceiling:        # the apex is above the ceiling
+                s_end = path.crossing(deta_ceiling, HALF_PI, path.s1)
+                h_end = case.ceiling
+                pred.notes.append("Sec. 4.2: the apex lies above the ceiling: the closed form "
+                                  "runs to the ceiling, as the simulation does")
+        if s_end is None:
+            s_end = path.descent_to(deta_stop)
+        u_end = path.u(s_end)
+        v = pred.values
+        v["range"] = path.xi(s_end) * length
+        v["time"] = path.tau(s_end) * T
+        v["V_final"] = u_end * VR
+        at_entry = G["u1"] >= u_end
+        v["peak_decel"] = max(G["u1"], u_end) ** 2
+        v["V_peak"] = max(G["u1"], u_end) * VR
+        v["h_peak"] = case.h1 if at_entry else h_end
+        v["x_peak"] = 0.0 if at_entry else v["range"]
+        v["t_peak"] = 0.0 if at_entry else v["time"]
+        G["gamma_final_deg"] = math.degrees(s_end - HALF_PI)
+        pred.notes.append("Sec. 4.2 (Eqs. 34-35) is exact for the flat model in a homogeneous "
+                          "atmosphere: zero lift, constant g and C_D; the largest deceleration "
+                          "u^2 is at the " + ("entry" if at_entry else "end"))
+    if case.stop_speed is not None:
+        pred.notes.append("the closed form runs to the stop altitude; stop.speed is not used")
+    if pred.values["time"] > case.stop_time:
+        pred.notes.append(f"the closed form's flight time ({pred.values['time']:.6g} s) exceeds "
+                          "stop.time: the simulation ends earlier")
+
+
+def _vertical(case, pred, u1, deta, length, VR, T):
+    """Sec. 4.3, the vertical descent: du/dtau = 1 - u^2, deta/dtau = -u, so
+    1 - u^2 = (1 - u1^2) exp(2 (eta - eta1)) and tau = ln((1 + u)/(1 + u1)) - (eta - eta1)
+    (the integral of du/(1 - u^2), written so that it holds for u1 <, = or > 1).  u tends
+    monotonically to the terminal speed 1, so the peak u^2 is at the entry (u1 > 1) or the
+    stop (u1 < 1)."""
+    e2 = math.exp(2.0 * deta)
+    u = math.sqrt(-math.expm1(2.0 * deta) + u1 * u1 * e2)
+    pred.section = "4.3"
+    v = pred.values
+    v["range"] = 0.0
+    v["time"] = (math.log((1.0 + u) / (1.0 + u1)) - deta) * T
+    v["V_final"] = u * VR
+    at_entry = u1 >= u
+    v["peak_decel"] = max(u1, u) ** 2
+    v["V_peak"] = max(u1, u) * VR
+    v["h_peak"] = case.h1 if at_entry else case.stop_altitude
+    v["x_peak"] = 0.0
+    v["t_peak"] = 0.0 if at_entry else v["time"]
+    pred.notes.append("Sec. 4.3 (vertical descent) is exact for the flat model in a homogeneous "
+                      "atmosphere")
