@@ -261,3 +261,92 @@ def test_report_units_params_give_eqs_45_on_the_flat_earth():
     y = [1.0, 2.0, 20.0, -0.2]
     p = report_units_params(0.3, 2.0, 900.0)
     assert flat_rhs(0.0, y, p) == pytest.approx(exponential_rhs(0.0, y, 0.6, 0.3), rel=1e-14)
+
+
+HOMOGENEOUS = """
+planet: {model: flat}
+atmosphere: {model: homogeneous, rho: 1.225}
+vehicle: {mass: 50, area: 0.1, cd: 0.5, cl: %s}
+entry: {altitude: 3000, speed: %s, flight_path_angle_deg: %s}
+stop: {altitude: 0%s}
+"""
+# V_R of Eq. (29) = sqrt(2 beta g0 / rho) = 126.5 m/s for beta = 1000 kg/m^2
+HOMOGENEOUS_CASES = [(200, 0, ""), (20, 0, ""), (300, 30, ""), (40, 30, ""), (300, -30, ""),
+                     (40, -30, ""), (2000, -10, ""), (60, -89.9, ""), (300, -90, ""),
+                     (40, -90, ""), (600, 60, ", ceiling: 3500")]
+
+
+@pytest.mark.parametrize("V1,gamma1,stop", HOMOGENEOUS_CASES,
+                         ids=[f"V{c[0]}_g{c[1]}{'_ceiling' if c[2] else ''}"
+                              for c in HOMOGENEOUS_CASES])
+def test_flat_homogeneous_zero_lift_is_sec4_exactly(V1, gamma1, stop):
+    """Zero lift in a homogeneous atmosphere: the flat model is Sec. 4's model, so Eqs. (34)-(35)
+    (Sec. 4.2; Sec. 4.3 on the vertical) are its exact solution: horizontal, climbing and
+    descending entries, u1 below and above the terminal speed, a stop at the ceiling."""
+    case = parse_case(HOMOGENEOUS % (0, V1, gamma1, stop))
+    pred = predict(case)
+    assert pred.section == ("4.3" if gamma1 == -90 else "4.2")
+    run = run_model(case, "flat", samples=2)
+    v, end, peak = pred.values, run.end, run.peak
+    assert run.terminated_by == ("ceiling" if stop else "ground")
+    for closed, sim in ((v["time"], end["t"]), (v["V_final"], end["V"]),
+                        (v["peak_decel"], peak["decel"]), (v["V_peak"], peak["V"])):
+        assert abs(sim / closed - 1) < 1e-8, (closed, sim)
+    assert abs(end["x"] - v["range"]) < 1e-8 * max(v["range"], case.h1)
+    assert abs(peak["h"] - v["h_peak"]) < 1e-8 * case.h1
+    assert abs(peak["t"] - v["t_peak"]) < 1e-8 * v["time"]
+    if gamma1 != -90:
+        assert abs(math.degrees(end["gamma"]) - pred.groups["gamma_final_deg"]) < 1e-7
+    # the peak deceleration u^2 (V_R of Eq. 29) lies at the faster end of the path
+    u_end = v["V_final"] / (case.V1 / pred.groups["u1"])
+    assert v["t_peak"] == (0.0 if pred.groups["u1"] >= u_end else v["time"])
+
+
+def test_homogeneous_path_is_the_solvers_eq34_and_eq35():
+    """closed_form's Eq. (34) in s = gamma + pi/2 and its Eq. (35) from a horizontal launch
+    against glidecli.solver.homogeneous (the curves of Figs. 1 and 3)."""
+    from glidecli.simulate.closed_form import ZeroLiftPath
+    from glidecli.solver.homogeneous import path_horizontal_launch, velocity_zero_lift
+
+    u1 = 1.5
+    path = ZeroLiftPath(0.0, u1, 1.0 / u1 ** 2)
+    gammas = np.linspace(0.0, -1.4, 15)
+    u_solver = velocity_zero_lift(gammas, 1.0 / u1 ** 2)
+    u_here = np.array([path.u(g + math.pi / 2) for g in gammas])
+    assert np.max(np.abs(u_here / u_solver - 1)) < 1e-12
+    xi, eta = path_horizontal_launch(gammas, u1)
+    xi_here = [path.xi(g + math.pi / 2) for g in gammas]
+    eta_here = [path.eta_drop(g + math.pi / 2) for g in gammas]
+    assert np.max(np.abs(xi_here - xi)) < 1e-8
+    assert np.max(np.abs(eta_here - eta)) < 1e-8
+
+
+def test_homogeneous_with_lift_has_no_closed_form_and_says_why():
+    case = parse_case(HOMOGENEOUS % (0.3, 200, 0, ""))
+    pred = predict(case)
+    assert pred.section is None and all(math.isnan(x) for x in pred.values.values())
+    from glidecli.simulate.output import summary_text
+    runs = simulate_case(case, samples=2)
+    text = summary_text(case, runs, pred, summary_rows(case, runs, pred))
+    assert "closed form: none" in text
+    assert ("Sec. 4 has closed forms for zero lift only (Sec. 4.2); Sec. 4.4's level flight "
+            "needs a varying C_L") in text
+
+
+def test_homogeneous_long_fall_turns_vertical_then_sec43():
+    """A light body from high up: the Sec. 4.2 path is vertical to round-off (gamma + pi/2 <
+    1e-100) long before the stop, and Sec. 4.3 carries it on at the terminal speed."""
+    case = parse_case("""
+planet: {model: flat}
+atmosphere: {model: homogeneous, rho: 1.225}
+vehicle: {ballistic_coefficient: 1}
+entry: {altitude: 3000, speed: 30, flight_path_angle_deg: 20}
+""")
+    pred = predict(case)
+    assert pred.section == "4.2" and pred.groups["gamma_final_deg"] == -90.0
+    assert any("Sec. 4.3 continues it" in n for n in pred.notes)
+    run = run_model(case, "flat", samples=2)
+    v = pred.values
+    for closed, sim in ((v["time"], run.end["t"]), (v["V_final"], run.end["V"]),
+                        (v["range"], run.end["x"]), (v["peak_decel"], run.peak["decel"])):
+        assert abs(sim / closed - 1) < 1e-8, (closed, sim)

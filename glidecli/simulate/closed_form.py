@@ -9,7 +9,16 @@ The groups (the report's Sec. 5, lambda = the scale height H, g = g0; beta = m/(
     K_B = -2 K_D / sin gamma1 = rho0 H / (beta |sin gamma1|)           Sec. 5.3, before Eq. (63)
     pi = K_B sigma (Eq. 63), eps = u^2/2 (Eq. 64), C = eps1 exp(pi1) - Ei(pi1) (Eq. 66, per E17)
 
-Which closed form (exponential atmosphere only; the report has none for the others):
+For a homogeneous atmosphere (density rho everywhere) the groups are Sec. 4's instead
+(:func:`homogeneous_groups`): V_R = sqrt(2 W / (C_D rho S)) of Eq. (29), u = V/V_R,
+eta = h g / V_R^2 (E5), C of Eq. (34) at the entry.
+
+Which closed form (exponential and homogeneous atmospheres; the report has none for the others):
+
+- Sec. 4.2, homogeneous atmosphere, cl = 0, |gamma1| < 90 deg: u(gamma) of Eq. (34), path and
+  time of Eq. (35), the stop at the root of eta(gamma) (:func:`_homogeneous`); Sec. 4.3 at
+  gamma1 = -90 deg (:func:`_vertical`).  None with lift (Sec. 4.4's level flight needs a
+  varying C_L).
 
 - Sec. 5.3, ballistic re-entry: cl = 0 and a descending entry.  Straight path at gamma1 (the
   report's steep-path assumption).  The largest drag per weight is eps pi |sin gamma1| =
@@ -33,6 +42,7 @@ Which closed form (exponential atmosphere only; the report has none for the othe
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -226,7 +236,9 @@ def _glide(case, pred):
 # --------------------------------------------------------------------------- Sec. 4
 HALF_PI = 0.5 * math.pi
 QUAD_RTOL = 1e-12
+QUAD_RTOL_FALLBACK = 1e-10   # where quad meets round-off at QUAD_RTOL (near-vertical climbs)
 QUAD_ATOL = 1e-15          # the integrals are O(1) in the nondimensional units
+VERTICAL_S = 1e-100       # gamma + pi/2 below which the path is vertical to round-off
 
 
 def homogeneous_groups(case):
@@ -250,30 +262,33 @@ def homogeneous_groups(case):
     return out
 
 
-def _u2_minus_1(s, C):
-    """u^2 - 1 of Eq. (34) written in s = gamma + pi/2 (cos gamma = sin s, sin gamma = -cos s,
-    ln|tan(pi/4 + gamma/2)| = asinh(tan gamma) = -asinh(cot s)), so that the approach to the
-    vertical (s -> 0, u -> 1) loses no digits: u^2 = 1/D, D = (C + asinh(cot s)) sin^2 s +
-    cos s, 1 - D = 2 sin^2(s/2) - (C + asinh(cot s)) sin^2 s."""
-    sn = np.sin(s)
-    a = (C + np.arcsinh(np.cos(s) / sn)) * sn * sn
-    one_minus_D = 2.0 * np.sin(0.5 * s) ** 2 - a
-    return one_minus_D / (1.0 - one_minus_D)
+def _denominator(s, C):
+    """D and 1 - D of Eq. (34), u^2 = 1/D, written in s = gamma + pi/2 (cos gamma = sin s,
+    sin gamma = -cos s, ln|tan(pi/4 + gamma/2)| = asinh(tan gamma) = -asinh(cot s)), so that
+    the approach to the vertical (s -> 0, u -> 1) loses no digits:
+    D = (C + asinh(cot s)) sin^2 s + cos s, 1 - D = 2 sin^2(s/2) - (C + asinh(cot s)) sin^2 s.
+    Both are kept: u^2 - 1 = (1 - D)/D is accurate near the vertical, u = 1/sqrt(D) where
+    u << 1 (a slow launch, C >> 1)."""
+    sn = math.sin(s)
+    a = (C + math.asinh(math.cos(s) / sn)) * sn * sn
+    one_minus_D = 2.0 * math.sin(0.5 * s) ** 2 - a
+    return 1.0 - one_minus_D if abs(one_minus_D) < 0.5 else a + math.cos(s), one_minus_D
 
 
 class ZeroLiftPath:
     """The Sec. 4.2 zero-lift path through the entry (gamma1, u1), as functions of
     s = gamma + pi/2 in (0, s1], s1 = gamma1 + pi/2 (gamma falls monotonically, Eq. 32:
-    dgamma/dtau = -cos gamma / u).  Eq. (35) from the entry, with the logarithmic parts of
-    the vertical limit taken out in closed form:
+    dgamma/dtau = -cos gamma / u).  Eq. (35) from the entry:
 
     - xi(s)  = int_s^s1 u^2 ds'                                     (Eq. 35-1)
     - eta(s) = eta1 - int_s^s1 u^2 cot s' ds'                        (Eq. 35-2)
-             = eta1 - int_s^s1 (u^2 - 1) cot s' ds' - ln(sin s1 / sin s)
     - tau(s) = int_s^s1 u / sin s' ds'                               (Eq. 35-3)
-             = int_s^s1 (u - 1) / sin s' ds' + ln(tan(s1/2) / tan(s/2))
 
-    The remaining integrands are bounded (u - 1 = O(s^2 ln s)); scipy's adaptive quadrature.
+    On the descending part (s < pi/2) the logarithms of the vertical limit are taken out in
+    closed form, int (u^2 - 1) cot s' ds' + ln(sin s_a / sin s) and int (u - 1)/sin s' ds' +
+    ln(tan(s_a/2) / tan(s/2)), so that the integrands stay bounded (u - 1 = O(s^2 ln s)); the
+    climbing part (s > pi/2) is integrated as it stands, over ln(pi - s') (a climb near the
+    vertical turns over in a layer of width ~ cos gamma1).  scipy's adaptive quadrature.
     """
 
     def __init__(self, gamma1, u1, C):
@@ -281,40 +296,93 @@ class ZeroLiftPath:
 
     def u(self, s):
         """Eq. (34) at s = gamma + pi/2."""
-        return math.sqrt(1.0 + float(_u2_minus_1(s, self.C)))
+        return 1.0 / math.sqrt(_denominator(s, self.C)[0])
 
-    def _quad(self, f, s):
-        from scipy.integrate import quad
-        return quad(f, s, self.s1, epsabs=QUAD_ATOL, epsrel=QUAD_RTOL, limit=400)[0]
+    def _u2(self, s):
+        return 1.0 / _denominator(s, self.C)[0]
+
+    def _u2_minus_1(self, s):
+        D, one_minus_D = _denominator(s, self.C)
+        return one_minus_D / D
+
+    def _u_minus_1(self, s):
+        D, one_minus_D = _denominator(s, self.C)
+        return one_minus_D / (D + math.sqrt(D))        # (1/D - 1) / (1/sqrt(D) + 1)
+
+    def _integral(self, s, climbing, descending, log_part):
+        """int_s^s1 of a Eq. (35) integrand: ``climbing`` on s' > pi/2, ``descending`` (the
+        integrand less its vertical singularity) plus ``log_part(a, b)`` on s' < pi/2."""
+        from scipy.integrate import IntegrationWarning, quad
+
+        def q(f, a, b, points=()):
+            inside = [p for p in points if a < p < b] or None
+            with warnings.catch_warnings():       # round-off at 1e-12: retry at 1e-10
+                warnings.simplefilter("error", IntegrationWarning)
+                try:
+                    return quad(f, a, b, epsabs=QUAD_ATOL, epsrel=QUAD_RTOL, limit=400,
+                                points=inside)[0]
+                except IntegrationWarning:
+                    pass
+            return quad(f, a, b, epsabs=QUAD_ATOL, epsrel=QUAD_RTOL_FALLBACK, limit=400,
+                        points=inside)[0]
+
+        mid = min(max(s, HALF_PI), self.s1)
+        total = 0.0
+        if mid < self.s1:          # over ln(pi - s'): the climb near the vertical is resolved
+            total = q(lambda w: climbing(math.pi - math.exp(w)) * math.exp(w),
+                      math.log(math.pi - self.s1), math.log(math.pi - mid))
+        top = min(self.s1, HALF_PI)
+        if s < top:
+            # where C sin^2 s = 1 a slow launch (C >> 1) turns from u << 1 to u ~ 1
+            bend = (math.asin(1.0 / math.sqrt(self.C)),) if self.C > 1 else ()
+            total += q(descending, s, top, bend) + log_part(s, top)
+        return total
 
     def xi(self, s):
-        return self._quad(lambda x: 1.0 + _u2_minus_1(x, self.C), s)
+        return self._integral(s, self._u2, self._u2, lambda a, b: 0.0)
 
     def eta_drop(self, s):
         """eta(s) - eta1 (Eq. 35-2)."""
-        rest = self._quad(lambda x: _u2_minus_1(x, self.C) * math.cos(x) / math.sin(x), s)
-        return -rest - math.log(math.sin(self.s1) / math.sin(s))
+        return -self._integral(
+            s, lambda x: self._u2(x) / math.tan(x), lambda x: self._u2_minus_1(x) / math.tan(x),
+            lambda a, b: math.log(math.sin(b) / math.sin(a)))
 
     def tau(self, s):
-        def f(x):
-            w = _u2_minus_1(x, self.C)
-            return w / (math.sqrt(1.0 + w) + 1.0) / math.sin(x)
-        return self._quad(f, s) + math.log(math.tan(0.5 * self.s1) / math.tan(0.5 * s))
+        return self._integral(
+            s, lambda x: self.u(x) / math.sin(x), lambda x: self._u_minus_1(x) / math.sin(x),
+            lambda a, b: math.log(math.tan(0.5 * b) / math.tan(0.5 * a)))
 
     def crossing(self, deta, lo, hi):
-        """The s in [lo, hi] where eta - eta1 = ``deta`` (brentq on the closed form)."""
+        """The s in [lo, hi] (on the climbing part) where eta - eta1 = ``deta`` (brentq)."""
         from scipy.optimize import brentq
         return brentq(lambda s: self.eta_drop(s) - deta, lo, hi, xtol=1e-300,
                       rtol=4 * np.finfo(float).eps, maxiter=200)
 
     def descent_to(self, deta):
         """The s where the descending branch (gamma <= min(gamma1, 0)) reaches eta - eta1 =
-        ``deta``: eta falls monotonically there, to -inf at the vertical (per E6)."""
-        hi = min(self.s1, HALF_PI)
-        lo = 0.5 * hi
-        while self.eta_drop(lo) > deta:
-            hi, lo = lo, 0.5 * lo
-        return self.crossing(deta, lo, hi)
+        ``deta`` (eta falls monotonically there, to -inf at the vertical, per E6), by brentq
+        in ln s; None when it lies beyond s = ``VERTICAL_S`` (the path is then vertical to
+        round-off: u = 1 there, and :func:`_vertical` continues it)."""
+        from scipy.optimize import brentq
+        if self.eta_drop(VERTICAL_S) > deta:
+            return None
+        f = lambda t: self.eta_drop(math.exp(t)) - deta        # noqa: E731
+        t_hi = math.log(min(self.s1, HALF_PI))
+        t_lo, step = t_hi - 1.0, 1.0
+        while f(t_lo) > 0:
+            t_hi, step = t_lo, 2.0 * step
+            t_lo = max(t_lo - step, math.log(VERTICAL_S))
+        return math.exp(brentq(f, t_lo, t_hi, xtol=1e-300, rtol=4 * np.finfo(float).eps,
+                               maxiter=200))
+
+
+def vertical_descent(u1, deta):
+    """Sec. 4.3, the vertical descent (Eqs. 31 at gamma = -pi/2): du/dtau = 1 - u^2,
+    deta/dtau = -u, so 1 - u^2 = (1 - u1^2) exp(2 deta) and
+    tau = ln((1 + u)/(1 + u1)) - deta, the integral of du/(1 - u^2) written so that it holds
+    for u1 <, = or > 1.  ``deta`` = eta - eta1 < 0; returns (u, tau)."""
+    u = math.sqrt(-math.expm1(2.0 * deta) + u1 * u1 * math.exp(2.0 * deta))
+    return u, math.log((1.0 + u) / (1.0 + u1)) - deta
 
 
 def _homogeneous(case, pred):
@@ -322,28 +390,34 @@ def _homogeneous(case, pred):
     of Eq. (34) with C from the entry, path and time of Eq. (35) (:class:`ZeroLiftPath`), the
     stop where eta(gamma) reaches the stop altitude (a root of the closed form), or the ceiling
     for a climbing entry whose apex (gamma = 0) lies above it.  Vertically downwards Sec. 4.3
-    (:func:`_vertical`).  The deceleration is D/(m g) = u^2 (Eq. 31-3); u has no interior
-    maximum along the path (du/dgamma = u (sin gamma + u^2)/cos gamma from Eq. 33 vanishes
-    only where d2u/dgamma2 = u > 0, the minimum "gamma = -arcsin u^2" of Sec. 4.2), so the peak
-    is at the entry or at the stop, whichever has the larger u."""
+    (:func:`vertical_descent`), which also continues a Sec. 4.2 path once it is vertical to
+    round-off (gamma + pi/2 < ``VERTICAL_S``, u = 1).  The deceleration is D/(m g) = u^2
+    (Eq. 31-3); u has no interior maximum along the path (du/dgamma = u (sin gamma + u^2) /
+    cos gamma from Eq. 33 vanishes only where d2u/dgamma2 = u > 0, the minimum
+    "gamma = -arcsin u^2" of Sec. 4.2; on the vertical u tends monotonically to 1), so the
+    peak is at the entry or at the stop, whichever has the larger u."""
     G = pred.groups = homogeneous_groups(case)
     if case.E > 0:
         pred.notes.append("no closed form: Sec. 4 has closed forms for zero lift only "
                           "(Sec. 4.2); Sec. 4.4's level flight needs a varying C_L")
         return
-    length = 2.0 * case.beta / case.atmosphere.rho0             # V_R^2 / g
-    VR, T = math.sqrt(length * case.g0), math.sqrt(length / case.g0)   # V_R, V_R / g
-    deta_stop = (case.stop_altitude - case.h1) / length
-    if case.gamma1 <= -HALF_PI:
-        _vertical(case, pred, G["u1"], deta_stop, length, VR, T)
-    elif case.gamma1 >= HALF_PI:
+    if case.gamma1 >= HALF_PI:
         pred.notes.append("no closed form: a vertical climb stops at u = 0 and turns over "
                           "(Sec. 4.3 gives the climb only); not mapped")
         return
+    length = 2.0 * case.beta / case.atmosphere.rho0             # V_R^2 / g
+    VR, T = math.sqrt(length * case.g0), math.sqrt(length / case.g0)   # V_R, V_R / g
+    deta_stop = (case.stop_altitude - case.h1) / length
+    u1, h_end = G["u1"], case.stop_altitude
+    if case.gamma1 <= -HALF_PI:
+        pred.section = "4.3"
+        xi, (u_end, tau) = 0.0, vertical_descent(u1, deta_stop)
+        pred.notes.append("Sec. 4.3 (vertical descent) is exact for the flat model in a "
+                          "homogeneous atmosphere")
     else:
-        path = ZeroLiftPath(case.gamma1, G["u1"], G["C"])
         pred.section = "4.2"
-        s_end, h_end = None, case.stop_altitude
+        path = ZeroLiftPath(case.gamma1, u1, G["C"])
+        s_end = None
         if case.gamma1 > 0:
             deta_ceiling = (case.ceiling - case.h1) / length
             if path.eta_drop(HALF_PI) > deta_ceiling:        # the apex is above the ceiling
@@ -353,46 +427,31 @@ def _homogeneous(case, pred):
                                   "runs to the ceiling, as the simulation does")
         if s_end is None:
             s_end = path.descent_to(deta_stop)
-        u_end = path.u(s_end)
-        v = pred.values
-        v["range"] = path.xi(s_end) * length
-        v["time"] = path.tau(s_end) * T
-        v["V_final"] = u_end * VR
-        at_entry = G["u1"] >= u_end
-        v["peak_decel"] = max(G["u1"], u_end) ** 2
-        v["V_peak"] = max(G["u1"], u_end) * VR
-        v["h_peak"] = case.h1 if at_entry else h_end
-        v["x_peak"] = 0.0 if at_entry else v["range"]
-        v["t_peak"] = 0.0 if at_entry else v["time"]
-        G["gamma_final_deg"] = math.degrees(s_end - HALF_PI)
+        if s_end is None:                  # vertical to round-off before the stop
+            xi, tau = path.xi(VERTICAL_S), path.tau(VERTICAL_S)
+            u_end, dtau = vertical_descent(path.u(VERTICAL_S),
+                                           deta_stop - path.eta_drop(VERTICAL_S))
+            tau += dtau
+            G["gamma_final_deg"] = -90.0
+            pred.notes.append("Sec. 4.2: the path is vertical to round-off above the stop; "
+                              "Sec. 4.3 continues it")
+        else:
+            xi, tau, u_end = path.xi(s_end), path.tau(s_end), path.u(s_end)
+            G["gamma_final_deg"] = math.degrees(s_end - HALF_PI)
         pred.notes.append("Sec. 4.2 (Eqs. 34-35) is exact for the flat model in a homogeneous "
-                          "atmosphere: zero lift, constant g and C_D; the largest deceleration "
-                          "u^2 is at the " + ("entry" if at_entry else "end"))
+                          "atmosphere: zero lift, constant g and C_D")
+    v = pred.values
+    v["range"], v["time"], v["V_final"] = xi * length, tau * T, u_end * VR
+    at_entry = u1 >= u_end
+    v["peak_decel"] = max(u1, u_end) ** 2
+    v["V_peak"] = max(u1, u_end) * VR
+    v["h_peak"] = case.h1 if at_entry else h_end
+    v["x_peak"] = 0.0 if at_entry else v["range"]
+    v["t_peak"] = 0.0 if at_entry else v["time"]
+    pred.notes.append("Sec. 4: the largest deceleration u^2 is at the "
+                      + ("entry" if at_entry else "end") + " (u has no interior maximum)")
     if case.stop_speed is not None:
         pred.notes.append("the closed form runs to the stop altitude; stop.speed is not used")
-    if pred.values["time"] > case.stop_time:
-        pred.notes.append(f"the closed form's flight time ({pred.values['time']:.6g} s) exceeds "
+    if v["time"] > case.stop_time:
+        pred.notes.append(f"the closed form's flight time ({v['time']:.6g} s) exceeds "
                           "stop.time: the simulation ends earlier")
-
-
-def _vertical(case, pred, u1, deta, length, VR, T):
-    """Sec. 4.3, the vertical descent: du/dtau = 1 - u^2, deta/dtau = -u, so
-    1 - u^2 = (1 - u1^2) exp(2 (eta - eta1)) and tau = ln((1 + u)/(1 + u1)) - (eta - eta1)
-    (the integral of du/(1 - u^2), written so that it holds for u1 <, = or > 1).  u tends
-    monotonically to the terminal speed 1, so the peak u^2 is at the entry (u1 > 1) or the
-    stop (u1 < 1)."""
-    e2 = math.exp(2.0 * deta)
-    u = math.sqrt(-math.expm1(2.0 * deta) + u1 * u1 * e2)
-    pred.section = "4.3"
-    v = pred.values
-    v["range"] = 0.0
-    v["time"] = (math.log((1.0 + u) / (1.0 + u1)) - deta) * T
-    v["V_final"] = u * VR
-    at_entry = u1 >= u
-    v["peak_decel"] = max(u1, u) ** 2
-    v["V_peak"] = max(u1, u) * VR
-    v["h_peak"] = case.h1 if at_entry else case.stop_altitude
-    v["x_peak"] = 0.0
-    v["t_peak"] = 0.0 if at_entry else v["time"]
-    pred.notes.append("Sec. 4.3 (vertical descent) is exact for the flat model in a homogeneous "
-                      "atmosphere")
