@@ -350,3 +350,27 @@ entry: {altitude: 3000, speed: 30, flight_path_angle_deg: 20}
     for closed, sim in ((v["time"], run.end["t"]), (v["V_final"], run.end["V"]),
                         (v["range"], run.end["x"]), (v["peak_decel"], run.peak["decel"])):
         assert abs(sim / closed - 1) < 1e-8, (closed, sim)
+
+
+def test_every_example_at_once_and_one_bad_case_writes_nothing(tmp_path):
+    """`glidecli simulate examples/*.yaml` runs every case in one call (three files each);
+    with a bad case among them, exit 2 naming it and no file written at all."""
+    from glidecli.simulate.command import simulate_command
+
+    examples = sorted((pathlib.Path(__file__).resolve().parent.parent / "examples")
+                      .glob("*.yaml"))
+    assert len(examples) >= 4
+    out = tmp_path / "out"
+    result = CliRunner().invoke(simulate_command, [*map(str, examples), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert len(list(out.iterdir())) == 3 * len(examples)
+    headers = [line for line in result.output.splitlines() if " units); closed form:" in line]
+    assert [h.split(" (")[0] for h in headers] == [e.stem for e in examples]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(examples[0].read_text(encoding="utf-8").replace("mass: 1000", "mass: -1"),
+                   encoding="utf-8")
+    out2 = tmp_path / "out2"
+    result = CliRunner().invoke(simulate_command, [str(examples[0]), str(bad), "--out",
+                                                   str(out2)])
+    assert result.exit_code == 2 and "bad.yaml:" in result.output
+    assert not out2.exists()

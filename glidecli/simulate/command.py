@@ -31,15 +31,12 @@ class SimulationFailure(click.ClickException):
 
 
 def _write_all(outputs):
-    """Write {path: bytes|str} atomically, each file whole, after everything was computed."""
-    from ..writers.atomic import atomic_write_bytes, atomic_write_text
+    """Write {path: bytes|str} after everything was computed, in two phases (every temporary
+    first, then all renames): a failure leaves every file as it was."""
+    from ..writers.atomic import write_all
 
-    for path, data in outputs.items():
-        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-        if isinstance(data, bytes):
-            atomic_write_bytes(path, data)
-        else:
-            atomic_write_text(path, data)
+    write_all({path: data if isinstance(data, bytes) else data.encode("utf-8")
+               for path, data in outputs.items()})
 
 
 def run_case_file(path, out_dir, fmt="png", summary="text"):
@@ -77,7 +74,7 @@ def _map(out_dir, fmt, summary, jobs):
 
 
 @click.command("simulate")
-@click.argument("case_file", required=False, type=click.Path(dir_okay=True))
+@click.argument("case_files", nargs=-1, type=click.Path(dir_okay=True))
 @click.option("--out", "out_dir", default="out", show_default=True,
               type=click.Path(file_okay=False), help="Folder for the CSV and image files.")
 @click.option("--format", "fmt", type=click.Choice(FORMATS), default="png", show_default=True)
@@ -87,22 +84,38 @@ def _map(out_dir, fmt, summary, jobs):
               help="Instead of a case: the flat-Earth validity map (flat-earth-validity.csv).")
 @click.option("--jobs", type=click.IntRange(1, 64), default=1, show_default=True,
               help="Processes for --map.")
-def simulate_command(case_file, out_dir, fmt, summary, validity, jobs):
-    """Simulate your own vehicle entering over a flat and a spherical Earth (CASE_FILE.yaml),
-    against the report's closed forms; or, with --map, the flat-Earth validity map."""
+def simulate_command(case_files, out_dir, fmt, summary, validity, jobs):
+    """Simulate your own vehicle entering over a flat and a spherical Earth (each
+    CASE_FILE.yaml; several at once: glidecli simulate examples/*.yaml), against the report's
+    closed forms; or, with --map, the flat-Earth validity map.  Every case is checked and run
+    before any file is written."""
     if validity:
-        if case_file:
+        if case_files:
             raise CaseFileError("give either CASE_FILE or --map, not both")
         _map(out_dir, fmt, summary, jobs)
         return
-    if not case_file:
+    if not case_files:
         raise CaseFileError("missing CASE_FILE (or --map)")
-    outputs, text = run_case_file(case_file, out_dir, fmt, summary)
+    stems = [os.path.splitext(os.path.basename(f))[0] for f in case_files]
+    repeated = sorted({s for s in stems if stems.count(s) > 1})
+    if repeated:
+        raise CaseFileError(f"two case files would write the same outputs: {', '.join(repeated)}"
+                            " (their names must differ)")
+    outputs, texts = {}, []
+    for case_file in case_files:
+        written, text = run_case_file(case_file, out_dir, fmt, summary)
+        outputs.update(written)
+        texts.append(text)
     try:
         _write_all(outputs)
     except OSError as err:
         raise SimulationFailure(f"{out_dir}: cannot write: {err.strerror}") from None
-    click.echo(text, nl=False)
+    if summary == "json" and len(texts) > 1:
+        import json
+
+        click.echo(json.dumps([json.loads(t) for t in texts], indent=2))
+    else:
+        click.echo("\n".join(texts), nl=False)
 
 
 @click.command("simulate-map")
