@@ -59,16 +59,6 @@ def run_cli(*args):
     return status, out.getvalue(), err.getvalue()
 
 
-@pytest.fixture(scope="session")
-def rendered(tmp_path_factory):
-    """One ``glidecli all`` of the default spec for the whole session (2 workers): the folder.
-    Tests that only read outputs share it instead of rendering again."""
-    out = tmp_path_factory.mktemp("rendered")
-    status, _, err = run_cli("all", "--out", out, "--jobs", 2, "-q")
-    assert status == 0, err
-    return out
-
-
 # `make test-fast` runs `pytest -m "not slow"`: the tests below cost most of the suite's CPU
 # (real processes, the whole report, every figure in every format); `make test` runs them all.
 SLOW_MODULES = {"test_integrity.py"}
@@ -85,6 +75,10 @@ SLOW_TESTS = {  # module::test (all its parameters): a few seconds of CPU each
     "test_report.py::test_small_pdf_page_count_outline_and_determinism",
     "test_homogeneous.py::test_fig04_overlay_stops_at_the_vertical_and_matches_verify",
     "test_reentry.py::test_overlay_curves_are_dashed_and_finite",
+    "test_incremental.py::test_a_corrupted_manifest_means_a_full_rebuild",
+    "test_incremental.py::test_force_and_options_rebuild",
+    "test_spherical.py::test_column_tends_to_the_flat_validation_as_the_radius_grows",
+    "test_simulate.py::test_every_example_at_once_and_one_bad_case_writes_nothing",
 }
 
 

@@ -17,27 +17,34 @@ def test_csv_doc_is_up_to_date():
         "docs/CSV.md is out of date: run `make docs`")
 
 
-def test_every_csv_column_is_described(rendered):
+def _csv(figure, n):
+    from glidecli.writers.csvfile import csv_text
+
+    return csv_text(figure(n)[1])      # the bytes `glidecli fig N` writes (tests/test_cli.py)
+
+
+def test_every_csv_column_is_described(figure):
     """The declared columns are exactly each CSV's header, in order."""
     from glidecli.datadict import columns_of
     from glidecli.spec import load_spec
 
     for n in load_spec().figures:
-        header = (rendered / f"fig{n:02d}.csv").read_text(encoding="utf-8").split("\n", 1)[0]
+        header = _csv(figure, n).split("\n", 1)[0]
         assert header.split(",") == list(columns_of(n)), f"fig {n}"
 
 
-def test_every_csv_keeps_the_contract(rendered):
-    from glidecli.datadict import check_folder
+def test_every_csv_keeps_the_contract(figure):
+    from glidecli.datadict import contract_problems
     from glidecli.spec import load_spec
 
-    assert check_folder(rendered, list(load_spec().figures)) == {}
+    found = {n: contract_problems(n, _csv(figure, n)) for n in load_spec().figures}
+    assert {n: p for n, p in found.items() if p} == {}
 
 
-def test_the_contract_check_catches_a_broken_file(rendered):
+def test_the_contract_check_catches_a_broken_file(figure):
     from glidecli.datadict import contract_problems
 
-    text = (rendered / "fig01.csv").read_text(encoding="utf-8")
+    text = _csv(figure, 1)
     assert contract_problems(1, text) == []
     assert contract_problems(1, text.replace("\n-2,", "\nnan,", 1))
     lines = text.split("\n")
