@@ -8,6 +8,7 @@ drawn by an explicit :class:`Renderer`, and the style (:data:`RC`) is applied in
 from __future__ import annotations
 
 import io
+import math
 import textwrap
 
 import matplotlib
@@ -95,28 +96,33 @@ def _label_short_log_axes(ax):
     decade): with decade labels alone such an axis cannot be read."""
     import math
 
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        if axis.get_scale() == "log" and lo > 0 and hi > 0:
+            decades = abs(math.log10(hi / lo))
+            if decades <= 3.0:
+                _plain_log_labels(axis, decades)
+
+
+def _plain_log_labels(axis, decades):
+    """Plain numbers (20, 0.002) on a log axis's decades and on some of its minor ticks: 2, 3
+    and 5 of each decade, or more where the axis spans under 1.5 decades."""
+    import math
+
     from matplotlib.ticker import FuncFormatter
 
     from ..model import format_number
 
-    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
-        if axis.get_scale() != "log" or lo <= 0 or hi <= 0:
-            continue
-        decades = abs(math.log10(hi / lo))
-        if decades > 3.0:
-            continue
-        keep = {2, 3, 5} if decades > 1.5 else {2, 3, 4, 5, 6, 8}
+    keep = ({2, 3, 5} if decades > 1.5 else {2, 3, 4, 5, 6, 8}) | {1}
 
-        def label(value, pos, keep=keep):
-            if value <= 0:
-                return ""
-            mantissa = round(value / 10.0 ** math.floor(math.log10(value) + 1e-9))
-            return format_number(value, 6) if mantissa in keep | {1} else ""
+    def label(value, pos):
+        if value <= 0:
+            return ""
+        mantissa = round(value / 10.0 ** math.floor(math.log10(value) + 1e-9))
+        return format_number(value, 6) if mantissa in keep else ""
 
-        # plain numbers (20, 0.002) on the decades and on some minor ticks
-        axis.set_major_formatter(FuncFormatter(label))
-        axis.set_minor_formatter(FuncFormatter(label))
-        axis.set_tick_params(which="minor", labelsize=7)
+    axis.set_major_formatter(FuncFormatter(label))
+    axis.set_minor_formatter(FuncFormatter(label))
+    axis.set_tick_params(which="minor", labelsize=7)
 
 
 def _legend_entries(axes):
@@ -208,6 +214,10 @@ def _draw(fig_spec, result, dpi, figure):
         if extra.side == "x":
             sec = ax.secondary_xaxis("top", functions=functions)
             sec.set_xlabel(extra.label)
+            if plot.get("xscale") == "log":        # the same plain labels as the main axis
+                lo, hi = (abs(extra.forward(v)) for v in ax.get_xlim())
+                if lo > 0 and hi > 0:
+                    _plain_log_labels(sec.xaxis, abs(math.log10(hi / lo)))
         else:
             sec = ax.secondary_yaxis("right", functions=functions)
             sec.set_ylabel(extra.label)
