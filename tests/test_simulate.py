@@ -176,6 +176,21 @@ BAD = [
     ("stop: {speed: 9000}\n", "stop.speed", "below the entry speed"),
     ("vehicle: {mass: 2000, area: 2, cd: 1.2, cl: 0}\nvehicle: {mass: 1}\n", "vehicle",
      "duplicate key"),
+    # physical bounds (the fuzzed values that used to end in overflow or a math error)
+    ("atmosphere: {model: exponential, rho0: 1.225, scale_height: 7}\n",
+     "atmosphere.scale_height", "must lie in [100, 1e+06] m"),
+    ("atmosphere: {model: exponential, rho0: 1000000, scale_height: 7200}\n",
+     "atmosphere.rho0", "must lie in"),
+    ("entry: {altitude: 120000, speed: 1.0e+300, flight_path_angle_deg: -30}\n",
+     "entry.speed", "must lie in [0.1, 30000] m/s"),
+    ("entry: {altitude: 1.0e+300, speed: 7000, flight_path_angle_deg: -30}\n",
+     "entry.altitude", "must lie in"),
+    ("entry: {altitude: 2000000, speed: 7000, flight_path_angle_deg: -30}\n",
+     "entry.altitude", "scale heights up"),
+    ("vehicle: {mass: 2000, area: 2, cd: 1000000}\n", "vehicle.cd", "must be <= 10"),
+    ("vehicle: {ballistic_coefficient: 1.0e+12}\n", "vehicle.ballistic_coefficient",
+     "ballistic coefficient"),
+    ("planet: {radius: 1000}\n", "planet.radius", "must lie in"),
 ]
 
 

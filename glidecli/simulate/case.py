@@ -58,6 +58,10 @@ class Units:
         return self.length_tag
 
     @property
+    def mass_unit(self):
+        return "kg" if self.name == "SI" else "slug"
+
+    @property
     def speed_unit(self):
         return "m/s" if self.name == "SI" else "ft/s"
 
@@ -125,6 +129,16 @@ def _number(node, key, where, default=None, gt=None, ge=None, lt=None, le=None):
     return value
 
 
+def _within(node, key, where, value_si, lo_si, hi_si, scale, unit, why):
+    """Refuse, at node[key], an SI value outside [lo_si, hi_si] (shown in the file's units:
+    SI value / ``scale``, with ``unit``) where the models or the closed forms break down."""
+    if not lo_si <= value_si <= hi_si:
+        w = where.key(node, key) if key in node else where
+        w.fail(f"must lie in [{lo_si / scale:.6g}, {hi_si / scale:.6g}] {unit}, got "
+               f"{value_si / scale:.6g} ({why})")
+    return value_si
+
+
 def _choice(node, key, where, options, default):
     if key not in node:
         return default
@@ -187,7 +201,11 @@ def parse_case(text, file="<case>", name="case"):
     model = _choice(planet, "model", pw, ("flat", "spherical", "both"), "both")
     models = ("flat", "spherical") if model == "both" else (model,)
     radius = _number(planet, "radius", pw, DEFAULT_RADIUS_M / L, gt=0) * L
+    _within(planet, "radius", pw, radius, 1e5, 1e9, L, u.length_unit,
+            "a body from 100 km to 1e6 km in radius")
     g0 = _number(planet, "g0", pw, DEFAULT_G0 / L, gt=0) * L
+    _within(planet, "g0", pw, g0, 0.01, 100.0, L, f"{u.length_unit}/s^2",
+            "surface gravity from 0.01 to 100 m/s^2")
 
     # atmosphere
     atm_node = tree.get("atmosphere", {})
@@ -198,12 +216,20 @@ def parse_case(text, file="<case>", name="case"):
     allowed = {"exponential": ("model", "rho0", "scale_height"), "us1976": ("model",),
                "homogeneous": ("model", "rho"), "none": ("model",)}[kind]
     _mapping(atm_node, aw, allowed)
+    density_unit = f"{u.mass_unit}/{u.length_unit}^3"
     if kind == "exponential":
-        atmosphere = Atmosphere("exponential",
-                                _number(atm_node, "rho0", aw, 1.225 / u.density, gt=0) * u.density,
-                                _number(atm_node, "scale_height", aw, 7200.0 / L, gt=0) * L)
+        rho0 = _number(atm_node, "rho0", aw, 1.225 / u.density, gt=0) * u.density
+        _within(atm_node, "rho0", aw, rho0, 1e-9, 100.0, u.density, density_unit,
+                "a surface density up to 100 kg/m^3 (Venus: 65)")
+        H = _number(atm_node, "scale_height", aw, 7200.0 / L, gt=0) * L
+        _within(atm_node, "scale_height", aw, H, 100.0, 1e6, L, u.length_unit,
+                "a scale height from 100 m to 1,000 km")
+        atmosphere = Atmosphere("exponential", rho0, H)
     elif kind == "homogeneous":
-        atmosphere = Atmosphere("homogeneous", _number(atm_node, "rho", aw, None, gt=0) * u.density)
+        rho = _number(atm_node, "rho", aw, None, gt=0) * u.density
+        _within(atm_node, "rho", aw, rho, 1e-9, 100.0, u.density, density_unit,
+                "a density up to 100 kg/m^3")
+        atmosphere = Atmosphere("homogeneous", rho)
     elif kind == "us1976":
         from ..motion.atmospheres import us1976_state
         atmosphere = Atmosphere("us1976", us1976_state(0.0)[2])
@@ -238,19 +264,34 @@ def parse_case(text, file="<case>", name="case"):
             if "area" in veh:
                 vw.key(veh, "area").fail("'area' does not go with wing_loading")
             mass_per_area = _number(veh, "wing_loading", vw, None, gt=0) * u.pressure / g0
-        cd = _number(veh, "cd", vw, None, gt=0)
+        cd = _number(veh, "cd", vw, None, gt=0, le=10)
         beta = mass_per_area / cd
         if "cl" in veh:
             E = _number(veh, "cl", vw, None, ge=0) / cd
         else:
             E = _number(veh, "lift_to_drag", vw, 0.0, ge=0)
 
+    _within(veh, forms[0], vw, beta, 1e-3, 1e7, u.areal_mass,
+            f"{u.mass_unit}/{u.length_unit}^2",
+            "a ballistic coefficient m/(C_D S) from 1e-3 to 1e7 kg/m^2")
+    if E > 20:
+        vw.key(veh, "cl" if "cl" in veh else "lift_to_drag").fail(
+            f"a lift-to-drag ratio of at most 20, got {E:.6g}")
+
     # entry
     ent = tree["entry"]
     ew = top.key(tree, "entry")
     _mapping(ent, ew, ("altitude", "speed", "flight_path_angle_deg"))
     h1 = _number(ent, "altitude", ew, None, ge=0) * L
+    _within(ent, "altitude", ew, h1, 0.0, min(radius, 1e7), L, u.length_unit,
+            "an entry altitude up to the planet's radius and 10,000 km")
+    if kind == "exponential" and h1 / atmosphere.H > 200:
+        ew.key(ent, "altitude").fail(f"{h1 / L:.6g} {u.length_unit} is {h1 / atmosphere.H:.0f} "
+                                     "scale heights up, where sigma < 1e-87: start at most 200 "
+                                     "scale heights above the surface")
     V1 = _number(ent, "speed", ew, None, gt=0) * L
+    _within(ent, "speed", ew, V1, 0.1, 3e4, L, f"{u.length_unit}/s",
+            "an entry speed from 0.1 m/s to 30 km/s")
     gamma_deg = _number(ent, "flight_path_angle_deg", ew, None, ge=-90, le=90)
     if abs(gamma_deg) == 90.0 and E > 0:
         ew.key(ent, "flight_path_angle_deg").fail("a vertical path with lift has no defined "

@@ -56,7 +56,14 @@ def run_case_file(path, out_dir, fmt="png", summary="text"):
         runs = simulate_case(case)
     except IntegrationError as err:
         raise SimulationFailure(str(err)) from None
-    pred = predict(case)
+    try:
+        pred = predict(case)
+    except (ValueError, ArithmeticError) as err:    # the closed form cannot take this case
+        from .closed_form import Prediction
+
+        pred = Prediction()
+        pred.notes.append(f"no closed form: the report's formulas cannot take this case "
+                          f"({' '.join(str(err).split())[:160]})")
     rows = summary_rows(case, runs, pred)
     base = os.path.join(out_dir, os.path.splitext(os.path.basename(path))[0])
     outputs = {f"{base}.csv": history_csv(case, runs),
