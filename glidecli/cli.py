@@ -183,6 +183,7 @@ def _summary(what, outcome, out, progress, quiet):
     if quiet:
         return
     n = len(outcome.rebuilt) + len(outcome.up_to_date)
+    what = what if n != 1 else what.removesuffix("s")           # "1 figure", "31 figures"
     click.echo(f"{n} {what}: {len(outcome.rebuilt)} rebuilt, {len(outcome.up_to_date)} up to "
                f"date -> {out}{os.sep} in {progress.elapsed():.1f} s", err=True)
 
@@ -207,7 +208,7 @@ def _produce(spec, numbers, out, formats, dpi, overlay, jobs, force, quiet, verb
     if verbose and not quiet:
         for path in outcome.written:
             click.echo(path)
-    for note in outcome.notes:
+    for note in [] if quiet else outcome.notes:       # -q: errors only
         click.echo(f"glidecli: note: {_one_line(note)}", err=True)
     _summary("figures", outcome, out, progress, quiet)
     return outcome

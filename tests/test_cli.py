@@ -126,3 +126,11 @@ def test_overlay_draws_full_equations_and_notes_figures_without_one(tmp_path):
     rows = (over / "fig04-overlay.csv").read_text().splitlines()
     assert rows[0] == "curve,point,x,y" and len(rows) > 10
     assert not (over / "fig05-overlay.csv").exists()
+
+
+def test_quiet_prints_nothing_but_errors(tmp_path):
+    """-q silences progress, the summary line and notes (here: Fig. 5 has no overlay)."""
+    code, out, err = run(["fig", "5", "--overlay", "--out", str(tmp_path), "-q"])
+    assert code == 0 and out == "" and err == ""
+    code, out, err = run(["fig", "5", "--overlay", "--out", str(tmp_path / "b")])
+    assert code == 0 and "fig05: no overlay" in err and "1 figure: 1 rebuilt" in err
