@@ -788,3 +788,28 @@ def test_verify_failure_names_the_keys(figure, spec, monkeypatch):
                           (11, "figures.11.grid.u1, figures.11.params.K_D")):
         (row,) = verify_figure(spec, number)
         assert words in row.note, row.note
+
+
+def test_the_validation_runs_of_a_figure_are_bounded_together(tmp_path):
+    """Fig. 8 with 50 values of E near 100 and the runs ending at u = 0.05 would cost ~200 s
+    of Eqs. (45): a spec error at family.E before any work; the default costs ~1e5."""
+    import pathlib
+
+    import glidecli
+    from glidecli.figures.shallow_sounding import MAX_VALIDATION_EVALUATIONS, RUN_COST
+    from glidecli.pipeline import validate_all
+    from glidecli.spec import SpecError, load_spec
+
+    text = pathlib.Path(glidecli.__file__).with_name("figures.yaml").read_text(encoding="utf-8")
+    family = "    family: {E: [5, 10, 15, 20, 30, 40]}"
+    assert family in text
+    many = ", ".join(str(51 + k) for k in range(50))
+    head, rest = text.split(family, 1)
+    rest = rest.replace("u: {start: 0, stop: 1, n: 201}", "u: {start: 0.05, stop: 1, n: 201}", 1)
+    rest = rest.replace("validation: {K_L: 100,", "validation: {K_L: 400,", 1)
+    path = tmp_path / "s.yaml"
+    path.write_text(head + f"    family: {{E: [{many}]}}" + rest, encoding="utf-8")
+    assert RUN_COST * sum(51 + k for k in range(50)) / 0.05 ** 2 > MAX_VALIDATION_EVALUATIONS
+    with pytest.raises(SpecError, match=r"figures\.8\.family\.E: the validation runs"):
+        validate_all(load_spec(path), [8])
+    validate_all(load_spec(), [7, 8, 9])

@@ -107,6 +107,23 @@ def altitude_axis(const, label="altitude $h$ (1000 ft)"):
 
 
 # --------------------------------------------------------------------------- checks of the spec
+# A validation run of Eqs. (45) from the shallow path down to speed u_low costs about
+# RUN_COST * E / u_low^2 evaluations (measured: 390,000 at E = 100, u_low = 0.05, ~4 s); the
+# runs of one figure together stay below MAX_VALIDATION_EVALUATIONS (~30 s).
+RUN_COST = 10.0
+MAX_VALIDATION_EVALUATIONS = 3_000_000
+
+
+def _check_validation_cost(fig, runs, *key):
+    """``runs``: (E, u_low) of each validation run of the figure; SpecError at ``key`` when
+    together they would cost more than MAX_VALIDATION_EVALUATIONS evaluations."""
+    cost = sum(RUN_COST * E / u_low ** 2 for E, u_low in runs)
+    if cost > MAX_VALIDATION_EVALUATIONS:
+        fig.fail(f"the validation runs of Eqs. (45) would take about {cost:,.0f} evaluations "
+                 f"(~{cost / 1e5:.0f} s; at most {MAX_VALIDATION_EVALUATIONS:,}): fewer values, "
+                 "a smaller E or a higher grid start", *key)
+
+
 def _check_increasing(fig, name):
     g = fig.grid[name]
     if g.stop <= g.start:
@@ -130,6 +147,9 @@ def _check_fig07(fig):
         if fig.validation["u_start"] <= first:
             fig.fail(f"must be above the first speed of every curve ({first:.4g}"
                      f" for K_L = {K_L:g})", "validation", "u_start")
+    E = fig.validation["E"]
+    _check_validation_cost(fig, [(E, max(floor_speed(fig, K_L), fig.grid["u"].start))
+                                 for K_L in fig.family], "validation", "E")
 
 
 def validation_low(fig):
@@ -146,6 +166,10 @@ def _check_low_end(fig):
     if fig.validation["u_start"] <= low:
         fig.fail(f"must be above {low:.4g} (the grid start and the ground speed 1/sqrt(K_L))",
                  "validation", "u_start")
+    if fig.family_name == "E":                   # Fig. 8: one run per E of the family
+        _check_validation_cost(fig, [(E, low) for E in fig.family], "family", "E")
+    else:                                        # Fig. 9: one run at validation.E
+        _check_validation_cost(fig, [(fig.validation["E"], low)], "validation", "E")
 
 
 def _check_fig10_11(fig):
