@@ -104,3 +104,27 @@ def test_secondary_scales_map_back_exactly(drawn, n):
         assert ticks, f"fig {n}: no ticks on the secondary axis"
         for tick in ticks:
             assert extra.forward(extra.inverse(tick)) == pytest.approx(tick, rel=1e-12, abs=1e-9)
+
+
+def test_pdf_and_svg_keep_their_text_in_truetype(tmp_path):
+    """Figure PDFs embed TrueType (Type0/CIDFontType2, no Type 3) and their text can be
+    extracted; SVGs keep text as <text> elements (svg.fonttype none)."""
+    from pypdf import PdfReader
+
+    from glidecli.pipeline import render_figure
+
+    rendered = render_figure(SPEC, 28, ("pdf", "svg"), 72).files
+    (tmp_path / "fig28.pdf").write_bytes(rendered["fig28.pdf"])
+    reader = PdfReader(tmp_path / "fig28.pdf")
+    fonts = {}
+    for page in reader.pages:
+        for ref in page["/Resources"].get("/Font", {}).values():
+            font = ref.get_object()
+            fonts[font["/BaseFont"]] = font["/Subtype"]
+            if font["/Subtype"] == "/Type0":
+                descendant = font["/DescendantFonts"][0].get_object()
+                assert descendant["/Subtype"] == "/CIDFontType2", font["/BaseFont"]
+    assert fonts and "/Type3" not in fonts.values(), fonts
+    assert "entrance angle" in reader.pages[0].extract_text()
+    svg = rendered["fig28.svg"].decode("utf-8")
+    assert svg.count("<text") > 20 and "Maximum total acceleration" in svg
