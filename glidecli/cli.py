@@ -28,10 +28,6 @@ class Failure(click.ClickException):
         super().__init__(_one_line(message))
         self.exit_code = status
 
-    @property
-    def status(self):
-        return self.exit_code
-
 
 class Terminated(BaseException):
     """SIGTERM, raised in the main thread so that temporary files are cleaned up."""

@@ -97,12 +97,11 @@ def errata_text():
 def figure_entry(spec, number, dpi=DPI):
     """Compute figure ``number`` once and render its PNG and CSV (what
     :func:`glidecli.pipeline.render_figure` writes), keeping the FigureResult for the PDF."""
-    from .pipeline import compute
+    from .pipeline import compute, renderer
     from .writers.csvfile import csv_text
-    from .writers.plot import render
 
     fig, result = compute(spec, number)
-    return FigureEntry(number, fig, result, render(fig, result, "png", dpi),
+    return FigureEntry(number, fig, result, renderer().render(fig, result, "png", dpi),
                        csv_text(result).encode("utf-8"))
 
 

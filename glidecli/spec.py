@@ -340,6 +340,11 @@ class Number:
 POSITIVE = Number(gt=0)
 
 
+def Bounded(why, **bounds):
+    """A :class:`Number` with bounds whose failure also says why the range is what it is."""
+    return Number(**bounds, why=why)
+
+
 @dataclass(frozen=True)
 class Text:
     def __call__(self, value, where):

@@ -436,7 +436,7 @@ def test_claim_acceleration_trends_in_E():
 
 
 def test_claim_optimal_E_about_one():
-    E_opt, a_opt = claims_54.optimal_lift_to_drag(-20 * DEG)
+    E_opt, a_opt = sk.optimal_lift_to_drag(-20 * DEG)
     assert E_opt == pytest.approx(1.1043, abs=1e-4) and a_opt == pytest.approx(0.047528, abs=1e-6)
     # independent: scan E on integrated paths (eta1 = 40) for the smallest alpha_max / u1^2
     Es = np.arange(0.9, 1.32, 0.02)
@@ -446,7 +446,7 @@ def test_claim_optimal_E_about_one():
         amax.append(np.hypot(1.0, 1.0 / E) * np.exp(-y[1]) * y[2] ** 2)
     assert abs(Es[int(np.argmin(amax))] - E_opt) <= 0.011
     assert min(amax) == pytest.approx(a_opt, rel=1e-5)
-    opt = [claims_54.optimal_lift_to_drag(-g * DEG)[0] for g in (10, 30, 40)]
+    opt = [sk.optimal_lift_to_drag(-g * DEG)[0] for g in (10, 30, 40)]
     assert opt == pytest.approx([2.690, 0.5757, 0.3576], abs=1e-3)     # it is not one elsewhere
 
 
@@ -556,7 +556,7 @@ def test_fig28_inset_marks_the_solvers_optimum(figure):
     (mark,) = inset.marks
     E_opt, a_opt = sk.optimal_lift_to_drag(-20 * DEG)
     assert (mark.x, mark.y) == (E_opt, a_opt)
-    assert (E_opt, a_opt) == claims_54.optimal_lift_to_drag(-20 * DEG)
+    assert f"E_opt = {E_opt:.3f}" in claims_54.claim_optimal_E(None).computed   # the claim's
     assert E_opt == pytest.approx(1.1043, abs=1e-4)
     (curve,) = inset.curves
     assert curve.x[0] <= E_opt <= curve.x[-1] and curve.y.min() >= a_opt

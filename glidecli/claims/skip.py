@@ -136,22 +136,9 @@ def claim_acceleration_trends(spec):
 
 
 # --------------------------------------------------------------------------- skip-optimal-E
-def optimal_lift_to_drag(gamma1, E_bounds=(0.02, 50.0)):
-    """The E that minimises alpha_max / u1^2 at entrance angle ``gamma1`` (scalar, radians):
-    the report's "for an entrance angle of twenty degrees, this minimum occurs for a lift to
-    drag ratio of about one" (E34).  Returns (E_opt, alpha_max/u1^2 there)."""
-    from scipy.optimize import minimize_scalar
-
-    res = minimize_scalar(lambda lnE: float(sk.total_acceleration_max(gamma1, np.exp(lnE))),
-                          bounds=tuple(np.log(E_bounds)), method="bounded",
-                          options={"xatol": 1e-12})
-    E_opt = float(np.exp(res.x))
-    return E_opt, float(sk.total_acceleration_max(gamma1, E_opt))
-
-
 def claim_optimal_E(spec):
-    E20, a20 = optimal_lift_to_drag(np.radians(-20.0))
-    others = {g: optimal_lift_to_drag(np.radians(-g))[0] for g in (10, 30, 40)}
+    E20, a20 = sk.optimal_lift_to_drag(np.radians(-20.0))
+    others = {g: sk.optimal_lift_to_drag(np.radians(-g))[0] for g in (10, 30, 40)}
     ok = 0.8 <= E20 <= 1.25
     return Finding(f"E_opt = {E20:.3f} at 20 deg (alpha_max/u1^2 = {a20:.4f}); "
                    + ", ".join(f"{v:.2f} at {g} deg" for g, v in others.items()),

@@ -25,17 +25,13 @@ from ..model import (
 from ..solver import homogeneous as hom
 from ..solver.atmosphere import density_slug_ft3
 from ..solver.numerics import bisect
-from ..spec import Grid, Number, NumberList, Schema
+from ..spec import Bounded, Grid, NumberList, Schema
 from ..units import DEG, FT_PER_MILE
 from . import figure
-
 
 # --------------------------------------------------------------------------- bounds
 # (points per curve and curves per figure are bounded for every figure by spec.Grid and
 # spec.NumberList)
-def Bounded(why, **bounds):
-    """A :class:`~glidecli.spec.Number` whose failure also says why the range is what it is."""
-    return Number(**bounds, why=why)
 
 
 def _checks(*more):

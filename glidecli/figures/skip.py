@@ -22,7 +22,7 @@ from ..model import (
     long_table,
 )
 from ..solver import skip as sk
-from ..spec import Grid, Number, NumberList, Schema
+from ..spec import Bounded, Grid, NumberList, Schema
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
 from . import figure
 
@@ -32,9 +32,6 @@ MAX_OVERLAY_RUNS = 2_000      # integrations of the full Eqs. (45) for --overlay
 MAX_PHI = 1.0                 # Eqs. (94)-(95) expand in phi = K_L sigma1 / sin^2 gamma1
 
 
-def Bounded(why, **bounds):
-    """A :class:`~glidecli.spec.Number` whose failure also says why the range is what it is."""
-    return Number(**bounds, why=why)
 
 
 ANGLE = Bounded("an entrance angle in (-90, -0.1] deg: shallower, the closed forms "

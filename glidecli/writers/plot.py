@@ -310,8 +310,3 @@ class Renderer:
         finally:
             figure.clear()
         return buffer.getvalue()
-
-
-def render(fig_spec, result, fmt="png", dpi=150):
-    """The image bytes of one figure with a fresh :class:`Renderer`."""
-    return Renderer().render(fig_spec, result, fmt, dpi)
