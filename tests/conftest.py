@@ -34,6 +34,33 @@ def rel(a, b):
     return np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-300))
 
 
+class Hung(BaseException):
+    """Raised by the alarm of :class:`no_hang`; not an OSError (which a loader would catch)."""
+
+
+class no_hang:
+    """Fail a test whose body blocks (a FIFO opened for reading, a runaway loop) for more than
+    ``seconds``, instead of hanging the suite."""
+
+    def __init__(self, seconds=5):
+        self.seconds = seconds
+
+    def __enter__(self):
+        import signal
+
+        def alarm(signum, frame):
+            raise Hung(f"blocked for {self.seconds} s")
+
+        self.old = signal.signal(signal.SIGALRM, alarm)
+        signal.alarm(self.seconds)
+
+    def __exit__(self, *exc):
+        import signal
+
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, self.old)
+
+
 def run_cli(*args):
     """Run ``glidecli ARGS`` in this process as the console script would (main() with its
     error mapping): returns (exit status, stdout, stderr).  The process is not the point of

@@ -12,7 +12,6 @@ import copy
 import math
 import os
 import re
-import signal
 import socket
 import tempfile
 import time
@@ -22,6 +21,7 @@ from pathlib import Path
 import pytest
 import yaml
 from click.testing import CliRunner
+from conftest import no_hang
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
@@ -103,28 +103,6 @@ def line_of(text, keypath):
             key = int(key)
         line, node = node.lines[key], node[key]
     return line
-
-
-class Hung(BaseException):
-    """Raised by the alarm of :class:`no_hang`; not an OSError (which a loader would catch)."""
-
-
-class no_hang:
-    """Fail a test that blocks (a FIFO opened for reading) instead of hanging the suite."""
-
-    def __init__(self, seconds):
-        self.seconds = seconds
-
-    def __enter__(self):
-        def alarm(signum, frame):
-            raise Hung(f"blocked for {self.seconds} s")
-
-        self.old = signal.signal(signal.SIGALRM, alarm)
-        signal.alarm(self.seconds)
-
-    def __exit__(self, *exc):
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, self.old)
 
 
 def bind_socket(path):

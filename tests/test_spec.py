@@ -3,6 +3,7 @@ import os
 import textwrap
 
 import pytest
+from conftest import no_hang
 
 from glidecli.pipeline import prepared
 from glidecli.spec import SpecError, load_spec
@@ -269,32 +270,6 @@ def test_only_regular_files_are_read(tmp_path, make, words):
             load_spec(path)
     assert words in info.value.message and info.value.file == str(path)
     assert str(info.value) == f"{path}: {info.value.message}"
-
-
-class Hung(BaseException):
-    """Raised by the alarm of :func:`no_hang` (not an OSError, which the loader would catch)."""
-
-
-class no_hang:
-    """Fail the test (instead of blocking it forever) if the body takes over ``seconds``."""
-
-    def __init__(self, seconds=5):
-        self.seconds = seconds
-
-    def __enter__(self):
-        import signal
-
-        def alarm(signum, frame):
-            raise Hung(f"blocked for {self.seconds} s")
-
-        self.old = signal.signal(signal.SIGALRM, alarm)
-        signal.alarm(self.seconds)
-
-    def __exit__(self, *exc):
-        import signal
-
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, self.old)
 
 
 def test_spec_from_standard_input(monkeypatch):
