@@ -81,6 +81,9 @@ def test_gallery_target_runs_and_names_only_declared_figures(tmp_path):
     assert shown and shown <= declared
 
 
+FORBIDDEN = "sha" + "red/"     # the steering folder beside the repository (spelt apart here)
+
+
 def test_nothing_points_outside_the_repository():
     tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
     if tracked.returncode != 0:
@@ -91,6 +94,6 @@ def test_nothing_points_outside_the_repository():
         if path.suffix in (".png", ".pdf", ".csv") or not path.is_file():
             continue
         text = path.read_text(encoding="utf-8", errors="replace")
-        if "shared/" in text.replace("tests/test_docs.py", "") and name != "tests/test_docs.py":
+        if FORBIDDEN in text:
             offenders.append(name)
     assert not offenders, offenders
