@@ -184,6 +184,16 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
 
 
 @pytest.fixture(scope="session")
+def report_layout(full, tmp_path_factory):
+    """The full report's HTML laid out by headless Chromium at every width the tests look at,
+    in one run (helpers.report_layout)."""
+    from helpers import report_layout
+
+    shipped = (full[1] / "report.html").read_text(encoding="utf-8")
+    return report_layout(shipped, tmp_path_factory.mktemp("layout"))
+
+
+@pytest.fixture(scope="session")
 def small(tmp_path_factory, small_spec_file, small_claims):
     """A report of a few figures (helpers.SMALL), built in-process with the real checks and
     claims (evaluate_all of this spec, once for the session: conftest ``small_claims``): the
@@ -221,9 +231,10 @@ _CPU_SPENT = {}
 
 
 def _cpu_seconds():
+    """(this process, the child processes it waited for): CPU seconds, user + sys."""
     own = resource.getrusage(resource.RUSAGE_SELF)
     kids = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+    return own.ru_utime + own.ru_stime, kids.ru_utime + kids.ru_stime
 
 
 if _CPU_REPORT:
@@ -231,12 +242,14 @@ if _CPU_REPORT:
     def pytest_runtest_protocol(item, nextitem):
         start = _cpu_seconds()
         yield
-        _CPU_SPENT[item.nodeid] = _cpu_seconds() - start
+        _CPU_SPENT[item.nodeid] = tuple(b - a for a, b in zip(start, _cpu_seconds()))
 
     def pytest_terminal_summary(terminalreporter):
-        ranked = sorted(_CPU_SPENT.items(), key=lambda kv: -kv[1])
-        terminalreporter.section(f"CPU seconds per test (the {_CPU_REPORT} costliest)")
-        for nodeid, seconds in ranked[:_CPU_REPORT]:
-            terminalreporter.write_line(f"{seconds:8.2f}  {nodeid}")
-        terminalreporter.write_line(f"{sum(_CPU_SPENT.values()):8.2f}  in {len(ranked)} tests; "
-                                    f"{_cpu_seconds():.2f} in the whole run so far")
+        ranked = sorted(_CPU_SPENT.items(), key=lambda kv: -sum(kv[1]))
+        terminalreporter.section(f"CPU seconds per test (the {_CPU_REPORT} costliest; "
+                                 "in all, in child processes)")
+        for nodeid, (own, kids) in ranked[:_CPU_REPORT]:
+            terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  {nodeid}")
+        own, kids = (sum(v[k] for v in _CPU_SPENT.values()) for k in (0, 1))
+        terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  in {len(ranked)} tests; "
+                                    f"{sum(_cpu_seconds()):.2f} in the whole run so far")

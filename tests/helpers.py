@@ -38,6 +38,27 @@ def curves_of(result, family_column):
     return {v: fam == v for v in dict.fromkeys(fam.tolist())}
 
 
+# --------------------------------------------------------------------------- PDF text
+_PDF_TEXTS: dict = {}
+
+
+def pdf_texts(path):
+    """The text of each page of the PDF at ``path``, as pypdf extracts it: read once per file
+    and content for the session (the extraction is the costly part of reading a PDF, ~0.1
+    CPU-s a page, and several modules read the session's two report builds)."""
+    import hashlib
+    import io
+
+    from pypdf import PdfReader
+
+    raw = pathlib.Path(path).read_bytes()
+    key = (str(path), hashlib.sha256(raw).hexdigest())
+    if key not in _PDF_TEXTS:
+        reader = PdfReader(io.BytesIO(raw))
+        _PDF_TEXTS[key] = tuple(page.extract_text() for page in reader.pages)
+    return _PDF_TEXTS[key]
+
+
 # --------------------------------------------------------------------------- the command line
 def run_cli(*args):
     """Run ``glidecli ARGS`` in this process as the console script would (main() with its
@@ -323,3 +344,60 @@ def probe_in_chromium(page, tmp_path):
     found = re.search(r'<pre id="probe">(.*?)</pre>', proc.stdout, re.S)
     assert found, "the probe did not run: " + proc.stderr[-2000:]
     return json.loads(html.unescape(found.group(1)))
+
+
+# The report's HTML laid out by headless Chromium, once for the session (conftest
+# ``report_layout``): the contents entries' boxes at each width of CONTENTS_WIDTHS (the images
+# blanked: they take no part in the contents' layout) and the page's widths at PAGE_WIDTHS (a
+# phone, a desktop; images in).  One Chromium run serves test_report and test_report_typeset.
+CONTENTS_WIDTHS = (390, 800, 1000, 1200, 1400, 1600)
+PAGE_WIDTHS = (390, 1200)
+LAYOUT_PROBE = """<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>
+%(frames)s
+<script>
+window.addEventListener("load", function () {
+  var out = {contents: {}, page: {}};
+  Array.from(document.querySelectorAll("iframe")).forEach(function (f) {
+    var doc = f.contentDocument, root = doc.documentElement;
+    if (f.dataset.probe === "contents") {
+      out.contents[f.width] = Array.from(doc.querySelectorAll("nav#contents li")).map(
+        function (li) {
+          var r = li.getBoundingClientRect(), a = li.querySelector("a");
+          return {l: r.left, t: r.top, r: r.right, b: r.bottom, sw: a.scrollWidth,
+                  cw: a.clientWidth, text: li.textContent.slice(0, 40)};
+        });
+      return;
+    }
+    var wide = Array.from(doc.querySelectorAll("table")).filter(function (t) {
+      var r = t.getBoundingClientRect();
+      var box = t.parentElement.getBoundingClientRect();
+      return r.right > root.clientWidth + 0.5 && t.parentElement.scrollWidth <=
+        t.parentElement.clientWidth + 0.5 && box.right > root.clientWidth + 0.5;
+    }).length;
+    out.page[f.width] = {doc: root.scrollWidth, body: doc.body.scrollWidth,
+                         client: root.clientWidth, spill: wide,
+                         imgs: Array.from(doc.images).map(function (i) {
+                           return i.getBoundingClientRect().right; })};
+  });
+  var p = document.createElement("pre");
+  p.id = "probe";
+  p.textContent = JSON.stringify(out);
+  document.body.appendChild(p);
+});
+</script></body></html>"""
+
+
+def report_layout(shipped, tmp_path):
+    """{"contents": {width: [entry box]}, "page": {width: sizes}} of the report HTML
+    ``shipped`` (which has no script), each width in an iframe of a test page whose script
+    writes what it measured into the DOM for --dump-dom."""
+    import html
+
+    light = re.sub(r'src="data:image/png;base64,[^"]*"', 'src=""', shipped)
+    frames = [f'<iframe data-probe="contents" width="{w}" height="900" '
+              f'srcdoc="{html.escape(light)}"></iframe>' for w in CONTENTS_WIDTHS]
+    frames += [f'<iframe data-probe="page" width="{w}" height="800" '
+               f'srcdoc="{html.escape(shipped)}"></iframe>' for w in PAGE_WIDTHS]
+    page = tmp_path / "layout.html"
+    page.write_text(LAYOUT_PROBE % {"frames": "\n".join(frames)}, encoding="utf-8")
+    return probe_in_chromium(page, tmp_path)

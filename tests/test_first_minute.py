@@ -268,13 +268,13 @@ def test_docs_command_prints_the_shipped_documents():
 @pytest.mark.slow
 def test_an_installed_wheel_alone_runs_the_examples(tmp_path):
     """Build the wheel, install it into a folder of its own (no checkout on the path), then in
-    an unrelated folder: `glidecli examples`, `glidecli simulate` on one of them, `docs`."""
+    an unrelated folder: `glidecli examples`, `glidecli simulate` on one of them, `docs`.  (The
+    build uses the test environment's setuptools, a test dependency: no isolated build
+    environment to create, no network.)"""
     wheels = tmp_path / "wheels"
-    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w",
-                            str(wheels), str(ROOT)], capture_output=True, text=True,
-                           timeout=HANG * 3)
-    if build.returncode != 0 and "network" in build.stderr.lower():
-        pytest.skip("no network for the build backend")
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps",
+                            "--no-build-isolation", "-q", "-w", str(wheels), str(ROOT)],
+                           capture_output=True, text=True, timeout=HANG * 3)
     assert build.returncode == 0, build.stderr
     (wheel,) = wheels.glob("glidecli-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())

@@ -28,11 +28,12 @@ from html.parser import HTMLParser
 import pytest
 from helpers import (
     BUILD_DATE,
+    CONTENTS_WIDTHS,
     PROCESS_TIMEOUT,
     chromium_or_skip,
     glidecli_argv,
     hash_seed_env,
-    probe_in_chromium,
+    pdf_texts,
     run_cli,
 )
 
@@ -330,7 +331,7 @@ def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
     figures = [f"Fig. {n}. {fig.caption}" for n, fig in spec.figures.items()]
     assert [title for title, _ in outline] == (figures + list(report.OUTLINE_TABLES)
                                                + [report.VALIDITY_TITLE, report.DEVELOPER_TITLE])
-    texts = [page.extract_text() for page in reader.pages]
+    texts = pdf_texts(out / "report.pdf")
     for k, text in enumerate(texts):
         assert f"Page {k + 1} of {total}" in text, k
     for (_, index), (n, fig) in zip(outline, spec.figures.items()):
@@ -431,7 +432,7 @@ def test_small_pdf_page_count_outline_and_determinism(small):
     assert reader.metadata["/Title"].startswith("glidecli report")
     assert "/ID" not in reader.trailer or reader.trailer["/ID"][0] == reader.trailer["/ID"][1]
     # every page but the contents links back to the contents
-    contents = contents_page(reader)
+    contents = contents_page(reader, pdf_texts(out / "report.pdf"))
     for k in range(len(reader.pages)):
         if k != contents:
             assert contents in link_targets(reader, k), k
@@ -658,43 +659,12 @@ def test_provenance_names_a_given_spec_file_and_honours_source_date_epoch(monkey
     assert dict(report.provenance("<default>/figures.yaml"))["spec"] == "default spec"
 
 
-OVERLAP_PROBE = """<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>
-%(frames)s
-<script>
-window.addEventListener("load", function () {
-  var out = {};
-  Array.from(document.querySelectorAll("iframe")).forEach(function (f) {
-    var doc = f.contentDocument;
-    var items = Array.from(doc.querySelectorAll("nav#contents li"));
-    out[f.width] = items.map(function (li) {
-      var r = li.getBoundingClientRect(), a = li.querySelector("a");
-      return {l: r.left, t: r.top, r: r.right, b: r.bottom, sw: a.scrollWidth,
-              cw: a.clientWidth, text: li.textContent.slice(0, 40)};
-    });
-  });
-  var p = document.createElement("pre");
-  p.id = "probe";
-  p.textContent = JSON.stringify(out);
-  document.body.appendChild(p);
-});
-</script></body></html>"""
-WIDTHS = (390, 800, 1000, 1200, 1400, 1600)
-
-
 @pytest.mark.slow
-def test_contents_entries_never_overlap_from_800_to_1600_px(full, tmp_path):
-    """The report (which has no script) in iframes of each width, inside a test page whose
-    script writes the contents entries' rectangles into the DOM for --dump-dom."""
-    _, out = full
-    shipped = (out / "report.html").read_text(encoding="utf-8")
-    # the images do not take part in the contents' layout: blank them to keep the page light
-    light = re.sub(r'src="data:image/png;base64,[^"]*"', 'src=""', shipped)
-    frames = "\n".join(f'<iframe width="{w}" height="900" srcdoc="{html.escape(light)}">'
-                       "</iframe>" for w in WIDTHS)
-    probe_page = tmp_path / "overlap.html"
-    probe_page.write_text(OVERLAP_PROBE % {"frames": frames}, encoding="utf-8")
-    boxes = probe_in_chromium(probe_page, tmp_path)
-    assert sorted(int(w) for w in boxes) == list(WIDTHS)
+def test_contents_entries_never_overlap_from_800_to_1600_px(report_layout):
+    """The full report in iframes of each width (conftest ``report_layout``): every contents
+    entry has room, stays inside the page, overlaps no other; the grid reflows."""
+    boxes = report_layout["contents"]
+    assert sorted(int(w) for w in boxes) == list(CONTENTS_WIDTHS)
     for width, entries in boxes.items():
         assert len(entries) >= 4, width
         for e in entries:

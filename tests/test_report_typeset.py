@@ -4,13 +4,11 @@ in the PDF's text or the HTML's (``sqrt(``, ``eta_low``, ``kg/m^3``, ``|gamma1|`
 validity map's entry-angle axis labelled in degrees.
 
 The session's two report builds (conftest ``full`` and ``small``), no build of its own."""
-import functools
 import html
-import io
 import re
 
 import pytest
-from helpers import probe_in_chromium
+from helpers import pdf_texts
 
 from glidecli import report
 from glidecli.spec import load_spec
@@ -28,13 +26,10 @@ def built(request):
     return data, out
 
 
-@functools.lru_cache(maxsize=None)
 def _pdf_pages(out):
-    """The text of each page of out/report.pdf (read once per build: ~4 CPU-s a full one)."""
-    from pypdf import PdfReader
-
-    reader = PdfReader(io.BytesIO((out / "report.pdf").read_bytes()))
-    return [" ".join(page.extract_text().split()) for page in reader.pages]
+    """The text of each page of out/report.pdf, its spaces normalised (helpers.pdf_texts: read
+    once per build for the session)."""
+    return [" ".join(text.split()) for text in pdf_texts(out / "report.pdf")]
 
 
 def _found(text):
@@ -102,43 +97,11 @@ def test_html_has_no_ascii_notation_and_typesets_mathml(built):
     assert figure.count("<figcaption>") == 1
 
 
-PROBE = """<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>
-%(frames)s
-<script>
-window.addEventListener("load", function () {
-  var out = {};
-  Array.from(document.querySelectorAll("iframe")).forEach(function (f) {
-    var doc = f.contentDocument, root = doc.documentElement;
-    var wide = Array.from(doc.querySelectorAll("table")).filter(function (t) {
-      var r = t.getBoundingClientRect();
-      var box = t.parentElement.getBoundingClientRect();
-      return r.right > root.clientWidth + 0.5 && t.parentElement.scrollWidth <=
-        t.parentElement.clientWidth + 0.5 && box.right > root.clientWidth + 0.5;
-    }).length;
-    out[f.width] = {doc: root.scrollWidth, body: doc.body.scrollWidth, client: root.clientWidth,
-                    spill: wide, imgs: Array.from(doc.images).map(function (i) {
-                      return i.getBoundingClientRect().right; })};
-  });
-  var p = document.createElement("pre");
-  p.id = "probe";
-  p.textContent = JSON.stringify(out);
-  document.body.appendChild(p);
-});
-</script></body></html>"""
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("width", [390])
-def test_html_fits_a_phone_in_headless_chromium(full, tmp_path, width):
-    """The page in an iframe 390 px wide: the document is no wider (wide tables scroll in
-    their own container), every image ends inside it."""
-    _, out = full
-    shipped = (out / "report.html").read_text(encoding="utf-8")
-    frames = (f'<iframe width="{width}" height="800" srcdoc="{html.escape(shipped)}"></iframe>'
-              '<iframe width="1200" height="800" srcdoc="' + html.escape(shipped) + '"></iframe>')
-    page = tmp_path / "phone.html"
-    page.write_text(PROBE % {"frames": frames}, encoding="utf-8")
-    sizes = probe_in_chromium(page, tmp_path)
+def test_html_fits_a_phone_in_headless_chromium(report_layout):
+    """The page in an iframe 390 px wide (conftest ``report_layout``): the document is no wider
+    (wide tables scroll in their own container), every image ends inside it."""
+    sizes, width = report_layout["page"], 390
     phone = sizes[str(width)]
     assert phone["doc"] <= width and phone["body"] <= width, phone
     assert phone["imgs"] and max(phone["imgs"]) <= phone["client"] + 0.5, phone

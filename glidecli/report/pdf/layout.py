@@ -5,6 +5,7 @@ tables as Items.
 """
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Union
@@ -43,26 +44,22 @@ TEXT_SIZE = 9.0
 
 class Metrics:
     """Text widths in points for the PDF's fonts (matplotlib's own font files and metrics), and
-    greedy word wrapping to a width."""
+    greedy word wrapping to a width.
+
+    A word's width is measured once per process (:func:`_word_width`): a mathtext word costs a
+    parse of ~20 ms, and a report measures the same errata and notes for its page count and
+    again for its pages (and a notebook or a test session builds several reports)."""
 
     def __init__(self):
-        from matplotlib.font_manager import FontProperties
-        from matplotlib.textpath import TextToPath
+        from matplotlib import rcParams
 
-        self._t2p, self._props, self._cache = TextToPath(), {}, {}
-        self._FontProperties = FontProperties
+        # the mathtext fonts come from rcParams, as they are now: part of a formula's key
+        self._math_setting = tuple(sorted((k, str(v)) for k, v in rcParams.items()
+                                          if k.startswith("mathtext.")))
 
     def _unit(self, text, weight, family, style):
-        key = (text, weight, family, style)
-        if key not in self._cache:
-            pkey = (weight, family, style)
-            if pkey not in self._props:
-                self._props[pkey] = self._FontProperties(family=family, weight=weight,
-                                                         style=style, size=100)
-            width, _, _ = self._t2p.get_text_width_height_descent(
-                text, self._props[pkey], ismath=_is_math(text))
-            self._cache[key] = width / 100
-        return self._cache[key]
+        setting = self._math_setting if _is_math(text) else ()
+        return _word_width(text, weight, family, style, setting)
 
     def width(self, text, size, weight="normal", family=FONT, style="normal"):
         words = text.split(" ")
@@ -106,6 +103,25 @@ class Metrics:
             else:
                 high = mid - 1
         return text[:low].rstrip() + "…"
+
+
+@functools.lru_cache(maxsize=1 << 16)        # ~10 MB at most; a report measures ~3,000 words
+def _word_width(text, weight, family, style, setting):
+    """The width of ``text`` at a font size of 1 pt, in points (``setting``: the mathtext
+    rcParams it was measured under, only a key here)."""
+    from matplotlib.font_manager import FontProperties
+
+    props = FontProperties(family=family, weight=weight, style=style, size=100)
+    width, _, _ = _text_to_path().get_text_width_height_descent(text, props,
+                                                                ismath=_is_math(text))
+    return width / 100
+
+
+@functools.lru_cache(maxsize=1)
+def _text_to_path():
+    from matplotlib.textpath import TextToPath
+
+    return TextToPath()
 
 
 def _is_math(text):
