@@ -1,4 +1,5 @@
 """The suite's fixtures and hooks (helpers that the test modules share: tests/helpers.py)."""
+import gc
 import os
 import resource
 
@@ -9,6 +10,13 @@ from glidecli import report
 from glidecli.pipeline import compute
 from glidecli.report import content as report_content
 from glidecli.spec import load_spec
+
+# The session keeps large heaps alive (every figure drawn and kept for inspection, two report
+# builds, the claims): at Python's default thresholds (700, 10, 10) the cyclic collector walks
+# them thousands of times, ~20 of the suite's CPU-seconds.  Young collections 14 times rarer
+# halve that; no test depends on when the collector runs (glidecli's own objects are freed
+# by reference counting, the weakref test included).
+gc.set_threshold(10_000, 10, 10)
 
 
 @pytest.fixture(scope="session")
