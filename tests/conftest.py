@@ -2,6 +2,7 @@
 import gc
 import os
 import resource
+from typing import Any, NamedTuple
 
 import pytest
 from helpers import BUILD_DATE, evaluated_as, stand_in_checks
@@ -37,41 +38,74 @@ def figure(spec):
     return get
 
 
+class Drawing(NamedTuple):
+    """One figure of the default spec as conftest ``rendered`` drew it."""
+    spec: Any                   # FigureSpec, its schema applied
+    result: Any                 # FigureResult
+    figure: Any                 # the matplotlib Figure, kept as drawn
+    svg: str                    # figNN.svg as `glidecli fig N --format svg --dpi 72` writes it
+
+
+def _keep_drawing(renderer, dpi):
+    """A fresh Figure for ``renderer`` at ``dpi`` whose clear() is disabled while it renders, so
+    that what savefig drew stays for inspection (the renderer clears and reuses one Figure;
+    the bytes are the same, as test_presentation checks)."""
+    from glidecli.writers.plot import new_figure
+
+    figure = new_figure(dpi)
+    figure.clear = lambda *args, **kwargs: None
+    renderer._figures[dpi] = figure
+    return figure
+
+
 @pytest.fixture(scope="session")
-def rendered(spec):
-    """{N: (report.FigureEntry, matplotlib Figure)} for every figure of the default spec,
-    rendered once (~12 CPU-s): the entry holds the PNG (150 dpi, with its title) and CSV
-    bytes that `glidecli fig N` writes, with the computed result (report.figure_entry's own
-    PNG leaves the title out: the small report build holds those); the Figure is
-    the one glidecli's Renderer drew and saved them from, kept for inspection (the renderer
-    clears and reuses one Figure; here each figure gets a new one whose clear() is disabled
-    while it renders: the same bytes, as test_presentation checks)."""
-    from glidecli import report
-    from glidecli.pipeline import compute
-    from glidecli.report.content import DPI
-    from glidecli.writers.csvfile import csv_text
-    from glidecli.writers.plot import Renderer, new_figure
+def rendered(spec, figure):
+    """{N: Drawing} for every figure of the default spec, drawn once for the session (~9 CPU-s)
+    by glidecli's Renderer as SVG at 72 dpi: what test_presentation and test_figure_text
+    inspect (the Figure's artists do not depend on the format)."""
+    from glidecli.writers.plot import Renderer
 
     out = {}
     for n in spec.figures:
-        fig, result = compute(spec, n)
-        renderer, figure = Renderer(), new_figure(DPI)
-        figure.clear = lambda *args, **kwargs: None       # keep what savefig drew
-        renderer._figures[DPI] = figure
+        fig, result = figure(n)
+        renderer = Renderer()
+        kept = _keep_drawing(renderer, 72)
         try:
-            png = renderer.render(fig, result, "png", DPI)
+            svg = renderer.render(fig, result, "svg", 72).decode("utf-8")
         finally:
-            del figure.clear
-        entry = report.FigureEntry(n, fig, result, png, csv_text(result).encode("utf-8"))
-        out[n] = (entry, figure)
+            del kept.clear
+        out[n] = Drawing(fig, result, kept, svg)
     return out
 
 
 @pytest.fixture(scope="session")
-def entries(rendered):
-    """{N: report.FigureEntry} of every figure (see ``rendered``): the full report's figures
-    and the byte-identity references of tests/test_integrity.py."""
-    return {n: entry for n, (entry, _) in rendered.items()}
+def entries(spec, figure, rendered):
+    """{N: report.FigureEntry} of every figure: the full report's figures and the byte-identity
+    references of tests/test_integrity.py.  For helpers.REFERENCED (the figures whose files
+    tests compare with glidecli's own runs) the PNG (150 dpi, with its title) and CSV bytes
+    that `glidecli fig N` writes, drawn after every figure of ``rendered`` (so a state that
+    leaked from figure to figure would show); for the others a stand-in PNG of the same size,
+    blank and tagged with the figure's number (the report embeds any PNG alike)."""
+    from helpers import REFERENCED
+
+    from glidecli.report.content import DPI
+    from glidecli.writers.csvfile import csv_text
+    from glidecli.writers.plot import Renderer, new_figure
+
+    renderer, out = Renderer(), {}
+    for n in spec.figures:
+        fig, result = figure(n)
+        if n in REFERENCED:
+            png = renderer.render(fig, result, "png", DPI)
+        else:
+            import io
+
+            buffer = io.BytesIO()
+            new_figure(DPI).savefig(buffer, format="png", dpi=DPI,
+                          metadata={"Title": f"stand-in for Fig. {n}"})
+            png = buffer.getvalue()
+        out[n] = report.FigureEntry(n, fig, result, png, csv_text(result).encode("utf-8"))
+    return out
 
 
 @pytest.fixture(scope="session")
@@ -151,8 +185,9 @@ def small_map():
 def full(tmp_path_factory, spec, entries, claim_results, small_map):
     """The whole report of the default spec: report.build (every declared figure) and
     report.write_report, as `glidecli report` runs them, with the costly parts taken from the
-    session: the figures rendered once (``entries``, in place of what compute_figures
-    returns: the same results, the HTML's images with their titles), the claims evaluated
+    session: the figures computed once (``entries``, in place of what compute_figures
+    returns: the same results; the HTML's images are the PNGs of `fig N`, titled, or blank
+    stand-ins, the PDF draws every figure from its result), the claims evaluated
     once, a 2 x 3 corner of the validity map (computed through build's own forked workers:
     it must equal the session's, computed without), and stand-in checks.  Returns
     (ReportData, folder with report.html and report.pdf)."""

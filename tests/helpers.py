@@ -29,6 +29,9 @@ SUBSET = (3, 6, 9, 11, 18, 20, 31)
 CHEAP = (2, 3, 4, 5, 18, 25, 26)
 # The small report's figures: the two cheapest to render and check (Sec. 4.4), no validity map.
 SMALL = (5, 6)
+# The figures whose PNG and CSV the session's own rendering must reproduce byte for byte
+# (conftest ``entries``): the byte-identity and concurrency runs of tests/test_integrity.py.
+REFERENCED = tuple(sorted(set(SUBSET) | set(CHEAP)))
 
 
 # --------------------------------------------------------------------------- results

@@ -3,8 +3,8 @@ report's language (no tool words, no erratum numbers, no command names); its tic
 one size, no spine is drawn twice, and its SVG holds every plain-language label as a string a
 machine can find (grep, a screen reader), with a generic family after every font.
 
-Every figure is rendered once for the session (SVG, in-process, through the pipeline's
-render function); the texts are read from that same drawn Figure."""
+Every figure is drawn once for the session (conftest ``rendered``: SVG, in-process, through
+glidecli's Renderer); the texts are read from that same drawn Figure."""
 from __future__ import annotations
 
 import html
@@ -13,7 +13,6 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from glidecli.options import RunOptions
 from glidecli.results import display_number
 from glidecli.spec import load_spec
 
@@ -68,28 +67,20 @@ def _read(figure):
             "tick_texts": [t.get_text() for t in ticks], "spines": spines}
 
 
-# every figure rendered once for the session (~10 CPU-s): the tests that read it are slow
+# every figure drawn once for the session (~9 CPU-s): the tests that read it are slow
 slow = pytest.mark.slow
 
 
-@pytest.fixture(scope="session")
-def rendered():
-    """{N: (what _read found in the drawn Figure, the SVG text)} for every figure."""
-    from glidecli.pipeline import render_figure
-
-    out = {}
-    for n in NUMBERS:
-        seen = {}
-        files = render_figure(SPEC, n, RunOptions(formats=("svg",), dpi=72),
-                              inspect=lambda fmt, figure, seen=seen: seen.update(_read(figure))
-                              ).files
-        out[n] = (seen, files[f"fig{n:02d}.svg"].decode("utf-8"))
-    return out
+@pytest.fixture(scope="module")
+def read_back(rendered):
+    """{N: (what _read finds in the drawn Figure, the SVG text)} for every figure, from the
+    session's drawing of each (conftest ``rendered``: SVG at 72 dpi, the Figure kept)."""
+    return {n: (_read(d.figure), d.svg) for n, d in rendered.items()}
 
 
-def _drawn(rendered, n):
+def _drawn(read_back, n):
     """Every drawn text of figure ``n`` (tick labels aside) in plain language, one string."""
-    return " | ".join(rendered[n][0]["plain"])
+    return " | ".join(read_back[n][0]["plain"])
 
 
 # --------------------------------------------------------------------------- what is stated
@@ -137,8 +128,8 @@ STATED = _stated()
 
 @slow
 @pytest.mark.parametrize("n", sorted(STATED))
-def test_each_figure_states_its_defining_parameters(rendered, n):
-    drawn = _drawn(rendered, n)
+def test_each_figure_states_its_defining_parameters(read_back, n):
+    drawn = _drawn(read_back, n)
     missing = [s for s in STATED[n] if s not in drawn]
     assert not missing, f"fig {n} does not state {missing}; it draws: {drawn}"
 
@@ -151,8 +142,8 @@ TOOL_WORDS = re.compile(r"\bverif|\bvalidation\b|\bE\d+\b|\bglidecli\b|--[a-z]|\
 
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_no_tool_words_on_a_figure(rendered, n):
-    found = [t for t in rendered[n][0]["plain"] if TOOL_WORDS.search(t)]
+def test_no_tool_words_on_a_figure(read_back, n):
+    found = [t for t in read_back[n][0]["plain"] if TOOL_WORDS.search(t)]
     assert not found, f"fig {n}: {found}"
 
 
@@ -166,26 +157,26 @@ def test_the_tool_word_pattern_catches_what_the_figures_used_to_say():
 # --------------------------------------------------------------------------- typography
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_all_tick_labels_share_one_font_size(rendered, n):
-    sizes = rendered[n][0]["tick_sizes"]
+def test_all_tick_labels_share_one_font_size(read_back, n):
+    sizes = read_back[n][0]["tick_sizes"]
     assert len(sizes) == 1, f"fig {n}: tick labels in sizes {sizes}"
 
 
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_no_spine_is_drawn_twice(rendered, n):
+def test_no_spine_is_drawn_twice(read_back, n):
     """A twin or secondary axis draws the spine of its side; the main axes' is hidden there
     (one line, not two antialiased over each other)."""
-    spines = rendered[n][0]["spines"]
+    spines = read_back[n][0]["spines"]
     doubled = {s for s in spines if spines.count(s) > 1}
     assert not doubled, f"fig {n}: spines drawn twice: {sorted(doubled)}"
 
 
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_one_number_format(rendered, n):
+def test_one_number_format(read_back, n):
     """Thousands grouped in every drawn number (23,200 ft), tick labels included."""
-    seen = rendered[n][0]
+    seen = read_back[n][0]
     ungrouped = [t for t in seen["texts"] + seen["tick_texts"]
                  if re.search(r"(?<![\d.,^{])\d{4,}(?![\d}])", re.sub(r"Eq[s]?\. \(?\d+", "", t))]
     assert not ungrouped, f"fig {n}: {ungrouped}"
@@ -208,11 +199,11 @@ def _readable_strings(svg):
 
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_every_label_is_a_plain_string_in_the_svg(rendered, n):
+def test_every_label_is_a_plain_string_in_the_svg(read_back, n):
     """Axis labels, title, legend entries, notes, marks and annotations: each text artist's
     plain-language string is one string of the SVG, in reading order (not one <tspan> per
     glyph), and a labelled group is named once."""
-    seen, svg = rendered[n]
+    seen, svg = read_back[n]
     strings = _readable_strings(svg)
     missing = [p for p in seen["plain"] if p not in strings]
     assert not missing, f"fig {n}: not found as strings in the SVG: {missing}"
@@ -227,8 +218,8 @@ def test_every_label_is_a_plain_string_in_the_svg(rendered, n):
 
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_every_font_has_a_generic_fallback(rendered, n):
-    families = re.findall(r"font-family: ([^;\"]+)", rendered[n][1])
+def test_every_font_has_a_generic_fallback(read_back, n):
+    families = re.findall(r"font-family: ([^;\"]+)", read_back[n][1])
     assert families
     bare = sorted({f for f in families
                    if f.split(",")[-1].strip() not in ("sans-serif", "serif", "monospace")})
@@ -236,9 +227,9 @@ def test_every_font_has_a_generic_fallback(rendered, n):
 
 
 @slow
-def test_grep_finds_a_mathtext_label(rendered):
+def test_grep_finds_a_mathtext_label(read_back):
     """The issue's example: "velocity u = V/V_R" (Fig. 1's y label) can be found in the SVG."""
-    assert "velocity u = V/V_R" in rendered[1][1]
+    assert "velocity u = V/V_R" in read_back[1][1]
 
 
 def test_plain_text_reads_mathtext_in_order():
@@ -256,10 +247,10 @@ def test_plain_text_reads_mathtext_in_order():
 # --------------------------------------------------------------------------- mathtext spacing
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
-def test_a_minus_after_an_arrow_is_unary(rendered, n):
+def test_a_minus_after_an_arrow_is_unary(read_back, n):
     r"""After \to or \rightarrow mathtext spaces a '-' as a binary operator ("γ → − 1/E"):
     write it in a group, {-1/E}."""
-    bad = [t for t in rendered[n][0]["texts"] if re.search(r"\\(?:to|rightarrow)\s*-", t)]
+    bad = [t for t in read_back[n][0]["texts"] if re.search(r"\\(?:to|rightarrow)\s*-", t)]
     assert not bad, f"fig {n}: {bad}"
 
 

@@ -7,8 +7,8 @@ hash seed and worker processes, signals, a kill, two at once; they are not timed
 run on specs of seven figures instead of all 31 (a run of all 31 in three formats costs ~45
 CPU-s): byte identity on helpers.SUBSET, which covers every section of the report and every
 feature of the drawing; the kills, concurrent runs and signals on helpers.CHEAP, the cheapest
-figures to render (what they show does not matter there, the 14 files written do).  Every
-figure's PNG and CSV as rendered in this process (conftest ``entries``) are the references.
+figures to render (what they show does not matter there, the 14 files written do).  Those
+figures' PNG and CSV as rendered in this process (conftest ``entries``) are the references.
 """
 from __future__ import annotations
 
@@ -22,7 +22,15 @@ import time
 from pathlib import Path
 
 import pytest
-from helpers import CHEAP, PROCESS_TIMEOUT, SUBSET, child_env, glidecli_argv, subset_spec
+from helpers import (
+    CHEAP,
+    PROCESS_TIMEOUT,
+    REFERENCED,
+    SUBSET,
+    child_env,
+    glidecli_argv,
+    subset_spec,
+)
 
 from glidecli.writers.atomic import atomic_write_bytes
 
@@ -79,9 +87,11 @@ def cheap_spec(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def pngs(entries):
-    """{figNN.csv / figNN.png: bytes} of every figure, as rendered in this process."""
+    """{figNN.csv / figNN.png: bytes} of helpers.REFERENCED's figures (SUBSET and CHEAP), as
+    rendered in this process (conftest ``entries``)."""
     files = {}
-    for n, entry in entries.items():
+    for n in REFERENCED:
+        entry = entries[n]
         files[f"fig{n:02d}.csv"], files[f"fig{n:02d}.png"] = entry.csv, entry.png
     return files
 
@@ -107,10 +117,11 @@ def reference(tmp_path_factory, subset_spec_file):
 def test_two_runs_are_byte_identical(reference, pngs, subset_vectors):
     """The reference process against this one: another process, another hash seed, another
     split of the figures over the workers (none here).  And rendering state does not leak
-    between figures: this (busy) process rendered every figure of the default spec in turn
-    (the PNG and CSV of `fig N`, conftest ``entries``) and ran `glidecli fig SUBSET` in SVG and
-    PDF after that (conftest ``subset_vectors``); the files are the bytes of the reference's
-    workers, whose spec declares only the subset."""
+    between figures: this (busy) process drew every figure of the default spec in turn (SVG,
+    conftest ``rendered``), then the PNG and CSV of `fig N` for SUBSET and CHEAP (conftest
+    ``entries``), and ran `glidecli fig SUBSET` in SVG and PDF after that (conftest
+    ``subset_vectors``); the files are the bytes of the reference's workers, whose spec
+    declares only the subset."""
     here = dict(subset_vectors)
     assert sorted(here) == expected_names(("csv", "svg", "pdf"), SUBSET)
     for n in SUBSET:

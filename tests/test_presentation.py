@@ -10,27 +10,26 @@ from glidecli.spec import load_spec
 
 SPEC = load_spec()
 NUMBERS = list(SPEC.figures)
-# every figure rendered and inspected (conftest ``rendered``, ~12 CPU-s): not for make test-fast
+# every figure drawn and inspected (conftest ``rendered``, ~9 CPU-s): not for make test-fast
 pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
 def drawn(rendered):
     """{N: (FigureSpec, FigureResult, matplotlib Figure)} for every figure: the Figure that
-    glidecli's Renderer drew and saved as figNN.png (conftest ``rendered``), at its dpi."""
-    return {n: (entry.spec, entry.result, figure) for n, (entry, figure) in rendered.items()}
+    glidecli's Renderer drew and saved as figNN.svg (conftest ``rendered``)."""
+    return {n: (d.spec, d.result, d.figure) for n, d in rendered.items()}
 
 
 def test_the_inspected_figures_are_the_written_ones(rendered):
-    """The kept Figures gave the bytes that `glidecli fig N` writes (the Renderer's reused
-    Figure, at the report's dpi)."""
+    """The kept Figures gave the bytes that `glidecli fig N --format svg --dpi 72` writes (the
+    Renderer's reused Figure)."""
     from glidecli.options import RunOptions
     from glidecli.pipeline import render_figure
-    from glidecli.report.content import DPI
 
     for n in (NUMBERS[0], NUMBERS[-1]):
-        files = render_figure(SPEC, n, RunOptions(formats=("png",), dpi=DPI)).files
-        assert rendered[n][0].png == files[f"fig{n:02d}.png"], n
+        files = render_figure(SPEC, n, RunOptions(formats=("svg",), dpi=72)).files
+        assert rendered[n].svg.encode("utf-8") == files[f"fig{n:02d}.svg"], n
 
 
 def _texts(figure):

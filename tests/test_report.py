@@ -282,7 +282,8 @@ def test_full_html_images_decode_and_csvs_are_embedded(full, full_page, spec):
         lines = data_url(url, "text/csv").decode("utf-8").split("\n")
         assert lines[-1] == "" and "," in lines[0]
         assert len(lines) > 200 or lines[0].startswith("quantity,speed_ratio")
-    # each figure's picture and data are the bytes that `glidecli fig N` writes
+    # each figure's picture and data are its entry's bytes, in order (conftest ``entries``:
+    # the PNG of `glidecli fig N`, or a stand-in tagged with the figure's number)
     shown = [data_url(img["src"], "image/png") for img in page.images]
     assert shown[:len(data.figures)] == [entry.png for entry in data.figures]
     assert shown[-1] == data.validity.png
