@@ -117,16 +117,20 @@ def subset_spec_file(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def subset_vectors(tmp_path_factory, subset_spec_file):
-    """{file name: bytes} of `glidecli fig SUBSET --format svg --format pdf` run in this
-    process (after whatever it rendered before): figNN.csv, figNN.svg, figNN.pdf."""
+def subset_vectors(tmp_path_factory, subset_spec_file, rendered):
+    """{file name: bytes} of helpers.SUBSET in the vector formats, made in this process after
+    whatever it rendered before: figNN.csv and figNN.pdf as `glidecli fig SUBSET --format pdf`
+    writes them, figNN.svg as the session drew it (conftest ``rendered``: the bytes of
+    `glidecli fig N --format svg`, which do not depend on --dpi)."""
     from helpers import SUBSET, run_cli
 
     out = tmp_path_factory.mktemp("subset_vectors")
     status, _, err = run_cli("fig", *SUBSET, "--spec", subset_spec_file, "--out", out,
-                             "--format", "svg", "--format", "pdf")
+                             "--format", "pdf")
     assert status == 0, err
-    return {p.name: p.read_bytes() for p in out.iterdir() if not p.name.startswith(".")}
+    files = {p.name: p.read_bytes() for p in out.iterdir() if not p.name.startswith(".")}
+    files.update({f"fig{n:02d}.svg": rendered[n].svg.encode("utf-8") for n in SUBSET})
+    return files
 
 
 @pytest.fixture(scope="session")

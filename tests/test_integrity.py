@@ -119,9 +119,9 @@ def test_two_runs_are_byte_identical(reference, pngs, subset_vectors):
     split of the figures over the workers (none here).  And rendering state does not leak
     between figures: this (busy) process drew every figure of the default spec in turn (SVG,
     conftest ``rendered``), then the PNG and CSV of `fig N` for SUBSET and CHEAP (conftest
-    ``entries``), and ran `glidecli fig SUBSET` in SVG and PDF after that (conftest
+    ``entries``), and ran `glidecli fig SUBSET --format pdf` after that (conftest
     ``subset_vectors``); the files are the bytes of the reference's workers, whose spec
-    declares only the subset."""
+    declares only the subset (and which wrote its SVGs at the default --dpi, 150)."""
     here = dict(subset_vectors)
     assert sorted(here) == expected_names(("csv", "svg", "pdf"), SUBSET)
     for n in SUBSET:

@@ -114,7 +114,7 @@ def test_secondary_scales_map_back_exactly(drawn, n):
 def test_pdf_and_svg_keep_their_text_in_truetype(subset_vectors, tmp_path):
     """Figure PDFs embed TrueType (Type0/CIDFontType2, no Type 3) and their text can be
     extracted; SVGs keep text as <text> elements (svg.fonttype none).  Fig. 31 as `glidecli fig`
-    wrote it (conftest ``subset_vectors``: mathtext labels, a secondary scale, a legend)."""
+    writes it (conftest ``subset_vectors``: mathtext labels, a secondary scale, a legend)."""
     from pypdf import PdfReader
 
     (tmp_path / "fig31.pdf").write_bytes(subset_vectors["fig31.pdf"])
