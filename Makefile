@@ -14,7 +14,9 @@ $(STAMP): pyproject.toml
 	@echo "glidecli: [2/3] upgrading pip"
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	@echo "glidecli: [3/3] installing glidecli with numpy, scipy, matplotlib, click, PyYAML, pypdf and the test tools (pip's progress follows)"
-	$(BIN)/python -m pip install --progress-bar on -e '.[test]'
+	@# --no-compile: Python compiles a module when it is first imported, not every file of ~40 packages
+	@# up front (that was two thirds of the install's CPU time)
+	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[test]'
 	@touch $(STAMP)
 	@echo "glidecli: installed; run it as $(BIN)/glidecli (or 'source $(BIN)/activate', then glidecli)"
 
@@ -41,7 +43,7 @@ docs: $(STAMP)                 ## regenerate docs/CSV.md from the column declara
 DOCS_STAMP := $(VENV)/.docs-installed
 $(DOCS_STAMP): $(STAMP)
 	@echo "glidecli: installing the documentation tools (Sphinx, MyST, numpydoc, sphinx-click)"
-	$(BIN)/python -m pip install --progress-bar on -e '.[docs]'
+	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[docs]'
 	@touch $(DOCS_STAMP)
 
 docs-html: $(DOCS_STAMP)       ## the documentation site in docs/_build/html (warnings are errors)
