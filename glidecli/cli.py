@@ -290,7 +290,6 @@ def _plural(n, word):
 
 def _guarded(action):
     """Run ``action``; turn every expected failure into a message and an exit status."""
-    from .motion import IntegrationError
     from .pipeline import OutputError
 
     try:
@@ -301,14 +300,19 @@ def _guarded(action):
         raise Failure(str(err), 2) from None
     except OutputError as err:
         raise Failure(str(err), 1) from None
-    except IntegrationError as err:
-        raise Failure(f"numerical integration failed: {err}", 1) from None
     except MemoryError:
         raise Failure("out of memory: reduce the grid points or family sizes of the spec",
                       1) from None
     except OSError as err:
         where = f"{err.filename}: " if err.filename else ""
         raise Failure(f"{where}{err.strerror or err}", 1) from None
+    except RuntimeError as err:
+        # an integration can only have failed if the integrator was imported: importing it
+        # here first would cost every command numpy (a run with nothing to do needs none)
+        integrate = sys.modules.get("glidecli.motion.integrate")
+        if integrate is not None and isinstance(err, integrate.IntegrationError):
+            raise Failure(f"numerical integration failed: {err}", 1) from None
+        raise
 
 
 def _options(format=(), dpi=150, overlay=False, jobs=None, force=False):

@@ -138,3 +138,26 @@ def test_quiet_prints_nothing_but_errors(tmp_path):
     assert code == 0 and out == "" and err == ""
     code, out, err = run(["fig", "5", "--overlay", "--out", str(tmp_path / "b")])
     assert code == 0 and "fig05: no overlay" in err and "1 figure: 1 rebuilt" in err
+
+
+def test_a_failed_integration_is_one_line_and_status_1(monkeypatch, tmp_path):
+    """An IntegrationError from the work (here raised in place of computing Fig. 5) is a
+    one-line message and exit status 1, not an internal error; another RuntimeError is not
+    dressed up as one."""
+    import glidecli.pipeline as pipeline
+    from glidecli.motion import IntegrationError
+
+    def fails(*args, **kwargs):
+        raise IntegrationError("fig 5: the expected event 'ground' was not reached")
+
+    monkeypatch.setattr(pipeline, "render_figure", fails)
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")
+    assert status == 1 and err.count("\n") == 1, err
+    assert "numerical integration failed: fig 5: the expected event" in err
+
+    def breaks(*args, **kwargs):
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(pipeline, "render_figure", breaks)
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")
+    assert status != 0 and "numerical integration failed" not in err

@@ -6,7 +6,7 @@ import pathlib
 import shutil
 
 import pytest
-from helpers import run_cli, subset_spec
+from helpers import PROCESS_TIMEOUT, run_cli, subset_spec
 
 import glidecli
 from glidecli import buildcache
@@ -83,6 +83,26 @@ def test_nothing_changed_nothing_rebuilt_nothing_rewritten(built):
     summary = build(spec, out)
     assert summary.startswith(f"{len(PICK)} figures: 0 rebuilt, {len(PICK)} up to date")
     assert stamps(out) == before
+
+
+@pytest.mark.slow        # a real process: what it imports is the point
+def test_a_run_with_nothing_to_do_imports_neither_numpy_nor_matplotlib(built):
+    """`glidecli all` with every figure up to date reads the spec and the manifest and hashes
+    a few files: it needs no solver and no plotting, so it loads neither (the time they take
+    to import, ~0.2 s, is most of such a run)."""
+    import subprocess
+    import sys
+
+    spec, out = built
+    code = ("import sys\nfrom glidecli.entry import main\n"
+            f"sys.argv = ['glidecli', 'all', '--spec', {str(spec)!r}, '--out', {str(out)!r}]\n"
+            "try:\n    main()\nexcept SystemExit as end:\n    assert not end.code, end.code\n"
+            "print(sorted(m for m in ('numpy', 'matplotlib', 'scipy') if m in sys.modules))\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=PROCESS_TIMEOUT)
+    assert proc.returncode == 0, proc.stderr
+    assert "0 rebuilt" in proc.stderr and proc.stdout.strip() == "[]", (proc.stdout,
+                                                                         proc.stderr)
 
 
 def test_an_edited_caption_rebuilds_only_that_figure(built, tmp_path):
