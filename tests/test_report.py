@@ -5,13 +5,14 @@ contents list whose entries never overlap from 800 to 1600 px), the PDF read bac
 table's three formats.
 
 Three builds.  The full report of the default spec (every declared figure), in-process through
-report.build and report.write_report, from the session's shared pieces: each figure rendered
-once (conftest ``entries``), the claims evaluated once, a small validity map, and stand-in
-checks instead of the ~60 CPU-s of integrations of a whole `glidecli verify` (what verify
-computes is tested per figure beside each section's checks).  A small report (two cheap
-figures) built in-process with the real checks and claims, whose tables are compared row by
-row with the Check and Finding objects; and the same small report written by the installed
-command line in a process of its own, which must give the same bytes."""
+report.build and report.write_report, from the session's shared pieces: each figure computed
+once (conftest ``entries``: the PNG of `fig N` where other tests compare its bytes, a blank
+stand-in elsewhere; the PDF draws every figure), the claims evaluated once, a small validity
+map, and stand-in checks instead of the ~60 CPU-s of integrations of a whole `glidecli
+verify` (what verify computes is tested per figure beside each section's checks).  A small
+report (two cheap figures) built in-process with the real checks and claims, whose tables
+are compared row by row with the Check and Finding objects; and the same small report written
+by the installed command line in a process of its own, which must give the same bytes."""
 import base64
 import csv
 import html
