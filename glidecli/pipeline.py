@@ -122,12 +122,9 @@ def renderer() -> Renderer:
     return _RENDERER
 
 
-def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS,
-                  inspect: Callable[[str, Any], None] | None = None) -> Rendered:
+def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Rendered:
     """Compute figure ``number`` and render its CSV and images (``options.formats`` at
-    ``options.dpi``, with the overlay if asked) into memory.  ``inspect(fmt, figure)``, if
-    given, sees each drawn matplotlib Figure after it is saved (the tests read its texts from
-    the same rendering as the image)."""
+    ``options.dpi``, with the overlay if asked) into memory."""
     formats, dpi, overlay = options.formats, options.dpi, options.overlay
     from .checks import overlay_function
     from .writers.csvfile import csv_text
@@ -148,9 +145,7 @@ def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS,
         result.curves.extend(curves)
         files[f"{stem}-overlay.csv"] = csv_text(overlay_table(number, fig, curves)).encode()
     for fmt in formats:
-        files[f"{stem}.{fmt}"] = renderer().render(
-            fig, result, fmt, dpi,
-            inspect=None if inspect is None else lambda figure, f=fmt: inspect(f, figure))
+        files[f"{stem}.{fmt}"] = renderer().render(fig, result, fmt, dpi)
     return Rendered(number, files, tuple(notes))
 
 

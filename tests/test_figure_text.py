@@ -46,7 +46,7 @@ def _tick_labels(figure):
 
 
 def _read(figure):
-    """What the tests need of a drawn Figure, read before the renderer clears it."""
+    """What the tests need of a drawn Figure (kept as drawn: conftest ``rendered``)."""
     from matplotlib.text import Text
 
     from glidecli.writers.svgtext import plain_text
@@ -272,3 +272,40 @@ def test_a_fixed_aspect_figure_is_sized_to_its_axes_but_a_subfigure_keeps_its_si
         draw(fig, result, dpi=72, figure=sub)
         assert tuple(page.get_size_inches()) == (8.27, 11.69)
     assert widths[3] < 0.75 * FIGSIZE[0] and widths[22] != FIGSIZE[0]
+
+
+def test_grouped_tick_labels_group_the_integer_part_only():
+    """Thousands are grouped in a tick label's integer part; the digits after its point stay
+    as matplotlib wrote them (an axis from 0 to 0.002 once read 0.25 for 0.00025)."""
+    from glidecli.writers.plot import _grouped_formatter
+
+    def labels(values):
+        formatter = _grouped_formatter()
+        formatter.create_dummy_axis()
+        formatter.axis.set_view_interval(min(values), max(values))
+        formatter.set_locs(values)
+        return [formatter(v) for v in values]
+
+    assert labels([0.0, 0.00025, 0.0005]) == ["0.00000", "0.00025", "0.00050"]
+    assert labels([0.0, 10000.0, 20000.0]) == ["0", "10,000", "20,000"]
+    assert labels([1000.5, 1001.0, 1001.5]) == ["1,000.5", "1,001.0", "1,001.5"]
+
+
+@pytest.mark.parametrize("n", [6, 16])
+def test_a_note_drawn_on_an_axes_keeps_its_paragraphs(n):
+    """draw_on_axes (a notebook's subplot) puts the note under the title as draw does: each of
+    its paragraphs starts a line of its own."""
+    from matplotlib.figure import Figure
+
+    from glidecli.pipeline import compute
+    from glidecli.writers.plot import draw_on_axes
+
+    fig, result = compute(SPEC, n)
+    note = " ".join(t for t in (fig.plot.get("note", ""), result.note) if t)
+    paragraphs = [p.strip() for p in note.split("\n") if p.strip()]
+    assert len(paragraphs) == 2
+    ax = Figure().add_subplot()
+    lines = draw_on_axes(fig, result, ax).get_title().split("\n")
+    for paragraph in paragraphs:
+        first = paragraph.split()[:3]
+        assert any(line.split()[:3] == first for line in lines), (paragraph, lines)

@@ -686,9 +686,12 @@ def test_secondary_scales_are_physical(figure):
         assert round(v1) == 12218 and float(top.inverse(v1)) == pytest.approx(100.0, rel=1e-14)
     for n in (20, 21):
         _, res = figure(n)
+        # Fig. 20 also has the entry's speed on top (ft/s, as V1 times u/sqrt(2C))
+        assert sorted(a.side for a in res.secondary) == (["x", "y"] if n == 20 else ["y"])
         (right,) = [a for a in res.secondary if a.side == "y"]
-        assert right.side == "y" and 1 * right.factor * 1000 == pytest.approx(23_200, rel=1e-15)
-        assert (10 * right.factor) / right.factor == 10
+        # eta = 1 is h = lambda = 23,200 ft, drawn in thousands of ft
+        assert float(right.forward(1.0)) == pytest.approx(23.2, rel=1e-15)
+        assert float(right.inverse(23.2)) == pytest.approx(1.0, rel=1e-15)
 
 
 def test_notes_follow_the_constants(spec):
@@ -796,3 +799,21 @@ def test_fig19_entry_must_lie_above_every_deceleration_maximum(tmp_path):
         else:
             with pytest.raises(SpecError, match=r"figures\.19\.validation\.eta1: .*pi1"):
                 validate_all(load_spec(path), [19])
+
+
+def test_the_velocity_loss_keeps_its_digits_where_it_is_small():
+    """Fig. 20's inset: 1 - u/sqrt(2C) of Eq. (81) down to 1e-7.  Against the series
+    x - x^2/2 + x^3/6 (x = (K_B/2) e^-eta) where the loss is small, and against 1 minus the
+    ratio where it is not."""
+    import math
+
+    from glidecli.solver import reentry as rs
+
+    for K_B, eta in ((2e-7, 0.0), (1e-3, 2.0), (0.5, 6.0)):
+        x = 0.5 * K_B * math.exp(-eta)
+        series = x - x * x / 2 + x ** 3 / 6
+        assert float(rs.light_velocity_loss_altitude(eta, K_B)) == pytest.approx(series,
+                                                                                 rel=1e-9)
+    eta = np.linspace(0.0, 3.0, 7)
+    loss = rs.light_velocity_loss_altitude(eta, 10.0)
+    assert np.allclose(loss, 1.0 - rs.light_velocity_ratio_altitude(eta, 10.0), rtol=1e-12)

@@ -1,6 +1,6 @@
 """``glidecli report``: the HTML page parsed (structure, figures, images, tables, no URL, back
 links, provenance), the page opened in a real headless Chromium (images loaded, no errors, a
-contents list whose entries never overlap from 800 to 1600 px), the PDF read back with pypdf
+contents list whose entries never overlap from 390 to 1600 px), the PDF read back with pypdf
 (outline, page numbers, captions, TrueType fonts, links, deterministic bytes), and the verify
 table's three formats.
 
@@ -190,10 +190,8 @@ def assert_truetype_only(reader):
     assert seen
 
 
-def contents_page(reader, texts=None):
-    """The index of the contents page (``texts``: each page's extracted text, if known: the
-    extraction is the costly part of reading a PDF)."""
-    texts = texts if texts is not None else [page.extract_text() for page in reader.pages]
+def contents_page(texts):
+    """The index of the contents page (``texts``: each page's extracted text, helpers.pdf_texts)."""
     found = [k for k, text in enumerate(texts) if text.count("Contents") >= 2]
     assert found
     return found[0]
@@ -344,7 +342,7 @@ def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
     assert starts == sorted(starts) and len(set(starts)) == len(starts)
     assert_truetype_only(reader)
     # the contents page lists every outline entry with its page number, as a link to it
-    contents = contents_page(reader, texts)
+    contents = contents_page(texts)
     listing = [k for k in range(contents, starts[0]) if "Contents" in texts[k]]
     numbers = [m for k in listing for line in texts[k].splitlines() if "Page " not in line
                for m in re.findall(r"(\d+)\s*$", line)]
@@ -434,7 +432,7 @@ def test_small_pdf_page_count_outline_and_determinism(small):
     assert reader.metadata["/Title"].startswith("glidecli report")
     assert "/ID" not in reader.trailer or reader.trailer["/ID"][0] == reader.trailer["/ID"][1]
     # every page but the contents links back to the contents
-    contents = contents_page(reader, pdf_texts(out / "report.pdf"))
+    contents = contents_page(pdf_texts(out / "report.pdf"))
     for k in range(len(reader.pages)):
         if k != contents:
             assert contents in link_targets(reader, k), k
@@ -662,7 +660,7 @@ def test_provenance_names_a_given_spec_file_and_honours_source_date_epoch(monkey
 
 
 @pytest.mark.slow
-def test_contents_entries_never_overlap_from_800_to_1600_px(report_layout):
+def test_contents_entries_never_overlap_from_390_to_1600_px(report_layout):
     """The full report in iframes of each width (conftest ``report_layout``): every contents
     entry has room, stays inside the page, overlaps no other; the grid reflows."""
     boxes = report_layout["contents"]

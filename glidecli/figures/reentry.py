@@ -43,6 +43,7 @@ from ..solver import reentry as rs
 from ..spec import Grid, Number, NumberList, Schema
 from ..units import reference_speed_sec5
 from . import figure
+from .shallow_sounding import altitude_axis
 
 # --------------------------------------------------------------------------- validators
 C_VALUE = Number(ge=1, le=1e4,
@@ -102,11 +103,6 @@ def _energy_height_axis(const):
     constant C stands for (C ~ u1^2/2, Eq. 68, its kinetic-energy term)."""
     return SecondaryAxis("x", math.sqrt(2.0 * const["lambda_ft"] * const["g_ft_s2"]),
                          r"entry speed $V_1 \approx \sqrt{2C\lambda g}$ (ft/s)", power=0.5)
-
-
-def _altitude_axis(const):
-    """Right axis of Figs. 20-21: h = eta lambda in thousands of ft."""
-    return SecondaryAxis("y", const["lambda_ft"] / 1000.0, "altitude $h$ (1,000 ft)")
 
 
 def _entry_speed(fig, const):
@@ -363,7 +359,7 @@ def _light_body_altitude(fig, const, column, closed_form):
                        "h_ft": eta * const["lambda_ft"]})
         curves.append(Curve(ratio, eta, family_label(fig, K_B), group=k))
     result = long_table(fig.number, tuple(blocks[0]), blocks, curves)
-    result.secondary = [_altitude_axis(const)]
+    result.secondary = [altitude_axis(const)]
     return result
 
 
@@ -371,7 +367,7 @@ def velocity_loss_inset(eta, K_Bs):
     """Fig. 20's inset: the velocity loss 1 - u/sqrt(2C) of Eq. (81), -expm1(-(K_B/2) sigma),
     on a log scale against altitude, where the curves that merge against 1 on the main plot
     are parallel lines a decade of K_B apart.  Upper left, above every curve."""
-    curves = [Curve(-np.expm1(-0.5 * K_B * np.exp(-eta)), eta, group=k)
+    curves = [Curve(rs.light_velocity_loss_altitude(eta, K_B), eta, group=k)
               for k, K_B in enumerate(K_Bs)]
     return Inset((0.09, 0.53, 0.4, 0.41), curves, xlabel=r"velocity loss $1 - u/\sqrt{2C}$",
                  ylabel=r"$\eta$", xscale="log", xlim=(1e-7, 2.0))

@@ -404,13 +404,13 @@ def fig27(fig, const):
     return _acceleration_figure(27, fig, const)
 
 
-def optimum_inset(fig):
+def optimum_inset(fig, optimum):
     """Fig. 28's inset: alpha_max/u1^2 against E at the entrance angle params.inset_gamma1_deg
-    (the report: at 20 deg the minimum lies near E = 1, E34), its minimum marked
-    (:func:`glidecli.solver.skip.optimal_lift_to_drag`).  Upper left, above the curves."""
+    (the report: at 20 deg the minimum lies near E = 1, E34), its minimum ``optimum`` (E, alpha:
+    :func:`glidecli.solver.skip.optimal_lift_to_drag`) marked.  Upper left, above the curves."""
     g1_deg = fig.params["inset_gamma1_deg"]
     g1 = g1_deg * DEG
-    E_opt, a_opt = sk.optimal_lift_to_drag(g1)
+    E_opt, a_opt = optimum
     lo, hi = min(min(fig.family), E_opt / 2.0), max(max(fig.family), 2.0 * E_opt)
     E = np.linspace(lo, hi, 200)
     curve = Curve(E, sk.total_acceleration_max(g1, E), group=None)
@@ -431,9 +431,10 @@ INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1]
             "alpha_n,max sqrt(1 + E^2)/E (after Eq. 97)"), **GAMMA_STAR}, required=3)
 def fig28(fig, const):
     result = _acceleration_figure(28, fig, const)
-    result.insets = [optimum_inset(fig)]
+    optimum = sk.optimal_lift_to_drag(fig.params["inset_gamma1_deg"] * DEG)    # a search: once
+    result.insets = [optimum_inset(fig, optimum)]
     result.curves.append(inset_entry_line(fig))
-    result.marks.append(inset_entry_mark(fig))
+    result.marks.append(inset_entry_mark(fig, optimum))
     return result
 
 
@@ -446,11 +447,12 @@ def inset_entry_line(fig):
     return Curve(np.array([x, x]), np.array([0.0, top]), style=DOTTED, group=None, width=0.8)
 
 
-def inset_entry_mark(fig):
-    """Fig. 28: the inset's minimum over E (:func:`glidecli.solver.skip.optimal_lift_to_drag`)
-    at its entrance angle, on the main plot."""
+def inset_entry_mark(fig, optimum):
+    """Fig. 28: the inset's minimum over E, ``optimum`` (E, alpha:
+    :func:`glidecli.solver.skip.optimal_lift_to_drag`) at its entrance angle, on the main
+    plot."""
     g1_deg = fig.params["inset_gamma1_deg"]
-    E_opt, a_opt = sk.optimal_lift_to_drag(g1_deg * DEG)
+    E_opt, a_opt = optimum
     return Mark(abs(g1_deg), float(a_opt),
                 f"inset: {display_number(abs(g1_deg))}\u00b0, least over $E$ ($E$ = {E_opt:.2f})",
                 offset=(6.0, -12.0))

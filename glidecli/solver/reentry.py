@@ -569,6 +569,27 @@ def light_velocity_ratio_altitude(eta, K_B):
     return light_velocity_ratio(pi)
 
 
+
+def light_velocity_loss_altitude(eta, K_B):
+    """Eq. (81) as a loss: 1 - u/sqrt(2C) = -expm1[-(K_B/2) exp(-eta)] (Fig. 20's inset).
+
+    Written with expm1 so that a loss far below 1 (the inset reaches 1e-7) keeps its digits,
+    where 1 - :func:`light_velocity_ratio_altitude` would cancel.
+
+    Parameters
+    ----------
+    eta : array_like [1]
+        Altitude over lambda (sigma = exp(-eta)).
+    K_B : array_like [1]
+        Ballistic factor.
+
+    Returns
+    -------
+    ndarray [1]
+        The relative velocity loss.
+    """
+    return -np.expm1(-0.5 * np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float)))
+
 def light_deceleration_ratio(pi):
     """Eq. (82), corrected per E19: alpha/C = pi exp(-pi) (light body; alpha, not a, and the
     gravity term -1 of Eq. 72 dropped with gravity).

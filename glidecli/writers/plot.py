@@ -157,7 +157,8 @@ def _grouped_formatter():
     class Grouped(ScalarFormatter):
         def __call__(self, x, pos=None):
             text = super().__call__(x, pos)
-            return re.sub(r"\d{4,}", lambda m: f"{int(m.group()):,}", text, count=1)
+            # the integer part only: "0.00025" has four digits after its point, not a thousand
+            return re.sub(r"(?<![.\d])\d{4,}", lambda m: f"{int(m.group()):,}", text, count=1)
 
     return Grouped()
 
@@ -263,7 +264,6 @@ def _layout(fig_spec, result, entries, limits=None):
     legend = _legend(plot, entries)
     right_axis = (any(c.axis == 1 for c in result.curves)
                   or any(a.side != "x" for a in result.secondary))
-    note_text = " ".join(t for t in (plot.get("note", ""), result.note) if t)
     secondary_x = any(a.side == "x" for a in result.secondary)
     left_in = LEFT * FIGSIZE[0]
     right_in = (1.0 - _right_margin(legend, right_axis)) * FIGSIZE[0]
@@ -272,8 +272,7 @@ def _layout(fig_spec, result, entries, limits=None):
         scale = width / FIGSIZE[0]
         title = tuple(textwrap.wrap(fig_spec.caption, int(TITLE_WRAP * scale)))
         chars = int((width - left_in - 0.15) / NOTE_CHAR)
-        note = tuple(line for part in note_text.split("\n") if part.strip()   # its paragraphs
-                     for line in wrap_label(part.strip(), chars).split("\n"))
+        note = _note_lines(plot, result, chars)
         bottom = BOTTOM + (NOTE_HEIGHT + NOTE_LINE * (len(note) - 1) if note else 0.0)
         top = 0.945 - TITLE_LINE * len(title) - (SECONDARY_X_ROOM if secondary_x else 0.0)
         if not result.aspect or limits is None:
@@ -570,11 +569,19 @@ def draw_on_axes(fig_spec, result, ax):
         if legend is not None:
             ax.legend(legend.handles, legend.labels, loc=legend.loc or "best", frameon=True,
                       fontsize=7)
-        note = wrap_label(" ".join(t for t in (plot.get("note", ""), result.note) if t), 70)
+        note = "\n".join(_note_lines(plot, result, 70))
         title = textwrap.wrap(fig_spec.caption, 60, break_on_hyphens=False)
         ax.set_title(f"Fig. {result.number}. " + "\n".join(title)
                      + (f"\n{note}" if note else ""), fontsize=8.5)
     return ax
+
+
+def _note_lines(plot, result, chars):
+    """The lines of the note under a figure: the spec's note, then the result's, each of their
+    paragraphs (a "\\n" in either) wrapped to ``chars`` characters."""
+    text = " ".join(t for t in (plot.get("note", ""), result.note) if t)
+    return tuple(line for part in text.split("\n") if part.strip()
+                 for line in wrap_label(part.strip(), chars).split("\n"))
 
 
 def _check_mathtext(fig_spec):
@@ -603,9 +610,8 @@ class Renderer:
     def __init__(self):
         self._figures = {}
 
-    def render(self, fig_spec, result, fmt="png", dpi=150, inspect=None):
-        """The image bytes of a figure in ``fmt`` (png, svg or pdf).  ``inspect(figure)``, if
-        given, is called with the drawn Figure after saving, before it is cleared."""
+    def render(self, fig_spec, result, fmt="png", dpi=150):
+        """The image bytes of a figure in ``fmt`` (png, svg or pdf)."""
         buffer = io.BytesIO()
         if dpi not in self._figures:
             self._figures[dpi] = new_figure(dpi)
@@ -616,8 +622,6 @@ class Renderer:
                 labels = label_texts(figure) if fmt == "svg" else {}
                 figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt],
                                **SAVE_KW.get(fmt, {}))
-                if inspect is not None:
-                    inspect(figure)
         except ValueError:
             _check_mathtext(fig_spec)    # a spec text that matplotlib cannot parse: exit 2
             raise
