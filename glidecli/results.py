@@ -6,9 +6,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Generic, Protocol, TypeVar
+from typing import TYPE_CHECKING, Any, Generic, Protocol, TypeVar
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy is imported inside the functions that compute: what only names results (a verify or
+# claims run with nothing to compute, the command line's help) then starts without it.
 
 SOLID, DOTTED, DASHDOT, DASHED = "solid", "dotted", "dashdot", "dashed"
 
@@ -97,6 +101,8 @@ class SecondaryAxis:
 
     def forward(self, value: Any) -> np.ndarray:
         """The physical value of a primary-axis value."""
+        import numpy as np
+
         value = np.asarray(value, dtype=float)
         if self.power == 1.0:
             return value * self.factor
@@ -105,6 +111,8 @@ class SecondaryAxis:
 
     def inverse(self, physical: Any) -> np.ndarray:
         """The primary-axis value of a physical value."""
+        import numpy as np
+
         physical = np.asarray(physical, dtype=float)
         if self.power == 1.0:
             return physical / self.factor
@@ -154,6 +162,8 @@ class FigureResult:
 
 def grid(spec: GridPoints, stop: float | None = None) -> np.ndarray:
     """The points of a :class:`glidecli.spec.GridSpec` (``stop`` overrides an open end)."""
+    import numpy as np
+
     start, end = spec.start, spec.stop if stop is None else stop
     if end is None:
         raise ValueError("grid has no stop")
@@ -170,6 +180,8 @@ def long_table(number: int, columns: Sequence[str], blocks: Iterable[Mapping[str
     Blocks are written in the order given; each must carry every column.  Infinite values are
     a bug in the caller and raise; NaN means "does not exist here".
     """
+    import numpy as np
+
     parts = []
     for block in blocks:
         n = max(np.size(v) for v in block.values())
@@ -235,6 +247,8 @@ OVERLAY_LABEL = "full Eqs. (45)"
 def overlay_curve(x: Any, y: Any, label: str | None = None, group: int = 0) -> Curve:
     """A curve of the full equations of motion drawn over a closed form (``--overlay``): thin,
     dashed, in the colour of its family member."""
+    import numpy as np
+
     return Curve(np.asarray(x), np.asarray(y), label, style=DASHED, group=group, width=0.8)
 
 
@@ -271,6 +285,8 @@ def overlay_table(number: int, fig: FamilyEntry, curves: Sequence[Curve]) -> Fig
     """The ``--overlay`` curves as a long table (``figNN-overlay.csv``): the family value of
     each curve (empty for a figure without a family), the point's index along it, and its
     plotted coordinates x and y (the quantities of the figure's axes).  Rows in curve order."""
+    import numpy as np
+
     name = fig.family_name or "curve"
     blocks = []
     for curve in curves:

@@ -88,21 +88,29 @@ def test_nothing_changed_nothing_rebuilt_nothing_rewritten(built):
 @pytest.mark.slow        # a real process: what it imports is the point
 def test_a_run_with_nothing_to_do_imports_neither_numpy_nor_matplotlib(built):
     """`glidecli all` with every figure up to date reads the spec and the manifest and hashes
-    a few files: it needs no solver and no plotting, so it loads neither (the time they take
-    to import, ~0.2 s, is most of such a run)."""
+    a few files, and `glidecli verify` with every check cached reads them back: neither needs
+    the solver or the plotting, so neither loads them (the time they take to import, ~0.2 s,
+    is most of such a run)."""
     import subprocess
     import sys
 
+    from helpers import run_cli
+
     spec, out = built
+    status, _, err = run_cli("verify", "--spec", str(spec), "--out", str(out), "--jobs", "1")
+    assert status == 0 and f"{len(PICK)} computed" in err, err
     code = ("import sys\nfrom glidecli.entry import main\n"
-            f"sys.argv = ['glidecli', 'all', '--spec', {str(spec)!r}, '--out', {str(out)!r}]\n"
-            "try:\n    main()\nexcept SystemExit as end:\n    assert not end.code, end.code\n"
+            "for command in ('all', 'verify'):\n"
+            f"    sys.argv = ['glidecli', command, '--spec', {str(spec)!r},"
+            f" '--out', {str(out)!r}]\n"
+            "    try:\n        main()\n    except SystemExit as end:\n"
+            "        assert not end.code, end.code\n"
             "print(sorted(m for m in ('numpy', 'matplotlib', 'scipy') if m in sys.modules))\n")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=PROCESS_TIMEOUT)
     assert proc.returncode == 0, proc.stderr
-    assert "0 rebuilt" in proc.stderr and proc.stdout.strip() == "[]", (proc.stdout,
-                                                                         proc.stderr)
+    assert "0 rebuilt" in proc.stderr and "0 computed" in proc.stderr, proc.stderr
+    assert proc.stdout.splitlines()[-1] == "[]", (proc.stdout, proc.stderr)
 
 
 def test_an_edited_caption_rebuilds_only_that_figure(built, tmp_path):
