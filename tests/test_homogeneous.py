@@ -273,7 +273,7 @@ def test_a_failed_integration_in_the_checks_raises_naming_the_figure(figure, spe
     with pytest.raises(IntegrationError, match=r"^fig 2, C = -5: more than 50 evaluations"):
         checks.verify02(fig, spec.constants, budget=50)
     fig, _ = figure(4)
-    with pytest.raises(IntegrationError, match=r"^fig 4, u1 = 0\.01, forwards: more than 50 "):
+    with pytest.raises(IntegrationError, match=r"^fig 4, u1 = 0\.01: more than 50 "):
         checks.verify04(fig, spec.constants, budget=50)
     fig, _ = figure(6)
     with pytest.raises(IntegrationError, match=r"^fig 6, h = 0 ft: more than 50 evaluations"):
@@ -529,6 +529,27 @@ def test_fig04_overlay_stops_at_the_vertical_and_matches_verify(figure, spec):
         checks.OVERLAY_BUDGET = monkey
     curves = checks.overlay04(fig, spec.constants)
     assert len(curves) == 1 and len(curves[0].x) == 40
+
+
+def test_verify_runs_stop_where_the_checked_inclinations_end(figure, spec):
+    """Verify's zero-lift runs of Figs. 1, 3 and 4 end at the lowest inclination they are
+    checked at, not at t = 200: a validation path run on past the vertical falls into ever
+    denser air, where it is stiff (Fig. 4's took ~46,000 evaluations each, its whole verify
+    seconds).  The same answers within 5,000 evaluations per run, where those runs needed
+    more than 20,000."""
+    import glidecli.checks.homogeneous as checks
+
+    fig, _ = figure(4)
+    s = checks._density_scale(fig, spec.constants)
+    for u1 in (0.01, 1.0, 5.0, 100.0):
+        for scale in (0.0, s):
+            assert np.isfinite(checks._vertical_range(u1, scale, "test", budget=5000))
+    gammas = np.radians([-10.0, -45.0, -89.0])
+    out = checks.runs_through(1.0, 0.0, gammas, s, "test", budget=5000)
+    assert np.all(np.isfinite(out))
+    # the states are those of the run integrated to t = 200 (and bisected on its dense output)
+    path = checks.zero_lift_path(1.0, 0.0, 200.0, s)
+    np.testing.assert_allclose(out, checks.states_at_inclinations(path, gammas), rtol=1e-10)
 
 
 def test_a_given_grid_stop_cuts_the_curves(tmp_path):

@@ -25,26 +25,31 @@ VALIDATION_KEY = "figures.{}.validation.reference_speed_ft_s"   # named by a fai
 VERTICAL = -np.pi / 2 + 1e-12             # "the path has turned vertical" (Fig. 4's limit)
 # V_R of Eq. (29) for the validation: above 1,000 ft/s the density of the exponential
 # atmosphere changes by orders of magnitude along the fall (s = V_R^2/(g lambda) > 1.3), the
-# validation deviation exceeds 50% and each integration of verify takes seconds.
+# validation deviation exceeds 50%.
 VALIDATION_SPEED = {"reference_speed_ft_s": Bounded(
     "V_R of Eq. (29) in (0, 1000] ft/s: faster, the validation's exponential atmosphere "
-    "varies by orders of magnitude over the fall and verify takes minutes", gt=0, le=1000)}
+    "varies by orders of magnitude over the fall and the deviation exceeds 50%", gt=0,
+    le=1000)}
 
 
 # --------------------------------------------------------------------------- integrations
 def zero_lift_path(u0, gamma0, t_end, density_scale=0.0, u_stop=None, require_stop=False,
-                   what="", **options):
+                   what="", gamma_stop=None, **options):
     """Eq. (31) with zero lift (:func:`glidecli.motion.zero_lift_rhs`) integrated from
     (xi, eta, u, gamma) = (0, 0, u0, gamma0) for a time ``t_end`` (negative: backwards), with
     dense output: a :class:`~glidecli.motion.Trajectory`.
 
     ``u_stop``: stop where u reaches it (backwards in time, towards the asymptote, u grows
-    without bound); with ``require_stop`` that event ("u_stop") must occur.  ``options`` go to
+    without bound); with ``require_stop`` that event ("u_stop") must occur.  ``gamma_stop``:
+    stop where gamma falls to it (event "gamma_stop", not required).  ``options`` go to
     :func:`glidecli.motion.integrate` (e.g. ``budget``, ``max_step``)."""
     events = []
     if u_stop is not None:
         events.append(event("u_stop", lambda t, y, s: y[2] - u_stop, terminal=True,
                             required=require_stop))
+    if gamma_stop is not None:
+        events.append(event("gamma_stop", lambda t, y, s: y[3] - gamma_stop, terminal=True,
+                            direction=-1))
     return integrate(zero_lift_rhs, (0.0, t_end), [0.0, 0.0, u0, gamma0], args=(density_scale,),
                      events=events, profile="tight", dense=True, what=what, **options)
 
@@ -75,8 +80,13 @@ def runs_through(u0, g0, gammas, density_scale, what="", **options):
     out = np.full((4, gammas.size), np.nan)
     down, up = gammas <= g0, gammas > g0
     if down.any():
-        path = zero_lift_path(u0, g0, 200.0, density_scale, what=f"{what}, forwards", **options)
-        keep = down & (gammas > path.y[3, -1])
+        # to the lowest inclination asked for, not on to t = 200: in the exponential
+        # atmosphere a path past the vertical falls into ever denser air, where it is stiff
+        # (Fig. 4's validation runs cost 40 times more evaluations when run to the end)
+        low = float(gammas[down].min())
+        path = zero_lift_path(u0, g0, 200.0, density_scale, what=f"{what}, forwards",
+                              gamma_stop=low, **options)
+        keep = down if path.occurred("gamma_stop") else down & (gammas > path.y[3, -1])
         out[:, keep] = states_at_inclinations(path, gammas[keep])
     if up.any():     # backwards in time, towards the asymptote (u -> infinity)
         path = zero_lift_path(u0, g0, -200.0, density_scale, u_stop=50.0,
@@ -209,9 +219,17 @@ def overlay03(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 4
-def _vertical_range(u1, density_scale, what, **options):
-    """xi where the path of a horizontal launch at ``u1`` has turned vertical (Eq. 31)."""
-    return runs_through(u1, 0.0, [VERTICAL], density_scale, what=what, **options)[0, 0]
+def _vertical_range(u1, density_scale, what, profile="tight", **options):
+    """xi where the path of a horizontal launch at ``u1`` has turned vertical (Eq. 31): the
+    run stops at gamma = -pi/2 + 1e-12, a required event, by t ~ 30 at most within the
+    spec's bounds (integrated on to t = 200, a validation path falls past the vertical into
+    ever denser air, where it is stiff: 40 times the evaluations).  ``options`` go to
+    :func:`glidecli.motion.integrate`."""
+    run = integrate(zero_lift_rhs, (0.0, 200.0), [0.0, 0.0, u1, 0.0], args=(density_scale,),
+                    events=[event("vertical", lambda t, y, s: y[3] - VERTICAL, terminal=True,
+                                  required=True)],
+                    profile=profile, what=what, **options)
+    return float(run.first("vertical")[1][0])
 
 
 @verifies(4, validation=VALIDATION_SPEED)
@@ -233,15 +251,9 @@ OVERLAY_BUDGET = 100_000     # evaluations of one --overlay run of Fig. 4 (about
 
 
 def _vertical_range_overlay(u1, density_scale, what):
-    """xi where the path of a horizontal launch at ``u1`` has turned vertical (Eq. 31), for
-    ``--overlay``: the run stops at gamma = -pi/2 + 1e-12 (an event) instead of integrating on
-    to t = 200 and bisecting the dense output as verify does, about 40 times fewer
-    evaluations; the overlay profile (rtol 1e-10) is far below plot resolution."""
-    run = integrate(zero_lift_rhs, (0.0, 200.0), [0.0, 0.0, u1, 0.0], args=(density_scale,),
-                    events=[event("vertical", lambda t, y, s: y[3] - VERTICAL, terminal=True,
-                                  required=True)],
-                    profile="overlay", what=what, budget=OVERLAY_BUDGET)
-    return float(run.first("vertical")[1][0])
+    """:func:`_vertical_range` for ``--overlay``: the overlay profile (rtol 1e-10, far below
+    plot resolution) and its budget."""
+    return _vertical_range(u1, density_scale, what, profile="overlay", budget=OVERLAY_BUDGET)
 
 
 @overlays(4)
