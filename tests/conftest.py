@@ -191,14 +191,19 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
     report.write_report, as `glidecli report` runs them, with the costly parts taken from the
     session: the figures computed once (``entries``, in place of what compute_figures
     returns: the same results; the HTML's images are the PNGs of `fig N`, titled, or blank
-    stand-ins, the PDF draws every figure from its result), the claims evaluated
-    once, a 2 x 3 corner of the validity map (computed through build's own forked workers:
-    it must equal the session's, computed without), and stand-in checks.  Returns
+    stand-ins; the PDF's figure pages draw helpers.REFERENCED's plots from their results and
+    a stand-in plot for the others, their captions, equations and notes all the same: each
+    figure's own drawing is inspected in test_figure_text), the claims evaluated once, a
+    2 x 3 corner of the validity map (computed through build's own forked workers: it must
+    equal the session's, computed without), and stand-in checks.  Returns
     (ReportData, folder with report.html and report.pdf)."""
+    from helpers import REFERENCED
+
     import glidecli.pipeline
     import glidecli.simulation.validity
     import glidecli.statements
 
+    draw_untitled = report_content.draw_untitled
     calls = {}
     validity_report = glidecli.simulation.validity.validity_report
 
@@ -209,6 +214,12 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
     def claims(spec_, on_done=None, skipped=None):
         calls["claims"] = spec_ is spec
         return list(claim_results)
+
+    def plot(fig, result, dpi, figure):
+        if result.number in REFERENCED:
+            return draw_untitled(fig, result, dpi, figure)
+        figure.text(0.5, 0.5, f"(stand-in for figure {result.number}'s plot)", ha="center")
+        return figure
 
     def validity(jobs=1, dpi=120, mapper=None, **grid):
         calls["validity"] = (dpi, grid)
@@ -221,12 +232,15 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
         patch.setattr(glidecli.statements, "evaluate_all", claims)
         patch.setattr(glidecli.simulation.validity, "validity_report", validity)
         data = report.build(spec, jobs=2)
+    # (stand-in plots for the PDF pages of the figures whose files nothing compares)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(report_content, "draw_untitled", plot)
+        out = tmp_path_factory.mktemp("report_full")
+        report.write_report(out, data)
     # build asked for every declared figure, the claims of this spec and the default map grid
     assert calls == {"figures": (list(spec.figures), report_content.DPI), "claims": True,
                      "validity": (report_content.VALIDITY_DPI, {})}
     assert (data.validity.csv, data.validity.png) == (small_map.csv, small_map.png)
-    out = tmp_path_factory.mktemp("report_full")
-    report.write_report(out, data)
     return data, out
 
 

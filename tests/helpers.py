@@ -32,6 +32,10 @@ SMALL = (5, 6)
 # The figures whose PNG and CSV the session's own rendering must reproduce byte for byte
 # (conftest ``entries``): the byte-identity and concurrency runs of tests/test_integrity.py.
 REFERENCED = tuple(sorted(set(SUBSET) | set(CHEAP)))
+# Notation a reader should never see (the typeset forms replace it): sqrt( for a root, _low and
+# ^2 for an index and a power, gamma1 for a Greek letter, -> for an arrow.
+ASCII_FORMS = [r"sqrt\(", r"_low\b", r"\^\d", r"kg/m\^", r"\|gamma", r"V1/V_circ", r"\[1\]",
+               r"\bgamma\d?\b", r"\beta_?\d\b", r"\bsigma1\b", r"\bu1\^", r"->"]
 
 
 # --------------------------------------------------------------------------- results

@@ -147,6 +147,32 @@ def test_no_tool_words_on_a_figure(read_back, n):
     assert not found, f"fig {n}: {found}"
 
 
+def _ascii_notation(text):
+    """helpers.ASCII_FORMS found in the text of ``text`` that is not mathtext (a formula
+    ``$...$`` is typeset: its ``^2`` is a superscript in every format)."""
+    from helpers import ASCII_FORMS
+
+    plain = re.sub(r"(?<!\\)\$.*?(?<!\\)\$", " ", text)
+    return [m.group() for form in ASCII_FORMS for m in re.finditer(form, plain)]
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_no_ascii_notation_on_a_figure(read_back, n):
+    """What a reader sees of each figure (labels, legend, notes, marks, ticks) has no ASCII
+    pseudo-notation: the figure's part of the report's typesetting (test_report_typeset reads
+    the PDF pages of helpers.REFERENCED's plots; this reads every figure)."""
+    seen = read_back[n][0]
+    found = {t: _ascii_notation(t) for t in seen["texts"] + seen["tick_texts"]
+             if _ascii_notation(t)}
+    assert not found, f"fig {n}: {found}"
+
+
+def test_the_ascii_notation_pattern_skips_mathtext_only():
+    assert _ascii_notation("speed ratio u1^2 at gamma1 -> 0") == ["^2", "gamma1", "u1^", "->"]
+    assert _ascii_notation(r"$u_1^2$ at $\gamma_1 \to 0$, 5 $ \$ 2") == []
+
+
 def test_the_tool_word_pattern_catches_what_the_figures_used_to_say():
     for old in ("verify: V_R = 300 ft/s", "(validation u_1 = 22, Eq. 79)",
                 "K_L σ_1 dropped (corrected per E25)", "Dashed (--overlay): full Eqs. (45)"):

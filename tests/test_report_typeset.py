@@ -8,20 +8,18 @@ import html
 import re
 
 import pytest
-from helpers import pdf_texts
+from helpers import ASCII_FORMS, pdf_texts
 
 from glidecli import report
 from glidecli.spec import load_spec
-
-ASCII_FORMS = [r"sqrt\(", r"_low\b", r"\^\d", r"kg/m\^", r"\|gamma", r"V1/V_circ", r"\[1\]",
-               r"\bgamma\d?\b", r"\beta_?\d\b", r"\bsigma1\b", r"\bu1\^", r"->"]
 
 
 @pytest.fixture(params=["full", "small"])
 def built(request):
     """(ReportData, folder) of a report build of the session (conftest): ``full``, every
-    figure page, the errata and the appendix, with stand-in checks; ``small``, two figures
-    with the real verify rows and claims."""
+    figure page (helpers.REFERENCED's plots drawn, the others' stand-ins: every figure's own
+    text is read in test_figure_text), the errata and the appendix, with stand-in checks;
+    ``small``, two figures with the real verify rows and claims."""
     data, out = request.getfixturevalue(request.param)[:2]
     return data, out
 
