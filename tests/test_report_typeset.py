@@ -123,3 +123,43 @@ def test_validity_map_labels_the_entry_angle_in_degrees():
         assert labels == ["1", "5", "10", "20", "40", "60"], labels
         assert ax.get_yscale() == "log"
         assert not [t for t in ax.get_yticklabels(minor=True) if t.get_text()]
+
+
+# --------------------------------------------------------------------------- mathtext parses
+def _page_pdf(formula, shared):
+    """One report page drawing ``formula`` (9 pt text), as PDF bytes (fixed metadata)."""
+    import io
+
+    from matplotlib.figure import Figure
+
+    from glidecli.report.pdf.layout import PAGE_SIZE, _text, share_mathtext
+
+    page = Figure(figsize=PAGE_SIZE, dpi=72)
+    if shared:
+        share_mathtext(page)
+    _text(page, 100, 100, formula, 9)
+    buffer = io.BytesIO()
+    page.savefig(buffer, format="pdf", metadata={"CreationDate": None, "Producer": None})
+    return buffer.getvalue()
+
+
+def test_pages_parse_a_formula_once_and_draw_it_the_same(monkeypatch):
+    """Each PDF page has a renderer of its own; the pages lend theirs the process's mathtext
+    parser (report.pdf.layout.share_mathtext), so a formula drawn on two pages is parsed
+    once, not twice, and drawn to the same bytes as matplotlib draws it unshared."""
+    import uuid
+
+    from matplotlib import _mathtext
+
+    parses = []
+    real = _mathtext.Parser.parse
+    monkeypatch.setattr(_mathtext.Parser, "parse",
+                        lambda self, s, *args: parses.append(s) or real(self, s, *args))
+    # a formula no other test draws (a parse kept from before would hide a second one)
+    formula = rf"see $\gamma^{{*}}_{{\mathrm{{{uuid.uuid4().hex[:8]}}}}}=\sqrt{{2/E}}$ here"
+    shared = [_page_pdf(formula, shared=True) for _ in range(2)]
+    assert parses.count(formula) == 1, parses
+    parses.clear()
+    alone = [_page_pdf(formula, shared=False) for _ in range(2)]
+    assert parses.count(formula) == 2, parses            # matplotlib alone: once per page
+    assert shared == alone

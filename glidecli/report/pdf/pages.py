@@ -29,6 +29,7 @@ from .layout import (
     Metrics,
     _line,
     _text,
+    share_mathtext,
 )
 from .plan import pdf_plan
 
@@ -172,6 +173,7 @@ def _draw_page(plan, index, metrics):
 
     page = plan.pages[index]
     figure = Figure(figsize=PAGE_SIZE, dpi=72)
+    share_mathtext(figure)
     links = _page_frame(figure, page, index + 1, len(plan.pages), metrics)
     if page.kind == "figure":
         _figure_page(figure, page.entry, metrics)
