@@ -263,12 +263,7 @@ def display_number(value: float, digits: int = 6) -> str:
     """``value`` as ``%g`` text with a true minus sign (U+2212), as the tick labels have, and
     its thousands grouped by commas (23,200; 0.5; 1e+20 stays as %g writes it): one number
     format for every drawn text, the notes' ``{:,.0f}`` numbers included."""
-    text = f"{value:.{digits}g}"
-    if "e" not in text and abs(value) >= 1000:
-        whole, dot, fraction = text.partition(".")
-        sign = "-" if whole.startswith("-") else ""
-        text = f"{sign}{int(whole.lstrip('-')):,}{dot}{fraction}"
-    return text.replace("-", MINUS)
+    return f"{value:,.{digits}g}".replace("-", MINUS)     # (Python groups the integer part)
 
 
 def family_label(fig: FamilyEntry, value: float) -> str:

@@ -317,6 +317,17 @@ def test_grouped_tick_labels_group_the_integer_part_only():
     assert labels([1000.5, 1001.0, 1001.5]) == ["1,000.5", "1,001.0", "1,001.5"]
 
 
+def test_display_number_groups_what_it_prints():
+    """One number format for every drawn text: %g digits, thousands grouped in the integer
+    part as printed (999.9999999 prints as 1,000), a true minus, and infinity and NaN as
+    words (a hand-made grouping once failed on infinity and missed the rounded 1,000)."""
+    assert [display_number(v) for v in (23200.0, -1234.5, 0.5, 1e20, -0.00025)] == [
+        "23,200", "\u22121,234.5", "0.5", "1e+20", "\u22120.00025"]
+    assert display_number(999.9999999) == "1,000" and display_number(999.99, 3) == "1e+03"
+    assert [display_number(v) for v in (float("inf"), -float("inf"), float("nan"))] == [
+        "inf", "\u2212inf", "nan"]
+
+
 @pytest.mark.parametrize("n", [6, 16])
 def test_a_note_drawn_on_an_axes_keeps_its_paragraphs(n):
     """draw_on_axes (a notebook's subplot) puts the note under the title as draw does: each of
