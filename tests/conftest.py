@@ -195,9 +195,9 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
     a stand-in plot for the others, their captions, equations and notes all the same: each
     figure's own drawing is inspected in test_figure_text), the claims evaluated once, a
     2 x 3 corner of the validity map (computed through build's own forked workers: it must
-    equal the session's, computed without), and stand-in checks.  Returns
-    (ReportData, folder with report.html and report.pdf)."""
-    from helpers import REFERENCED
+    equal the session's, computed without), and stand-in checks.  Returns (ReportData,
+    folder with report.html and report.pdf), the progress of the writing as ``.recorder``."""
+    from helpers import REFERENCED, Recorder
 
     import glidecli.pipeline
     import glidecli.simulation.validity
@@ -233,15 +233,18 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
         patch.setattr(glidecli.simulation.validity, "validity_report", validity)
         data = report.build(spec, jobs=2)
     # (stand-in plots for the PDF pages of the figures whose files nothing compares)
+    recorder = Recorder()
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(report_content, "draw_untitled", plot)
         out = tmp_path_factory.mktemp("report_full")
-        report.write_report(out, data)
+        report.write_report(out, data, recorder)
     # build asked for every declared figure, the claims of this spec and the default map grid
     assert calls == {"figures": (list(spec.figures), report_content.DPI), "claims": True,
                      "validity": (report_content.VALIDITY_DPI, {})}
     assert (data.validity.csv, data.validity.png) == (small_map.csv, small_map.png)
-    return data, out
+    build = Build((data, out))
+    build.recorder = recorder
+    return build
 
 
 @pytest.fixture(scope="session")
@@ -255,12 +258,32 @@ def report_layout(full, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def small(tmp_path_factory, small_spec_file, small_claims):
-    """A report of a few figures (helpers.SMALL), built in-process with the real checks and
-    claims (evaluate_all of this spec, once for the session: conftest ``small_claims``): the
-    data, the folder, the written files and the progress it reported (helpers.Recorder: the
-    phases of the build and of the PDF's pages).  (No worker processes here; the CLI's build
-    uses two.)"""
+def small_cli(tmp_path_factory, small_spec_file):
+    """The small report (helpers.SMALL: two figures, no map) through the installed command
+    line, in a process of its own (another hash seed, two worker processes): (the finished
+    process, its --out folder)."""
+    import subprocess
+
+    from helpers import PROCESS_TIMEOUT, glidecli_argv, hash_seed_env
+
+    out = tmp_path_factory.mktemp("report_cli")
+    proc = subprocess.run(glidecli_argv("report", "--spec", small_spec_file, "--out", out,
+                                        "--jobs", 2),
+                          capture_output=True, text=True, timeout=PROCESS_TIMEOUT,
+                          env={**hash_seed_env(4321), "SOURCE_DATE_EPOCH": BUILD_DATE})
+    return proc, out
+
+
+@pytest.fixture(scope="session")
+def small(small_spec_file, small_claims, small_cli):
+    """The small report: its data built in-process with the real checks and claims
+    (report.build, no worker processes; the claims are evaluate_all's of this spec, once for
+    the session: conftest ``small_claims``), the files that `glidecli report` wrote of the
+    same spec in its own process (conftest ``small_cli``; test_report checks that they are
+    this data's), those files' paths, and the progress the build reported (helpers.Recorder;
+    the PDF's pages report theirs in conftest ``full``).  The PDF is not typeset again here,
+    the costliest part of a report: it is a function of the data, and the figure PDFs' bytes
+    are compared from process to process in test_integrity."""
     from helpers import Recorder
 
     import glidecli.statements
@@ -271,9 +294,14 @@ def small(tmp_path_factory, small_spec_file, small_claims):
         patch.setattr(glidecli.statements, "evaluate_all",
                       evaluated_as(small_spec_file, small_claims[0], small_claims[1]))
         data = report.build(load_spec(small_spec_file), jobs=1, progress=recorder)
-        out = tmp_path_factory.mktemp("report_small")
-        paths = report.write_report(out, data, recorder)
-    return data, out, paths, recorder
+    proc, out = small_cli
+    assert proc.returncode == 0, proc.stderr
+    return data, out, [out / "report.html", out / "report.pdf"], recorder
+
+
+class Build(tuple):
+    """(ReportData, folder) of a report build, with the progress it reported (``recorder``)."""
+    recorder: Any
 
 
 # `make test-fast` runs `pytest -m "not slow"`: a test that costs seconds of CPU (a real

@@ -363,18 +363,18 @@ def test_the_flat_earth_map_reports_its_progress():
     assert sorted(files) == ["flat-earth-validity.csv", "flat-earth-validity.png"]
 
 
-@pytest.mark.slow        # reads the session's small report build (conftest ``small``)
-def test_the_report_reports_every_phase(small):
-    """The small report (helpers.SMALL: two figures, no map) heard of every phase, each step
-    of it counted (its claims are the session's, reported done one by one as evaluate_all
-    does)."""
+@pytest.mark.slow        # reads the session's report builds (conftest ``small``, ``full``)
+def test_the_report_reports_every_phase(small, full):
+    """A report hears of every phase, each step of it counted: the small report's build
+    (helpers.SMALL: two figures, no map; its claims are the session's, reported done one by
+    one as evaluate_all does) and the full report's PDF pages."""
     from glidecli import report
     from glidecli.statements import all_claims
 
-    data, _, _, recorder = small
+    recorder = small[3]
     labels = [p[0] for p in recorder.phases]
-    assert labels == ["report: figures", "report: checks", "report: claims",
-                      "report: PDF pages"]
+    assert labels == ["report: figures", "report: checks", "report: claims"]
     assert recorder.phases[0][1:] == [2, 2] and recorder.phases[1][1:] == [2, 2]
     assert recorder.phases[2][1:] == [len(all_claims())] * 2
-    assert recorder.phases[3][1] == recorder.phases[3][2] == report.pdf_page_count(data)
+    pages = report.pdf_page_count(full[0])
+    assert full.recorder.phases == [["report: PDF pages", pages, pages]]

@@ -7,12 +7,13 @@ table's three formats.
 Three builds.  The full report of the default spec (every declared figure), in-process through
 report.build and report.write_report, from the session's shared pieces: each figure computed
 once (conftest ``entries``: the PNG of `fig N` where other tests compare its bytes, a blank
-stand-in elsewhere; the PDF draws every figure), the claims evaluated once, a small validity
-map, and stand-in checks instead of the ~60 CPU-s of integrations of a whole `glidecli
-verify` (what verify computes is tested per figure beside each section's checks).  A small
-report (two cheap figures) built in-process with the real checks and claims, whose tables
-are compared row by row with the Check and Finding objects; and the same small report written
-by the installed command line in a process of its own, which must give the same bytes."""
+stand-in elsewhere; the PDF plots those same figures, a stand-in plot for the others), the
+claims evaluated once, a small validity map, and stand-in checks instead of the ~40 CPU-s of
+integrations of a whole `glidecli verify` (what verify computes is tested per figure beside
+each section's checks).  A small report (two cheap figures) written by the installed command
+line in a process of its own, whose files must be the report of the same spec built here
+(in-process, with the real checks and claims), and whose tables are compared row by row with
+the Check and Finding objects."""
 import base64
 import csv
 import html
@@ -28,12 +29,8 @@ from html.parser import HTMLParser
 
 import pytest
 from helpers import (
-    BUILD_DATE,
     CONTENTS_WIDTHS,
-    PROCESS_TIMEOUT,
     chromium_or_skip,
-    glidecli_argv,
-    hash_seed_env,
     pdf_texts,
     run_cli,
 )
@@ -218,31 +215,26 @@ def full_page(full):
     return text, parse(text)
 
 
-@pytest.fixture(scope="session")
-def small_cli(tmp_path_factory, small_spec_file):
-    """The same small report through the installed command line, in a process of its own
-    (another hash seed, two worker processes)."""
-    out = tmp_path_factory.mktemp("report_cli")
-    proc = subprocess.run(glidecli_argv("report", "--spec", small_spec_file, "--out", out,
-                                        "--jobs", 2),
-                          capture_output=True, text=True, timeout=PROCESS_TIMEOUT,
-                          env={**hash_seed_env(4321), "SOURCE_DATE_EPOCH": BUILD_DATE})
-    return proc, out
-
-
 # --------------------------------------------------------------------------- the full report
 @pytest.mark.slow
 def test_cli_report_writes_both_files(small_cli, small):
-    """`glidecli report` exits 0 and writes both files: the bytes of the in-process build of
-    the same spec (a report is deterministic from process to process)."""
+    """`glidecli report` exits 0 and writes both files, the report of the data built here (a
+    report is deterministic from process to process): the HTML's bytes (the figures' PNGs
+    and CSVs, the verify rows, the claims, the errata), and a PDF of the pages planned here."""
     proc, out = small_cli
     assert proc.returncode == 0, proc.stderr
     assert "Traceback" not in proc.stderr
     # (what the command prints, and any build cache beside the files, belong to the CLI)
     assert {"report.html", "report.pdf"} <= {p.name for p in out.iterdir()}
-    _, here, _, _ = small
-    for name in ("report.html", "report.pdf"):
-        assert (out / name).read_bytes() == (here / name).read_bytes(), name
+    data = small[0]
+    assert (out / "report.html").read_bytes() == report.html_text(data).encode("utf-8")
+    pages = pdf_texts(out / "report.pdf")
+    plan = report.pdf_plan(data)
+    assert len(pages) == len(plan.pages)
+    for k, page in enumerate(plan.pages):
+        assert f"Page {k + 1} of {len(pages)}" in pages[k], k
+        if page.kind == "figure":
+            assert f"Fig. {page.entry.number}." in pages[k], k
 
 
 @pytest.mark.slow
