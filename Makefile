@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: all-figures test test-fast lint docs docs-html golden bench report verify claims gallery clean
+.PHONY: all-figures test test-fast fuzz lint docs docs-html golden bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
@@ -25,6 +25,9 @@ all-figures: $(STAMP)          ## every figure of the spec: $(OUT)/figNN.png + f
 
 test: $(STAMP)                 ## the whole test suite
 	$(BIN)/python -m pytest -q
+
+fuzz: $(STAMP)                 ## the fuzzers with four times the examples of make test (CI runs it)
+	GLIDECLI_FUZZ=4 $(BIN)/python -m pytest -q -m fuzz
 
 test-fast: $(STAMP)            ## the edit-run loop: everything but the slow tests (under a CPU-minute)
 	$(BIN)/python -m pytest -q -m "not slow"

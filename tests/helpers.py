@@ -18,6 +18,10 @@ EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))     # the shipped case fil
 # A process that the suite starts is given this long before it counts as hung: generous, so
 # that a loaded machine never fails a test (how fast things are is `make bench`'s business).
 PROCESS_TIMEOUT = 600
+# How many examples each fuzzer draws: its base count in `make test`, GLIDECLI_FUZZ times as
+# many in `make fuzz` (which CI runs too).  The fuzzers are derandomized: a fixed set of
+# examples that a larger factor extends.
+FUZZ = max(1, int(os.environ.get("GLIDECLI_FUZZ", "1") or 1))
 # Figures that cover every section of the report (4.2, 4.4, 5.1, 5.2, 5.3, 5.3.1, 5.4) and
 # every feature of the drawing: families with a legend and single curves, linear and log axes
 # on x and y, secondary x and y scales, marks, shaded spans, annotations, an inset, notes under

@@ -10,7 +10,7 @@ import sys
 import time
 
 import pytest
-from helpers import EXE, ROOT, alias_bomb, memory_cap, no_hang, run_cli
+from helpers import EXE, FUZZ, ROOT, alias_bomb, memory_cap, no_hang, run_cli
 
 from glidecli.buildcache import MANIFEST_NAME
 
@@ -445,6 +445,7 @@ def _cases():
 
 
 @pytest.mark.slow
+@pytest.mark.fuzz
 def test_random_cases_within_the_bounds_never_end_in_an_internal_error(tmp_path, monkeypatch):
     """Hypothesis draws case files across every documented bound: each one runs (exit 0, a
     summary without nan or inf) or is refused or fails cleanly (one line, exit 2 or 1), never
@@ -458,7 +459,7 @@ def test_random_cases_within_the_bounds_never_end_in_an_internal_error(tmp_path,
     monkeypatch.setattr(run, "WORK_SECONDS", 2.0)
     seen = {0: 0, 1: 0, 2: 0}
 
-    @settings(max_examples=24, deadline=None, derandomize=True, database=None,
+    @settings(max_examples=12 * FUZZ, deadline=None, derandomize=True, database=None,
               suppress_health_check=[HealthCheck.too_slow])
     @given(_cases())
     def check(text):
@@ -477,7 +478,7 @@ def test_random_cases_within_the_bounds_never_end_in_an_internal_error(tmp_path,
             one_line(err)
 
     check()
-    assert seen[0] >= 5, seen          # most drawn cases run to the end
+    assert seen[0] >= 3 * FUZZ, seen          # most drawn cases run to the end
 
 
 def test_the_report_key_sees_the_section_as_shown():

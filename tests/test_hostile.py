@@ -21,6 +21,7 @@ import pytest
 from click.testing import CliRunner
 from helpers import (
     BOMB_FIELDS,
+    FUZZ,
     alias_bomb,
     bomb_spec,
     canonical_tree,
@@ -590,7 +591,8 @@ def _children(node):
 
 
 @pytest.mark.slow
-@settings(max_examples=80, deadline=None, derandomize=True, database=None,
+@pytest.mark.fuzz
+@settings(max_examples=40 * FUZZ, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(data=st.data())
 def test_random_mutations_of_the_default_spec(data):
