@@ -339,36 +339,57 @@ def chromium_or_skip():
 
 def probe_in_chromium(page, tmp_path):
     """Open ``page`` (a test page whose script writes JSON into ``<pre id="probe">``) in
-    headless Chromium with --dump-dom and return that JSON, parsed."""
+    headless Chromium with --dump-dom: that JSON, parsed, and the lines of Chromium's log
+    that tell of the page's console, an uncaught error or a resource it did not load."""
     import html
     import json
     import subprocess
 
     cmd = [chromium_or_skip(), "--headless", "--no-sandbox", "--disable-gpu",
            "--disable-background-networking", "--no-first-run", "--disable-component-update",
-           "--disable-sync", "--disable-extensions", "--disable-dev-shm-usage",
+           "--disable-sync", "--disable-quic", "--disable-extensions", "--disable-dev-shm-usage",
            f"--user-data-dir={tmp_path / 'p'}", "--run-all-compositor-stages-before-draw",
-           "--virtual-time-budget=10000", "--dump-dom", page.as_uri()]
+           "--enable-logging=stderr", "--v=0", "--virtual-time-budget=10000", "--dump-dom",
+           page.as_uri()]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=180,
                           env={**os.environ, "HOME": str(tmp_path)})
     assert proc.returncode == 0, proc.stderr[-2000:]
     found = re.search(r'<pre id="probe">(.*?)</pre>', proc.stdout, re.S)
-    assert found, "the probe did not run: " + proc.stderr[-2000:]
-    return json.loads(html.unescape(found.group(1)))
+    assert found, "the probe did not run (no load event before the dump): " + proc.stderr[-2000:]
+    console = [line for line in proc.stderr.splitlines()
+               if ":CONSOLE" in line or "Uncaught" in line or "Not allowed to load" in line
+               or "net::ERR" in line]
+    return json.loads(html.unescape(found.group(1))), console
 
 
-# The report's HTML laid out by headless Chromium, once for the session (conftest
-# ``report_layout``): the contents entries' boxes at each width of CONTENTS_WIDTHS (the images
-# blanked: they take no part in the contents' layout) and the page's widths at PAGE_WIDTHS (a
-# phone, a desktop; images in).  One Chromium run serves test_report and test_report_typeset.
+# The report's HTML opened by headless Chromium, once for the session (conftest
+# ``report_layout``): the page itself as a reader opens it (a file; its errors, images,
+# sections and title, and what Chromium logs of it), the contents entries' boxes at each width
+# of CONTENTS_WIDTHS (the images blanked: they take no part in the contents' layout) and the
+# page's widths at PAGE_WIDTHS (a phone, a desktop; images in), each width in an iframe added
+# at the end of the page.  One Chromium run serves test_report and test_report_typeset.
 CONTENTS_WIDTHS = (390, 800, 1000, 1200, 1400, 1600)
 PAGE_WIDTHS = (390, 1200)
-LAYOUT_PROBE = """<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>
-%(frames)s
+ERROR_PROBE = """<script>
+window.__errors = [];
+window.addEventListener("error", function (e) {
+  var t = e.target && e.target.tagName ? " <" + e.target.tagName + ">" : "";
+  window.__errors.push(String(e.message || "resource error") + t);
+}, true);
+window.addEventListener("unhandledrejection", function (e) { window.__errors.push("rejection"); });
+console.error = function () {
+  window.__errors.push("console.error: " + Array.from(arguments).join(" "));
+};
+</script>"""
+LAYOUT_PROBE = """%(frames)s
 <script>
 window.addEventListener("load", function () {
-  var out = {contents: {}, page: {}};
-  Array.from(document.querySelectorAll("iframe")).forEach(function (f) {
+  var out = {contents: {}, page: {}, load: {
+    errors: window.__errors,
+    images: Array.from(document.images).map(function (i) {
+      return {alt: i.alt, complete: i.complete, w: i.naturalWidth, h: i.naturalHeight}; }),
+    sections: document.querySelectorAll("section").length, title: document.title}};
+  Array.from(document.querySelectorAll("iframe[data-probe]")).forEach(function (f) {
     var doc = f.contentDocument, root = doc.documentElement;
     if (f.dataset.probe === "contents") {
       out.contents[f.width] = Array.from(doc.querySelectorAll("nav#contents li")).map(
@@ -395,20 +416,26 @@ window.addEventListener("load", function () {
   p.textContent = JSON.stringify(out);
   document.body.appendChild(p);
 });
-</script></body></html>"""
+</script>"""
 
 
 def report_layout(shipped, tmp_path):
-    """{"contents": {width: [entry box]}, "page": {width: sizes}} of the report HTML
-    ``shipped`` (which has no script), each width in an iframe of a test page whose script
-    writes what it measured into the DOM for --dump-dom."""
+    """{"load": {errors, images, sections, title}, "console": [log lines], "contents":
+    {width: [entry box]}, "page": {width: sizes}} of the report HTML ``shipped`` (which has
+    no script), opened as a file with a probe added: an error listener at the end of its
+    head, and at the end of its body an iframe per width and a script that writes what it
+    measured into the DOM for --dump-dom."""
     import html
 
+    assert shipped.count("</head>") == 1 and shipped.count("</body>") == 1
     light = re.sub(r'src="data:image/png;base64,[^"]*"', 'src=""', shipped)
     frames = [f'<iframe data-probe="contents" width="{w}" height="900" '
               f'srcdoc="{html.escape(light)}"></iframe>' for w in CONTENTS_WIDTHS]
     frames += [f'<iframe data-probe="page" width="{w}" height="800" '
                f'srcdoc="{html.escape(shipped)}"></iframe>' for w in PAGE_WIDTHS]
-    page = tmp_path / "layout.html"
-    page.write_text(LAYOUT_PROBE % {"frames": "\n".join(frames)}, encoding="utf-8")
-    return probe_in_chromium(page, tmp_path)
+    probed = shipped.replace("</head>", ERROR_PROBE + "\n</head>").replace(
+        "</body>", LAYOUT_PROBE % {"frames": "\n".join(frames)} + "\n</body>")
+    page = tmp_path / "report-probed.html"
+    page.write_text(probed, encoding="utf-8")
+    result, console = probe_in_chromium(page, tmp_path)
+    return {**result, "console": console}

@@ -18,19 +18,15 @@ import base64
 import csv
 import html
 import io
-import json
-import os
 import pathlib
 import re
 import struct
-import subprocess
 import zlib
 from html.parser import HTMLParser
 
 import pytest
 from helpers import (
     CONTENTS_WIDTHS,
-    chromium_or_skip,
     pdf_texts,
     run_cli,
 )
@@ -518,61 +514,21 @@ def test_png_size_rejects_non_png():
 
 
 # --------------------------------------------------------------------------- Chromium
-PROBE = """<script>
-window.__errors = [];
-window.addEventListener("error", function (e) {
-  var t = e.target && e.target.tagName ? " <" + e.target.tagName + ">" : "";
-  window.__errors.push(String(e.message || "resource error") + t);
-}, true);
-window.addEventListener("unhandledrejection", function (e) { window.__errors.push("rejection"); });
-var __console_error = console.error;
-console.error = function () {
-  window.__errors.push("console.error: " + Array.from(arguments).join(" "));
-};
-window.addEventListener("load", function () {
-  var imgs = Array.from(document.images).map(function (i) {
-    return {alt: i.alt, complete: i.complete, w: i.naturalWidth, h: i.naturalHeight};
-  });
-  var p = document.createElement("pre");
-  p.id = "probe";
-  p.textContent = JSON.stringify({images: imgs, errors: window.__errors,
-                                  sections: document.querySelectorAll("section").length,
-                                  title: document.title});
-  document.body.appendChild(p);
-});
-</script>"""
-
-
 @pytest.mark.slow
-def test_page_loads_in_headless_chromium(full, spec, tmp_path):
-    binary = chromium_or_skip()
-    _, out = full
-    shipped = (out / "report.html").read_text(encoding="utf-8")
+def test_page_loads_in_headless_chromium(full, report_layout, spec):
+    """The report opened as a reader opens it, a file in a browser (conftest
+    ``report_layout``: headless Chromium): no error, every image loaded, every section, its
+    title, and nothing in Chromium's log of its console or of a resource refused."""
+    shipped = (full[1] / "report.html").read_text(encoding="utf-8")
     assert "<script" not in shipped
-    probe_page = tmp_path / "probe.html"
-    probe_page.write_text(shipped.replace("</head>", PROBE + "\n</head>", 1), encoding="utf-8")
-    profile = tmp_path / "profile"
-    cmd = [binary, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
-           "--disable-extensions", "--disable-dev-shm-usage", f"--user-data-dir={profile}",
-           "--enable-logging=stderr", "--v=0", "--virtual-time-budget=10000",
-           "--dump-dom", probe_page.as_uri()]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=180,
-                          env={**os.environ, "HOME": str(tmp_path)})
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    found = re.search(r'<pre id="probe">(.*?)</pre>', proc.stdout, re.S)
-    assert found, "the probe did not run (no load event before the dump): " + proc.stderr[-2000:]
-    result = json.loads(html.unescape(found.group(1)))
+    result = report_layout["load"]
     assert result["errors"] == []
     assert len(result["images"]) == len(spec.figures) + 1     # and the validity map
     for img in result["images"]:
         assert img["complete"] and img["w"] > 300 and img["h"] > 200, img
     assert result["sections"] >= len(spec.figures) + 4
     assert result["title"].startswith("glidecli report")
-    console = [line for line in proc.stderr.splitlines()
-               if ":CONSOLE" in line or "Uncaught" in line or "Not allowed to load" in line
-               or "net::ERR" in line]
-    assert console == [], console
+    assert report_layout["console"] == [], report_layout["console"]
 
 
 # --------------------------------------------------------------------------- CLI errors
