@@ -195,8 +195,11 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
     a stand-in plot for the others, their captions, equations and notes all the same: each
     figure's own drawing is inspected in test_figure_text), the claims evaluated once, a
     2 x 3 corner of the validity map (computed through build's own forked workers: it must
-    equal the session's, computed without), and stand-in checks.  Returns (ReportData,
+    equal the session's, computed without), stand-in checks, and the errata's first two
+    sections (the small report typesets the whole document).  Returns (ReportData,
     folder with report.html and report.pdf), the progress of the writing as ``.recorder``."""
+    import dataclasses
+
     from helpers import REFERENCED, Recorder
 
     import glidecli.pipeline
@@ -232,6 +235,12 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
         patch.setattr(glidecli.statements, "evaluate_all", claims)
         patch.setattr(glidecli.simulation.validity, "validity_report", validity)
         data = report.build(spec, jobs=2)
+    # The errata's first two sections and the table of their proofs: the whole document is
+    # typeset in the small report (conftest small: test_report and test_report_typeset read
+    # it there), and its ~6 pages of formulas were a fifth of this PDF's cost.
+    errata = data.errata
+    data = dataclasses.replace(data, errata=errata[:errata.index("\n## Section 4\n")]
+                               + errata[errata.index("\n## Where each correction is proved"):])
     # (stand-in plots for the PDF pages of the figures whose files nothing compares)
     recorder = Recorder()
     with pytest.MonkeyPatch.context() as patch:

@@ -18,8 +18,9 @@ from glidecli.spec import load_spec
 def built(request):
     """(ReportData, folder) of a report build of the session (conftest): ``full``, every
     figure page (helpers.REFERENCED's plots drawn, the others' stand-ins: every figure's own
-    text is read in test_figure_text), the errata and the appendix, with stand-in checks;
-    ``small``, two figures with the real verify rows and claims."""
+    text is read in test_figure_text), two sections of the errata, the appendix, stand-in
+    checks; ``small``, two figures with the real verify rows and claims and the whole errata,
+    written by the command line."""
     data, out = request.getfixturevalue(request.param)[:2]
     return data, out
 
