@@ -32,6 +32,32 @@ def test_the_inspected_figures_are_the_written_ones(rendered):
         assert rendered[n].svg.encode("utf-8") == files[f"fig{n:02d}.svg"], n
 
 
+def test_vector_images_parse_each_formula_once_per_process(figure, monkeypatch):
+    """An SVG or PDF figure lends its renderer the process's one mathtext parser
+    (glidecli.writers.mathtext): a figure drawn again, as SVG or as PDF, parses none of its
+    formulas again (matplotlib alone parses each string up to three times per image), and
+    the bytes are those of a renderer with a parser of its own."""
+    from matplotlib import _mathtext
+
+    from glidecli.writers.plot import Renderer
+
+    fig, result = figure(2)
+    renderer = Renderer()
+    first = renderer.render(fig, result, "svg", 72)
+    parses = []
+    real = _mathtext.Parser.parse
+    monkeypatch.setattr(_mathtext.Parser, "parse",
+                        lambda self, s, *args: parses.append(s) or real(self, s, *args))
+    assert renderer.render(fig, result, "svg", 72) == first
+    renderer.render(fig, result, "pdf", 72)
+    assert parses == []
+    import glidecli.writers.plot as plot
+
+    monkeypatch.setattr(plot, "share_mathtext", lambda figure: None)
+    assert renderer.render(fig, result, "svg", 72) == first
+    assert len(parses) >= 3          # matplotlib alone: its formulas parsed again
+
+
 def _texts(figure):
     from matplotlib.text import Text
 

@@ -133,7 +133,8 @@ def _page_pdf(formula, shared):
 
     from matplotlib.figure import Figure
 
-    from glidecli.report.pdf.layout import PAGE_SIZE, _text, share_mathtext
+    from glidecli.report.pdf.layout import PAGE_SIZE, _text
+    from glidecli.writers.mathtext import share_mathtext
 
     page = Figure(figsize=PAGE_SIZE, dpi=72)
     if shared:
@@ -146,7 +147,7 @@ def _page_pdf(formula, shared):
 
 def test_pages_parse_a_formula_once_and_draw_it_the_same(monkeypatch):
     """Each PDF page has a renderer of its own; the pages lend theirs the process's mathtext
-    parser (report.pdf.layout.share_mathtext), so a formula drawn on two pages is parsed
+    parser (glidecli.writers.mathtext.share_mathtext), so a formula drawn on two pages is parsed
     once, not twice, and drawn to the same bytes as matplotlib draws it unshared."""
     import uuid
 

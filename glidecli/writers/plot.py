@@ -17,6 +17,7 @@ import matplotlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from .mathtext import share_mathtext
 from .svgtext import label_texts, readable_svg
 
 if TYPE_CHECKING:
@@ -620,6 +621,8 @@ class Renderer:
             with style():
                 _draw(fig_spec, result, dpi, figure)
                 labels = label_texts(figure) if fmt == "svg" else {}
+                if fmt != "png":
+                    share_mathtext(figure)    # (Agg keeps a parser of its own)
                 figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt],
                                **SAVE_KW.get(fmt, {}))
         except ValueError:

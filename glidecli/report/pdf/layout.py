@@ -49,8 +49,10 @@ class Metrics:
     again for its pages (and a notebook or a test session builds several reports)."""
 
     def __init__(self):
+        from ...writers.mathtext import math_setting
+
         # the mathtext fonts come from rcParams, as they are now: part of a formula's key
-        self._math_setting = _math_setting()
+        self._math_setting = math_setting()
 
     def _unit(self, text, weight, family, style):
         setting = self._math_setting if _is_math(text) else ()
@@ -112,74 +114,13 @@ def _word_width(text, weight, family, style, setting):
     return width / 100
 
 
-# --------------------------------------------------------------------------- PDF: mathtext
-# matplotlib parses a mathtext string (~10 ms, most of it pyparsing) in the renderer that draws
-# it, and each PDF page gets a renderer of its own, whose parses start from nothing: a report's
-# formulas were parsed again on every page and in every build of a process.  Every page now
-# lends its renderer the process's one TextToPath (:func:`share_mathtext`), whose parser
-# remembers its parses (bounded); a parse is plain data (glyph positions in matplotlib's own
-# cached fonts), so the PDF's bytes do not change.
-MATHTEXT_PARSES = 4096         # parses kept per process: a report draws ~1,000 formulas
-
-
-def _math_setting():
-    """The mathtext rcParams as they are now: part of a parse's key (the parse depends on
-    them beside the font properties)."""
-    from matplotlib import rcParams
-
-    return tuple(sorted((k, str(v)) for k, v in rcParams.items() if k.startswith("mathtext.")))
-
-
 @functools.lru_cache(maxsize=1)
 def _text_to_path():
-    """The process's one TextToPath: the word widths of :class:`Metrics` and every page's
-    renderer parse through it."""
-    from matplotlib.mathtext import MathTextParser
-    from matplotlib.textpath import TextToPath
+    """The process's one TextToPath (:func:`..writers.mathtext.text_to_path`): the word widths
+    of :class:`Metrics` and every page's renderer parse through it."""
+    from ...writers.mathtext import text_to_path
 
-    class RememberingParser(MathTextParser):
-        """matplotlib's parser (output "path", as every TextToPath's), each parse kept."""
-
-        def __init__(self):
-            super().__init__("path")
-            self._parses = {}
-
-        def parse(self, s, dpi=72, prop=None, *, antialiased=None):
-            key = (s, dpi, None if prop is None else prop.copy(), antialiased, _math_setting())
-            found = self._parses.get(key)
-            if found is None:
-                found = super().parse(s, dpi, prop, antialiased=antialiased)
-                if len(self._parses) >= MATHTEXT_PARSES:
-                    self._parses.clear()
-                self._parses[key] = found
-            return found
-
-    shared = TextToPath()
-    shared.mathtext_parser = RememberingParser()
-    return shared
-
-
-def share_mathtext(figure):
-    """Add to ``figure`` (a page) an invisible artist, drawn before all others, that hands the
-    renderer drawing the page the process's TextToPath (:func:`_text_to_path`).
-
-    The renderer's ``_text2path`` is matplotlib's own attribute (no public way to pass a
-    parser); if a later matplotlib drops it, the artist leaves the renderer as it is: the same
-    PDF, only slower."""
-    import math
-
-    from matplotlib.artist import Artist
-    from matplotlib.textpath import TextToPath
-
-    class ShareMathtext(Artist):
-        zorder = -math.inf
-
-        def draw(self, renderer):
-            base = getattr(renderer, "_renderer", renderer)   # a MixedModeRenderer's PDF one
-            if isinstance(getattr(base, "_text2path", None), TextToPath):
-                base._text2path = _text_to_path()
-
-    figure.add_artist(ShareMathtext())
+    return text_to_path()
 
 
 def _is_math(text):

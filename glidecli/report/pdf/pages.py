@@ -8,6 +8,7 @@ import io
 
 from ... import __version__
 from ...progress import SILENT
+from ...writers.mathtext import share_mathtext
 from ..content import AUTHOR, MAP_CSV, TITLE, csv_shape, validity_intro
 from ..notation import mathtext
 from .layout import (
@@ -29,7 +30,6 @@ from .layout import (
     Metrics,
     _line,
     _text,
-    share_mathtext,
 )
 from .plan import pdf_plan
 
