@@ -94,15 +94,9 @@ def figure_entry(spec: Spec, number: int, dpi: int = DPI) -> FigureEntry:
 def draw_untitled(fig_spec: FigureSpec, result: FigureResult, dpi: int, figure: Any) -> Any:
     """The figure drawn by :func:`glidecli.writers.plot.draw` into ``figure`` without its
     title "Fig. N. caption": the report's page prints the caption once, typeset, below."""
-    import dataclasses
-
     from ..writers.plot import draw
 
-    figure = draw(dataclasses.replace(fig_spec, caption=""), result, dpi, figure=figure)
-    for text in list(figure.texts):
-        if text.get_text().strip() == f"Fig. {result.number}.":
-            text.remove()
-    return figure
+    return draw(fig_spec, result, dpi, figure=figure, title=False)
 
 
 def untitled_png(fig_spec: FigureSpec, result: FigureResult, dpi: int = DPI) -> bytes:

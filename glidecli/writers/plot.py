@@ -55,13 +55,14 @@ def new_figure(dpi=100):
     return figure
 
 
-def draw(fig_spec, result, dpi=100, figure=None):
+def draw(fig_spec, result, dpi=100, figure=None, title=True):
     """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec.
     ``dpi`` should be the output's: the layout pass then shares the text caches of savefig.
     ``figure``: a Figure (or a SubFigure, of a report page) to clear and draw into, instead
-    of a new one."""
+    of a new one.  ``title`` False: no "Fig. N. caption" above the axes, and no room kept
+    for it (the report prints the caption below, typeset)."""
     with style():
-        return _draw(fig_spec, result, dpi, figure)
+        return _draw(fig_spec, result, dpi, figure, title)
 
 
 # Layout (figure fractions).  Fixed margins instead of tight_layout(): the layout pass would
@@ -529,8 +530,12 @@ def _paint_frame(axes, plot, result, colour_of):
     _paint_grid(ax, plot)
 
 
-def _draw(fig_spec, result, dpi, figure):
+def _draw(fig_spec, result, dpi, figure, title=True):
     """Draw a figure into ``figure`` (cleared; a new one when None), painter by painter."""
+    if not title:
+        import dataclasses
+
+        fig_spec = dataclasses.replace(fig_spec, caption="")     # no title lines to make room for
     plot = fig_spec.plot
     if figure is None:
         figure = new_figure(dpi)
@@ -546,7 +551,8 @@ def _draw(fig_spec, result, dpi, figure):
                      _data_limits(ax, plot) if result.aspect and own else None)
     if own:
         figure.set_size_inches(layout.width, FIGSIZE[1])    # the Renderer's figure is reused
-    _paint_title(figure, result.number, layout)
+    if title:
+        _paint_title(figure, result.number, layout)
     _paint_frame(axes, plot, result, colour_of)
     _paint_legend(ax, layout)
     _paint_note(figure, layout)
