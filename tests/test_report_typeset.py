@@ -165,3 +165,42 @@ def test_pages_parse_a_formula_once_and_draw_it_the_same(monkeypatch):
     alone = [_page_pdf(formula, shared=False) for _ in range(2)]
     assert parses.count(formula) == 2, parses            # matplotlib alone: once per page
     assert shared == alone
+
+
+# --------------------------------------------------------------------------- formulas whole
+SPACED = r"$V_R = \sqrt{2W/(\rho\,S)}\,(K/C_{D0})^{1/4}$"
+LONG = r"$\alpha_{n}/u_{1}^{2}=(\cos{}\gamma-\cos{}\gamma_{1})\exp{}(2\,(\gamma_{1}-\gamma)/E)$"
+
+
+def _balanced(line):
+    return (line.count("$") - line.count(r"\$")) % 2 == 0
+
+
+def test_wrapping_and_cutting_never_split_a_formula():
+    """A formula is one word to the PDF's layout (report.pdf.layout.Metrics): wrapped, a line
+    never ends inside one, not even at a space of it (drawn, its pieces would show their
+    dollar signs), and one wider than the column gets a line of its own instead of being cut;
+    cut to fit with an ellipsis, the text stops before a formula, not inside it."""
+    from glidecli.report.pdf.layout import Metrics
+
+    metrics = Metrics()
+    text = f"the speed {SPACED} (Sec. 4.4): 291 ft/s at 0 ft, and {LONG} of Eq. (98)"
+    for width in (40, 70, 120, 200):
+        lines = metrics.wrap(text, width, 9)
+        assert all(_balanced(line) for line in lines), (width, lines)
+        assert " ".join(lines) == text, (width, lines)          # nothing lost, nothing cut
+    assert SPACED in metrics.wrap(text, 70, 9) and LONG in metrics.wrap(text, 40, 9)
+    for width in (30, 60, 90, 150):
+        cut = metrics.fit(f"see {LONG} here", width, 9)
+        assert cut.endswith("…") and _balanced(cut), (width, cut)
+    assert metrics.fit("a plain sentence that needs cutting", 40, 9).startswith("a plain")
+
+
+def test_a_formula_is_measured_whole():
+    """The width of a formula with spaces is that of the formula (mathtext ignores its
+    spaces), not of its pieces measured as text."""
+    from glidecli.report.pdf.layout import Metrics
+
+    metrics = Metrics()
+    assert metrics.width(SPACED, 9) == metrics.width(SPACED.replace(" = ", "="), 9)
+    assert metrics.width(SPACED, 9) < metrics.width(SPACED.replace("$", ""), 9)

@@ -59,18 +59,20 @@ class Metrics:
         return _word_width(text, weight, family, style, setting)
 
     def width(self, text, size, weight="normal", family=FONT, style="normal"):
-        words = text.split(" ")
+        words = _units(text)
         return size * (sum(self._unit(w, weight, family, style) for w in words if w)
                        + (len(words) - 1) * self._unit(" ", weight, family, style)) * 1.01
 
     def wrap(self, text, width, size, weight="normal", family=FONT, style="normal"):
-        """``text`` as lines no wider than ``width`` (words longer than a line are cut)."""
+        """``text`` as lines no wider than ``width`` (words longer than a line are cut, but
+        never a word that holds a formula ``$...$``: it gets a line of its own, however wide,
+        for a formula cut in two is no formula)."""
         def fits(s):
             return self.width(s, size, weight, family, style) <= width
 
         lines, line = [], ""
-        for word in str(text).split():
-            while not fits(word):
+        for word in _units(" ".join(str(text).split())):
+            while not fits(word) and not _is_math(word):
                 k = max(1, max((j for j in range(1, len(word) + 1) if fits(word[:j])),
                                default=1))
                 if line:
@@ -89,17 +91,19 @@ class Metrics:
         return lines
 
     def fit(self, text, width, size, weight="normal"):
-        """``text``, cut with an ellipsis to fit in ``width``."""
+        """``text``, cut with an ellipsis to fit in ``width`` (never inside a formula
+        ``$...$``: before it)."""
         if self.width(text, size, weight) <= width:
             return text
-        low, high = 0, len(text)
+        cuts = _cuts_outside_math(text)
+        low, high = 0, len(cuts) - 1
         while low < high:
             mid = (low + high + 1) // 2
-            if self.width(text[:mid].rstrip() + "…", size, weight) <= width:
+            if self.width(text[:cuts[mid]].rstrip() + "…", size, weight) <= width:
                 low = mid
             else:
                 high = mid - 1
-        return text[:low].rstrip() + "…"
+        return text[:cuts[low]].rstrip() + "…"
 
 
 @functools.lru_cache(maxsize=1 << 16)        # ~10 MB at most; a report measures ~3,000 words
@@ -123,9 +127,45 @@ def _text_to_path():
     return text_to_path()
 
 
+def _dollars(text):
+    """The number of formula delimiters in ``text`` (``$``; an escaped ``\\$`` is a dollar
+    sign)."""
+    return text.count("$") - text.count(r"\$")
+
+
+def _units(text):
+    """The words of ``text`` split at single spaces, as :class:`Metrics` measures and wraps
+    them, but a formula ``$...$`` with spaces in it is one word: its pieces are no formulas
+    (measured as plain text, they are too wide; drawn on two lines, they show their dollar
+    signs)."""
+    units, pending = [], None
+    for word in text.split(" "):
+        pending = word if pending is None else f"{pending} {word}"
+        if _dollars(pending) % 2 == 0:
+            units.append(pending)
+            pending = None
+    if pending is not None:            # a lone dollar sign: plain words after all
+        units.extend(pending.split(" "))
+    return units
+
+
+def _cuts_outside_math(text):
+    """The positions 0..len(text) where ``text`` may be cut: not inside a formula ``$...$``
+    (an escaped ``\\$`` is a dollar sign)."""
+    if not _is_math(text):
+        return list(range(len(text) + 1))
+    cuts, inside = [0], False
+    for k, char in enumerate(text):
+        if char == "$" and (k == 0 or text[k - 1] != "\\"):
+            inside = not inside
+        if not inside:
+            cuts.append(k + 1)
+    return cuts
+
+
 def _is_math(text):
     """Does ``text`` hold mathtext (a formula ``$...$`` of :func:`..notation.mathtext`)?"""
-    return text.count("$") - text.count(r"\$") >= 2
+    return _dollars(text) >= 2
 
 
 def _text(figure, x, y, s, size, weight="normal", color="black", ha="left", family=FONT,
