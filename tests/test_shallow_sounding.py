@@ -838,3 +838,37 @@ def test_the_validation_runs_of_a_figure_are_bounded_together(tmp_path):
     with pytest.raises(SpecError, match=r"figures\.8\.family\.E: the validation runs"):
         validate_all(load_spec(path), [8])
     validate_all(load_spec(), [7, 8, 9])
+
+
+def test_the_scalar_right_hand_sides_are_numpys_bit_for_bit():
+    """Eqs. (31), (45) and (57) as the integrator calls them (Python's math on the state's
+    floats) give numpy's values bit for bit on random states, and where math would raise (an
+    overflow, a zero speed) the numpy form answers inf as before: the integrator's door then
+    reports a non-finite state, never a traceback."""
+    import numpy as np
+
+    from glidecli.motion import equations as eq
+
+    rng = np.random.default_rng(7)
+
+    def numpy_forms(y, K_L, K_D, s):
+        xi, eta, u, g = y[:4]
+        sigma = np.exp(-eta)
+        return ([u * np.cos(g), u * np.sin(g), -np.sin(g) - np.exp(-s * eta) * u * u,
+                 -np.cos(g) / u],
+                [u * np.cos(g), u * np.sin(g), -np.sin(g) - K_D * u * u * sigma,
+                 K_L * u * sigma - np.cos(g) / u],
+                [y[2], -1.0 - K_D * y[2] * y[2] * np.exp(-y[1])])
+
+    for _ in range(2000):
+        y = np.array([rng.uniform(-5, 5), rng.uniform(-30, 30), rng.uniform(0.01, 40),
+                      rng.uniform(-3, 3)])
+        K_L, K_D, s = rng.uniform(0, 5), rng.uniform(0, 5), rng.uniform(0, 2)
+        zero, full, vertical = numpy_forms(y, K_L, K_D, s)
+        assert eq.zero_lift_rhs(0.0, y, s) == [float(v) for v in zero]
+        assert eq.exponential_rhs(0.0, y, K_L, K_D) == [float(v) for v in full]
+        assert eq.vertical_rhs(0.0, y[1:3], K_D) == [float(v) for v in vertical]
+    with np.errstate(all="ignore"):
+        assert eq.exponential_rhs(0.0, np.array([0.0, -1e6, 1.0, 0.1]), 1.0, 1.0)[2] == -np.inf
+        assert eq.zero_lift_rhs(0.0, np.array([0.0, 0.0, 0.0, 0.1]))[3] == -np.inf
+        assert eq.vertical_rhs(0.0, np.array([-1e6, 1.0]), 1.0)[1] == -np.inf

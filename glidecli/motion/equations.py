@@ -16,6 +16,18 @@ import numpy as np
 
 from ..solver.shallow import dae_inclination
 
+# The integrator calls the right-hand sides below once per stage, with a state of floats:
+# Python's math on the state's elements costs a quarter of numpy's scalar functions (the same
+# bits: both are the C library's).  Where math raises and numpy answers inf or NaN (an
+# overflow, an infinite argument, a division by zero), the numpy form answers, so that the
+# integrator's door reports a non-finite state as before.
+_IEEE = (OverflowError, ValueError, ZeroDivisionError)
+
+
+def _floats(y, n):
+    """The first ``n`` elements of the state ``y`` as Python floats."""
+    return y[:n].tolist() if isinstance(y, np.ndarray) else [float(v) for v in y[:n]]
+
 
 # ------------------------------------------------------------ Sec. 4: Eq. (31), Sec. 4.4
 def zero_lift_rhs(t, y, density_scale=0.0):
@@ -26,9 +38,14 @@ def zero_lift_rhs(t, y, density_scale=0.0):
     exponential atmosphere of Sec. 5 seen in the units of Sec. 4); 0 is the homogeneous
     atmosphere of Sec. 4.2, where sigma = 1.
     """
-    xi, eta, u, g = y
-    sigma = np.exp(-density_scale * eta)
-    return [u * np.cos(g), u * np.sin(g), -np.sin(g) - sigma * u * u, -np.cos(g) / u]
+    try:
+        xi, eta, u, g = _floats(y, 4)
+        sigma, cg, sg = math.exp(-density_scale * eta), math.cos(g), math.sin(g)
+        return [u * cg, u * sg, -sg - sigma * u * u, -cg / u]
+    except _IEEE:
+        xi, eta, u, g = y
+        sigma = np.exp(-density_scale * eta)
+        return [u * np.cos(g), u * np.sin(g), -np.sin(g) - sigma * u * u, -np.cos(g) / u]
 
 
 def level_flight_rhs(t, y, rho, g, wing_loading, CD0, K):
@@ -47,11 +64,17 @@ def exponential_rhs(t, y, K_L, K_D, gravity=1.0):
     ``gravity`` w = 1 keeps the weight; w = 0 gives Eqs. (87)-(88) of the skipping analysis
     (Sec. 5.4), the same equations with the gravity components dropped.
     """
-    xi, eta, u, g = y[:4]
-    sigma = np.exp(-eta)
-    sg, cg = np.sin(g), np.cos(g)
-    return [u * cg, u * sg, -gravity * sg - K_D * u * u * sigma,
-            K_L * u * sigma - gravity * cg / u]
+    try:
+        xi, eta, u, g = _floats(y, 4)
+        sigma, sg, cg = math.exp(-eta), math.sin(g), math.cos(g)
+        return [u * cg, u * sg, -gravity * sg - K_D * u * u * sigma,
+                K_L * u * sigma - gravity * cg / u]
+    except _IEEE:
+        xi, eta, u, g = y[:4]
+        sigma = np.exp(-eta)
+        sg, cg = np.sin(g), np.cos(g)
+        return [u * cg, u * sg, -gravity * sg - K_D * u * u * sigma,
+                K_L * u * sigma - gravity * cg / u]
 
 
 def exponential_timed_rhs(t, y, K_L, K_D):
@@ -110,8 +133,12 @@ def vertical_rhs(t, y, K_D):
     dy : list of float
         [1] (eta', u') with respect to tau.
     """
-    eta, u = y
-    return [u, -1.0 - K_D * u * u * np.exp(-eta)]
+    try:
+        eta, u = _floats(y, 2)
+        return [u, -1.0 - K_D * u * u * math.exp(-eta)]
+    except _IEEE:
+        eta, u = y
+        return [u, -1.0 - K_D * u * u * np.exp(-eta)]
 
 
 # ------------------------------------------------------------ Sec. 5.3: Eq. (65), ODE form
