@@ -14,6 +14,7 @@ $(STAMP): pyproject.toml
 	@echo "glidecli: [2/3] upgrading pip"
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	@echo "glidecli: [3/3] installing glidecli with numpy, scipy, matplotlib, click, PyYAML, pypdf and the test tools (pip's progress follows)"
+	@# (the linters are make lint's own: $(LINT_STAMP))
 	@# --no-compile: Python compiles a module when it is first imported, not every file of ~40 packages
 	@# up front (that was two thirds of the install's CPU time)
 	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[test]'
@@ -32,7 +33,13 @@ fuzz: $(STAMP)                 ## the fuzzers with four times the examples of ma
 test-fast: $(STAMP)            ## the edit-run loop: everything but the slow tests (under a CPU-minute)
 	$(BIN)/python -m pytest -q -m "not slow"
 
-lint: $(STAMP)                 ## ruff, mypy; the CI workflow and CITATION.cff against their schemas
+LINT_STAMP := $(VENV)/.lint-installed
+$(LINT_STAMP): $(STAMP)
+	@echo "glidecli: installing the linters (ruff, mypy, check-jsonschema, zizmor)"
+	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[lint]'
+	@touch $(LINT_STAMP)
+
+lint: $(LINT_STAMP)            ## ruff, mypy; the CI workflow and CITATION.cff against their schemas
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 	$(BIN)/check-jsonschema --builtin-schema vendor.github-workflows .github/workflows/*.yml
