@@ -204,3 +204,33 @@ def test_a_formula_is_measured_whole():
     metrics = Metrics()
     assert metrics.width(SPACED, 9) == metrics.width(SPACED.replace(" = ", "="), 9)
     assert metrics.width(SPACED, 9) < metrics.width(SPACED.replace("$", ""), 9)
+
+
+# --------------------------------------------------------------------------- the notation
+NOTATION = [      # (as the notes and errata write it, mathtext for the PDF, its plain text)
+    ("u1^2/2", r"$u_{1}^{2}/2$", "u₁²/2"),
+    ("gamma1 -> 0", r"$\gamma_{1}\rightarrow{}0$", "γ₁ → 0"),
+    ("sqrt(2W/(rho S))", r"$\sqrt{2W/(\rho\,S)}$", "√(2W/(ρ S))"),
+    ("exp(-pi1)", r"$\exp{}(-\pi_{1})$", "exp(−π₁)"),
+    ("eta_low", r"$\eta_{\mathrm{low}}$", "ηlow"),
+    ("Ei(K0)", r"$\mathrm{Ei}(K_{0})$", "Ei(K₀)"),
+]
+
+
+@pytest.mark.parametrize("source,tex,text", NOTATION)
+def test_the_notation_typesets_what_the_notes_write(source, tex, text):
+    """report.notation by literal results: the mathtext the PDF draws and the plain text."""
+    assert report.notation.mathtext(source) == tex
+    assert report.notation.plain(source) == text
+
+
+def test_the_notation_writes_mathml_by_element():
+    """The HTML's MathML: identifiers <mi>, numbers <mn>, operators <mo>, also for a product
+    written without a space (2W is a number and an identifier, not two operators)."""
+    html = report.notation.html
+    assert html("u1^2/2") == (
+        '<span class="formula"><math><msup><msub><mi>u</mi><mrow><mn>1</mn></mrow></msub>'
+        "<mrow><mn>2</mn></mrow></msup><mo>/</mo><mn>2</mn></math></span>")
+    root = html("sqrt(2W/(rho S))")
+    assert "<msqrt><mn>2</mn><mi>W</mi><mo>/</mo><mo>(</mo><mi>ρ</mi>" in root
+    assert "<mo>W</mo>" not in root and "<mo>2</mo>" not in root

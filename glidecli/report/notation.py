@@ -318,6 +318,9 @@ def _ml_atom(a):
     if a.kind == "unit":
         return "<mrow>" + "<mo>/</mo>".join(_ml_unit(p) for p in a.text.split("/")) + "</mrow>"
     if a.kind == "op":
+        if a.text not in OPERATORS and a.text.isalnum():     # prose kept in a formula: 2W
+            return "".join(f"<mn>{run}</mn>" if run.isdigit() else
+                           "".join(_mi(c) for c in run) for run in re.findall(r"\d+|\D+", a.text))
         symbol = OPERATORS.get(a.text, ("", a.text))[1]
         return f"<mo>{_html.escape(symbol)}</mo>"
     return f"<mi>{_html.escape(a.text)}</mi>"
