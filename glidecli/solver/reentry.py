@@ -569,7 +569,6 @@ def light_velocity_ratio_altitude(eta, K_B):
     return light_velocity_ratio(pi)
 
 
-
 def light_velocity_loss_altitude(eta, K_B):
     """Eq. (81) as a loss: 1 - u/sqrt(2C) = -expm1[-(K_B/2) exp(-eta)] (Fig. 20's inset).
 
@@ -588,7 +587,9 @@ def light_velocity_loss_altitude(eta, K_B):
     ndarray [1]
         The relative velocity loss.
     """
-    return -np.expm1(-0.5 * np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float)))
+    pi = np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta, dtype=float))
+    return -np.expm1(-0.5 * pi)
+
 
 def light_deceleration_ratio(pi):
     """Eq. (82), corrected per E19: alpha/C = pi exp(-pi) (light body; alpha, not a, and the

@@ -17,12 +17,22 @@ from typing import Any
 PARSES = 4096           # parses kept per process: the report draws ~1,000 formulas
 
 
-def math_setting() -> tuple[tuple[str, str], ...]:
-    """The mathtext rcParams as they are now: part of a parse's key (a parse depends on them
-    beside the font properties)."""
+@functools.lru_cache(maxsize=1)
+def _math_keys() -> tuple[str, ...]:
+    """The names of the mathtext rcParams (a fixed set: matplotlib validates every key)."""
     from matplotlib import rcParams
 
-    return tuple(sorted((k, str(v)) for k, v in rcParams.items() if k.startswith("mathtext.")))
+    return tuple(sorted(k for k in rcParams if k.startswith("mathtext.")))
+
+
+def math_setting() -> tuple[tuple[str, str], ...]:
+    """The mathtext rcParams as they are now: part of a parse's key (a parse depends on them
+    beside the font properties).  Read on every parse, so by name and as the dict it is
+    (RcParams subclasses dict), not through its validating lookup: 3 us, not 1 ms, a call."""
+    from matplotlib import rcParams
+
+    values: dict[str, Any] = rcParams      # type: ignore[assignment]
+    return tuple((k, str(dict.__getitem__(values, k))) for k in _math_keys())
 
 
 @functools.lru_cache(maxsize=1)

@@ -112,19 +112,12 @@ def _word_width(text, weight, family, style, setting):
     rcParams it was measured under, only a key here)."""
     from matplotlib.font_manager import FontProperties
 
+    from ...writers.mathtext import text_to_path  # (the pages' renderers parse through it)
+
     props = FontProperties(family=family, weight=weight, style=style, size=100)
-    width, _, _ = _text_to_path().get_text_width_height_descent(text, props,
-                                                                ismath=_is_math(text))
+    width, _, _ = text_to_path().get_text_width_height_descent(text, props,
+                                                               ismath=_is_math(text))
     return width / 100
-
-
-@functools.lru_cache(maxsize=1)
-def _text_to_path():
-    """The process's one TextToPath (:func:`..writers.mathtext.text_to_path`): the word widths
-    of :class:`Metrics` and every page's renderer parse through it."""
-    from ...writers.mathtext import text_to_path
-
-    return text_to_path()
 
 
 def _dollars(text):
