@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: all-figures test test-fast fuzz lint docs docs-html golden bench report verify claims gallery clean
+.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html golden bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
@@ -32,6 +32,19 @@ fuzz: $(STAMP)                 ## the fuzzers with four times the examples of ma
 
 test-fast: $(STAMP)            ## the edit-run loop: everything but the slow tests (under a CPU-minute)
 	$(BIN)/python -m pytest -q -m "not slow"
+
+test-baseline-cpu: $(STAMP)    ## test-fast again with numpy's SIMD dispatch limited to its baseline (CI runs it)
+	NPY_DISABLE_CPU_FEATURES="$$($(BIN)/python scripts/numpy_dispatch.py)" \
+	  $(BIN)/python -m pytest -q -m "not slow"
+
+SDIST := build/sdist
+test-sdist: $(STAMP)           ## the source archive's own tests: unpacked, installed in a venv of its own (CI runs it)
+	rm -rf $(SDIST) && mkdir -p $(SDIST)
+	$(BIN)/python -c "from setuptools import build_meta; build_meta.build_sdist('$(SDIST)')" >/dev/null
+	tar -xzf $(SDIST)/glidecli-*.tar.gz -C $(SDIST)
+	$(PYTHON) -m venv $(SDIST)/venv
+	$(SDIST)/venv/bin/python -m pip install --quiet --no-compile "$$(echo $(SDIST)/glidecli-*/)[test]"
+	cd $(SDIST)/glidecli-*/ && ../venv/bin/pytest -q -m "not slow" -p no:cacheprovider
 
 LINT_STAMP := $(VENV)/.lint-installed
 $(LINT_STAMP): $(STAMP)

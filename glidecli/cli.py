@@ -198,10 +198,13 @@ def spec_option(f):
                              "shipped with glidecli).")(f)
 
 
-def out_option(default="out", what="Output folder, created when files are written."):
+def out_option(default="out", what="Output folder, created when files are written.",
+               shared=True):
+    """``--out DIR``; ``shared`` folders of results also come from ``GLIDECLI_OUT`` (a folder
+    of another kind, the examples', only from its own ``GLIDECLI_<COMMAND>_OUT``)."""
     return click.option("--out", type=click.Path(), default=default, show_default=True,
-                        envvar=f"{ENV_PREFIX}_OUT", show_envvar=True, metavar="DIR",
-                        help=what)
+                        envvar=f"{ENV_PREFIX}_OUT" if shared else None, show_envvar=shared,
+                        metavar="DIR", help=what)
 
 
 def jobs_option(f):
@@ -611,7 +614,8 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
 
 
 @cli.command("examples", short_help="Write the example case files and scripts.")
-@out_option(default="examples", what="Folder for the example case files and scripts.")
+@out_option(default="examples", what="Folder for the example case files and scripts.",
+            shared=False)
 @force_option
 @verbosity_options()
 @pass_console
@@ -707,6 +711,8 @@ def main(argv=None):
         except StreamTrouble:
             status = 1
         except click.exceptions.UsageError as err:
+            if isinstance(err, click.BadParameter):
+                _name_the_source(err)
             if type(err).__name__ == "NoArgsIsHelpError":       # bare `glidecli`: the help
                 err.show()
             else:
@@ -736,6 +742,26 @@ def main(argv=None):
     except StreamTrouble:
         status = 1
     sys.exit(status)
+
+
+def _name_the_source(err: click.BadParameter) -> None:
+    """A bad value names where it came from: the option as typed, or the environment variable
+    that gave it (click names an explicit variable even when the value was typed, and an
+    automatic one, GLIDECLI_<COMMAND>_<OPTION>, never)."""
+    param, ctx = err.param, err.ctx
+    if param is None or ctx is None or err.param_hint is not None or not param.name:
+        return
+    names = " / ".join(f"'{opt}'" for opt in (param.opts or [param.human_readable_name]))
+    if ctx.get_parameter_source(param.name) is not click.core.ParameterSource.ENVIRONMENT:
+        err.param_hint = names
+        return
+    declared = [param.envvar] if isinstance(param.envvar, str) else list(param.envvar or ())
+    candidates: list[str] = [v for v in declared if v]
+    if ctx.auto_envvar_prefix and isinstance(param, click.Option) and param.allow_from_autoenv:
+        candidates.append(f"{ctx.auto_envvar_prefix}_{param.name.upper()}")
+    variable = next((v for v in candidates if os.environ.get(v)), None)
+    if variable is not None:
+        err.param_hint = f"{names} (from the environment variable {variable})"
 
 
 def _flush_stdout():

@@ -351,3 +351,19 @@ if _CPU_REPORT:
         own, kids = (sum(v[k] for v in _CPU_SPENT.values()) for k in (0, 1))
         terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  in {len(ranked)} tests; "
                                     f"{sum(_cpu_seconds()):.2f} in the whole run so far")
+
+
+def pytest_report_header(config):
+    """The SIMD kernels numpy runs here: results must hold on every CPU numpy supports, and
+    ``make test-baseline-cpu`` runs the fast suite with numpy's dispatch limited to its
+    baseline (NPY_DISABLE_CPU_FEATURES)."""
+    import numpy as np
+
+    try:
+        from numpy._core import _multiarray_umath as umath
+    except ImportError:                                      # numpy 1.x
+        from numpy.core import _multiarray_umath as umath
+    active = [n for n in umath.__cpu_dispatch__ if umath.__cpu_features__.get(n)]
+    disabled = os.environ.get("NPY_DISABLE_CPU_FEATURES", "").split()
+    return (f"numpy {np.__version__}: SIMD dispatch to {' '.join(active) or 'the baseline only'}"
+            + (f" (disabled: {' '.join(disabled)})" if disabled else ""))

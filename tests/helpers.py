@@ -11,7 +11,7 @@ import sys
 import glidecli
 from glidecli.results import Check
 
-ROOT = pathlib.Path(glidecli.__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parent.parent      # the source tree (a checkout, an sdist)
 DEFAULT_SPEC = pathlib.Path(glidecli.__file__).with_name("figures.yaml")
 EXE = pathlib.Path(sys.executable).with_name("glidecli")
 EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))     # the shipped case files

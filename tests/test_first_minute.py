@@ -183,6 +183,41 @@ def test_options_from_the_environment(monkeypatch, tmp_path):
     assert status == 2 and "dpi" in err.lower()
 
 
+@pytest.mark.parametrize("variable, value, argv, option", [
+    ("GLIDECLI_FIG_DPI", "zero", ("fig", "5"), "--dpi"),              # click's automatic name
+    ("GLIDECLI_JOBS", "abc", ("all",), "--jobs"),                     # a shared, declared name
+    ("GLIDECLI_SIMULATE_MAX_LOAD", "-1", ("simulate", "x.yaml"), "--max-load"),
+    ("GLIDECLI_FIG_FORMAT", "jpg", ("fig", "5"), "--format"),
+])
+def test_a_bad_value_from_the_environment_names_its_variable(monkeypatch, tmp_path, variable,
+                                                             value, argv, option):
+    """The one error line names the variable that gave the bad value; the same value typed
+    names the option alone (click would name a declared variable there too)."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv(variable, value)
+    status, out, err = run_cli(*argv)
+    assert status == 2 and out == ""
+    assert f"'{option}' (from the environment variable {variable})" in err
+    assert len(err.strip().splitlines()) == 1
+    monkeypatch.delenv(variable)
+    status, _, err = run_cli(*argv, f"{option}={value}")
+    assert status == 2 and f"'{option}':" in err and "environment" not in err
+
+
+def test_glidecli_out_moves_results_but_not_the_examples(monkeypatch, tmp_path):
+    """GLIDECLI_OUT is the folder of results (figures, simulations); the examples, files of
+    another kind, go to ./examples unless their own GLIDECLI_EXAMPLES_OUT or --out says."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("GLIDECLI_OUT", str(tmp_path / "results"))
+    status, _, err = run_cli("examples", "-q")
+    assert status == 0, err
+    assert (tmp_path / "examples" / "capsule.yaml").is_file()
+    assert not (tmp_path / "results").exists()
+    monkeypatch.setenv("GLIDECLI_EXAMPLES_OUT", str(tmp_path / "mine"))
+    status, _, err = run_cli("examples", "-q")
+    assert status == 0 and (tmp_path / "mine" / "capsule.yaml").is_file()
+
+
 # --------------------------------------------------------------------------- README
 def _readme_commands():
     """(line, subcommand, [options]) of every command line of the README that runs glidecli:

@@ -39,7 +39,7 @@ from glidecli.spec import load_spec
 from glidecli.writers import verify_table
 from glidecli.writers.verify_table import rows
 
-ROOT = pathlib.Path(glidecli.__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parent.parent
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
         "track", "wbr"}

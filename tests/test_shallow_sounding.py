@@ -840,11 +840,34 @@ def test_the_validation_runs_of_a_figure_are_bounded_together(tmp_path):
     validate_all(load_spec(), [7, 8, 9])
 
 
-def test_the_scalar_right_hand_sides_are_numpys_bit_for_bit():
+# The scalar forms and numpy's may differ only where numpy's exp, sin or cos (SIMD kernels chosen
+# by the CPU: on AVX-512 numpy's exp is 1 ulp off math's on ~5% of arguments) round otherwise.
+# Each of those functions is within ULPS_PER_FUNCTION ulps of the true value in either library;
+# a component is a sum of terms, each a product holding at most one of them, so the two forms
+# differ by at most 2 * ULPS_PER_FUNCTION * eps * (the sum of the absolute terms): the products'
+# and sums' own roundings are the same in both.  A wrong term differs by far more.
+ULPS_PER_FUNCTION = 2
+
+
+def _within_ulps(scalar, vector, terms):
+    """Each scalar component agrees with numpy's within the bound above (eps times the sum of
+    the component's absolute terms)."""
+    import numpy as np
+
+    eps = float(np.finfo(float).eps)
+    for a, b, magnitude in zip(scalar, vector, terms):
+        bound = 2 * ULPS_PER_FUNCTION * eps * magnitude
+        assert abs(a - float(b)) <= bound, (a, float(b), bound)
+
+
+def test_the_scalar_right_hand_sides_agree_with_numpys_within_ulps():
     """Eqs. (31), (45) and (57) as the integrator calls them (Python's math on the state's
-    floats) give numpy's values bit for bit on random states, and where math would raise (an
+    floats) agree with numpy's forms on random states within a few ulps of their terms (never
+    bit for bit: numpy's SIMD kernels depend on the CPU), and where math would raise (an
     overflow, a zero speed) the numpy form answers inf as before: the integrator's door then
     reports a non-finite state, never a traceback."""
+    import math
+
     import numpy as np
 
     from glidecli.motion import equations as eq
@@ -860,15 +883,42 @@ def test_the_scalar_right_hand_sides_are_numpys_bit_for_bit():
                  K_L * u * sigma - np.cos(g) / u],
                 [y[2], -1.0 - K_D * y[2] * y[2] * np.exp(-y[1])])
 
+    def magnitudes(y, K_L, K_D, s):
+        """The sums of each component's absolute terms: the scale of its bound."""
+        xi, eta, u, g = (float(v) for v in y)
+        cg, sg = abs(math.cos(g)), abs(math.sin(g))
+        return ([u * cg, u * sg, sg + math.exp(-s * eta) * u * u, cg / u],
+                [u * cg, u * sg, sg + K_D * u * u * math.exp(-eta),
+                 K_L * u * math.exp(-eta) + cg / u],
+                [u, 1.0 + K_D * u * u * math.exp(-eta)])
+
     for _ in range(2000):
         y = np.array([rng.uniform(-5, 5), rng.uniform(-30, 30), rng.uniform(0.01, 40),
                       rng.uniform(-3, 3)])
         K_L, K_D, s = rng.uniform(0, 5), rng.uniform(0, 5), rng.uniform(0, 2)
         zero, full, vertical = numpy_forms(y, K_L, K_D, s)
-        assert eq.zero_lift_rhs(0.0, y, s) == [float(v) for v in zero]
-        assert eq.exponential_rhs(0.0, y, K_L, K_D) == [float(v) for v in full]
-        assert eq.vertical_rhs(0.0, y[1:3], K_D) == [float(v) for v in vertical]
+        m_zero, m_full, m_vertical = magnitudes(y, K_L, K_D, s)
+        _within_ulps(eq.zero_lift_rhs(0.0, y, s), zero, m_zero)
+        _within_ulps(eq.exponential_rhs(0.0, y, K_L, K_D), full, m_full)
+        _within_ulps(eq.vertical_rhs(0.0, y[1:3], K_D), vertical, m_vertical)
     with np.errstate(all="ignore"):
         assert eq.exponential_rhs(0.0, np.array([0.0, -1e6, 1.0, 0.1]), 1.0, 1.0)[2] == -np.inf
         assert eq.zero_lift_rhs(0.0, np.array([0.0, 0.0, 0.0, 0.1]))[3] == -np.inf
         assert eq.vertical_rhs(0.0, np.array([-1e6, 1.0]), 1.0)[1] == -np.inf
+
+
+def test_the_ulp_bound_of_the_right_hand_sides_catches_a_wrong_term():
+    """The bound above can be false: a drag term off by one part in 1e12 (far below any
+    modelling error, far above rounding) fails it."""
+    import math
+
+    import pytest
+
+    from glidecli.motion import equations as eq
+
+    right = eq.vertical_rhs(0.0, [1.0, 3.0], 2.0)
+    wrong = [right[0], -1.0 - 2.0 * (1 + 1e-12) * 9.0 * math.exp(-1.0)]
+    _within_ulps(right, right, [3.0, 1.0 + 18.0 * math.exp(-1.0)])
+    with pytest.raises(AssertionError):
+        _within_ulps(right, wrong, [3.0, 1.0 + 18.0 * math.exp(-1.0)])
+

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 from helpers import PROCESS_TIMEOUT, child_env, run_cli
 
+import glidecli
 import glidecli.writers.atomic as atomic
 
 MANIFEST = ".glidecli-manifest.json"
@@ -52,11 +53,23 @@ def test_a_file_size_limit_changes_nothing(tmp_path):
     before = state(out)
     exe = Path(sys.executable).with_name("glidecli")
     cmd = f"ulimit -f 30; exec '{exe}' fig 5 --out '{out}'"
-    proc = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, env=child_env(),
+    # Under the limit, CPython's own byte-code cache would be cut short too: importlib writes
+    # a .pyc with one write() and renames it into place even when the write was short, and
+    # every later import of that module fails ("marshal data too short").  The child compiles
+    # in memory only, and the package's caches are held unchanged.
+    env = {**child_env(), "PYTHONDONTWRITEBYTECODE": "1"}
+    caches = Path(glidecli.__file__).parent
+
+    def cached():
+        return {p: (p.stat().st_size, p.stat().st_mtime_ns) for p in caches.rglob("*.pyc")}
+
+    before_caches = cached()
+    proc = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, env=env,
                           timeout=PROCESS_TIMEOUT)
     assert proc.returncode == 1, proc.stderr
     assert "File too large" in proc.stderr and "Traceback" not in proc.stderr
     assert state(out) == before
+    assert cached() == before_caches
 
 
 @pytest.mark.slow

@@ -1,5 +1,8 @@
-# Regenerate every figure of the report and run the test suite on each push and pull request;
-# the figures (PNG + CSV) are kept as a build artifact.  Locally: `make all-figures`, `make test`.
+# CI on each push and pull request: what .ci/run runs on the project's own machines (lint, the
+# test suite twice (the second time on numpy's baseline SIMD kernels), the fuzzers, the source
+# archive's own tests, every figure, the documentation site), on the oldest and the newest
+# Python the classifiers claim.  The figures (PNG + CSV) are kept as a build artifact.
+# Locally: `make all-figures`, `make test`, or `bash .ci/run` for all of it.
 name: figures
 
 on:
@@ -11,27 +14,30 @@ permissions:
   contents: read
 
 jobs:
-  figures:
+  ci:
+    name: .ci/run on Python ${{ matrix.python }}
     runs-on: ubuntu-latest
-    timeout-minutes: 30
+    timeout-minutes: 90
+    strategy:
+      fail-fast: false
+      matrix:
+        python: ["3.9", "3.13"]
     steps:
       - uses: actions/checkout@11bd71901bbe5b1630ceea73d27597364c9af683  # v4.2.2
         with:
           persist-credentials: false
       - uses: actions/setup-python@a26af69be951a213d495a4c3e4e4022e16d87065  # v5.6.0
         with:
-          python-version: "3.11"
-      - name: Chromium for the report's browser test
-        run: sudo apt-get update -qq && sudo apt-get install -y -qq chromium
-      - name: All figures (creates .venv, installs glidecli)
-        run: make all-figures
-      - name: Tests
-        run: make test
+          python-version: ${{ matrix.python }}
+          cache: pip
+          cache-dependency-path: pyproject.toml
+      - name: .ci/run (installs Chromium for the report's browser tests when it is missing)
+        run: bash .ci/run
       - name: Keep the figures
         if: always()
         uses: actions/upload-artifact@ea165f8d65b6e75b540449e92b4886f43607fa02  # v4.6.2
         with:
-          name: figures
+          name: figures-python-${{ matrix.python }}
           path: |
             out/
             !out/.gitkeep
