@@ -276,6 +276,20 @@ def family_label(fig: FamilyEntry, value: float) -> str:
     return f"{symbol} = {display_number(value)}{unit}"
 
 
+# The family parameters in the project's plain notation (the checks' rows, error messages),
+# which the report typesets (glidecli.report.notation): the name, or a symbol and its unit.
+PLAIN_SYMBOLS = {"gamma1_deg": ("gamma1", " deg")}
+
+
+def family_text(fig: FamilyEntry, value: float) -> str:
+    """One family member in the plain notation of the computed texts (a check's curve, an
+    error message): ``<name> = <value><unit>`` (e.g. "gamma1 = -5 deg", "K_L = 0.1"), the
+    form every check row uses; :func:`family_label` is the drawn legend's (mathtext)."""
+    name = str(fig.family_name)
+    symbol, unit = PLAIN_SYMBOLS.get(name, (name, ""))
+    return f"{symbol} = {value:g}{unit}"
+
+
 def overlay_table(number: int, fig: FamilyEntry, curves: Sequence[Curve]) -> FigureResult:
     """The ``--overlay`` curves as a long table (``figNN-overlay.csv``): the family value of
     each curve (empty for a figure without a family), the point's index along it, and its

@@ -292,11 +292,22 @@ class memory_cap:
 BUILD_DATE = "86400"        # SOURCE_DATE_EPOCH of the small builds: 1970-01-02 in both
 
 
+# The figures whose real checks the full build shows among the stand-ins: Fig. 22, a family
+# figure of Sec. 5.4 (~1.5 CPU-s), whose rows once printed their legend's mathtext source.
+REAL_CHECKED = (22,)
+
+
 def stand_in_checks(spec, numbers, jobs=1, guard=False, on_done=None):
     """What pipeline.run_verify returns (two Checks a figure, values of every kind), without
-    the integrations: the full build shows them, the small build shows the real ones."""
+    the integrations, but for :data:`REAL_CHECKED`'s real checks: the full build shows them,
+    the small build shows the real ones of its two figures."""
+    from glidecli.checks import verify_figure
+
     checks = []
     for n in numbers:
+        if n in REAL_CHECKED:
+            checks += verify_figure(spec, n)
+            continue
         checks.append(Check(n, f"stand-in {n}", "u(gamma)", n * 1e-13, n * 1e-3,
                             note=f"stand-in check of fig {n} <&>"))
         checks.append(Check(n, "all", "-", None, None, note="no numerical check implemented"))
@@ -411,6 +422,16 @@ window.addEventListener("load", function () {
                          imgs: Array.from(doc.images).map(function (i) {
                            return i.getBoundingClientRect().right; })};
   });
+  var walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT), node,
+      shown = [];
+  while ((node = walker.nextNode())) {
+    var parent = node.parentElement;
+    if (parent.closest("math, script, style, iframe") || !parent.getClientRects().length) {
+      continue;
+    }
+    shown.push(node.nodeValue);
+  }
+  out.text = shown.join("");
   var p = document.createElement("pre");
   p.id = "probe";
   p.textContent = JSON.stringify(out);
@@ -421,7 +442,8 @@ window.addEventListener("load", function () {
 
 def report_layout(shipped, tmp_path):
     """{"load": {errors, images, sections, title}, "console": [log lines], "contents":
-    {width: [entry box]}, "page": {width: sizes}} of the report HTML ``shipped`` (which has
+    {width: [entry box]}, "page": {width: sizes}, "text": the text Chromium renders outside
+    the MathML formulas} of the report HTML ``shipped`` (which has
     no script), opened as a file with a probe added: an error listener at the end of its
     head, and at the end of its body an iframe per width and a script that writes what it
     measured into the DOM for --dump-dom."""

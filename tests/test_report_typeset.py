@@ -96,6 +96,43 @@ def test_html_has_no_ascii_notation_and_typesets_mathml(built):
     assert figure.count("<figcaption>") == 1
 
 
+# What a page shows only where a formula went out as its source (issue 31): a dollar sign, a
+# backslash command, a power or a braced index, a root written as a call.
+SOURCE_TEXT = re.compile(r"\$|\\[A-Za-z]+|\^|_\{|sqrt\(")
+
+
+def _source_text(text):
+    return sorted({text[max(0, m.start() - 30):m.end() + 20]
+                   for m in SOURCE_TEXT.finditer(text)})
+
+
+def _outside_math(shipped):
+    """The HTML's text outside its MathML formulas (and its style sheet), tags dropped."""
+    text = shipped[shipped.index("<body>"):]
+    text = re.sub(r"<math>.*?</math>|<style>.*?</style>", " ", text, flags=re.S)
+    return html.unescape(re.sub(r"<[^>]+>", " ", text))
+
+
+@pytest.mark.slow
+def test_no_formula_is_shown_as_its_source(full, report_layout):
+    """The full report (conftest ``full``: every figure page, the real rows of Fig. 22 among
+    the stand-in checks) shows no text outside a formula that is a formula's source: every
+    page of the PDF as its text is extracted, the HTML outside its <math> elements, as written
+    and as headless Chromium renders it (conftest ``report_layout``)."""
+    from helpers import REAL_CHECKED
+
+    data, out = full
+    real = [c for c in data.checks if c.figure in REAL_CHECKED]
+    assert real and all(c.family_value is not None for c in real)     # a family's rows
+    for k, text in enumerate(pdf_texts(out / "report.pdf")):
+        assert not _source_text(text), (k + 1, _source_text(text))
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    assert not _source_text(_outside_math(shipped)), _source_text(_outside_math(shipped))
+    rendered = report_layout["text"]
+    assert "verification along the integrated path" in rendered     # the real rows, shown
+    assert not _source_text(rendered), _source_text(rendered)
+
+
 @pytest.mark.slow
 def test_html_fits_a_phone_in_headless_chromium(report_layout):
     """The page in an iframe 390 px wide (conftest ``report_layout``): the document is no wider

@@ -358,7 +358,7 @@ def test_verify_is_tight_and_validation_matches_the_test_integration(fresh_spec,
         pk = max(sol.events["peak"][1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
         devs.append(abs(res.column("alpha_n_max_over_u1sq")[i]
                         / (np.exp(-pk[1]) * pk[2] ** 2 / u1**2) - 1))
-    (check,) = [c for c in checks if c.curve == "$E$ = 1" and "plotted" in c.quantity]
+    (check,) = [c for c in checks if c.curve == "E = 1" and "plotted" in c.quantity]
     assert check.validation == pytest.approx(max(devs), rel=1e-6)
     assert check.validation == pytest.approx(0.574, abs=0.002)        # at 5 deg: gravity matters
     path = _verify(fresh_spec, 22)
@@ -401,7 +401,7 @@ def test_a_failed_integration_names_its_figure(monkeypatch, fresh_spec):
 
     monkeypatch.setattr(checks_skip, "BUDGET", 50)
     fig, _ = prepared(fresh_spec, 22)
-    what = "^fig 22, .* = \u22125\u00b0: Eqs\\. \\(87\\)-\\(88\\): "
+    what = "^fig 22, gamma1 = -5 deg: Eqs\\. \\(87\\)-\\(88\\): "
     with pytest.raises(IntegrationError, match=what) as err:
         verify_function(22)(fig, fresh_spec.constants)
     assert "more than 50 evaluations" in err.value.reason

@@ -23,7 +23,7 @@ from ..figures.skip import (
     curve_end_fig24,
 )
 from ..motion import Trajectory, event, exponential_rhs, integrate
-from ..results import OVERLAY_LABEL, Check, family_label, overlay_curve
+from ..results import OVERLAY_LABEL, Check, family_text, overlay_curve
 from ..solver import skip as sk
 from ..spec import Bounded, NumberList, Validator
 from ..units import DEG, reference_speed_sec5, relative_deviation
@@ -250,14 +250,14 @@ def _verify_path(number, fig, const, label, value, gamma1_deg, K_L):
 @verifies(22, validation=PATH_VALIDATION)
 def verify22(fig, const):
     return [c for g1 in fig.family
-            for c in _verify_path(22, fig, const, family_label(fig, g1), g1, g1,
+            for c in _verify_path(22, fig, const, family_text(fig, g1), g1, g1,
                                   fig.params["K_L"])]
 
 
 @verifies(23, validation=PATH_VALIDATION)
 def verify23(fig, const):
     return [c for K_L in fig.family
-            for c in _verify_path(23, fig, const, family_label(fig, K_L), K_L,
+            for c in _verify_path(23, fig, const, family_text(fig, K_L), K_L,
                                   fig.params["gamma1_deg"], K_L)]
 
 
@@ -275,13 +275,13 @@ def _overlay_path(number, fig, const, cases):
 
 @overlays(22)
 def overlay22(fig, const):
-    return _overlay_path(22, fig, const, [(family_label(fig, g1), g1, fig.params["K_L"])
+    return _overlay_path(22, fig, const, [(family_text(fig, g1), g1, fig.params["K_L"])
                                           for g1 in fig.family])
 
 
 @overlays(23)
 def overlay23(fig, const):
-    return _overlay_path(23, fig, const, [(family_label(fig, K), fig.params["gamma1_deg"], K)
+    return _overlay_path(23, fig, const, [(family_text(fig, K), fig.params["gamma1_deg"], K)
                                           for K in fig.family])
 
 
@@ -292,7 +292,7 @@ def verify24(fig, const):
     eta1, E = fig.params["eta1"], fig.validation["E"]
     checks = []
     for K_L in fig.family:
-        label = family_label(fig, K_L)
+        label = family_text(fig, K_L)
         end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
         sample = [g for g in fig.validation["gamma1_deg"] if abs(g) <= abs(end)]
         u1, K_D = _validation_state(fig, const, K_L, E)
@@ -338,7 +338,7 @@ def overlay24(fig, const):
         u1, K_D = _validation_state(fig, const, K_L, E)
         xi = []
         for g in g1_deg:
-            curve = f"{family_label(fig, K_L)}, gamma1 = {g:g} deg"
+            curve = f"{family_text(fig, K_L)}, gamma1 = {g:g} deg"
             fex = skip_path(u1, g * DEG, K_L, K_D, eta1, gravity=True, profile="validation",
                             what=_full(24, curve, fig)).exit
             xi.append(np.nan if fex is None else fex[0])
@@ -396,7 +396,7 @@ def verify_acceleration(fig, const):
     for E in fig.family:
         K_L = p["K_L"]
         K_D = K_L / E
-        label = family_label(fig, E)
+        label = family_text(fig, E)
         u1, _ = _validation_state(fig, const, K_L, E)
         d_rep, d_exact, v_rep, per = [], [], [], []
         for g1_deg in val["gamma1_deg"]:
@@ -444,7 +444,7 @@ def overlay_acceleration(fig, const):
     for k, E in enumerate(fig.family):
         K_L = p["K_L"]
         u1, K_D = _validation_state(fig, const, K_L, E)
-        label = family_label(fig, E)
+        label = family_text(fig, E)
         y = []
         for gd in g1_deg:
             run = skip_path(u1, gd * DEG, K_L, K_D, p["eta1"], gravity=True, profile="validation",
