@@ -378,3 +378,51 @@ def test_the_notation_writes_mathml_by_element():
     root = html("sqrt(2W/(rho S))")
     assert "<msqrt><mn>2</mn><mi>W</mi><mo>/</mo><mo>(</mo><mi>ρ</mi>" in root
     assert "<mo>W</mo>" not in root and "<mo>2</mo>" not in root
+
+
+# --------------------------------------------------------------------------- tables explained
+def _tables_with_intros(shipped):
+    """[(table's headings, the text of the paragraph just before it or None)] of the HTML."""
+    out = []
+    for m in re.finditer(r"<table\b.*?</table>", shipped, flags=re.S):
+        before = shipped[:m.start()]
+        before = re.sub(r'\s*<div class="scroll">\s*$', "", before)
+        intro = re.search(r"<p\b[^>]*>((?:(?!<p\b).)*?)</p>\s*$", before, flags=re.S)
+        heads = [html.unescape(re.sub(r"<[^>]+>", "", h)).strip()
+                 for h in re.findall(r"<th\b[^>]*>(.*?)</th>", m.group(), flags=re.S)]
+        text = intro and " ".join(html.unescape(re.sub(r"<[^>]+>", "", intro.group(1))).split())
+        out.append((heads, text))
+    return out
+
+
+@pytest.mark.slow
+def test_every_table_is_introduced_by_what_its_columns_are(full):
+    """Each table of the HTML stands right after a paragraph; where its headings are words
+    (not a CSV's column names), that paragraph names each of them.  The PDF's two tables stand
+    after the same paragraphs (one text: report.content), and its cover says what a
+    validation deviation is."""
+    data, out = full
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    tables = _tables_with_intros(shipped)
+    assert len(tables) >= 2 * len(data.figures) + 3
+    for heads, intro in tables:
+        assert intro, heads
+        if heads[0] != "column" and heads[:1] != [report.VERIFY_HEAD[0]] and \
+                heads[0] not in ("claim", "erratum"):
+            assert "rows of" in intro, (heads, intro)          # a CSV's preview
+            continue
+        words = intro.lower().replace("’", "'")
+        assert all(h.lower().rstrip(".") in words for h in heads), (heads, intro)
+    intros = (report.content.verify_intro(), report.content.claims_intro())
+    assert all(f"<p>{report.notation.html(t)}</p>" in shipped for t in intros)
+    verify_intro, claims_intro = (report.notation.plain(t) for t in intros)
+    pages = [" ".join(t.split()) for t in pdf_texts(out / "report.pdf")]
+    plan = report.pdf_plan(data)
+    for title, intro in (("Verification", verify_intro), ("Claims", claims_intro)):
+        first = plan.targets[("table", title)]
+        head = {"Verification": "fig curve quantity", "Claims": "claim Sec."}[title]
+        text = pages[first]
+        assert intro[:60] in text and text.index(intro[:60]) < text.index(head), (title, text[:300])
+    cover = pages[0]
+    assert "a difference between two models, not an error" in cover
+    assert "a difference between two models, not an error" in _outside_math(shipped)

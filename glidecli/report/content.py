@@ -252,7 +252,8 @@ def _verdict_counts(claims: Iterable[tuple[Claim, Finding]]) -> dict[str, int]:
 def summary_lines(data: ReportData) -> list[str]:
     """The summary, as plain sentences (the HTML and the PDF cover both show them)."""
     return [*_figures_sentences(data), _checks_sentence(data.checks),
-            _verification_sentence(data.checks), _claims_sentence(data.claims)]
+            _verification_sentence(data.checks), deviations_sentence(),
+            _claims_sentence(data.claims)]
 
 
 def _figures_sentences(data: ReportData) -> list[str]:
@@ -312,6 +313,61 @@ def _ranges(numbers: Sequence[int]) -> str:
             parts.append(f"{start}" if start == n else f"{start}-{n}")
             start = None
     return ("Fig. " if len(numbers) == 1 else "Figs. ") + ", ".join(parts)
+
+
+# --------------------------------------------------------------------------- the tables' columns
+# Each table of the report stands after the paragraph that says what its columns are: these,
+# the one text of both formats (typeset by .notation in each).
+def deviations_sentence() -> str:
+    """What the two kinds of deviation are (the cover's summary and the verification
+    section): a verification deviation is an error, a validation deviation is not."""
+    from ..checks import VERIFICATION_LIMIT
+
+    return (f"A verification above {VERIFICATION_LIMIT:g} would be an error of glidecli (a "
+            "closed form against its own simplified model); a validation is how far the "
+            "report's simplified model is from the unsimplified equations of motion: a "
+            "difference between two models, not an error.")
+
+
+def verify_intro() -> str:
+    """What the verification table's columns are (the paragraph before it, HTML and PDF)."""
+    from ..checks import VERIFICATION_LIMIT
+
+    return ("One row per checked quantity of a curve (fig, curve, quantity). Verification: the "
+            "closed form against a numerical integration of the same simplified model (above "
+            f"{VERIFICATION_LIMIT:g} is a bug, and the row is marked). Validation: the closed "
+            "form against the unsimplified equations of motion over the flat Earth, what the "
+            "report's approximation costs (a difference between models, not an error). "
+            f"Spherical (Figs. 12-31): the same against the unsimplified equations over {SPHERE}, "
+            "from the same entry state. Measure: how the three numbers are measured; note: "
+            "where and how they were computed. An empty cell: the row has no such number.")
+
+
+def claims_intro() -> str:
+    """What the claims table's columns are (the paragraph before it, HTML and PDF)."""
+    from ..statements import CONDITIONAL, FAILS, HOLDS
+
+    return ("Every quantitative statement of the report, with the number computed behind it "
+            "and a verdict. Claim: its name (glidecli claims); Sec.: the section of the report "
+            "that makes it; the report says: its words; computed: the numbers behind it; "
+            f"verdict: {HOLDS}, {CONDITIONAL} or {FAILS}; condition: the condition under "
+            "which it holds, where there is one.")
+
+
+def columns_intro(stem: str) -> str:
+    """What the HTML's table of a figure's CSV columns holds."""
+    return (f"The columns of {stem}.csv: each column as the file names it, its unit and its "
+            "meaning.")
+
+
+def preview_intro(stem: str, count: int) -> str:
+    """What the HTML's preview of a figure's CSV holds."""
+    return (f"The first {count} rows of {stem}.csv as written, one number a column (named "
+            "above).")
+
+
+PROOFS_INTRO = ("Each erratum (its number in the errata) and the tests, and claims, that prove "
+                "its correction.")
 
 
 def verify_rows(checks: Iterable[Check]) -> list[tuple[str, ...]]:

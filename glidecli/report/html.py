@@ -14,7 +14,7 @@ from .content import (
     DEVELOPER_NOTES,
     DEVELOPER_TITLE,
     MAP_CSV,
-    SPHERE,
+    PROOFS_INTRO,
     TITLE,
     VALIDITY_TITLE,
     VALIDITY_WHAT,
@@ -22,12 +22,16 @@ from .content import (
     _column_meanings,
     _is_failure,
     _provenance,
+    claims_intro,
     claims_rows,
+    columns_intro,
     csv_shape,
     png_size,
+    preview_intro,
     summary_lines,
     unit_text,
     validity_intro,
+    verify_intro,
     verify_rows,
 )
 from .markdown import markdown_html
@@ -79,6 +83,7 @@ nav#contents li a{display:block;text-decoration:none;color:#1a4f8b}
 nav#contents li a:hover .toc-title{text-decoration:underline}
 nav#contents .toc-num{display:block;font-weight:bold;color:#1a1a1a;font-size:.85em}
 nav#contents ol.toc-parts{border-top:1px solid #ddd;padding-top:.5em}
+p.intro{margin:.8em 0 .2em;font-size:.92em}
 p.back{margin:.4em 0 0;font-size:.85em}p.back a{color:#1a4f8b}
 footer{margin-top:3em;color:#555;font-size:.85em;border-top:1px solid #ccc;padding-top:.5em}
 footer h2{font-size:1.1em;border:0;margin:.2em 0}
@@ -116,6 +121,7 @@ def _figure_html(entry):
     parts.append("</dl>")
     described = _column_meanings(entry.number)
     if described:
+        parts.append(f'<p class="intro">{_e(columns_intro(stem))}</p>')
         parts.append(_scroll(
             f'<table class="columns" aria-label="the columns of {stem}.csv"><thead>'
             "<tr><th>column</th><th>unit</th><th>meaning</th></tr></thead><tbody>"
@@ -125,6 +131,7 @@ def _figure_html(entry):
             + "</tbody></table>"))
     lines = entry.csv.decode("utf-8").splitlines()[1:PREVIEW_ROWS + 1]
     if lines:
+        parts.append(f'<p class="intro">{_e(preview_intro(stem, len(lines)))}</p>')
         parts.append(_scroll(
             f'<table class="csv-preview" aria-label="first rows of {stem}.csv"><thead><tr>'
             + "".join(f"<th><code>{_e(c)}</code></th>" for c in columns) + "</tr></thead><tbody>"
@@ -269,17 +276,10 @@ def _errata_html(errata):
 def _verify_html(data):
     """The section of the verify table: what its columns mean, then the table (a failed
     verification's row marked, each figure linked to its section)."""
-    from ..checks import VERIFICATION_LIMIT
-
     rows, classes = _verify_cells(data)
     return "\n".join([
         '<section id="verify"><h2>Verification</h2>',
-        f"<p>For every curve: <em>verification</em> is the closed form against a numerical "
-        f"integration of the same simplified model (above {VERIFICATION_LIMIT:g} is a bug and the "
-        "row is marked); <em>validation</em> is the closed form against the unsimplified "
-        "equations of motion (what the report's approximation costs); <em>spherical</em> "
-        f"(Figs. 12-31) is the same against the unsimplified equations over {_e(SPHERE)}, "
-        "from the same entry state.</p>",
+        f"<p>{typeset(verify_intro())}</p>",
         _table_html("verify-table", f"{len(data.checks)} checks", VERIFY_HEAD, rows, classes,
                     numeric=(3, 4, 5)),
         BACK_LINK,
@@ -302,8 +302,7 @@ def _verify_cells(data):
 def _claims_html(claims):
     return "\n".join([
         '<section id="claims"><h2>Claims</h2>',
-        "<p>Every quantitative statement of the report, with the number computed behind it and "
-        "a verdict.</p>",
+        f"<p>{typeset(claims_intro())}</p>",
         _table_html("claims-table", f"{len(claims)} claims", CLAIMS_HEAD,
                     [[_e(row[0]), *(typeset(v) for v in row[1:])]
                      for row in claims_rows(claims)]),
@@ -323,6 +322,7 @@ def _developer_html(data):
     return "\n".join([
         f'<section id="developers"><h2>{_e(DEVELOPER_TITLE)}</h2>',
         "<ul>" + "".join(f"<li>{_code_words(t)}</li>" for t in DEVELOPER_NOTES) + "</ul>",
+        f'<p class="intro">{_e(PROOFS_INTRO)}</p>' if proofs else "",
         _scroll('<table id="proofs"><caption>The tests that prove the errata</caption><thead>'
                 "<tr><th>erratum</th><th>tests</th></tr></thead><tbody>" + rows
                 + "</tbody></table>") if proofs else "",

@@ -14,15 +14,18 @@ from ..content import (
     DEVELOPER_NOTES,
     DEVELOPER_TITLE,
     OUTLINE_TABLES,
+    PROOFS_INTRO,
     TITLE,
     VALIDITY_TITLE,
     VALIDITY_WHAT,
     VERIFY_HEAD,
     _is_failure,
     _provenance,
+    claims_intro,
     claims_rows,
     outline_tables,
     summary_lines,
+    verify_intro,
     verify_rows,
 )
 from ..markdown import errata_proofs, mathtext_markdown, plain_markdown, report_errata
@@ -147,6 +150,7 @@ def developer_items(metrics, data):
     if proofs:
         items += text_items(metrics, "The tests that prove the errata", 11.0, weight="bold",
                             before=12.0, keep=True)
+        items += text_items(metrics, PROOFS_INTRO, before=2.0, keep=True)
         for label, tests in proofs:
             for k, test in enumerate(tests):
                 items.append(_proof_line(mathtext_markdown(label) if k == 0 else "", test,
@@ -269,9 +273,12 @@ def _contents_entries(data):
 def _flows(metrics, data):
     """[(outline title, running header, Items)] of the flowing parts: the errata, the tables."""
     flows = [(OUTLINE_TABLES[0], "Errata", errata_items(metrics, data.errata))]
+    intros = {OUTLINE_TABLES[1]: verify_intro(), OUTLINE_TABLES[2]: claims_intro()}
     for title, head, rows, fractions, numeric, fills in pdf_tables(data):
-        flows.append((title, title.split(" (")[0],
-                      table_items(metrics, head, rows, fractions, numeric, fills)))
+        intro = text_items(metrics, mathtext(intros[title]), 9.0, keep=True)
+        table = table_items(metrics, head, rows, fractions, numeric, fills)
+        table[0].before = 8.0
+        flows.append((title, title.split(" (")[0], intro + table))
     return flows
 
 
