@@ -268,8 +268,7 @@ figures:
       Gravity neglected (Eqs. 87-88); the path leaves at eta1 with gamma2 = -gamma1 and its lowest
       point (gamma = 0) is eta = ln(K_L/(1 + C)). xi is Eq. (94), the report's expansion in
       phi = K_L sigma1/sin^2 gamma1; the exact range of Eq. (93) is given beside it in the data
-      (xi_exact). Every path clears the ground (K_L > 1 + C). Dashed, where drawn: the full
-      Eqs. (45) at V1 = 26,000 ft/s and E = 1.
+      (xi_exact). Every path clears the ground (K_L > 1 + C).
 
   23:
     caption: Effect of the lift factor on the geometry of a skipping path.
@@ -333,8 +332,7 @@ figures:
       K_L sigma1 dropped, as in the report: the plotted quantity depends on gamma1 and E alone. The
       data's exact columns keep K_L sigma1 = K_L exp(-eta1) (eta1 = 10, K_L = 1); its columns in g
       are those times u1^2 for V1 = 26,000 ft/s (u = V/sqrt(lambda g)). alpha_t = alpha_n/E,
-      alpha = alpha_n sqrt(1+E^2)/E. Dashed, where drawn: the full Eqs. (45) at V1, aerodynamic
-      loads.
+      alpha = alpha_n sqrt(1+E^2)/E.
 
   27:
     caption: Maximum tangential deceleration in a skipping path.

@@ -346,3 +346,35 @@ def test_a_note_drawn_on_an_axes_keeps_its_paragraphs(n):
     for paragraph in paragraphs:
         first = paragraph.split()[:3]
         assert any(line.split()[:3] == first for line in lines), (paragraph, lines)
+
+
+# --------------------------------------------------------------------------- notes and picture
+# A line style a text names, as matplotlib reports the drawn line's (Line2D.get_linestyle).
+STYLE_WORDS = {"solid": "-", "dotted": ":", "dashed": "--", "dot-dash": "-.", "dash-dot": "-."}
+
+
+def _line_styles(figure):
+    """The line styles of the data lines of every Axes of ``figure`` (insets included)."""
+    return {line.get_linestyle() for ax in _axes_tree(figure) for line in ax.lines
+            if line.get_visible() and len(line.get_xdata())} - {"None", "none", ""}
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_a_note_describes_only_what_its_picture_shows(rendered, n):
+    """The figure's texts (the spec's equations and notes, which the report prints beside the
+    plot, its computed notes and what it draws) name a line style only where a line of that
+    style is drawn, as `glidecli fig N` draws it (without --overlay); "solid" only where
+    another style is drawn beside it; nothing is described "where drawn"."""
+    drawing = rendered[n]
+    spec = drawing.spec
+    texts = [str(spec.notes), str(spec.equations), *(drawing.result.notes or []),
+             *_read(drawing.figure)["texts"]]
+    text = " ".join(" ".join(texts).split())
+    styles = _line_styles(drawing.figure)
+    assert "where drawn" not in text.lower(), text
+    for word, style in STYLE_WORDS.items():
+        if re.search(rf"\b{word}\b", text, re.I):
+            assert style in styles, (word, sorted(styles))
+            if word == "solid":
+                assert len(styles) > 1, (word, sorted(styles))   # every line is solid
