@@ -426,3 +426,34 @@ def test_every_table_is_introduced_by_what_its_columns_are(full):
     cover = pages[0]
     assert "a difference between two models, not an error" in cover
     assert "a difference between two models, not an error" in _outside_math(shipped)
+
+
+# --------------------------------------------------------------------------- figure-page notes
+@pytest.mark.slow
+def test_figure_page_notes_break_only_between_entries(full):
+    """Under each figure's caption (every figure of the full build): the section, equations,
+    notes and data in at most three columns, or one block across the page, each column
+    starting with an entry's label and holding whole entries (none split between columns,
+    none cut), within the room under the caption; at the largest size, 8.5 pt, for the
+    default spec."""
+    from glidecli.report.pdf import pages
+    from glidecli.report.pdf.layout import BODY_W, Metrics, line_room
+
+    data, _ = full
+    metrics = Metrics()
+    for entry in data.figures:
+        blocks = pages._side_blocks(entry)
+        room = pages.notes_room(entry, metrics)
+        size, width, columns = pages.notes_layout(metrics, blocks, room)
+        assert 1 <= len(columns) <= pages.FIGURE_COLUMNS, entry.number
+        assert len(columns) * width + (len(columns) - 1) * pages.NOTE_GAP <= BODY_W + 1e-6
+        assert all(column and column[0][0] == "label" for column in columns), entry.number
+        labels = [line for column in columns for kind, line in column if kind == "label"]
+        assert labels == [label for label, _ in blocks], entry.number
+        shown = " ".join(line for column in columns for kind, line in column if kind == "text")
+        assert "…" not in shown and shown.split() == " ".join(
+            " ".join(metrics.wrap(text, width, size)) for _, text in blocks).split()
+        for column in columns:
+            assert sum(size * 1.3 + sum(line_room(line, size, size * 1.3))
+                       for _, line in column) <= room + 1e-6, entry.number
+        assert size == pages.NOTE_SIZES[0], entry.number

@@ -41,19 +41,20 @@ PDF_METADATA = {"Title": f"glidecli report: {TITLE}", "Author": None, "Subject":
 
 # --------------------------------------------------------------------------- PDF: drawing
 FIGURE_PLOT = (0.95, 0.5, 9.8, 5.3)     # inches: the plot's left, top, width and height
-FIGURE_COLUMNS = 3                      # the notes under the caption, in columns
+FIGURE_COLUMNS = 3                      # the notes under the caption: at most in 3 columns
+NOTE_SIZES = (8.5, 7.8, 7.2, 6.6, 6.2)   # their sizes, the largest that fits
+NOTE_GAP = 14.0                          # points between two columns
 
 
 def _figure_page(figure, entry, metrics):
     """The plot (vector graphics, at the page's width, without its title), the caption once
-    below it, then the section, equations, notes and data in columns under the caption."""
+    below it, then the section, equations, notes and data under the caption: in columns that
+    break only between entries, or in one block across the page (:func:`notes_layout`)."""
     _plot(figure, entry)
     y = _caption(figure, entry, metrics) - 6
-    gap = 14.0
-    width = (BODY_W - gap * (FIGURE_COLUMNS - 1)) / FIGURE_COLUMNS
-    size, columns = _fitted_columns(metrics, _side_blocks(entry), width, y - BODY_BOTTOM)
+    size, width, columns = notes_layout(metrics, _side_blocks(entry), notes_room(entry, metrics))
     for k, lines in enumerate(columns):
-        x = LEFT + k * (width + gap)
+        x = LEFT + k * (width + NOTE_GAP)
         top = y
         for kind, line in lines:
             above, below = line_room(line, size, size * 1.3)
@@ -72,16 +73,26 @@ def _plot(figure, entry):
     draw_untitled(entry.spec, entry.result, 72, figure.add_subfigure(grid[1, 1]))
 
 
-def _caption(figure, entry, metrics):
-    """The caption under the plot, centred on the page, typeset; returns the baseline of its
-    last line."""
+def _caption_lines(entry, metrics):
+    """[(baseline, line)] of the caption under the plot, typeset, centred on the page."""
     px, py, pw, ph = FIGURE_PLOT
     y = (PAGE_SIZE[1] - py - ph) * 72 - 14
-    for line in metrics.wrap(mathtext(f"Fig. {entry.number}. {entry.spec.caption}"), BODY_W,
-                             10.5, style="italic"):
+    return [(y - 14 * k, line) for k, line in enumerate(
+        metrics.wrap(mathtext(f"Fig. {entry.number}. {entry.spec.caption}"), BODY_W, 10.5,
+                     style="italic"))]
+
+
+def _caption(figure, entry, metrics):
+    """The caption under the plot; returns the baseline of its last line."""
+    lines = _caption_lines(entry, metrics)
+    for y, line in lines:
         _text(figure, PAGE_W / 2, y, line, 10.5, style="italic", ha="center")
-        y -= 14
-    return y + 14
+    return lines[-1][0]
+
+
+def notes_room(entry, metrics):
+    """The height in points under a figure page's caption for its notes."""
+    return _caption_lines(entry, metrics)[-1][0] - 6 - BODY_BOTTOM
 
 
 def _side_blocks(entry):
@@ -99,40 +110,61 @@ def _side_blocks(entry):
     return blocks
 
 
-def _fitted_columns(metrics, blocks, width, room):
-    """(size, [[(kind, line)] per column]): the blocks wrapped at the largest size whose lines
-    fill no more than the columns' ``room`` points; what does not fit at the smallest size is
-    cut, its last line shown ending in an ellipsis."""
-    for size in (8.5, 7.8, 7.2, 6.6, 6.2):
-        lines = []
-        for label, text in blocks:
-            lines.append(("label", label))
-            lines += [("text", line) for line in metrics.wrap(text, width, size)]
-        heights = [size * 1.3 + sum(line_room(line, size, size * 1.3)) for _, line in lines]
-        columns = _columns(lines, heights, room)
-        if sum(len(column) for column in columns) == len(lines):
+def _entries(metrics, blocks, width, size):
+    """Each block as one entry, [(kind, line)]: its label, then its text wrapped to ``width``;
+    and the height of each entry in points."""
+    entries = []
+    for label, text in blocks:
+        entries.append([("label", label)]
+                       + [("text", line) for line in metrics.wrap(text, width, size)])
+    heights = [sum(size * 1.3 + sum(line_room(line, size, size * 1.3)) for _, line in lines)
+               for lines in entries]
+    return entries, heights
+
+
+def _packed(heights, count, room):
+    """The entries (their ``heights``) in order into at most ``count`` columns of ``room``
+    points, each column whole entries, the tallest column as short as it can be (ties: fewer
+    columns): [[entry index]], or None if they do not fit."""
+    from itertools import combinations
+
+    n, best = len(heights), None
+    for cuts in range(min(count, n)):
+        for where in combinations(range(1, n), cuts):
+            bounds = (0, *where, n)
+            tallest = max(sum(heights[a:b]) for a, b in zip(bounds, bounds[1:]))
+            if tallest <= room and (best is None or tallest < best[0] - 1e-9):
+                best = (tallest, [list(range(a, b)) for a, b in zip(bounds, bounds[1:])])
+    return None if best is None else best[1]
+
+
+def notes_layout(metrics, blocks, room):
+    """(size, column width, [[(kind, line)] per column]) of the ``blocks`` [(label, text)]
+    under a figure's caption, in ``room`` points of height: at the largest of
+    :data:`NOTE_SIZES` where they fit, in 3 columns, else 2, else one block across the page,
+    a column breaking only between two entries (never inside a sentence).  What fits nowhere
+    is one block at the smallest size, cut, its last line ending in an ellipsis."""
+    for size in NOTE_SIZES:
+        for count in range(FIGURE_COLUMNS, 0, -1):
+            width = (BODY_W - NOTE_GAP * (count - 1)) / count
+            entries, heights = _entries(metrics, blocks, width, size)
+            packed = _packed(heights, count, room)
+            if packed is not None:
+                return size, width, [[line for k in column for line in entries[k]]
+                                     for column in packed]
+    size = NOTE_SIZES[-1]
+    entries, _ = _entries(metrics, blocks, BODY_W, size)
+    lines, kept, used = [line for entry in entries for line in entry], [], 0.0
+    for kind, line in lines:
+        height = size * 1.3 + sum(line_room(line, size, size * 1.3))
+        if used + height > room:
             break
-    if sum(len(column) for column in columns) < len(lines) and columns and columns[-1]:
-        kind, last = columns[-1][-1]
-        columns[-1][-1] = (kind, metrics.fit(last + " …", width, size))
-    return size, columns
-
-
-def _columns(lines, heights, room):
-    """``lines`` (with their ``heights``) filled into at most FIGURE_COLUMNS columns of
-    ``room`` points, in order (a label never ends a column; every column takes a line)."""
-    columns: list[list[tuple[str, str]]] = []
-    k = 0
-    while k < len(lines) and len(columns) < FIGURE_COLUMNS:
-        end, used = k, 0.0
-        while end < len(lines) and (end == k or used + heights[end] <= room):
-            used += heights[end]
-            end += 1
-        if end - k > 1 and lines[end - 1][0] == "label":
-            end -= 1          # a label never ends a column
-        columns.append(lines[k:end])
-        k = end
-    return columns
+        kept.append((kind, line))
+        used += height
+    if kept and len(kept) < len(lines):
+        kind, last = kept[-1]
+        kept[-1] = (kind, metrics.fit(last + " …", BODY_W, size))
+    return size, BODY_W, [kept]
 
 
 def _validity_page(figure, validity, metrics):
