@@ -290,6 +290,12 @@ def family_text(fig: FamilyEntry, value: float) -> str:
     return f"{symbol} = {value:g}{unit}"
 
 
+def number_list(values: Iterable[float]) -> str:
+    """Numbers as the computed texts list them: ``-40, -30, -5`` (``%g``, comma and space),
+    never a Python list (``[-40.0, -30.0]``)."""
+    return ", ".join(f"{float(v):g}" for v in values)
+
+
 def overlay_table(number: int, fig: FamilyEntry, curves: Sequence[Curve]) -> FigureResult:
     """The ``--overlay`` curves as a long table (``figNN-overlay.csv``): the family value of
     each curve (empty for a figure without a family), the point's index along it, and its

@@ -358,6 +358,20 @@ NOTATION = [      # (as the notes and errata write it, mathtext for the PDF, its
     ("exp(-pi1)", r"$\exp{}(-\pi_{1})$", "exp(−π₁)"),
     ("eta_low", r"$\eta_{\mathrm{low}}$", "ηlow"),
     ("Ei(K0)", r"$\mathrm{Ei}(K_{0})$", "Ei(K₀)"),
+    # one renderer each for numbers, lists, ranges and units (issue 31)
+    ("above 1e-07", r"above $10^{-7}$", "above 10⁻⁷"),
+    ("gamma* = -4.4e-05", r"$\gamma^{*}=-4.4\times10^{-5}$", "γ* = −4.4 × 10⁻⁵"),
+    ("R = 20,900,000 ft", r"$R=20{,}900{,}000$ ft", "R = 20,900,000 ft"),
+    ("H = 7200 m", r"$H=7200\,\mathrm{m}$", "H = 7200 m"),
+    ("u = 0.6-1", "$u=0.6–1$", "u = 0.6–1"),
+    ("12.3-15.8 deg, Eqs. (34)-(35)", "12.3–15.8 deg, Eqs. (34)–(35)",
+     "12.3–15.8 deg, Eqs. (34)–(35)"),
+    ("by gamma1: -40: 0.03, -5: 0.5", r"by $\gamma_{1}$: −40: 0.03, −5: 0.5",
+     "by γ₁: −40: 0.03, −5: 0.5"),
+    ("within 80% +- 5, r <= 1", r"within 80% ± 5, $r\leq{}1$", "within 80% ± 5, r ≤ 1"),
+    ("x = -0.0 here", "$x=0.0$ here", "x = 0.0 here"),
+    ("the report - K_B", "the report – $K_{B}$", "the report – KB"),
+    ("on 1970-01-02", "on 1970-01-02", "on 1970-01-02"),
 ]
 
 
@@ -378,6 +392,12 @@ def test_the_notation_writes_mathml_by_element():
     root = html("sqrt(2W/(rho S))")
     assert "<msqrt><mn>2</mn><mi>W</mi><mo>/</mo><mo>(</mo><mi>ρ</mi>" in root
     assert "<mo>W</mo>" not in root and "<mo>2</mo>" not in root
+    # a sign is no binary operator: C = −2 is drawn as −2, not as "C = − 2"
+    assert "<mo>=</mo><mn>−2</mn>" in html("C = -2")
+    assert '<mo form="prefix">−</mo><msub><mi>π</mi>' in html("exp(-pi1)")
+    assert "<mn>1</mn><mo>−</mo><mi>cos</mi>" in html("1 - cos gamma1")      # a subtraction
+    assert '<mi mathvariant="normal">m</mi>' in html("H = 7200 m")           # a unit, upright
+    assert "<msup><mn>10</mn><mn>−7</mn></msup>" in html("above 1e-07")
 
 
 # --------------------------------------------------------------------------- tables explained

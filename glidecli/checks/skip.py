@@ -23,7 +23,7 @@ from ..figures.skip import (
     curve_end_fig24,
 )
 from ..motion import Trajectory, event, exponential_rhs, integrate
-from ..results import OVERLAY_LABEL, Check, family_text, overlay_curve
+from ..results import OVERLAY_LABEL, Check, family_text, number_list, overlay_curve
 from ..solver import skip as sk
 from ..spec import Bounded, NumberList, Validator
 from ..units import DEG, reference_speed_sec5, relative_deviation
@@ -240,7 +240,7 @@ def _verify_path(number, fig, const, label, value, gamma1_deg, K_L):
         Check(number, label, "xi(gamma), Eq. (94) (plotted)", None, v94,
               measure="rel. dev. of xi2", **row, key="xi",
               note=f"Eq. (94) expands Eq. (93) in phi = {phi:.3g}: it differs from the "
-                   f"integrated model by {d_xi94:.3g} of xi2 (not a bug); "
+                   f"integrated model by {d_xi94:.3g} of xi2; "
                    f"validation: {where}{lost}"),
         Check(number, label, "exit angle gamma2 = -gamma1", d_exit, v_exit, **row, key="gamma2",
               note=f"exit where eta returns to eta1; validation: {where}{lost}"),
@@ -313,10 +313,10 @@ def verify24(fig, const):
                 continue
             v93.append(_rel(x93, fex[0]))
             v95.append(_rel(x95, fex[0]))
-        where = (f"{len(sample)} entrance angles {sample} deg; validation: full Eqs. (45), "
-                 f"V1 = {fig.validation['V1_ft_s']:g} ft/s, E = {E:g}")
+        where = (f"{len(sample)} entrance angles {number_list(sample)} deg; validation: full "
+                 f"Eqs. (45), V1 = {fig.validation['V1_ft_s']:g} ft/s, E = {E:g}")
         if lost:
-            where += f"; no exit from the atmosphere at {lost} deg"
+            where += f"; no exit from the atmosphere at {number_list(lost)} deg"
         checks.append(Check(24, label, "xi_total_exact, Eq. (93)", max(d93),
                             max(v93) if v93 else None, note=where,
                             family_value=float(K_L), key="xi_total_exact"))
@@ -324,7 +324,7 @@ def verify24(fig, const):
                             max(v95) if v95 else None,
                             family_value=float(K_L), key="xi_total",
                             note=f"Eq. (95) differs from the integrated model by up to "
-                                 f"{max(d95):.3g} (its phi expansion, not a bug); {where}"))
+                                 f"{max(d95):.3g} (its phi expansion); {where}"))
     return checks
 
 
@@ -417,7 +417,7 @@ def verify_acceleration(fig, const):
                 v = _rel(_closed(number, g1, E, 0.0), m_full)
                 v_rep.append(v)
                 per.append(f"{g1_deg:g}: {v:.3g}")
-        where = (f"gamma1 = {list(val['gamma1_deg'])} deg, K_L = {K_L:g}; validation: full "
+        where = (f"gamma1 = {number_list(val['gamma1_deg'])} deg, K_L = {K_L:g}; validation: full "
                  f"Eqs. (45) from eta1 = {p['eta1']:g}, V1 = {val['V1_ft_s']:g} ft/s "
                  f"(u1 = {u1:.4g}), aerodynamic loads (Eq. 97); by gamma1: {', '.join(per)}")
         checks.append(Check(number, label, f"{what} (plotted, K_L sigma1 dropped)", max(d_rep),

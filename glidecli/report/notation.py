@@ -28,8 +28,21 @@ OPERATORS = {"->": ("\\rightarrow", "→"), "<<": ("\\ll", "≪"), ">>": ("\\gg"
              "~": ("\\sim", "∼"), "=": ("=", "="), "<": ("<", "<"), ">": (">", ">"),
              "+": ("+", "+"), "-": ("-", "−"), "−": ("-", "−"), "/": ("/", "/"),
              "|": ("|", "|"), "(": ("(", "("), ")": (")", ")"), ",": (",", ","),
-             "≈": ("\\approx", "≈"), "·": ("\\cdot", "·")}
-STRONG_OPERATORS = {"->", "<<", ">>", "<=", ">=", "!=", "=", "~", "≈"}
+             "≈": ("\\approx", "≈"), "·": ("\\cdot", "·"), "+-": ("\\pm", "±"),
+             "±": ("\\pm", "±"), "–": ("–", "–")}
+STRONG_OPERATORS = {"->", "<<", ">>", "<=", ">=", "!=", "=", "~", "≈", "+-", "±"}
+# Prose written as code: relations and arrows as their symbols; a range of two numbers, or of
+# two equation numbers, with an en dash (12.3-15.8, Eqs. (34)-(35)); a negative number's sign
+# as a minus (-30); a dash between words as an en dash; a negative zero as 0.
+PROSE = ((re.compile(r"<="), "≤"), (re.compile(r">="), "≥"), (re.compile(r"\+-"), "±"),
+         (re.compile(r"->"), "→"), (re.compile(r"!="), "≠"),
+         (re.compile(r"(?<![\w.,−-])(\d+(?:\.\d+)?)-(\d+(?:\.\d+)?)(?![\w.-])"), r"\1–\2"),
+         (re.compile(r"(?<=\))-(?=\()"), "–"),
+         (re.compile(r"(?<![\w.)\]])-(?=\d)"), "−"),
+         (re.compile(r"(?<=[A-Za-z,;)]) - (?=[A-Za-z(]|$)"), " – "),
+         (re.compile(r"(?<![\w.])[-−]0(?:\.0+)?(?![\d.])"), "0"))
+# A letter after a number and a space that is the number's unit (upright, not a symbol).
+SIMPLE_UNITS = {"m", "s", "g"}
 UNITS = ("kg/m^3", "kg/m^2", "m/s^2", "ft/s^2", "lb/ft^2", "s^2/ft", "m/s", "ft/s")
 SUPERSCRIPTS = {"²": "2", "³": "3"}
 
@@ -44,8 +57,9 @@ _TOKEN = re.compile(
     r"|[A-Za-z]" + _SUB + r"?)\*?(?![A-Za-z0-9_])"
     r"|[" + _GREEK_CHAR + r"](?:\d+|[a-z]{1,3}(?:,[a-z]+)?|_[A-Za-z0-9]+)?\*?)"
     r"|(?P<sup>\^(?:\([^()]*\)|-?\d+(?:\.\d+)?|[A-Za-z]\w*)|[²³])"
-    r"|(?P<num>(?<![A-Za-z_])\d+(?:\.\d+)?(?:e[-+]?\d+)?(?![A-Za-z_]))"
-    r"|(?P<op>->|<<|>>|<=|>=|!=|[=<>+\-−/|~()≈·])"
+    r"|(?P<num>(?<![A-Za-z_])(?:\d{1,3}(?:,\d{3})+(?![\d])(?:\.\d+)?"
+    r"|\d+(?:\.\d+)?(?:e[-+]?\d+)?)(?![A-Za-z_]))"
+    r"|(?P<op>->|<<|>>|<=|>=|!=|\+-|[=<>+\-−/|~()≈·±–])"
     r"|(?P<space>[ \t]+)")
 
 
@@ -129,6 +143,8 @@ def _strong(kind, value):
         return True
     if kind == "ident":
         return value.text in TEX_GREEK or bool(value.sub) or value.star
+    if kind == "num":
+        return "e" in value.text          # 1e-07, a power of ten: typeset
     return kind == "op" and value.text in STRONG_OPERATORS
 
 
@@ -161,11 +177,36 @@ def _span(run):
         trail.insert(0, run.pop())
     prose: list[tuple[str, object]] = [("text", t[2]) for t in lead]
     if run and any(_strong(kind, atom) for kind, atom, _ in run):
-        prose.append(("math", tuple(Atom("space", " ") if kind == "space" else atom
-                                    for kind, atom, _ in run)))
+        prose.append(("math", _dressed(tuple(Atom("space", " ") if kind == "space" else atom
+                                              for kind, atom, _ in run))))
     else:
         prose += [("text", t[2]) for t in run]
     return prose + [("text", t[2]) for t in trail]
+
+
+def _dressed(atoms):
+    """A formula's numbers dressed: a letter of :data:`SIMPLE_UNITS` after a number and a
+    space as its unit (7200 m), the minus between two numbers written together (0.6-1) as the
+    en dash of a range."""
+    out = list(atoms)
+    for k, a in enumerate(out):
+        if (a.kind == "ident" and not a.sub and not a.star and a.text in SIMPLE_UNITS and k >= 2
+                and out[k - 1].kind == "space" and out[k - 2].kind == "num"):
+            out[k] = Atom("unit", a.text)
+        elif (a.kind == "op" and a.text in "-−" and 0 < k < len(out) - 1
+              and out[k - 1].kind == "num" and out[k + 1].kind == "num"):
+            out[k] = Atom("op", "–")
+    return tuple(a for k, a in enumerate(out)     # -0.0: 0 (no negative zero)
+                 if not (a.kind == "op" and a.text in "-−" and k + 1 < len(out)
+                         and out[k + 1].kind == "num" and _zero(out[k + 1].text)
+                         and _unary(out, k)))
+
+
+def _zero(text):
+    try:
+        return float(text.replace(",", "")) == 0
+    except ValueError:
+        return False
 
 
 def _dash(run):
@@ -206,7 +247,25 @@ def _plain_atom(a):
     if a.kind == "sup":
         inner = mathtext_plain(a.inner)
         return inner.translate(SUPERSCRIPT_DIGITS) if inner.isdigit() else "^" + inner
+    if a.kind == "num" and "e" in a.text:
+        mantissa, power = _scientific(a.text)
+        return (f"{mantissa} × " if mantissa else "") + "10" + power.translate(
+            SUPERSCRIPT_DIGITS).replace("-", "⁻")
     return OPERATORS.get(a.text, (a.text, a.text))[1] if a.kind == "op" else a.text
+
+
+def _scientific(text):
+    """("3.88", "-5") of "3.88e-05": the mantissa ("" for 1) and the power of ten."""
+    mantissa, _, power = text.partition("e")
+    power = str(int(power))
+    return ("" if float(mantissa) == 1 else mantissa), power
+
+
+def prose(text):
+    """Prose written as code typeset (:data:`PROSE`): ≤, ±, →, en dashes, no negative zero."""
+    for pattern, symbol in PROSE:
+        text = pattern.sub(symbol, text)
+    return text
 
 
 def _merged(parts):
@@ -243,6 +302,11 @@ def _tex_atom(a):
         return "^{" + _tex(a.inner) + "}"
     if a.kind == "unit":
         return "/".join(_tex_unit(part) for part in a.text.split("/"))
+    if a.kind == "num":
+        if "e" in a.text:
+            mantissa, power = _scientific(a.text)
+            return (mantissa + "\\times" if mantissa else "") + "10^{" + power + "}"
+        return a.text.replace(",", "{,}")        # 20,900,000: no space after the commas
     if a.kind == "op":
         tex = OPERATORS.get(a.text, (_tex_char(a.text), ""))[0]
         # a command word (\approx) must not run into the next letter (\approxu)
@@ -287,7 +351,7 @@ def mathtext(text):
         if kind == "math":
             out.append("$" + _tex(value) + "$")
         else:
-            out.append(str(value).replace("$", r"\$"))
+            out.append(prose(str(value)).replace("$", r"\$"))
     return "".join(out)
 
 
@@ -314,6 +378,10 @@ def _ml_atom(a):
         return (f"<msub><mi>{m.group(1)}</mi><mn>{m.group(2)}</mn></msub>" if m
                 else f"<mi>{a.text}</mi>")
     if a.kind == "num":
+        if "e" in a.text:
+            mantissa, power = _scientific(a.text)
+            return ((f"<mn>{mantissa}</mn><mo>×</mo>" if mantissa else "")
+                    + f"<msup><mn>10</mn><mn>{power.replace('-', '−')}</mn></msup>")
         return f"<mn>{a.text}</mn>"
     if a.kind == "unit":
         return "<mrow>" + "<mo>/</mo>".join(_ml_unit(p) for p in a.text.split("/")) + "</mrow>"
@@ -332,9 +400,27 @@ def _ml_unit(part):
     return f"<msup>{base}<mn>{power}</mn></msup>" if power else base
 
 
+def _unary(atoms, k):
+    """Is the minus at ``k`` a sign (first, or after an operator other than a closing
+    bracket), not a subtraction?"""
+    before = [a for a in atoms[:k] if a.kind != "space"]
+    return not before or (before[-1].kind == "op" and before[-1].text not in ")|")
+
+
 def _mathml(atoms):
     out: list[str] = []
+    skip = -1
     for k, a in enumerate(atoms):
+        if k == skip:
+            continue
+        if a.kind == "op" and a.text in "-−" and _unary(atoms, k):
+            after = atoms[k + 1] if k + 1 < len(atoms) else None
+            if after is not None and after.kind == "num" and "e" not in after.text:
+                out.append(f"<mn>−{after.text}</mn>")       # a sign, not a binary operator
+                skip = k + 1
+            else:
+                out.append('<mo form="prefix">−</mo>')
+            continue
         if a.kind == "space":
             if _spaced(atoms, k):
                 out.append('<mspace width="0.2em"/>')
@@ -356,10 +442,10 @@ def html(text):
         if kind == "math":
             out.append(f'<span class="formula"><math>{_mathml(value)}</math></span>')
         else:
-            out.append(_html.escape(str(value), quote=False))
+            out.append(_html.escape(prose(str(value)), quote=False))
     return "".join(out)
 
 
 def plain(text):
     """``text`` with its formulas in readable Unicode (no markup): an alt text's."""
-    return "".join(mathtext_plain(v) if k == "math" else str(v) for k, v in parse(text))
+    return "".join(mathtext_plain(v) if k == "math" else prose(str(v)) for k, v in parse(text))
