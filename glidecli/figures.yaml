@@ -84,13 +84,13 @@ figures:
   7:
     caption: Relationship between flight altitude, instantaneous velocity, and lift factor for a shallow path.
     section: "5.1"
-    equations: Eq. (49), η = ln K_L + 2 ln u (shallow path, Eqs. 48)
+    equations: Eq. (49), η = ln K_L + 2 ln u (shallow path, Eq. (48))
     family: {K_L: [5, 10, 20, 50, 100, 200]}
     grid:
       u: {start: 0.1, stop: 1, n: 201}      # each curve starts where eta = eta_min if that is above 0.1
     params: {eta_min: 0}                    # the ground: curves only where eta >= eta_min
     validation: {E: 10, u_start: 1}         # the full Eqs. (45) run from the shallow path at u_start
-    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'altitude $\eta = h/\lambda$ (Eq. 49)', xlim: [0, 1]}
+    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'altitude $\eta = h/\lambda$, Eq. (49)', xlim: [0, 1]}
     notes: Low subsonic regime; each curve starts at the grid start or where it reaches the ground (u = 1/sqrt(K_L)).
 
   8:
@@ -101,7 +101,7 @@ figures:
     grid:
       u: {start: 0, stop: 1, n: 201}
     validation: {K_L: 100, u_start: 1}      # the full Eqs. (45) run ends at the ground, u = 1/sqrt(K_L)
-    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'path inclination $\gamma$ (deg, Eq. 50)', xlim: [0, 1]}
+    plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'path inclination $\gamma$ (deg, Eq. (50))', xlim: [0, 1]}
 
   9:
     caption: The functions α(u) and β(u).
@@ -170,7 +170,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant $C$", ylabel: "$\\pi$ at the velocity maximum (root of Eq. 70)", xscale: log, yscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "$\\pi$ at the velocity maximum (root of Eq. (70))", xscale: log, yscale: log, xlim: [10, 1000]}
 
   15:
     caption: Maximum velocity in a re-entry path.
@@ -183,7 +183,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant $C$", ylabel: "$u_{\\max}/\\sqrt{2C}$ (Eq. 71)", xscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "$u_{\\max}/\\sqrt{2C}$, Eq. (71)", xscale: log, xlim: [10, 1000]}
 
   16:
     caption: Distribution of decelerations along a re-entry path.
@@ -194,7 +194,7 @@ figures:
       pi: {start: 1.0e-3, stop: 10, n: 401, spacing: log}
     validation: {K_B: 10, eta1: 12, gamma1_deg: -30}
     plot: {xlabel: "$\\pi = K_B\\,\\sigma$", ylabel: "$\\alpha/C$", xscale: log, xlim: [1.0e-3, 10]}
-    notes: α = (dV/dt)/(g sin γ), the deceleration in g per |sin γ| (Eq. 72).
+    notes: α = (dV/dt)/(g sin γ), the deceleration in g per |sin γ|, Eq. (72).
 
   17:
     caption: Maximum deceleration point in a re-entry path.
@@ -207,7 +207,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant $C$", ylabel: "$\\pi$ at the deceleration maximum (root $\\pi > 1$ of Eq. 74)", xscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "$\\pi$ at the deceleration maximum (root $\\pi > 1$ of Eq. (74))", xscale: log, xlim: [10, 1000]}
 
   18:
     caption: Maximum deceleration in a re-entry path.
@@ -220,7 +220,7 @@ figures:
       K_B: 10
       eta1: 12
       gamma1_deg: -30
-    plot: {xlabel: "integration constant $C$", ylabel: "maximum deceleration $\\alpha_{\\max}$ (Eq. 75)", xscale: log, yscale: log, xlim: [10, 1000]}
+    plot: {xlabel: "integration constant $C$", ylabel: "maximum deceleration $\\alpha_{\\max}$, Eq. (75)", xscale: log, yscale: log, xlim: [10, 1000]}
 
   19:
     caption: Envelope of the largest decelerations occurring in a re-entry path.
@@ -241,7 +241,7 @@ figures:
     grid:
       eta: {start: 0, stop: 10, n: 401}
     validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1 = 19,000 ft/s
-    plot: {xlabel: "$u/\\sqrt{2C}$ (Eq. 81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [0, 1.05], ylim: [0, 10]}
+    plot: {xlabel: "$u/\\sqrt{2C}$, Eq. (81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [0, 1.05], ylim: [0, 10]}
     notes: The report - K_B < 0.1 loses less than 5% of the velocity.
 
   21:
@@ -252,7 +252,7 @@ figures:
     grid:
       eta: {start: 0, stop: 10, n: 401}
     validation: {u1: 22, eta1: 12, gamma1_deg: -30}
-    plot: {xlabel: "$\\alpha/C$ (Eq. 83)", ylabel: "altitude $\\eta = h/\\lambda$", xscale: log, xlim: [1.0e-7, 1], ylim: [0, 10]}
+    plot: {xlabel: "$\\alpha/C$, Eq. (83)", ylabel: "altitude $\\eta = h/\\lambda$", xscale: log, xlim: [1.0e-7, 1], ylim: [0, 10]}
 
   22:
     caption: Effect of the entrance angle on the geometry of a skipping path.
@@ -263,9 +263,9 @@ figures:
       gamma_over_gamma1: {start: 1, stop: -1, n: 401}   # gamma runs from gamma1 (entry) to -gamma1 (exit)
     params: {eta1: 10, K_L: 1}
     validation: {V1_ft_s: 26000, E: 1}   # full Eqs. (45): near-circular entry speed (u1 = 30), L/D = 1
-    plot: {xlabel: 'horizontal distance $\xi = X/\lambda$ (Eq. 94)', ylabel: 'altitude $\eta = h/\lambda$ (Eq. 91)', ylim: [0, 10.5]}
+    plot: {xlabel: 'horizontal distance $\xi = X/\lambda$, Eq. (94)', ylabel: 'altitude $\eta = h/\lambda$, Eq. (91)', ylim: [0, 10.5]}
     notes: >-
-      Gravity neglected (Eqs. 87-88); the path leaves at eta1 with gamma2 = -gamma1 and its lowest
+      Gravity neglected, Eqs. (87)–(88); the path leaves at eta1 with gamma2 = -gamma1 and its lowest
       point (gamma = 0) is eta = ln(K_L/(1 + C)). xi is Eq. (94), the report's expansion in
       phi = K_L sigma1/sin^2 gamma1; the exact range of Eq. (93) is given beside it in the data
       (xi_exact). Every path clears the ground (K_L > 1 + C).
@@ -279,7 +279,7 @@ figures:
       gamma_over_gamma1: {start: 1, stop: -1, n: 401}   # gamma runs from gamma1 (entry) to -gamma1 (exit)
     params: {eta1: 10, gamma1_deg: -20}
     validation: {V1_ft_s: 26000, E: 1}
-    plot: {xlabel: 'horizontal distance $\xi = X/\lambda$ (Eq. 94)', ylabel: 'altitude $\eta = h/\lambda$ (Eq. 91)', ylim: [0, 10.5]}
+    plot: {xlabel: 'horizontal distance $\xi = X/\lambda$, Eq. (94)', ylabel: 'altitude $\eta = h/\lambda$, Eq. (91)', ylim: [0, 10.5]}
     notes: >-
       As Fig. 22 at gamma1 = -20 deg. The ground limit at this entrance angle is K_L > 0.0603
       (K_L (1 - sigma1) > 1 - cos gamma1); K_L = 0.1 dips to eta = 0.51.
@@ -313,7 +313,7 @@ figures:
     validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: 'inclination of the maximum load $|\gamma^*|$ (deg)', xlim: [0, 40], ylim: [0, 40]}
     notes: >-
-      The report's normalisation (K_L sigma1 dropped, Eq. 99 as printed): gamma* depends on gamma1
+      The report's normalisation (K_L sigma1 dropped, Eq. (99) as printed): gamma* depends on gamma1
       and E alone; the data's gamma_star_exact_deg keeps K_L sigma1 (eta1 = 10, K_L = 1). gamma*
       lies in (gamma1, 0): the maximum is on the descending branch. The plot shows magnitudes.
 

@@ -107,7 +107,7 @@ def _stated():
         8: ["γ → -1/E"],
         11: [f"K_D = {_p(11, 'K_D')}"],
         12: kb_sigma, 13: kb_sigma, 16: kb_sigma + ["the peak magnified"],
-        19: kb_sigma + ["light body (Eqs. 84–85)"],
+        19: kb_sigma + ["light body, Eqs. (84)–(85)"],
         20: ["velocity V (ft/s) for an entry at V_1 = 19,007 ft/s", "velocity loss 1 - u/√(2C)"],
         22: ["vertical exaggeration 10×", f"K_L = {_p(22, 'K_L')}",
              f"η_1 = {_p(22, 'eta1')}"],
@@ -378,3 +378,27 @@ def test_a_note_describes_only_what_its_picture_shows(rendered, n):
             assert style in styles, (word, sorted(styles))
             if word == "solid":
                 assert len(styles) > 1, (word, sorted(styles))   # every line is solid
+
+
+# --------------------------------------------------------------------------- equation references
+BARE_REFERENCE = re.compile(r"\bEqs?\.(?![ \u00a0]\(\d)")   # "Eq. 68", not "Eq. (68)"
+
+
+def test_the_bare_reference_pattern_catches_what_the_figures_used_to_say():
+    for old in ("(Eq. 81)", "light body (Eqs. 84–85)", "Eq.68"):
+        assert BARE_REFERENCE.search(old), old
+    for new in ("Eq. (81)", "Eqs. (84)–(85)", "Eqs. (69), (73)", "Eq. (35-2)"):
+        assert not BARE_REFERENCE.search(new), new
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_one_style_of_equation_reference_in_the_svg(read_back, n):
+    """Every equation a figure cites in its SVG's text (each <text> and each labelled group's
+    string: axis labels, legend, notes, marks, annotations) is written "Eq. (n)" or
+    "Eqs. (n)–(m)", never "Eq. n", and nowhere in parentheses inside parentheses alone."""
+    strings = _readable_strings(read_back[n][1])
+    bare = [s for s in strings if BARE_REFERENCE.search(s)]
+    assert not bare, f"fig {n}: {bare}"
+    nested = [s for s in strings if re.search(r"\(Eqs?\. \([^()]*\)\)", s)]
+    assert not nested, f"fig {n}: {nested}"

@@ -66,7 +66,7 @@ def reference_speed_note(fig, const, length=True):
     example = (f"$\\xi$ and $\\eta$ in units of $V_R^2/g$, "
                f"{display_number(round(V_R ** 2 / const['g_ft_s2']))} ft at {speed}" if length
                else f"$V = {display_number(V_R)}\\,u$ ft/s at {speed}")
-    return (f"$u = V/V_R$, $V_R = \\sqrt{{2W/(C_D\\rho S)}}$, the terminal speed (Eq. 29); "
+    return (f"$u = V/V_R$, $V_R = \\sqrt{{2W/(C_D\\rho S)}}$, the terminal speed, Eq. (29); "
             f"{example}")
 
 
@@ -126,7 +126,7 @@ def fig01(fig, const):
         gamma_deg = grid(fig.grid["gamma_deg"], stop=end)
         u = hom.velocity_zero_lift(gamma_deg * DEG, C)
         blocks.append({"C": C, "gamma_deg": gamma_deg, "u": u})
-        # C > 0 is also a horizontal start, at u1 = 1/sqrt(C) (Eq. 34 at gamma = 0)
+        # C > 0 is also a horizontal start, at u1 = 1/sqrt(C) (Eq. (34) at gamma = 0)
         start = f" ($u_1$ = {display_number(C ** -0.5, 3)})" if C > 0 else ""
         curves.append(Curve(gamma_deg, u, family_label(fig, C) + start, group=k))
         curves.append(Curve(np.full(2, gamma_a[k]), np.array([0.0, u_clip]), style=DOTTED,
@@ -182,7 +182,7 @@ def fig03_ends(fig):
             end = float(hom.drop_inclination(u1, eta_cut)) / DEG
         except ValueError:
             fig.fail(f"the path of u1 = {u1:g} does not reach eta = {eta_cut:g} before it "
-                     f"turns vertical (within the accuracy of Eq. 35-2)", "params", "eta_cut")
+                     f"turns vertical (within the accuracy of Eq. (35-2))", "params", "eta_cut")
         ends.append(end if stop is None else max(end, stop))
     return ends
 
@@ -222,7 +222,7 @@ def fig03(fig, const):
                             "vertical: the integral of u^2 dgamma from -pi/2 to 0, Eq. (35-1)"),
         }, required=2)
 def fig04(fig, const):
-    """Fig. 4: the limiting distance xi_lim(u1) of a horizontal launch (Eq. 35-1)."""
+    """Fig. 4: the limiting distance xi_lim(u1) of a horizontal launch (Eq. (35-1))."""
     u1 = grid(fig.grid["u1"])
     xi_lim = hom.limiting_distance(u1)
     # labelled so that --overlay (a second labelled curve) gets a legend; alone, it has none
@@ -290,14 +290,14 @@ def _check_fig06(fig):
                                  "of Sec. 4.4"),
             "u1": ("1", "u1 = V1/V_R, the initial velocity over the reference speed"),
             "u2": ("1", "u2 = V2/V_R, the final velocity over the reference speed"),
-            "CL2": ("1", "C_L at the final speed V2, 2 (W/S)/(rho V2^2) (Eq. 38, lift equal to "
+            "CL2": ("1", "C_L at the final speed V2, 2 (W/S)/(rho V2^2) (Eq. (38), lift equal to "
                          "the weight); above CL_max the aircraft cannot fly level at V2"),
         }, required=3)
 def fig06(fig, const):
     """Fig. 6: distance and time of a level-flight deceleration against altitude,
     Eqs. (43)-(44) with the standard-atmosphere density; the maxima of both marked
     (:func:`~glidecli.solver.homogeneous.deceleration_maxima`) and the altitudes where the
-    lift coefficient at V2 (Eq. 38) exceeds CL_max shaded."""
+    lift coefficient at V2 (Eq. (38)) exceeds CL_max shaded."""
     p = fig.params
     WS, CD0, K, V1, V2 = (p[k] for k in ("wing_loading_lb_ft2", "CD0", "K", "V1_ft_s",
                                          "V2_ft_s"))
@@ -307,8 +307,8 @@ def fig06(fig, const):
     X_ft, t_s = hom.level_deceleration(V1, V2, rho, WS, CD0, K, g_ft)
     VR = hom.reference_speed_level(WS, rho, CD0, K)
     X_mi = X_ft / FT_PER_MILE
-    curves = [Curve(h, X_mi, "distance, Eq. 43 (left)", group=0),
-              Curve(h, t_s, "time, Eq. 44 (right)", style=DASHED, group=1, axis=1)]
+    curves = [Curve(h, X_mi, "distance, Eq. (43) (left)", group=0),
+              Curve(h, t_s, "time, Eq. (44) (right)", style=DASHED, group=1, axis=1)]
     block = {"h_ft": h, "X_mi": X_mi, "t_s": t_s, "X_ft": X_ft, "rho_slug_ft3": rho,
              "V_R_ft_s": VR, "u1": V1 / VR, "u2": V2 / VR,
              "CL2": hom.lift_coefficient_level(WS, rho, V2)}
@@ -330,7 +330,7 @@ def fig06(fig, const):
         result.spans.append(Span(max(h_stall, lo), hi))
         result.annotations.append(Annotation(
             0.985, 0.08, f"shaded: $C_L$ at $V_2$ above\n$C_{{L,\\max}}$ = "
-                         f"{display_number(p['CL_max'])} (Eq. 38)", align="right"))
+                         f"{display_number(p['CL_max'])}, Eq. (38)", align="right"))
     result.note = (f"Level flight from $V_1$ = {display_number(V1)} ft/s to $V_2$ = "
                    f"{display_number(V2)} ft/s; $W/S$ = {display_number(WS)} lb/ft$^2$, polar "
                    f"$C_D = {display_number(CD0)} + {display_number(K)}\\,C_L^2$.\n"

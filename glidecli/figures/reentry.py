@@ -1,10 +1,11 @@
 """Figs. 12-21: re-entry of a ballistic missile (Sec. 5.3 of the report).
 
-Figs. 12-13 velocity and Fig. 16 deceleration along the path against pi = K_B sigma (Eqs. 69,
-73; light body Eqs. 80, 82 dotted); Figs. 14-15 and 17-18 the velocity and deceleration maxima
-against C (roots of Eqs. 70 and 74, values Eqs. 71 and 75); Fig. 19 the envelope of the largest
-decelerations against K_B (Eqs. 74-77, boundary alpha = 1/(K_B - 1), light body Eqs. 84-85);
-Figs. 20-21 the light body against altitude (Eqs. 81, 83).  The science is in
+Figs. 12-13 velocity and Fig. 16 deceleration along the path against pi = K_B sigma
+(Eqs. (69), (73); light body Eqs. (80), (82) dotted); Figs. 14-15 and 17-18 the velocity and
+deceleration maxima against C (roots of Eqs. (70) and (74), values Eqs. (71) and (75)); Fig. 19
+the envelope of the largest decelerations against K_B (Eqs. (74)-(77), boundary
+alpha = 1/(K_B - 1), light body Eqs. (84)-(85));
+Figs. 20-21 the light body against altitude (Eqs. (81), (83)).  The science is in
 :mod:`glidecli.solver.reentry`; the checks against numerical integrations (``verify``,
 ``--overlay``) are in :mod:`glidecli.checks.reentry`.
 
@@ -91,7 +92,7 @@ def _speed_note(const):
 
 
 ALPHA_NOTE = r"$\alpha$ = deceleration/($g\,|\sin\gamma|$), Eq. (72)"
-# the two symbols of pi = K_B sigma (Eq. 63), defined where a figure draws against them
+# the two symbols of pi = K_B sigma (Eq. (63)), defined where a figure draws against them
 K_B_SIGMA = (r"ballistic factor $K_B = -2K_D/\sin\gamma$ (Sec. 5.3), relative density "
              r"$\sigma = e^{-h/\lambda}$")
 LIGHT_CURVES = "light body (gravity neglected)"
@@ -100,7 +101,7 @@ HEAVY_LIGHT = "solid: heavy body; dotted: light body"
 
 def _energy_height_axis(const):
     """Top axis of Figs. 14-15: the entry speed V1 = sqrt(2 C lambda g) [ft/s] that the
-    constant C stands for (C ~ u1^2/2, Eq. 68, its kinetic-energy term)."""
+    constant C stands for (C ~ u1^2/2, Eq. (68), its kinetic-energy term)."""
     return SecondaryAxis("x", math.sqrt(2.0 * const["lambda_ft"] * const["g_ft_s2"]),
                          r"entry speed $V_1 \approx \sqrt{2C\lambda g}$ (ft/s)", power=0.5)
 
@@ -112,7 +113,7 @@ def _entry_speed(fig, const):
 
 # --------------------------------------------------------------------------- CSV columns
 _C = ("1", "C, the integration constant of Eq. (66) (about the entry kinetic energy u1^2/2, "
-           "Eq. 68)")
+           "Eq. (68))")
 _PI = ("1", "pi = K_B sigma, ballistic factor times relative density, Eq. (63)")
 _K_B = ("1", "K_B = -2 K_D / sin(gamma), the ballistic factor (Sec. 5.3)")
 _ETA = ("1", "eta = h/lambda, nondimensional altitude (sigma = exp(-eta))")
@@ -144,7 +145,7 @@ LIGHT_ALTITUDE_TAIL = {
 @figure(13, schema=DISTRIBUTION, columns=VELOCITY_COLUMNS, required=4)
 def velocity_distribution(fig, const):
     """Figs. 12 and 13 (one C each): u/sqrt(2C) of Eq. (69) and the light body Eq. (80); the
-    velocity maximum (root of Eq. 70, Eq. 71) marked on each heavy-body curve."""
+    velocity maximum (root of Eq. (70), Eq. (71)) marked on each heavy-body curve."""
     pi = grid(fig.grid["pi"])
     unit = reference_speed_sec5(const)
     light = rs.light_velocity_ratio(pi)
@@ -158,7 +159,7 @@ def velocity_distribution(fig, const):
         curves.append(Curve(pi, ratio, family_label(fig, C) + ", Eq. (69)", group=k))
         pi_u = float(rs.velocity_max_point(C))
         marks.append(Mark(pi_u, float(rs.velocity_max(C)) / scale,
-                          r"$u_{\max}$ (Eq. 71)" if k == 0 else None, group=k,
+                          r"$u_{\max}$, Eq. (71)" if k == 0 else None, group=k,
                           offset=(0.0, -13.0), align="center"))
     # the light body does not depend on C: one dotted curve for the whole family
     curves.append(Curve(pi, light, "light body, Eq. (80)", style=DOTTED, guide=True))
@@ -180,7 +181,7 @@ def velocity_maximum_point(fig, const):
              "V_max_ft_s": u_max * reference_speed_sec5(const)}
     result = long_table(14, tuple(block), [block], [Curve(C, pi_umax, "root of Eq. (70)")])
     result.secondary = [_energy_height_axis(const)]
-    result.note = _speed_note(const) + r"; $C \approx u_1^2/2$ (Eq. 68)"
+    result.note = _speed_note(const) + r"; $C \approx u_1^2/2$, Eq. (68)"
     return result
 
 
@@ -198,7 +199,7 @@ def velocity_maximum(fig, const):
              "V_max_ft_s": u_max * reference_speed_sec5(const)}
     result = long_table(15, tuple(block), [block], [Curve(C, ratio, "Eq. (71)")])
     result.secondary = [_energy_height_axis(const)]
-    result.note = (_speed_note(const) + r"; $C \approx u_1^2/2$ (Eq. 68), so "
+    result.note = (_speed_note(const) + r"; $C \approx u_1^2/2$, Eq. (68), so "
                    r"$u_{\max}/\sqrt{2C} \approx V_{\max}/V_1$")
     return result
 
@@ -214,9 +215,9 @@ def velocity_maximum(fig, const):
     "alpha_light": ("1", "alpha = C pi exp(-pi) of the light body, Eq. (82)")}, required=4)
 def deceleration_distribution(fig, const):
     """Fig. 16: alpha/C of Eq. (73) for each C and the light body Eq. (82) (corrected, E19).
-    Marked: each deceleration maximum (Eqs. 74-75), the zero of alpha at the velocity maximum
-    (Eq. 70: alpha = eps pi - 1 = 0 exactly there) and the light body's maximum 1/e at pi = 1
-    (Eq. 84), a cross; the peak magnified in an inset (:func:`peak_inset`)."""
+    Marked: each deceleration maximum (Eqs. (74)–(75)), the zero of alpha at the velocity maximum
+    (Eq. (70): alpha = eps pi - 1 = 0 exactly there) and the light body's maximum 1/e at pi = 1
+    (Eq. (84)), a cross; the peak magnified in an inset (:func:`peak_inset`)."""
     pi = grid(fig.grid["pi"])
     light = rs.light_deceleration_ratio(pi)
     blocks, curves, marks = [], [], []
@@ -227,7 +228,7 @@ def deceleration_distribution(fig, const):
         curves.append(Curve(pi, alpha / C, family_label(fig, C) + ", Eq. (73)", group=k))
         first = k == 0
         marks.append(Mark(float(rs.deceleration_max_point(C)), float(rs.deceleration_max(C)) / C,
-                          r"$\alpha_{\max}$ (Eq. 75; inset)" if first else None, group=k,
+                          r"$\alpha_{\max}$ (Eq. (75); inset)" if first else None, group=k,
                           offset=(-8.0, -3.0), align="right"))
         marks.append(Mark(float(rs.velocity_max_point(C)), 0.0,
                           r"$\alpha = 0$ at $u_{\max}$" if first else None, group=k,
@@ -235,7 +236,7 @@ def deceleration_distribution(fig, const):
     curves.append(Curve(pi, light, "light body, Eq. (82)", style=DOTTED, guide=True))
     # a cross, not a circle: the maxima of every C lie within a few pixels of it, and a
     # hollow circle on top would hide them
-    marks.append(Mark(1.0, float(rs.light_deceleration_ratio(1.0)), "$1/e$ (Eq. 84)",
+    marks.append(Mark(1.0, float(rs.light_deceleration_ratio(1.0)), "$1/e$, Eq. (84)",
                       marker="+", offset=(8.0, -3.0)))
     result = long_table(16, tuple(blocks[0]), blocks, curves)
     result.insets = [peak_inset(pi, [b["alpha_over_C"] for b in blocks], light,
@@ -249,8 +250,8 @@ PEAK_ZOOM = (0.8, 1.3)      # pi: Fig. 16's inset, where the maxima lie within 1
 
 
 def peak_inset(pi, ratios, light, maxima):
-    """Fig. 16's inset: the peak of alpha/C (Eqs. 73, 82) magnified, where the maxima of every
-    C (Eq. 75) and the light body's 1/e (Eq. 84), a few pixels apart on the main plot, are
+    """Fig. 16's inset: the peak of alpha/C (Eqs. (73), (82)) magnified, where the maxima of every
+    C (Eq. (75)) and the light body's 1/e (Eq. (84)), a few pixels apart on the main plot, are
     told apart.  Upper left, above every curve."""
     zoom = (pi >= PEAK_ZOOM[0]) & (pi <= PEAK_ZOOM[1])
     curves = [Curve(pi[zoom], ratio[zoom], group=k) for k, ratio in enumerate(ratios)]
@@ -272,13 +273,13 @@ def deceleration_maximum_point(fig, const):
     block = {"C": C, "pi_alphamax": 1.0 + d, "alpha_max": 1.0 / d}
     result = long_table(17, tuple(block), [block],
                         [Curve(C, 1.0 + d, r"root $\pi > 1$ of Eq. (74)")])
-    result.note = ALPHA_NOTE + r"; $C \approx u_1^2/2$ (Eq. 68)"
+    result.note = ALPHA_NOTE + r"; $C \approx u_1^2/2$, Eq. (68)"
     return result
 
 
 @figure(18, schema=MAXIMA, columns={
     "C": _C, "alpha_max": _ALPHA_MAX,
-    "alpha_max_over_C": ("1", "alpha_max/C, Eq. (75) over C (tends to 1/e, Eq. 84)"),
+    "alpha_max_over_C": ("1", "alpha_max/C, Eq. (75) over C (tends to 1/e, Eq. (84))"),
     "pi_alphamax": _PI_ALPHAMAX}, required=3)
 def deceleration_maximum(fig, const):
     """Fig. 18: the deceleration maximum, Eq. (75)."""
@@ -287,7 +288,7 @@ def deceleration_maximum(fig, const):
     block = {"C": C, "alpha_max": 1.0 / d, "alpha_max_over_C": 1.0 / (d * C),
              "pi_alphamax": 1.0 + d}
     result = long_table(18, tuple(block), [block], [Curve(C, 1.0 / d, "Eq. (75)")])
-    result.note = ALPHA_NOTE + r"; $C \approx u_1^2/2$ (Eq. 68)"
+    result.note = ALPHA_NOTE + r"; $C \approx u_1^2/2$, Eq. (68)"
     return result
 
 
@@ -296,8 +297,8 @@ def deceleration_maximum(fig, const):
     "C": _C, "K_B": _K_B,
     "alpha_env": ("1", "largest alpha along the path: Eq. (75) where the maximum lies above "
                        "sea level, else the sea-level value Eq. (77)"),
-    "alpha_env_light": ("1", "largest alpha of the light body: C/e (Eq. 84) or C K_B exp(-K_B) "
-                             "(Eq. 85)"),
+    "alpha_env_light": ("1", "largest alpha of the light body: C/e (Eq. (84)) or C K_B exp(-K_B) "
+                             "(Eq. (85))"),
     "at_sea_level": ("1", "1 where the largest deceleration occurs at sea level, 0 where above "
                           "(inequality 76 with K_B > 1, per E18)"),
     "alpha_boundary": ("1", "alpha = 1/(K_B - 1) on the dot-dash boundary line, empty for "
@@ -309,9 +310,9 @@ def deceleration_maximum(fig, const):
     "K_B_knee": ("1", "K_B where this C's maximum reaches sea level: root pi > 1 of Eq. (74)")},
         required=6)
 def largest_deceleration_envelope(fig, const):
-    """Fig. 19: the largest deceleration against K_B (Eqs. 74-77), the boundary line (E18) and
-    the light body (Eqs. 84-85); marked: each C's knee, where its maximum reaches sea level
-    (K_B = root pi > 1 of Eq. 74, alpha = Eq. 75 = 1/(K_B - 1) on the boundary)."""
+    """Fig. 19: the largest deceleration against K_B (Eqs. (74)–(77)), the boundary line (E18) and
+    the light body (Eqs. (84)–(85)); marked: each C's knee, where its maximum reaches sea level
+    (K_B = root pi > 1 of Eq. (74), alpha = Eq. (75) = 1/(K_B - 1) on the boundary)."""
     K_B = grid(fig.grid["K_B"])
     boundary = rs.boundary_deceleration(K_B)
     blocks, curves, marks = [], [], []
@@ -338,7 +339,7 @@ def largest_deceleration_envelope(fig, const):
                         r"boundary $\alpha = 1/(K_B - 1)$", style=DASHDOT, guide=True))
     # the light body's line style, explained once in the legend after the C entries: a grey
     # sample (no data), each dotted curve is in its C's colour
-    curves.append(Curve(np.empty(0), np.empty(0), "light body (Eqs. 84–85)", style=DOTTED,
+    curves.append(Curve(np.empty(0), np.empty(0), "light body, Eqs.\u00a0(84)–(85)", style=DOTTED,
                         guide=True))
     result = long_table(19, tuple(blocks[0]), blocks, curves)
     result.marks, result.note = marks, f"{ALPHA_NOTE}; {K_B_SIGMA}"
@@ -379,13 +380,13 @@ def velocity_loss_inset(eta, K_Bs):
     **LIGHT_ALTITUDE_TAIL}, required=3)
 def light_velocity_altitude(fig, const):
     """Fig. 20: u/sqrt(2C) of the light body against altitude, Eq. (81); the note gives V1
-    of the validation entry (sqrt(2C) ~ u1, Eq. 79): the abscissa times V1 is V."""
+    of the validation entry (sqrt(2C) ~ u1, Eq. (79)): the abscissa times V1 is V."""
     result = _light_body_altitude(fig, const, "u_over_sqrt2C", rs.light_velocity_ratio_altitude)
     V1 = _entry_speed(fig, const)
     result.insets = [velocity_loss_inset(grid(fig.grid["eta"]), fig.family)]
     result.secondary.insert(0, SecondaryAxis(
         "x", V1, f"velocity $V$ (ft/s) for an entry at $V_1$ = {V1:,.0f} ft/s"))
-    result.note = (f"{LIGHT_CURVES}; top scale: $V \\approx (u/\\sqrt{{2C}})\\,V_1$ (Eq. 79), "
+    result.note = (f"{LIGHT_CURVES}; top scale: $V \\approx (u/\\sqrt{{2C}})\\,V_1$, Eq. (79), "
                    f"$V_1$ = {V1:,.0f} ft/s ($u_1$ = {display_number(fig.validation['u1'])})")
     return result
 
@@ -396,7 +397,7 @@ def light_velocity_altitude(fig, const):
     **LIGHT_ALTITUDE_TAIL}, required=3)
 def light_deceleration_altitude(fig, const):
     """Fig. 21: alpha/C of the light body against altitude, Eq. (83); marked: the maximum 1/e
-    at pi = 1, eta = ln K_B (Eq. 84) for K_B >= 1 (at sea level, eta = 0 exactly, for
+    at pi = 1, eta = ln K_B (Eq. (84)) for K_B >= 1 (at sea level, eta = 0 exactly, for
     K_B = 1), on the dotted line alpha/C = 1/e."""
     result = _light_body_altitude(fig, const, "alpha_over_C",
                                   rs.light_deceleration_ratio_altitude)

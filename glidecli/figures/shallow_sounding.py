@@ -129,7 +129,7 @@ def _check_fig07(fig):
 # --------------------------------------------------------------------------- Fig. 7
 def fig07_start(fig, K_L):
     """The first speed of the K_L curve of Fig. 7: the grid start, or the speed where the
-    shallow path is at eta_min (Eq. 49 inverted: the ground for eta_min = 0) if that is
+    shallow path is at eta_min (Eq. (49) inverted: the ground for eta_min = 0) if that is
     higher."""
     return max(fig.grid["u"].start, floor_speed(fig, K_L))
 
@@ -174,7 +174,7 @@ def fig07(fig, const):
                  rf"at $\eta_{{\min}}$ = {display_number(eta_min)}, "
                  r"$u = e^{\eta_{\min}/2}/\sqrt{K_L}$")
         # upper left: above every curve (eta rises with u, the lowest speeds are low)
-        result.annotations.append(Annotation(0.03, 0.94, f"○ start {where} (Eq. 49)",
+        result.annotations.append(Annotation(0.03, 0.94, f"○ start {where}, Eq. (49)",
                                              align="left"))
     # a curve that would reach the floor below the lowest speed drawn starts in mid-air
     airborne = [(K_L, floor_speed(fig, K_L)) for K_L in fig.family
@@ -339,6 +339,6 @@ def fig11(fig, const):
                                          enumerate(blocks)], vacuum_guide=True)]
     result.secondary = [speed_axis(const, "V_1"),
                         altitude_axis(const, "peak altitude $h_2$ (1,000 ft)")]
-    result.note = (f"$K_D$ = {display_number(K_D)} (drag factor, Eq. 46) for every curve; "
+    result.note = (f"$K_D$ = {display_number(K_D)} (drag factor, Eq. (46)) for every curve; "
                    f"{speed_note(const)}; {LAUNCH_NOTE} (dotted: 1)")
     return result

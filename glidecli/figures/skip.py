@@ -2,7 +2,7 @@
 
 Eqs. (87)-(88) with the kinematics (45-1)-(45-2), constant K_L, K_D, E, gravity neglected.
 Figs. 22-24: the geometry of the path, Eqs. (91), (93)-(95).  Figs. 25-31: the accelerations
-divided by u1^2 (Eqs. 98-100 corrected per E25), which then depend on gamma1 and E alone.  The
+divided by u1^2 (Eqs. (98)–(100) corrected per E25), which then depend on gamma1 and E alone.  The
 science is in :mod:`glidecli.solver.skip`; the checks against numerical integrations are in
 :mod:`glidecli.checks.skip`, which also declares the ``validation`` inputs of these figures
 (entry speed, E, the checked entrance angles, overlay_n, ...) and their conditions.
@@ -130,7 +130,7 @@ EXAGGERATION = {22: 10.0, 23: 5.0}
 
 
 def _path_note(number, const, fixed):
-    return (f"Gravity neglected (Eqs. 87\u201388), {fixed}; independent of the speed; "
+    return (f"Gravity neglected, Eqs. (87)–(88), {fixed}; independent of the speed; "
             f"{_lam_text(const)}; vertical exaggeration "
             f"{display_number(EXAGGERATION[number])}\u00d7.")
 
@@ -232,7 +232,7 @@ GRAZE_TEXT = "grazes the ground"
 def fig24(fig, const):
     eta1, lam = fig.params["eta1"], const["lambda_ft"]
     blocks, curves, exact, notes, marks = [], [], [], [], []
-    # (Eq. 95 / Eq. 93 - 1, gamma1_deg, K_L); the angle and K_L are None until a curve is larger
+    # (Eq. (95) / Eq. (93 - 1), gamma1_deg, K_L); the angle and K_L are None until a curve is larger
     worst: tuple[float, Any, Any] = (-np.inf, None, None)
     for k, K_L in enumerate(fig.family):
         end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
@@ -279,10 +279,10 @@ def fig24(fig, const):
 
 # --------------------------------------------------------------------------- Figs. 25-31
 # What each figure plots: 'gamma_star', or (kind, where) with kind 'n', 't', '' (normal,
-# tangential, total) and where 'max' (at gamma*, Eqs. 98-99) or 'low' (at gamma = 0, Eq. 100).
+# tangential, total) and where 'max' (at gamma*, Eqs. (98)–(99)) or 'low' (at gamma = 0, Eq. (100)).
 QUANTITY = {25: "gamma_star", 26: ("n", "max"), 27: ("t", "max"), 28: ("", "max"),
             29: ("n", "low"), 30: ("t", "low"), 31: ("", "low")}
-# alpha_n -> the plotted kind of acceleration (after Eq. 97, E24)
+# alpha_n -> the plotted kind of acceleration (after Eq. (97), E24)
 KIND = {"n": lambda a, E: a, "t": sk.tangential_from_normal, "": sk.total_from_normal}
 # the plotted acceleration as mathtext (the right-hand scale in g)
 TEX = {26: r"\alpha_{n,\max}", 27: r"\alpha_{t,\max}", 28: r"\alpha_{\max}",
@@ -297,7 +297,7 @@ def _max_values(g1, E, s):
 
 def entry_speed_factor(fig, const):
     """u1^2 = (V1 / sqrt(lambda g))^2 at the validation entry speed V1: alpha [g] =
-    (alpha/u1^2) u1^2 (Eq. 96, alpha in g)."""
+    (alpha/u1^2) u1^2 (Eq. (96), alpha in g)."""
     return float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)) ** 2
 
 
@@ -399,7 +399,7 @@ def fig26(fig, const):
 @figure(27, schema=_acceleration_schema(),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_t_max", "alpha_t,max", "maximum tangential deceleration",
-            "alpha_n,max/E (after Eq. 97)"), **GAMMA_STAR}, required=3)
+            "alpha_n,max/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
 def fig27(fig, const):
     return _acceleration_figure(27, fig, const)
 
@@ -428,7 +428,7 @@ INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1]
 @figure(28, schema=_acceleration_schema(params={"inset_gamma1_deg": INSET_ANGLE}),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_max", "alpha_max", "maximum total acceleration",
-            "alpha_n,max sqrt(1 + E^2)/E (after Eq. 97)"), **GAMMA_STAR}, required=3)
+            "alpha_n,max sqrt(1 + E^2)/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
 def fig28(fig, const):
     result = _acceleration_figure(28, fig, const)
     optimum = sk.optimal_lift_to_drag(fig.params["inset_gamma1_deg"] * DEG)    # a search: once
@@ -440,7 +440,7 @@ def fig28(fig, const):
 
 def inset_entry_line(fig):
     """Fig. 28: the inset's entrance angle on the main plot, a thin vertical line from 0 to the
-    largest alpha_max/u1^2 (Eq. 98 at gamma*, total) of the family there."""
+    largest alpha_max/u1^2 (Eq. (98) at gamma*, total) of the family there."""
     g1 = fig.params["inset_gamma1_deg"] * DEG
     top = max(float(sk.total_acceleration_max(g1, E)) for E in fig.family)
     x = abs(fig.params["inset_gamma1_deg"])
@@ -469,7 +469,7 @@ def fig29(fig, const):
 @figure(30, schema=_acceleration_schema(),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_t_low", "alpha_t,low", "tangential deceleration at the lowest point",
-            "alpha_n,low/E (after Eq. 97)")}, required=3)
+            "alpha_n,low/E (after Eq. (97))")}, required=3)
 def fig30(fig, const):
     return _acceleration_figure(30, fig, const)
 
@@ -477,7 +477,7 @@ def fig30(fig, const):
 @figure(31, schema=_acceleration_schema(),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_low", "alpha_low", "total acceleration at the lowest point",
-            "alpha_n,low sqrt(1 + E^2)/E (after Eq. 97)")}, required=3)
+            "alpha_n,low sqrt(1 + E^2)/E (after Eq. (97))")}, required=3)
 def fig31(fig, const):
     return _acceleration_figure(31, fig, const)
 

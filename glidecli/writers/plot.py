@@ -90,12 +90,13 @@ def _visible_length(text):
 
 
 def wrap_label(text, width=LEGEND_WRAP):
-    """A legend label wrapped at spaces outside $...$ math, to lines of about ``width``."""
+    """A legend label wrapped at spaces outside $...$ math, to lines of about ``width`` (a
+    no-break space joins its two words: "Eqs.\u00a0(84)")."""
     import re
 
     if _visible_length(text) <= width:
         return text
-    words = re.findall(r"(?:\$[^$]*\$|[^\s$])+", text)
+    words = re.findall(r"(?:\$[^$]*\$|[^ \t\n$])+", text)
     lines, line = [], ""
     for word in words:
         trial = f"{line} {word}" if line else word
