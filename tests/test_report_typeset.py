@@ -372,6 +372,8 @@ NOTATION = [      # (as the notes and errata write it, mathtext for the PDF, its
     ("x = -0.0 here", "$x=0.0$ here", "x = 0.0 here"),
     ("the report - K_B", "the report – $K_{B}$", "the report – KB"),
     ("on 1970-01-02", "on 1970-01-02", "on 1970-01-02"),
+    ("the rule's r ~ 1 - x", "the rule’s $r\\sim{}1-x$", "the rule’s r ∼ 1 − x"),
+    ('"about 60%" for x = 0.4', "“about 60%” for $x=0.4$", "“about 60%” for x = 0.4"),
 ]
 
 
@@ -477,3 +479,20 @@ def test_figure_page_notes_break_only_between_entries(full):
             assert sum(size * 1.3 + sum(line_room(line, size, size * 1.3))
                        for _, line in column) <= room + 1e-6, entry.number
         assert size == pages.NOTE_SIZES[0], entry.number
+
+
+def test_a_table_never_leaves_its_last_row_alone_on_a_page():
+    """Whatever the number of rows, a table that continues on another page takes at least two
+    rows there (the claims table's last row stood alone on a page), and no row is lost."""
+    metrics = report.Metrics()
+    broke = 0
+    for count in range(20, 90):
+        rows = [(f"row {k}", "a cell") for k in range(count)]
+        items = report.table_items(metrics, ("name", "value"), rows, [1, 1])
+        pages = report.paginate(items)
+        bodies = [[item for item, _ in page if item.head is not None] for page in pages]
+        assert sum(len(b) for b in bodies) == count
+        if len(pages) > 1:
+            broke += 1
+            assert len(bodies[-1]) >= 2, (count, [len(b) for b in bodies])
+    assert broke       # some of these tables do continue on a second page

@@ -33,14 +33,17 @@ OPERATORS = {"->": ("\\rightarrow", "→"), "<<": ("\\ll", "≪"), ">>": ("\\gg"
 STRONG_OPERATORS = {"->", "<<", ">>", "<=", ">=", "!=", "=", "~", "≈", "+-", "±"}
 # Prose written as code: relations and arrows as their symbols; a range of two numbers, or of
 # two equation numbers, with an en dash (12.3-15.8, Eqs. (34)-(35)); a negative number's sign
-# as a minus (-30); a dash between words as an en dash; a negative zero as 0.
+# as a minus (-30); a dash between words as an en dash; a negative zero as 0; typographic
+# quotes and apostrophes.
 PROSE = ((re.compile(r"<="), "≤"), (re.compile(r">="), "≥"), (re.compile(r"\+-"), "±"),
          (re.compile(r"->"), "→"), (re.compile(r"!="), "≠"),
          (re.compile(r"(?<![\w.,−-])(\d+(?:\.\d+)?)-(\d+(?:\.\d+)?)(?![\w.-])"), r"\1–\2"),
          (re.compile(r"(?<=\))-(?=\()"), "–"),
          (re.compile(r"(?<![\w.)\]])-(?=\d)"), "−"),
          (re.compile(r"(?<=[A-Za-z,;)]) - (?=[A-Za-z(]|$)"), " – "),
-         (re.compile(r"(?<![\w.])[-−]0(?:\.0+)?(?![\d.])"), "0"))
+         (re.compile(r"(?<![\w.])[-−]0(?:\.0+)?(?![\d.])"), "0"),
+         (re.compile(r"(?<=[A-Za-z])'(?=[A-Za-z])"), "’"),
+         (re.compile(r'(?<![\w.,;:!?)])"(?=\S)'), "“"), (re.compile(r'(?<=\S)"'), "”"))
 # A letter after a number and a space that is the number's unit (upright, not a symbol).
 SIMPLE_UNITS = {"m", "s", "g"}
 UNITS = ("kg/m^3", "kg/m^2", "m/s^2", "ft/s^2", "lb/ft^2", "s^2/ft", "m/s", "ft/s")
@@ -53,7 +56,7 @@ _TOKEN = re.compile(
     r"(?P<unit>(?<![A-Za-z])(?:" + "|".join(re.escape(u) for u in UNITS) + r")(?![A-Za-z0-9^]))"
     r"|(?P<sqrt>(?:sqrt|√)\()"
     r"|(?P<func>(?<![A-Za-z_.])(?:" + "|".join(FUNCTIONS) + r")(?![A-Za-z0-9_]))"
-    r"|(?P<ident>(?<![A-Za-z0-9_])(?:(?:" + _GREEK_WORD + r")" + _SUB + r"?"
+    r"|(?P<ident>(?<![A-Za-z0-9_'’])(?:(?:" + _GREEK_WORD + r")" + _SUB + r"?"
     r"|[A-Za-z]" + _SUB + r"?)\*?(?![A-Za-z0-9_])"
     r"|[" + _GREEK_CHAR + r"](?:\d+|[a-z]{1,3}(?:,[a-z]+)?|_[A-Za-z0-9]+)?\*?)"
     r"|(?P<sup>\^(?:\([^()]*\)|-?\d+(?:\.\d+)?|[A-Za-z]\w*)|[²³])"

@@ -343,7 +343,8 @@ def text_items(metrics, text, size=TEXT_SIZE, width=BODY_W, x=LEFT, weight="norm
 def table_items(metrics, head, rows, fractions, numeric=(), fills=None, size=TABLE_SIZE,
                 width=BODY_W, max_height=BODY_TOP - BODY_BOTTOM - 40):
     """A ruled table as Items: its head (repeated on every page it continues on) and one Item
-    per row, every cell wrapped to its column."""
+    per row, every cell wrapped to its column; the last row keeps the one before it company
+    on its page."""
     total = sum(fractions)
     widths = [width * f / total for f in fractions]
     xs = [LEFT + sum(widths[:j]) for j in range(len(widths))]
@@ -389,6 +390,8 @@ def table_items(metrics, head, rows, fractions, numeric=(), fills=None, size=TAB
     body = [row_item(r, fill=(fills[k] if fills else None)) for k, r in enumerate(rows)]
     for item in body:
         item.head = header
+    if len(body) > 2:
+        body[-2].keep = True      # the last row never alone on a page of its own
     return [header, *body]
 
 
