@@ -161,6 +161,10 @@ def test_validity_map_labels_the_entry_angle_in_degrees():
         assert labels == ["1", "5", "10", "20", "40", "60"], labels
         assert ax.get_yscale() == "log"
         assert not [t for t in ax.get_yticklabels(minor=True) if t.get_text()]
+        # a title at the body's size, a labelled colour bar (issue 31)
+        assert ax.title.get_fontsize() == pytest.approx(ax.xaxis.label.get_fontsize())
+    bars = [a for a in figure.axes if a not in list(axes)]
+    assert len(bars) == 2 and all("log_{10}" in bar.get_ylabel() for bar in bars)
 
 
 # --------------------------------------------------------------------------- mathtext parses

@@ -179,6 +179,11 @@ def _degree_axis(ax, angles):
     ax.yaxis.set_minor_locator(NullLocator())
 
 
+# The colour bar: what a cell's colour is (mathtext); the contours' colours (1%, 10%)
+COLOUR_LABEL = r"$\log_{10}\,|\mathrm{closed}/\mathrm{spherical} - 1|$"
+CONTOUR_COLOURS = ("k", "r")
+
+
 def draw_map(figure, table):
     """Draw the two panels of the map (log10 |relative error|, 1% and 10% contours) into a
     matplotlib Figure or SubFigure."""
@@ -193,14 +198,18 @@ def draw_map(figure, table):
         mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
                              vmin=-4, vmax=1, cmap="viridis")
         if np.sum(np.isfinite(Z)) >= 4 and len(ratios) > 1 and len(angles) > 1:
+            from matplotlib import patheffects
+
+            halo = [patheffects.withStroke(linewidth=3.0, foreground="w")]
             ax.contour(ratios, angles, np.ma.masked_invalid(Z), levels=[-2, -1],
-                       colors=["w", "r"], linewidths=1.0)
+                       colors=CONTOUR_COLOURS, linewidths=1.2, linestyles=["solid", "dashed"]
+                       ).set(path_effects=halo)     # black and red on white: seen on any cell
         _degree_axis(ax, angles)
         ax.set_xlabel("entry speed / circular speed")
         ax.set_ylabel("|entry angle| [deg]")
-        ax.set_title(TITLES[q] + " against the spherical model\nlog10 |relative error| "
-                     "(contours: 1% white, 10% red; blank: no value)")
-        figure.colorbar(mesh, ax=ax)
+        ax.set_title(TITLES[q] + " against the spherical model\n(contours: 1% black, 10% red "
+                     "dashed; blank: no value)", fontsize="medium")
+        figure.colorbar(mesh, ax=ax).set_label(COLOUR_LABEL)
     figure.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.88, wspace=0.25)
     return axes
 
