@@ -500,3 +500,17 @@ def test_a_table_never_leaves_its_last_row_alone_on_a_page():
             broke += 1
             assert len(bodies[-1]) >= 2, (count, [len(b) for b in bodies])
     assert broke       # some of these tables do continue on a second page
+
+
+def test_a_figure_image_links_to_its_full_size():
+    """On a phone a figure's PNG is shrunk to the page; it is a link to its own figure, which
+    the style sheet then shows at full size in a container that scrolls sideways (no second
+    copy of the image in the page)."""
+    from glidecli.report.html import CSS, _figure_html
+
+    section = _figure_html(report.figure_entry(load_spec(), 2, dpi=30))
+    found = re.search(r'<figure id="(fig02-image)"><a href="#(fig02-image)"[^>]*>(<img [^>]*>)</a>',
+                      section)
+    assert found and found.group(1) == found.group(2), section[:400]
+    assert section.count("<img ") == 1
+    assert "figure:target img{max-width:none}" in CSS and "figure:target{overflow-x:auto}" in CSS

@@ -62,6 +62,7 @@ h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
 code,pre,.num{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:.88em}
 section.figure{margin-bottom:2.5em;page-break-inside:avoid}
 figure{margin:0}figure img{max-width:100%;height:auto;border:1px solid #ddd}
+figure:target{overflow-x:auto}figure:target img{max-width:none}a.zoom{cursor:zoom-in}
 figcaption{font-style:italic;margin:.3em 0}
 dl.meta{display:grid;grid-template-columns:max-content minmax(0,1fr);gap:.2em 1em;margin:.6em 0}
 dl.meta dt{font-weight:bold}dl.meta dd{margin:0;overflow-wrap:anywhere}
@@ -97,6 +98,9 @@ def _e(text):
 
 
 def _figure_html(entry):
+    """A figure's section: its image (a link to itself: followed, the image is shown at its
+    full size in a container that scrolls sideways, for a phone), caption, equations, notes,
+    data and the meaning of its CSV's columns."""
     fig, stem = entry.spec, entry.stem
     width, height = png_size(entry.png)
     columns, nrows = csv_shape(entry.csv)
@@ -105,8 +109,10 @@ def _figure_html(entry):
     title = f"Fig. {entry.number}. {fig.caption}"
     parts = [f'<section class="figure" id="{stem}">',
              f"<h2>Fig. {entry.number} <small>(Sec. {_e(fig.section)})</small></h2>",
-             f'<figure><img src="data:image/png;base64,{png64}" alt="{_e(plain(title))}" '
-             f'width="{width}" height="{height}">',
+             f'<figure id="{stem}-image"><a href="#{stem}-image" class="zoom" '
+             f'title="Fig. {entry.number} at full size (scroll sideways)">'
+             f'<img src="data:image/png;base64,{png64}" alt="{_e(plain(title))}" '
+             f'width="{width}" height="{height}"></a>',
              f"<figcaption>{typeset(title)}</figcaption></figure>",
              '<dl class="meta">',
              f"<dt>Section</dt><dd>{_e(fig.section)}</dd>",
