@@ -378,7 +378,7 @@ def test_small_tables_have_one_row_per_check_and_claim(small):
 def _cells(table):
     """Table cells compared as read: the formulas typeset (MathML's text drops the spaces and
     the power's caret), so spaces, carets and superscript digits are left out."""
-    sup = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹₀₁₂₃₄₅₆₇₈₉", "01234567890123456789")
+    sup = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹₀₁₂₃₄₅₆₇₈₉⁻", "01234567890123456789−")
     return [[re.sub(r"[\s^]", "", str(c)).translate(sup) for c in row] for row in table]
 
 
@@ -436,7 +436,8 @@ def test_pdf_tables_are_ruled_and_wrapped_not_monospace(small):
     metrics = report.Metrics()
     lines = metrics.wrap("word " * 200, 100, 7.0)
     assert len(lines) > 10 and all(metrics.width(x, 7.0) <= 100 for x in lines)
-    heads = [item for p in table_pages for item, _ in p.body if item.head is None]
+    heads = [item for p in table_pages for item, _ in p.body
+             if any(row.head is item for row, _ in p.body)]
     assert len(heads) == len(table_pages)          # the head repeats on every table page
 
 
@@ -447,8 +448,8 @@ def test_errata_section_renders_the_shipped_document(small):
     assert source == (ROOT / "glidecli" / "data" / "ERRATA.md").read_text(encoding="utf-8")
     text = (out / "report.html").read_text(encoding="utf-8")
     errata = text[text.index('<section id="errata">'):text.index('<section id="verify">')]
-    headings = [(min(len(m) + 2, 6), re.sub(r"[`*]", "", t).strip())
-                for m, t in re.findall(r"^(#{1,6})\s+(.+)$", source, re.M)]
+    headings = [(min(len(m) + 2, 6), report.notation.prose(re.sub(r"[`*]", "", t).strip()))
+                for m, t in re.findall(r"^(#{1,6})\s+(.+)$", source, re.M)]   # typeset prose
     # the table of the tests that prove the errata is in the appendix for developers
     headings = [h for h in headings if h[1] != "Where each correction is proved"]
     rendered = [(int(level), html.unescape(re.sub(r"<[^>]+>", "", body)).strip())

@@ -267,7 +267,8 @@ def _header_html():
 
 def _summary_html(data):
     return ('<section id="summary"><h2>Summary</h2><ul>'
-            + "".join(f"<li>{_e(line)}</li>" for line in summary_lines(data)) + "</ul></section>")
+            + "".join(f"<li>{typeset(line)}</li>" for line in summary_lines(data))
+            + "</ul></section>")
 
 
 def _errata_html(errata):

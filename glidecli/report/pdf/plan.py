@@ -29,7 +29,7 @@ from ..content import (
     verify_rows,
 )
 from ..markdown import errata_proofs, mathtext_markdown, plain_markdown, report_errata
-from ..notation import mathtext
+from ..notation import mathtext, prose
 
 if TYPE_CHECKING:
     from ..content import FigureEntry
@@ -73,7 +73,7 @@ _ERRATA_HEADING_SIZES = {1: 12.5, 2: 11.0, 3: 9.8}      # and 9.5 below
 
 
 def _errata_heading(metrics, block):
-    title = plain_markdown(block[2])
+    title = prose(plain_markdown(block[2]))
     return text_items(metrics, title, _ERRATA_HEADING_SIZES.get(block[1], 9.5), weight="bold",
                       before=12.0, keep=True,
                       anchor=("errata", title) if block[1] == 2 else None)
@@ -179,7 +179,7 @@ def cover_items(metrics, data):
                         "the numerical checks of every figure.", 11, color=GREY, before=6)
     items += text_items(metrics, "Summary", 12.5, weight="bold", before=18, keep=True)
     for line in summary_lines(data):
-        items += text_items(metrics, line, 10, before=4, bullet="•")
+        items += text_items(metrics, mathtext(line), 10, before=4, bullet="•")
     items += text_items(metrics, "Provenance", 12.5, weight="bold", before=18, keep=True)
     for key, value in _provenance(data):
         items += text_items(metrics, f"{key}: {value}", 9.5, before=2)
