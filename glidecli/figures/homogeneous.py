@@ -63,9 +63,9 @@ def reference_speed_note(fig, const, length=True):
     length V_R^2/g of xi and eta (``length``), else the speed V of u."""
     V_R = fig.validation["reference_speed_ft_s"]
     speed = f"$V_R$ = {display_number(V_R)} ft/s"
-    example = (f"$\\xi$ and $\\eta$ in units of $V_R^2/g$, "
-               f"{display_number(round(V_R ** 2 / const['g_ft_s2']))} ft at {speed}" if length
-               else f"$V = {display_number(V_R)}\\,u$ ft/s at {speed}")
+    example = (f"$\\xi$ and $\\eta$ in units of $V_R^2/g$ (for example "
+               f"{display_number(round(V_R ** 2 / const['g_ft_s2']))} ft at {speed})" if length
+               else f"for example $V = {display_number(V_R)}\\,u$ ft/s at {speed}")
     return (f"$u = V/V_R$, $V_R = \\sqrt{{2W/(C_D\\rho S)}}$, the terminal speed, Eq. (29); "
             f"{example}")
 
@@ -291,7 +291,7 @@ def _check_fig06(fig):
             "u1": ("1", "u1 = V1/V_R, the initial velocity over the reference speed"),
             "u2": ("1", "u2 = V2/V_R, the final velocity over the reference speed"),
             "CL2": ("1", "C_L at the final speed V2, 2 (W/S)/(rho V2^2) (Eq. (38), lift equal to "
-                         "the weight); above CL_max the aircraft cannot fly level at V2"),
+                         "the weight); above C_L,max the aircraft cannot fly level at V2"),
         }, required=3)
 def fig06(fig, const):
     """Fig. 6: distance and time of a level-flight deceleration against altitude,

@@ -387,7 +387,8 @@ def light_velocity_altitude(fig, const):
     result.secondary.insert(0, SecondaryAxis(
         "x", V1, f"velocity $V$ (ft/s) for an entry at $V_1$ = {V1:,.0f} ft/s"))
     result.note = (f"{LIGHT_CURVES}; top scale: $V \\approx (u/\\sqrt{{2C}})\\,V_1$, Eq. (79), "
-                   f"$V_1$ = {V1:,.0f} ft/s ($u_1$ = {display_number(fig.validation['u1'])})")
+                   f"$V_1 = u_1\\sqrt{{\\lambda g}}$ = {V1:,.0f} ft/s for "
+                   f"$u_1$ = {display_number(fig.validation['u1'])}")
     return result
 
 
