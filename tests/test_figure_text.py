@@ -402,3 +402,20 @@ def test_one_style_of_equation_reference_in_the_svg(read_back, n):
     assert not bare, f"fig {n}: {bare}"
     nested = [s for s in strings if re.search(r"\(Eqs?\. \([^()]*\)\)", s)]
     assert not nested, f"fig {n}: {nested}"
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_the_note_keeps_clear_of_the_x_label(rendered, n):
+    """The note under the axes starts at least 4 pt below the lowest x label (Figs. 7-11 and
+    20 touched it or ran into it)."""
+    figure = rendered[n].figure
+    notes = [t for t in figure.texts if t.get_text().strip() and t.get_position()[1] < 0.05]
+    if not notes:
+        return
+    scale = 72.0 / figure.dpi                     # display units to points
+    top = max(t.get_window_extent().y1 for t in notes) * scale
+    labels = [ax.xaxis.label for ax in _axes_tree(figure)
+              if ax.xaxis.label.get_text().strip() and ax.get_position().y0 < 0.3]
+    bottom = min(label.get_window_extent().y0 for label in labels) * scale
+    assert bottom - top >= 4.0, (n, bottom - top)

@@ -316,7 +316,8 @@ def fig10(fig, const):
                                          enumerate(blocks)], vacuum_guide=False)]
     result.secondary = [speed_axis(const, "V_1"),
                         altitude_axis(const, "peak altitude $h_2$ (1,000 ft)")]
-    result.note = f"{speed_note(const)}; {LAUNCH_NOTE}"
+    result.note = (f"launch at $\\eta_1$ = {display_number(eta1)}; {speed_note(const)}; "
+                   f"{LAUNCH_NOTE}")
     return result
 
 

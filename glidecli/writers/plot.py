@@ -68,7 +68,9 @@ def draw(fig_spec, result, dpi=100, figure=None, title=True):
 # Layout (figure fractions).  Fixed margins instead of tight_layout(): the layout pass would
 # draw every tick label an extra time (a third of the rendering).  The legend sits outside the
 # axes, on the right, so it never covers data, whatever the curves do.
-LEFT, BOTTOM, NOTE_HEIGHT, NOTE_LINE = 0.105, 0.095, 0.035, 0.034
+LEFT, BOTTOM, NOTE_LINE = 0.105, 0.095, 0.034
+NOTE_GAP_PT = 6.5                # the note's first line below the x label: at least 4 pt clear
+NOTE_HEIGHT = 0.035 + NOTE_GAP_PT / 72 / FIGSIZE[1]
 RIGHT_PLAIN, RIGHT_WITH_LEGEND, RIGHT_AXIS_ROOM = 0.975, 0.77, 0.075
 TITLE_LINE, SECONDARY_X_ROOM = 0.038, 0.085
 TITLE_WRAP = 80                  # characters of a title line on a 7 in figure
