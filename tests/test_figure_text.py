@@ -419,3 +419,18 @@ def test_the_note_keeps_clear_of_the_x_label(rendered, n):
               if ax.xaxis.label.get_text().strip() and ax.get_position().y0 < 0.3]
     bottom = min(label.get_window_extent().y0 for label in labels) * scale
     assert bottom - top >= 4.0, (n, bottom - top)
+
+
+@slow
+def test_an_inset_draws_a_curve_in_the_main_plots_colour(rendered):
+    """Fig. 16's inset magnifies the peak: its light-body curve (dotted) has the colour of the
+    main plot's light-body curve, not a colour of its own."""
+    from matplotlib.colors import to_hex
+
+    figure = rendered[16].figure
+    main, *insets = _axes_tree(figure)
+    dotted = {ax: {to_hex(line.get_color()) for line in ax.lines
+                   if line.get_linestyle() == ":" and len(line.get_xdata())}
+              for ax in (main, *insets)}
+    inset = next(ax for ax in insets if dotted[ax])
+    assert dotted[main] and dotted[inset] == dotted[main], dotted

@@ -255,7 +255,7 @@ def peak_inset(pi, ratios, light, maxima):
     told apart.  Upper left, above every curve."""
     zoom = (pi >= PEAK_ZOOM[0]) & (pi <= PEAK_ZOOM[1])
     curves = [Curve(pi[zoom], ratio[zoom], group=k) for k, ratio in enumerate(ratios)]
-    curves.append(Curve(pi[zoom], light[zoom], style=DOTTED, group=None))
+    curves.append(Curve(pi[zoom], light[zoom], style=DOTTED, group=None, guide=True))
     marks = [Mark(m.x, m.y, "$1/e$" if m.group is None else None, group=m.group,
                   marker=m.marker, offset=(5.0, 2.0)) for m in maxima]
     top = max(m.y for m in maxima)

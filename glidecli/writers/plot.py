@@ -455,9 +455,9 @@ def _paint_insets(ax, insets, colour_of):
     labels and ticks, a light grid."""
     for inset in insets:
         sub = ax.inset_axes(inset.bounds)
-        for curve in inset.curves:
-            sub.plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour_of(curve.group),
-                     lw=1.0)
+        for curve in inset.curves:      # a guide in the main plot's grey
+            sub.plot(curve.x, curve.y, LINESTYLES[curve.style], lw=1.0,
+                     color="0.45" if curve.guide else colour_of(curve.group))
         for mark in inset.marks:
             sub.plot([mark.x], [mark.y], mark.marker, color=colour_of(mark.group), ms=4,
                      mfc="white", mew=1.0)
