@@ -241,7 +241,7 @@ figures:
     grid:
       eta: {start: 0, stop: 10, n: 401}
     validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1 = 19,000 ft/s
-    plot: {xlabel: "$u/\\sqrt{2C}$, Eq. (81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [0, 1.05], ylim: [0, 10]}
+    plot: {xlabel: "$u/\\sqrt{2C}$, Eq. (81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [-0.02, 1.05], ylim: [0, 10]}
     notes: The report - K_B < 0.1 loses less than 5% of the velocity.
 
   21:
