@@ -187,22 +187,36 @@ def _span(run):
     return prose + [("text", t[2]) for t in trail]
 
 
+def _is_unit(out, k):
+    """Is the atom at ``k`` a letter of :data:`SIMPLE_UNITS` after a number and a space?"""
+    a = out[k]
+    return (a.kind == "ident" and not a.sub and not a.star and a.text in SIMPLE_UNITS
+            and k >= 2 and out[k - 1].kind == "space" and out[k - 2].kind == "num")
+
+
+def _is_range(out, k):
+    """Is the atom at ``k`` a minus between two numbers written together (0.6-1)?"""
+    return (out[k].kind == "op" and out[k].text in "-−" and 0 < k < len(out) - 1
+            and out[k - 1].kind == "num" and out[k + 1].kind == "num")
+
+
+def _is_negative_zero(out, k):
+    """Is the atom at ``k`` the sign of a zero (-0.0)?"""
+    return (out[k].kind == "op" and out[k].text in "-−" and k + 1 < len(out)
+            and out[k + 1].kind == "num" and _zero(out[k + 1].text) and _unary(out, k))
+
+
 def _dressed(atoms):
     """A formula's numbers dressed: a letter of :data:`SIMPLE_UNITS` after a number and a
     space as its unit (7200 m), the minus between two numbers written together (0.6-1) as the
-    en dash of a range."""
+    en dash of a range, a negative zero's sign dropped."""
     out = list(atoms)
     for k, a in enumerate(out):
-        if (a.kind == "ident" and not a.sub and not a.star and a.text in SIMPLE_UNITS and k >= 2
-                and out[k - 1].kind == "space" and out[k - 2].kind == "num"):
+        if _is_unit(out, k):
             out[k] = Atom("unit", a.text)
-        elif (a.kind == "op" and a.text in "-−" and 0 < k < len(out) - 1
-              and out[k - 1].kind == "num" and out[k + 1].kind == "num"):
+        elif _is_range(out, k):
             out[k] = Atom("op", "–")
-    return tuple(a for k, a in enumerate(out)     # -0.0: 0 (no negative zero)
-                 if not (a.kind == "op" and a.text in "-−" and k + 1 < len(out)
-                         and out[k + 1].kind == "num" and _zero(out[k + 1].text)
-                         and _unary(out, k)))
+    return tuple(a for k, a in enumerate(out) if not _is_negative_zero(out, k))
 
 
 def _zero(text):
