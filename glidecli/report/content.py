@@ -408,8 +408,8 @@ def validity_intro() -> str:
             f"entering at {ENTRY_ALTITUDE_M / 1000:g} km with {len(SPEED_RATIOS)} speeds "
             f"({SPEED_RATIOS[0]:g} to {SPEED_RATIOS[-1]:g} of the circular speed) and "
             f"{len(ANGLES_DEG)} angles ({ANGLES_DEG[0]:g} to {ANGLES_DEG[-1]:g} deg).  Re-entry: "
-            "zero lift, m/(C_D S) = 1000 kg/m^2, the Sec. 5.3 peak deceleration (Eq. 74).  "
-            "Skip: L/D = 1.5, m/(C_D S) = 400 kg/m^2, the Sec. 5.4 skip range (Eq. 93) against "
+            "zero lift, m/(C_D S) = 1000 kg/m^2, the Sec. 5.3 peak deceleration, Eq. (74).  "
+            "Skip: L/D = 1.5, m/(C_D S) = 400 kg/m^2, the Sec. 5.4 skip range, Eq. (93), against "
             "the spherical vehicle flown until it climbs back through the entry altitude.")
 
 
