@@ -514,3 +514,18 @@ def test_a_figure_image_links_to_its_full_size():
     assert found and found.group(1) == found.group(2), section[:400]
     assert section.count("<img ") == 1
     assert "figure:target img{max-width:none}" in CSS and "figure:target{overflow-x:auto}" in CSS
+
+
+def test_commands_are_monospace_in_both_formats():
+    """The developer notes' commands and file names: <code> in the HTML, monospace mathtext
+    words in the PDF, the same words in both (report.content.CODE_WORDS)."""
+    from glidecli.report.content import DEVELOPER_NOTES, code_mathtext
+    from glidecli.report.html import _code_words
+
+    html_words = [w for note in DEVELOPER_NOTES
+                  for w in re.findall(r"<code>(.*?)</code>", _code_words(note))]
+    pdf_words = [w.replace("\\ ", " ").replace("\u2010", "-").replace("\\_", "_")
+                 for note in DEVELOPER_NOTES
+                 for w in re.findall(r"\$\\mathtt\{(.*?)\}\$", code_mathtext(note))]
+    assert html_words == pdf_words and "glidecli simulate --map" in pdf_words
+    assert {"glidecli verify", "docs/CSV.md", "report.html"} <= set(pdf_words)

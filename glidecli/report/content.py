@@ -418,6 +418,21 @@ def unit_text(unit: str) -> str:
     return "dimensionless" if str(unit).strip() in ("1", "[1]", "") else str(unit)
 
 
+# The commands and file names of the developer notes, set in monospace by both formats
+CODE_WORDS = (r"(glidecli (?:verify|claims|simulate --map|columns N|docs errata)"
+              r"|[\w./-]+\.(?:csv|md|html))")
+
+
+def code_mathtext(text: str) -> str:
+    """``text`` with each of its :data:`CODE_WORDS` as a monospace mathtext word (the PDF):
+    spaces kept, hyphens as U+2010 (mathtext draws "-" as a minus), underscores escaped."""
+    def tt(match: re.Match[str]) -> str:
+        word = match.group(1).replace("_", r"\_").replace("-", "\u2010").replace(" ", r"\ ")
+        return r"$\mathtt{" + word + "}$"
+
+    return re.sub(CODE_WORDS, tt, text.replace("$", r"\$"))
+
+
 # What a developer needs and a reader does not: the appendix "For developers" of both formats
 DEVELOPER_TITLE = "For developers"
 DEVELOPER_NOTES = (

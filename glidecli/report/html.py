@@ -11,6 +11,7 @@ from .. import __version__
 from .content import (
     AUTHOR,
     CLAIMS_HEAD,
+    CODE_WORDS,
     DEVELOPER_NOTES,
     DEVELOPER_TITLE,
     MAP_CSV,
@@ -341,6 +342,4 @@ def _code_words(text):
     """Escaped text, command lines and file names as code."""
     import re
 
-    return re.sub(r"(glidecli (?:verify|claims|simulate --map|columns N|docs errata)"
-                  r"|[\w./-]+\.(?:csv|md|html))",
-                  lambda m: f"<code>{m.group(1)}</code>", _e(text))
+    return re.sub(CODE_WORDS, lambda m: f"<code>{m.group(1)}</code>", _e(text))

@@ -23,6 +23,7 @@ from ..content import (
     _provenance,
     claims_intro,
     claims_rows,
+    code_mathtext,
     outline_tables,
     summary_lines,
     verify_intro,
@@ -145,7 +146,7 @@ def developer_items(metrics, data):
     prove each erratum (monospace)."""
     items = []
     for note in DEVELOPER_NOTES:
-        items += text_items(metrics, note, before=4, bullet="•")
+        items += text_items(metrics, code_mathtext(note), before=4, bullet="•")
     proofs = errata_proofs(data.errata)
     if proofs:
         items += text_items(metrics, "The tests that prove the errata", 11.0, weight="bold",
