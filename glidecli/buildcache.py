@@ -7,8 +7,11 @@ code (glidecli's version and a hash of every source file of the package) and the
 Python, numpy, scipy and matplotlib.
 
 The manifest, ``DIR/.glidecli-manifest.json``, records for each figure its key and the size and
-SHA-256 of each file written.  A figure is up to date when its key matches and every file it
-lists is there, a regular file of that size and those bytes.  The manifest is written
+SHA-256 of each file written.  A figure is up to date when its key matches, the entry lists
+every file its build writes (the caller names them: an entry edited to list fewer files, or
+none, never hides a deleted one) and every file listed is there, a regular file of that size
+and those bytes.  A manifest larger than glidecli could write (MAX_MANIFEST_BYTES, a few MB),
+or with more entries or files than a build has, is no manifest.  The manifest is written
 atomically; a missing, unreadable or corrupted one, or one of another format version, means
 "rebuild everything", never an error.
 
@@ -27,7 +30,9 @@ import stat
 
 MANIFEST_NAME = ".glidecli-manifest.json"
 FORMAT_VERSION = 2             # 2: files carry their size as well as their SHA-256
-MAX_MANIFEST_BYTES = 64 << 20  # 31 figures and their checks: well under 1 MB
+MAX_MANIFEST_BYTES = 4 << 20   # 31 figures, their checks and the report: ~0.2 MB
+MAX_ENTRIES = 1000             # 31 figures + 31 verify entries + the report
+MAX_FILES = 64                 # files of one entry: a CSV, an overlay CSV, three images
 MAX_OUTPUT_BYTES = 1 << 30     # larger than anything glidecli writes (a PNG at 1200 dpi)
 CHUNK = 1 << 20
 LIBRARIES = ("numpy", "scipy", "matplotlib", "click", "PyYAML")
@@ -195,14 +200,17 @@ class Manifest:
         if not isinstance(data, dict) or data.get("format") != FORMAT_VERSION:
             return cls()
         entries = data.get("entries")
-        if not isinstance(entries, dict):
+        if not isinstance(entries, dict) or len(entries) > MAX_ENTRIES:
             return cls()
         return cls({k: v for k, v in entries.items() if isinstance(k, str) and _well_formed(v)})
 
-    def is_current(self, name, key, out):
-        """True when entry ``name`` has ``key`` and its files are there, byte for byte."""
+    def is_current(self, name, key, out, required=()):
+        """True when entry ``name`` has ``key``, lists every file of ``required`` (the names
+        its build writes) and its files are there, byte for byte."""
         entry = self.entries.get(str(name))
         if key is None or entry is None or entry["key"] != key:
+            return False
+        if not set(required) <= set(entry["files"]):
             return False
         return all(same_file(os.path.join(os.fspath(out), file_name), record["size"],
                              record["sha256"])
@@ -233,7 +241,8 @@ class Manifest:
         text = json.dumps({"format": FORMAT_VERSION, "entries": merged}, sort_keys=True,
                           indent=0)
         try:
-            atomic_write_text(os.path.join(os.fspath(out), MANIFEST_NAME), text + "\n")
+            atomic_write_text(os.path.join(os.fspath(out), MANIFEST_NAME), text + "\n",
+                              through=False)       # a FIFO put there is left alone
         except OSError:
             pass
 
@@ -242,7 +251,7 @@ def _well_formed(entry):
     """An entry as :meth:`Manifest.record` writes it: a key, and files by plain names (no
     folder, no ``..``) each with an integer size and a hex digest."""
     return (isinstance(entry, dict) and isinstance(entry.get("key"), str)
-            and isinstance(entry.get("files"), dict)
+            and isinstance(entry.get("files"), dict) and len(entry["files"]) <= MAX_FILES
             and all(_file_record(name, record) for name, record in entry["files"].items()))
 
 

@@ -695,8 +695,11 @@ def _report(text):
 def main(argv=None):
     """Run the command line (click's ``main``, standalone mode off) and map every outcome to
     an exit status and at most one line on stderr."""
+    from .entry import reopen_closed_streams
+
     status = 0
     try:
+        reopen_closed_streams()           # `glidecli list >&-`: as with its output discarded
         install()
         _quiet_warnings()
         args = sys.argv[1:] if argv is None else [str(a) for a in argv]

@@ -4,6 +4,10 @@ It installs the signal handlers before anything heavy is imported: a Ctrl-C or S
 click, yaml and the rest load ends the process at once with one line and the usual status
 (130, 143), not a traceback.  Once :func:`glidecli.cli.main` runs, it installs its own
 handlers, which clean up temporary files before exiting.
+
+A standard descriptor that the shell closed (``glidecli list >&-``) is opened on /dev/null
+first (:func:`reopen_closed_streams`): the command runs as it would with its output thrown
+away, instead of failing on a ``sys.stdout`` that Python left as None.
 """
 import os
 import signal
@@ -16,9 +20,30 @@ def _early_exit(signum, frame):
     os._exit(status)
 
 
+def reopen_closed_streams():
+    """Open each of descriptors 0, 1, 2 that is closed on /dev/null, and give Python a
+    ``sys.stdin``/``stdout``/``stderr`` where it left None for a closed one."""
+    for fd, name in ((0, "stdin"), (1, "stdout"), (2, "stderr")):
+        try:
+            os.fstat(fd)
+        except OSError:
+            try:
+                null = os.open(os.devnull, os.O_RDONLY if fd == 0 else os.O_WRONLY)
+            except OSError:
+                continue
+            if null != fd:
+                os.dup2(null, fd)
+                os.close(null)
+        if getattr(sys, name, None) is None:
+            stream = open(fd, "r" if fd == 0 else "w", buffering=1 if fd == 2 else -1,
+                          closefd=False, errors="backslashreplace" if fd == 2 else None)
+            setattr(sys, name, stream)
+
+
 def main():
     signal.signal(signal.SIGINT, _early_exit)
     signal.signal(signal.SIGTERM, _early_exit)
+    reopen_closed_streams()
     from .cli import main as cli_main
 
     cli_main(sys.argv[1:])

@@ -122,6 +122,20 @@ def renderer() -> Renderer:
     return _RENDERER
 
 
+def output_names(number: int, options: RunOptions = DEFAULTS) -> list[str]:
+    """The names of the files :func:`render_figure` writes for figure ``number`` (what an up
+    to date entry of the manifest must list): its CSV, an image per format, and the overlay's
+    CSV when the overlay is asked and the figure has one."""
+    stem = f"fig{number:02d}"
+    names = [f"{stem}.csv"] + [f"{stem}.{fmt}" for fmt in options.formats]
+    if options.overlay:
+        from .checks import overlay_function
+
+        if overlay_function(number) is not None:
+            names.append(f"{stem}-overlay.csv")
+    return names
+
+
 def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Rendered:
     """Compute figure ``number`` and render its CSV and images (``options.formats`` at
     ``options.dpi``, with the overlay if asked) into memory."""
@@ -248,7 +262,7 @@ def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOption
             for n in numbers}
     todo = []
     for n in numbers:
-        if not options.force and manifest.is_current(n, keys[n], out):
+        if not options.force and manifest.is_current(n, keys[n], out, output_names(n, options)):
             outcome.up_to_date.append(n)
         else:
             todo.append(n)

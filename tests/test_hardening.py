@@ -38,16 +38,6 @@ def _built(tmp_path):
     return out
 
 
-def test_a_fifo_as_the_manifest_is_not_read(tmp_path):
-    out = _built(tmp_path)
-    (out / MANIFEST_NAME).unlink()
-    os.mkfifo(out / MANIFEST_NAME)
-    with no_hang(HANG):
-        status, _, err = run_cli("fig", "5", "--out", out)
-    assert status == 0 and "1 rebuilt" in err
-    assert (out / MANIFEST_NAME).is_file()          # replaced by a real manifest
-
-
 @pytest.mark.parametrize("target", ["manifest", "png"])
 def test_a_link_to_dev_zero_is_not_read(tmp_path, target):
     out = _built(tmp_path)
@@ -534,3 +524,147 @@ def test_a_null_where_a_number_belongs_is_a_spec_error_not_an_internal_one(tmp_p
             validate_all(spec, [n])
         except SpecError as err:
             assert "stop" in (err.key or "") or "stop" in err.message, str(err)
+
+
+# =========================================================================== round four (issue 32)
+# --------------------------------------------------------------------------- a path not a file
+def _reader(path, into):
+    """Read the FIFO ``path`` to its end in a thread (the writer's open blocks until then)."""
+    import threading
+
+    def read():
+        with open(path, "rb") as handle:
+            into.append(handle.read())
+
+    thread = threading.Thread(target=read, daemon=True)
+    thread.start()
+    return thread
+
+
+def test_to_csv_writes_through_a_fifo_and_never_replaces_it(tmp_path):
+    import stat
+
+    import glidecli
+
+    data = glidecli.figure(5)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got: list = []
+    thread = _reader(fifo, got)
+    with no_hang(HANG):
+        assert data.to_csv(fifo) == str(fifo)
+        thread.join()
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)          # still the pipe
+    assert got == [data.csv_text().encode("utf-8")]
+    assert os.listdir(tmp_path) == ["pipe"]                # no temporary, no file beside it
+
+
+def test_to_csv_writes_through_a_character_device(tmp_path):
+    import stat
+
+    import glidecli
+
+    null = tmp_path / "null"
+    try:
+        os.mknod(null, stat.S_IFCHR | 0o666, os.makedev(1, 3))   # a /dev/null of our own
+    except (PermissionError, AttributeError):
+        pytest.skip("making a device node needs root")
+    glidecli.figure(5).to_csv(null)
+    assert stat.S_ISCHR(os.lstat(null).st_mode)
+    assert os.listdir(tmp_path) == ["null"]
+
+
+@pytest.mark.parametrize("name", ["fig05.png", "fig05.csv"])
+def test_an_output_that_is_a_fifo_is_refused_not_replaced(tmp_path, name):
+    import stat
+
+    out = tmp_path / "out"
+    out.mkdir()
+    os.mkfifo(out / name)
+    with no_hang(HANG):
+        status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 1
+    line = one_line(err)
+    assert f"{out / name}: cannot write" in line and "named pipe (FIFO)" in line, line
+    assert ".tmp" not in line
+    assert stat.S_ISFIFO(os.lstat(out / name).st_mode)
+    assert os.listdir(out) == [name]                       # nothing else written either
+
+
+def test_a_fifo_as_the_manifest_is_neither_read_nor_replaced(tmp_path):
+    import stat
+
+    out = _built(tmp_path)
+    (out / MANIFEST_NAME).unlink()
+    os.mkfifo(out / MANIFEST_NAME)
+    with no_hang(HANG):
+        status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 0 and "1 rebuilt" in err
+    assert stat.S_ISFIFO(os.lstat(out / MANIFEST_NAME).st_mode)
+
+
+# --------------------------------------------------------------------------- closed stdout
+@pytest.mark.slow
+@pytest.mark.parametrize("args", [("--version",), ("list",), ("docs",), ("docs", "csv"),
+                                  ("examples", "--out", "{tmp}/ex"),
+                                  ("fig", "5", "--out", "{tmp}/f")])
+def test_a_closed_standard_output_is_no_error(tmp_path, args):
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in args]
+    proc = subprocess.run([str(EXE), *argv], stdin=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True, timeout=HANG, preexec_fn=lambda: os.close(1))
+    assert proc.returncode == 0, proc.stderr
+    assert "internal error" not in proc.stderr and "Traceback" not in proc.stderr
+    if args[0] == "fig":
+        assert sorted(os.listdir(tmp_path / "f")) == [MANIFEST_NAME, "fig05.csv", "fig05.png"]
+
+
+# --------------------------------------------------------------------------- the manifest
+def _manifest(out):
+    import json
+
+    return json.loads((out / MANIFEST_NAME).read_text())
+
+
+def _save_manifest(out, data):
+    import json
+
+    (out / MANIFEST_NAME).write_text(json.dumps(data))
+
+
+@pytest.mark.parametrize("keep", [["fig05.csv"], []])
+def test_a_manifest_listing_fewer_files_never_hides_a_missing_one(tmp_path, keep):
+    out = _built(tmp_path)
+    data = _manifest(out)
+    files = data["entries"]["5"]["files"]
+    data["entries"]["5"]["files"] = {k: v for k, v in files.items() if k in keep}
+    _save_manifest(out, data)
+    (out / "fig05.png").unlink()
+    status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 0 and "1 rebuilt" in err, err
+    assert (out / "fig05.png").is_file()
+
+
+def test_a_manifest_without_the_overlay_csv_rebuilds_it(tmp_path):
+    out = tmp_path / "out"
+    assert run_cli("fig", "4", "--overlay", "--out", out, "-q")[0] == 0
+    data = _manifest(out)
+    del data["entries"]["4"]["files"]["fig04-overlay.csv"]
+    _save_manifest(out, data)
+    (out / "fig04-overlay.csv").unlink()
+    status, _, err = run_cli("fig", "4", "--overlay", "--out", out)
+    assert status == 0 and "1 rebuilt" in err, err
+    assert (out / "fig04-overlay.csv").is_file()
+
+
+@pytest.mark.parametrize("how", ["bytes", "entries"])
+def test_a_tampered_manifest_larger_than_glidecli_writes_is_no_manifest(tmp_path, how):
+    out = _built(tmp_path)
+    data = _manifest(out)
+    if how == "bytes":        # a valid entry, and 5 MB of padding beside it
+        data["padding"] = "x" * (5 << 20)
+    else:                     # 5000 entries: more than any build of glidecli has
+        data["entries"].update({f"x{i}": data["entries"]["5"] for i in range(5000)})
+    _save_manifest(out, data)
+    with memory_cap(400 << 20):
+        status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 0 and "1 rebuilt" in err, err

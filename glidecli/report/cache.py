@@ -12,14 +12,16 @@ from .content import build
 from .html import html_text
 from .pdf.pages import pdf_bytes
 
+REPORT_FILES = ("report.html", "report.pdf")    # what write_report writes, in that order
+
 
 def write_report(out, data, progress=SILENT):
     """Render both files in memory, then write DIR/report.html and DIR/report.pdf atomically.
     Returns the two paths."""
     from ..pipeline import write_files
 
-    files = {"report.html": html_text(data).encode("utf-8"),
-             "report.pdf": pdf_bytes(data, progress)}
+    files = dict(zip(REPORT_FILES, (html_text(data).encode("utf-8"),
+                                    pdf_bytes(data, progress))))
     write_files(out, files)      # (its return value differs between versions of the pipeline)
     return [os.path.join(os.fspath(out), name) for name in files]
 
@@ -53,7 +55,7 @@ def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
 
     manifest = Manifest.load(out)
     key = report_key(spec)
-    if not options.force and manifest.is_current("report", key, out):
+    if not options.force and manifest.is_current("report", key, out, REPORT_FILES):
         return [], False
     numbers = list(spec.figures)
     validate_all(spec, numbers)

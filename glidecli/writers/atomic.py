@@ -9,13 +9,22 @@ temporary of this process by its name (not only those it had noted, so a signal 
 creating one and noting it leaves nothing behind), and a write first sweeps the temporaries
 that a killed run left (its process gone, the file older than this one).  Errors name the
 target file, never a temporary.
+
+Only a regular file (or a symlink, which is replaced, never followed) is ever renamed over.
+A named pipe or a character device given as the one target of :func:`atomic_open` (the API's
+``to_csv("/dev/stdout")``) is written through, as a plain ``open()`` would; any other path
+that is not a regular file (a block device, a socket), and every such path among the files of
+:func:`write_all` (an output folder's), is refused with :class:`NotRegularFile`, before
+anything is written.
 """
 from __future__ import annotations
 
 import contextlib
+import errno
 import glob
 import os
 import re
+import stat
 import tempfile
 import time
 
@@ -23,6 +32,50 @@ from ..interrupts import checkpoint
 
 _STARTED = time.time()
 _TEMPORARY = re.compile(r"^\.(?P<name>.+)\.(?P<pid>\d+)\.[A-Za-z0-9_]{6,}\.tmp$")
+
+
+class NotRegularFile(OSError):
+    """The target of a write is there and is not a regular file: never replaced."""
+
+
+_KINDS = ((stat.S_ISFIFO, "a named pipe (FIFO)"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+def _kind(mode):
+    return next((what for test, what in _KINDS if test(mode)), "not a regular file")
+
+
+def _refuse(path, mode):
+    raise NotRegularFile(errno.EEXIST, f"it is {_kind(mode)}, not a regular file: glidecli "
+                         "replaces only regular files (remove it or choose another name)",
+                         path)
+
+
+def refuse_special(path):
+    """Raise :class:`NotRegularFile` when ``path`` is there and is neither a regular file, a
+    symlink (replaced, not followed) nor a folder (which the caller refuses itself)."""
+    try:
+        mode = os.lstat(path).st_mode
+    except (OSError, ValueError):
+        return
+    if not (stat.S_ISREG(mode) or stat.S_ISLNK(mode) or stat.S_ISDIR(mode)):
+        _refuse(path, mode)
+
+
+def _written_through(path):
+    """Whether ``path`` (symlinks followed) is a named pipe or a character device, which a write
+    goes through as ``open()`` would; raises :class:`NotRegularFile` for a block device or a
+    socket."""
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return False
+    if stat.S_ISFIFO(mode) or stat.S_ISCHR(mode):
+        return True
+    if stat.S_ISBLK(mode) or stat.S_ISSOCK(mode):
+        _refuse(path, mode)
+    return False
 
 
 def _temporary(path):
@@ -73,10 +126,23 @@ def _name_the_target(err, tmp, path):
 
 
 @contextlib.contextmanager
-def atomic_open(path, mode="w", **kwargs):
-    """Open a temporary sibling of ``path`` for writing; on success it replaces ``path``."""
+def atomic_open(path, mode="w", through=True, **kwargs):
+    """Open a temporary sibling of ``path`` for writing; on success it replaces ``path``.
+    A named pipe or character device at ``path`` is written through when ``through`` (else
+    refused, as every path that is not a regular file or a symlink is)."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
+    if not through:
+        refuse_special(path)
+    elif _written_through(path):                 # a pipe, a terminal, /dev/null: no rename
+        try:
+            with open(path, mode, **kwargs) as handle:
+                yield handle
+        except OSError as err:
+            if err.filename is None:
+                err.filename = path
+            raise
+        return
     tmp = None
     try:
         fd, tmp = _temporary(path)
@@ -92,13 +158,13 @@ def atomic_open(path, mode="w", **kwargs):
         raise
 
 
-def atomic_write_bytes(path, data: bytes):
-    with atomic_open(path, "wb") as handle:
+def atomic_write_bytes(path, data: bytes, through=True):
+    with atomic_open(path, "wb", through) as handle:
         handle.write(data)
 
 
-def atomic_write_text(path, text: str):
-    with atomic_open(path, "w", encoding="utf-8", newline="\n") as handle:
+def atomic_write_text(path, text: str, through=True):
+    with atomic_open(path, "w", through, encoding="utf-8", newline="\n") as handle:
         handle.write(text)
 
 
@@ -121,6 +187,7 @@ def write_all(files):
     for path in files:
         if os.path.isdir(path) and not os.path.islink(path):   # a rename could not replace it
             raise IsADirectoryError(21, "a folder is in the way of an output file", path)
+        refuse_special(path)                  # a FIFO or a device is never renamed over
     created = [f for folder in folders for f in _missing_folders(folder)]
     for folder in folders:
         sweep_stale(folder)
