@@ -17,6 +17,7 @@ shares also as ``GLIDECLI_OUT``, ``GLIDECLI_SPEC`` and ``GLIDECLI_JOBS``.
 """
 from __future__ import annotations
 
+import math
 import os
 import sys
 import time
@@ -191,6 +192,24 @@ class FigureNumber(click.ParamType):
 
 
 # --------------------------------------------------------------------------- shared options
+class FiniteFloatRange(click.FloatRange):
+    """A float option's type: a finite number (NaN and infinities refused at the option, from
+    the command line or a GLIDECLI_* variable: NaN would pass every range check), then
+    click's range."""
+    name = "finite float range"
+
+    def convert(self, value, param, ctx):
+        number = click.FLOAT.convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{_shown(value)} is not a finite number", param, ctx)
+        return super().convert(number, param, ctx)
+
+
+def _shown(value):
+    text = repr(value) if isinstance(value, str) else str(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
 def spec_option(f):
     return click.option("--spec", type=click.Path(dir_okay=True), default=None,
                         envvar=f"{ENV_PREFIX}_SPEC", show_envvar=True, metavar="FILE",
@@ -566,7 +585,7 @@ def report_cmd(console, out, spec, jobs, force):
 @click.option("--corridor", is_flag=True,
               help="Also search each case's entry corridor (DIR/CASE-corridor.csv and an "
                    "image): the entry angles between skipping out and exceeding --max-load.")
-@click.option("--max-load", type=click.FloatRange(0, 1000, min_open=True), default=None,
+@click.option("--max-load", type=FiniteFloatRange(0, 1000, min_open=True), default=None,
               metavar="N", help="The corridor's largest peak load factor, in g (implies "
                                 "--corridor; a case file's corridor block may give it).")
 @jobs_option
@@ -695,11 +714,8 @@ def _report(text):
 def main(argv=None):
     """Run the command line (click's ``main``, standalone mode off) and map every outcome to
     an exit status and at most one line on stderr."""
-    from .entry import reopen_closed_streams
-
     status = 0
     try:
-        reopen_closed_streams()           # `glidecli list >&-`: as with its output discarded
         install()
         _quiet_warnings()
         args = sys.argv[1:] if argv is None else [str(a) for a in argv]

@@ -222,7 +222,7 @@ BASE = ("vehicle: {ballistic_coefficient: 300, lift_to_drag: 0.3%s}\n"
 
 @pytest.mark.parametrize("extra,key,words", [
     (BASE % ", nose_radius: 0", "vehicle.nose_radius", "must be > 0"),
-    (BASE % ", nose_radius: 1.0e+8", "vehicle.nose_radius", "below the planet's radius"),
+    (BASE % ", nose_radius: 1.0e+8", "vehicle.nose_radius", "must lie in [0.001, 100] m"),
     (BASE % "" + "planet: {sutton_graves_k: 0}\n", "planet.sutton_graves_k", "must be > 0"),
     (BASE % "" + "planet: {sutton_graves_k: .inf}\n", "planet.sutton_graves_k", "finite"),
     (BASE % "" + "corridor: {max_load: 0}\n", "corridor.max_load", "must be > 0"),

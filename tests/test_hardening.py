@@ -668,3 +668,39 @@ def test_a_tampered_manifest_larger_than_glidecli_writes_is_no_manifest(tmp_path
     with memory_cap(400 << 20):
         status, _, err = run_cli("fig", "5", "--out", out)
     assert status == 0 and "1 rebuilt" in err, err
+
+
+# --------------------------------------------------------------------------- exit 0 with nonsense
+@pytest.mark.parametrize("units,radius,shown", [
+    ("SI", "1.0e-30", "must lie in [0.001, 100] m, got 1e-30"),
+    ("SI", "5.0e-324", "must lie in [0.001, 100] m, got 4.94066e-324"),
+    ("SI", "0.0009", "must lie in [0.001, 100] m"),
+    ("SI", "101", "must lie in [0.001, 100] m"),
+    ("english", "0.003", "must lie in [0.00328084, 328.084] ft"),
+    ("english", "330", "must lie in [0.00328084, 328.084] ft"),
+])
+def test_the_nose_radius_is_bounded_physically_in_the_files_units(tmp_path, no_runs, units,
+                                                                   radius, shown):
+    text = (f"units: {units}\nvehicle: {{ballistic_coefficient: 300, nose_radius: {radius}}}\n"
+            "entry: {altitude: 120000, speed: 7000, flight_path_angle_deg: -30}\n")
+    status, _, err = run_cli("simulate", case_file(tmp_path, text), "--out", tmp_path / "o")
+    line = one_line(err)
+    assert status == 2 and " vehicle.nose_radius: " in line and shown in line, line
+    assert "Sutton-Graves" in line                     # the reason, not only the range
+
+
+@pytest.mark.parametrize("value", ["nan", "NaN", "inf", "-inf", "+Infinity", "1e400"])
+@pytest.mark.parametrize("source", ["option", "environment"])
+def test_a_float_option_refuses_nan_and_infinities(tmp_path, no_runs, monkeypatch, value,
+                                                   source):
+    args = ["simulate", case_file(tmp_path, CASE), "--out", tmp_path / "o"]
+    if source == "option":
+        args += ["--max-load", value]
+    else:
+        monkeypatch.setenv("GLIDECLI_SIMULATE_MAX_LOAD", value)
+    status, out, err = run_cli(*args)
+    line = one_line(err)
+    assert status == 2 and "'--max-load'" in line and "not a finite number" in line, line
+    if source == "environment":
+        assert "GLIDECLI_SIMULATE_MAX_LOAD" in line
+    assert out == "" and not (tmp_path / "o").exists()

@@ -198,6 +198,9 @@ ATMOSPHERES: dict[str, Table] = {           # model -> the fields beside "model"
 BETA_RANGE = (1e-3, 1e7)
 BETA_WHY = "a ballistic coefficient m/(C_D S) from 1e-3 to 1e7 kg/m^2"
 MAX_LIFT_TO_DRAG = 20.0
+NOSE_RADIUS_RANGE = (1e-3, 100.0)
+NOSE_RADIUS_WHY = ("a blunt nose from 1 mm to 100 m, where the Sutton-Graves stagnation-point "
+                   "relation holds")
 VEHICLE: Table = {                # one of three forms: {mass, area, cd}, {wing_loading, cd},
     "mass": Field(Quantity("mass", POSITIVE), None),              # {ballistic_coefficient}
     "area": Field(Quantity("area", POSITIVE), None),
@@ -206,7 +209,11 @@ VEHICLE: Table = {                # one of three forms: {mass, area, cd}, {wing_
     "wing_loading": Field(Quantity("pressure", POSITIVE), None),
     "ballistic_coefficient": Field(Quantity("areal_mass", POSITIVE), None),
     "lift_to_drag": Field(Number(ge=0), None),
-    "nose_radius": Field(Quantity("length", POSITIVE), None),
+    # the Sutton-Graves relation is a blunt body's stagnation point in continuum flow: below a
+    # millimetre the boundary layer is as thick as the nose (and the flux 1/sqrt(R_n) runs
+    # away), above 100 m no vehicle's nose
+    "nose_radius": Field(Quantity("length", POSITIVE, NOSE_RADIUS_RANGE, NOSE_RADIUS_WHY),
+                         None),
 }
 ENTRY: Table = {
     "altitude": Field(Quantity("length", Number(ge=0))),
@@ -387,8 +394,6 @@ def case_from_tree(tree: Any, file: str = "<case>", name: str = "case",
     atmosphere = _atmosphere(tree, top, units)
     vehicle, vw = read_block(tree, "vehicle", top, VEHICLE, units)
     beta, E = _vehicle(vehicle, tree["vehicle"], vw, units, planet["g0"])
-    if vehicle["nose_radius"] is not None and not vehicle["nose_radius"] < planet["radius"]:
-        vw.key(tree["vehicle"], "nose_radius").fail("must be below the planet's radius")
     entry, ew = read_block(tree, "entry", top, ENTRY, units)
     _entry_rules(entry, tree["entry"], ew, units, planet["radius"], atmosphere, E)
     stop, sw = read_block(tree, "stop", top, STOP, units)
