@@ -192,16 +192,17 @@ def _with_overrides(spec, number, overrides):
     if not isinstance(overrides, Mapping):
         raise TypeError(f"overrides: expected a mapping (e.g. {{'family': {{'C': [30, 100]}}}}),"
                         f" got {type(overrides).__name__}")
+    changes = _plain(overrides, "overrides")      # cycles and bombs refused before any merge
     entry = copy.deepcopy(spec.figure(number).raw)
 
     def merge(into, changes):
         for key, value in changes.items():
-            if isinstance(value, Mapping) and isinstance(into.get(key), dict):
+            if isinstance(value, dict) and isinstance(into.get(key), dict):
                 merge(into[key], value)
             else:
-                into[key] = _plain(value)
+                into[key] = value
 
-    merge(entry, overrides)
+    merge(entry, changes)
     figures = dict(spec.figures)
     figures[number] = _figure(number, entry, spec.figures[number].where)
     return Spec(file=spec.file, constants=spec.constants, figures=figures)
@@ -240,12 +241,13 @@ def figure(n, spec=None, overrides=None) -> FigureData:
     nondimensional variables, "deg", "ft", "ft/s", "s", "mi"), as in the data dictionary.
     """
     from .datadict import columns_of
-    from .pipeline import compute
+    from .pipeline import compute, validate_all
 
     number = _number(n)
     loaded = _spec(spec)
     if overrides is not None:
         loaded = _with_overrides(loaded, number, overrides)
+    validate_all(loaded, [number])      # the plot fields too, as `glidecli fig` checks them
     fig, result = compute(loaded, number)
     described = columns_of(number)
     table = Table(result.columns, {c: result.column(c) for c in result.columns})
@@ -273,6 +275,7 @@ def verify(n=None, spec=None, jobs: int = 1) -> Table:
     """
     from .pipeline import run_verify
 
+    jobs = _jobs(jobs)
     loaded = _spec(spec)
     numbers = list(loaded.figures) if n is None else [_number(n)]
     if n is not None:
@@ -281,6 +284,19 @@ def verify(n=None, spec=None, jobs: int = 1) -> Table:
     rows = [asdict(c) for c in checks]
     names = list(rows[0]) if rows else []
     return Table(names, {k: [_nan(r[k]) for r in rows] for k in names})
+
+
+MAX_JOBS = 64           # as `glidecli --jobs`
+
+
+def _jobs(jobs):
+    """``jobs`` checked as ``--jobs`` is: an int from 1 to :data:`MAX_JOBS`."""
+    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)):
+        raise TypeError(f"jobs: expected an int (worker processes, 1-{MAX_JOBS}), got "
+                        f"{type(jobs).__name__}")
+    if not 1 <= jobs <= MAX_JOBS:
+        raise ValueError(f"jobs: expected 1-{MAX_JOBS} worker processes, got {int(jobs)}")
+    return int(jobs)
 
 
 def _nan(value):
@@ -336,8 +352,13 @@ class Simulation:
         time, heat flux with a nose radius) drawn into ``figure`` (a matplotlib Figure; a new
         one, without pyplot, when None); returns the Figure."""
         import matplotlib
+        from matplotlib.figure import Figure
 
         from .simulation.output import SIMULATE_RC, draw_simulation, new_simulation_figure
+
+        if figure is not None and not isinstance(figure, Figure):
+            raise TypeError(f"figure: expected a matplotlib Figure or None, got "
+                            f"{type(figure).__name__}")
 
         with matplotlib.rc_context(SIMULATE_RC):
             figure = new_simulation_figure(self.case) if figure is None else figure
@@ -352,20 +373,63 @@ def _case(case, name):
     if isinstance(case, (str, os.PathLike)):
         return load_case(os.fspath(case))
     if isinstance(case, Mapping):
-        return case_from_tree(_plain(case), "<case>", name, line=None)
+        return case_from_tree(_plain(case, "case"), "<case>", name, line=None)
     raise TypeError(f"case: expected a path or a mapping in the case-file schema, got "
                     f"{type(case).__name__}")
 
 
-def _plain(node):
-    """Nested mappings and sequences as the YAML loader's plain types (dicts, lists)."""
-    if isinstance(node, Mapping):
-        return {k: _plain(v) for k, v in node.items()}
-    if isinstance(node, (list, tuple)):
-        return [_plain(v) for v in node]
-    if isinstance(node, np.generic):
-        return node.item()
-    return node
+MAX_NODES = 100_000     # values in an argument's tree: a spec entry or a case has hundreds
+MAX_DEPTH = 64          # nesting: the schemas are at most four deep
+
+
+def _plain(node, argument):
+    """Nested mappings and sequences (numpy arrays and scalars too) as the YAML loader's
+    plain types (dicts, lists, numbers).  A tree that contains itself, nests deeper than
+    :data:`MAX_DEPTH` or holds more than :data:`MAX_NODES` values (a shared-structure bomb:
+    a few lists referring to each other expand to billions) is refused with a ValueError
+    naming ``argument`` and where, after at most MAX_NODES steps."""
+    budget = [MAX_NODES]
+    active: set[int] = set()
+
+    def walk(node, where):
+        budget[0] -= 1
+        if budget[0] < 0:
+            raise ValueError(f"{argument}: more than {MAX_NODES:,} values (lists or mappings "
+                             "shared many times over?); refused")
+        if isinstance(node, np.ndarray):
+            node = node.tolist()
+        elif isinstance(node, np.generic):
+            return node.item()
+        if not isinstance(node, (Mapping, list, tuple)):
+            return node
+        if id(node) in active:
+            raise ValueError(f"{argument}{where} contains itself (a cycle); refused")
+        if len(active) >= MAX_DEPTH:
+            raise ValueError(f"{argument}{where[:200]}: nested deeper than {MAX_DEPTH} "
+                             "levels; refused")
+        active.add(id(node))
+        try:
+            if isinstance(node, Mapping):
+                return {k: walk(v, f"{where}[{k!r}]"[:300]) for k, v in node.items()}
+            return [walk(v, f"{where}[{i}]"[:300]) for i, v in enumerate(node)]
+        finally:
+            active.discard(id(node))
+
+    return walk(node, "")
+
+
+def _name(name):
+    """``name`` checked as a case file's ``name`` key is: text, not blank, at most
+    MAX_NAME_CHARS characters."""
+    from .simulation.case import MAX_NAME_CHARS
+
+    if not isinstance(name, str):
+        raise TypeError(f"name: expected text, got {type(name).__name__}")
+    if not name.strip():
+        raise ValueError("name: expected a non-empty text")
+    if len(name) > MAX_NAME_CHARS:
+        raise ValueError(f"name: at most {MAX_NAME_CHARS} characters, got {len(name):,}")
+    return name
 
 
 def simulate(case, *, max_load=None, name="case") -> Simulation:
@@ -406,9 +470,15 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     from .simulation.output import history_csv, notes_for, summary_rows
     from .simulation.run import simulate_case
 
+    if isinstance(max_load, np.generic):
+        max_load = max_load.item()
     if max_load is not None and (isinstance(max_load, bool) or not isinstance(
-            max_load, (int, float)) or not 0 < max_load <= 1000):
+            max_load, (int, float))):
+        raise TypeError(f"max_load: expected a number (a peak load factor in g) or None, got "
+                        f"{type(max_load).__name__}")
+    if max_load is not None and not 0 < max_load <= 1000:      # NaN fails this too
         raise ValueError(f"max_load: a peak load factor in (0, 1000] g, got {max_load!r}")
+    _name(name)
     loaded = _case(case, name)
     runs = simulate_case(loaded)
     pred = _prediction(loaded)

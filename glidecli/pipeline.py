@@ -90,12 +90,11 @@ def checked_compute(fig: FigureSpec, definition: FigureDef[Schema, FigureSpec],
                     constants: Mapping[str, float]) -> FigureResult:
     """Run a figure's builder; a non-finite result or a numerical failure becomes a SpecError
     at the figure (the spec's values drove the computation there)."""
-    import warnings
-
     import numpy as np
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")        # numpy warnings never reach the terminal
+    from .processes import warnings_filtered
+
+    with warnings_filtered("ignore"):        # numpy warnings never reach the terminal
         with np.errstate(all="ignore"):
             try:
                 return definition.compute(fig, constants)

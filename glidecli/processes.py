@@ -9,14 +9,49 @@ Python swallowed still ends the run there.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
-from collections.abc import Callable, Iterable, Sequence
-from typing import Any, TypeVar
+import threading
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from typing import Any, TypeVar, cast
 
 from .interrupts import checkpoint
 
 T = TypeVar("T")
+_FILTERS = threading.Lock()
+
+
+@contextlib.contextmanager
+def warnings_filtered(action: str, category: type[Warning] = Warning) -> Iterator[None]:
+    """``warnings.simplefilter(action, category)`` for the block, safe when callers of the
+    Python API run in threads: ``warnings.catch_warnings`` saves and restores the whole list,
+    so two threads that overlap restore each other's copies and leave "ignore" behind.  Here
+    each block inserts a filter of its own and removes exactly that one (by identity), so
+    ``warnings.filters`` is as it was found once every block has ended, in any order."""
+    import warnings
+
+    item = (action, None, category, None, 0)       # a new tuple: removed by identity below
+    filters = cast("list[Any]", warnings.filters)   # typeshed: a Sequence; it is the list
+    with _FILTERS:
+        filters.insert(0, item)
+        _filters_mutated(warnings)
+    try:
+        yield
+    finally:
+        with _FILTERS:
+            for i, entry in enumerate(filters):
+                if entry is item:
+                    del filters[i]
+                    break
+            _filters_mutated(warnings)
+
+
+def _filters_mutated(warnings: Any) -> None:
+    """Tell the warnings machinery that its filters changed (its caches keyed on them)."""
+    mutated = getattr(warnings, "_filters_mutated", None)
+    if mutated is not None:
+        mutated()
 
 
 def worker_init(parent_pid: int) -> None:

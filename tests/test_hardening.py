@@ -704,3 +704,111 @@ def test_a_float_option_refuses_nan_and_infinities(tmp_path, no_runs, monkeypatc
     if source == "environment":
         assert "GLIDECLI_SIMULATE_MAX_LOAD" in line
     assert out == "" and not (tmp_path / "o").exists()
+
+
+# --------------------------------------------------------------------------- the Python API
+@pytest.mark.parametrize("overrides,key,words", [
+    ({"plot": {"xlabel": "$\\frac{$"}}, "figures.5.plot.xlabel", "not valid matplotlib mathtext"),
+    ({"plot": {"legend_loc": "nowhere"}}, "figures.5.plot.legend_loc", "not a legend location"),
+    ({"caption": "x" * 450}, "figures.5.caption", "at most 400"),
+    ({"plot": {"xlabel": "$" + "{" * 60 + "x" + "}" * 60 + "$"}}, "figures.5.plot.xlabel",
+     "mathtext nested too deeply"),
+])
+def test_overrides_are_validated_as_fig_validates_the_spec(overrides, key, words):
+    import glidecli
+
+    with pytest.raises(glidecli.SpecError) as caught:
+        glidecli.figure(5, overrides=overrides)
+    assert caught.value.key == key and words in str(caught.value), caught.value
+
+
+def _shared_bomb(levels=12, width=10):
+    node: list = ["lol"]
+    for _ in range(levels):
+        node = [node] * width                 # 10**12 leaves, a few hundred bytes in memory
+    return node
+
+
+def _cycle():
+    node: dict = {"C": [30, 100]}
+    node["family"] = node
+    return node
+
+
+CASE_TREE = {"vehicle": {"ballistic_coefficient": 300},
+             "entry": {"altitude": 120000, "speed": 7000, "flight_path_angle_deg": -30}}
+
+
+@pytest.mark.parametrize("call,words", [
+    (lambda: __import__("glidecli").figure(5, overrides=_cycle()),
+     "overrides['family'] contains itself"),
+    (lambda: __import__("glidecli").figure(5, overrides={"notes": _shared_bomb()}),
+     "overrides: more than 100,000 values"),
+    (lambda: __import__("glidecli").simulate({**CASE_TREE, "notes": _shared_bomb()}),
+     "case: more than 100,000 values"),
+    (lambda: __import__("glidecli").simulate({**CASE_TREE, "vehicle": _cycle()}),
+     "case['vehicle']['family'] contains itself"),
+])
+def test_cycles_and_shared_structure_bombs_are_refused_at_once(no_runs, call, words):
+    with memory_cap(256 << 20), no_hang(HANG):
+        with pytest.raises(ValueError) as caught:
+            call()
+    assert words in str(caught.value), caught.value
+
+
+def test_threads_leave_the_warnings_filters_as_found():
+    import warnings
+    from concurrent.futures import ThreadPoolExecutor
+
+    import glidecli
+
+    glidecli.figure(6)                            # scipy's import adds its own filters once
+    before = list(warnings.filters)
+    with ThreadPoolExecutor(4) as pool:
+        columns = list(pool.map(lambda n: glidecli.figure(n).columns, [5, 6] * 8))
+    assert warnings.filters == before
+    assert len({tuple(c) for c in columns}) == 2
+
+
+@pytest.mark.parametrize("call,error,words", [
+    (lambda g: g.simulate(CASE_TREE, name=""), ValueError, "name: expected a non-empty text"),
+    (lambda g: g.simulate(CASE_TREE, name="   "), ValueError, "name: expected a non-empty"),
+    (lambda g: g.simulate(CASE_TREE, name="x" * 201), ValueError, "name: at most 200"),
+    (lambda g: g.simulate(CASE_TREE, name=5), TypeError, "name: expected text, got int"),
+    (lambda g: g.simulate(CASE_TREE, max_load="5"), TypeError, "max_load: expected a number"),
+    (lambda g: g.simulate(CASE_TREE, max_load=math.nan), ValueError, "max_load:"),
+    (lambda g: g.verify(5, jobs=0), ValueError, "jobs: expected 1-64"),
+    (lambda g: g.verify(5, jobs=True), TypeError, "jobs: expected an int"),
+    (lambda g: g.verify(5, jobs=2.0), TypeError, "jobs: expected an int"),
+    (lambda g: g.verify(5, jobs="2"), TypeError, "jobs: expected an int"),
+    (lambda g: g.figure(__import__("numpy").array([5, 6])), TypeError, "n: expected a figure"),
+])
+def test_api_arguments_are_checked_as_the_docstrings_promise(no_runs, call, error, words):
+    import glidecli
+
+    with pytest.raises(error) as caught:
+        call(glidecli)
+    assert words in str(caught.value), caught.value
+
+
+def test_simulation_plot_checks_its_figure_argument():
+    import glidecli
+    from glidecli.api import Simulation, Table
+
+    empty = Table((), {})
+    run = Simulation(None, {}, None, empty, empty, [])
+    with pytest.raises(TypeError, match="figure: expected a matplotlib Figure or None"):
+        run.plot(figure="fig.png")
+    assert glidecli.Simulation is Simulation
+
+
+def test_a_numpy_array_where_a_choice_is_expected_is_a_spec_error():
+    import numpy as np
+
+    import glidecli
+
+    data = glidecli.figure(5, overrides={"plot": {"xscale": np.array("log")}})
+    assert data.number == 5
+    with pytest.raises(glidecli.SpecError) as caught:
+        glidecli.figure(5, overrides={"plot": {"xscale": np.array(["log", "linear"])}})
+    assert caught.value.key == "figures.5.plot.xscale"

@@ -42,11 +42,12 @@ Which closed form (exponential and homogeneous atmospheres; the report has none 
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from ..processes import warnings_filtered
 
 if TYPE_CHECKING:
     from .case import Case
@@ -79,14 +80,11 @@ def quadrature(f, a, b, what, rtol=1e-11):
     QAGS to ``rtol``).  A result the quadrature did not reach (a non-finite value, or its own
     error estimate above 1e-9 of the value) raises ArithmeticError naming ``what``: it never
     passes as a number."""
-    import warnings
-
     from scipy.integrate import IntegrationWarning, quad
 
     if a == b:
         return 0.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IntegrationWarning)   # judged by the error estimate
+    with warnings_filtered("ignore", IntegrationWarning):   # judged by the error estimate
         value, error = quad(f, a, b, epsabs=0.0, epsrel=rtol, limit=400)
     if not (math.isfinite(value) and error <= 1e-9 * abs(value)):
         raise ArithmeticError(f"the quadrature of {what} did not converge (estimated error "
@@ -444,9 +442,8 @@ class ZeroLiftPath:
 
         def q(f, a, b, points=()):
             inside = [p for p in points if a < p < b] or None
-            with warnings.catch_warnings():       # round-off at 1e-12: retry at 1e-10
-                warnings.simplefilter("error", IntegrationWarning)
-                try:
+            with warnings_filtered("error", IntegrationWarning):  # round-off at 1e-12:
+                try:                                                # retry at 1e-10
                     return quad(f, a, b, epsabs=QUAD_ATOL, epsrel=QUAD_RTOL, limit=400,
                                 points=inside)[0]
                 except IntegrationWarning:
