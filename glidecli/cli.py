@@ -29,7 +29,7 @@ import click
 from . import LAST_FIGURE, REPORT_FIGURES, __version__
 from .inputs import InputError, escape_control
 from .interrupts import Stop, checkpoint, install
-from .options import IMAGE_FORMATS, RunOptions
+from .options import IMAGE_FORMATS, RunOptions, debugging
 from .progress import Progress
 from .spec import SpecError, load_spec
 
@@ -384,6 +384,27 @@ class Group(click.Group):
         except BrokenPipeError:
             raise ClosedPipe() from None
 
+    def _main_shell_completion(self, ctx_args, prog_name, complete_var=None):
+        """click's shell completion, guarded: an instruction that names no shell click knows
+        (``_GLIDECLI_COMPLETE=tcsh_source``) is one line and status 1; COMP_WORDS or
+        COMP_CWORD missing or not a number (not the shell's script talking) ends in status 1
+        silently, as a completion that finds nothing must not print into the command line."""
+        from click.shell_completion import get_completion_class
+
+        variable = complete_var or f"_{prog_name.replace('-', '_').replace('.', '_')}_COMPLETE"
+        variable = variable.upper()
+        instruction = os.environ.get(variable)
+        if not instruction:
+            return
+        shell, _, action = instruction.partition("_")
+        if get_completion_class(shell) is None or action not in ("source", "complete"):
+            raise Failure(f"{variable}={_shown(instruction)}: not a completion instruction "
+                          "(bash_source, zsh_source or fish_source; see 'glidecli --help')")
+        try:
+            super()._main_shell_completion(ctx_args, prog_name, variable)
+        except (KeyError, ValueError, IndexError):
+            sys.exit(1)
+
 
 EPILOG = ("Every option can also be set in the environment: GLIDECLI_<COMMAND>_<OPTION> (e.g. "
           "GLIDECLI_FIG_DPI=300), and --out, --spec, --jobs as GLIDECLI_OUT, GLIDECLI_SPEC, "
@@ -691,7 +712,7 @@ def docs_cmd(topic):
 
 # --------------------------------------------------------------------------- entry point
 def _quiet_warnings():
-    if os.environ.get(f"{ENV_PREFIX}_DEBUG", "") in ("", "0"):
+    if not debugging():
         import warnings
 
         # numpy's floating-point warnings and library deprecations are not the user's business:
@@ -749,7 +770,7 @@ def main(argv=None):
             _report(f"glidecli: {stop.message}")
             status = stop.status
         except Exception as err:  # a bug: one line and status 1, or the traceback when debugging
-            if os.environ.get(f"{ENV_PREFIX}_DEBUG", "") not in ("", "0"):
+            if debugging():
                 raise
             _report(f"glidecli: internal error: {type(err).__name__}: {_one_line(err)} "
                     "(run with GLIDECLI_DEBUG=1 for the traceback)")

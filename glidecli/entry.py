@@ -1,8 +1,11 @@
 """The console script's entry point.
 
-It installs the signal handlers before anything heavy is imported: a Ctrl-C or SIGTERM while
-click, yaml and the rest load ends the process at once with one line and the usual status
-(130, 143), not a traceback.  Once :func:`glidecli.cli.main` runs, it installs its own
+It installs the signal handlers before anything heavy is imported: a Ctrl-C, SIGTERM or SIGHUP
+while click, yaml and the rest load ends the process at once with one line and the usual
+status (130, 143, 129), not a traceback.  What remains is Python's own start-up (the
+interpreter, ``site``, the console script's two imports: some 20-50 ms), before any line of
+glidecli runs: a Ctrl-C there is Python's KeyboardInterrupt, its traceback and status 130
+(or 1 from within ``site``).  Once :func:`glidecli.cli.main` runs, it installs its own
 handlers, which clean up temporary files before exiting.
 
 A standard descriptor that the shell closed (``glidecli list >&-``) is opened on /dev/null
@@ -40,9 +43,14 @@ def reopen_closed_streams():
             setattr(sys, name, stream)
 
 
+def _early_handlers():
+    for name in ("SIGHUP", "SIGINT", "SIGTERM"):     # SIGTERM last: caught means all are
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), _early_exit)
+
+
 def main():
-    signal.signal(signal.SIGINT, _early_exit)
-    signal.signal(signal.SIGTERM, _early_exit)
+    _early_handlers()
     reopen_closed_streams()
     from .cli import main as cli_main
 

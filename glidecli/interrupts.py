@@ -1,15 +1,16 @@
-"""Ctrl-C and SIGTERM: turned into exceptions that unwind the run (temporary files removed,
-worker processes killed), and remembered, so that a signal whose exception Python swallowed
-still ends the run.
+"""Ctrl-C, SIGTERM and SIGHUP (a closed terminal): turned into exceptions that unwind the run
+(temporary files removed, worker processes killed), and remembered, so that a signal whose
+exception Python swallowed still ends the run.
 
 A signal handler raises in whatever Python code runs at that moment.  When that is a weakref
 callback or a ``__del__`` (matplotlib runs such callbacks all the time while it draws), Python
 cannot propagate the exception: it prints "Exception ignored in ..." and carries on, and the run
 would finish and exit 0.  So the handler also records the signal, :func:`checkpoint` raises it
 again at fixed points (after each figure, before the first rename of a write, before the
-command exits), and the unraisable-exception hook stays silent about our own two exceptions.
+command exits), and the unraisable-exception hook stays silent about our own exceptions.
 
-The exit statuses are the shell's: 130 for SIGINT (128 + 2), 143 for SIGTERM (128 + 15).
+The exit statuses are the shell's: 130 for SIGINT (128 + 2), 143 for SIGTERM (128 + 15), 129
+for SIGHUP (128 + 1).
 """
 from __future__ import annotations
 
@@ -36,13 +37,25 @@ class Terminated(Stop):
     message = "terminated"
 
 
+class HungUp(Stop):
+    """SIGHUP: the terminal went away; handled as SIGTERM is (temporaries removed)."""
+    status = 129
+    message = "hung up"
+
+
+# the signals that end a run, and the exception each becomes
+SIGNALS = {signal.SIGINT: Interrupted, signal.SIGTERM: Terminated}
+if hasattr(signal, "SIGHUP"):
+    SIGNALS[signal.SIGHUP] = HungUp
+
+
 _pending: Optional[type] = None
 _default_unraisablehook = sys.unraisablehook
 
 
 def _handler(signum, frame):
     global _pending
-    _pending = Interrupted if signum == signal.SIGINT else Terminated
+    _pending = SIGNALS.get(signum, Terminated)
     raise _pending()
 
 
@@ -55,14 +68,13 @@ def _unraisable(unraisable):
 
 
 def install():
-    """Install the handlers of SIGINT and SIGTERM and the quiet unraisable hook; forget any
+    """Install the handlers of :data:`SIGNALS` and the quiet unraisable hook; forget any
     earlier pending signal.  Returns the previous handlers (for :func:`restore`)."""
     global _pending
     _pending = None
-    previous = (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM),
-                sys.unraisablehook)
-    signal.signal(signal.SIGINT, _handler)
-    signal.signal(signal.SIGTERM, _handler)
+    previous = ({signum: signal.getsignal(signum) for signum in SIGNALS}, sys.unraisablehook)
+    for signum in SIGNALS:
+        signal.signal(signum, _handler)
     sys.unraisablehook = _unraisable
     return previous
 
@@ -70,9 +82,9 @@ def install():
 def restore(previous):
     """Put back what :func:`install` replaced (for in-process callers such as the tests)."""
     global _pending
-    signal.signal(signal.SIGINT, previous[0])
-    signal.signal(signal.SIGTERM, previous[1])
-    sys.unraisablehook = previous[2]
+    for signum, handler in previous[0].items():
+        signal.signal(signum, handler)
+    sys.unraisablehook = previous[1]
     _pending = None
 
 

@@ -3,9 +3,19 @@ chooses about how figures are built and written, as one frozen value passed down
 instead of a row of positional parameters."""
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 IMAGE_FORMATS = ("png", "svg", "pdf")
+DEBUG_VARIABLE = "GLIDECLI_DEBUG"
+# the words click reads as true for a boolean (click.BOOL; it reads the others as false)
+TRUE_WORDS = frozenset(("1", "true", "t", "yes", "y", "on"))
+
+
+def debugging() -> bool:
+    """Whether GLIDECLI_DEBUG asks for tracebacks, read as click reads a boolean (``1``,
+    ``true``, ``yes``, ``on``, any case): ``false``, ``no``, ``off`` or ``0`` do not."""
+    return os.environ.get(DEBUG_VARIABLE, "").strip().lower() in TRUE_WORDS
 
 
 @dataclass(frozen=True)

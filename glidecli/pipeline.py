@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Union
 
-from .options import DEFAULTS, RunOptions
+from .options import DEFAULTS, RunOptions, debugging
 from .processes import parallel_map
 from .progress import SILENT, Progress
 from .spec import SpecError
@@ -101,7 +101,7 @@ def checked_compute(fig: FigureSpec, definition: FigureDef[Schema, FigureSpec],
             except (SpecError, MemoryError):
                 raise
             except Exception as err:   # values the schema let through but the closed forms
-                if os.environ.get("GLIDECLI_DEBUG", "") not in ("", "0"):   # cannot take
+                if debugging():                                           # cannot take
                     raise
                 reason = " ".join(f"{type(err).__name__}: {err}".split())[:200]
                 fig.fail(f"the figure cannot be computed with these values ({reason}); "
@@ -177,39 +177,94 @@ def run_verify(spec: Spec, numbers: Sequence[int], jobs: int = 1, guard: bool = 
 # --------------------------------------------------------------------------- output folder
 def check_output_path(out: OutPath) -> None:
     """Refuse, before any work, an output path where files could not be written: a file, a
-    folder without write permission, or a missing folder whose nearest existing parent is
-    not a writable folder.  Creates nothing."""
+    dangling symlink, a folder without write permission, on a read-only mount or a kernel
+    file system (``/proc``), or a missing folder that could not be made.  Proven by doing:
+    a probe file made (and removed at once) in the folder, which is made for the probe and
+    removed again when it was missing.  Leaves nothing behind."""
     out = os.fspath(out)
+    if os.path.islink(out) and not os.path.exists(out):
+        raise OutputError(f"{out}: a symbolic link to {os.readlink(out)!r}, which does not "
+                          "exist (create its target, or choose another folder)")
     if os.path.exists(out) and not os.path.isdir(out):
         raise OutputError(f"{out}: the output path exists and is not a folder")
     probe = os.path.abspath(out)
-    while not os.path.exists(probe):
+    while not os.path.lexists(probe):
         parent = os.path.dirname(probe)
         if parent == probe:
             break
         probe = parent
     if not os.path.isdir(probe):
         raise OutputError(f"{out}: cannot create the output folder: {probe} is not a folder")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        what = "write in the output folder" if probe == os.path.abspath(out) else (
-            f"create the output folder in {probe}")
-        raise OutputError(f"{out}: cannot {what}: Permission denied")
+    _probe(out, probe if probe != os.path.abspath(out) else None)
+
+
+def _probe(out: str, existing: str | None) -> None:
+    """Make a probe file in ``out`` (its missing folders too, below ``existing``) and remove
+    everything made again; OutputError naming what failed."""
+    import contextlib
+    import tempfile
+
+    made: list[str] = []
+    try:
+        folder = os.path.abspath(out)
+        chain = []
+        while existing is not None and folder != existing:
+            chain.append(folder)
+            folder = os.path.dirname(folder)
+        for folder in reversed(chain):
+            try:
+                os.mkdir(folder)
+            except OSError as err:
+                raise OutputError(f"{out}: cannot create the output folder in "
+                                  f"{os.path.dirname(folder)}: {_why(err)}") from None
+            made.append(folder)
+        try:
+            with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
+                pass
+        except OSError as err:
+            raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
+                              ) from None
+    finally:
+        for folder in reversed(made):
+            with contextlib.suppress(OSError):
+                os.rmdir(folder)
+
+
+def _why(err: OSError) -> str:
+    """An OSError's reason, with what it means for an output folder where that is unclear."""
+    import errno
+
+    reason = err.strerror or str(err)
+    if err.errno in (errno.ENOENT, errno.EPERM, errno.EACCES) and _virtual(err.filename):
+        return f"{reason} (a file system of the kernel, such as /proc or /sys, takes no files)"
+    return reason
+
+
+def _virtual(path: object) -> bool:
+    """Whether ``path`` lies on a kernel file system (proc, sysfs, ...), from /proc/mounts."""
+    if not isinstance(path, str):
+        return False
+    try:
+        with open("/proc/mounts", encoding="utf-8", errors="replace") as mounts:
+            table = [line.split()[:3] for line in mounts]
+    except OSError:
+        return False
+    path = os.path.abspath(path)
+    best = ("", "")
+    for fields in table:
+        if len(fields) == 3:
+            point = fields[1]
+            if (path == point or path.startswith(point.rstrip("/") + "/")) and \
+                    len(point) > len(best[0]):
+                best = (point, fields[2])
+    return best[1] in ("proc", "sysfs", "devpts", "cgroup", "cgroup2", "debugfs", "securityfs",
+                       "configfs", "tracefs", "pstore", "bpf")
 
 
 def check_output_dir(out: OutPath) -> None:
-    """Make sure files can be written into ``out`` (OutputError if not), creating nothing: the
-    write creates the folder, and removes it again if it fails.  Where the folder exists, a
-    probe file (removed at once) proves it writable."""
-    out = os.fspath(out)
+    """:func:`check_output_path` again, just before the files are written (the folder may
+    have changed while the work ran)."""
     check_output_path(out)
-    if not os.path.isdir(out):
-        return
-    import tempfile
-    try:
-        with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
-            pass
-    except OSError as err:
-        raise OutputError(f"{out}: cannot write in the output folder: {err.strerror}") from None
 
 
 def write_files(out: OutPath, files: Mapping[str, bytes]) -> tuple[list[str], list[str]]:

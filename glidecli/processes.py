@@ -56,10 +56,12 @@ def _filters_mutated(warnings: Any) -> None:
 
 def worker_init(parent_pid: int) -> None:
     """In a worker process: die with the parent, so a killed run leaves no workers behind, and
-    leave Ctrl-C to the parent (which stops the workers itself)."""
+    leave Ctrl-C and SIGHUP to the parent (which stops the workers itself)."""
     import sys
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "SIGHUP"):         # a closed terminal hangs up the whole group: the
+        signal.signal(signal.SIGHUP, signal.SIG_IGN)       # parent stops the workers itself
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     if sys.platform.startswith("linux"):
         import ctypes

@@ -82,7 +82,8 @@ def run_cli(*args):
     from glidecli.cli import main
 
     out, err = io.StringIO(), io.StringIO()
-    handlers = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    signals = [getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, n)]
+    handlers = {signum: signal.getsignal(signum) for signum in signals}
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             try:
@@ -91,8 +92,8 @@ def run_cli(*args):
             except SystemExit as exit_:
                 status = exit_.code if isinstance(exit_.code, int) else 1
     finally:
-        signal.signal(signal.SIGINT, handlers[0])
-        signal.signal(signal.SIGTERM, handlers[1])
+        for signum, handler in handlers.items():
+            signal.signal(signum, handler)
     return status, out.getvalue(), err.getvalue()
 
 

@@ -43,7 +43,7 @@ ALLOWED = {
     "results": set(),
     "spec": {"inputs"},
     "figures": {"solver", "units", "results", "spec"},
-    "checks": {"figures", "motion", "solver", "units", "results", "spec"},
+    "checks": {"figures", "motion", "solver", "units", "results", "spec", "options"},
     "statements": {"figures", "motion", "solver", "units", "results", "spec", "checks", "writers"},
     "writers": {"results", "spec", "checks", "interrupts"},
     "simulation": {"spec", "units", "motion", "solver", "writers", "results", "processes",

@@ -355,11 +355,12 @@ def _handles_sigterm(pid):
 @pytest.mark.slow
 @pytest.mark.skipif(not os.path.exists("/proc/self/status"), reason="needs /proc")
 def test_an_early_signal_never_prints_a_traceback(tmp_path):
-    """SIGINT and SIGTERM from the moment glidecli's handler is in place (before it imports
-    click, yaml, numpy): one line, 130/143 (or 0 had it finished), never a traceback.  (A
-    signal while the interpreter itself starts is Python's, before any code of ours.)"""
+    """SIGINT, SIGTERM and SIGHUP from the moment glidecli's handlers are in place (before it
+    imports click, yaml, numpy): one line, 130/143/129 (or 0 had it finished), never a
+    traceback.  (A signal while the interpreter itself starts is Python's, before any code
+    of ours.)"""
     for k in range(12):
-        sig = (signal.SIGINT, signal.SIGTERM)[k % 2]
+        sig = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)[k % 3]
         proc = subprocess.Popen([str(EXE), "fig", "5", "--out", str(tmp_path / f"o{k}")],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         with no_hang(HANG):
@@ -812,3 +813,147 @@ def test_a_numpy_array_where_a_choice_is_expected_is_a_spec_error():
     with pytest.raises(glidecli.SpecError) as caught:
         glidecli.figure(5, overrides={"plot": {"xscale": np.array(["log", "linear"])}})
     assert caught.value.key == "figures.5.plot.xscale"
+
+
+# --------------------------------------------------------------------------- smaller ones
+def _internal_error(monkeypatch):
+    import glidecli.cli as cli
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(cli, "load_spec", broken)
+
+
+@pytest.mark.parametrize("value", ["false", "no", "off", "0", "False", " OFF ", ""])
+def test_glidecli_debug_false_keeps_tracebacks_off(monkeypatch, value):
+    _internal_error(monkeypatch)
+    monkeypatch.setenv("GLIDECLI_DEBUG", value)
+    status, _, err = run_cli("list")
+    assert status == 1 and "internal error: RuntimeError: a bug" in err, err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("value", ["1", "true", "yes", "on", "Y"])
+def test_glidecli_debug_true_shows_the_traceback(monkeypatch, value):
+    _internal_error(monkeypatch)
+    monkeypatch.setenv("GLIDECLI_DEBUG", value)
+    with pytest.raises(RuntimeError, match="a bug"):
+        run_cli("list")
+
+
+@pytest.mark.parametrize("shell,words,cword", [
+    *((shell, words, cword) for shell in ("bash", "zsh")
+      for words, cword in (("glidecli fi", "x"), ("glidecli fi", ""), ("glidecli fi", None),
+                           (None, "1"), (None, None))),
+    ("fish", None, "fi"), ("fish", None, None)])      # fish: COMP_CWORD is the word's text
+def test_completion_without_the_shells_variables_fails_silently(monkeypatch, shell, words,
+                                                                cword):
+    """(That completion itself works, through bash: tests/test_first_minute.py.)"""
+    monkeypatch.setenv("_GLIDECLI_COMPLETE", f"{shell}_complete")
+    for name, value in (("COMP_WORDS", words), ("COMP_CWORD", cword)):
+        if value is None:
+            monkeypatch.delenv(name, raising=False)
+        else:
+            monkeypatch.setenv(name, value)
+    status, out, err = run_cli()
+    assert (status, err) == (1, "") and "internal error" not in out
+
+
+@pytest.mark.parametrize("instruction", ["tcsh_source", "bash_sourc", "bash", "x" * 500])
+def test_completion_for_an_unknown_shell_is_one_line(monkeypatch, instruction):
+    monkeypatch.setenv("_GLIDECLI_COMPLETE", instruction)
+    status, out, err = run_cli()
+    line = one_line(err)
+    assert status == 1 and out == "" and "not a completion instruction" in line, line
+    assert "_GLIDECLI_COMPLETE=" in line and len(line) < 300
+
+
+def test_a_sighup_during_the_work_is_handled_as_sigterm(tmp_path, monkeypatch):
+    """SIGHUP (a closed terminal) unwinds the run as SIGTERM does: status 129, one line,
+    nothing written, no temporary."""
+    import glidecli.interrupts as interrupts
+    import glidecli.pipeline as pipeline
+
+    real = pipeline.write_files
+
+    def write_files(out, files):
+        handled = signal.getsignal(signal.SIGHUP) is interrupts._handler
+        os.kill(os.getpid(), signal.SIGHUP if handled else signal.SIGTERM)   # (SIGHUP unhandled
+        #                                                    would end the test run itself)
+        return real(out, files)
+
+    monkeypatch.setattr(pipeline, "write_files", write_files)
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")
+    assert status == 129 and err.strip() == "glidecli: hung up", err
+    assert not (tmp_path / "o").exists()
+    assert signal.getsignal(signal.SIGHUP) is not interrupts._handler    # restored
+
+
+@pytest.fixture
+def no_figures(monkeypatch):
+    """Fail if any figure is computed: the output path must be refused before the work."""
+    import glidecli.pipeline as pipeline
+
+    def forbidden(*a, **k):
+        raise AssertionError("computed before the output folder was proven usable")
+
+    monkeypatch.setattr(pipeline, "render_figure", forbidden)
+    monkeypatch.setattr(pipeline, "parallel_map", forbidden)
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs /proc")
+@pytest.mark.parametrize("out,words", [
+    ("/proc/glidecli-x", "cannot create the output folder in /proc: "),
+    ("/proc", "cannot write in the output folder: "),
+    ("/proc/self/glidecli-x", "cannot create the output folder in /proc/self: "),
+])
+def test_a_kernel_file_system_is_refused_before_any_work(no_figures, out, words):
+    status, _, err = run_cli("fig", "5", "--out", out)
+    line = one_line(err)
+    assert status == 1 and f"error: {out}: {words}" in line, line
+    assert "File exists" not in line and ".tmp" not in line
+
+
+def test_a_dangling_symlink_is_refused_before_any_work(tmp_path, no_figures):
+    (tmp_path / "link").symlink_to(tmp_path / "gone")
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "link")
+    line = one_line(err)
+    assert status == 1 and "a symbolic link to" in line and "which does not exist" in line, line
+    assert "File exists" not in line
+    assert sorted(os.listdir(tmp_path)) == ["link"]
+
+
+def test_a_missing_folder_is_proven_and_left_missing(tmp_path, no_figures, monkeypatch):
+    """The probe makes the missing folders and removes them again; a folder that cannot take
+    a file (here: the probe file fails) is refused with the real reason before the work."""
+    import tempfile
+
+    def full(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(tempfile, "TemporaryFile", full)
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "a" / "b")
+    line = one_line(err)
+    assert status == 1 and "cannot write in the output folder: No space left" in line, line
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not os.path.exists("/usr/bin/unshare"), reason="needs unshare(1)")
+def test_a_read_only_mount_is_refused_before_any_work(tmp_path):
+    """A read-only tmpfs in a mount namespace of the test's own (nothing on the machine)."""
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    script = (f"mount -t tmpfs -o ro tmpfs {ro} || exit 77; "
+              f"{EXE} fig 5 --out {ro}/x; echo status $?; {EXE} fig 5 --out {ro}; echo status $?")
+    proc = subprocess.run(["unshare", "-rm", "sh", "-c", script], capture_output=True,
+                          text=True, timeout=HANG)
+    if proc.returncode == 77 or "unshare failed" in proc.stderr:
+        pytest.skip("no mount namespace here")
+    assert proc.stdout.split() == ["status", "1", "status", "1"], proc.stdout + proc.stderr
+    lines = proc.stderr.splitlines()
+    assert lines == [f"glidecli: error: {ro}/x: cannot create the output folder in {ro}: "
+                     "Read-only file system",
+                     f"glidecli: error: {ro}: cannot write in the output folder: "
+                     "Read-only file system"], lines

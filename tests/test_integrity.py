@@ -321,9 +321,11 @@ def test_atomic_write_failure_keeps_the_old_file(tmp_path):
 # --------------------------------------------------------------------------- Ctrl-C, SIGTERM
 @pytest.mark.slow
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
-@pytest.mark.parametrize("signum,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+@pytest.mark.parametrize("signum,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143),
+                                           (signal.SIGHUP, 129)])
 def test_an_interrupted_run_stops_its_workers_and_leaves_nothing(tmp_path, signum, status):
-    """Interrupted in the compute phase: exit 130 (Ctrl-C) or 143 (SIGTERM) with one line, no
+    """Interrupted in the compute phase: exit 130 (Ctrl-C), 143 (SIGTERM) or 129 (SIGHUP, a
+    closed terminal) with one line, no
     worker left, no temporary or changed file.  (How fast it stops is measured by the bench;
     the timeout here only keeps a broken build from hanging the suite.)"""
     folder = tmp_path / "out"

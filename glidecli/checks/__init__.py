@@ -23,6 +23,7 @@ from importlib import import_module
 from typing import TYPE_CHECKING, Any, Callable, TypeVar, Union
 
 from .. import SECTION_MODULES
+from ..options import debugging
 from ..results import Check, Curve
 
 if TYPE_CHECKING:
@@ -205,8 +206,6 @@ def verify_figure(spec: Spec, number: int) -> list[Check]:
 def guarded_verify(spec: Spec, number: int) -> list[Check]:
     """The Checks of one figure; any exception gives one failed row (NaN verification) that
     names the error, so a report can show it instead of stopping."""
-    import os
-
     from ..spec import SpecError
 
     try:
@@ -214,7 +213,7 @@ def guarded_verify(spec: Spec, number: int) -> list[Check]:
     except (SpecError, MemoryError):
         raise                 # the spec's values are the problem: exit 2 at their key
     except Exception as err:  # noqa: BLE001 - reported as a failed check
-        if os.environ.get("GLIDECLI_DEBUG", "") not in ("", "0"):
+        if debugging():
             raise
         return [Check(number, "all", "-", float("nan"), None, measure="error",
                       note=f"verify raised {type(err).__name__}: {err}")]
