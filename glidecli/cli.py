@@ -728,8 +728,21 @@ def _pipe_closed():
     return 0
 
 
+MAX_ERROR_LINE = 300      # characters of a line on stderr: its start and its end are kept
+
+
 def _report(text):
-    say(text, err=True)
+    say(_capped(text), err=True)
+
+
+def _capped(line, limit=MAX_ERROR_LINE):
+    """``line`` cut to ``limit`` characters in its middle (an argument or path of 130 KB
+    echoed into a message): the start names the target, the end says why."""
+    if len(line) <= limit:
+        return line
+    mark = " [...] "
+    head = (limit - len(mark)) * 2 // 3
+    return line[:head] + mark + line[-(limit - len(mark) - head):]
 
 
 def main(argv=None):

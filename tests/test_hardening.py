@@ -957,3 +957,39 @@ def test_a_read_only_mount_is_refused_before_any_work(tmp_path):
                      "Read-only file system",
                      f"glidecli: error: {ro}: cannot write in the output folder: "
                      "Read-only file system"], lines
+
+
+@pytest.mark.parametrize("args", [
+    ("fig", "a" * 130_000),
+    ("fig", "5", "--out", "o" * 130_000),
+    ("fig", "5", "--format", "f" * 130_000),
+    ("docs", "d" * 130_000),
+    ("simulate", "c" * 130_000 + ".yaml"),
+    ("list", "--spec", "s" * 130_000),
+])
+def test_an_error_line_is_capped_and_keeps_its_start_and_reason(tmp_path, no_runs, args):
+    status, out, err = run_cli(*args)
+    line = one_line(err)
+    assert status in (1, 2) and len(line) <= 300 and " [...] " in line, len(line)
+    assert line.startswith("glidecli: error: ") and out == ""
+
+
+def test_a_temporary_that_cannot_be_made_is_never_named(tmp_path):
+    import glidecli
+
+    target = tmp_path / "missing" / "fig05.csv"
+    with pytest.raises(FileNotFoundError) as caught:
+        glidecli.figure(5).to_csv(target)
+    assert caught.value.filename == str(target), caught.value.filename
+    assert ".tmp" not in str(caught.value)
+
+
+def test_a_case_file_whose_name_is_not_utf8_runs_with_the_name_escaped(tmp_path):
+    name = os.fsdecode(b"caso\xff")                         # a Latin-1 name, as Python holds it
+    path = case_file(tmp_path, CASE, name + ".yaml")
+    out = tmp_path / "o"
+    status, stdout, err = run_cli("simulate", path, "--out", out, "-q")
+    assert status == 0, err
+    assert "caso\\xff" in stdout and "internal error" not in err
+    assert sorted(os.listdir(out)) == sorted(f"{name}{end}" for end in
+                                             (".csv", ".png", "-summary.csv"))

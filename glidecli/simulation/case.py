@@ -372,8 +372,14 @@ def read_case_text(path: InputPath) -> str:
 def load_case(path: str | os.PathLike[str]) -> Case:
     """Read, parse and validate a case file; a :class:`Case` (CaseFileError on any fault)."""
     path = os.fspath(path)
-    name = os.path.splitext(os.path.basename(path))[0]
+    name = shown_name(os.path.splitext(os.path.basename(path))[0])
     return parse_case(read_case_text(path), path, name)
+
+
+def shown_name(text: str) -> str:
+    """A file name as text that can be drawn and printed: the bytes of a name that is not
+    UTF-8 (which Python holds as lone surrogates) written as ``\xff`` escapes."""
+    return text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
 
 
 def parse_case(text: str, file: str = "<case>", name: str = "case") -> Case:

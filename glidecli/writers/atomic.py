@@ -79,8 +79,14 @@ def _written_through(path):
 
 
 def _temporary(path):
+    """A new temporary sibling of ``path``; an OSError names ``path``, never the temporary
+    it could not create."""
     folder, name = os.path.split(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.{os.getpid()}.", suffix=".tmp", dir=folder)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{name}.{os.getpid()}.", suffix=".tmp", dir=folder)
+    except OSError as err:
+        err.filename = os.fspath(path)
+        raise
     return fd, tmp
 
 
