@@ -643,8 +643,9 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
                                         max_load=max_load)
         finally:
             progress.close()
+        say(text, nl=False)       # printed (and flushed) first: a standard output that cannot
+        _flush_stdout()           # be written fails the run before any file changes
         written, unchanged = write_files(out, files)
-        say(text, nl=False)
         console.written(written)
         what = "flat-Earth validity map" if validity else _plural(len(case_files), "case")
         console.summary(f"{what}: {len(written)} written, {len(unchanged)} unchanged -> "
