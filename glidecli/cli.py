@@ -4,10 +4,11 @@ errors, shell completion, options from the environment) with glidecli's exit sta
 one-line messages around it.
 
 Exit status: 0 success, 2 usage error or invalid input, 1 any other failure, 130 on Ctrl-C,
-143 on SIGTERM, 129 on SIGHUP.  A reader of the output that goes away (``| head -1``) is not an error: the
-rest is dropped silently and the command ends with its own status (:func:`say`).  Every
-failure prints one line on stderr that says what and where, never a traceback
-(``GLIDECLI_DEBUG=1`` or ``--debug`` re-raises an internal error with its full traceback).
+143 on SIGTERM, 129 on SIGHUP.  A reader of the output that goes away (``| head -1``) is not
+an error: the rest is dropped silently and the command ends with its own status
+(:func:`say`).  Every failure prints one line on stderr (at most MAX_ERROR_LINE characters)
+that says what and where, never a traceback (``GLIDECLI_DEBUG=1`` or ``--debug`` re-raises an
+internal error with its full traceback).
 Numerical and plotting modules are imported inside the commands, so ``glidecli --help`` stays
 instant.
 
