@@ -161,8 +161,9 @@ class FigureData:
         """Write :meth:`csv_text` to ``path`` (atomically); returns the path."""
         from .writers.atomic import atomic_write_text
 
-        atomic_write_text(os.fspath(path), self.csv_text())
-        return os.fspath(path)
+        path = _target(path)
+        atomic_write_text(path, self.csv_text())
+        return path
 
     def plot(self, ax=None):
         """Draw the figure (its curves, marks, scales, secondary axes, insets and legend) on
@@ -180,6 +181,18 @@ class FigureData:
         elif not hasattr(ax, "plot") or not hasattr(ax, "figure"):
             raise TypeError(f"ax: expected a matplotlib Axes or None, got {type(ax).__name__}")
         return draw_on_axes(self._spec, self._result, ax)
+
+
+def _target(path):
+    """The path of a file to write, checked: text or path-like, not a folder."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path: expected a str or os.PathLike, got {type(path).__name__}")
+    path = os.fspath(path)
+    if not isinstance(path, str) or not path:
+        raise ValueError(f"path: expected a file name, got {path!r}"[:200])
+    if os.path.isdir(path):
+        raise IsADirectoryError(21, "a folder: to_csv writes a file (give its name)", path)
+    return path
 
 
 def _with_overrides(spec, number, overrides):
@@ -427,6 +440,11 @@ def _name(name):
         raise TypeError(f"name: expected text, got {type(name).__name__}")
     if not name.strip():
         raise ValueError("name: expected a non-empty text")
+    try:
+        name.encode("utf-8")
+    except UnicodeEncodeError as err:
+        raise ValueError(f"name: not valid text (a lone surrogate at character {err.start})"
+                         ) from None
     if len(name) > MAX_NAME_CHARS:
         raise ValueError(f"name: at most {MAX_NAME_CHARS} characters, got {len(name):,}")
     return name

@@ -1006,3 +1006,26 @@ def test_simulate_to_a_full_standard_output_leaves_the_folder_as_it_was(tmp_path
     assert proc.returncode == 1
     assert "cannot write to standard output: No space left on device" in one_line(proc.stderr)
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("path,error,words", [
+    (5, TypeError, "path: expected a str or os.PathLike, got int"),
+    (None, TypeError, "path: expected a str or os.PathLike, got NoneType"),
+    ("", ValueError, "path: expected a file name"),
+    ("{tmp}", IsADirectoryError, "a folder: to_csv writes a file"),
+])
+def test_to_csv_checks_its_path(tmp_path, path, error, words):
+    import glidecli
+
+    data = glidecli.figure(5)
+    with pytest.raises(error) as caught:
+        data.to_csv(str(tmp_path) if path == "{tmp}" else path)
+    assert words in str(caught.value)
+    assert os.listdir(tmp_path) == []
+
+
+def test_simulate_refuses_a_name_that_is_not_text_it_can_draw(no_runs):
+    import glidecli
+
+    with pytest.raises(ValueError, match="name: not valid text"):
+        glidecli.simulate(CASE_TREE, name=os.fsdecode(b"caso\xff"))
