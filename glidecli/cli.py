@@ -515,13 +515,19 @@ def verify_cmd(console, numbers, out, spec, jobs, format, force):
         _check_out(out)
         check_output_path(out)
         progress = console.progress()
+
+        def show(checks):         # before verify.csv is written: a standard output that
+            progress.close()      # cannot take the table fails the run first
+            width = shutil.get_terminal_size((120, 24)).columns if _isatty(sys.stdout) else None
+            say(verify_table.render(checks, format, width=width), nl=False)
+            _flush_stdout()
+
         try:
             checks, outcome = verify_cached(loaded, numbers, out,
-                                            _options(jobs=jobs, force=force), progress=progress)
+                                            _options(jobs=jobs, force=force), progress=progress,
+                                            before_write=show)
         finally:
             progress.close()
-        width = shutil.get_terminal_size((120, 24)).columns if _isatty(sys.stdout) else None
-        say(verify_table.render(checks, format, width=width), nl=False)
         console.written(outcome.written)
         console.summary(f"{_plural(len(checks), 'check')} of {_plural(len(numbers), 'figure')}: "
                         f"{len(outcome.rebuilt)} computed, {len(outcome.up_to_date)} up to date "

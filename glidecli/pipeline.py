@@ -379,11 +379,13 @@ def checks_from_payload(payload: Any) -> list[Check] | None:
 
 
 def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
-                  options: RunOptions = DEFAULTS,
-                  progress: Progress = SILENT) -> tuple[list[Check], Outcome]:
+                  options: RunOptions = DEFAULTS, progress: Progress = SILENT,
+                  before_write: Callable[[list[Check]], object] | None = None,
+                  ) -> tuple[list[Check], Outcome]:
     """The checks of ``numbers`` (cached in the manifest per figure, like the figures), and
-    DIR/verify.csv written (not rewritten when its bytes are unchanged).  Returns
-    (checks, Outcome)."""
+    DIR/verify.csv written (not rewritten when its bytes are unchanged).  ``before_write``
+    is given the checks before anything is written (the command line prints them then, so a
+    standard output that fails leaves the folder as it was).  Returns (checks, Outcome)."""
     from .buildcache import Manifest, figure_key
     from .checks import guarded_verify
     from .writers.verify_table import csv_text
@@ -412,6 +414,8 @@ def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
             manifest.record(f"verify-{n}", keys[n], {}, [_check_to_dict(c) for c in part])
         outcome.rebuilt = todo
     checks = [c for n in numbers for c in cached[n]]
+    if before_write is not None:
+        before_write(checks)
     written, unchanged = write_files(out, {"verify.csv": csv_text(checks).encode("utf-8")})
     outcome.written, outcome.unchanged = written, unchanged
     manifest.save(out)

@@ -996,13 +996,14 @@ def test_a_case_file_whose_name_is_not_utf8_runs_with_the_name_escaped(tmp_path)
 
 
 @pytest.mark.slow
-def test_simulate_to_a_full_standard_output_leaves_the_folder_as_it_was(tmp_path):
-    """The summary is printed and flushed before the files are written: a standard output
-    that cannot take it (exit 1, one line) leaves no folder behind."""
+@pytest.mark.parametrize("command", ["simulate", "verify"])
+def test_a_full_standard_output_leaves_the_folder_as_it_was(tmp_path, command):
+    """The summary (the table) is printed and flushed before the files are written: a
+    standard output that cannot take it (exit 1, one line) leaves no folder behind."""
+    what = str(case_file(tmp_path, CASE)) if command == "simulate" else "5"
     with open("/dev/full", "w") as full:
-        proc = subprocess.run([str(EXE), "simulate", str(case_file(tmp_path, CASE)), "--out",
-                               str(tmp_path / "o")], stdout=full, stderr=subprocess.PIPE,
-                              text=True, timeout=HANG)
+        proc = subprocess.run([str(EXE), command, what, "--out", str(tmp_path / "o")],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=HANG)
     assert proc.returncode == 1
     assert "cannot write to standard output: No space left on device" in one_line(proc.stderr)
     assert not (tmp_path / "o").exists()
