@@ -1030,3 +1030,13 @@ def test_simulate_refuses_a_name_that_is_not_text_it_can_draw(no_runs):
 
     with pytest.raises(ValueError, match="name: not valid text"):
         glidecli.simulate(CASE_TREE, name=os.fsdecode(b"caso\xff"))
+
+
+def test_a_spec_whose_path_is_not_utf8_is_named_in_the_report_escaped():
+    """The report named its spec as given: a path that is not UTF-8 failed the HTML's encode
+    after the whole build (an internal error)."""
+    from glidecli.report.content import provenance, spec_label
+
+    path = os.fsdecode(b"/data/sp\xff.yaml")
+    assert spec_label(path) == "/data/sp\\xff.yaml"
+    assert dict(provenance(path))["spec"].encode("utf-8") == b"/data/sp\\xff.yaml"

@@ -155,9 +155,13 @@ def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
 
 # --------------------------------------------------------------------------- provenance
 def spec_label(spec_file: object) -> str:
-    """How the report names its spec: "default spec" for the one shipped in the package."""
+    """How the report names its spec: "default spec" for the one shipped in the package; a
+    path that is not UTF-8 (held as lone surrogates) with its bytes as ``\xff`` escapes, so
+    the HTML and the PDF can hold it."""
     spec_file = str(spec_file)
-    return "default spec" if spec_file.startswith(DEFAULT_SPEC_PREFIX) else spec_file
+    if spec_file.startswith(DEFAULT_SPEC_PREFIX):
+        return "default spec"
+    return spec_file.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
 
 
 def git_commit() -> str:
