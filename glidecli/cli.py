@@ -743,14 +743,25 @@ def _report(text):
     say(_capped(text), err=True)
 
 
+MAX_WORD = 120            # a path or value longer than this is cut in its middle first
+
+
 def _capped(line, limit=MAX_ERROR_LINE):
-    """``line`` cut to ``limit`` characters in its middle (an argument or path of 130 KB
-    echoed into a message): the start names the target, the end says why."""
+    """``line`` cut to ``limit`` characters (an argument or path of 130 KB echoed into a
+    message): each overlong word (a path, a value) is cut in its middle first, so the words
+    around it (what failed and why) stay; then, if still too long, the line's middle."""
     if len(line) <= limit:
         return line
-    mark = " [...] "
-    head = (limit - len(mark)) * 2 // 3
-    return line[:head] + mark + line[-(limit - len(mark) - head):]
+    import re
+
+    def cut(word, keep):
+        head = (keep - 3) * 2 // 3
+        return word[:head] + "..." + word[-(keep - 3 - head):]
+
+    line = re.sub(r"\S{%d,}" % (MAX_WORD + 1), lambda m: cut(m.group(), MAX_WORD), line)
+    if len(line) <= limit:
+        return line
+    return cut(line, limit)
 
 
 def main(argv=None):

@@ -970,8 +970,15 @@ def test_a_read_only_mount_is_refused_before_any_work(tmp_path):
 def test_an_error_line_is_capped_and_keeps_its_start_and_reason(tmp_path, no_runs, args):
     status, out, err = run_cli(*args)
     line = one_line(err)
-    assert status in (1, 2) and len(line) <= 300 and " [...] " in line, len(line)
+    assert status in (1, 2) and len(line) <= 300 and "..." in line, len(line)
     assert line.startswith("glidecli: error: ") and out == ""
+
+
+def test_a_capped_error_line_keeps_what_failed_and_why(tmp_path):
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / ("x" * 5000))
+    line = one_line(err)
+    assert status == 1 and len(line) <= 300, line
+    assert "cannot create the output folder in" in line and "File name too long" in line
 
 
 def test_a_temporary_that_cannot_be_made_is_never_named(tmp_path):
