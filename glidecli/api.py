@@ -45,17 +45,21 @@ __all__ = ["figure", "verify", "claims", "simulate", "FigureData", "Simulation",
 
 class Table:
     """Columns of equal length, by name: ``table["C"]`` is a numpy array, ``table.columns``
-    the names in order, ``len(table)`` the rows; :meth:`to_pandas` gives a DataFrame.
+    the names in order, ``len(table)`` the rows; :meth:`to_pandas` gives a DataFrame.  A
+    notebook shows it as an HTML table (its first and last rows, the units under the names).
 
     Notes
     -----
     Units: those of the data it holds, stated where it comes from (a figure's
-    ``FigureData.units``, a simulation summary's ``unit`` column, a history's column names).
+    ``FigureData.units``, also ``table.units``; a simulation summary's ``unit`` column; a
+    history's column names).
     """
 
-    def __init__(self, columns, data):
+    def __init__(self, columns, data, units=None):
         self.columns = tuple(columns)
         self._data = {name: np.asarray(data[name]) for name in self.columns}
+        #: {column: unit} where known (a figure's table), else empty
+        self.units = {c: str(u) for c, u in (units or {}).items() if c in self._data}
         lengths = {len(v) for v in self._data.values()}
         if len(lengths) > 1:
             raise ValueError(f"columns of unequal length: {sorted(lengths)}")
@@ -67,7 +71,16 @@ class Table:
         return len(next(iter(self._data.values()))) if self._data else 0
 
     def __repr__(self):
-        return f"<Table {len(self)} rows: {', '.join(self.columns)}>"
+        from .writers.notebook import fit, listing
+
+        size = f"<Table {len(self)} rows x {len(self.columns)} columns"
+        return fit(f"{size}: {listing(self.columns, 290 - len(size))}>")
+
+    def _repr_html_(self):
+        from .writers.notebook import columns_table
+
+        return columns_table(self.columns, self._data, self.units,
+                             f"Table: {len(self)} rows × {len(self.columns)} columns")
 
     def to_numpy(self) -> np.ndarray:
         """The table as one 2-D array (columns in order; object dtype if any is text)."""
@@ -115,13 +128,15 @@ def _spec(spec):
 
 
 # --------------------------------------------------------------------------- figures
-@dataclass
+@dataclass(repr=False)
 class FigureData:
     """One figure of the report, computed: its data in the CSV's long format (``table``:
     one row per plotted point, the columns of the data dictionary), each column's unit and
     meaning (``units``, ``meanings``; unit "1" is nondimensional), the computed key points
     (``marks``: knees, maxima, the grazing end, ...), and what it shows (``caption``,
-    ``section``, ``equations``).  :meth:`plot` draws it on an Axes of yours.
+    ``section``, ``equations``).  :meth:`plot` draws it on an Axes of yours.  A notebook
+    shows it (the image ``glidecli fig N`` writes, the caption, the columns with their units,
+    the marks); ``repr()`` is one line: the figure, its size, its curves, its first mark.
 
     Notes
     -----
@@ -138,10 +153,45 @@ class FigureData:
     marks: list = field(default_factory=list)
     _spec: Any = field(default=None, repr=False)
     _result: Any = field(default=None, repr=False)
+    _png: Any = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def columns(self) -> tuple:
         return self.table.columns
+
+    def __repr__(self):
+        from .writers.notebook import fit, listing, number, plain, shorten
+
+        caption = shorten(self.caption.rstrip("."), 80)
+        text = f"<FigureData Fig. {self.number} (Sec. {self.section}) {caption!r}: " \
+            f"{len(self.table)} rows x {len(self.columns)} columns"
+        spec = self._spec
+        if spec is not None and spec.family_name:
+            values = [number(v) for v in spec.family]
+            text += f"; {len(values)} curves, {spec.family_name} = {listing(values, 60)}"
+        labelled = [m for m in self.marks if m["text"]] or self.marks
+        if labelled:
+            m = labelled[0]
+            what = shorten(plain(m["text"]), 60) + " at " if m["text"] else "first mark at "
+            text += f"; {what}({number(m['x'])}, {number(m['y'])})"
+        return fit(text + ">")
+
+    def _repr_png_(self):
+        """The image as ``glidecli fig N`` writes it, at 100 dpi (made once)."""
+        if self._png is None:
+            from .writers.plot import Renderer
+
+            self._png = Renderer().render(self._spec, self._result, "png", dpi=100)
+        return self._png
+
+    def _repr_html_(self):
+        from .writers.notebook import figure_html
+
+        columns = [(c, self.units.get(c, ""), self.meanings.get(c, "")) for c in self.columns]
+        return figure_html(f"Fig. {self.number}. {self.caption}",
+                           f"Sec. {self.section}; {self.equations}", self._repr_png_(),
+                           columns, self.marks,
+                           f"{len(self.table)} rows × {len(self.columns)} columns")
 
     def __getitem__(self, name) -> np.ndarray:
         """A column as an array (NaN where the value does not exist at a point)."""
@@ -166,17 +216,12 @@ class FigureData:
 
     def plot(self, ax=None):
         """Draw the figure (its curves, marks, scales, secondary axes, insets and legend) on
-        the matplotlib Axes ``ax``, or on a new Figure's when None (no pyplot: in Jupyter,
-        show ``ax.figure``); returns the Axes."""
-        from .writers.plot import draw_on_axes
+        the matplotlib Axes ``ax``, or on a new Figure's when None (no pyplot; the Axes
+        returned then shows its figure at the end of a notebook cell); returns the Axes."""
+        from .writers.plot import draw_on_axes, new_shown_axes
 
         if ax is None:
-            from matplotlib.backends.backend_agg import FigureCanvasAgg
-            from matplotlib.figure import Figure
-
-            figure = Figure(figsize=(7.0, 5.0))
-            FigureCanvasAgg(figure)
-            ax = figure.add_subplot(111)
+            ax = new_shown_axes()
         elif not hasattr(ax, "plot") or not hasattr(ax, "figure"):
             raise TypeError(f"ax: expected a matplotlib Axes or None, got {type(ax).__name__}")
         return draw_on_axes(self._spec, self._result, ax)
@@ -248,10 +293,10 @@ def figure(n, spec=None, overrides=None) -> FigureData:
         loaded = _with_overrides(loaded, number, overrides)
     fig, result = compute(loaded, number)
     described = columns_of(number)
-    table = Table(result.columns, {c: result.column(c) for c in result.columns})
+    units = {c: described[c].unit for c in result.columns if c in described}
+    table = Table(result.columns, {c: result.column(c) for c in result.columns}, units)
     marks = [{"x": m.x, "y": m.y, "text": m.text, "axis": m.axis} for m in result.marks]
-    return FigureData(number, fig.caption, fig.section, fig.equations, table,
-                      {c: described[c].unit for c in result.columns if c in described},
+    return FigureData(number, fig.caption, fig.section, fig.equations, table, units,
                       {c: described[c].description for c in result.columns if c in described},
                       marks, fig, result)
 
@@ -308,7 +353,7 @@ def claims(spec=None) -> Table:
 
 
 # --------------------------------------------------------------------------- simulate
-@dataclass
+@dataclass(repr=False)
 class Simulation:
     """A simulated entry: the validated ``case`` (SI inside), the ``runs`` by model ("flat",
     "spherical"), the closed form's ``prediction``, and as tables in the case file's units:
@@ -316,6 +361,9 @@ class Simulation:
     simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
     model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
     block or ``max_load``); ``notes``: how each run ended, which closed form, its domain.
+    A notebook shows it (the image ``glidecli simulate`` writes, the summary table, the
+    corridor, the notes); ``repr()`` is one line: the case, its runs, the peak load factor and
+    the range by model.
 
     Notes
     -----
@@ -330,11 +378,70 @@ class Simulation:
     history: Table
     notes: list
     corridor: Any = None
+    _png: Any = field(default=None, init=False, repr=False, compare=False)
+
+    def _row(self, quantity):
+        """The summary row whose quantity is ``quantity`` (or starts with it and "_"), or
+        None."""
+        names = [str(q) for q in self.summary["quantity"]]
+        for k, name in enumerate(names):
+            if name == quantity or name.startswith(quantity + "_"):
+                return {c: self.summary[c][k] for c in self.summary.columns}
+        return None
+
+    def _headline(self, quantity, label):
+        """``label 25.46 g flat, 9.96 g spherical, 5.39 g closed form``: a summary row."""
+        from .writers.notebook import number
+
+        row = self._row(quantity)
+        if row is None:
+            return ""
+        unit = "" if row["unit"] == "1" else f" {row['unit']}"
+        parts = [f"{number(row[m])}{unit} {m}" for m in ("flat", "spherical") if m in self.runs]
+        if math.isfinite(float(row["closed_form"])):
+            parts.append(f"{number(row['closed_form'])}{unit} closed form")
+        return f"; {label} " + ", ".join(parts)
+
+    def __repr__(self):
+        from .writers.notebook import fit, shorten
+
+        case = self.case
+        section = f"Sec. {self.prediction.section}" if self.prediction.section else "none"
+        runs = " and ".join(f"{m} ({len(r.t)} points)" for m, r in self.runs.items())
+        text = (f"<Simulation {shorten(repr(str(case.name)), 40)} ({case.units.name} units, "
+                f"closed form {section}): {runs}"
+                + self._headline("peak_load_factor_g", "peak load factor")
+                + self._headline("range", "range") + f"; {len(self.notes)} notes>")
+        return fit(text)
+
+    def _repr_png_(self):
+        """The image as ``glidecli simulate`` writes it, at 100 dpi (made once)."""
+        if self._png is None:
+            from .simulation.output import render_image
+
+            self._png = render_image(self.case, self.runs, self.prediction, "png", dpi=100)
+        return self._png
+
+    def _repr_html_(self):
+        from .simulation.corridor import corridor_text
+        from .writers.notebook import simulation_html, table
+
+        section = f"Sec. {self.prediction.section}" if self.prediction.section else "none"
+        heading = (f"{self.case.name} ({self.case.units.name} units): "
+                   f"{' and '.join(self.runs)} Earth; closed form {section}")
+        columns = self.summary.columns     # every row: the summary is short, all of it matters
+        summary = table(columns, [[self.summary[c][k] for c in columns]
+                                  for k in range(len(self.summary))],
+                        f"summary: {len(self.summary)} quantities, in the case file's units")
+        corridor = None if self.corridor is None else corridor_text(self.corridor,
+                                                                    self.case.units)
+        return simulation_html(heading, self._repr_png_(), summary, self.notes, corridor)
 
     def plot(self, figure=None):
         """The simulate figure (altitude against downrange and speed, load factor against
         time, heat flux with a nose radius) drawn into ``figure`` (a matplotlib Figure; a new
-        one, without pyplot, when None); returns the Figure."""
+        one, without pyplot, when None, that shows itself at the end of a notebook cell);
+        returns the Figure."""
         import matplotlib
 
         from .simulation.output import SIMULATE_RC, draw_simulation, new_simulation_figure

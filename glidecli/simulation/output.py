@@ -253,12 +253,13 @@ SIMULATE_RC: dict[RcKeyType, Any] = {"svg.hashsalt": "glidecli-simulate", "font.
 
 def new_simulation_figure(case, dpi=100):
     """A Figure (on its own Agg canvas, no pyplot) of the simulate figure's size: one panel
-    more with a nose radius."""
+    more with a nose radius.  A notebook shows it (a ShownFigure: ``_repr_png_``)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+
+    from ..writers.plot import ShownFigure
 
     panels = 4 if case.nose_radius is not None else 3
-    fig = Figure(figsize=(4.0 * panels, 4.2), dpi=dpi)
+    fig = ShownFigure(figsize=(4.0 * panels, 4.2), dpi=dpi)
     FigureCanvasAgg(fig)
     return fig
 

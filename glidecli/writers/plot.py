@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import matplotlib
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
@@ -53,6 +54,38 @@ def new_figure(dpi=100):
     figure = Figure(figsize=FIGSIZE, dpi=dpi)
     FigureCanvasAgg(figure)
     return figure
+
+
+def png_bytes(figure, dpi=None, tight=False):
+    """``figure`` as PNG bytes through its own Agg canvas (no pyplot; no version metadata);
+    ``tight``: cropped to what is drawn, as a notebook's inline backend saves it."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi or figure.dpi, metadata=METADATA["png"],
+                   **({"bbox_inches": "tight"} if tight else {}))
+    return buffer.getvalue()
+
+
+class ShownFigure(Figure):
+    """A Figure that shows itself in a notebook (Jupyter calls ``_repr_png_``): the API's
+    figures display without pyplot and without an inline backend."""
+
+    def _repr_png_(self):
+        return png_bytes(self, tight=True)
+
+
+class ShownAxes(Axes):
+    """An Axes that shows its Figure in a notebook, as :class:`ShownFigure` does: the
+    return value of ``FigureData.plot()`` at the end of a cell is the figure."""
+
+    def _repr_png_(self):
+        return png_bytes(self.figure, tight=True)
+
+
+def new_shown_axes(figsize=FIGSIZE, dpi=100):
+    """A :class:`ShownAxes` filling a new :class:`ShownFigure` (on its own Agg canvas)."""
+    figure = ShownFigure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(figure)
+    return figure.add_subplot(111, axes_class=ShownAxes)
 
 
 def draw(fig_spec, result, dpi=100, figure=None, title=True):
