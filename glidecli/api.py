@@ -424,15 +424,14 @@ class Simulation:
 
     def _repr_html_(self):
         from .simulation.corridor import corridor_text
-        from .writers.notebook import simulation_html, table
+        from .writers.notebook import columns_table, simulation_html
 
         section = f"Sec. {self.prediction.section}" if self.prediction.section else "none"
         heading = (f"{self.case.name} ({self.case.units.name} units): "
                    f"{' and '.join(self.runs)} Earth; closed form {section}")
-        columns = self.summary.columns     # every row: the summary is short, all of it matters
-        summary = table(columns, [[self.summary[c][k] for c in columns]
-                                  for k in range(len(self.summary))],
-                        f"summary: {len(self.summary)} quantities, in the case file's units")
+        summary = columns_table(self.summary.columns, self.summary._data,   # every row
+                                caption=f"summary: {len(self.summary)} quantities",
+                                full=len(self.summary))
         corridor = None if self.corridor is None else corridor_text(self.corridor,
                                                                     self.case.units)
         return simulation_html(heading, self._repr_png_(), summary, self.notes, corridor)

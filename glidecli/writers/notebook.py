@@ -13,7 +13,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 REPR_LIMIT = 300             # characters of a text repr at most
-HEAD_ROWS, TAIL_ROWS = 10, 5  # rows of a long table's HTML, above and below the ellipsis
+FULL_ROWS = 30                # a table's HTML shows every row up to this many, else
+HEAD_ROWS, TAIL_ROWS = 10, 5  # its first and last rows, around one row of ellipses
 STYLE = "border-collapse:collapse;font-size:90%;margin:0.3em 0"
 
 
@@ -103,12 +104,13 @@ def table(head: Sequence[str], rows: Sequence[Sequence[Any]], caption: str = "",
     return "".join(parts)
 
 
-def columns_table(columns: Sequence[str], data: Mapping[str, Sequence[Any]],
-                  units: Mapping[str, str] | None = None, caption: str = "") -> str:
-    """The rows of a table of named columns; a long one as its first :data:`HEAD_ROWS` and
-    last :data:`TAIL_ROWS` rows, the units (when known) under the names."""
+def columns_table(columns: Sequence[str], data: Mapping[str, Any],
+                  units: Mapping[str, str] | None = None, caption: str = "",
+                  full: int = FULL_ROWS) -> str:
+    """The rows of a table of named columns, the units (when known) under the names; one of
+    more than ``full`` rows as its first :data:`HEAD_ROWS` and last :data:`TAIL_ROWS` rows."""
     n = len(data[columns[0]]) if columns else 0
-    shown = list(range(n)) if n <= HEAD_ROWS + TAIL_ROWS + 1 else \
+    shown = list(range(n)) if n <= full else \
         list(range(HEAD_ROWS)) + list(range(n - TAIL_ROWS, n))
     rows = [[data[c][k] for c in columns] for k in shown]
     subhead = [units.get(c, "") for c in columns] if units else None
