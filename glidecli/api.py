@@ -58,7 +58,7 @@ class Table:
     def __init__(self, columns, data, units=None):
         self.columns = tuple(columns)
         self._data = {name: np.asarray(data[name]) for name in self.columns}
-        #: {column: unit} where known (a figure's table), else empty
+        # {column: unit} where known (a figure's table), else empty
         self.units = {c: str(u) for c, u in (units or {}).items() if c in self._data}
         lengths = {len(v) for v in self._data.values()}
         if len(lengths) > 1:
