@@ -411,7 +411,9 @@ class Simulation:
         text = (f"<Simulation {shorten(repr(str(case.name)), 40)} ({case.units.name} units, "
                 f"closed form {section}): {runs}"
                 + self._headline("peak_load_factor_g", "peak load factor")
-                + self._headline("range", "range") + f"; {len(self.notes)} notes>")
+                + self._headline("range", "range") + f"; {len(self.notes)} notes"
+                + (f"; corridor for {self.corridor.max_load:g} g" if self.corridor else "")
+                + ">")
         return fit(text)
 
     def _repr_png_(self):
