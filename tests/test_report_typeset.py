@@ -195,10 +195,26 @@ def test_a_kept_parse_is_matplotlibs_and_its_extent_is_not_rounded(formula):
         width, height, depth = ours.extent(formula, 72, prop)
         assert (math.ceil(width), math.ceil(height) + math.ceil(depth), math.ceil(depth)) \
             == theirs[:3]
+        assert width != math.ceil(width) or width == theirs.width     # not rounded up
+        if not _RESOLUTION_INDEPENDENT:
+            continue
         fine = MathTextParser("path").parse(formula, 7200, prop)
         assert abs(width - fine.width / 100) <= 0.01
         assert abs(height - (fine.height - fine.depth) / 100) <= 0.02
         assert abs(depth - fine.depth / 100) <= 0.01
+
+
+def _mathtext_is_resolution_independent():
+    """matplotlib 3.11 lays a formula out the same at every dpi; 3.10 places scripts on whole
+    device pixels ($u_{1}^{2}/2$ at 9 pt: 18.744 pt wide at 72 dpi, 18.806 at 144, 18.798 at
+    7200), so there a parse at 100 times the dpi is no reference for the one at 72."""
+    import matplotlib
+    from packaging.version import Version
+
+    return Version(matplotlib.__version__) >= Version("3.11")
+
+
+_RESOLUTION_INDEPENDENT = _mathtext_is_resolution_independent()
 
 
 def test_a_parser_without_matplotlibs_private_steps_still_measures(monkeypatch):
