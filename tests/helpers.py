@@ -49,6 +49,102 @@ def curves_of(result, family_column):
     return {v: fam == v for v in dict.fromkeys(fam.tolist())}
 
 
+# --------------------------------------------------------------------------- drawn figures
+def legend_overlaps(figure):
+    """What the legends of ``figure`` cover, after a draw: [description], empty when no legend
+    (an axes' or the figure's own) overlaps another artist, in display coordinates.
+
+    Each legend's window extent is checked against every point of every plotted line (its
+    vertices, not its bounding box; half the marker's size and half the line's width added
+    around the legend), every segment that a line draws between two points (a peak sampled
+    on both sides of the legend crosses it between its points), every patch and collection
+    (shading, scatter markers), every text drawn (titles, axis labels, the tick labels of the
+    ticks drawn, notes) and every other legend.  Only what is drawn counts: an artist clipped
+    to its axes is checked against the part of the legend inside them."""
+    import numpy as np
+    from matplotlib.path import Path
+    from matplotlib.text import Text
+    from matplotlib.transforms import Bbox
+
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    every_axes = [a for ax in figure.axes for a in (ax, *ax.child_axes)]
+    legends = [lg for ax in every_axes for lg in [ax.get_legend()] if lg is not None]
+    legends += list(figure.legends)
+    in_legend = {id(a) for lg in legends for a in lg.findobj()}
+    px = figure.dpi / 72.0          # pixels per point
+    lines = [ln for ax in every_axes for ln in ax.get_lines()] + list(figure.lines)
+    shapes = [a for ax in every_axes for a in (*ax.patches, *ax.collections)]
+    shapes += list(figure.patches)
+    ticks = [t for ax in every_axes for axis in (ax.xaxis, ax.yaxis)
+             for t in (*axis.get_major_ticks(), *axis.get_minor_ticks())]
+    tick_labels = {id(lab) for t in ticks for lab in (t.label1, t.label2)}
+    texts = [t for t in figure.findobj(Text) if id(t) not in tick_labels]
+    for ax in every_axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            lo, hi = sorted(axis.get_view_interval())
+            span = (hi - lo) * 1e-9
+            texts += [lab for t in (*axis.get_major_ticks(), *axis.get_minor_ticks())
+                      if lo - span <= t.get_loc() <= hi + span for lab in (t.label1, t.label2)]
+
+    def shown(artist):
+        return (artist.get_visible() and id(artist) not in in_legend
+                and (artist.axes is None or artist.axes.get_visible()))
+
+    def area(box, artist, pad=0.0):
+        """The legend's box grown by ``pad`` pixels, cut to the artist's clip box."""
+        grown = box.padded(pad)
+        clip = artist.get_clip_box() if artist.get_clip_on() else None
+        return grown if clip is None else Bbox.intersection(grown, clip)
+
+    def inside(points, box):
+        return ((points[:, 0] > box.x0) & (points[:, 0] < box.x1)
+                & (points[:, 1] > box.y0) & (points[:, 1] < box.y1))
+
+    found = []
+    for legend in legends:
+        box = legend.get_window_extent(renderer)
+        name = f"the legend of {[t.get_text() for t in legend.get_texts()][:2]}"
+        for line in filter(shown, lines):
+            xy = np.asarray(line.get_xydata(), dtype=float)
+            xy = xy[np.all(np.isfinite(xy), axis=1)]
+            marker = line.get_marker() not in (None, "None", "none", "", " ")
+            pad = px * (line.get_linewidth() / 2 + (line.get_markersize() / 2 if marker else 0))
+            where = area(box, line, pad)
+            if not len(xy) or where is None:
+                continue
+            points = line.get_transform().transform(xy)
+            covered = int(inside(points, where).sum()) if marker or len(points) > 1 else 0
+            crossed = (line.get_linestyle() not in ("None", "none", "", " ")
+                       and len(points) > 1 and Path(points).intersects_bbox(where, False))
+            if covered or crossed:
+                found.append(f"{name} covers {covered} of the {len(points)} points of "
+                             f"{line.get_label()!r}" + (", and a segment" if crossed else ""))
+        for shape in filter(shown, shapes):
+            where = area(box, shape)
+            if where is None:
+                continue
+            offsets = np.asarray(getattr(shape, "get_offsets", lambda: ())(), dtype=float)
+            if offsets.size and not np.allclose(offsets, 0.0):      # markers at points
+                sizes = shape.get_sizes()
+                pad = px * float(np.sqrt(np.max(sizes))) / 2 if len(sizes) else 0.0
+                points = shape.get_offset_transform().transform(offsets.reshape(-1, 2))
+                if inside(points, where.padded(pad)).any():
+                    found.append(f"{name} covers a marker of {shape.get_label()!r}")
+                continue
+            paths = shape.get_paths() if hasattr(shape, "get_paths") else [shape.get_path()]
+            if any(p.transformed(shape.get_transform()).intersects_bbox(where, True)
+                   for p in paths):
+                found.append(f"{name} covers the shape {shape.get_label()!r}")
+        for text in filter(shown, texts):
+            if text.get_text().strip() and text.get_window_extent(renderer).overlaps(box):
+                found.append(f"{name} covers the text {text.get_text()!r}")
+        for other in legends:
+            if other is not legend and other.get_window_extent(renderer).overlaps(box):
+                found.append(f"{name} overlaps another legend")
+    return found
+
+
 # --------------------------------------------------------------------------- PDF text
 _PDF_TEXTS: dict = {}
 

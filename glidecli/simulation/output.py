@@ -240,8 +240,7 @@ def render_image(case, runs, pred, fmt="png", dpi=120):
     from ..writers.plot import METADATA
 
     with matplotlib.rc_context(SIMULATE_RC):
-        fig = new_simulation_figure(case, dpi)
-        draw_simulation(fig, case, runs, pred)
+        fig = simulation_figure(case, runs, pred, dpi)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
     return buf.getvalue()
@@ -249,6 +248,14 @@ def render_image(case, runs, pred, fmt="png", dpi=120):
 
 SIMULATE_RC: dict[RcKeyType, Any] = {"svg.hashsalt": "glidecli-simulate", "font.size": 8,
                                      "path.simplify": False}
+
+
+def simulation_figure(case, runs, pred, dpi=100):
+    """The simulate figure drawn (:func:`new_simulation_figure`, :func:`draw_simulation`):
+    the Figure that :func:`render_image` saves (call it inside ``SIMULATE_RC``)."""
+    fig = new_simulation_figure(case, dpi)
+    draw_simulation(fig, case, runs, pred)
+    return fig
 
 
 def new_simulation_figure(case, dpi=100):
