@@ -92,9 +92,14 @@ def test_the_overlap_check_sees_points_segments_markers_and_texts():
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
 def test_no_legend_covers_a_plotted_point(example):
     """No legend of the simulate figure covers a line's point or segment, a marker (the
-    peaks, the closed form's x), a text or another legend, on any panel."""
+    peaks, the closed form's x), a text or another legend, on any panel; the figure's legend
+    lies within the image."""
     figure = drawn(example)[3]
     assert legend_overlaps(figure) == []
+    page = figure.bbox
+    for legend in figure.legends:                   # and it is on the page, whole
+        box = legend.get_window_extent(figure.canvas.get_renderer())
+        assert page.x0 <= box.x0 and box.x1 <= page.x1 and page.y0 <= box.y0, box
 
 
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
@@ -143,14 +148,15 @@ def test_titles_and_labels_are_typeset(example):
                 f"{example.stem}: {form!r} outside mathtext in {text!r}")
     # what the reader is told is typeset: the areal mass, the entry's symbols, g0
     joined = " ".join(texts)
-    for tex in (r"$m/(C_{D}\,S)=", r"$\gamma_{1}=", r"$h_{1}=", r"$V_{1}=", r"g_{0}"):
+    for tex in (r"$m/(C_{D}\,S)$ = ", r"$\gamma_{1}$ = ", r"$h_{1}$ = ", r"$V_{1}$ = ",
+                r"$m\,g_{0}$"):
         assert tex in joined, (tex, texts)
 
 
 def test_heating_panel_typesets_the_nose_radius_and_the_flux_unit():
     case, _, _, figure = drawn(next(e for e in EXAMPLES if e.stem == "lunar_return"))
     texts = [t.get_text() for t in _texts(figure)]
-    assert any(r"$R_{n}=4.69$ m" in t for t in texts), texts
+    assert any(r"($R_{n}$ = 4.69 m)" in t for t in texts), texts
     assert any(r"$\mathrm{W}/\mathrm{cm}^{2}$" in t for t in texts), texts
 
 
@@ -163,7 +169,7 @@ def test_the_english_altitude_is_read_right():
     feet = yaml.safe_load(path.read_text())["entry"]["altitude"]
     case, _, _, figure = drawn(path)
     title = figure._suptitle.get_text()
-    assert f"$h_{{1}}={feet:,.0f}$ ft".replace(",", "{,}") in title, title
+    assert f"$h_{{1}}$ = {feet:,.0f} ft" in title, title
     assert "1000 ft" not in title
     assert case.units.name == "english" and feet == 40000
 
@@ -204,10 +210,13 @@ def _flat_glide(tree, V1, gamma1):
     ground.terminal, ground.direction = True, -1
     sol = solve_ivp(rhs, (0.0, 5000.0), [V1, gamma1, tree["entry"]["altitude"]],
                     method="DOP853", rtol=1e-11, atol=1e-9, events=ground, dense_output=True)
-    t = np.linspace(0.0, sol.t[-1], 20001)
-    V, _, h = sol.sol(t)
-    load = 0.5 * rho0 * np.exp(-h / H) * V * V * math.hypot(cl, cd) * g / ws / g
-    return t, V, h, load
+
+    def load(t):
+        """|aerodynamic force| / (m g0) = q sqrt(C_L^2 + C_D^2) / (W/S) at the times t."""
+        V, _, h = sol.sol(t)
+        return 0.5 * rho0 * np.exp(-h / H) * V * V * math.hypot(cl, cd) / ws
+
+    return sol.t[-1], load
 
 
 def test_jet_transport_starts_on_the_equilibrium_glide_of_eq_50():
@@ -226,16 +235,48 @@ def test_jet_transport_starts_on_the_equilibrium_glide_of_eq_50():
     assert math.radians(entry["flight_path_angle_deg"]) == pytest.approx(gamma_eq, abs=1e-5)
     E = tree["vehicle"]["cl"] / tree["vehicle"]["cd"]
     on_glide = math.sqrt(1.0 + E * E) / E
-    t, V, h, load = _flat_glide(tree, entry["speed"], math.radians(entry["flight_path_angle_deg"]))
-    assert np.max(np.abs(load / on_glide - 1.0)) < 2e-3
-    _, _, _, before = _flat_glide(tree, entry["speed"], -1.0 / E)      # the former entry
-    assert np.max(np.abs(before / on_glide - 1.0)) > 1.5e-2
+    entry_gamma = math.radians(entry["flight_path_angle_deg"])
+    t_end, load = _flat_glide(tree, entry["speed"], entry_gamma)
+    grid = np.linspace(0.0, t_end, 20001)
+    assert np.max(np.abs(load(grid) / on_glide - 1.0)) < 2e-3
+    t_before, before = _flat_glide(tree, entry["speed"], -1.0 / E)      # the former entry
+    assert np.max(np.abs(before(np.linspace(0.0, t_before, 20001)) / on_glide - 1.0)) > 1.5e-2
     case, runs, _, figure = drawn(path)
     flat = runs["flat"]
-    # glidecli's flat run is this integration (its load factor, its time to the ground)
-    assert flat.end["t"] == pytest.approx(t[-1], rel=1e-6)
-    assert np.interp(t, flat.t, flat.load) == pytest.approx(load, abs=2e-6)
-    assert flat.peak_kind == "entry" and flat.peak["load"] == pytest.approx(load[0], rel=1e-9)
+    # glidecli's flat run is this integration (its load factor, its time to the ground), to
+    # 1e-7: its tolerance (atol 1e-9 on gamma, 0.038 rad) is 3e-8 of the angle
+    assert flat.end["t"] == pytest.approx(t_end, rel=1e-7)
+    assert flat.load == pytest.approx(load(flat.t), rel=1e-7)
+    assert flat.peak_kind == "entry" and flat.peak["load"] == pytest.approx(load(0.0), rel=1e-12)
     legends = [*figure.legends, *(ax.get_legend() for ax in figure.axes if ax.get_legend())]
     labels = [tx.get_text() for lg in legends for tx in lg.get_texts()]
     assert not any(re.search(r"\bpeak\b", lab) and "flat" in lab for lab in labels), labels
+
+
+def test_a_label_drawn_in_two_styles_is_one_entry_showing_both():
+    """A closed form with a peak altitude but no time is an x on the path panels and a line
+    on the load panel: one legend entry, its handle both symbols (HandlerTuple)."""
+    import copy
+
+    import matplotlib
+
+    from glidecli.simulation.output import CLOSED_FORM_LABELS, SIMULATE_RC, simulation_figure
+
+    case, runs, pred, _ = drawn(next(e for e in EXAMPLES if e.stem == "capsule"))
+    pred = copy.deepcopy(pred)
+    pred.values["t_peak"] = math.nan
+    with matplotlib.rc_context(SIMULATE_RC):
+        figure = simulation_figure(case, runs, pred, DPI)
+        assert legend_overlaps(figure) == []
+    (legend,) = figure.legends
+    label = CLOSED_FORM_LABELS[pred.section]
+    texts = [t.get_text() for t in legend.get_texts()]
+    assert texts.count(label) == 1
+    marks = [ln for ax in figure.axes for ln in ax.get_lines() if ln.get_label() == label]
+    assert {(ln.get_marker(), ln.get_linestyle()) for ln in marks} == {("x", "None"),
+                                                                         ("None", ":")}
+    from matplotlib.lines import Line2D
+
+    drawn_in_legend = {(ln.get_marker(), ln.get_linestyle()) for ln in legend.findobj(Line2D)
+                       if ln.get_color() in ("k", "black", (0.0, 0.0, 0.0, 1.0))}
+    assert {("x", "None"), ("None", ":")} <= drawn_in_legend, drawn_in_legend

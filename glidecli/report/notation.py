@@ -30,7 +30,8 @@ OPERATORS = {"->": ("\\rightarrow", "→"), "<<": ("\\ll", "≪"), ">>": ("\\gg"
              "|": ("|", "|"), "(": ("(", "("), ")": (")", ")"), ",": (",", ","),
              "≈": ("\\approx", "≈"), "·": ("\\cdot", "·")}
 STRONG_OPERATORS = {"->", "<<", ">>", "<=", ">=", "!=", "=", "~", "≈"}
-UNITS = ("kg/m^3", "kg/m^2", "m/s^2", "ft/s^2", "lb/ft^2", "s^2/ft", "m/s", "ft/s")
+UNITS = ("kg/m^3", "kg/m^2", "m/s^2", "ft/s^2", "lb/ft^2", "s^2/ft", "m/s", "ft/s",
+         "slug/ft^3", "slug/ft^2", "lbf/ft^2", "BTU/ft^2/s", "BTU/ft^2", "W/cm^2", "J/cm^2")
 SUPERSCRIPTS = {"²": "2", "³": "3"}
 
 _GREEK_WORD = "|".join(sorted(GREEK, key=len, reverse=True))

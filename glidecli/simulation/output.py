@@ -217,19 +217,50 @@ CLOSED_FORM_LABELS = {"5.3": "closed-form peak load (Sec. 5.3, straight path)",
                       "4.2": "closed form (Sec. 4.2)", "4.3": "closed form (Sec. 4.3)"}
 PEAK_LABELS = {"maximum": "peak", "entry": "largest (at the entry)",
                "stop": "largest (at the stop)"}
+# Layout (inches).  The legend is the figure's, under the panels, outside every axes: it never
+# covers a curve or a mark, whatever the paths do (tests/test_simulate_pictures.py).  Fixed
+# margins, as the report's figures have (writers.plot), not tight_layout().
+PANEL_WIDTH, PANEL_HEIGHT = 4.0, 4.2        # the figure of 3 or 4 panels without its legend
+TOP_ROOM, LABEL_ROOM = 0.67, 0.5            # the titles above the axes, tick and axis labels below
+LEGEND_ROW, LEGEND_PAD = 0.16, 0.14         # a legend row at 6.5 pt, the frame and the edge
+LEGEND_FONT = 6.5
+
+
+def _legend_rows(heating):
+    """Rows of the legend: five entries at most in one row for 3 panels (two curves, two peaks,
+    the closed form), eight in two for 4 (with the heat-flux peaks and Allen-Eggers')."""
+    return 2 if heating else 1
 
 
 def _altitude_scale(units):
     """(factor from SI, label) of the plotted altitude: km, or thousands of feet."""
-    return (1e3, "km") if units.name == "SI" else (1e3 * units.length, "1000 ft")
+    return (1e3, "km") if units.name == "SI" else (1e3 * units.length, "1,000 ft")
+
+
+def _math(text):
+    """The project's plain notation typeset, as the report's texts are (report.notation:
+    ``gamma1`` -> $\\gamma_{1}$, ``kg/m^2`` -> $\\mathrm{kg}/\\mathrm{m}^{2}$)."""
+    from ..report.notation import mathtext
+
+    return mathtext(text)
 
 
 def _title(case):
+    """The case in one line, as the figures write a value: ``<symbol> = <value> <unit>``, the
+    symbols and units with a power typeset, the numbers as every drawn number (results.
+    display_number: grouped thousands, a true minus); the altitude in the case file's unit
+    (ft) or in km; the case's name (the user's text) as it is, only its dollar signs escaped."""
+    from ..results import display_number as num
+
     u = case.units
-    return (f"{case.name}:  m/(C_D S) = {case.beta / u.areal_mass:.4g} {u.unit('areal_mass')}, "
-            f"L/D = {case.E:.3g};  entry V1 = {case.V1 / u.length:.5g} {u.speed_unit}, "
-            f"gamma1 = {math.degrees(case.gamma1):.3g} deg, h1 = "
-            f"{case.h1 / _altitude_scale(u)[0]:.4g} {_altitude_scale(u)[1]}")
+    name = case.name.replace("$", r"\$")
+    h1 = (f"{num(case.h1 / 1e3, 4)} km" if u.name == "SI"
+          else f"{num(case.h1 / u.length, 5)} {u.length_unit}")
+    return (f"{name}:  {_math('m/(C_D S)')} = {num(case.beta / u.areal_mass, 4)} "
+            f"{_math(u.unit('areal_mass'))}, {_math('L/D')} = {num(case.E, 3)};  entry "
+            f"{_math('V1')} = {num(case.V1 / u.length, 5)} {u.speed_unit}, "
+            f"{_math('gamma1')} = {num(math.degrees(case.gamma1), 3)}\u00b0, "
+            f"{_math('h1')} = {h1}")
 
 
 def render_image(case, runs, pred, fmt="png", dpi=120):
@@ -260,19 +291,22 @@ def simulation_figure(case, runs, pred, dpi=100):
 
 def new_simulation_figure(case, dpi=100):
     """A Figure (on its own Agg canvas, no pyplot) of the simulate figure's size: one panel
-    more with a nose radius."""
+    more with a nose radius, and room under the panels for the legend's rows."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    panels = 4 if case.nose_radius is not None else 3
-    fig = Figure(figsize=(4.0 * panels, 4.2), dpi=dpi)
+    heating = case.nose_radius is not None
+    panels = 4 if heating else 3
+    legend = LEGEND_ROW * _legend_rows(heating) + LEGEND_PAD
+    fig = Figure(figsize=(PANEL_WIDTH * panels, PANEL_HEIGHT + legend), dpi=dpi)
     FigureCanvasAgg(fig)
     return fig
 
 
 def draw_simulation(fig, case, runs, pred):
     """Draw into ``fig``: altitude against downrange, altitude against speed, load factor
-    against time, and heat flux against time when the case has a nose radius."""
+    against time, and heat flux against time when the case has a nose radius; one legend for
+    all the panels, under them."""
     u = case.units
     rl = u.range_length
     A, alt_unit = _altitude_scale(u)
@@ -280,30 +314,72 @@ def draw_simulation(fig, case, runs, pred):
     axes = fig.subplots(1, 4 if heating else 3)
     style = {"flat": dict(color="C0", ls="-", lw=1.2),
              "spherical": dict(color="C3", ls="--", lw=1.2)}
+    entries = _Entries()
     for model in MODEL_ORDER:
         if model not in runs:
             continue
         r, st = runs[model], style[model]
-        axes[0].plot(r.x / rl, r.h / A, label=f"{model} Earth", **st)
-        axes[1].plot(r.V / u.length, r.h / A, label=f"{model} Earth", **st)
-        axes[2].plot(r.t, r.load, label=f"{model} Earth", **st)
-        axes[2].plot([r.peak["t"]], [r.peak["load"]], "o", ms=3.5, color=st["color"],
-                     label=f"{model}: {PEAK_LABELS[r.peak_kind]} load factor")
+        curve = f"{model} Earth"
+        entries.add(0, curve, axes[0].plot(r.x / rl, r.h / A, label=curve, **st))
+        entries.add(0, curve, axes[1].plot(r.V / u.length, r.h / A, label=curve, **st))
+        entries.add(0, curve, axes[2].plot(r.t, r.load, label=curve, **st))
+        label = f"{model}: {PEAK_LABELS[r.peak_kind]} load factor"
+        entries.add(1, label, axes[2].plot([r.peak["t"]], [r.peak["load"]], "o", ms=3.5,
+                                           color=st["color"], label=label))
         if heating:
             scale = heat_units(u)[2]
-            axes[3].plot(r.t, r.heat_flux / scale, label=f"{model} Earth", **st)
+            entries.add(0, curve, axes[3].plot(r.t, r.heat_flux / scale, label=curve, **st))
             if r.heat_peak:
-                axes[3].plot([r.heat_peak["t"]], [r.heat_peak["flux"] / scale], "o",
-                             ms=3.5, color=st["color"],
-                             label=f"{model}: {PEAK_LABELS[r.heat_peak['kind']]} flux")
-    _closed_form_marks(axes, case, pred, A, rl)
+                label = f"{model}: {PEAK_LABELS[r.heat_peak['kind']]} heat flux"
+                entries.add(2, label, axes[3].plot(
+                    [r.heat_peak["t"]], [r.heat_peak["flux"] / scale], "o", ms=3.5,
+                    color=st["color"], label=label))
+    _closed_form_marks(axes, case, pred, A, rl, entries)
     _label_panels(axes, case, alt_unit, heating)
-    fig.suptitle(_title(case), y=0.985, parse_math=False)   # the user's text, not mathtext
-    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.12, top=0.84, wspace=0.3)
+    fig.suptitle(_title(case), y=1.0 - 0.06 / fig.get_figheight(), va="top")
+    _place(fig, entries, _legend_rows(heating))
     return axes
 
 
-def _closed_form_marks(axes, case, pred, A, rl):
+class _Entries:
+    """The legend's entries, one per label (a label drawn on several panels is one entry; where
+    it is drawn in two styles, an x and a line, the entry shows both), in groups: the curves,
+    the load-factor peaks, the heat-flux peaks, the closed form's marks."""
+
+    def __init__(self):
+        self.handles: dict[str, tuple[int, list]] = {}
+
+    def add(self, group, label, artists):
+        artist = artists[0] if isinstance(artists, list) else artists
+        _, handles = self.handles.setdefault(label, (group, []))
+        look = (artist.get_marker(), artist.get_linestyle())
+        if all((h.get_marker(), h.get_linestyle()) != look for h in handles):
+            handles.append(artist)
+
+    def legend_entries(self):
+        order = sorted(self.handles, key=lambda label: self.handles[label][0])   # stable
+        return ([self.handles[k][1][0] if len(self.handles[k][1]) == 1
+                 else tuple(self.handles[k][1]) for k in order], order)
+
+
+def _place(fig, entries, rows):
+    """The panels between the titles and the legend, the legend under them, centred: as many
+    columns as the entries need for ``rows`` rows (fixed margins in inches, whatever the
+    figure's size)."""
+    from matplotlib.legend_handler import HandlerTuple
+
+    handles, labels = entries.legend_entries()
+    height = fig.get_figheight()
+    legend = LEGEND_ROW * rows + LEGEND_PAD
+    fig.subplots_adjust(left=0.05, right=0.99, top=1.0 - TOP_ROOM / height,
+                        bottom=(legend + LABEL_ROOM) / height, wspace=0.3)
+    if handles:
+        fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.04 / height),
+                   ncols=-(-len(handles) // rows), frameon=True, fontsize=LEGEND_FONT,
+                   handler_map={tuple: HandlerTuple(ndivide=None)})
+
+
+def _closed_form_marks(axes, case, pred, A, rl, entries):
     """The closed form's peak as an x on each panel where it has a place (a horizontal line
     where it has a value but no time), its legend naming what it is."""
     pv = pred.values
@@ -312,35 +388,45 @@ def _closed_form_marks(axes, case, pred, A, rl):
         return
     u = case.units
     if pv["h_peak"] == pv["h_peak"] and pv["x_peak"] == pv["x_peak"]:
-        axes[0].plot([pv["x_peak"] / rl], [pv["h_peak"] / A], "kx", ms=7, label=label)
+        entries.add(3, label, axes[0].plot([pv["x_peak"] / rl], [pv["h_peak"] / A], "kx", ms=7,
+                                           label=label))
     if pv["h_peak"] == pv["h_peak"]:
-        axes[1].plot([pv["V_peak"] / u.length], [pv["h_peak"] / A], "kx", ms=7, label=label)
+        entries.add(3, label, axes[1].plot([pv["V_peak"] / u.length], [pv["h_peak"] / A], "kx",
+                                           ms=7, label=label))
     if pv["peak_load"] == pv["peak_load"]:
         if pv["t_peak"] == pv["t_peak"]:
-            axes[2].plot([pv["t_peak"]], [pv["peak_load"]], "kx", ms=7, label=label)
+            entries.add(3, label, axes[2].plot([pv["t_peak"]], [pv["peak_load"]], "kx", ms=7,
+                                               label=label))
         else:
-            axes[2].axhline(pv["peak_load"], color="k", lw=0.8, ls=":", label=label)
+            entries.add(3, label, axes[2].axhline(pv["peak_load"], color="k", lw=0.8, ls=":",
+                                                  label=label))
     ae = pred.allen_eggers
     if len(axes) > 3 and ae.get("heat_peak") == ae.get("heat_peak") and "heat_peak" in ae:
-        axes[3].axhline(ae["heat_peak"] / heat_units(u)[2], color="k", lw=0.8, ls=":",
-                        label="Allen-Eggers heating peak")
+        label = "Allen-Eggers heating peak"
+        entries.add(3, label, axes[3].axhline(ae["heat_peak"] / heat_units(u)[2], color="k",
+                                              lw=0.8, ls=":", label=label))
 
 
 def _label_panels(axes, case, alt_unit, heating):
+    """Axis labels and panel titles (the symbols and the units with a power typeset, as the
+    title's), a grid, and the tick labels' thousands grouped as on the report's figures."""
+    from ..results import display_number
+    from ..writers.plot import _group_thousands
+
     u = case.units
     st = u.speed_unit
     labels = [(f"downrange [{u.range_unit}]", f"altitude [{alt_unit}]",
                "altitude against downrange"),
               (f"speed [{st}]", f"altitude [{alt_unit}]", "altitude against speed"),
-              ("t [s]", "load factor |aerodynamic force| / (m g0) [g]",
+              ("t [s]", f"load factor: aerodynamic force / {_math('m g0')} [g]",
                "load factor against time")]
     if heating:
-        labels.append(("t [s]", f"stagnation heat flux [{heat_units(u)[1]}]",
-                       f"heat flux against time (R_n = {case.nose_radius / u.length:.4g} "
-                       f"{u.length_unit})"))
+        labels.append(("t [s]", f"stagnation heat flux [{_math(heat_units(u)[1])}]",
+                       f"heat flux against time ({_math('R_n')} = "
+                       f"{display_number(case.nose_radius / u.length, 4)} {u.length_unit})"))
     for ax, (x, y, title) in zip(axes, labels):
         ax.set_title(title)
         ax.set_xlabel(x)
         ax.set_ylabel(y)
         ax.grid(True, lw=0.4, alpha=0.5)
-        ax.legend(loc="best", frameon=True, fontsize=6.5)
+        _group_thousands(ax.xaxis, ax.yaxis)
