@@ -33,7 +33,7 @@ its interface (``from glidecli import report; report.build(...)``).
 """
 from __future__ import annotations
 
-from . import notation
+from ..writers import notation
 from .cache import report_cached, report_key, write_report
 from .content import (
     AUTHOR,

@@ -8,6 +8,8 @@ import base64
 import html
 
 from .. import __version__
+from ..writers.notation import html as typeset
+from ..writers.notation import plain
 from .content import (
     AUTHOR,
     CLAIMS_HEAD,
@@ -31,8 +33,6 @@ from .content import (
     verify_rows,
 )
 from .markdown import markdown_html
-from .notation import html as typeset
-from .notation import plain
 
 # --------------------------------------------------------------------------- HTML
 CSS = """

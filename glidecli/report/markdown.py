@@ -6,8 +6,8 @@ from __future__ import annotations
 import html
 import re
 
-from .notation import html as typeset
-from .notation import mathtext
+from ..writers.notation import html as typeset
+from ..writers.notation import mathtext
 
 # --------------------------------------------------------------------------- Markdown
 _HEADING = re.compile(r"^(#{1,6})\s+(.*?)\s*#*\s*$")

@@ -238,9 +238,9 @@ def _altitude_scale(units):
 
 
 def _math(text):
-    """The project's plain notation typeset, as the report's texts are (report.notation:
+    """The project's plain notation typeset, as the report's texts are (writers.notation:
     ``gamma1`` -> $\\gamma_{1}$, ``kg/m^2`` -> $\\mathrm{kg}/\\mathrm{m}^{2}$)."""
-    from ..report.notation import mathtext
+    from ..writers.notation import mathtext
 
     return mathtext(text)
 

@@ -9,8 +9,8 @@ import io
 from ... import __version__
 from ...progress import SILENT
 from ...writers.mathtext import share_mathtext
+from ...writers.notation import mathtext
 from ..content import AUTHOR, MAP_CSV, TITLE, csv_shape, validity_intro
-from ..notation import mathtext
 from .layout import (
     BODY_BOTTOM,
     BODY_TOP,

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from ... import __version__
+from ...writers.notation import mathtext
 from ..content import (
     AUTHOR,
     CLAIMS_HEAD,
@@ -26,7 +27,6 @@ from ..content import (
     verify_rows,
 )
 from ..markdown import errata_proofs, mathtext_markdown, plain_markdown, report_errata
-from ..notation import mathtext
 
 if TYPE_CHECKING:
     from ..content import FigureEntry

@@ -5,9 +5,11 @@ gamma)``, ``eta_low``, ``kg/m^3``, ``|gamma1|``, ``V1/V_circ``) or half in Unico
 a run of symbols holding at least one sure sign of mathematics (a Greek letter, a subscript,
 a power, a root, a function, a relation), so "Eqs. (34)-(35)" and "5.3-5.4" stay prose.
 
-Two renderings of the same parse: :func:`mathtext` for the PDF (matplotlib's mathtext, each
-formula one ``$...$`` word without spaces, so that word wrapping never cuts one) and
-:func:`html` for the HTML (escaped prose, formulas as MathML, which Chromium renders).
+Two renderings of the same parse: :func:`mathtext` for the PDF and the images (matplotlib's
+mathtext, each formula one ``$...$`` word without spaces, so that word wrapping never cuts
+one: the report's pages, the titles and labels of ``glidecli simulate``'s figure) and
+:func:`html` for the HTML (escaped prose, formulas as MathML, which Chromium renders).  A
+writer, below the report and the simulation that both typeset with it.
 """
 from __future__ import annotations
 
