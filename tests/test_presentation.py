@@ -87,26 +87,12 @@ def test_every_text_is_typeset(drawn, n):
 
 @pytest.mark.parametrize("n", NUMBERS)
 def test_no_legend_covers_a_plotted_point(drawn, n):
+    """helpers.legend_overlaps: no legend covers a point or a segment of a curve, a mark, a
+    span, a text or another legend (the simulate figure is held to the same check)."""
+    from helpers import legend_overlaps
+
     _, _, figure = drawn[n]
-    renderer = figure.canvas.get_renderer()
-    legends = [lg for ax in figure.axes for lg in [ax.get_legend()] if lg is not None]
-    boxes = [lg.get_window_extent(renderer) for lg in legends]
-    for ax in figure.axes:
-        for line in ax.get_lines():
-            xy = line.get_xydata()
-            xy = xy[np.all(np.isfinite(xy), axis=1)]
-            if not len(xy):
-                continue
-            points = line.get_transform().transform(xy)
-            inside_axes = ax.get_window_extent(renderer)
-            visible = ((points[:, 0] >= inside_axes.x0) & (points[:, 0] <= inside_axes.x1)
-                       & (points[:, 1] >= inside_axes.y0) & (points[:, 1] <= inside_axes.y1))
-            for box in boxes:
-                covered = visible & (points[:, 0] > box.x0) & (points[:, 0] < box.x1) & (
-                    points[:, 1] > box.y0) & (points[:, 1] < box.y1)
-                assert not covered.any(), (
-                    f"fig {n}: the legend covers {int(covered.sum())} points of "
-                    f"{line.get_label()!r}")
+    assert legend_overlaps(figure) == [], f"fig {n}"
 
 
 @pytest.mark.parametrize("n", NUMBERS)

@@ -37,6 +37,9 @@ def drawn(path):
 
 
 IDS = [e.stem for e in EXAMPLES]
+# every example simulated and drawn (~6 CPU-s): in make test, not in make test-fast; the
+# three examples that the other tests draw (capsule, jet transport, lunar return) stay fast
+slow = pytest.mark.slow
 
 
 # --------------------------------------------------------------------------- the legend
@@ -89,6 +92,7 @@ def test_the_overlap_check_sees_points_segments_markers_and_texts():
     assert legend_overlaps(fig) == []
 
 
+@slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
 def test_no_legend_covers_a_plotted_point(example):
     """No legend of the simulate figure covers a line's point or segment, a marker (the
@@ -102,6 +106,7 @@ def test_no_legend_covers_a_plotted_point(example):
         assert page.x0 <= box.x0 and box.x1 <= page.x1 and page.y0 <= box.y0, box
 
 
+@slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
 def test_every_marker_is_named_once(example):
     """Each labelled artist of every panel is in the legend, and the legend names each once
@@ -127,6 +132,7 @@ def _outside_math(text):
     return re.sub(r"(?<!\\)\$.*?(?<!\\)\$", " ", text)
 
 
+@slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
 def test_titles_and_labels_are_typeset(example):
     """Titles, axis labels and legend entries of the simulate figure: mathtext that parses,
@@ -223,7 +229,7 @@ def test_jet_transport_starts_on_the_equilibrium_glide_of_eq_50():
     """examples/jet_transport.yaml enters on the glide of Eqs. (49)-(50) (speed and angle to
     the case file's rounding), so it glides without a phugoid: an integration of its own holds
     the load factor within 0.2% of lift = weight (sqrt(1 + E^2)/E) from 40,000 ft to the
-    ground, where the former entry (gamma1 = -1/E, -2.88 deg) swung by 1.9% and more; and no
+    ground, where the former entry (gamma1 = -1/E, -2.88 deg) swung by 1.8%; and no
     transient of glidecli's run is called the peak."""
     import yaml
 

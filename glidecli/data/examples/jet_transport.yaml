@@ -5,8 +5,8 @@
 # glide of Sec. 5.1 in the report's exponential atmosphere (lambda = 23,200 ft): the speed of
 # Eq. (49), K_L u^2 sigma = 1 (688.3 ft/s, u = 0.797), and the inclination of Eq. (50),
 # gamma = -(1/E) 2/(2 + u^2) = -2.1834 deg.  So the flat Earth glides without a phugoid (its
-# load factor within 0.2% of sqrt(1 + E^2)/E down to the ground; an entry at -1/E = -2.88 deg
-# swings by 2%); the spherical Earth's lighter gravity at altitude starts a small one (1%).
+# load factor within 0.18% of sqrt(1 + E^2)/E down to the ground; an entry at -1/E = -2.88 deg
+# swings by 1.8%); the spherical Earth's lighter gravity at altitude starts a small one (1%).
 name: jet_transport
 units: english
 planet: {model: both, radius: 20902231, g0: 32.174}
