@@ -286,3 +286,29 @@ def test_a_label_drawn_in_two_styles_is_one_entry_showing_both():
     drawn_in_legend = {(ln.get_marker(), ln.get_linestyle()) for ln in legend.findobj(Line2D)
                        if ln.get_color() in ("k", "black", (0.0, 0.0, 0.0, 1.0))}
     assert {("x", "None"), ("None", ":")} <= drawn_in_legend, drawn_in_legend
+
+
+def test_the_case_name_is_drawn_as_written():
+    """The name is the user's text: dollar signs, underscores and backslashes in it are
+    drawn as written, not read as mathtext (the rest of the title is)."""
+    import matplotlib
+    import yaml
+
+    from glidecli.api import simulate
+    from glidecli.simulation.output import SIMULATE_RC, simulation_figure
+
+    path = next(e for e in EXAMPLES if e.stem == "homogeneous_zero_lift")
+    tree = yaml.safe_load(path.read_text())
+    tree["name"] = r"store_$2$ \alpha"
+    sim = simulate(tree)
+    with matplotlib.rc_context(SIMULATE_RC):
+        figure = simulation_figure(sim.case, sim.runs, sim.prediction, DPI)
+        figure.canvas.draw()
+    title = figure._suptitle
+    assert title.get_text().startswith(r"store_\$2\$ \alpha:  $m/(C_{D}\,S)$")
+    from matplotlib.mathtext import MathTextParser
+
+    parsed = MathTextParser("path").parse(title.get_text(), dpi=72)
+    drawn_chars = "".join(chr(glyph[2]) for glyph in parsed.glyphs)   # (font, size, code, x, y)
+    assert drawn_chars.startswith("store_$2$ \\alpha:  m/(CDS) = 666.7 kg/m2"), drawn_chars
+    assert "entry V1 = 150 m/s, \u03b31 = 0\u00b0, h1 = 1.5 km" in drawn_chars, drawn_chars
