@@ -180,6 +180,29 @@ def test_the_english_altitude_is_read_right():
     assert case.units.name == "english" and feet == 40000
 
 
+@pytest.mark.parametrize("units,altitude,speed,said", [
+    ("english", 400262, 36089, "$V_{1}$ = 36,089 ft/s, $\\gamma_{1}$ = \u22126.5\u00b0, "
+                               "$h_{1}$ = 400,262 ft"),
+    ("english", 1500.5, 150, "$h_{1}$ = 1,500.5 ft"),
+    ("SI", 122000, 11000.5, "$V_{1}$ = 11,000.5 m/s, $\\gamma_{1}$ = \u22126.5\u00b0, "
+                            "$h_{1}$ = 122 km"),
+])
+def test_the_title_writes_the_entry_as_the_case_file_gives_it(units, altitude, speed, said):
+    """The entry's numbers in the title, whole to the foot (no 4.0026e+05 ft), thousands
+    grouped, a true minus: as the case file gives them."""
+    from glidecli.simulation.case import case_from_tree
+    from glidecli.simulation.output import _title
+
+    english = units == "english"
+    radius, g0 = (20902231, 32.174) if english else (6371000, 9.80665)
+    tree = {"name": "t", "units": units, "planet": {"model": "both", "radius": radius, "g0": g0},
+            "atmosphere": {"model": "exponential", "rho0": 0.0023769 if english else 1.225,
+                           "scale_height": 23622 if english else 7200},
+            "vehicle": {"ballistic_coefficient": 2 if english else 300},
+            "entry": {"altitude": altitude, "speed": speed, "flight_path_angle_deg": -6.5}}
+    assert said in _title(case_from_tree(tree, "<case>", "t", line=None))
+
+
 # --------------------------------------------------------------------------- jet transport
 def _glide_entry(tree):
     """(V1 [ft/s], gamma1 [rad]) of the equilibrium glide of Eqs. (49)-(50) at the case's

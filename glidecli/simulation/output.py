@@ -254,11 +254,11 @@ def _title(case):
 
     u = case.units
     name = case.name.replace("$", r"\$")
-    h1 = (f"{num(case.h1 / 1e3, 4)} km" if u.name == "SI"
-          else f"{num(case.h1 / u.length, 5)} {u.length_unit}")
+    h1 = (f"{num(case.h1 / 1e3, 4)} km" if u.name == "SI"      # every foot up to 9,999,999
+          else f"{num(case.h1 / u.length, 7)} {u.length_unit}")
     return (f"{name}:  {_math('m/(C_D S)')} = {num(case.beta / u.areal_mass, 4)} "
             f"{_math(u.unit('areal_mass'))}, {_math('L/D')} = {num(case.E, 3)};  entry "
-            f"{_math('V1')} = {num(case.V1 / u.length, 5)} {u.speed_unit}, "
+            f"{_math('V1')} = {num(case.V1 / u.length, 6)} {u.speed_unit}, "
             f"{_math('gamma1')} = {num(math.degrees(case.gamma1), 3)}\u00b0, "
             f"{_math('h1')} = {h1}")
 
