@@ -100,6 +100,13 @@ def png_image(data):
     return matplotlib.image.imread(io.BytesIO(data), format="png")
 
 
+def simulation_size(run):
+    """(width, height) in pixels of a simulation's figure at 100 dpi, as matplotlib sizes it
+    (three or four panels, the legend's rows under them)."""
+    width, height = run.plot().get_size_inches()
+    return round(100 * width), round(100 * height)
+
+
 def plausible(image, width, height):
     """An image about ``width`` x ``height`` pixels (a tight crop takes off a margin) that
     shows something (many colours, not a blank page)."""
@@ -235,13 +242,13 @@ def test_a_simulations_html_has_its_summary_notes_and_image(capsule):
     (img,) = page.images
     data = base64.b64decode(img["src"].removeprefix("data:image/png;base64,"))
     assert data == capsule._repr_png_()
-    plausible(png_image(data), 1200, 420)
+    plausible(png_image(data), *simulation_size(capsule))
 
 
 # --------------------------------------------------------------------------- images
 def test_the_png_reprs_are_the_figures_at_100_dpi(fig19, capsule):
     plausible(png_image(fig19._repr_png_()), 700, 500)
-    plausible(png_image(capsule._repr_png_()), 1200, 420)
+    plausible(png_image(capsule._repr_png_()), *simulation_size(capsule))
 
 
 def test_what_plot_returns_shows_itself_as_an_image(fig19, capsule):
@@ -254,7 +261,7 @@ def test_what_plot_returns_shows_itself_as_an_image(fig19, capsule):
     plausible(png_image(ax._repr_png_()), 700, 500)
     figure = capsule.plot()
     assert isinstance(figure, matplotlib.figure.Figure) and len(figure.axes) == 3
-    plausible(png_image(figure._repr_png_()), 1200, 420)
+    plausible(png_image(figure._repr_png_()), *simulation_size(capsule))
 
 
 # --------------------------------------------------------------------------- a real kernel
@@ -292,8 +299,9 @@ def test_a_jupyter_kernel_shows_figures_and_simulations_without_pyplot(tmp_path,
         assert not errors, errors
         shown.append(results[0]["data"] if results else {})
     figure, plotted, simulation, simulation_plot, summary, pyplot = shown[1:]
-    for data, size in ((figure, (700, 500)), (plotted, (700, 500)), (simulation, (1200, 420)),
-                       (simulation_plot, (1200, 420))):
+    sim = simulation_size(glidecli.simulate(str(CAPSULE)))
+    for data, size in ((figure, (700, 500)), (plotted, (700, 500)), (simulation, sim),
+                       (simulation_plot, sim)):
         plausible(png_image(base64.b64decode(data["image/png"])), *size)
     for data in (figure, simulation, summary):
         assert "text/html" in data and not parsed(data["text/html"]).errors
