@@ -65,7 +65,7 @@ docs: $(STAMP)                 ## regenerate docs/CSV.md from the column declara
 
 DOCS_STAMP := $(VENV)/.docs-installed
 $(DOCS_STAMP): $(STAMP)
-	@echo "glidecli: installing the documentation tools (Sphinx, MyST, numpydoc, sphinx-click)"
+	@echo "glidecli: installing the documentation tools (Sphinx, MyST-NB and an IPython kernel, the PyData theme, numpydoc, sphinx-click)"
 	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[docs]'
 	@touch $(DOCS_STAMP)
 
@@ -94,5 +94,5 @@ report: $(STAMP)               ## $(OUT)/report.html and $(OUT)/report.pdf
 	$(BIN)/glidecli report --out $(OUT)
 
 clean:
-	rm -rf $(VENV) build *.egg-info docs/_build docs/site/_generated
+	rm -rf $(VENV) build *.egg-info docs/_build docs/site/gallery
 	find $(OUT) -mindepth 1 ! -name .gitkeep -delete

@@ -35,9 +35,15 @@ def parse(path):
     return page
 
 
+def _pages(site):
+    """The site's pages: its HTML files but the theme's assets under ``_static`` (the PyData
+    theme ships a Jinja template there, webpack-macros.html, that no page links to)."""
+    return [p for p in site.rglob("*.html") if "_static" not in p.relative_to(site).parts]
+
+
 def broken_links(site):
     """[(page, link, why)] of the site's relative links that do not resolve."""
-    pages = {p: parse(p) for p in site.rglob("*.html")}
+    pages = {p: parse(p) for p in _pages(site)}
     bad, external = [], set()
     for path, page in pages.items():
         for _, link in page.links:
@@ -62,7 +68,7 @@ def main(argv=None):
     bad, external = broken_links(site)
     for page, link, why in bad:
         print(f"{page}: {link}: {why}")
-    pages = len(list(site.rglob("*.html")))
+    pages = len(_pages(site))
     print(f"check_site_links: {pages} pages, {len(bad)} broken links, {len(external)} external "
           "links not followed")
     return 1 if bad else 0
