@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html golden bench report verify claims gallery clean
+.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
@@ -71,9 +71,12 @@ $(DOCS_STAMP): $(STAMP)
 
 docs-html: $(DOCS_STAMP)       ## the documentation site in docs/_build/html (warnings are errors)
 	$(BIN)/python scripts/make_site.py
-	$(BIN)/sphinx-build -W --keep-going -q -b html docs/site docs/_build/html
+	$(BIN)/sphinx-build -T -W --keep-going -q -b html docs/site docs/_build/html
 	$(BIN)/python scripts/check_site_links.py docs/_build/html
 	@echo "glidecli: the site is docs/_build/html/index.html"
+
+docs-test: $(DOCS_STAMP)       ## the site's own tests (a reduced site built in a temporary folder)
+	$(BIN)/python -m pytest -q tests/test_docs_site.py
 
 gallery: $(STAMP)              ## README thumbnails in docs/gallery
 	$(BIN)/python scripts/make_gallery.py

@@ -659,13 +659,14 @@ def docs_cmd(topic):
     """Print one of glidecli's documents (Markdown) shipped with the package: csv (the CSV
     contract and every figure's columns), simulate (the case file and the models of glidecli
     simulate), nomenclature (the report's symbols), errata (the corrected equations).  Without
-    TOPIC: the list."""
-    from .resources import DOCUMENTS, document_text
+    TOPIC: the list, and where the HTML documentation site is."""
+    from .resources import DOCUMENTS, document_text, html_documentation
 
     if topic is None:
         width = max(len(name) for name in DOCUMENTS)
         for name, (_, what) in DOCUMENTS.items():
             say(f"{name:<{width}}  {what}")
+        say(f"\n{html_documentation()}")
         return
     say(document_text(topic), nl=False)
 

@@ -39,3 +39,41 @@ def document_text(topic):
 
         return csv_markdown()
     return _data().joinpath(where).read_text(encoding="utf-8")
+
+
+def html_documentation(root=None) -> str:
+    """Where glidecli's HTML documentation site is, as one line: the built site's index
+    when this glidecli runs from a source tree (``root``: the folder above the package) in
+    which ``make docs-html`` has built it; how to build it there when not yet; otherwise the
+    documentation URL the package declares (its Project-URL metadata), or how to build the
+    site from glidecli's source."""
+    import pathlib
+
+    root = pathlib.Path(root) if root else pathlib.Path(__file__).resolve().parent.parent
+    index = root / "docs" / "_build" / "html" / "index.html"
+    if index.is_file():
+        return f"HTML documentation: {index}"
+    if (root / "docs" / "site" / "conf.py").is_file():
+        return f"HTML documentation: not built yet; 'make docs-html' in {root} builds it"
+    url = _declared_documentation_url()
+    if url:
+        return f"HTML documentation: {url}"
+    return ("HTML documentation: built from glidecli's source by 'make docs-html' (in a clone "
+            "or the unpacked source archive)")
+
+
+def _declared_documentation_url() -> str | None:
+    """The package's declared documentation URL (``[project.urls]``), if any: the one labelled
+    Documentation, else the first."""
+    from importlib import metadata
+
+    try:
+        urls = metadata.metadata("glidecli").get_all("Project-URL") or []
+    except metadata.PackageNotFoundError:
+        return None
+    pairs = [tuple(part.strip() for part in entry.split(",", 1)) for entry in urls
+             if "," in entry]
+    for label, url in pairs:
+        if label.lower() in ("documentation", "docs"):
+            return url
+    return pairs[0][1] if pairs else None

@@ -202,29 +202,63 @@ def test_the_example_scripts_run(tmp_path, monkeypatch, capsys, script, words):
 
 
 # --------------------------------------------------------------------------- the docs site
-def test_the_gallery_names_exactly_the_declared_figures(tmp_path):
+def _make_site():
     sys.path.insert(0, str(ROOT / "scripts"))
     try:
         import make_site
     finally:
         sys.path.pop(0)
+    return make_site
+
+
+def test_the_gallery_has_a_page_per_declared_figure(tmp_path):
+    make_site = _make_site()
     from glidecli.spec import default_spec_text, load_spec
 
-    text = default_spec_text()
-    keep = {2, 5, 26}
-    tree = yaml.safe_load(text)
+    keep = {1, 5, 26}
+    tree = yaml.safe_load(default_spec_text())
     tree["figures"] = {n: e for n, e in tree["figures"].items() if n in keep}
     spec = tmp_path / "s.yaml"
     spec.write_text(yaml.safe_dump(tree, allow_unicode=True))
-    numbers = make_site.gallery(tmp_path / "site", load_spec(spec))
-    page = (tmp_path / "site" / "gallery.md").read_text()
+    out = tmp_path / "gallery"
+    out.mkdir()
+    (out / "fig02.md").write_text("a figure no longer declared")
+    numbers = make_site.gallery(out, load_spec(spec))
     assert numbers == sorted(keep)
-    headings = [int(line.split()[2].rstrip(".")) for line in page.splitlines()
-                if line.startswith("## Fig. ")]
-    assert headings == sorted(keep)
+    index = (out / "index.md").read_text()
+    assert [line.split()[1] for line in index.splitlines()
+            if line.startswith(":link: ")] == [f"fig{n:02d}" for n in sorted(keep)]
+    assert sorted(p.name for p in out.glob("*.md")) == sorted(
+        ["index.md"] + [f"fig{n:02d}.md" for n in keep])
     for n in keep:
-        assert (tmp_path / "site" / f"fig{n:02d}.png").read_bytes()[:4] == b"\x89PNG"
+        stem = f"fig{n:02d}"
+        page = (out / f"{stem}.md").read_text()
+        assert page.splitlines()[1].startswith(f"# Fig. {n}. ")
+        assert (out / f"{stem}.png").read_bytes()[:4] == b"\x89PNG"
+        assert (out / f"{stem}-thumb.png").read_bytes()[:4] == b"\x89PNG"
+        # the CSV to download is the API's, byte for byte
+        assert (out / f"{stem}.csv").read_text(encoding="utf-8") == glidecli.figure(n).csv_text()
         assert f"glidecli.figure({n})" in page and f"glidecli fig {n}" in page
+        # the snippet ran: its printed table names the figure's columns
+        assert f"<Table {len(glidecli.figure(n).table)} rows: " in page
+        for name in glidecli.figure(n).columns:
+            assert f"| `{name}` |" in page
+    fig01 = (out / "fig01.md").read_text()
+    # the report's notation typeset (MathML), not its ASCII spelling
+    assert "sqrt(" not in fig01 and "<msqrt>" in fig01 and "<mi>γ</mi>" in fig01
+
+
+def test_a_gallery_snippet_that_raises_stops_the_build(tmp_path, monkeypatch, capsys):
+    make_site = _make_site()
+    monkeypatch.setattr(make_site, "snippet", lambda n: "import glidecli\nfig19.plot(ax)\n")
+    with pytest.raises(make_site.SnippetError, match="NameError: name 'fig19'"):
+        make_site.run_snippet(make_site.snippet(19), tmp_path)
+    monkeypatch.setattr(make_site, "OUT", tmp_path / "gallery")
+    assert make_site.main(["--out", str(tmp_path / "gallery")]) == 1
+    assert "NameError" in capsys.readouterr().err
+    assert not (tmp_path / "gallery" / "index.md").exists()
+    with pytest.raises(make_site.SnippetError, match="no matplotlib Axes"):
+        make_site.run_snippet("x = 1\n", tmp_path)
 
 
 def test_the_link_checker_finds_a_broken_link(tmp_path):

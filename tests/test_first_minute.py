@@ -289,15 +289,59 @@ def test_examples_command_writes_the_shipped_case_files(tmp_path):
 def test_docs_command_prints_the_shipped_documents():
     from glidecli.datadict import csv_markdown
 
+    from glidecli.resources import html_documentation
+
     status, out, _ = run_cli("docs")
-    assert status == 0 and [line.split()[0] for line in out.splitlines()] == [
+    topics, site = out.split("\n\n")
+    assert status == 0 and [line.split()[0] for line in topics.splitlines()] == [
         "csv", "simulate", "nomenclature", "errata"]
+    assert site == html_documentation() + "\n"
     assert run_cli("docs", "csv")[1] == csv_markdown()
     for topic, path in (("simulate", "SIMULATE.md"), ("nomenclature", "NOMENCLATURE.md"),
                         ("errata", "ERRATA.md")):
         text = (ROOT / "glidecli" / "data" / path).read_text(encoding="utf-8")
         assert run_cli("docs", topic)[1] == text
     assert run_cli("docs", "nosuch")[0] == 2
+
+
+def test_docs_says_where_the_html_documentation_is(tmp_path, monkeypatch):
+    from glidecli import resources
+
+    tree = tmp_path / "src"
+    (tree / "docs" / "site").mkdir(parents=True)
+    (tree / "docs" / "site" / "conf.py").write_text("")
+    assert resources.html_documentation(tree) == (
+        f"HTML documentation: not built yet; 'make docs-html' in {tree} builds it")
+    index = tree / "docs" / "_build" / "html" / "index.html"
+    index.parent.mkdir(parents=True)
+    index.write_text("<html></html>")
+    assert resources.html_documentation(tree) == f"HTML documentation: {index}"
+    # installed (no source tree around the package): the declared URL, or how to build it
+    monkeypatch.setattr(resources, "_declared_documentation_url", lambda: None)
+    assert "'make docs-html'" in resources.html_documentation(tmp_path / "site-packages")
+    monkeypatch.setattr(resources, "_declared_documentation_url", lambda: "https://d.example")
+    assert resources.html_documentation(tmp_path / "site-packages") == (
+        "HTML documentation: https://d.example")
+
+
+def test_the_declared_documentation_url_is_the_metadatas(monkeypatch):
+    from importlib import metadata
+
+    from glidecli import resources
+
+    class Meta:
+        def __init__(self, urls):
+            self.urls = urls
+
+        def get_all(self, key):
+            assert key == "Project-URL"
+            return self.urls
+
+    for urls, expected in ((None, None), (["Source, https://s.example"], "https://s.example"),
+                           (["Source, https://s.example", "Documentation, https://d.example"],
+                            "https://d.example")):
+        monkeypatch.setattr(metadata, "metadata", lambda name, urls=urls: Meta(urls))
+        assert resources._declared_documentation_url() == expected
 
 
 @pytest.mark.slow
