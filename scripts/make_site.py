@@ -117,7 +117,7 @@ def index_page(spec, numbers):
 
 
 def _thumbnail(png, path):
-    from PIL import Image      # matplotlib's own dependency
+    from PIL import Image  # matplotlib's own dependency
 
     with Image.open(io.BytesIO(png)) as image:
         image.thumbnail((round(image.width * THUMB_SCALE), round(image.height * THUMB_SCALE)))

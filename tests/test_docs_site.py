@@ -77,7 +77,7 @@ def test_the_gallery_has_one_page_per_figure_linked_from_its_grid(site):
         assert csv, page
         downloaded = (site / "gallery" / csv.group(1)).resolve()
         assert downloaded.read_text(encoding="utf-8") == glidecli.figure(n).csv_text()
-        assert f"glidecli</span><span class=\"o\">.</span><span class=\"n\">figure" in page
+        assert "glidecli</span><span class=\"o\">.</span><span class=\"n\">figure" in page
         assert "<math>" in page and "sqrt(" not in page
     assert "<msqrt>" in _text(site / "gallery" / "fig01.html")     # u = sqrt(-sin gamma)
 

@@ -288,7 +288,6 @@ def test_examples_command_writes_the_shipped_case_files(tmp_path):
 
 def test_docs_command_prints_the_shipped_documents():
     from glidecli.datadict import csv_markdown
-
     from glidecli.resources import html_documentation
 
     status, out, _ = run_cli("docs")
