@@ -240,7 +240,8 @@ def test_the_gallery_has_a_page_per_declared_figure(tmp_path):
         assert (out / f"{stem}.csv").read_text(encoding="utf-8") == glidecli.figure(n).csv_text()
         assert f"glidecli.figure({n})" in page and f"glidecli fig {n}" in page
         # the snippet ran: its printed table names the figure's columns
-        assert f"<Table {len(glidecli.figure(n).table)} rows: " in page
+        table = glidecli.figure(n).table
+        assert f"```text\n{table}\n```" in page and f"<Table {len(table)} rows" in page
         for name in glidecli.figure(n).columns:
             assert f"| `{name}` |" in page
     fig01 = (out / "fig01.md").read_text()

@@ -111,8 +111,7 @@ def test_every_code_cell_of_the_pages_ran_and_shows_its_output(site):
     assert len(re.findall(r'<img[^>]+src="_images/', started)) >= 2
     three = [c for c in _cells(site / "getting-started.html") if "glidecli.figure(19)" in c[0]]
     assert len(three) == 1 and three[0][1] and "Traceback" not in three[0][1]
-    if hasattr(glidecli.figure(19).plot(), "_repr_png_"):   # the API's Axes shows its figure
-        assert "<img" in three[0][1]
+    assert "<img" in three[0][1]           # the Axes of plot() shows its figure (_repr_png_)
 
 
 def test_the_site_has_no_broken_link(site):
