@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html golden bench report verify claims gallery clean
+.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
@@ -65,15 +65,18 @@ docs: $(STAMP)                 ## regenerate docs/CSV.md from the column declara
 
 DOCS_STAMP := $(VENV)/.docs-installed
 $(DOCS_STAMP): $(STAMP)
-	@echo "glidecli: installing the documentation tools (Sphinx, MyST, numpydoc, sphinx-click)"
+	@echo "glidecli: installing the documentation tools (Sphinx, MyST-NB and an IPython kernel, the PyData theme, numpydoc, sphinx-click)"
 	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[docs]'
 	@touch $(DOCS_STAMP)
 
 docs-html: $(DOCS_STAMP)       ## the documentation site in docs/_build/html (warnings are errors)
 	$(BIN)/python scripts/make_site.py
-	$(BIN)/sphinx-build -W --keep-going -q -b html docs/site docs/_build/html
+	$(BIN)/sphinx-build -T -W --keep-going -q -b html docs/site docs/_build/html
 	$(BIN)/python scripts/check_site_links.py docs/_build/html
 	@echo "glidecli: the site is docs/_build/html/index.html"
+
+docs-test: $(DOCS_STAMP)       ## the site's own tests (a reduced site built in a temporary folder)
+	$(BIN)/python -m pytest -q tests/test_docs_site.py
 
 gallery: $(STAMP)              ## README thumbnails in docs/gallery
 	$(BIN)/python scripts/make_gallery.py
@@ -94,5 +97,5 @@ report: $(STAMP)               ## $(OUT)/report.html and $(OUT)/report.pdf
 	$(BIN)/glidecli report --out $(OUT)
 
 clean:
-	rm -rf $(VENV) build *.egg-info docs/_build docs/site/_generated
+	rm -rf $(VENV) build *.egg-info docs/_build docs/site/gallery
 	find $(OUT) -mindepth 1 ! -name .gitkeep -delete
