@@ -24,8 +24,8 @@ $(STAMP): pyproject.toml
 all-figures: $(STAMP)          ## every figure of the spec: $(OUT)/figNN.png + figNN.csv (only what changed)
 	$(BIN)/glidecli all --out $(OUT)
 
-test: $(STAMP)                 ## the whole test suite
-	$(BIN)/python -m pytest -q
+test: $(STAMP)                 ## the whole test suite (the site's build is make docs-test's)
+	$(BIN)/python -m pytest -q -m "not docs"
 
 fuzz: $(STAMP)                 ## the fuzzers with four times the examples of make test (CI runs it)
 	GLIDECLI_FUZZ=4 $(BIN)/python -m pytest -q -m fuzz
@@ -76,7 +76,7 @@ docs-html: $(DOCS_STAMP)       ## the documentation site in docs/_build/html (wa
 	@echo "glidecli: the site is docs/_build/html/index.html"
 
 docs-test: $(DOCS_STAMP)       ## the site's own tests (a reduced site built in a temporary folder)
-	$(BIN)/python -m pytest -q tests/test_docs_site.py
+	$(BIN)/python -m pytest -q -m docs tests/test_docs_site.py
 
 gallery: $(STAMP)              ## README thumbnails in docs/gallery
 	$(BIN)/python scripts/make_gallery.py

@@ -19,7 +19,7 @@ import glidecli  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 KEEP = (1, 19, 26)
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.docs]     # make docs-test, not make test
 
 
 def _scripts():
