@@ -29,7 +29,7 @@ from . import LAST_FIGURE, REPORT_FIGURES, __version__
 from .inputs import InputError, escape_control
 from .interrupts import Stop, checkpoint, install
 from .options import IMAGE_FORMATS, RunOptions
-from .progress import Progress
+from .progress import LogProgress, Progress
 from .spec import SpecError, load_spec
 
 if TYPE_CHECKING:
@@ -111,18 +111,22 @@ class Console:
     start: float = field(default_factory=time.perf_counter)
 
     def progress(self) -> Progress:
-        """A bar on stderr when it is a terminal and the run is not quiet; else silent."""
-        if self.quiet or not _isatty(sys.stderr):
+        """A bar per phase on stderr when it is a terminal; else (a log) a line now and then,
+        at most every :data:`~glidecli.progress.LOG_INTERVAL` seconds; nothing when quiet."""
+        if self.quiet:
             return Progress()
+        if not _isatty(sys.stderr):
+            return LogProgress(lambda line: say(line, err=True))
         return TerminalProgress()
 
     def note(self, text):
         if not self.quiet:
-            say(f"glidecli: note: {_one_line(text)}", err=True)
+            say(_fit(f"glidecli: note: {_one_line(text)}", _width(sys.stderr), "    "),
+                err=True)
 
     def summary(self, text):
         if not self.quiet:
-            say(text, err=True)
+            say(_fit(text, _width(sys.stderr), "    "), err=True)
 
     def written(self, paths):
         if self.verbose and not self.quiet:
@@ -140,11 +144,40 @@ def _isatty(stream):
         return False
 
 
+def _width(stream):
+    """The width a line printed on ``stream`` may take: the terminal's columns less one (a
+    terminal that wraps as soon as its last column is written would show a blank line), from
+    shutil's terminal size (``COLUMNS``, else the terminal's own); None when ``stream`` is
+    not a terminal (a file or a pipe gets whole lines)."""
+    import shutil
+
+    if not _isatty(stream):
+        return None
+    return max(20, shutil.get_terminal_size((80, 24)).columns - 1)
+
+
+def _fit(text, width, indent=""):
+    """``text`` on lines of at most ``width`` characters (None: as it is), wrapped at spaces
+    (:func:`glidecli.writers.tables.wrap`, the verify table's), continuation lines after
+    ``indent``."""
+    if width is None:
+        return text
+    from .writers.tables import wrap
+
+    return "\n".join(wrap(text, width, indent))
+
+
 pass_console = click.make_pass_decorator(Console, ensure=True)
 
 
 class TerminalProgress(Progress):
-    """One click progress bar per phase, on stderr (phases of one step show none)."""
+    """One click progress bar per phase, on stderr (phases of one step show none), as wide as
+    the terminal leaves room for (:func:`_width`): a line wider than the terminal would wrap,
+    and each redraw would leave a line behind."""
+
+    BAR = 36            # click's own width, on a terminal wide enough
+    CLUTTER = 20        # the bar's brackets and gaps, "100%" and the ETA "  00:00:00"
+    ETA = 10
 
     def __init__(self):
         self.bar = None
@@ -152,7 +185,11 @@ class TerminalProgress(Progress):
     def phase(self, label, total):
         self.close()
         if total > 1:
-            self.bar = click.progressbar(length=total, label=label, file=sys.stderr)
+            room = (_width(sys.stderr) or 80) - len(label) - self.CLUTTER
+            show_eta = room >= 8
+            room += 0 if show_eta else self.ETA
+            self.bar = click.progressbar(length=total, label=label, file=sys.stderr,
+                                         show_eta=show_eta, width=max(1, min(self.BAR, room)))
             self.bar.__enter__()
 
     def advance(self, steps=1):
@@ -390,9 +427,10 @@ def cli(ctx, debug):
 def list_cmd(spec):
     """List the figures the spec declares: number, section, equations and caption."""
     loaded = _load(spec)
+    width = _width(sys.stdout)
     for n, fig in loaded.figures.items():
-        say(_one_line(f"{n:2d}  Sec. {fig.section:<4}  {fig.caption}"))
-        say("    " + _one_line(fig.equations))
+        say(_fit(_one_line(f"{n:2d}  Sec. {fig.section:<4}  {fig.caption}"), width, "  "))
+        say(_fit("    " + _one_line(fig.equations), width, "      "))
 
 
 @cli.command("columns", short_help="The data dictionary: each CSV column, unit, meaning.")
@@ -406,7 +444,7 @@ def columns_cmd(numbers, spec, format):
 
     loaded = _load(spec)
     numbers = _numbers(loaded, numbers)
-    say(_guarded(lambda: render(numbers, format)), nl=False)
+    say(_guarded(lambda: render(numbers, format, width=_width(sys.stdout))), nl=False)
 
 
 @cli.command("fig", short_help="Write figures N... (CSV and images).")
@@ -462,8 +500,6 @@ def verify_cmd(console, numbers, out, spec, jobs, format, force):
     numbers = _numbers(loaded, numbers)
 
     def action():
-        import shutil
-
         from .checks import VERIFICATION_LIMIT, failures
         from .pipeline import check_output_path, verify_cached
         from .writers import verify_table
@@ -476,8 +512,7 @@ def verify_cmd(console, numbers, out, spec, jobs, format, force):
                                             _options(jobs=jobs, force=force), progress=progress)
         finally:
             progress.close()
-        width = shutil.get_terminal_size((120, 24)).columns if _isatty(sys.stdout) else None
-        say(verify_table.render(checks, format, width=width), nl=False)
+        say(verify_table.render(checks, format, width=_width(sys.stdout)), nl=False)
         console.written(outcome.written)
         console.summary(f"{_plural(len(checks), 'check')} of {_plural(len(numbers), 'figure')}: "
                         f"{len(outcome.rebuilt)} computed, {len(outcome.up_to_date)} up to date "
@@ -509,7 +544,7 @@ def claims_cmd(console, spec, format):
             results = evaluate_all(loaded, on_done=progress.step, skipped=skipped)
         finally:
             progress.close()
-        say(render(results, format), nl=False)
+        say(render(results, format, width=_width(sys.stdout)), nl=False)
         more = (f" ({len(skipped)} skipped: their figures are not in the spec: "
                 + ", ".join(c.key for c in skipped) + ")") if skipped else ""
         console.summary(f"{_plural(len(results), 'claim')} evaluated in "

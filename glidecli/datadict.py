@@ -159,9 +159,10 @@ def columns_of(number):
     return figure_def(number).columns
 
 
-def render(numbers, fmt="text"):
+def render(numbers, fmt="text", width=None):
     """The dictionary of figures ``numbers`` as text (terminal) or markdown, one block per
-    figure, its table by :mod:`glidecli.writers.tables`."""
+    figure, its table by :mod:`glidecli.writers.tables`; the text on lines of at most
+    ``width`` characters when given (a terminal's: wrapped at spaces, :func:`tables.wrap`)."""
     from .spec import load_spec
     from .writers import tables
 
@@ -179,8 +180,10 @@ def render(numbers, fmt="text"):
                           + tables.markdown(("column", "unit", "meaning"), rows))
         else:
             rows = [(name, f"[{col.unit}]", col.description) for name, col in columns.items()]
-            blocks.append(f"fig{number:02d}.csv  ({title})\n" + tables.text(None, rows,
-                                                                            indent="  "))
+            heading = f"fig{number:02d}.csv  ({title})"
+            if width is not None:
+                heading = "\n".join(tables.wrap(heading, width, " " * len("fig00.csv  (")))
+            blocks.append(heading + "\n" + tables.text(None, rows, indent="  ", width=width))
     return "\n".join(blocks)
 
 

@@ -2,11 +2,22 @@
 
 A run passes a :class:`Progress` down; the work calls :meth:`Progress.phase` when it starts a
 phase of ``total`` steps (figures, checks, claims, the flat-Earth map, PDF pages) and
-:meth:`Progress.advance` after each step.  This base class shows nothing (a quiet run, a log,
-the tests, the Python API); :class:`glidecli.cli.TerminalProgress` draws a bar on a terminal.
-Nothing here imports anything, so every layer may use it.
+:meth:`Progress.advance` after each step.  This base class shows nothing (a quiet run, the
+tests, the Python API); :class:`glidecli.cli.TerminalProgress` draws a bar on a terminal and
+:class:`LogProgress` writes a line now and then to a log (standard error that is not a
+terminal: CI, ``2>log``).  Nothing here imports more than the standard library's ``time``, so
+every layer may use it.
+
+A step should take a few seconds at most: a log hears of the work only when a step ends, so
+the work divides a long phase into steps short enough that :data:`LOG_INTERVAL` (plus one
+step) bounds the silence of a log.
 """
 from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+LOG_INTERVAL = 5.0     # seconds: a log gets a progress line at most this often
 
 
 class Progress:
@@ -27,3 +38,35 @@ class Progress:
 
 
 SILENT = Progress()
+
+
+class LogProgress(Progress):
+    """Progress for a log: a line ``"<label> <done>/<total>"`` (``figures 12/31``,
+    ``report: checks 3/31``) when a phase starts or a step ends at least ``interval`` seconds
+    after the last line this object wrote (or after its creation, the start of the command):
+    a run shorter than ``interval`` writes none, a long one one line every ``interval``
+    seconds or so, never one per step.  ``write`` prints a line; ``clock`` gives seconds
+    (injectable: a test drives a fake clock)."""
+
+    def __init__(self, write: Callable[[str], object], clock: Callable[[], float] = time.monotonic,
+                 interval: float = LOG_INTERVAL) -> None:
+        self.write, self.clock, self.interval = write, clock, interval
+        self.last = clock()
+        self.label, self.total, self.done = "", 0, 0
+
+    def phase(self, label: str, total: int) -> None:
+        self.label, self.total, self.done = label, total, 0
+        self._maybe_write()
+
+    def advance(self, steps: int = 1) -> None:
+        self.done += steps
+        self._maybe_write()
+
+    def _maybe_write(self) -> None:
+        now = self.clock()
+        if self.label and now - self.last >= self.interval:
+            self.last = now
+            self.write(f"{self.label} {self.done}/{self.total}")
+
+    def close(self) -> None:
+        self.label = ""

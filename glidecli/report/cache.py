@@ -56,7 +56,10 @@ def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
     if not options.force and manifest.is_current("report", key, out):
         return [], False
     numbers = list(spec.figures)
-    validate_all(spec, numbers)
+    progress.phase("report: spec", len(numbers))
+    for number in numbers:          # (each figure's first validation imports its modules)
+        validate_all(spec, [number])
+        progress.advance()
     data = build(spec, numbers, options.jobs, progress=progress)
     check_output_dir(out)
     written = write_report(out, data, progress=progress)

@@ -70,9 +70,12 @@ CSV_HEAD = ("claim", "section", "statement", "computed", "verdict", "condition")
 MARKDOWN_HEAD = ("claim", "Sec.", "the report says", "computed", "verdict", "condition")
 
 
-def render(results: Sequence[tuple[Claim, Finding]], fmt: str = "text") -> str:
+def render(results: Sequence[tuple[Claim, Finding]], fmt: str = "text",
+           width: int | None = None) -> str:
     """The claims table as text, markdown or CSV (the last two by :mod:`glidecli.writers.tables`,
-    its escaping and dialect)."""
+    its escaping and dialect); the text on lines of at most ``width`` characters when given (a
+    terminal's: wrapped at spaces by :func:`glidecli.writers.tables.wrap`, each claim's
+    continuation lines indented)."""
     from ..writers import tables
 
     if fmt == "csv":
@@ -81,10 +84,12 @@ def render(results: Sequence[tuple[Claim, Finding]], fmt: str = "text") -> str:
     if fmt == "markdown":
         return tables.markdown(MARKDOWN_HEAD, [(c.key, c.section, f"“{c.statement}”", f.computed,
                                                 f.verdict, f.condition) for c, f in results])
-    lines = []
+    lines: list[str] = []
     for c, f in results:
-        lines.append(f"[{f.verdict}] {c.key} (Sec. {c.section}): \"{c.statement}\"")
-        lines.append(f"    computed: {f.computed}")
+        claim = [(f"[{f.verdict}] {c.key} (Sec. {c.section}): \"{c.statement}\"", "    "),
+                 (f"    computed: {f.computed}", "      ")]
         if f.condition:
-            lines.append(f"    condition: {f.condition}")
+            claim.append((f"    condition: {f.condition}", "      "))
+        for line, indent in claim:
+            lines += [line] if width is None else tables.wrap(line, width, indent)
     return "\n".join(lines) + "\n"

@@ -9,7 +9,8 @@ per column, ``"l"`` (left, the default) or ``"r"`` (right, for numbers).
 - CSV (:func:`csv_text`): the ``csv`` module (a cell with a comma, a quote or a line break is
   quoted), LF line ends, one header row.
 - Text (:func:`text`): columns padded to their widest cell and separated by ``gap``, trailing
-  spaces stripped (unless ``strip=False``).
+  spaces stripped (unless ``strip=False``); given a terminal's ``width``, the last column
+  wrapped at spaces (:func:`wrap`, the one rule for text on a terminal) to fit it.
 
 Every function returns text whose lines each end with ``\\n``.
 """
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import csv
 import io
+import textwrap
 
 ALIGNMENTS = {"l": "---", "r": "---:"}
 
@@ -64,16 +66,43 @@ def _pad(cell, width, alignment):
     return cell.rjust(width) if alignment == "r" else cell.ljust(width)
 
 
-def text(head, rows, align=None, *, gap="  ", indent="", min_widths=None, strip=True):
+def wrap(text, width, indent=""):
+    """``text`` as lines of at most ``width`` characters, broken at spaces only (never inside
+    a word, nor at a hyphen), the lines after the first starting with ``indent``: a word
+    longer than a line overflows rather than being cut.  At least one line ("")."""
+    return textwrap.wrap(text, width, subsequent_indent=indent, break_long_words=False,
+                         break_on_hyphens=False) or [""]
+
+
+WRAP_MIN = 20     # text() never wraps its last column narrower than this
+
+
+def _wrapped(line, start, room, width):
+    """A line of :func:`text`, its last column (from ``start``) wrapped to ``room`` when the
+    line is wider than ``width``."""
+    if len(line.rstrip()) <= width:
+        return [line]
+    parts = wrap(line[start:], room)
+    return [line[:start] + parts[0]] + [" " * start + part for part in parts[1:]]
+
+
+def text(head, rows, align=None, *, gap="  ", indent="", min_widths=None, strip=True,
+         width=None):
     """An aligned plain-text table: each column as wide as its widest cell (and at least its
     ``min_widths`` entry), cells padded on the right (``"l"``) or on the left (``"r"``),
     columns separated by ``gap``, every line after ``indent``.  ``head`` None: no heading
     line.  ``strip``: trailing spaces removed from each line (keep them where a blank cell at
-    the end of a line must still hold its place)."""
+    the end of a line must still hold its place).  ``width`` (a terminal's): a row wider than
+    that has its last column wrapped at spaces (:func:`wrap`) onto lines of their own, under
+    that column (at least :data:`WRAP_MIN` characters wide)."""
     table = [[str(c) for c in row] for row in ([] if head is None else [head]) + list(rows)]
     if not table:
         return ""
     align = _align(align, len(table[0]))
     widths = _widths(table, min_widths)
     lines = [indent + gap.join(map(_pad, row, widths, align)) for row in table]
+    if width is not None:
+        start = len(indent) + sum(widths[:-1]) + len(gap) * (len(widths) - 1)
+        room = max(WRAP_MIN, width - start)
+        lines = [part for line in lines for part in _wrapped(line, start, room, width)]
     return "".join((line.rstrip() if strip else line) + "\n" for line in lines)

@@ -15,7 +15,6 @@ full equations over a spherical, non-rotating Earth, Figs. 12-31: see
 from __future__ import annotations
 
 import math
-import textwrap
 
 from . import tables
 
@@ -114,9 +113,10 @@ def column_widths(body, width=None, head=HEAD):
 
 
 def _wrap(text, width):
-    """Lines of at most ``width`` characters, broken at spaces only: a word longer than the
-    column (the widths make room for the longest) overflows rather than being cut."""
-    return textwrap.wrap(text, width, break_long_words=False, break_on_hyphens=False) or [""]
+    """Lines of at most ``width`` characters, broken at spaces only (:func:`.tables.wrap`): a
+    word longer than the column (the widths make room for the longest) overflows rather than
+    being cut."""
+    return tables.wrap(text, width)
 
 
 def _width(widths):

@@ -243,7 +243,7 @@ def pdf_bytes(data, progress=SILENT):
     from matplotlib.backends.backend_pdf import PdfPages
 
     metrics = Metrics()
-    plan = pdf_plan(data, metrics)
+    plan = pdf_plan(data, metrics, progress)
     links = []
     buffer = io.BytesIO()
     progress.phase("report: PDF pages", len(plan.pages))

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from ... import __version__
+from ...progress import SILENT
 from ..content import (
     AUTHOR,
     CLAIMS_HEAD,
@@ -57,12 +58,15 @@ def _table_fractions(head, rows, cap=70):
             for j in range(len(head))]
 
 
-def errata_items(metrics, text):
+def errata_items(metrics, text, on_block=None):
     """The errata (Markdown) as flowing Items; each second-level heading is an anchor
-    ("errata", title) for the outline."""
+    ("errata", title) for the outline.  ``on_block(block)`` after each block is laid out
+    (progress: the errata's formulas are the costliest text of the PDF)."""
     items = []
     for block in report_errata(text):
         items += _ERRATA_ITEMS.get(block[0], _errata_table)(metrics, block)
+        if on_block:
+            on_block(block)
     return items
 
 
@@ -226,10 +230,11 @@ def _contents_items(metrics, entries, numbers=None):
     return items
 
 
-def pdf_plan(data, metrics=None):
+def pdf_plan(data, metrics=None, progress=SILENT):
     """The pages of report.pdf, in order: cover, contents, one page per figure, the errata,
     the verify table, the claims table.  Every page's content is laid out here (so the
-    contents can give page numbers before anything is drawn)."""
+    contents can give page numbers before anything is drawn); ``progress`` hears of each
+    block of the errata and each table laid out."""
     metrics = metrics or Metrics()
     entries = _contents_entries(data)
     contents_pages = len(paginate(_contents_items(metrics, entries), BODY_TOP - BODY_BOTTOM))
@@ -241,7 +246,7 @@ def pdf_plan(data, metrics=None):
     for f in data.figures:
         where[("fig", f.number)] = len(pages)
         pages.append(PdfPage("figure", f"Fig. {f.number} (Sec. {f.spec.section})", entry=f))
-    children = _add_flow_pages(pages, where, _flows(metrics, data))
+    children = _add_flow_pages(pages, where, _flows(metrics, data, progress))
     if data.validity is not None:
         where[("table", VALIDITY_TITLE)] = len(pages)
         pages.append(PdfPage("validity", "Flat Earth", VALIDITY_TITLE, entry=data.validity))
@@ -266,12 +271,16 @@ def _contents_entries(data):
     return entries
 
 
-def _flows(metrics, data):
-    """[(outline title, running header, Items)] of the flowing parts: the errata, the tables."""
-    flows = [(OUTLINE_TABLES[0], "Errata", errata_items(metrics, data.errata))]
-    for title, head, rows, fractions, numeric, fills in pdf_tables(data):
+def _flows(metrics, data, progress=SILENT):
+    """[(outline title, running header, Items)] of the flowing parts: the errata, the tables
+    (a phase of ``progress``: one step per block of the errata and per table)."""
+    tables = pdf_tables(data)
+    progress.phase("report: PDF layout", len(report_errata(data.errata)) + len(tables))
+    flows = [(OUTLINE_TABLES[0], "Errata", errata_items(metrics, data.errata, progress.step))]
+    for title, head, rows, fractions, numeric, fills in tables:
         flows.append((title, title.split(" (")[0],
                       table_items(metrics, head, rows, fractions, numeric, fills)))
+        progress.advance()
     return flows
 
 
