@@ -66,12 +66,16 @@ def prepared(spec: Spec, number: int) -> tuple[FigureSpec, FigureDef[Schema, Fig
     return validated_figure(spec, number), figure_def(number)
 
 
-def validate_all(spec: Spec, numbers: Iterable[int]) -> None:
+def validate_all(spec: Spec, numbers: Iterable[int],
+                 on_each: Callable[[], object] | None = None) -> None:
     """Validate every requested figure (:func:`prepared`) and its plot before any work
-    starts."""
+    starts; ``on_each()`` after each figure (a progress heartbeat: the first figures import
+    the numerical and plotting libraries)."""
     for number in numbers:
         fig, _ = prepared(spec, number)
         _validate_plot(fig)
+        if on_each:
+            on_each()
 
 
 def _validate_plot(fig: FigureSpec) -> None:
@@ -150,14 +154,16 @@ def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Re
 
 
 def run_verify(spec: Spec, numbers: Sequence[int], jobs: int = 1, guard: bool = False,
-               on_done: Callable[[Any], object] | None = None) -> list[Check]:
+               on_done: Callable[[Any], object] | None = None,
+               on_wait: Callable[[], object] | None = None) -> list[Check]:
     """Checks for ``numbers``, in figure order (worker processes when jobs > 1).  With
-    ``guard``, a figure whose verification raises becomes a failed row instead of an error."""
+    ``guard``, a figure whose verification raises becomes a failed row instead of an error.
+    ``on_done``, ``on_wait``: progress (:func:`parallel_map`)."""
     from .checks import guarded_verify, verify_figure
 
     validate_all(spec, numbers)
     parts = parallel_map(guarded_verify if guard else verify_figure,
-                         [(spec, n) for n in numbers], jobs, on_done=on_done)
+                         [(spec, n) for n in numbers], jobs, on_done=on_done, on_wait=on_wait)
     return [c for part in parts for c in part]
 
 
@@ -253,10 +259,10 @@ def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOption
         else:
             todo.append(n)
     if todo:
-        validate_all(spec, todo)        # an invalid spec must not even create the folder
         progress.phase("figures", len(todo))
+        validate_all(spec, todo, progress.beat)   # an invalid spec must not create the folder
         rendered = parallel_map(render_figure, [(spec, n, options) for n in todo], options.jobs,
-                                on_done=progress.step)
+                                on_done=progress.step, on_wait=progress.beat)
         files = {name: data for item in rendered for name, data in item.files.items()}
         written, unchanged = write_files(out, files)
         outcome.written, outcome.unchanged = written, unchanged
@@ -334,11 +340,11 @@ def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
         else:
             todo.append(n)
     if todo:
-        validate_all(spec, todo)
         progress.phase("checks", len(todo))
+        validate_all(spec, todo, progress.beat)
         # a check that raises is a failed row (exit 1) naming the error, not an internal error
         parts = parallel_map(guarded_verify, [(spec, n) for n in todo], options.jobs,
-                             on_done=progress.step)
+                             on_done=progress.step, on_wait=progress.beat)
         for n, part in zip(todo, parts):
             cached[n] = part
             manifest.record(f"verify-{n}", keys[n], {}, [_check_to_dict(c) for c in part])

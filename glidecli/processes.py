@@ -37,12 +37,18 @@ def worker_init(parent_pid: int) -> None:
         os._exit(1)
 
 
+WAIT = 1.0      # seconds: how often a waiting parent calls on_wait
+
+
 def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], jobs: int = 1,
-                 on_done: Callable[[Any], object] | None = None) -> list[T]:
+                 on_done: Callable[[Any], object] | None = None,
+                 on_wait: Callable[[], object] | None = None) -> list[T]:
     """``[function(*item) for item in items]``, in ``jobs`` forked worker processes when
     jobs > 1.  Results come back in the order of ``items``; ``on_done(item)`` is called as each
-    one finishes (for progress reports).  The first exception is raised in the caller, and an
-    interruption (Ctrl-C, SIGTERM) kills the workers at once."""
+    one finishes (for progress reports), ``on_wait()`` every :data:`WAIT` seconds while the
+    parent waits for its workers (a heartbeat: a log hears of an item that takes long).  The
+    first exception is raised in the caller, and an interruption (Ctrl-C, SIGTERM) kills the
+    workers at once."""
     work = list(items)
     if jobs <= 1 or len(work) <= 1:
         results: list[T] = []
@@ -53,7 +59,7 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
                 on_done(item)
         return results
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     # The plotting stack is imported once here, before forking: the workers share it instead
     # of each importing matplotlib again (~0.3 s of CPU per worker).
@@ -66,12 +72,18 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
     try:
         futures = {pool.submit(function, *item): k for k, item in enumerate(work)}
         done: list[Any] = [None] * len(work)
-        for future in as_completed(futures):
-            k = futures[future]
-            done[k] = future.result()
+        pending = set(futures)
+        while pending:
+            finished, pending = wait(pending, timeout=WAIT, return_when=FIRST_COMPLETED)
             checkpoint()
-            if on_done:
-                on_done(work[k])
+            if on_wait and not finished:
+                on_wait()
+            for future in sorted(finished, key=futures.__getitem__):
+                k = futures[future]
+                done[k] = future.result()
+                checkpoint()
+                if on_done:
+                    on_done(work[k])
     except BaseException:
         _kill_workers(pool)
         raise

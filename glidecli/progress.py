@@ -32,6 +32,9 @@ class Progress:
     def close(self) -> None:
         """The work is over (or failed): end the current phase."""
 
+    def beat(self) -> None:
+        """Still working on the current step (a heartbeat, e.g. while waiting for workers)."""
+
     def step(self, *_item: object) -> None:
         """:meth:`advance` by one, with any arguments ignored (an ``on_done`` callback)."""
         self.advance(1)
@@ -41,17 +44,20 @@ SILENT = Progress()
 
 
 class LogProgress(Progress):
-    """Progress for a log: a line ``"<label> <done>/<total>"`` (``figures 12/31``,
-    ``report: checks 3/31``) when a phase starts or a step ends at least ``interval`` seconds
-    after the last line this object wrote (or after its creation, the start of the command):
-    a run shorter than ``interval`` writes none, a long one one line every ``interval``
-    seconds or so, never one per step.  ``write`` prints a line; ``clock`` gives seconds
-    (injectable: a test drives a fake clock)."""
+    """Progress for a log: a line ``"<label> <done>/<total> (<seconds> s)"`` (``figures 12/31
+    (26 s)``, ``report: checks 3/31 (14 s)``: the steps done, the seconds since this object
+    was made, the start of the command) when a phase starts, a step ends or a heartbeat
+    (:meth:`beat`) comes at least ``interval`` seconds after the last line this object wrote
+    (or after its creation): a run shorter than ``interval`` writes none, a long one a line
+    every ``interval`` seconds or so, never one per step.  ``write`` prints a line; ``clock``
+    gives seconds (injectable: a test drives a fake clock); ``interval`` defaults to
+    :data:`LOG_INTERVAL`."""
 
     def __init__(self, write: Callable[[str], object], clock: Callable[[], float] = time.monotonic,
-                 interval: float = LOG_INTERVAL) -> None:
-        self.write, self.clock, self.interval = write, clock, interval
-        self.last = clock()
+                 interval: float | None = None) -> None:
+        self.write, self.clock = write, clock
+        self.interval = LOG_INTERVAL if interval is None else interval
+        self.start = self.last = clock()
         self.label, self.total, self.done = "", 0, 0
 
     def phase(self, label: str, total: int) -> None:
@@ -62,11 +68,14 @@ class LogProgress(Progress):
         self.done += steps
         self._maybe_write()
 
+    def beat(self) -> None:
+        self._maybe_write()
+
     def _maybe_write(self) -> None:
         now = self.clock()
         if self.label and now - self.last >= self.interval:
             self.last = now
-            self.write(f"{self.label} {self.done}/{self.total}")
+            self.write(f"{self.label} {self.done}/{self.total} ({now - self.start:.0f} s)")
 
     def close(self) -> None:
         self.label = ""

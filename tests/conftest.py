@@ -210,7 +210,7 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
     calls = {}
     validity_report = glidecli.simulation.validity.validity_report
 
-    def figures(spec_, numbers, jobs=1, dpi=report_content.DPI, on_done=None):
+    def figures(spec_, numbers, jobs=1, dpi=report_content.DPI, on_done=None, on_wait=None):
         calls["figures"] = (list(numbers), dpi)
         return [entries[n] for n in numbers]
 

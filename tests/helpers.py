@@ -292,7 +292,7 @@ class memory_cap:
 BUILD_DATE = "86400"        # SOURCE_DATE_EPOCH of the small builds: 1970-01-02 in both
 
 
-def stand_in_checks(spec, numbers, jobs=1, guard=False, on_done=None):
+def stand_in_checks(spec, numbers, jobs=1, guard=False, on_done=None, on_wait=None):
     """What pipeline.run_verify returns (two Checks a figure, values of every kind), without
     the integrations: the full build shows them, the small build shows the real ones."""
     checks = []
@@ -317,6 +317,9 @@ class Recorder:
 
     def step(self, *_):
         self.advance()
+
+    def beat(self):
+        pass
 
     def close(self):
         pass

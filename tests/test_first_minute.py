@@ -342,8 +342,12 @@ def test_verify_prints_one_line_per_check_when_not_on_a_terminal(tmp_path):
 
 # --------------------------------------------------------------------------- progress
 def test_progress_appears_only_on_a_terminal_and_never_with_quiet(monkeypatch, tmp_path):
+    """A bar on a terminal; off one, a run shorter than the log's interval prints its summary
+    alone (the log's lines: test_progress)."""
     import glidecli.cli as cli_module
+    import glidecli.progress
 
+    monkeypatch.setattr(glidecli.progress, "LOG_INTERVAL", 1e9)    # (a busy machine is slow)
     status, _, err = run_cli("fig", "5", "6", "--out", tmp_path / "a")
     assert status == 0 and err.splitlines() == [err.strip()] and "2 figures: 2 rebuilt" in err
     monkeypatch.setattr(cli_module, "_isatty", lambda stream: True)
@@ -367,7 +371,8 @@ def test_the_flat_earth_map_reports_its_progress():
 def test_the_report_reports_every_phase(small, full):
     """A report hears of every phase, each step of it counted: the small report's build
     (helpers.SMALL: two figures, no map; its claims are the session's, reported done one by
-    one as evaluate_all does) and the full report's PDF pages."""
+    one as evaluate_all does) and the full report's PDF: its layout (each block of the
+    errata, each table) and its pages."""
     from glidecli import report
     from glidecli.statements import all_claims
 
@@ -376,5 +381,9 @@ def test_the_report_reports_every_phase(small, full):
     assert labels == ["report: figures", "report: checks", "report: claims"]
     assert recorder.phases[0][1:] == [2, 2] and recorder.phases[1][1:] == [2, 2]
     assert recorder.phases[2][1:] == [len(all_claims())] * 2
+    from glidecli.report.markdown import report_errata
+
     pages = report.pdf_page_count(full[0])
-    assert full.recorder.phases == [["report: PDF pages", pages, pages]]
+    layout = len(report_errata(full[0].errata)) + len(report.pdf_tables(full[0]))  # blocks, tables
+    assert full.recorder.phases == [["report: PDF layout", layout, layout],
+                                    ["report: PDF pages", pages, pages]]

@@ -57,9 +57,7 @@ def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
         return [], False
     numbers = list(spec.figures)
     progress.phase("report: spec", len(numbers))
-    for number in numbers:          # (each figure's first validation imports its modules)
-        validate_all(spec, [number])
-        progress.advance()
+    validate_all(spec, numbers, progress.step)
     data = build(spec, numbers, options.jobs, progress=progress)
     check_output_dir(out)
     written = write_report(out, data, progress=progress)

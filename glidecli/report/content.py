@@ -113,12 +113,15 @@ def untitled_png(fig_spec: FigureSpec, result: FigureResult, dpi: int = DPI) -> 
 
 
 def compute_figures(spec: Spec, numbers: Sequence[int], jobs: int = 1, dpi: int = DPI,
-                    on_done: Callable[[Any], object] | None = None) -> list[FigureEntry]:
-    """FigureEntry items for ``numbers`` in figure order (worker processes when jobs > 1)."""
+                    on_done: Callable[[Any], object] | None = None,
+                    on_wait: Callable[[], object] | None = None) -> list[FigureEntry]:
+    """FigureEntry items for ``numbers`` in figure order (worker processes when jobs > 1;
+    ``on_done``, ``on_wait``: progress, as :func:`glidecli.processes.parallel_map`'s)."""
     from ..pipeline import parallel_map, validate_all
 
     validate_all(spec, numbers)
-    return parallel_map(figure_entry, [(spec, n, dpi) for n in numbers], jobs, on_done=on_done)
+    return parallel_map(figure_entry, [(spec, n, dpi) for n in numbers], jobs, on_done=on_done,
+                        on_wait=on_wait)
 
 
 def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
@@ -133,9 +136,10 @@ def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
     numbers = list(spec.figures) if numbers is None else list(numbers)
     errata = errata_text()
     progress.phase("report: figures", len(numbers))
-    figures = compute_figures(spec, numbers, jobs, on_done=progress.step)
+    figures = compute_figures(spec, numbers, jobs, on_done=progress.step, on_wait=progress.beat)
     progress.phase("report: checks", len(numbers))
-    checks = run_verify(spec, numbers, jobs, guard=True, on_done=progress.step)
+    checks = run_verify(spec, numbers, jobs, guard=True, on_done=progress.step,
+                        on_wait=progress.beat)
     progress.phase("report: claims", len(all_claims()))
     claims = evaluate_all(spec, on_done=progress.step)
     where = None
@@ -146,7 +150,8 @@ def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
         def mapper(function, cells):        # the report's forked workers, not a spawned pool
             cells = list(cells)
             progress.phase("report: flat-Earth map", len(cells))
-            return parallel_map(function, [(c,) for c in cells], jobs, on_done=progress.step)
+            return parallel_map(function, [(c,) for c in cells], jobs, on_done=progress.step,
+                                on_wait=progress.beat)
 
         where = validity_report(jobs=jobs, dpi=VALIDITY_DPI, mapper=mapper)
     return ReportData(spec_file=str(spec.file), figures=figures, checks=checks, claims=claims,

@@ -124,7 +124,8 @@ def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, 
     def mapper(function, cells):
         cells = list(cells)
         progress.phase("flat-Earth map", len(cells))
-        return parallel_map(function, [(c,) for c in cells], jobs, on_done=progress.step)
+        return parallel_map(function, [(c,) for c in cells], jobs, on_done=progress.step,
+                            on_wait=progress.beat)
 
     outputs, text = map_outputs("", formats, dpi=dpi, summary=summary, mapper=mapper, **grid)
     return {name: data if isinstance(data, bytes) else data.encode("utf-8")
