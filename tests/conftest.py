@@ -269,18 +269,18 @@ def report_layout(full, tmp_path_factory):
 @pytest.fixture(scope="session")
 def small_cli(tmp_path_factory, small_spec_file):
     """The small report (helpers.SMALL: two figures, no map) through the installed command
-    line, in a process of its own (another hash seed, two worker processes): (the finished
-    process, its --out folder)."""
-    import subprocess
-
-    from helpers import PROCESS_TIMEOUT, glidecli_argv, hash_seed_env
+    line, in a process of its own (another hash seed, two worker processes), its stderr a
+    pipe (a log) read line by line as it arrives: (the finished process, its --out folder);
+    ``.stamps``: [(seconds since the start, stderr line)], ``.seconds``: until the exit."""
+    from helpers import glidecli_argv, hash_seed_env, timestamped_run
 
     out = tmp_path_factory.mktemp("report_cli")
-    proc = subprocess.run(glidecli_argv("report", "--spec", small_spec_file, "--out", out,
-                                        "--jobs", 2),
-                          capture_output=True, text=True, timeout=PROCESS_TIMEOUT,
-                          env={**hash_seed_env(4321), "SOURCE_DATE_EPOCH": BUILD_DATE})
-    return proc, out
+    proc, stamps, seconds = timestamped_run(
+        glidecli_argv("report", "--spec", small_spec_file, "--out", out, "--jobs", 2),
+        env={**hash_seed_env(4321), "SOURCE_DATE_EPOCH": BUILD_DATE})
+    run = Build((proc, out))
+    run.stamps, run.seconds = stamps, seconds
+    return run
 
 
 @pytest.fixture(scope="session")
@@ -309,8 +309,11 @@ def small(small_spec_file, small_claims, small_cli):
 
 
 class Build(tuple):
-    """(ReportData, folder) of a report build, with the progress it reported (``recorder``)."""
+    """(ReportData, folder) of a report build, with the progress it reported (``recorder``);
+    or (process, folder) of `glidecli report`, with its timestamped stderr (``stamps``)."""
     recorder: Any
+    stamps: Any
+    seconds: float
 
 
 # `make test-fast` runs `pytest -m "not slow"`: a test that costs seconds of CPU (a real

@@ -102,6 +102,45 @@ def glidecli_argv(*args):
     return [*head, *map(str, args)]
 
 
+def timestamped_run(argv, timeout=PROCESS_TIMEOUT, **popen):
+    """Run ``argv`` with its stderr read as it arrives, each line timestamped: (the finished
+    process as subprocess.run returns it, [(seconds since the start, line)], seconds from
+    the start to the exit).  Standard output goes to a file (read at the end)."""
+    import select
+    import subprocess
+    import tempfile
+    import time
+
+    start = time.monotonic()
+    with tempfile.TemporaryFile() as out:
+        proc = subprocess.Popen(argv, stdout=out, stderr=subprocess.PIPE, **popen)
+        fd, chunks, stamps, pending = proc.stderr.fileno(), [], [], b""
+        while True:
+            left = start + timeout - time.monotonic()
+            if left <= 0:
+                proc.kill()
+                proc.wait()
+                raise subprocess.TimeoutExpired(argv, timeout)
+            if not select.select([fd], [], [], left)[0]:
+                continue
+            chunk = os.read(fd, 65536)
+            now = time.monotonic() - start
+            if not chunk:
+                break
+            chunks.append(chunk)
+            *lines, pending = (pending + chunk).split(b"\n")
+            stamps += [(now, line.decode("utf-8", "replace")) for line in lines]
+        if pending:
+            stamps.append((now, pending.decode("utf-8", "replace")))
+        proc.stderr.close()
+        status = proc.wait(timeout=max(1.0, start + timeout - time.monotonic()))
+        end = time.monotonic() - start
+        out.seek(0)
+        stdout = out.read().decode("utf-8", "replace")
+    stderr = b"".join(chunks).decode("utf-8", "replace")
+    return subprocess.CompletedProcess(argv, status, stdout, stderr), stamps, end
+
+
 def child_env(seed=None):
     """The environment of a glidecli process that a test starts: this one's, with
     PYTHONHASHSEED set to ``seed`` (when given) and bytecode caching allowed as on a user's

@@ -18,8 +18,9 @@ def write_report(out, data, progress=SILENT):
     Returns the two paths."""
     from ..pipeline import write_files
 
-    files = {"report.html": html_text(data).encode("utf-8"),
-             "report.pdf": pdf_bytes(data, progress)}
+    html = html_text(data).encode("utf-8")
+    progress.beat()
+    files = {"report.html": html, "report.pdf": pdf_bytes(data, progress)}
     write_files(out, files)      # (its return value differs between versions of the pipeline)
     return [os.path.join(os.fspath(out), name) for name in files]
 

@@ -254,5 +254,6 @@ def pdf_bytes(data, progress=SILENT):
                 pdf.savefig(figure)
                 links += [(index, rect, target) for rect, target in page_links]
                 progress.advance()
+    progress.beat()                          # (the fonts are embedded: seconds)
     return _with_outline(buffer.getvalue(), plan, links)
 
