@@ -318,7 +318,7 @@ def _checks():
             Check(22, "gamma1 = -5 deg", "xi_total (Eq. 93)", 1e-11, 0.03, 0.02, note=long)]
 
 
-@pytest.mark.parametrize("width", [60, 72, 80, 100, 120, 160])
+@pytest.mark.parametrize("width", [50, 59, 60, 72, 80, 100, 120, 160])
 def test_the_verify_table_wraps_at_spaces_only(width):
     from glidecli.writers import verify_table
 
@@ -328,8 +328,7 @@ def test_the_verify_table_wraps_at_spaces_only(width):
     words_in |= {w for h in (verify_table.HEAD, verify_table.SHORT_HEAD) for w in h}
     words_out = {w for line in text.splitlines()[2:] for w in line.split()} - {"---"}
     assert words_out <= words_in, sorted(words_out - words_in)    # no word cut in two
-    if width >= 72:
-        assert max(len(line) for line in text.splitlines()) <= width
+    assert max(len(line) for line in text.splitlines()) <= width
 
 
 def test_verify_prints_one_line_per_check_when_not_on_a_terminal(tmp_path):

@@ -134,6 +134,24 @@ def test_claims_wrap_at_spaces_on_a_60_column_terminal(tmp_path, claim_results):
     _same_words(shown, whole)
 
 
+def test_verify_fits_a_60_column_terminal_with_every_word_whole(tmp_path):
+    """`glidecli verify 4 18` on 60 columns (each check a block of lines: the table's columns
+    do not fit): no line over 59, every word one of the table's whole lines (or a heading)."""
+    from glidecli.writers import verify_table
+
+    status, shown = in_terminal(glidecli_argv("verify", "4", "18", "--out", "out"), tmp_path,
+                                stderr_too=False)
+    assert status == 0, shown
+    whole_status, whole, _ = run_cli("verify", "4", "18", "--out", tmp_path / "out")
+    assert whole_status == 0 and max(len(line) for line in whole.splitlines()) > COLUMNS
+    lines = displayed_lines(shown)
+    assert max(len(line) for line in lines) <= COLUMNS - 1, max(lines, key=len)
+    words = set(whole.split()) | set(verify_table.HEAD) | set(verify_table.SHORT_HEAD)
+    shown_words = {w for w in shown.split() if set(w) != {"-"}}      # (the rules: "----")
+    assert shown_words <= words, sorted(shown_words - words)
+    assert shown_words >= {w for line in whole.splitlines()[2:] for w in line.split()}
+
+
 def test_a_log_of_the_report_is_never_silent_for_10_s(small_cli):
     """`glidecli report` with stderr a pipe (conftest ``small_cli``: the small report, ~20-40
     s, in its own process), each line timestamped as it arrived: from the start to the exit

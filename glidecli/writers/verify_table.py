@@ -128,7 +128,8 @@ def table_text(checks, width=None):
     columns wrapped at spaces onto continuation lines, the numeric columns under their short
     headings (:data:`SHORT_HEAD`) when the full ones do not fit, and, when even that is too
     wide for whole words (an 80-column terminal), each note on lines of its own under its row
-    (:data:`NOTE_INDENT`).  Without ``width``: one line per check."""
+    (:data:`NOTE_INDENT`); narrower still (60 columns), each check as a block of lines of
+    its own (:func:`_stacked`).  Without ``width``: one line per check."""
     body = rows(checks)
     head = HEAD
     widths = column_widths(body, width, head)
@@ -136,9 +137,11 @@ def table_text(checks, width=None):
         head = SHORT_HEAD
         widths = column_widths(body, width, head)
     if width is not None and _width(widths) > width:
-        text = _notes_below(body, width, HEAD)
-        fits = max(len(line) for line in text.splitlines()) <= width
-        return text if fits else _notes_below(body, width, SHORT_HEAD)
+        for head in (HEAD, SHORT_HEAD):
+            text = _notes_below(body, width, head)
+            if max(len(line) for line in text.splitlines()) <= width:
+                return text
+        return _stacked(body, width)
     lines = []
     for row in [head, None, *body]:
         if row is None:
@@ -178,6 +181,36 @@ def _notes_below(body, width, head):
         if row[NOTE]:
             lines += [NOTE_INDENT + line for line in _wrap(row[NOTE], note_width)]
     return "\n".join(lines)
+
+
+def _stacked(body, width):
+    """The narrowest layout, no columns: each check a block, its figure, curve and quantity on
+    a line, then its numbers, each after its heading ("verification 4.29e-12  validation
+    0.228") and the measure, then the note, all wrapped at spaces after
+    :data:`NOTE_INDENT`."""
+    lines = []
+    for row in body:
+        lines += tables.wrap(f"{row[0]:<3}  {row[1]}  {row[2]}", width, NOTE_INDENT)
+        pieces = [f"{head} {value}" for head, value in zip(NUMERIC, row[3:6]) if value]
+        lines += _packed(pieces + ([row[6]] if row[6] else []), width)
+        if row[NOTE]:
+            lines += tables.wrap(NOTE_INDENT + row[NOTE], width, NOTE_INDENT)
+    return "\n".join(lines)
+
+
+def _packed(pieces, width):
+    """``pieces`` on lines after :data:`NOTE_INDENT`, separated by :data:`GAP`, as many on a
+    line as fit in ``width``; a piece never split unless it alone is too wide."""
+    lines, line = [], ""
+    for piece in pieces:
+        if line and len(NOTE_INDENT + line + GAP + piece) > width:
+            lines.append(NOTE_INDENT + line)
+            line = ""
+        line = piece if not line else line + GAP + piece
+        if len(NOTE_INDENT + line) > width:
+            *full, line = tables.wrap(line, width - len(NOTE_INDENT))
+            lines += [NOTE_INDENT + part for part in full]
+    return lines + ([NOTE_INDENT + line] if line else [])
 
 
 def markdown_text(checks):
