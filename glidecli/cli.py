@@ -146,14 +146,21 @@ def _isatty(stream):
 
 def _width(stream):
     """The width a line printed on ``stream`` may take: the terminal's columns less one (a
-    terminal that wraps as soon as its last column is written would show a blank line), from
-    shutil's terminal size (``COLUMNS``, else the terminal's own); None when ``stream`` is
-    not a terminal (a file or a pipe gets whole lines)."""
+    terminal that wraps as soon as its last column is written would show a blank line):
+    ``COLUMNS`` when set, else the size of ``stream``'s own terminal (stderr's when stdout is
+    redirected), else shutil's terminal size; None when ``stream`` is not a terminal (a file
+    or a pipe gets whole lines)."""
     import shutil
 
     if not _isatty(stream):
         return None
-    return max(20, shutil.get_terminal_size((80, 24)).columns - 1)
+    columns = shutil.get_terminal_size((80, 24)).columns
+    if not os.environ.get("COLUMNS"):
+        try:
+            columns = os.get_terminal_size(stream.fileno()).columns or columns
+        except (AttributeError, OSError, ValueError):
+            pass
+    return max(20, columns - 1)
 
 
 def _fit(text, width, indent=""):

@@ -112,33 +112,31 @@ def timestamped_run(argv, timeout=PROCESS_TIMEOUT, **popen):
     import time
 
     start = time.monotonic()
+    deadline = start + timeout              # a hang guard, not a speed limit
     with tempfile.TemporaryFile() as out:
         proc = subprocess.Popen(argv, stdout=out, stderr=subprocess.PIPE, **popen)
         fd, chunks, stamps, pending = proc.stderr.fileno(), [], [], b""
-        while True:
-            left = start + timeout - time.monotonic()
-            if left <= 0:
-                proc.kill()
-                proc.wait()
-                raise subprocess.TimeoutExpired(argv, timeout)
-            if not select.select([fd], [], [], left)[0]:
+        while time.monotonic() < deadline:
+            if not select.select([fd], [], [], 1.0)[0]:
                 continue
             chunk = os.read(fd, 65536)
-            now = time.monotonic() - start
+            arrived = time.monotonic() - start
             if not chunk:
                 break
             chunks.append(chunk)
-            *lines, pending = (pending + chunk).split(b"\n")
-            stamps += [(now, line.decode("utf-8", "replace")) for line in lines]
+            *whole, pending = (pending + chunk).split(b"\n")
+            stamps += [(arrived, line.decode("utf-8", "replace")) for line in whole]
+        else:
+            proc.kill()
         if pending:
-            stamps.append((now, pending.decode("utf-8", "replace")))
+            stamps.append((arrived, pending.decode("utf-8", "replace")))
         proc.stderr.close()
-        status = proc.wait(timeout=max(1.0, start + timeout - time.monotonic()))
-        end = time.monotonic() - start
+        code = proc.wait(timeout=60)
+        until_exit = time.monotonic() - start
         out.seek(0)
         stdout = out.read().decode("utf-8", "replace")
     stderr = b"".join(chunks).decode("utf-8", "replace")
-    return subprocess.CompletedProcess(argv, status, stdout, stderr), stamps, end
+    return subprocess.CompletedProcess(argv, code, stdout, stderr), stamps, until_exit
 
 
 def child_env(seed=None):

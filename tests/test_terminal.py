@@ -23,15 +23,15 @@ COLUMNS = 60
 ESCAPE = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]")      # click hides and shows the cursor
 
 
-def in_terminal(argv, cwd, columns=COLUMNS, stderr_too=True):
-    """Run ``argv`` with standard output (and error, when ``stderr_too``; else it goes to
-    /dev/null) on a pseudo-terminal ``columns`` wide, COLUMNS and LINES unset: (exit status,
-    everything written to the terminal)."""
+def in_terminal(argv, cwd, columns=COLUMNS, stderr_too=True, stdout_too=True):
+    """Run ``argv`` with standard output and error on a pseudo-terminal ``columns`` wide
+    (either one to /dev/null instead without ``stdout_too`` or ``stderr_too``), COLUMNS and
+    LINES unset: (exit status, everything written to the terminal)."""
     master, slave = os.openpty()
     fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, columns, 0, 0))
     env = {k: v for k, v in child_env().items() if k not in ("COLUMNS", "LINES")}
     env["PYTHONIOENCODING"] = "utf-8"
-    proc = subprocess.Popen(argv, stdin=slave, stdout=slave,
+    proc = subprocess.Popen(argv, stdin=slave, stdout=slave if stdout_too else subprocess.DEVNULL,
                             stderr=slave if stderr_too else subprocess.DEVNULL, cwd=cwd,
                             env=env)
     os.close(slave)
@@ -103,6 +103,18 @@ def test_all_on_a_60_column_terminal_fits_and_leaves_no_staircase(tmp_path):
     assert [row.split("  [")[0] for row in rows[:-1]] == ["figures"], rows
     assert rows[-1].startswith("31 figures: 31 rebuilt, 0 up to date -> out/ in "), rows
     assert "100%" in rows[0]
+
+
+def test_the_bar_fits_the_terminal_of_stderr_when_stdout_is_redirected(tmp_path):
+    """`glidecli fig 5 6 --force > file`: stderr alone on the 60-column terminal (shutil would
+    measure stdout's and fall back to 80 columns): the bar and the summary fit."""
+    status, text = in_terminal(glidecli_argv("fig", "5", "6", "--force", "--out", "out"),
+                               tmp_path, stdout_too=False)
+    assert status == 0, text
+    rows = [row for row in screen_rows(text) if row]
+    assert max(len(line) for line in displayed_lines(text)) <= COLUMNS - 1, rows
+    assert [row.split("  [")[0] for row in rows] == ["figures", rows[-1]], rows
+    assert rows[-1].startswith("2 figures: 2 rebuilt")
 
 
 def _same_words(shown, whole):
