@@ -198,6 +198,43 @@ def glidecli_argv(*args):
     return [*head, *map(str, args)]
 
 
+def timestamped_run(argv, timeout=PROCESS_TIMEOUT, **popen):
+    """Run ``argv`` with its stderr read as it arrives, each line timestamped: (the finished
+    process as subprocess.run returns it, [(seconds since the start, line)], seconds from
+    the start to the exit).  Standard output goes to a file (read at the end)."""
+    import select
+    import subprocess
+    import tempfile
+    import time
+
+    start = time.monotonic()
+    deadline = start + timeout              # a hang guard, not a speed limit
+    with tempfile.TemporaryFile() as out:
+        proc = subprocess.Popen(argv, stdout=out, stderr=subprocess.PIPE, **popen)
+        fd, chunks, stamps, pending = proc.stderr.fileno(), [], [], b""
+        while time.monotonic() < deadline:
+            if not select.select([fd], [], [], 1.0)[0]:
+                continue
+            chunk = os.read(fd, 65536)
+            arrived = time.monotonic() - start
+            if not chunk:
+                break
+            chunks.append(chunk)
+            *whole, pending = (pending + chunk).split(b"\n")
+            stamps += [(arrived, line.decode("utf-8", "replace")) for line in whole]
+        else:
+            proc.kill()
+        if pending:
+            stamps.append((arrived, pending.decode("utf-8", "replace")))
+        proc.stderr.close()
+        code = proc.wait(timeout=60)
+        until_exit = time.monotonic() - start
+        out.seek(0)
+        stdout = out.read().decode("utf-8", "replace")
+    stderr = b"".join(chunks).decode("utf-8", "replace")
+    return subprocess.CompletedProcess(argv, code, stdout, stderr), stamps, until_exit
+
+
 def child_env(seed=None):
     """The environment of a glidecli process that a test starts: this one's, with
     PYTHONHASHSEED set to ``seed`` (when given) and bytecode caching allowed as on a user's
@@ -388,7 +425,7 @@ class memory_cap:
 BUILD_DATE = "86400"        # SOURCE_DATE_EPOCH of the small builds: 1970-01-02 in both
 
 
-def stand_in_checks(spec, numbers, jobs=1, guard=False, on_done=None):
+def stand_in_checks(spec, numbers, jobs=1, guard=False, on_done=None, on_wait=None):
     """What pipeline.run_verify returns (two Checks a figure, values of every kind), without
     the integrations: the full build shows them, the small build shows the real ones."""
     checks = []
@@ -413,6 +450,9 @@ class Recorder:
 
     def step(self, *_):
         self.advance()
+
+    def beat(self):
+        pass
 
     def close(self):
         pass

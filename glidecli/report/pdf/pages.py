@@ -243,7 +243,7 @@ def pdf_bytes(data, progress=SILENT):
     from matplotlib.backends.backend_pdf import PdfPages
 
     metrics = Metrics()
-    plan = pdf_plan(data, metrics)
+    plan = pdf_plan(data, metrics, progress)
     links = []
     buffer = io.BytesIO()
     progress.phase("report: PDF pages", len(plan.pages))
@@ -254,5 +254,6 @@ def pdf_bytes(data, progress=SILENT):
                 pdf.savefig(figure)
                 links += [(index, rect, target) for rect, target in page_links]
                 progress.advance()
+    progress.beat()                          # (the fonts are embedded: seconds)
     return _with_outline(buffer.getvalue(), plan, links)
 
