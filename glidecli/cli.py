@@ -116,7 +116,7 @@ class Console:
         if self.quiet:
             return Progress()
         if not _isatty(sys.stderr):
-            return LogProgress(lambda line: say(line, err=True))
+            return LogProgress.ticking(lambda line: say(line, err=True))
         return TerminalProgress()
 
     def note(self, text):

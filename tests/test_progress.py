@@ -99,7 +99,9 @@ def test_the_null_progress_says_nothing_and_takes_every_call():
 # --------------------------------------------------------------------------- the console
 def test_the_console_picks_lines_off_a_terminal_a_bar_on_one_nothing_when_quiet(monkeypatch):
     monkeypatch.setattr(cli_module.sys, "stderr", io.StringIO())
-    assert type(cli_module.Console().progress()) is LogProgress
+    log = cli_module.Console().progress()
+    log.close()
+    assert type(log) is LogProgress
     assert type(cli_module.Console(quiet=True).progress()) is Progress
     monkeypatch.setattr(cli_module, "_isatty", lambda stream: True)
     assert type(cli_module.Console().progress()) is cli_module.TerminalProgress
@@ -114,6 +116,7 @@ def test_a_log_gets_progress_lines_and_quiet_gets_none(monkeypatch, tmp_path):
     import re
 
     monkeypatch.setattr(glidecli.progress, "LOG_INTERVAL", 0.0)
+    monkeypatch.setattr(glidecli.progress, "LOG_TICK", 0)      # only the work's own calls
     status, _, err = run_cli("fig", "5", "6", "--out", tmp_path / "a", "--force")
     *lines, summary = err.splitlines()
     counts = [int(re.fullmatch(r"figures (\d)/2 \(\d+ s\)", line).group(1)) for line in lines]
@@ -178,3 +181,82 @@ def test_the_terminal_bar_fits_the_terminal_less_one_column(monkeypatch, columns
                                                                 "report: flat-Earth map"]
     assert max(len(line) for line in re.split(r"[\r\n]", re.sub(
         r"\x1b\[[0-9;?]*[A-Za-z]", "", stream.getvalue()))) <= columns - 1
+
+
+# --------------------------------------------------------------------------- the ticker
+def _wait_for(condition, limit=30.0):
+    """Poll ``condition`` until it holds (a bound on a hang, not a timing assertion)."""
+    import time
+
+    end = time.monotonic() + limit
+    while not condition():
+        assert time.monotonic() < end, "the condition never held"
+        time.sleep(0.01)
+
+
+def _tickers_alive():
+    import threading
+
+    return [t for t in threading.enumerate() if t.name == "glidecli-log-ticker"]
+
+
+def test_the_ticker_writes_through_a_step_that_never_ends_and_stops_at_close():
+    """A phase whose one step never reports (a long PDF page): the command line's ticker beats
+    for it, so lines come all the same; after close() the thread is gone and nothing more is
+    written."""
+    lines = []
+    progress = LogProgress(lines.append, interval=0.0, tick=0.01)
+    progress.phase("report: PDF pages", 3)
+    _wait_for(lambda: len(lines) >= 3)
+    assert set(lines[1:3]) <= {f"report: PDF pages 0/3 ({s} s)" for s in range(0, 30)}
+    progress.close()
+    assert _tickers_alive() == []
+    written = len(lines)
+    progress.beat()
+    assert len(lines) == written
+
+
+def test_the_ticker_ends_quietly_when_its_log_cannot_be_written():
+    import threading
+
+    def broken(line):
+        if threading.current_thread().name == "glidecli-log-ticker":
+            raise BrokenPipeError("stderr is closed")
+
+    progress = LogProgress(broken, interval=0.0, tick=0.01)
+    progress.phase("figures", 31)
+    _wait_for(lambda: _tickers_alive() == [])
+    progress.close()
+
+
+def test_a_forked_worker_inherits_no_ticker_and_the_parent_ticks_on():
+    """parallel_map forks while the ticker runs: each worker has one thread (no ticker that
+    could hold a lock across the fork), and the parent's ticker is back after the fork."""
+    import threading
+
+    from glidecli.processes import parallel_map
+
+    lines = []
+    progress = LogProgress(lines.append, interval=0.0, tick=0.01)
+    progress.phase("figures", 2)
+    try:
+        counts = parallel_map(threading.active_count, [(), ()], jobs=2)
+        assert counts == [1, 1]
+        assert len(_tickers_alive()) == 1
+        before = len(lines)
+        _wait_for(lambda: len(lines) > before)
+    finally:
+        progress.close()
+    assert _tickers_alive() == []
+
+
+def test_the_command_line_ticks_and_quiet_does_not(monkeypatch):
+    monkeypatch.setattr(cli_module.sys, "stderr", io.StringIO())
+    progress = cli_module.Console().progress()
+    try:
+        assert len(_tickers_alive()) == 1
+    finally:
+        progress.close()
+    assert _tickers_alive() == []
+    cli_module.Console(quiet=True).progress().close()
+    assert _tickers_alive() == []
