@@ -7,6 +7,11 @@ Every numerical integration of glidecli (verify, --overlay, claims, simulate) go
 occur, an evaluation budget exhausted, a non-finite state.  A :class:`Trajectory` refuses to
 evaluate its dense output outside the interval it integrated (no silent extrapolation).
 
+A terminal event may stop the run only where a condition on the state holds (``stop_if``: an
+apogee ends a run only at or above a ceiling): at its other occurrences the run resumes from
+the event's state, one integration after the other, and the pieces are one :class:`Trajectory`
+(its samples, events and dense output joined).
+
 scipy.integrate is imported inside :func:`integrate`, so importing this module stays cheap.
 """
 from __future__ import annotations
@@ -51,18 +56,25 @@ class Event:
     """A named event g(t, y) = 0 of an integration.
 
     ``terminal``: stop there.  ``direction``: +1 rising, -1 falling, 0 both.  ``required``: the
-    integration must meet it, else :class:`IntegrationError`."""
+    integration must meet it, else :class:`IntegrationError`.  ``stop_if`` (terminal events
+    with a direction only): ``stop_if(t, y, *args)`` says at each occurrence whether it ends
+    the run; where it does not, the run resumes from that state (the occurrence is recorded,
+    and the event is armed again only past it)."""
     name: str
     function: Callable[..., float]      # g(t, y, *args)
     terminal: bool = False
     direction: float = 0.0
     required: bool = False
+    stop_if: Callable[..., bool] | None = None
 
 
 def event(name: str, function: Callable[..., float], terminal: bool = False,
-          direction: float = 0.0, required: bool = False) -> Event:
+          direction: float = 0.0, required: bool = False,
+          stop_if: Callable[..., bool] | None = None) -> Event:
     """An :class:`Event` (the one factory of events)."""
-    return Event(name, function, terminal, direction, required)
+    if stop_if is not None and not (terminal and direction in (1, -1, 1.0, -1.0)):
+        raise ValueError(f"event '{name}': stop_if needs a terminal event with a direction")
+    return Event(name, function, terminal, direction, required, stop_if)
 
 
 class _BudgetExceeded(Exception):
@@ -73,11 +85,45 @@ class _SolverEvent:
     """An :class:`Event` as ``solve_ivp`` takes it: ``g(t, y, *args)`` carrying ``terminal``
     and ``direction``."""
 
-    def __init__(self, ev: Event) -> None:
+    def __init__(self, ev: Event, offset: float = 0.0) -> None:
         self.function, self.terminal, self.direction = ev.function, ev.terminal, ev.direction
+        self.offset = offset
 
     def __call__(self, t: float, y: np.ndarray, *args: Any) -> float:
-        return self.function(t, y, *args)
+        value = self.function(t, y, *args)
+        return value - self.offset if self.offset else value
+
+
+def _rearmed(ev: Event, t: float, y: np.ndarray, args: Sequence[Any]) -> _SolverEvent:
+    """``ev`` for a run resumed at its own occurrence (t, y): its function shifted by its value
+    there and one unit in the last place beyond, so that it starts on the far side of its zero
+    (solve_ivp counts a step from exactly 0 as a crossing) and the same occurrence is not found
+    again; the shift is a few 1e-16 of the function's scale."""
+    value = float(ev.function(t, y, *args))
+    return _SolverEvent(ev, value + math.ulp(value) if ev.direction < 0
+                        else value - math.ulp(value))
+
+
+class _Pieces:
+    """The dense outputs of the integrations of one resumed run, as one function of t."""
+
+    def __init__(self, pieces: list[tuple[float, float, Callable[..., np.ndarray]]]) -> None:
+        self.pieces = pieces
+
+    def __call__(self, t: np.ndarray) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        scalar = t.ndim == 0
+        flat = np.atleast_1d(t)
+        out: np.ndarray | None = None
+        for lo, hi, dense in self.pieces:
+            mask = (flat >= lo) & (flat <= hi)
+            if mask.any():
+                values = np.asarray(dense(flat[mask])).reshape(-1, int(mask.sum()))
+                if out is None:
+                    out = np.empty((values.shape[0], flat.size))
+                out[:, mask] = values
+        assert out is not None
+        return out[:, 0] if scalar else out
 
 
 @dataclass
@@ -171,33 +217,89 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
                                   "evaluations of the equations (a stiff run)")
         return rhs(t, y, *a)
 
-    wrapped = [_SolverEvent(ev) for ev in events]
-    try:
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            sol = solve_ivp(counted, t_span, np.asarray(y0, dtype=float), args=tuple(args),
-                            events=wrapped or None, dense_output=dense, max_step=max_step,
-                            t_eval=t_eval, **settings)
-    except _BudgetExceeded as exceeded:
-        raise IntegrationError(str(exceeded), what) from None
-    if not sol.success:
-        raise IntegrationError(f"the integrator failed: {sol.message}", what)
-    if not np.all(np.isfinite(sol.y)):
-        raise IntegrationError("the state became non-finite", what)
     names = [ev.name for ev in events]
-    found = {name: (np.asarray(sol.t_events[k]), np.asarray(sol.y_events[k]))
-             for k, name in enumerate(names)} if events else {}
-    terminated = None
-    if sol.status == 1:
-        for k, ev in enumerate(events):
-            if ev.terminal and len(sol.t_events[k]) and sol.t_events[k][-1] == sol.t[-1]:
-                terminated = ev.name
-                break
+    wrapped = [_SolverEvent(ev) for ev in events]
+    start, state = float(t_span[0]), np.asarray(y0, dtype=float)
+    segments: list[Any] = []
+    while True:
+        window = t_eval if t_eval is None or not segments else _window(t_eval, start,
+                                                                       t_span[1])
+        try:
+            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                sol = solve_ivp(counted, (start, t_span[1]), state, args=tuple(args),
+                                events=wrapped or None, dense_output=dense, max_step=max_step,
+                                t_eval=window, **settings)
+        except _BudgetExceeded as exceeded:
+            raise IntegrationError(str(exceeded), what) from None
+        if not sol.success:
+            raise IntegrationError(f"the integrator failed: {sol.message}", what)
+        if not np.all(np.isfinite(sol.y)):
+            raise IntegrationError("the state became non-finite", what)
+        segments.append(sol)
+        k = _stopped_by(sol, events)
+        if k is None or events[k].stop_if is None:
+            break
+        start, state = float(sol.t_events[k][-1]), np.asarray(sol.y_events[k][-1])
+        if events[k].stop_if(start, state, *args):
+            break
+        if len(segments) > _MAX_RESUMES:
+            raise IntegrationError(f"event '{events[k].name}' occurred more than "
+                                   f"{_MAX_RESUMES} times without ending the run", what)
+        wrapped = [_rearmed(ev, start, state, args) if j == k else _SolverEvent(ev)
+                   for j, ev in enumerate(events)]
+    last = segments[-1]
+    if len(segments) == 1:
+        found = {name: (np.asarray(last.t_events[k]), np.asarray(last.y_events[k]))
+                 for k, name in enumerate(names)}
+    else:
+        found = {name: (np.concatenate([np.asarray(s.t_events[k]) for s in segments]),
+                        _stacked([s.y_events[k] for s in segments], len(state)))
+                 for k, name in enumerate(names)}
+    k = _stopped_by(last, events)
+    terminated = None if k is None else events[k].name
     for ev in events:
         if ev.required and not len(found[ev.name][0]):
             raise IntegrationError(f"the expected event '{ev.name}' did not occur by "
-                                   f"t = {sol.t[-1]:.6g}", what)
+                                   f"t = {last.t[-1]:.6g}", what)
     if require_terminal and terminated is None:
         terminals = ", ".join(e.name for e in events if e.terminal)
         raise IntegrationError(f"no terminal event ({terminals}) "
-                               f"occurred by the end t = {sol.t[-1]:.6g}", what)
-    return Trajectory(sol.t, sol.y, found, terminated, what, count[0], sol.sol if dense else None)
+                               f"occurred by the end t = {last.t[-1]:.6g}", what)
+    if len(segments) == 1:
+        return Trajectory(last.t, last.y, found, terminated, what, count[0],
+                          last.sol if dense else None)
+    t = np.concatenate([s.t for s in segments])
+    y = np.concatenate([s.y for s in segments], axis=1)
+    pieces = _Pieces([(s.sol.t_min, s.sol.t_max, s.sol)
+                      for s in segments]) if dense else None
+    if t_eval is None:             # each resumed piece starts at the previous one's end
+        keep = np.concatenate([[True], np.diff(t) != 0])
+        t, y = t[keep], y[:, keep]
+    return Trajectory(t, y, found, terminated, what, count[0], pieces)
+
+
+_MAX_RESUMES = 1000     # occurrences of a stop_if event that did not end the run
+
+
+def _window(t_eval: ArrayLike, start: float, end: float) -> np.ndarray:
+    """The points of ``t_eval`` that a resumed piece from ``start`` to ``end`` gives (not its
+    start: the previous piece ended there)."""
+    points = np.asarray(t_eval, dtype=float)
+    lo, hi = sorted((start, float(end)))
+    return points[(points >= lo) & (points <= hi) & (points != start)]
+
+
+def _stopped_by(sol: Any, events: Sequence[Event]) -> int | None:
+    """The index of the terminal event that ended ``sol`` (a terminal event's occurrence
+    ends the integration, so at most one has occurred), or None."""
+    if sol.status != 1:
+        return None
+    for k, ev in enumerate(events):
+        if ev.terminal and len(sol.t_events[k]):
+            return k
+    return None
+
+
+def _stacked(states: list[Any], n: int) -> np.ndarray:
+    arrays = [np.asarray(s) for s in states if len(s)]
+    return np.concatenate(arrays) if arrays else np.empty((0, n))

@@ -4,6 +4,12 @@
 - ``ground``: the altitude falls through ``stop.altitude`` (terminal);
 - ``slow``: the speed falls through ``stop.speed`` (terminal, when given);
 - ``ceiling``: the altitude climbs through the ceiling (terminal): the vehicle skipped out;
+- ``apogee``: the flight-path angle falls through zero (a local maximum of the altitude,
+  located by the root finder on the dense output): at or above the ceiling it ends the run as
+  a skip-out (``terminated_by`` is then ``ceiling`` too, with a note), below it the run goes
+  on (:func:`~glidecli.motion.integrate.event`'s ``stop_if``).  A climb above the ceiling
+  shorter than a step (a grazing skip: tens of metres for ten seconds) starts and ends between
+  two steps, unseen by the ceiling event; its apogee is not;
 - ``peak``: d(decel)/dt falls through zero, computed from the state derivatives
   (:func:`~glidecli.motion.planet.deceleration_rate`): each local maximum of the drag
   deceleration D/(m g0), located by the integrator's root finder on its dense output, not read
@@ -133,6 +139,9 @@ def _events(case, model, vertical):
     events = [event("ground", lambda t, y, p: y[1] - case.stop_altitude, terminal=True,
                     direction=-1),
               event("ceiling", lambda t, y, p: y[1] - case.ceiling, terminal=True, direction=1)]
+    if not vertical:        # a vertical path does not turn: its apex is the "apex" event
+        events.append(event("apogee", lambda t, y, p: y[3], terminal=True, direction=-1,
+                            stop_if=lambda t, y, p: y[1] >= case.ceiling))
     if case.stop_speed is not None:
         events.append(event("slow", lambda t, y, p: y[2] - case.stop_speed, terminal=True,
                             direction=-1))
@@ -218,6 +227,13 @@ def run_model(case: Case, model: str, p: Params | None = None, samples: int | No
     traj, leg_notes = _integrate(case, model, p, profile, overrides)
     t_end = traj.t_final
     y_end = np.array(traj.y_final, dtype=float)
+    terminated_by = traj.terminated_by
+    if terminated_by == "apogee":               # a skip-out seen at its apogee
+        terminated_by = "ceiling"
+        above = (y_end[1] - case.ceiling) / case.units.length
+        leg_notes = [*leg_notes, f"{model}: its apogee, {above:.6g} {case.units.length_unit} "
+                     f"above the ceiling at t = {t_end:.6g} s, ends the run: a skip-out (the "
+                     "climb above the ceiling fell between two steps of the integrator)"]
     if traj.terminated_by == "ground":          # the root of h = stop altitude, to round-off
         y_end[1] = case.stop_altitude
     heating = case.nose_radius is not None
@@ -252,13 +268,13 @@ def run_model(case: Case, model: str, p: Params | None = None, samples: int | No
              for tp, yp in zip(*traj.events.get("peak", ((), ())))]
     end = _state_dict(t_end, y_end)
     run = ModelRun(model, t, y[0], y[1], y[2], y[3], decel, q, peak, peaks, end,
-                   traj.terminated_by, traj.evaluations, list(leg_notes), load=load,
+                   terminated_by, traj.evaluations, list(leg_notes), load=load,
                    heat_flux=np.array([heat(state) for state in y.T]) if heating else None,
                    heat_peak=heat_peak, heat_load=float(y_end[4]) if heating else None,
                    peak_kind=kind)
-    if traj.terminated_by is None:
+    if terminated_by is None:
         run.notes.append(f"{model}: {STOP_REASONS[None]} ({case.stop_time:g} s)")
-    elif traj.terminated_by == "ceiling":
+    elif terminated_by == "ceiling":
         run.notes.append(f"{model}: {STOP_REASONS['ceiling']}")
     if kind != "maximum" and peaks:
         run.notes.append(f"{model}: the largest deceleration is at the "
