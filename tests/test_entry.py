@@ -157,17 +157,19 @@ def test_the_corridor_boundaries_hold_when_re_run():
 
     case = load_case(ROOT / "examples" / "entry_corridor.yaml")
     result = corridor(case, 12.0)
-    found = {(b.model, b.kind): b for b in result.boundaries}
-    over, under = found[("spherical", "overshoot")], found[("spherical", "undershoot")]
-    assert math.isfinite(over.gamma_deg) and math.isfinite(under.gamma_deg)
+    (interval,) = result.of("spherical")
+    over, under = interval.shallow, interval.steep
+    assert (over.kind, under.kind) == ("overshoot", "undershoot")
     run = run_model(at_angle(case, under.gamma_deg), "spherical", samples=2)
     assert abs(run.peak["load"] / 12.0 - 1) < 1e-6
     captured = run_model(at_angle(case, over.gamma_deg), "spherical", samples=2)
     skipping = run_model(at_angle(case, over.bracket), "spherical", samples=2)
     assert captured.terminated_by != "ceiling" and skipping.terminated_by == "ceiling"
     assert 0 < over.bracket - over.gamma_deg <= ANGLE_TOL_DEG
-    assert abs(result.widths["spherical"] - (abs(under.gamma_deg) - abs(over.gamma_deg))) < 1e-12
-    cf = found[("closed_form", "undershoot")]
+    assert abs(interval.width - (abs(under.gamma_deg) - abs(over.gamma_deg))) < 1e-12
+    assert "flat" in result.empty and not result.of("flat")
+    (cf,) = [b for b in result.boundaries if b.model == "closed_form"]
+    assert cf.kind == "load_limit"
     assert abs(predict(at_angle(case, cf.gamma_deg)).values["peak_load"] / 12.0 - 1) < 1e-9
 
 
@@ -179,12 +181,14 @@ def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
     path = tmp_path / "c.yaml"
     path.write_text("vehicle: {ballistic_coefficient: 400, lift_to_drag: 1.5}\n"
                     "entry: {altitude: 100000, speed: 7000, flight_path_angle_deg: -6}\n"
-                    "corridor: {max_load: 2}\n")
+                    "corridor: {max_load: 1}\n")
     status, out, err = run_cli("simulate", path, "--out", tmp_path / "o")
     assert status == 0, err
     assert "no corridor" in out and (tmp_path / "o" / "c-corridor.csv").is_file()
     rows = list(csv.DictReader(open(tmp_path / "o" / "c-corridor.csv")))
-    assert {r["boundary"] for r in rows} == {"overshoot", "undershoot", "width_deg"}
+    empty = [r for r in rows if r["boundary"] == "corridor"]
+    assert {r["model"] for r in empty} == {"flat", "spherical", "closed_form"}
+    assert all(r["note"].startswith("no corridor: ") and not r["width_deg"] for r in empty)
 
 
 # --------------------------------------------------------------------------- domains

@@ -73,14 +73,28 @@ def _prediction(case):
         return pred
 
 
-def _corridor_outputs(case, stem, formats, dpi, max_load):
-    from .corridor import corridor, corridor_csv, corridor_text, render_corridor
+def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):
+    """The corridor's files, and the summary ``text`` with the corridor added in the same
+    format (text, markdown, json; the csv summary is the case's rows only: the corridor's
+    CSV is its file)."""
+    from .corridor import (corridor, corridor_csv, corridor_data, corridor_markdown,
+                           corridor_text, render_corridor)
 
     result = corridor(case, max_load)
     files = {f"{stem}-corridor.csv": corridor_csv(result).encode("utf-8")}
     for fmt in formats:
         files[f"{stem}-corridor.{fmt}"] = render_corridor(case, result, fmt, dpi)
-    return files, corridor_text(result, case.units)
+    if summary == "text":
+        text += "\n" + corridor_text(result, case.units)
+    elif summary == "markdown":
+        text += "\n" + corridor_markdown(result)
+    elif summary == "json":
+        import json
+
+        data = json.loads(text)
+        data["corridor"] = corridor_data(result)
+        text = json.dumps(data, indent=2) + "\n"
+    return files, text
 
 
 def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SILENT,
@@ -102,10 +116,8 @@ def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SI
                                     summary)
         limit = max_load if max_load is not None else case.corridor_max_load
         if limit is not None:
-            more, corridor_text = _corridor_outputs(case, stem, formats, dpi, limit)
+            more, text = _corridor_outputs(case, stem, formats, dpi, limit, summary, text)
             files.update(more)
-            if summary in ("text", "markdown"):
-                text += "\n" + corridor_text
         outputs.update(files)
         texts.append(text)
         progress.advance()
