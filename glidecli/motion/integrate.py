@@ -237,10 +237,11 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
             raise IntegrationError("the state became non-finite", what)
         segments.append(sol)
         k = _stopped_by(sol, events)
-        if k is None or events[k].stop_if is None:
+        stop_if = None if k is None else events[k].stop_if
+        if k is None or stop_if is None:
             break
         start, state = float(sol.t_events[k][-1]), np.asarray(sol.y_events[k][-1])
-        if events[k].stop_if(start, state, *args):
+        if stop_if(start, state, *args):
             break
         if len(segments) > _MAX_RESUMES:
             raise IntegrationError(f"event '{events[k].name}' occurred more than "

@@ -77,8 +77,14 @@ def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):
     """The corridor's files, and the summary ``text`` with the corridor added in the same
     format (text, markdown, json; the csv summary is the case's rows only: the corridor's
     CSV is its file)."""
-    from .corridor import (corridor, corridor_csv, corridor_data, corridor_markdown,
-                           corridor_text, render_corridor)
+    from .corridor import (
+        corridor,
+        corridor_csv,
+        corridor_data,
+        corridor_markdown,
+        corridor_text,
+        render_corridor,
+    )
 
     result = corridor(case, max_load)
     files = {f"{stem}-corridor.csv": corridor_csv(result).encode("utf-8")}
