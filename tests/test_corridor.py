@@ -1,0 +1,298 @@
+"""The entry corridor and the skip-out it rests on, held to integrations written here.
+
+The reference (:func:`_reference`) is independent of glidecli: the flat and spherical
+point-mass equations typed out again, integrated by scipy's solve_ivp (DOP853, rtol 1e-10,
+max step 5 s), with every apogee (the flight-path angle falling through zero) recorded on
+the dense output; an entry skips out when it climbs through the ceiling or has an apogee at or
+above it.  Its peak load factor is the largest of the end points and of the roots of
+d ln(rho V^2)/dt = 0.  Its boundaries are bisected here to 1e-9 deg (skip flips) or solved
+by Brent's method (loads).
+"""
+import csv
+import io
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from glidecli.simulation.case import load_case
+from glidecli.simulation.corridor import (
+    at_angle,
+    corridor,
+    corridor_csv,
+    corridor_data,
+    corridor_markdown,
+    corridor_text,
+)
+from glidecli.simulation.run import run_model
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "glidecli" / "data" / "examples"
+G0, RHO0, H, R = 9.80665, 1.225, 7200.0, 6371000.0
+
+
+# --------------------------------------------------------------------------- the reference
+def _reference(beta, E, h1, V1, gamma_deg, spherical=True):
+    """(skips out, highest apogee - h1 [m], peak load factor [g]) of an independent run."""
+    def rhs(t, y):
+        _, h, V, gam = y
+        d = RHO0 * math.exp(-h / H) * V * V / (2.0 * beta)
+        if spherical:
+            r = R + h
+            g = G0 * (R / r) ** 2
+            return [R * V * math.cos(gam) / r, V * math.sin(gam), -d - g * math.sin(gam),
+                    (E * d - (g - V * V / r) * math.cos(gam)) / V]
+        return [V * math.cos(gam), V * math.sin(gam), -d - G0 * math.sin(gam),
+                (E * d - G0 * math.cos(gam)) / V]
+
+    def apogee(t, y):
+        return y[3]
+
+    def ground(t, y):
+        return y[1]
+
+    def ceiling(t, y):
+        return y[1] - h1
+
+    def drag_rate(t, y):        # d ln(rho V^2)/dt
+        return -y[2] * math.sin(y[3]) / H + 2.0 * rhs(t, y)[2] / y[2]
+
+    apogee.direction, ground.direction, ceiling.direction = -1, -1, 1
+    ground.terminal = ceiling.terminal = True
+    drag_rate.direction = -1
+    y0 = [0.0, h1, V1, math.radians(gamma_deg)]
+    sol = solve_ivp(rhs, (0.0, 5000.0), y0, method="DOP853", rtol=1e-10, atol=1e-9,
+                    max_step=5.0, events=[apogee, ground, ceiling, drag_rate])
+    assert sol.success and sol.status == 1, sol.message
+    tops = sol.y_events[0][:, 1] if len(sol.t_events[0]) else np.array([-np.inf])
+    if len(sol.t_events[0]) and len(sol.t_events[1]):      # apogees before the ground only
+        tops = sol.y_events[0][sol.t_events[0] < sol.t_events[1][0], 1]
+    skipped = len(sol.t_events[2]) > 0 or (tops.size > 0 and tops.max() >= h1)
+    states = [y0, sol.y[:, -1]] + list(sol.y_events[3])
+    load = max(RHO0 * math.exp(-s[1] / H) * s[2] ** 2 / (2 * beta) for s in states)
+    return skipped, float(tops.max()) - h1, load * math.sqrt(1 + E * E) / G0
+
+
+def _bisect_skip(args, skip_deg, capture_deg, tol=1e-9, **kw):
+    """(captured, skipping) angles of the reference, ``tol`` apart."""
+    assert _reference(*args, skip_deg, **kw)[0] and not _reference(*args, capture_deg, **kw)[0]
+    while abs(skip_deg - capture_deg) > tol:
+        mid = 0.5 * (skip_deg + capture_deg)
+        if _reference(*args, mid, **kw)[0]:
+            skip_deg = mid
+        else:
+            capture_deg = mid
+    return capture_deg, skip_deg
+
+
+LUNAR = (5500.0 / (12.0 * 1.3), 0.3, 122000.0, 11000.0)      # beta, L/D, h1, V1
+SKIP_VEHICLE = (400.0, 1.5, 100000.0, 7000.0)
+
+
+@pytest.fixture(scope="module")
+def lunar_overshoot():
+    return _bisect_skip(LUNAR, -7.10, -7.20)
+
+
+# --------------------------------------------------------------------------- the door
+def test_integrate_resumes_where_a_stop_condition_does_not_hold():
+    """x'' - 0.2 x' + 1.01 x = 0, x = exp(t/10) sin t: the maxima (x' falling through 0)
+    grow; the run stops at the first one at or above x = 2 and resumes past the others,
+    which are recorded; the joined dense output is the exact solution across the pieces."""
+    from glidecli.motion import event, integrate
+
+    def rhs(t, y):
+        return [y[1], 0.2 * y[1] - 1.01 * y[0]]
+
+    top = event("top", lambda t, y: y[1], terminal=True, direction=-1,
+                stop_if=lambda t, y: y[0] >= 2.0)
+    run = integrate(rhs, (0.0, 100.0), [0.0, 1.0], events=[top], dense=True,
+                    profile="tight", what="test growth")
+    times = run.events["top"][0]
+    exact = [math.pi - math.atan(10.0) + 2 * k * math.pi for k in range(6)]   # tan t = -10
+    first = next(k for k, t in enumerate(exact) if math.exp(t / 10) * math.sin(t) >= 2.0)
+    assert first == 1 and run.terminated_by == "top" and len(times) == first + 1
+    assert np.allclose(times, exact[:first + 1], rtol=1e-10, atol=0)
+    t = np.linspace(0.0, run.t_final, 777)
+    assert np.allclose(run(t)[0], np.exp(t / 10) * np.sin(t), rtol=0, atol=1e-9)
+    with pytest.raises(ValueError, match="stop_if needs a terminal event"):
+        event("bad", lambda t, y: y[0], stop_if=lambda t, y: True)
+
+
+# --------------------------------------------------------------------------- the skip-out
+@pytest.mark.slow        # about 30 reference runs
+def test_a_skip_under_a_metre_above_the_ceiling_is_a_skip(lunar_overshoot):
+    """Just shallower than the lunar return's grazing angle the capsule climbs less than a
+    metre above 122 km (a second or two there): a skip-out, though no step ends above the
+    ceiling; just steeper, its apogee stays below and it is captured."""
+    case = load_case(EXAMPLES / "lunar_return.yaml")
+    captured, skipping = lunar_overshoot
+    shallow, steep = skipping + 2e-6, captured - 2e-6
+    skips, above, _ = _reference(*LUNAR, shallow)
+    assert skips and 0.0 <= above < 1.0, above          # the case the test is about
+    skips, below, _ = _reference(*LUNAR, steep)
+    assert not skips and -1.0 < below < 0.0, below
+    run = run_model(at_angle(case, shallow), "spherical", samples=2)
+    assert run.terminated_by == "ceiling", run.stop_reason
+    assert 0.0 <= run.end["h"] - case.ceiling < 1.0
+    assert run_model(at_angle(case, steep), "spherical", samples=2).terminated_by == "ground"
+
+
+@pytest.mark.slow        # a corridor search (~8 CPU-s) and the reference's bisection
+def test_the_lunar_return_overshoot_is_the_reference_s(lunar_overshoot):
+    result = corridor(load_case(EXAMPLES / "lunar_return.yaml"), 12.0)
+    (interval,) = result.of("spherical")
+    over = interval.shallow
+    assert over.kind == "overshoot" and over.shallower == "skip" and over.steeper == "within"
+    reference = 0.5 * sum(lunar_overshoot)
+    assert abs(over.gamma_deg - reference) < 1e-5, (over.gamma_deg, reference)
+    assert abs(over.bracket - reference) < 1e-5
+    assert math.isfinite(interval.width) and interval.steep.kind == "undershoot"
+    under = brentq(lambda g: _reference(*LUNAR, g)[2] - 12.0, -7.3, -7.4, xtol=1e-9)
+    assert abs(interval.steep.gamma_deg - under) < 1e-5, (interval.steep.gamma_deg, under)
+
+
+# --------------------------------------------------------------------------- skip_vehicle
+@pytest.fixture(scope="module")
+def skip_vehicle():
+    case = load_case(EXAMPLES / "skip_vehicle.yaml")
+    return case, corridor(case, 10.0)
+
+
+@pytest.mark.slow        # a corridor search of two models (~13 CPU-s), the reference's
+def test_skip_vehicle_at_10_g_has_its_captured_intervals(skip_vehicle):
+    """The vehicle (L/D 1.5) skips out only in a band of angles; the entries shallower than
+    the band are captured within 10 g (spherical, to -3.526 deg) or up to the load (flat,
+    -5.664 deg).  Both edges held to the reference, and its classes at the angles between."""
+    case, result = skip_vehicle
+    (sph,) = result.of("spherical")
+    assert sph.shallow.kind == "search_limit" and sph.shallow.gamma_deg == -0.25
+    assert sph.steep.kind == "skip_band_start"
+    onset = _bisect_skip(SKIP_VEHICLE, -3.7, -3.4)
+    assert abs(sph.steep.gamma_deg - 0.5 * sum(onset)) < 1e-5, (sph.steep.gamma_deg, onset)
+    assert abs(sph.steep.gamma_deg + 3.526) < 1e-3
+    (flat,) = result.of("flat")
+    assert flat.shallow.kind == "search_limit" and flat.steep.kind == "undershoot"
+    under = brentq(lambda g: _reference(*SKIP_VEHICLE, g, spherical=False)[2] - 10.0,
+                   -5.5, -5.8, xtol=1e-9)
+    assert not _reference(*SKIP_VEHICLE, under, spherical=False)[0]
+    assert abs(flat.steep.gamma_deg - under) < 1e-5, (flat.steep.gamma_deg, under)
+    assert abs(flat.steep.gamma_deg + 5.664) < 1e-3
+    for g, spherical in ((-0.25, True), (-1.0, True), (-3.4, True), (-0.25, False),
+                         (-3.0, False)):
+        skips, _, load = _reference(*SKIP_VEHICLE, g, spherical=spherical)
+        assert not skips and load <= 10.0, (g, spherical)
+    # the band: skips out on both models between the interval and its steep end
+    for g in (-4.0, -20.0, -60.0):
+        assert _reference(*SKIP_VEHICLE, g)[0]
+    (end,) = [b for b in result.boundaries if b.model == "spherical"
+              and b.kind == "skip_band_end"]
+    band_end = _bisect_skip(SKIP_VEHICLE, -75.0, -76.0)
+    assert abs(end.gamma_deg - 0.5 * sum(band_end)) < 1e-5
+    skips, _, load = _reference(*SKIP_VEHICLE, end.gamma_deg - 1e-3)
+    assert not skips and load > 10.0                   # captured beyond, over the load
+    assert "no corridor" not in corridor_text(result).split("closed form")[0]
+
+
+@pytest.mark.slow        # reads the skip_vehicle search
+def test_no_width_from_a_search_limit_in_any_format(skip_vehicle):
+    """The shallow edge of skip_vehicle's intervals is the search's own limit: no width, in
+    the CSV, the text, the markdown, the JSON data and the API's object; a lower bound,
+    named as one."""
+    _, result = skip_vehicle
+    for interval in result.intervals:
+        if interval.model == "closed_form":
+            continue
+        assert math.isnan(interval.width) and interval.at_least > 0
+        assert interval.note.startswith(f"width at least {interval.at_least:.4f} deg: the "
+                                        "shallow edge (overshoot) is shallower than 0.25 deg")
+    rows = [r for r in csv.DictReader(io.StringIO(corridor_csv(result)))
+            if r["boundary"] == "corridor" and r["interval"]]
+    assert {r["model"] for r in rows} == {"flat", "spherical"}
+    for r in rows:
+        assert r["width_deg"] == "" and float(r["width_at_least_deg"]) > 3
+        assert r["from_edge"] == "search_limit" and "width at least" in r["note"]
+    text, markdown = corridor_text(result), corridor_markdown(result)
+    assert ", width " not in text and text.count("width at least") == 2
+    assert markdown.count("(at least ") == 2 and "| 3.2764 |" not in markdown
+    data = json.loads(json.dumps(corridor_data(result)))
+    for model in ("flat", "spherical"):
+        (interval,) = data["models"][model]["intervals"]
+        assert interval["width_deg"] is None and interval["width_at_least_deg"] > 3
+        assert interval["from"]["boundary"] == "search_limit"
+
+
+def test_every_summary_format_carries_the_corridor(tmp_path, monkeypatch):
+    """Three angles, all captured within 5 g on the spherical Earth: one interval from one
+    search limit to the other, a width in no format."""
+    import glidecli.simulation.corridor as module
+    from glidecli.simulation.batch import run_cases
+
+    monkeypatch.setattr(module, "GRID_DEG", (-1.0, -2.0, -3.0))
+    path = tmp_path / "c.yaml"
+    path.write_text("planet: {model: spherical}\n"
+                    "vehicle: {ballistic_coefficient: 400, lift_to_drag: 1.5}\n"
+                    "entry: {altitude: 100000, speed: 7000, flight_path_angle_deg: -6}\n")
+    outputs = {fmt: run_cases([path], (), summary=fmt, max_load=5.0) for fmt in
+               ("text", "markdown", "json")}
+    data = json.loads(outputs["json"][1])["corridor"]["models"]["spherical"]
+    (interval,) = data["intervals"]
+    assert interval["width_deg"] is None and interval["width_at_least_deg"] == pytest.approx(2)
+    assert (interval["from"]["boundary"], interval["to"]["boundary"]) == ("search_limit",) * 2
+    assert "width at least 2.0000 deg" in outputs["text"][1]
+    assert "(at least 2.0000)" in outputs["markdown"][1]
+    rows = list(csv.DictReader(io.StringIO(outputs["text"][0]["c-corridor.csv"].decode())))
+    (row,) = [r for r in rows if r["boundary"] == "corridor" and r["model"] == "spherical"]
+    assert row["width_deg"] == "" and float(row["width_at_least_deg"]) == pytest.approx(2)
+
+
+# --------------------------------------------------------------------------- the plot
+@pytest.mark.slow        # reads the skip_vehicle search
+def test_the_corridor_plot_reads_alone(skip_vehicle):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from glidecli.simulation.corridor import draw_corridor
+
+    case, result = skip_vehicle
+    fig = Figure(figsize=(10.0, 5.0), dpi=100)
+    FigureCanvasAgg(fig)
+    ax = draw_corridor(fig, case, result)
+    fig.canvas.draw()
+    legend = ax.get_legend()
+    labels = [t.get_text() for t in legend.get_texts()]
+    for wanted in ("spherical Earth skip band start -3.53 deg", "flat Earth undershoot -5.66 deg",
+                   "spherical Earth: search limit -0.25 deg (not a boundary)",
+                   "closed form (Sec. 5.4, Eq. 98): no corridor",
+                   "spherical Earth corridor 1: -0.25 to -3.53 deg",
+                   "spherical Earth: skips out (open)"):
+        assert wanted in labels, (wanted, labels)
+    named = [a for a in ax.get_lines() + ax.patches if not a.get_label().startswith("_")]
+    assert len(labels) == len(named)          # every line, marker set and shading named
+    box = legend.get_window_extent()
+    for line in ax.get_lines():
+        points = ax.transData.transform(np.column_stack(line.get_data()).astype(float))
+        inside = box.contains_points(points) if len(points) else np.array([False])
+        assert not inside.any(), line.get_label()
+    ticks = {t.get_text() for t in ax.get_xticklabels()}
+    assert {"0.3", "1", "3", "10", "30", "90"} <= ticks and not any("^" in t for t in ticks)
+    opened = [line for line in ax.get_lines() if "skips out" in line.get_label()]
+    assert opened and all(line.get_markerfacecolor() == "none" for line in opened)
+
+
+# --------------------------------------------------------------------------- the docs
+def test_the_corridor_csv_columns_are_documented():
+    """glidecli/data/SIMULATE.md is the source (docs/SIMULATE.md points at it): its corridor
+    section names every column of CASE-corridor.csv and every edge's kind."""
+    from glidecli.simulation.corridor import EDGE_NAMES, HEADER
+
+    text = (ROOT / "glidecli" / "data" / "SIMULATE.md").read_text(encoding="utf-8")
+    section = text[text.index("## The entry corridor"):]
+    section = section[:section.index("\n## ", 5)]
+    missing = [c for c in (*HEADER, *EDGE_NAMES) if f"`{c}`" not in section]
+    assert not missing, missing
+    assert "glidecli/data/SIMULATE.md" in (ROOT / "docs" / "SIMULATE.md").read_text()
