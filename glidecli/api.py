@@ -315,7 +315,10 @@ class Simulation:
     ``summary`` (quantity, unit, closed_form, flat, spherical: the rows of ``glidecli
     simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
     model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
-    block or ``max_load``); ``notes``: how each run ended, which closed form, its domain.
+    block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
+    ``intervals`` (each with a ``width`` only between two boundaries found, NaN with
+    ``at_least`` where an end is the search's limit), its ``boundaries`` and, per model
+    without one, why there is no corridor (``empty``); ``notes``: how each run ended, which closed form, its domain.
 
     Notes
     -----

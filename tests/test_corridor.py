@@ -13,6 +13,7 @@ import io
 import json
 import math
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -217,7 +218,7 @@ def test_no_width_from_a_search_limit_in_any_format(skip_vehicle):
         assert r["width_deg"] == "" and float(r["width_at_least_deg"]) > 3
         assert r["from_edge"] == "search_limit" and "width at least" in r["note"]
     text, markdown = corridor_text(result), corridor_markdown(result)
-    assert ", width " not in text and text.count("width at least") == 2
+    assert not re.search(r"width \d", text) and text.count("width at least") == 2
     assert markdown.count("(at least ") == 2 and "| 3.2764 |" not in markdown
     data = json.loads(json.dumps(corridor_data(result)))
     for model in ("flat", "spherical"):
@@ -275,8 +276,11 @@ def test_the_corridor_plot_reads_alone(skip_vehicle):
     assert len(labels) == len(named)          # every line, marker set and shading named
     box = legend.get_window_extent()
     for line in ax.get_lines():
-        points = ax.transData.transform(np.column_stack(line.get_data()).astype(float))
-        inside = box.contains_points(points) if len(points) else np.array([False])
+        xy = np.column_stack(line.get_data()).astype(float)
+        if not len(xy):
+            continue
+        x, y = line.get_transform().transform(xy).T      # axvline: x data, y axes
+        inside = (x >= box.x0) & (x <= box.x1) & (y >= box.y0) & (y <= box.y1)
         assert not inside.any(), line.get_label()
     ticks = {t.get_text() for t in ax.get_xticklabels()}
     assert {"0.3", "1", "3", "10", "30", "90"} <= ticks and not any("^" in t for t in ticks)
