@@ -318,7 +318,8 @@ class Simulation:
     block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
     ``intervals`` (each with a ``width`` only between two boundaries found, NaN with
     ``at_least`` where an end is the search's limit), its ``boundaries`` and, per model
-    without one, why there is no corridor (``empty``); ``notes``: how each run ended, which closed form, its domain.
+    without one, why there is no corridor (``empty``); ``notes``: how each run ended, which
+    closed form, its domain.
 
     Notes
     -----
