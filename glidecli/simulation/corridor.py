@@ -484,6 +484,11 @@ def _edges_text(result, model):
                      for b in result.boundaries if b.model == model) or "none"
 
 
+def _edge_notes(result):
+    return [f"{MODEL_NAMES[b.model]} {EDGE_NAMES[b.kind]}: {b.note}"
+            for b in result.boundaries if b.note]
+
+
 def corridor_text(result: Corridor, units: Units | None = None) -> str:
     """The corridor in a few lines for the terminal."""
     out = [f"entry corridor (captured, peak load factor <= {result.max_load:g} g):"]
@@ -496,9 +501,7 @@ def corridor_text(result: Corridor, units: Units | None = None) -> str:
             lines.append(f"corridor {result.undetermined[model]}")
         lines.append(f"edges: {_edges_text(result, model)}")
         out += [(name if k == 0 else " " * len(name)) + line for k, line in enumerate(lines)]
-    out += [f"  note: {MODEL_NAMES[b.model]} {EDGE_NAMES[b.kind]}: {b.note}"
-            for b in result.boundaries if b.note and b.kind != "search_limit"]
-    out += [f"  note: {n}" for n in result.notes]
+    out += [f"  note: {n}" for n in [*_edge_notes(result), *result.notes]]
     out.append(f"  searched: {search_sentence(result)}")
     return "\n".join(out) + "\n"
 
@@ -525,7 +528,8 @@ def corridor_markdown(result: Corridor) -> str:
     head = ("model", "interval", "from [deg]", "to [deg]", "width [deg]", "note")
     return (f"#### entry corridor (captured, peak load factor <= {result.max_load:g} g)\n\n"
             + tables.markdown(head, rows) + "\n"
-            + "".join(f"- {n}\n" for n in [*result.notes, f"searched: {search_sentence(result)}"]))
+            + "".join(f"- {n}\n" for n in [*_edge_notes(result), *result.notes,
+                                            f"searched: {search_sentence(result)}"]))
 
 
 def _number(value):
