@@ -210,7 +210,7 @@ def test_no_width_from_a_search_limit_in_any_format(skip_vehicle):
             continue
         assert math.isnan(interval.width) and interval.at_least > 0
         assert interval.note.startswith(f"width at least {interval.at_least:.4f} deg: the "
-                                        "shallow edge (overshoot) is shallower than 0.25 deg")
+                                        "overshoot, if there is one, is shallower than 0.25 deg")
     rows = [r for r in csv.DictReader(io.StringIO(corridor_csv(result)))
             if r["boundary"] == "corridor" and r["interval"]]
     assert {r["model"] for r in rows} == {"flat", "spherical"}

@@ -374,10 +374,10 @@ def _interval(model, index, shallow, steep, result):
     interval.at_least = span
     unknown = []
     if shallow.kind == "search_limit":
-        unknown.append(f"the shallow edge (overshoot) is shallower than "
+        unknown.append(f"the overshoot, if there is one, is shallower than "
                        f"{abs(result.grid[0]):g} deg, the shallowest angle searched")
     if steep.kind == "search_limit":
-        unknown.append(f"the steep edge (undershoot) is steeper than "
+        unknown.append(f"the undershoot, if there is one, is steeper than "
                        f"{abs(result.grid[-1]):g} deg, the steepest angle searched")
     interval.note = f"width at least {span:.4f} deg: " + " and ".join(unknown)
     return interval
