@@ -5,9 +5,11 @@ gamma)``, ``eta_low``, ``kg/m^3``, ``|gamma1|``, ``V1/V_circ``) or half in Unico
 a run of symbols holding at least one sure sign of mathematics (a Greek letter, a subscript,
 a power, a root, a function, a relation), so "Eqs. (34)-(35)" and "5.3-5.4" stay prose.
 
-Two renderings of the same parse: :func:`mathtext` for the PDF (matplotlib's mathtext, each
-formula one ``$...$`` word without spaces, so that word wrapping never cuts one) and
-:func:`html` for the HTML (escaped prose, formulas as MathML, which Chromium renders).
+Two renderings of the same parse: :func:`mathtext` for the PDF and the images (matplotlib's
+mathtext, each formula one ``$...$`` word without spaces, so that word wrapping never cuts
+one: the report's pages, the titles and labels of ``glidecli simulate``'s figure) and
+:func:`html` for the HTML (escaped prose, formulas as MathML, which Chromium renders).  A
+writer, below the report and the simulation that both typeset with it.
 """
 from __future__ import annotations
 
@@ -30,7 +32,8 @@ OPERATORS = {"->": ("\\rightarrow", "→"), "<<": ("\\ll", "≪"), ">>": ("\\gg"
              "|": ("|", "|"), "(": ("(", "("), ")": (")", ")"), ",": (",", ","),
              "≈": ("\\approx", "≈"), "·": ("\\cdot", "·")}
 STRONG_OPERATORS = {"->", "<<", ">>", "<=", ">=", "!=", "=", "~", "≈"}
-UNITS = ("kg/m^3", "kg/m^2", "m/s^2", "ft/s^2", "lb/ft^2", "s^2/ft", "m/s", "ft/s")
+UNITS = ("kg/m^3", "kg/m^2", "m/s^2", "ft/s^2", "lb/ft^2", "s^2/ft", "m/s", "ft/s",
+         "slug/ft^3", "slug/ft^2", "lbf/ft^2", "BTU/ft^2/s", "BTU/ft^2", "W/cm^2", "J/cm^2")
 SUPERSCRIPTS = {"²": "2", "³": "3"}
 
 _GREEK_WORD = "|".join(sorted(GREEK, key=len, reverse=True))
