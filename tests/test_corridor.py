@@ -17,6 +17,7 @@ import re
 
 import numpy as np
 import pytest
+from helpers import legend_overlaps
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
@@ -155,6 +156,23 @@ def test_the_lunar_return_overshoot_is_the_reference_s(lunar_overshoot):
     assert math.isfinite(interval.width) and interval.steep.kind == "undershoot"
     under = brentq(lambda g: _reference(*LUNAR, g)[2] - 12.0, -7.3, -7.4, xtol=1e-9)
     assert abs(interval.steep.gamma_deg - under) < 1e-5, (interval.steep.gamma_deg, under)
+    fig = _figure(load_case(EXAMPLES / "lunar_return.yaml"), result)
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert "spherical Earth overshoot -7.14 deg" in labels and not legend_overlaps(fig)
+    assert "spherical Earth corridor 1: -7.14 to -7.36 deg" in labels
+    assert "flat Earth: no corridor" in labels
+
+
+def _figure(case, result):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from glidecli.simulation.corridor import draw_corridor
+
+    fig = Figure(figsize=(10.0, 5.0), dpi=100)
+    FigureCanvasAgg(fig)
+    draw_corridor(fig, case, result)
+    return fig
 
 
 # --------------------------------------------------------------------------- skip_vehicle
@@ -254,15 +272,9 @@ def test_every_summary_format_carries_the_corridor(tmp_path, monkeypatch):
 # --------------------------------------------------------------------------- the plot
 @pytest.mark.slow        # reads the skip_vehicle search
 def test_the_corridor_plot_reads_alone(skip_vehicle):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from glidecli.simulation.corridor import draw_corridor
-
     case, result = skip_vehicle
-    fig = Figure(figsize=(10.0, 5.0), dpi=100)
-    FigureCanvasAgg(fig)
-    ax = draw_corridor(fig, case, result)
+    fig = _figure(case, result)
+    ax = fig.axes[0]
     fig.canvas.draw()
     legend = ax.get_legend()
     labels = [t.get_text() for t in legend.get_texts()]
@@ -282,6 +294,7 @@ def test_the_corridor_plot_reads_alone(skip_vehicle):
         x, y = line.get_transform().transform(xy).T      # axvline: x data, y axes
         inside = (x >= box.x0) & (x <= box.x1) & (y >= box.y0) & (y <= box.y1)
         assert not inside.any(), line.get_label()
+    assert not legend_overlaps(fig)           # the project's check: lines, patches, texts
     ticks = {t.get_text() for t in ax.get_xticklabels()}
     assert {"0.3", "1", "3", "10", "30", "90"} <= ticks and not any("^" in t for t in ticks)
     opened = [line for line in ax.get_lines() if "skips out" in line.get_label()]
