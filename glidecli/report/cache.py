@@ -18,8 +18,9 @@ def write_report(out, data, progress=SILENT):
     Returns the two paths."""
     from ..pipeline import write_files
 
-    files = {"report.html": html_text(data).encode("utf-8"),
-             "report.pdf": pdf_bytes(data, progress)}
+    html = html_text(data).encode("utf-8")
+    progress.beat()
+    files = {"report.html": html, "report.pdf": pdf_bytes(data, progress)}
     write_files(out, files)      # (its return value differs between versions of the pipeline)
     return [os.path.join(os.fspath(out), name) for name in files]
 
@@ -56,7 +57,8 @@ def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
     if not options.force and manifest.is_current("report", key, out):
         return [], False
     numbers = list(spec.figures)
-    validate_all(spec, numbers)
+    progress.phase("report: spec", len(numbers))
+    validate_all(spec, numbers, progress.step)
     data = build(spec, numbers, options.jobs, progress=progress)
     check_output_dir(out)
     written = write_report(out, data, progress=progress)
