@@ -188,10 +188,10 @@ def _wait_for(condition, limit=30.0):
     """Poll ``condition`` until it holds (a bound on a hang, not a timing assertion)."""
     import time
 
-    end = time.monotonic() + limit
-    while not condition():
-        assert time.monotonic() < end, "the condition never held"
+    deadline = time.monotonic() + limit
+    while not condition() and time.monotonic() < deadline:
         time.sleep(0.01)
+    assert condition(), "the condition never held"
 
 
 def _tickers_alive():
