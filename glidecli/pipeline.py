@@ -201,10 +201,21 @@ def check_output_path(out: OutPath) -> None:
         probe = parent
     if not os.path.isdir(probe):
         raise OutputError(f"{out}: cannot create the output folder: {probe} is not a folder")
-    _probe(out, probe if probe != os.path.abspath(out) else None)
+    existing = probe if probe != os.path.abspath(out) else None
+    for _ in range(3):                # another run's probe may remove a folder it made
+        try:
+            _probe(out, existing)
+            return
+        except _Vanished:
+            continue
+    _probe(out, existing, last=True)
 
 
-def _probe(out: str, existing: str | None) -> None:
+class _Vanished(Exception):
+    """The folder went away during the probe (another run's probe removed it)."""
+
+
+def _probe(out: str, existing: str | None, last: bool = False) -> None:
     """Make a probe file in ``out`` (its missing folders too, below ``existing``) and remove
     everything made again; OutputError naming what failed."""
     import contextlib
@@ -220,13 +231,25 @@ def _probe(out: str, existing: str | None) -> None:
         for folder in reversed(chain):
             try:
                 os.mkdir(folder)
+            except FileExistsError:
+                if os.path.isdir(folder):     # another run made it meanwhile: it stays
+                    continue
+                raise OutputError(f"{out}: cannot create the output folder: {folder} is not "
+                                  "a folder") from None
             except OSError as err:
+                if isinstance(err, FileNotFoundError) and not last:
+                    raise _Vanished() from None          # a parent went: try again
                 raise OutputError(f"{out}: cannot create the output folder in "
                                   f"{os.path.dirname(folder)}: {_why(err)}") from None
             made.append(folder)
         try:
             with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
                 pass
+        except FileNotFoundError as err:
+            if not last and existing is not None and not os.path.lexists(out):
+                raise _Vanished() from None
+            raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
+                              ) from None
         except OSError as err:
             raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
                               ) from None

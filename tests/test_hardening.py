@@ -1047,3 +1047,23 @@ def test_a_spec_whose_path_is_not_utf8_is_named_in_the_report_escaped():
     path = os.fsdecode(b"/data/sp\xff.yaml")
     assert spec_label(path) == "/data/sp\\xff.yaml"
     assert dict(provenance(path))["spec"].encode("utf-8") == b"/data/sp\\xff.yaml"
+
+
+def test_a_folder_another_run_makes_during_the_probe_is_no_error(tmp_path, monkeypatch):
+    """Two runs into one missing folder: the other run's mkdir wins the race (here: it makes
+    the folder just before ours), and ours goes on into it."""
+    real = os.mkdir
+    target = str(tmp_path / "o")
+    raced = []
+
+    def mkdir(path, *args, **kwargs):
+        if os.fspath(path) == target and not raced:
+            raced.append(path)
+            real(path)                      # the other run
+            raise FileExistsError(17, "File exists", path)
+        return real(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "mkdir", mkdir)
+    status, _, err = run_cli("fig", "5", "--out", target, "-q")
+    assert status == 0 and raced, err
+    assert sorted(os.listdir(target)) == [MANIFEST_NAME, "fig05.csv", "fig05.png"]
