@@ -476,16 +476,16 @@ class Simulation:
         time, heat flux with a nose radius) drawn into ``figure`` (a matplotlib Figure; a new
         one, without pyplot, when None, that shows itself at the end of a notebook cell);
         returns the Figure."""
-        import matplotlib
         from matplotlib.figure import Figure
 
         from .simulation.output import SIMULATE_RC, draw_simulation, new_simulation_figure
+        from .writers.plot import rc_style
 
         if figure is not None and not isinstance(figure, Figure):
             raise TypeError(f"figure: expected a matplotlib Figure or None, got "
                             f"{type(figure).__name__}")
 
-        with matplotlib.rc_context(SIMULATE_RC):
+        with rc_style(SIMULATE_RC):       # one thread at a time: rcParams left as found
             figure = new_simulation_figure(self.case) if figure is None else figure
             draw_simulation(figure, self.case, self.runs, self.prediction)
         return figure

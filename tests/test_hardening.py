@@ -1067,3 +1067,22 @@ def test_a_folder_another_run_makes_during_the_probe_is_no_error(tmp_path, monke
     status, _, err = run_cli("fig", "5", "--out", target, "-q")
     assert status == 0 and raced, err
     assert sorted(os.listdir(target)) == [MANIFEST_NAME, "fig05.csv", "fig05.png"]
+
+
+def test_threads_leave_matplotlibs_rcparams_as_found():
+    """The same class as warnings.filters: rc_context saves and restores all of rcParams,
+    and overlapping threads left glidecli's style (font.size 9, svg.hashsalt) behind."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    import matplotlib
+
+    import glidecli
+
+    data = glidecli.figure(5)
+    data.plot()
+    before = {k: str(v) for k, v in matplotlib.rcParams.items()}
+    with ThreadPoolExecutor(4) as pool:
+        axes = list(pool.map(lambda _: data.plot(), range(12)))
+    after = {k: str(v) for k, v in matplotlib.rcParams.items()}
+    assert {k for k in before if before[k] != after[k]} == set()
+    assert len({ax.get_title() for ax in axes}) == 1

@@ -653,14 +653,13 @@ def render_corridor(case: Case, result: Corridor, fmt: str = "png", dpi: int = 1
     """The plot of :func:`draw_corridor` as bytes (Agg, no pyplot, no metadata)."""
     import io
 
-    import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from ..writers.plot import METADATA
+    from ..writers.plot import METADATA, rc_style
 
-    with matplotlib.rc_context({"svg.hashsalt": "glidecli-corridor", "font.size": 8,
-                                "path.simplify": False}):
+    with rc_style({"svg.hashsalt": "glidecli-corridor", "font.size": 8,
+                   "path.simplify": False}):
         fig = Figure(figsize=(10.0, 5.0), dpi=dpi)
         FigureCanvasAgg(fig)
         draw_corridor(fig, case, result)

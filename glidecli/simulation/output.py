@@ -266,11 +266,9 @@ def _title(case):
 def render_image(case, runs, pred, fmt="png", dpi=120):
     """The figure of :func:`draw_simulation` as bytes (Agg, matplotlib.figure.Figure, no
     pyplot state; no timestamps or version metadata: the same case gives the same bytes)."""
-    import matplotlib
+    from ..writers.plot import METADATA, rc_style
 
-    from ..writers.plot import METADATA
-
-    with matplotlib.rc_context(SIMULATE_RC):
+    with rc_style(SIMULATE_RC):
         fig = simulation_figure(case, runs, pred, dpi)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])

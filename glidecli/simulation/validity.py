@@ -209,13 +209,12 @@ def render_map(table, fmt="png", dpi=120):
     """Two panels of log10 |relative error| with the 1% and 10% contours (deterministic bytes)."""
     import io
 
-    import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from ..writers.plot import METADATA
+    from ..writers.plot import METADATA, rc_style
 
-    with matplotlib.rc_context({"svg.hashsalt": "glidecli-validity", "font.size": 8}):
+    with rc_style({"svg.hashsalt": "glidecli-validity", "font.size": 8}):
         fig = Figure(figsize=(10.0, 4.2), dpi=dpi)
         FigureCanvasAgg(fig)
         draw_map(fig, table)

@@ -3,13 +3,16 @@ version metadata, fixed SVG ids): the same inputs give byte-identical files.
 
 No pyplot and no global matplotlib state: figures are ``matplotlib.figure.Figure`` objects
 drawn by an explicit :class:`Renderer`, and the style (:data:`RC`) is applied in an
-``rc_context`` around drawing and saving only.
+``rc_context`` around drawing and saving only, one thread at a time (:func:`rc_style`), so
+that callers of the Python API in threads find matplotlib's rcParams as they left them.
 """
 from __future__ import annotations
 
+import contextlib
 import io
 import math
 import textwrap
+import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -44,9 +47,22 @@ RC: dict[RcKeyType, Any] = {
 FIGSIZE = (7.0, 5.0)   # inches
 
 
+_RC_LOCK = threading.RLock()
+
+
+@contextlib.contextmanager
+def rc_style(params):
+    """``matplotlib.rc_context(params)``, one thread at a time: rc_context saves and restores
+    the whole of rcParams, so two threads that overlap restore each other's copies and leave
+    glidecli's style behind in the caller's process (matplotlib's drawing is not thread-safe
+    in any case).  Re-entrant in one thread."""
+    with _RC_LOCK, matplotlib.rc_context(params):
+        yield
+
+
 def style():
     """The context in which glidecli draws and saves its figures (:data:`RC`)."""
-    return matplotlib.rc_context(RC)
+    return rc_style(RC)
 
 
 def new_figure(dpi=100):

@@ -138,15 +138,14 @@ def _columns(lines, heights, room):
 def _validity_page(figure, validity, metrics):
     """The validity map (vector graphics, across the page under the title), then what it is
     and its statements (computed from its table)."""
-    import matplotlib
-
     from ...simulation.validity import draw_map
+    from ...writers.plot import rc_style
 
     width, height = PAGE_SIZE
     top, map_h = (PAGE_H - TITLE_Y + 10) / 72, 4.0
     grid = figure.add_gridspec(3, 3, width_ratios=[LEFT / 72, BODY_W / 72, width - RIGHT / 72],
                                height_ratios=[top, map_h, height - top - map_h])
-    with matplotlib.rc_context({"font.size": 7.5}):
+    with rc_style({"font.size": 7.5}):
         draw_map(figure.add_subfigure(grid[1, 1]), validity.table)
     y = (height - top - map_h) * 72 - 8
     for size in (8.5, 8.0, 7.4, 6.8):
@@ -239,15 +238,16 @@ def _with_outline(raw, plan, links):
 def pdf_bytes(data, progress=SILENT):
     """The report as a PDF (see the module's docstring): matplotlib draws the pages with
     TrueType fonts, pypdf adds the outline and the links.  ``progress`` hears of each page."""
-    import matplotlib
     from matplotlib.backends.backend_pdf import PdfPages
+
+    from ...writers.plot import rc_style
 
     metrics = Metrics()
     plan = pdf_plan(data, metrics, progress)
     links = []
     buffer = io.BytesIO()
     progress.phase("report: PDF pages", len(plan.pages))
-    with matplotlib.rc_context(PDF_RC):      # the fonts are embedded when PdfPages closes
+    with rc_style(PDF_RC):      # the fonts are embedded when PdfPages closes
         with PdfPages(buffer, metadata=PDF_METADATA) as pdf:
             for index in range(len(plan.pages)):
                 figure, page_links = _draw_page(plan, index, metrics)
