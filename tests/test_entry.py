@@ -188,23 +188,18 @@ def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
 
 
 # --------------------------------------------------------------------------- domains
-def test_domain_verdicts_and_the_measured_region_of_the_map():
-    """The capsule (-2 deg) is outside Sec. 5.3's domain, a steep fast entry inside; the
-    table of measured 10% thresholds agrees with the validity map's own cells on both sides
-    of one threshold (18 deg: from 0.8 of circular speed)."""
-    from glidecli.simulation import validity
+def test_domain_verdicts_of_the_capsule_and_of_a_steep_fast_entry():
+    """The capsule (-2 deg) is outside Sec. 5.3's and Allen-Eggers' domains (gravity turns
+    its path between the entry and the peak), a steep fast entry inside; the verdicts held
+    to the integrations on grids: tests/test_domains.py."""
     from glidecli.simulation.case import load_case
-    from glidecli.simulation.domain import WITHIN_10PCT, judge
+    from glidecli.simulation.domain import judge
 
     capsule = load_case(ROOT / "examples" / "capsule.yaml")
     (sec53, allen) = judge(capsule, predict(capsule))
     assert sec53.inside is False and allen.inside is False
     steep = heated(beta=1000, V=7300, gamma=-60, model="spherical")
     assert judge(steep, predict(steep))[0].inside is True
-    assert WITHIN_10PCT["5.3"][18.0] == 0.8
-    rel = {ratio: validity._cell((ratio, -18.0))[0] for ratio in (0.7, 0.8)}
-    errors = {ratio: abs(row[4] / row[5] - 1) for ratio, row in rel.items()}
-    assert errors[0.8] <= 0.10 < errors[0.7], errors
 
 
 def test_relative_differences_beyond_ten_print_as_ratios():

@@ -77,8 +77,8 @@ class Prediction:
 def quadrature(f, a, b, what, rtol=1e-11):
     """The integral of a smooth scalar ``f`` over [a, b] by adaptive quadrature (QUADPACK's
     QAGS to ``rtol``).  A result the quadrature did not reach (a non-finite value, or its own
-    error estimate above 1e-9 of the value) raises ArithmeticError naming ``what``: it never
-    passes as a number."""
+    error estimate above 1e-9 of the value, or 100 rtol if that is larger) raises
+    ArithmeticError naming ``what``: it never passes as a number."""
     import warnings
 
     from scipy.integrate import IntegrationWarning, quad
@@ -88,16 +88,18 @@ def quadrature(f, a, b, what, rtol=1e-11):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", IntegrationWarning)   # judged by the error estimate
         value, error = quad(f, a, b, epsabs=0.0, epsrel=rtol, limit=400)
-    if not (math.isfinite(value) and error <= 1e-9 * abs(value)):
+    if not (math.isfinite(value) and error <= max(1e-9, 100.0 * rtol) * abs(value)):
         raise ArithmeticError(f"the quadrature of {what} did not converge (estimated error "
                               f"{error:.3g} of {value:.6g})")
     return value
 
 
-def skip_time(gamma1, gamma_a, gamma_b, s, E, u1):
+def skip_time(gamma1, gamma_a, gamma_b, s, E, u1, weight=None, rtol=1e-11):
     """tau from gamma_a to gamma_b on the Sec. 5.4 skip path: the integral of Eq. (88),
     dtau = dgamma / (K_L sigma u), with K_L sigma = s + cos gamma - cos gamma1 (Eq. 90,
-    s = K_L sigma1) and u = u1 exp((gamma1 - gamma)/E) (Eq. 92).
+    s = K_L sigma1) and u = u1 exp((gamma1 - gamma)/E) (Eq. 92).  With ``weight(gamma, u,
+    K_L sigma)`` the integral of weight dtau instead (e.g. the turn the neglected gravity
+    would cause along the path, :mod:`.domain`, which asks for ``rtol`` 1e-6 only).
 
     Near the entry and the exit (gamma = +-gamma1) K_L sigma falls to s, which is tiny for a
     high entry: the integrand is a peak of width a = s/|sin gamma1| at each end (1e-5 rad and
@@ -110,14 +112,17 @@ def skip_time(gamma1, gamma_a, gamma_b, s, E, u1):
 
     def integrand(gam):       # cos gamma - cos gamma1 without cancellation near gamma1 = 0
         ks = s + 2.0 * math.sin(0.5 * (gam + gamma1)) * math.sin(0.5 * (gamma1 - gam))
-        return 1.0 / (ks * u1 * math.exp((gamma1 - gam) / E))
+        u = u1 * math.exp((gamma1 - gam) / E)
+        return (1.0 if weight is None else weight(gam, u, ks)) / (ks * u)
 
     def from_end(end, direction, lo, hi):
         """The integral over the part [lo, hi] (distances from ``end``) of one half."""
         def f(z):
             d = a * math.expm1(z)
             return integrand(end + direction * d) * a * math.exp(z)
-        return quadrature(f, math.log1p(lo / a), math.log1p(hi / a), "the Sec. 5.4 time")
+        return quadrature(f, math.log1p(lo / a), math.log1p(hi / a),
+                          "the Sec. 5.4 time" if weight is None else "a Sec. 5.4 integral",
+                          rtol=rtol)
 
     def piece(x, y):          # x <= y, both on one half of [-g1, g1]
         if y <= 0.0:          # the entry half: distances from gamma1 = -g1
@@ -267,6 +272,19 @@ def _ballistic(case, pred):
                       "unchanged gravity; it is exact for neither.")
 
 
+AE_FINAL_SPEED_FLOOR = 1e-6     # of V1: below it the Allen-Eggers final speed is no result
+
+
+def _power_of_ten(log_value):
+    """exp(log_value) written as 1.2e-234 even where it underflows a float (to 1e-308 and
+    beyond)."""
+    exponent = math.floor(log_value / math.log(10.0))
+    mantissa = math.exp(log_value - exponent * math.log(10.0))
+    if mantissa >= 9.995:
+        mantissa, exponent = mantissa / 10.0, exponent + 1
+    return f"{mantissa:.3g}e{exponent:+d}"
+
+
 def _allen_eggers(case, pred):
     """Allen and Eggers' gravity-free straight-path solution (Sec. 5.3.1, Eqs. 78-83)."""
     H, rho0, beta = case.atmosphere.H, case.atmosphere.rho0, case.beta
@@ -280,6 +298,15 @@ def _allen_eggers(case, pred):
         sig_star = max((sig1, sig2), key=decel)
     pred.allen_eggers = {"peak_decel": decel(sig_star), "h_peak": -H * math.log(sig_star),
                          "V_peak": speed(sig_star), "V_final": speed(sig2)}
+    decay = -0.5 * K_B * (sig2 - sig1)          # ln(V_final / V1)
+    if decay < math.log(AE_FINAL_SPEED_FLOOR):
+        pred.allen_eggers["V_final"] = math.nan
+        pred.notes.append(
+            "the Allen-Eggers final speed is not a result (left empty): the gravity-free "
+            f"closed form's speed at the stop altitude is V1 exp(-K_B (sigma2 - sigma1)/2) = "
+            f"V1 x {_power_of_ten(decay)}, below 1e-6 of the entry speed "
+            "(its drag stops the vehicle above the stop altitude; gravity, which keeps a real "
+            "one falling, is neglected)")
     if sig_star == 1.0 / K_B:      # the formula of the brief, exactly
         pred.allen_eggers["peak_decel"] = (case.V1 ** 2 * s1 * math.exp(K_B * sig1)
                                            / (2.0 * math.e * case.g0 * H))

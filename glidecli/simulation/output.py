@@ -94,7 +94,7 @@ def summary_rows(case, runs, pred):
     ]
     ae = pred.allen_eggers
     if case.nose_radius is not None:
-        rows += _heating_rows(case, row, ae)
+        rows += _heating_rows(case, row)
     if ae:
         rows += [
             row("peak_deceleration_g_allen_eggers", "g", ae["peak_decel"],
@@ -105,6 +105,8 @@ def summary_rows(case, runs, pred):
                 lambda r: r.peak["V"], L),
             row("final_speed_allen_eggers", u.speed_unit, ae["V_final"], lambda r: r.end["V"], L),
         ]
+    if "heat_peak" in ae:
+        rows += _allen_eggers_heating_rows(case, row, ae)
     for name in GROUP_ROWS:
         if name in pred.groups:
             rows.append((name, "1", pred.groups[name], nan, nan))
@@ -115,25 +117,37 @@ def summary_rows(case, runs, pred):
     return rows
 
 
-def _heating_rows(case, row, ae):
-    """The heating rows: peak heat flux (its time, altitude, speed), heat load; Allen and
-    Eggers' heating peak beside them in the closed-form column where it applies."""
+def _heat(key):
+    return lambda r: r.heat_peak[key] if r.heat_peak else math.nan
+
+
+def _heating_rows(case, row):
+    """The heating rows of the runs: peak heat flux (its time, altitude, speed), heat load;
+    no closed form of the report has them (Allen and Eggers' peak has rows of its own)."""
     u = case.units
     _, flux_unit, factor, load_unit = heat_units(u)
     nan = math.nan
-
-    def heat(key):
-        return lambda r: r.heat_peak[key] if r.heat_peak else nan
-
     return [
-        row("peak_heat_flux", flux_unit, ae.get("heat_peak", nan) if ae else nan,
-            heat("flux"), factor),
-        row("time_at_peak_heat_flux_s", "s", nan, heat("t")),
-        row("altitude_at_peak_heat_flux", u.length_unit, ae.get("h_heat", nan) if ae else nan,
-            heat("h"), u.length),
-        row("speed_at_peak_heat_flux", u.speed_unit, ae.get("V_heat", nan) if ae else nan,
-            heat("V"), u.length),
+        row("peak_heat_flux", flux_unit, nan, _heat("flux"), factor),
+        row("time_at_peak_heat_flux_s", "s", nan, _heat("t")),
+        row("altitude_at_peak_heat_flux", u.length_unit, nan, _heat("h"), u.length),
+        row("speed_at_peak_heat_flux", u.speed_unit, nan, _heat("V"), u.length),
         row("heat_load", load_unit, nan, lambda r: r.heat_load, factor),
+    ]
+
+
+def _allen_eggers_heating_rows(case, row, ae):
+    """Allen and Eggers' heating peak (gravity-free straight path) in the closed-form column,
+    beside the runs' peaks: named for it, as the deceleration rows are."""
+    u = case.units
+    factor = heat_units(u)[2]
+    return [
+        row("peak_heat_flux_allen_eggers", heat_units(u)[1], ae["heat_peak"], _heat("flux"),
+            factor),
+        row("altitude_at_peak_heat_flux_allen_eggers", u.length_unit, ae["h_heat"],
+            _heat("h"), u.length),
+        row("speed_at_peak_heat_flux_allen_eggers", u.speed_unit, ae["V_heat"], _heat("V"),
+            u.length),
     ]
 
 
@@ -208,7 +222,29 @@ def notes_for(case, runs, pred):
         notes += [n for n in r.notes if "time limit" not in n and "skipped out" not in n]
     notes += pred.notes
     notes += [d.sentence() for d in pred.domains]
+    notes += _heat_load_notes(case, runs)
     return notes
+
+
+def _heat_load_notes(case, runs):
+    """A run that skipped out integrated its heat load only to the skip-out: said beside the
+    comparison with a run that landed."""
+    if case.nose_radius is None:
+        return []
+    skipped = [m for m in MODEL_ORDER if m in runs and runs[m].terminated_by == "ceiling"]
+    if not skipped:
+        return []
+    where = {"ground": "the stop altitude", "slow": "the stop speed", None: "the time limit"}
+    landed = [m for m in MODEL_ORDER if m in runs and m not in skipped]
+    ends = "; ".join(f"the {m} run's at its skip-out (t = {runs[m].end['t']:.6g} s)"
+                     for m in skipped)
+    text = f"heat_load: {ends}: the heat of a later entry is not in it"
+    if landed:
+        text += "; " + "; ".join(f"the {m} run's at {where[runs[m].terminated_by]} (t = "
+                                 f"{runs[m].end['t']:.6g} s)" for m in landed)
+        text += (": the relative differences compare the skipping phase's heat load with a "
+                 "whole flight's")
+    return [text]
 
 
 CLOSED_FORM_LABELS = {"5.3": "closed-form peak load (Sec. 5.3, straight path)",
