@@ -128,8 +128,9 @@ MARS = ("planet: {model: both, radius: 3389500, g0: 3.711}\n"
     (load_case(ROOT / "examples" / "capsule.yaml"), "Sec. 5.3", "turns the path"),
 ], ids=["mars-8", "mars-8-AE", "mars-14", "lunar_return", "ballistic_missile-AE", "capsule"])
 def test_the_cases_of_the_issue_are_outside_and_the_note_says_why_first(case, form, first):
-    """Each is off by more than 10% (measured: Mars -8 deg -91%, -14 deg -29%, the lunar
-    return -66%, the missile's Allen-Eggers +30%), each is called outside, and its note
+    """Each is off by more than 10% (measured: Mars -8 deg -96%, -14 deg -30%, the lunar
+    return -66%, the missile's Allen-Eggers +30%, the capsule +85%), each is called outside,
+    and its note
     names the failing criterion, with its number, right after the verdict."""
     inside, err, _, d = measured(case, profile="tight_dimensional")[form]
     assert abs(err) > ACCURACY and inside is False, (err, d.sentence())

@@ -3,8 +3,8 @@ what a verdict of "inside" promises: the closed form's headline number within
 :data:`ACCURACY` (10%) of the full equations over a spherical Earth, which is the truth the
 user flies.  Each criterion is a nondimensional group derived from what the closed form
 neglects, computed along the closed form's own path, with a threshold calibrated on a grid of
-cases and verified on an offset grid (``tests/test_domains.py``; the numbers measured there
-are those quoted here).
+cases (``scripts/calibrate_domains.py``; the numbers quoted below are its) and verified on
+an offset grid with a planet the calibration never saw (``tests/test_domains.py``).
 
 The spherical equations (:mod:`glidecli.motion.planet`) turn the path by
 V dgamma/dt = L/m - (g - V^2/r) cos gamma: gravity net of the centrifugal term, g - V^2/r,
@@ -14,39 +14,45 @@ potential energy g (h1 - h) on the way down.
 
 - **Sec. 5.3** (zero lift, a straight path at gamma1, gravity kept along it).  Its peak
   deceleration is (alpha + 1) |sin gamma|, proportional to |sin gamma| at the peak, so what the
-  straight path costs is the relative change of |sin gamma| that the turn causes between the
-  entry and the peak: with dgamma/dh = (g - V^2/r) cos gamma / (V^2 |sin gamma|),
-  ``turn`` = cot^2|gamma1| int_{h*}^{h1} (g(h)/V(h)^2 - 1/r) dh, V(h) the closed form's own
-  speed (Eq. 69) and h* its peak.  Criteria: u1^2 >= 10 (the report's u^2 >> 1) and
-  |turn| <= :data:`SEC53_TURN` = 0.08.  Its peak load is then within 10% of the spherical
-  model (calibration grid: the worst -8.1%).
-- **Allen-Eggers** (zero lift, straight, gravity free): n_max = V*^2 ... is proportional to
-  V^2 |sin gamma| at the peak, so besides the turn (on its own path, V = V1 exp(-(K_B/2)
+  straight path costs is the relative change of |sin gamma| that the turn causes on the way
+  from the entry to the peak: with dgamma/dh = (g - V^2/r) cos gamma / (V^2 |sin gamma|),
+  ``turn`` = cot^2|gamma1| int_h^{h1} (g(h')/V(h')^2 - 1/r) dh', V the closed form's own
+  speed (Eq. 69), its largest magnitude for h from h1 down to the peak h*.  Criteria:
+  u1^2 >= 10 (the report's u^2 >> 1) and |turn| <= :data:`SEC53_TURN` = 0.08.
+  Calibration grid: 224 cases inside, the worst 8.1% off (the error is about 0.84 turn).
+- **Allen-Eggers** (zero lift, straight, gravity free): its peak deceleration is proportional
+  to V^2 |sin gamma| at the peak, so besides the turn (on its own path, V = V1 exp(-(K_B/2)
   (sigma - sigma1))) it misses the potential energy released before the peak, relative to
   the entry's kinetic energy: ``potential`` = g0 (h1 - h*) / (V1^2 / 2).  To first order the
-  error is the sum of the two (fitted 0.91 turn + 0.96 potential).  Criteria: u1^2 >= 10,
-  |turn| <= :data:`AE_TURN` = 0.05, potential <= :data:`AE_POTENTIAL` = 0.05; its peak
-  deceleration is then within 10% (calibration: the worst +7.2%).
-- **Sec. 5.4** (lift, gravity and the centrifugal term neglected, Eqs. 87-88).  The
+  error is the sum of the two (fitted: 0.91 turn + 0.96 potential).  Criteria: u1^2 >= 10,
+  |turn| <= :data:`AE_TURN` = 0.05, potential <= :data:`AE_POTENTIAL` = 0.05.  Calibration
+  grid: 94 cases inside, the worst 7.2% off.
+- **Sec. 5.4** (lift; gravity and the centrifugal term neglected, Eqs. 87-88).  The
   neglected term turns the path before the peak by
   dgamma_g = int (g/g0 - u^2 lambda / r) cos gamma / u dtau along the closed form's path
   (Eqs. 88, 90, 92), which acts like a change of the entry angle: ``turn`` =
-  k dgamma_g / |gamma1| with k = d ln n / d ln |gamma1| the sensitivity of the peak of Eq. (98)
-  (3-4 at shallow entries, where n ~ gamma1^2 and more).  Over the whole skip the same term
-  decides whether the vehicle comes back out at all: ``exit`` = dgamma_g(gamma1 -> -gamma1) /
-  (2 |gamma1|), gravity's net turn over the lift's.  Criteria: the path clears the ground
-  (K_L > 1 + C, E21: the selection), |turn| <= :data:`SKIP_TURN` = 0.08, potential <=
-  :data:`SKIP_POTENTIAL` = 0.05, |exit| <= :data:`SKIP_EXIT` = 0.15: its peak load factor
-  is then within 10% (calibration: the worst +8.6%) and the spherical vehicle skips out
-  (every such case of the grid did; where it fell back, exit was at least 0.2).  The range
-  and the time of the skip are not promised (up to 26% off inside).
-- **Sec. 5.1** (the quasi-equilibrium glide over a flat Earth, lift = weight): on the sphere
-  lift = m (g - V^2/r), so the centrifugal term V1^2/(g r1) (the square of the entry speed
-  over the circular speed there) must be small; and the entry must be on the glide, or its
-  first transient is the peak: |K_L u1^2 sigma1 - 1| small (Eq. 49).  Criteria:
-  :data:`GLIDE_CENTRIFUGAL`, :data:`GLIDE_MISMATCH`; range, flight time and peak load factor
-  then within 10%.
+  k dgamma_g / |gamma1| with k = d ln n / d ln |gamma1| the sensitivity of Eq. (98)'s peak
+  (large at shallow entries).  Over the whole skip the same term decides whether the vehicle
+  comes back out at all: ``exit`` = dgamma_g(gamma1 -> -gamma1) / (2 |gamma1|), gravity's net
+  turn over the lift's.  Criteria: the path clears the ground (K_L > 1 + C, E21: the
+  selection), |turn| <= :data:`SKIP_TURN` = 0.08, potential <= :data:`SKIP_POTENTIAL` =
+  0.05, |exit| <= :data:`SKIP_EXIT` = 0.15.  Calibration grid: 29 cases inside, the worst
+  6.2% off, each skipping out (where the vehicle fell back, exit was at least 0.2).  The
+  range and the time of the skip are not promised (up to 26% off inside).
+- **Sec. 5.1** (the quasi-equilibrium glide over a flat Earth, lift = weight, a shallow
+  path).  On the sphere lift = m (g - V^2/r): the centrifugal term V1^2/(g r1) must be small
+  (:data:`GLIDE_CENTRIFUGAL`), and the entry must be on the *spherical* equilibrium, or its
+  first transient is the peak (:data:`GLIDE_MISMATCH`); the glide's inclination, up to 1/E
+  (Eq. 50), shallow (:data:`GLIDE_INCLINATION`); the entry angle near Eq. (50)'s gamma50, or
+  the phugoid swings the density by u1 |gamma1 - gamma50| (its altitude swing V dgamma /
+  omega over H, omega = sqrt(g/H)) (:data:`GLIDE_PHUGOID`); and no climb above the run's
+  ceiling (an excess of lift, an entry shallower than gamma50, or a phugoid that swings more
+  than the glide sinks in half its period, pi u1 |gamma50| scale heights): a run that climbs
+  through the ceiling ends there (:data:`GLIDE_CLIMB`).  The first three limits are weighed
+  against the glide's altitude span in scale heights (up to one).  Range, flight time and
+  peak load factor: calibration grid 87 cases inside, the worst 6.8% off.
 
+Where a group cannot be evaluated, its criterion fails (the verdict is then "outside").
 The note names the failing criteria first, each with its number and its limit.
 """
 from __future__ import annotations
@@ -119,33 +125,30 @@ def gravity_at(case, h):
     return case.g0 * (case.radius / (case.radius + h)) ** 2
 
 
-def _integral(f, a, b):
-    """int_a^b f for a positive smooth f (QUADPACK); ArithmeticError if it does not
-    converge to 1e-6."""
-    import warnings
-
-    from scipy.integrate import IntegrationWarning, quad
-
-    if a == b:
-        return 0.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IntegrationWarning)
-        value, error = quad(f, a, b, epsabs=0.0, epsrel=1e-7, limit=200)
-    if not (math.isfinite(value) and error <= 1e-6 * abs(value)):
-        raise ArithmeticError("the quadrature of a domain group did not converge")
-    return value
+TURN_SAMPLES = 2001          # altitudes between the entry and the peak
 
 
 def straight_path_turn(case, h_peak, speed):
-    """The relative change of |sin gamma| that gravity net of the centrifugal term causes
-    between the entry and the peak at ``h_peak`` on a straight path whose speed is
-    ``speed(h)``: cot^2|gamma1| (int_{h*}^{h1} g(h)/V(h)^2 dh - ln((R + h1)/(R + h*))).
-    Positive: the real path steepens (the closed form's peak is low)."""
+    """The relative change of |sin gamma| that gravity net of the centrifugal term causes on
+    the way from the entry down to the peak at ``h_peak``, on a straight path whose speed is
+    ``speed(h)`` (h an array).  From dgamma/dh = (g - V^2/r) cos gamma / (V^2 |sin gamma|),
+    at each altitude h above the peak: cot^2|gamma1| (int_h^{h1} g/V^2 dh' -
+    ln((R + h1)/(R + h))).  Returned is the value of largest magnitude on the way: a path
+    that first flattens above circular speed and then steepens as it slows is not straight,
+    though the two may cancel at the peak.  Positive: the real path steepens.  Trapezoid
+    rule on :data:`TURN_SAMPLES` altitudes (they resolve the scale height)."""
+    import numpy as np
+
     if not h_peak < case.h1:
         return 0.0
-    gravity = _integral(lambda h: gravity_at(case, h) / speed(h) ** 2, h_peak, case.h1)
-    centrifugal = math.log((case.radius + case.h1) / (case.radius + h_peak))
-    return (gravity - centrifugal) / math.tan(abs(case.gamma1)) ** 2
+    h = np.linspace(case.h1, h_peak, TURN_SAMPLES)
+    f = gravity_at(case, h) / speed(h) ** 2
+    if not np.all(np.isfinite(f)):
+        raise ArithmeticError("the closed form's speed vanishes before its peak")
+    gravity = np.concatenate(([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * -np.diff(h))))
+    turn = (gravity - np.log((case.radius + case.h1) / (case.radius + h))) \
+        / math.tan(abs(case.gamma1)) ** 2
+    return float(turn[np.argmax(np.abs(turn))])
 
 
 def potential_energy(case, h_peak):
@@ -208,7 +211,7 @@ def _guarded(make):
 def _turn_criterion(case, h_peak, speed, limit):
     turn = straight_path_turn(case, h_peak, speed)
     return Criterion(f"gravity net of the centrifugal term turns the path between the entry "
-                     f"and the peak: |sin gamma| changes by {100 * turn:+.3g}%",
+                     f"and the peak: |sin gamma| changes by up to {100 * turn:+.3g}%",
                      f"at most {100 * limit:g}% either way", abs(turn) <= limit)
 
 
@@ -220,6 +223,8 @@ def _potential_criterion(case, h_peak, limit):
 
 def ballistic(case, pred):
     """[Domain] of Sec. 5.3 and Allen-Eggers (zero lift)."""
+    import numpy as np
+
     from ..solver import reentry as r53
 
     G, H, g0 = pred.groups, case.atmosphere.H, case.g0
@@ -229,7 +234,7 @@ def ballistic(case, pred):
         C = G["C"]
 
         def speed53(h):
-            return math.sqrt(2.0 * float(r53.energy(K_B * math.exp(-h / H), C)) * H * g0)
+            return np.sqrt(2.0 * r53.energy(K_B * np.exp(-h / H), C) * H * g0)
         out.append(verdict("Sec. 5.3", "5.3", [
             _u1_criterion(u1),
             _guarded(lambda: _turn_criterion(case, pred.values["h_peak"], speed53,
@@ -239,7 +244,7 @@ def ballistic(case, pred):
         sig1 = math.exp(-case.h1 / H)
 
         def speed_ae(h):
-            return case.V1 * math.exp(-0.5 * K_B * (math.exp(-h / H) - sig1))
+            return case.V1 * np.exp(-0.5 * K_B * (np.exp(-h / H) - sig1))
         out.append(verdict("Allen-Eggers", "Allen-Eggers", [
             _u1_criterion(u1),
             _guarded(lambda: _turn_criterion(case, ae["h_peak"], speed_ae, AE_TURN)),
@@ -294,7 +299,10 @@ def glide(case, pred):
     # the spherical equilibrium is K_L u^2 sigma = 1 - V^2/(g r): excess lift there, or an
     # entry shallower than Eq. (50), starts a climb, which ends the run at the ceiling
     excess = (1.0 + mismatch) / (1.0 - min(centrifugal, 0.5)) - 1.0
-    climb = max(excess, u1 * (case.gamma1 - gamma50))
+    # ... and so does a phugoid whose swing exceeds what the glide sinks in half its period
+    # (pi sqrt(H/g) in an exponential atmosphere: pi u1 |gamma50| scale heights)
+    rebound = abs(excess) + phugoid - math.pi * u1 * abs(gamma50)
+    climb = max(excess, u1 * (case.gamma1 - gamma50), rebound)
     room = GLIDE_CLIMB + (case.ceiling - case.h1) / case.atmosphere.H
     # a glide over less than a scale height is a difference of nearly equal speeds: each
     # perturbation is weighed against its altitude span (in scale heights, up to one)
@@ -313,8 +321,9 @@ def glide(case, pred):
         Criterion(f"the entry angle is off Eq. (50)'s {math.degrees(gamma50):.3g} deg: the "
                   f"phugoid's density swing u1 |gamma1 - gamma50| = {phugoid:.3g}",
                   _spanned(GLIDE_PHUGOID, span), phugoid <= GLIDE_PHUGOID * span),
-        Criterion(f"the tendency to climb from the entry (the excess lift over the spherical "
-                  f"equilibrium, or u1 (gamma1 - gamma50) when shallower) = {climb:+.3g}",
+        Criterion(f"the climb from the entry, in scale heights (the excess lift over the "
+                  "spherical equilibrium, u1 (gamma1 - gamma50) when shallower than Eq. (50), "
+                  f"or the phugoid's swing beyond the glide's sink) = {climb:+.3g}",
                   f"at most {room:.3g}: {GLIDE_CLIMB:g} plus the ceiling's height over the "
                   "entry in scale heights, or the run ends at the ceiling", climb <= room)])
 
