@@ -242,3 +242,90 @@ def test_corridor_options(tmp_path, args, words):
     path.write_text(BASE % "")
     status, _, err = run_cli("simulate", path, "--out", tmp_path / "o", *args)
     assert status == 2 and words in err and not (tmp_path / "o").exists()
+
+
+# --------------------------------------------------------------------------- labels
+def _summary(case, fmt):
+    from glidecli.simulation.output import summary_rows, summary_text
+    from glidecli.simulation.run import simulate_case
+
+    runs, pred = simulate_case(case, samples=2), predict(case)
+    rows = summary_rows(case, runs, pred)
+    return rows, summary_text(case, runs, pred, rows, fmt)
+
+
+def test_allen_eggers_heating_rows_are_named_for_it():
+    """The closed-form heating peak is Allen and Eggers', not the report's Sec. 5.3: its rows
+    carry the suffix (as the deceleration rows do) and hold its values; the runs' own heating
+    rows have no closed-form cell."""
+    case = heated(beta=1000, V=11000, gamma=-89, model="both")
+    ae = predict(case).allen_eggers
+    rows = {r[0]: r for r in _summary(case, "csv")[0]}
+    for name in ("peak_heat_flux", "altitude_at_peak_heat_flux", "speed_at_peak_heat_flux",
+                 "heat_load"):
+        assert math.isnan(rows[name][2]) and rows[name][4] > 0, name
+    assert abs(rows["peak_heat_flux_allen_eggers"][2] / (ae["heat_peak"] / 1e4) - 1) < 1e-15
+    assert rows["altitude_at_peak_heat_flux_allen_eggers"][2] == ae["h_heat"]
+    assert rows["speed_at_peak_heat_flux_allen_eggers"][2] == ae["V_heat"]
+    assert rows["peak_heat_flux_allen_eggers"][4] == rows["peak_heat_flux"][4]
+
+
+@pytest.mark.parametrize("fmt", ["text", "markdown", "csv", "json"])
+def test_an_underflowed_allen_eggers_final_speed_is_no_number(fmt):
+    """The capsule's gravity-free final speed is V1 x 1.56e-238 (1.2e-234 m/s): not printed as
+    a number in any format, and the text formats say why."""
+    import json
+
+    case = parse_case((ROOT / "examples" / "capsule.yaml").read_text())
+    rows, text = _summary(case, fmt)
+    row = next(r for r in rows if r[0] == "final_speed_allen_eggers")
+    assert math.isnan(row[2]) and row[3] > 1.0          # the runs' speeds stay
+    assert "e-234" not in text and "x5.2e+235" not in text      # 1.18e-234 m/s, its ratio
+    if fmt == "json":
+        out = json.loads(text)
+        cell = next(r for r in out["rows"] if r["quantity"] == "final_speed_allen_eggers")
+        assert cell["closed_form"] is None and cell["spherical_vs_closed"] is None
+        text = " ".join(out["notes"])
+    if fmt == "csv":
+        assert "final_speed_allen_eggers,m/s,,61.6" in text
+    else:
+        assert "Allen-Eggers final speed is not a result" in text and "V1 x 1.56e-238" in text
+
+
+def test_a_skipping_runs_heat_load_is_said_to_end_at_the_skip_out():
+    case = parse_case((ROOT / "examples" / "lunar_return.yaml").read_text())
+    rows, text = _summary(case, "text")
+    line = next(n for n in text.splitlines() if n.startswith("note: heat_load:"))
+    assert "the spherical run's at its skip-out (t = 238.16" in line
+    assert "the flat run's at the stop altitude (t = 467.9" in line
+    landing = heated(beta=1000, V=11000, gamma=-89, model="both")
+    assert "heat_load:" not in _summary(landing, "text")[1]
+
+
+def test_the_documented_heating_figures_are_as_measured():
+    """glidecli/data/SIMULATE.md states the BTU it converts with (International Table,
+    1055.05585262 J) and the heating figures of the entry it names, as measured here."""
+    import re
+
+    from glidecli.simulation.output import W_M2_PER_BTU_FT2_S
+
+    doc = " ".join((ROOT / "glidecli" / "data" / "SIMULATE.md").read_text().split())
+    assert "International Table BTU, 1 BTU = 1055.05585262 J" in doc
+    assert W_M2_PER_BTU_FT2_S == 1055.05585262 / 0.3048 ** 2
+    assert ("from 150 km, zero lift, m/(C_D S) = 1000 kg/m^2, R_n = 1 m, k = 1.7415e-4" in doc)
+    found = []
+    for V, gamma in ((11000, -89), (7000, -60)):
+        case = heated(beta=1000, V=V, gamma=gamma, model="both")
+        ae = predict(case).allen_eggers
+        for model in ("flat", "spherical"):
+            peak = run_model(case, model, samples=2).heat_peak
+            found += [100 * (peak["V"] / ae["V_heat"] - 1),
+                      100 * (peak["flux"] / ae["heat_peak"] - 1)]
+    text = re.search(r"at a speed (\S+)% above V\* and a flux (\S+)% above q_max \(the "
+                     r"spherical model: (\S+)% and (\S+)%; .*? at 7 km/s and -60 deg the "
+                     r"differences are (\S+)% and (\S+)% \(spherical (\S+)% and (\S+)%\)", doc)
+    assert text, "the heating figures' sentence changed"
+    documented = [float(x) for x in text.groups()]
+    # flat V, flat q, spherical V, spherical q at 11 km/s; the same at 7 km/s
+    for doc_value, measured_value in zip(documented, found):
+        assert abs(doc_value - measured_value) < 0.006, (documented, found)
