@@ -163,7 +163,7 @@ def skip_turn(case, pred, gamma_end):
     int (g/g0 - u^2 lambda / r) cos gamma / u dtau with dtau = dgamma / (K_L sigma u)
     (Eq. 88), K_L sigma of Eq. (90), u of Eq. (92), h = lambda ln(K_L / (K_L sigma)); the
     gravity and the centrifugal parts are integrated apart (each positive)."""
-    from .closed_form import skip_time
+    from .integrals import skip_time
 
     G, H = pred.groups, case.atmosphere.H
     K_L, g1 = G["K_L"], case.gamma1
