@@ -90,21 +90,21 @@ def _hold(cases, least):
         assert inside.get(name, 0) >= n and outside.get(name, 0) > 0, (name, inside, outside)
 
 
-@pytest.mark.slow        # 360 entries, ~8 CPU-s
+@pytest.mark.slow        # 360 entries, ~35 s
 def test_zero_lift_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars", "venus"), (0.4, 0.8, 0.95, 1.1, 1.35),
                              (-4, -6.5, -10, -15, -22, -33, -50, -72), (120, 800, 5000))
     _hold(((p, entry(*p, 0.0)) for p in grid), {"Sec. 5.3": 40, "Allen-Eggers": 15})
 
 
-@pytest.mark.slow        # 270 lifting entries, ~10 CPU-s
+@pytest.mark.slow        # 270 lifting entries, ~18 s
 def test_skip_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars", "venus"), (0.6, 0.8, 0.95, 1.1, 1.3),
                              (-3, -5, -8, -12, -20, -32), (250,), (0.5, 1.0, 2.0))
     _hold(((p, entry(*p)) for p in grid), {"Sec. 5.4": 5})
 
 
-@pytest.mark.slow        # 144 glides, ~12 CPU-s
+@pytest.mark.slow        # 144 glides (126 above ground), ~4 s
 def test_glide_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars"), (0.07, 0.15, 0.25, 0.35), (1000,),
                              (3.0, 6.0, 15.0), (0.96, 1.0, 1.06), (0.0, -0.5))

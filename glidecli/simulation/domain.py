@@ -105,7 +105,8 @@ class Domain:
         if self.inside is None:
             head = f"{self.name}: domain not judged"
         elif self.inside:
-            head = f"{self.name} is inside its domain ({self.promise})"
+            head = f"{self.name} is inside its domain" + (f" ({self.promise})"
+                                                           if self.promise else "")
         else:
             head = f"{self.name} is outside its domain"
         return head + (": " + "; ".join(self.reasons) if self.reasons else "")
@@ -338,6 +339,7 @@ def judge(case, pred):
     if section == "5.1":
         return [glide(case, pred)]
     if section in ("4.2", "4.3"):
-        return [Domain(f"Sec. {section}", True, ["exact for the flat model in a homogeneous "
-                                                 "atmosphere"], "the flat model's numbers")]
+        return [Domain(f"Sec. {section}", True, [
+            "exact for the flat model in a homogeneous atmosphere (a statement about the flat "
+            "model: the spherical one differs by sph/flat-1)"])]
     return []
