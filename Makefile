@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: all-figures test test-fast fuzz lint docs docs-html golden bench report verify claims gallery clean
+.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
@@ -24,14 +24,27 @@ $(STAMP): pyproject.toml
 all-figures: $(STAMP)          ## every figure of the spec: $(OUT)/figNN.png + figNN.csv (only what changed)
 	$(BIN)/glidecli all --out $(OUT)
 
-test: $(STAMP)                 ## the whole test suite
-	$(BIN)/python -m pytest -q
+test: $(STAMP)                 ## the whole test suite (the site's build is make docs-test's)
+	$(BIN)/python -m pytest -q -m "not docs"
 
 fuzz: $(STAMP)                 ## the fuzzers with four times the examples of make test (CI runs it)
 	GLIDECLI_FUZZ=4 $(BIN)/python -m pytest -q -m fuzz
 
 test-fast: $(STAMP)            ## the edit-run loop: everything but the slow tests (under a CPU-minute)
 	$(BIN)/python -m pytest -q -m "not slow"
+
+test-baseline-cpu: $(STAMP)    ## test-fast again with numpy's SIMD dispatch limited to its baseline (CI runs it)
+	NPY_DISABLE_CPU_FEATURES="$$($(BIN)/python scripts/numpy_dispatch.py)" \
+	  $(BIN)/python -m pytest -q -m "not slow"
+
+SDIST := build/sdist
+test-sdist: $(STAMP)           ## the source archive's own tests: unpacked, installed in a venv of its own (CI runs it)
+	rm -rf $(SDIST) && mkdir -p $(SDIST)
+	$(BIN)/python -c "from setuptools import build_meta; build_meta.build_sdist('$(SDIST)')" >/dev/null
+	tar -xzf $(SDIST)/glidecli-*.tar.gz -C $(SDIST)
+	$(PYTHON) -m venv $(SDIST)/venv
+	$(SDIST)/venv/bin/python -m pip install --quiet --no-compile "$$(echo $(SDIST)/glidecli-*/)[test]"
+	cd $(SDIST)/glidecli-*/ && ../venv/bin/pytest -q -m "not slow" -p no:cacheprovider
 
 LINT_STAMP := $(VENV)/.lint-installed
 $(LINT_STAMP): $(STAMP)
@@ -52,15 +65,18 @@ docs: $(STAMP)                 ## regenerate docs/CSV.md from the column declara
 
 DOCS_STAMP := $(VENV)/.docs-installed
 $(DOCS_STAMP): $(STAMP)
-	@echo "glidecli: installing the documentation tools (Sphinx, MyST, numpydoc, sphinx-click)"
+	@echo "glidecli: installing the documentation tools (Sphinx, MyST-NB and an IPython kernel, the PyData theme, numpydoc, sphinx-click)"
 	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[docs]'
 	@touch $(DOCS_STAMP)
 
 docs-html: $(DOCS_STAMP)       ## the documentation site in docs/_build/html (warnings are errors)
 	$(BIN)/python scripts/make_site.py
-	$(BIN)/sphinx-build -W --keep-going -q -b html docs/site docs/_build/html
+	$(BIN)/sphinx-build -T -W --keep-going -q -b html docs/site docs/_build/html
 	$(BIN)/python scripts/check_site_links.py docs/_build/html
 	@echo "glidecli: the site is docs/_build/html/index.html"
+
+docs-test: $(DOCS_STAMP)       ## the site's own tests (a reduced site built in a temporary folder)
+	$(BIN)/python -m pytest -q -m docs tests/test_docs_site.py
 
 gallery: $(STAMP)              ## README thumbnails in docs/gallery
 	$(BIN)/python scripts/make_gallery.py
@@ -81,5 +97,5 @@ report: $(STAMP)               ## $(OUT)/report.html and $(OUT)/report.pdf
 	$(BIN)/glidecli report --out $(OUT)
 
 clean:
-	rm -rf $(VENV) build *.egg-info docs/_build docs/site/_generated
+	rm -rf $(VENV) build *.egg-info docs/_build docs/site/gallery
 	find $(OUT) -mindepth 1 ! -name .gitkeep -delete

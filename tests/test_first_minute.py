@@ -183,6 +183,41 @@ def test_options_from_the_environment(monkeypatch, tmp_path):
     assert status == 2 and "dpi" in err.lower()
 
 
+@pytest.mark.parametrize("variable, value, argv, option", [
+    ("GLIDECLI_FIG_DPI", "zero", ("fig", "5"), "--dpi"),              # click's automatic name
+    ("GLIDECLI_JOBS", "abc", ("all",), "--jobs"),                     # a shared, declared name
+    ("GLIDECLI_SIMULATE_MAX_LOAD", "-1", ("simulate", "x.yaml"), "--max-load"),
+    ("GLIDECLI_FIG_FORMAT", "jpg", ("fig", "5"), "--format"),
+])
+def test_a_bad_value_from_the_environment_names_its_variable(monkeypatch, tmp_path, variable,
+                                                             value, argv, option):
+    """The one error line names the variable that gave the bad value; the same value typed
+    names the option alone (click would name a declared variable there too)."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv(variable, value)
+    status, out, err = run_cli(*argv)
+    assert status == 2 and out == ""
+    assert f"'{option}' (from the environment variable {variable})" in err
+    assert len(err.strip().splitlines()) == 1
+    monkeypatch.delenv(variable)
+    status, _, err = run_cli(*argv, f"{option}={value}")
+    assert status == 2 and f"'{option}':" in err and "environment" not in err
+
+
+def test_glidecli_out_moves_results_but_not_the_examples(monkeypatch, tmp_path):
+    """GLIDECLI_OUT is the folder of results (figures, simulations); the examples, files of
+    another kind, go to ./examples unless their own GLIDECLI_EXAMPLES_OUT or --out says."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("GLIDECLI_OUT", str(tmp_path / "results"))
+    status, _, err = run_cli("examples", "-q")
+    assert status == 0, err
+    assert (tmp_path / "examples" / "capsule.yaml").is_file()
+    assert not (tmp_path / "results").exists()
+    monkeypatch.setenv("GLIDECLI_EXAMPLES_OUT", str(tmp_path / "mine"))
+    status, _, err = run_cli("examples", "-q")
+    assert status == 0 and (tmp_path / "mine" / "capsule.yaml").is_file()
+
+
 # --------------------------------------------------------------------------- README
 def _readme_commands():
     """(line, subcommand, [options]) of every command line of the README that runs glidecli:
@@ -253,16 +288,59 @@ def test_examples_command_writes_the_shipped_case_files(tmp_path):
 
 def test_docs_command_prints_the_shipped_documents():
     from glidecli.datadict import csv_markdown
+    from glidecli.resources import html_documentation
 
     status, out, _ = run_cli("docs")
-    assert status == 0 and [line.split()[0] for line in out.splitlines()] == [
+    topics, site = out.split("\n\n")
+    assert status == 0 and [line.split()[0] for line in topics.splitlines()] == [
         "csv", "simulate", "nomenclature", "errata"]
+    assert site == html_documentation() + "\n"
     assert run_cli("docs", "csv")[1] == csv_markdown()
     for topic, path in (("simulate", "SIMULATE.md"), ("nomenclature", "NOMENCLATURE.md"),
                         ("errata", "ERRATA.md")):
         text = (ROOT / "glidecli" / "data" / path).read_text(encoding="utf-8")
         assert run_cli("docs", topic)[1] == text
     assert run_cli("docs", "nosuch")[0] == 2
+
+
+def test_docs_says_where_the_html_documentation_is(tmp_path, monkeypatch):
+    from glidecli import resources
+
+    tree = tmp_path / "src"
+    (tree / "docs" / "site").mkdir(parents=True)
+    (tree / "docs" / "site" / "conf.py").write_text("")
+    assert resources.html_documentation(tree) == (
+        f"HTML documentation: not built yet; 'make docs-html' in {tree} builds it")
+    index = tree / "docs" / "_build" / "html" / "index.html"
+    index.parent.mkdir(parents=True)
+    index.write_text("<html></html>")
+    assert resources.html_documentation(tree) == f"HTML documentation: {index}"
+    # installed (no source tree around the package): the declared URL, or how to build it
+    monkeypatch.setattr(resources, "_declared_documentation_url", lambda: None)
+    assert "'make docs-html'" in resources.html_documentation(tmp_path / "site-packages")
+    monkeypatch.setattr(resources, "_declared_documentation_url", lambda: "https://d.example")
+    assert resources.html_documentation(tmp_path / "site-packages") == (
+        "HTML documentation: https://d.example")
+
+
+def test_the_declared_documentation_url_is_the_metadatas(monkeypatch):
+    from importlib import metadata
+
+    from glidecli import resources
+
+    class Meta:
+        def __init__(self, urls):
+            self.urls = urls
+
+        def get_all(self, key):
+            assert key == "Project-URL"
+            return self.urls
+
+    for urls, expected in ((None, None), (["Source, https://s.example"], "https://s.example"),
+                           (["Source, https://s.example", "Documentation, https://d.example"],
+                            "https://d.example")):
+        monkeypatch.setattr(metadata, "metadata", lambda name, urls=urls: Meta(urls))
+        assert resources._declared_documentation_url() == expected
 
 
 @pytest.mark.slow
@@ -318,7 +396,7 @@ def _checks():
             Check(22, "gamma1 = -5 deg", "xi_total (Eq. 93)", 1e-11, 0.03, 0.02, note=long)]
 
 
-@pytest.mark.parametrize("width", [60, 72, 80, 100, 120, 160])
+@pytest.mark.parametrize("width", [50, 59, 60, 72, 80, 100, 120, 160])
 def test_the_verify_table_wraps_at_spaces_only(width):
     from glidecli.writers import verify_table
 
@@ -328,8 +406,7 @@ def test_the_verify_table_wraps_at_spaces_only(width):
     words_in |= {w for h in (verify_table.HEAD, verify_table.SHORT_HEAD) for w in h}
     words_out = {w for line in text.splitlines()[2:] for w in line.split()} - {"---"}
     assert words_out <= words_in, sorted(words_out - words_in)    # no word cut in two
-    if width >= 72:
-        assert max(len(line) for line in text.splitlines()) <= width
+    assert max(len(line) for line in text.splitlines()) <= width
 
 
 def test_verify_prints_one_line_per_check_when_not_on_a_terminal(tmp_path):
@@ -342,8 +419,12 @@ def test_verify_prints_one_line_per_check_when_not_on_a_terminal(tmp_path):
 
 # --------------------------------------------------------------------------- progress
 def test_progress_appears_only_on_a_terminal_and_never_with_quiet(monkeypatch, tmp_path):
+    """A bar on a terminal; off one, a run shorter than the log's interval prints its summary
+    alone (the log's lines: test_progress)."""
     import glidecli.cli as cli_module
+    import glidecli.progress
 
+    monkeypatch.setattr(glidecli.progress, "LOG_INTERVAL", 1e9)    # (a busy machine is slow)
     status, _, err = run_cli("fig", "5", "6", "--out", tmp_path / "a")
     assert status == 0 and err.splitlines() == [err.strip()] and "2 figures: 2 rebuilt" in err
     monkeypatch.setattr(cli_module, "_isatty", lambda stream: True)
@@ -367,7 +448,8 @@ def test_the_flat_earth_map_reports_its_progress():
 def test_the_report_reports_every_phase(small, full):
     """A report hears of every phase, each step of it counted: the small report's build
     (helpers.SMALL: two figures, no map; its claims are the session's, reported done one by
-    one as evaluate_all does) and the full report's PDF pages."""
+    one as evaluate_all does) and the full report's PDF: its layout (each block of the
+    errata, each table) and its pages."""
     from glidecli import report
     from glidecli.statements import all_claims
 
@@ -376,5 +458,9 @@ def test_the_report_reports_every_phase(small, full):
     assert labels == ["report: figures", "report: checks", "report: claims"]
     assert recorder.phases[0][1:] == [2, 2] and recorder.phases[1][1:] == [2, 2]
     assert recorder.phases[2][1:] == [len(all_claims())] * 2
+    from glidecli.report.markdown import report_errata
+
     pages = report.pdf_page_count(full[0])
-    assert full.recorder.phases == [["report: PDF pages", pages, pages]]
+    layout = len(report_errata(full[0].errata)) + len(report.pdf_tables(full[0]))  # blocks, tables
+    assert full.recorder.phases == [["report: PDF layout", layout, layout],
+                                    ["report: PDF pages", pages, pages]]

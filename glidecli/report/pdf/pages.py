@@ -9,8 +9,8 @@ import io
 from ... import __version__
 from ...progress import SILENT
 from ...writers.mathtext import share_mathtext
+from ...writers.notation import mathtext
 from ..content import AUTHOR, MAP_CSV, TITLE, csv_shape, validity_intro
-from ..notation import mathtext
 from .layout import (
     BODY_BOTTOM,
     BODY_TOP,
@@ -243,7 +243,7 @@ def pdf_bytes(data, progress=SILENT):
     from matplotlib.backends.backend_pdf import PdfPages
 
     metrics = Metrics()
-    plan = pdf_plan(data, metrics)
+    plan = pdf_plan(data, metrics, progress)
     links = []
     buffer = io.BytesIO()
     progress.phase("report: PDF pages", len(plan.pages))
@@ -254,5 +254,6 @@ def pdf_bytes(data, progress=SILENT):
                 pdf.savefig(figure)
                 links += [(index, rect, target) for rect, target in page_links]
                 progress.advance()
+    progress.beat()                          # (the fonts are embedded: seconds)
     return _with_outline(buffer.getvalue(), plan, links)
 
