@@ -240,8 +240,9 @@ def _heat_load_notes(case, runs):
                      for m in skipped)
     text = f"heat_load: {ends}: the heat of a later entry is not in it"
     if landed:
-        text += "; " + "; ".join(f"the {m} run's at {where[runs[m].terminated_by]} (t = "
-                                 f"{runs[m].end['t']:.6g} s)" for m in landed)
+        text += "; " + "; ".join(
+            f"the {m} run's at {where.get(runs[m].terminated_by, 'its end')} "
+            f"(t = {runs[m].end['t']:.6g} s)" for m in landed)
         text += (": the relative differences compare the skipping phase's heat load with a "
                  "whole flight's")
     return [text]
