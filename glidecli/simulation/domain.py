@@ -137,12 +137,14 @@ def straight_path_turn(case, h_peak, speed):
     ln((R + h1)/(R + h))).  Returned is the value of largest magnitude on the way: a path
     that first flattens above circular speed and then steepens as it slows is not straight,
     though the two may cancel at the peak.  Positive: the real path steepens.  Trapezoid
-    rule on :data:`TURN_SAMPLES` altitudes (they resolve the scale height)."""
+    rule on :data:`TURN_SAMPLES` altitudes, quadratically denser towards the peak."""
     import numpy as np
 
     if not h_peak < case.h1:
         return 0.0
-    h = np.linspace(case.h1, h_peak, TURN_SAMPLES)
+    # from h1 down to the peak, denser towards the peak (where V and the density change on
+    # the scale height), whatever the height of the entry
+    h = h_peak + (case.h1 - h_peak) * (1.0 - np.linspace(0.0, 1.0, TURN_SAMPLES)) ** 2
     f = gravity_at(case, h) / speed(h) ** 2
     if not np.all(np.isfinite(f)):
         raise ArithmeticError("the closed form's speed vanishes before its peak")
