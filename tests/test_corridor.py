@@ -297,6 +297,12 @@ def test_the_corridor_plot_reads_alone(skip_vehicle):
     assert not legend_overlaps(fig)           # the project's check: lines, patches, texts
     ticks = {t.get_text() for t in ax.get_xticklabels()}
     assert {"0.3", "1", "3", "10", "30", "90"} <= ticks and not any("^" in t for t in ticks)
+    title = ax.get_title(loc="left")        # typeset as the simulate figure's title
+    for tex in (r"$V_{1}$ = 7,000 m/s", r"$m/(C_{D}\,S)$ = 400 ", r"$\mathrm{kg}/\mathrm{m}^{2}$"):
+        assert tex in title, (tex, title)
+    from matplotlib.mathtext import MathTextParser
+
+    MathTextParser("path").parse(title, dpi=72)           # raises if it does not parse
     opened = [line for line in ax.get_lines() if "skips out" in line.get_label()]
     assert opened and all(line.get_markerfacecolor() == "none" for line in opened)
 

@@ -639,10 +639,7 @@ def draw_corridor(fig, case: Case, result: Corridor):
     ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     ax.set_xlabel("|entry flight-path angle| [deg]")
     ax.set_ylabel("peak load factor [g]")
-    u = case.units
-    ax.set_title(f"Entry corridor: {case.name}  (V1 = {case.V1 / u.length:.6g} "
-                 f"{u.speed_unit}, m/(C_D S) = {case.beta / u.areal_mass:.6g} "
-                 f"{u.unit('areal_mass')}, L/D = {case.E:g})", parse_math=False, loc="left")
+    ax.set_title(_corridor_title(case), loc="left")
     ax.grid(True, which="both", lw=0.3, alpha=0.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=True, fontsize=6.5,
               borderaxespad=0.0)
@@ -666,3 +663,16 @@ def render_corridor(case: Case, result: Corridor, fmt: str = "png", dpi: int = 1
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
     return buf.getvalue()
+
+
+def _corridor_title(case):
+    """The case as the simulate figure's title writes it: symbols and units typeset, numbers
+    as every drawn number (grouped thousands, a true minus), the user's name as written."""
+    from ..results import display_number as num
+    from ..writers.notation import mathtext
+
+    u = case.units
+    name = case.name.replace("$", r"\$")
+    return (f"Entry corridor: {name}  ({mathtext('V1')} = {num(case.V1 / u.length, 6)} "
+            f"{u.speed_unit}, {mathtext('m/(C_D S)')} = {num(case.beta / u.areal_mass, 4)} "
+            f"{mathtext(u.unit('areal_mass'))}, {mathtext('L/D')} = {num(case.E, 3)})")
