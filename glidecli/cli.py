@@ -754,9 +754,10 @@ def docs_cmd(topic):
 
     if topic is None:
         width = max(len(name) for name in DOCUMENTS)
+        columns = _width(sys.stdout)
         for name, (_, what) in DOCUMENTS.items():
-            say(f"{name:<{width}}  {what}")
-        say(f"\n{html_documentation()}")
+            say(_fit(f"{name:<{width}}  {what}", columns, " " * (width + 2)))
+        say("\n" + _fit(html_documentation(), columns))
         return
     say(document_text(topic), nl=False)
 

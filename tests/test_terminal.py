@@ -122,8 +122,8 @@ def _same_words(shown, whole):
     assert shown.split() == whole.split()
 
 
-@pytest.mark.parametrize("args", [["list"], ["columns"], ["columns", "19", "24"]])
-def test_list_and_columns_wrap_at_spaces_on_a_60_column_terminal(args, tmp_path):
+@pytest.mark.parametrize("args", [["list"], ["columns"], ["columns", "19", "24"], ["docs"]])
+def test_list_columns_and_docs_wrap_at_spaces_on_a_60_column_terminal(args, tmp_path):
     status, shown = in_terminal(glidecli_argv(*args), tmp_path, stderr_too=False)
     assert status == 0, shown
     whole_status, whole, _ = run_cli(*args)          # stdout not a terminal: whole lines
