@@ -689,7 +689,7 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
                 files, text = run_map(formats, dpi, summary, _jobs(jobs), progress)
             else:
                 files, text = run_cases(case_files, formats, dpi, summary, progress,
-                                        max_load=max_load)
+                                        max_load=max_load, width=_width(sys.stdout))
         finally:
             progress.close()
         say(text, nl=False)       # printed (and flushed) first: a standard output that cannot

@@ -105,3 +105,24 @@ def test_text_keeps_trailing_blanks_when_asked():
 def test_text_of_nothing_is_empty():
     assert tables.text(None, []) == ""
     assert tables.text(("a",), []) == "a\n"
+
+
+
+def test_reflow_wraps_only_the_long_lines_at_spaces_under_their_own_indent():
+    from glidecli.writers.tables import reflow
+
+    text = "short\n  edges: undershoot -5.6643 deg (10 g), skip band start -6.4760 deg (11 g)"
+    out = reflow(text, 30).split("\n")
+    assert out[0] == "short" and all(len(line) <= 30 for line in out)
+    assert out[1].startswith("  edges:") and all(line.startswith("    ") for line in out[2:])
+    assert " ".join(out).split() == text.split()
+    assert reflow(text, None) == text
+
+
+def test_packed_keeps_each_item_whole():
+    from glidecli.writers.tables import packed
+
+    items = ["closed_form 5.39281", "flat 25.4629", "spherical 9.96034", "x" * 40]
+    lines = packed(items, 40)
+    assert lines == ["  closed_form 5.39281   flat 25.4629", "  spherical 9.96034",
+                     "  " + "x" * 40]

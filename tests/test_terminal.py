@@ -134,6 +134,26 @@ def test_list_columns_and_docs_wrap_at_spaces_on_a_60_column_terminal(args, tmp_
     _same_words(shown, whole)
 
 
+def test_simulate_fits_a_60_column_terminal_with_every_number_shown(tmp_path):
+    """`glidecli simulate` of the capsule (a summary table 120 and more columns wide) on 60
+    columns: each quantity a block of lines, every line at most 59 wide, every number and
+    word of the whole table (stdout a pipe) on the screen, none cut in two."""
+    capsule = os.path.join(os.path.dirname(__file__), "..", "examples", "capsule.yaml")
+    status, shown = in_terminal(glidecli_argv("simulate", capsule, "--out", "out", "-q"),
+                                tmp_path, stderr_too=False)
+    assert status == 0, shown
+    whole_status, whole, _ = run_cli("simulate", capsule, "--out", tmp_path / "o", "-q")
+    assert whole_status == 0
+    assert max(len(line) for line in whole.splitlines()) > 100
+    lines = displayed_lines(shown)
+    assert max(len(line) for line in lines) <= COLUMNS - 1, max(lines, key=len)
+    head = {"quantity", "unit", "closed_form", "flat", "spherical", "flat/closed-1",
+            "sph/closed-1", "sph/flat-1"}
+    words = [w.strip("[]") for w in shown.split()]
+    wanted = [w for w in whole.split() if w not in head]
+    assert sorted(set(wanted) - set(words)) == []
+
+
 def test_claims_wrap_at_spaces_on_a_60_column_terminal(tmp_path, claim_results):
     """The claims on 60 columns: the words of the whole lines (the text of the session's
     claims, rendered without a width), none cut in two, each line at most 59 wide."""

@@ -50,7 +50,7 @@ def check_outputs(case_files, formats):
             owner[name] = path
 
 
-def _case_outputs(case, runs, pred, base, formats, dpi, summary):
+def _case_outputs(case, runs, pred, base, formats, dpi, summary, width=None):
     from .output import history_csv, render_image, summary_csv, summary_rows, summary_text
 
     rows = summary_rows(case, runs, pred)
@@ -58,7 +58,7 @@ def _case_outputs(case, runs, pred, base, formats, dpi, summary):
                f"{base}-summary.csv": summary_csv(rows).encode("utf-8")}
     for fmt in formats:
         outputs[f"{base}.{fmt}"] = render_image(case, runs, pred, fmt, dpi)
-    return outputs, summary_text(case, runs, pred, rows, summary)
+    return outputs, summary_text(case, runs, pred, rows, summary, width)
 
 
 def _prediction(case):
@@ -104,10 +104,11 @@ def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):
 
 
 def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SILENT,
-              max_load=None):
+              max_load=None, width=None):
     """Every case of ``case_files``: ({file name: bytes}, the summaries as text); the file
     names come from the case files' names.  ``max_load`` [g]: search each case's entry
-    corridor for that peak load factor (a case's own ``corridor`` block asks for it too)."""
+    corridor for that peak load factor (a case's own ``corridor`` block asks for it too).
+    ``width``: a text summary's lines fit a terminal that wide (None: whole lines)."""
     from .case import load_case
     from .run import simulate_case
 
@@ -119,13 +120,13 @@ def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SI
         runs = simulate_case(case)
         stem = os.path.splitext(os.path.basename(os.fspath(path)))[0]
         files, text = _case_outputs(case, runs, _prediction(case), stem, formats, dpi,
-                                    summary)
+                                    summary, width)
         limit = max_load if max_load is not None else case.corridor_max_load
         if limit is not None:
             more, text = _corridor_outputs(case, stem, formats, dpi, limit, summary, text)
             files.update(more)
         outputs.update(files)
-        texts.append(text)
+        texts.append(text if summary != "text" else _fitted(text, width))
         progress.advance()
     if summary == "json" and len(texts) > 1:
         import json
@@ -148,3 +149,10 @@ def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, 
     outputs, text = map_outputs("", formats, dpi=dpi, summary=summary, mapper=mapper, **grid)
     return {name: data if isinstance(data, bytes) else data.encode("utf-8")
             for name, data in outputs.items()}, text
+
+
+def _fitted(text, width):
+    """A text summary (the case's, then its corridor's) on a terminal ``width`` wide."""
+    from ..writers import tables
+
+    return tables.reflow(text, width)

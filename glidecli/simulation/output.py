@@ -190,8 +190,11 @@ def _fmt(v, rel=False):
     return f"x{ratio:.2g}"
 
 
-def summary_text(case, runs, pred, rows, fmt="text"):
-    """The stdout summary: 'text' (aligned table + notes), 'markdown', 'csv' or 'json'."""
+def summary_text(case, runs, pred, rows, fmt="text", width=None):
+    """The stdout summary: 'text' (aligned table + notes), 'markdown', 'csv' or 'json'.
+    ``width``: the text's lines fit a terminal that wide (a table too wide for it is a block
+    of lines per quantity, :func:`_stacked`; every line wrapped at spaces); None: whole
+    lines."""
     notes = notes_for(case, runs, pred)
     if fmt == "csv":
         return summary_csv(rows, relatives=True)
@@ -211,9 +214,23 @@ def summary_text(case, runs, pred, rows, fmt="text"):
     if fmt == "markdown":
         return (f"### {name}: closed form {section}\n\n" + tables.markdown(head, cells)
                 + "\n" + "".join(f"- {n}\n" for n in notes))
-    return (f"{name} ({case.units.name} units); closed form: {section}\n"
-            + tables.text(head, cells, "ll" + "r" * (len(head) - 2))
-            + "".join(f"note: {n}\n" for n in notes))
+    table = tables.text(head, cells, "ll" + "r" * (len(head) - 2))
+    if width is not None and max(map(len, table.splitlines())) > width:
+        table = _stacked(head, cells, width)
+    return tables.reflow(f"{name} ({case.units.name} units); closed form: {section}\n"
+                         + table + "".join(f"note: {n}\n" for n in notes), width)
+
+
+def _stacked(head, cells, width):
+    """The summary table on a terminal narrower than its columns: each quantity a line of its
+    own (``name [unit]``), then its cells as ``column value`` pairs, each pair whole."""
+    from ..writers import tables
+
+    out = []
+    for name, unit, *values in cells:
+        out.append(f"{name} [{unit}]" if unit else name)
+        out += tables.packed([f"{h} {v}" for h, v in zip(head[2:], values) if v], width)
+    return "\n".join(out) + "\n"
 
 
 def notes_for(case, runs, pred):

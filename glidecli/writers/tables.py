@@ -74,6 +74,38 @@ def wrap(text, width, indent=""):
                          break_on_hyphens=False) or [""]
 
 
+def reflow(text, width):
+    """``text`` with every line wider than ``width`` wrapped at spaces (:func:`wrap`), its
+    continuation lines indented two columns past the line's own indent; None: as it is."""
+    if width is None:
+        return text
+    out = []
+    for line in text.split("\n"):
+        if len(line) <= width:
+            out.append(line)
+            continue
+        indent = " " * (len(line) - len(line.lstrip(" ")) + 2)
+        out += wrap(line, width, indent)
+    return "\n".join(out)
+
+
+def packed(items, width, indent="  ", gap="   "):
+    """``items`` (each kept whole, e.g. ``"flat 4.00421"``) on lines of at most ``width``
+    characters after ``indent``, separated by ``gap``: an item wider than a line has one of
+    its own."""
+    lines, line = [], ""
+    for item in items:
+        trial = item if not line else line + gap + item
+        if line and len(indent) + len(trial) > width:
+            lines.append(indent + line)
+            line = item
+        else:
+            line = trial
+    if line:
+        lines.append(indent + line)
+    return lines
+
+
 WRAP_MIN = 20     # text() never wraps its last column narrower than this
 
 
