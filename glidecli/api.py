@@ -45,17 +45,21 @@ __all__ = ["figure", "verify", "claims", "simulate", "FigureData", "Simulation",
 
 class Table:
     """Columns of equal length, by name: ``table["C"]`` is a numpy array, ``table.columns``
-    the names in order, ``len(table)`` the rows; :meth:`to_pandas` gives a DataFrame.
+    the names in order, ``len(table)`` the rows; :meth:`to_pandas` gives a DataFrame.  A
+    notebook shows it as an HTML table (its first and last rows, the units under the names).
 
     Notes
     -----
     Units: those of the data it holds, stated where it comes from (a figure's
-    ``FigureData.units``, a simulation summary's ``unit`` column, a history's column names).
+    ``FigureData.units``, also ``table.units``; a simulation summary's ``unit`` column; a
+    history's column names).
     """
 
-    def __init__(self, columns, data):
+    def __init__(self, columns, data, units=None):
         self.columns = tuple(columns)
         self._data = {name: np.asarray(data[name]) for name in self.columns}
+        # {column: unit} where known (a figure's table), else empty
+        self.units = {c: str(u) for c, u in (units or {}).items() if c in self._data}
         lengths = {len(v) for v in self._data.values()}
         if len(lengths) > 1:
             raise ValueError(f"columns of unequal length: {sorted(lengths)}")
@@ -67,7 +71,16 @@ class Table:
         return len(next(iter(self._data.values()))) if self._data else 0
 
     def __repr__(self):
-        return f"<Table {len(self)} rows: {', '.join(self.columns)}>"
+        from .writers.notebook import fit, listing
+
+        size = f"<Table {len(self)} rows x {len(self.columns)} columns"
+        return fit(f"{size}: {listing(self.columns, 290 - len(size))}>")
+
+    def _repr_html_(self):
+        from .writers.notebook import columns_table
+
+        return columns_table(self.columns, self._data, self.units,
+                             f"Table: {len(self)} rows × {len(self.columns)} columns")
 
     def to_numpy(self) -> np.ndarray:
         """The table as one 2-D array (columns in order; object dtype if any is text)."""
@@ -115,13 +128,15 @@ def _spec(spec):
 
 
 # --------------------------------------------------------------------------- figures
-@dataclass
+@dataclass(repr=False)
 class FigureData:
     """One figure of the report, computed: its data in the CSV's long format (``table``:
     one row per plotted point, the columns of the data dictionary), each column's unit and
     meaning (``units``, ``meanings``; unit "1" is nondimensional), the computed key points
     (``marks``: knees, maxima, the grazing end, ...), and what it shows (``caption``,
-    ``section``, ``equations``).  :meth:`plot` draws it on an Axes of yours.
+    ``section``, ``equations``).  :meth:`plot` draws it on an Axes of yours.  A notebook
+    shows it (the image ``glidecli fig N`` writes, the caption, the columns with their units,
+    the marks); ``repr()`` is one line: the figure, its size, its curves, its first mark.
 
     Notes
     -----
@@ -138,10 +153,45 @@ class FigureData:
     marks: list = field(default_factory=list)
     _spec: Any = field(default=None, repr=False)
     _result: Any = field(default=None, repr=False)
+    _png: Any = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def columns(self) -> tuple:
         return self.table.columns
+
+    def __repr__(self):
+        from .writers.notebook import fit, listing, number, plain, shorten
+
+        caption = shorten(self.caption.rstrip("."), 80)
+        text = f"<FigureData Fig. {self.number} (Sec. {self.section}) {caption!r}: " \
+            f"{len(self.table)} rows x {len(self.columns)} columns"
+        spec = self._spec
+        if spec is not None and spec.family_name:
+            values = [number(v) for v in spec.family]
+            text += f"; {len(values)} curves, {spec.family_name} = {listing(values, 60)}"
+        labelled = [m for m in self.marks if m["text"]] or self.marks
+        if labelled:
+            m = labelled[0]
+            what = shorten(plain(m["text"]), 60) + " at " if m["text"] else "first mark at "
+            text += f"; {what}({number(m['x'])}, {number(m['y'])})"
+        return fit(text + ">")
+
+    def _repr_png_(self):
+        """The image as ``glidecli fig N`` writes it, at 100 dpi (made once)."""
+        if self._png is None:
+            from .writers.plot import Renderer
+
+            self._png = Renderer().render(self._spec, self._result, "png", dpi=100)
+        return self._png
+
+    def _repr_html_(self):
+        from .writers.notebook import figure_html
+
+        columns = [(c, self.units.get(c, ""), self.meanings.get(c, "")) for c in self.columns]
+        return figure_html(f"Fig. {self.number}. {self.caption}",
+                           f"Sec. {self.section}; {self.equations}", self._repr_png_(),
+                           columns, self.marks,
+                           f"{len(self.table)} rows × {len(self.columns)} columns")
 
     def __getitem__(self, name) -> np.ndarray:
         """A column as an array (NaN where the value does not exist at a point)."""
@@ -161,25 +211,33 @@ class FigureData:
         """Write :meth:`csv_text` to ``path`` (atomically); returns the path."""
         from .writers.atomic import atomic_write_text
 
-        atomic_write_text(os.fspath(path), self.csv_text())
-        return os.fspath(path)
+        path = _target(path)
+        atomic_write_text(path, self.csv_text())
+        return path
 
     def plot(self, ax=None):
         """Draw the figure (its curves, marks, scales, secondary axes, insets and legend) on
-        the matplotlib Axes ``ax``, or on a new Figure's when None (no pyplot: in Jupyter,
-        show ``ax.figure``); returns the Axes."""
-        from .writers.plot import draw_on_axes
+        the matplotlib Axes ``ax``, or on a new Figure's when None (no pyplot; the Axes
+        returned then shows its figure at the end of a notebook cell); returns the Axes."""
+        from .writers.plot import draw_on_axes, new_shown_axes
 
         if ax is None:
-            from matplotlib.backends.backend_agg import FigureCanvasAgg
-            from matplotlib.figure import Figure
-
-            figure = Figure(figsize=(7.0, 5.0))
-            FigureCanvasAgg(figure)
-            ax = figure.add_subplot(111)
+            ax = new_shown_axes()
         elif not hasattr(ax, "plot") or not hasattr(ax, "figure"):
             raise TypeError(f"ax: expected a matplotlib Axes or None, got {type(ax).__name__}")
         return draw_on_axes(self._spec, self._result, ax)
+
+
+def _target(path):
+    """The path of a file to write, checked: text or path-like, not a folder."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path: expected a str or os.PathLike, got {type(path).__name__}")
+    path = os.fspath(path)
+    if not isinstance(path, str) or not path:
+        raise ValueError(f"path: expected a file name, got {path!r}"[:200])
+    if os.path.isdir(path):
+        raise IsADirectoryError(21, "a folder: to_csv writes a file (give its name)", path)
+    return path
 
 
 def _with_overrides(spec, number, overrides):
@@ -192,16 +250,17 @@ def _with_overrides(spec, number, overrides):
     if not isinstance(overrides, Mapping):
         raise TypeError(f"overrides: expected a mapping (e.g. {{'family': {{'C': [30, 100]}}}}),"
                         f" got {type(overrides).__name__}")
+    changes = _plain(overrides, "overrides")      # cycles and bombs refused before any merge
     entry = copy.deepcopy(spec.figure(number).raw)
 
     def merge(into, changes):
         for key, value in changes.items():
-            if isinstance(value, Mapping) and isinstance(into.get(key), dict):
+            if isinstance(value, dict) and isinstance(into.get(key), dict):
                 merge(into[key], value)
             else:
-                into[key] = _plain(value)
+                into[key] = value
 
-    merge(entry, overrides)
+    merge(entry, changes)
     figures = dict(spec.figures)
     figures[number] = _figure(number, entry, spec.figures[number].where)
     return Spec(file=spec.file, constants=spec.constants, figures=figures)
@@ -240,18 +299,19 @@ def figure(n, spec=None, overrides=None) -> FigureData:
     nondimensional variables, "deg", "ft", "ft/s", "s", "mi"), as in the data dictionary.
     """
     from .datadict import columns_of
-    from .pipeline import compute
+    from .pipeline import compute, validate_all
 
     number = _number(n)
     loaded = _spec(spec)
     if overrides is not None:
         loaded = _with_overrides(loaded, number, overrides)
+    validate_all(loaded, [number])      # the plot fields too, as `glidecli fig` checks them
     fig, result = compute(loaded, number)
     described = columns_of(number)
-    table = Table(result.columns, {c: result.column(c) for c in result.columns})
+    units = {c: described[c].unit for c in result.columns if c in described}
+    table = Table(result.columns, {c: result.column(c) for c in result.columns}, units)
     marks = [{"x": m.x, "y": m.y, "text": m.text, "axis": m.axis} for m in result.marks]
-    return FigureData(number, fig.caption, fig.section, fig.equations, table,
-                      {c: described[c].unit for c in result.columns if c in described},
+    return FigureData(number, fig.caption, fig.section, fig.equations, table, units,
                       {c: described[c].description for c in result.columns if c in described},
                       marks, fig, result)
 
@@ -273,6 +333,7 @@ def verify(n=None, spec=None, jobs: int = 1) -> Table:
     """
     from .pipeline import run_verify
 
+    jobs = _jobs(jobs)
     loaded = _spec(spec)
     numbers = list(loaded.figures) if n is None else [_number(n)]
     if n is not None:
@@ -281,6 +342,19 @@ def verify(n=None, spec=None, jobs: int = 1) -> Table:
     rows = [asdict(c) for c in checks]
     names = list(rows[0]) if rows else []
     return Table(names, {k: [_nan(r[k]) for r in rows] for k in names})
+
+
+MAX_JOBS = 64           # as `glidecli --jobs`
+
+
+def _jobs(jobs):
+    """``jobs`` checked as ``--jobs`` is: an int from 1 to :data:`MAX_JOBS`."""
+    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)):
+        raise TypeError(f"jobs: expected an int (worker processes, 1-{MAX_JOBS}), got "
+                        f"{type(jobs).__name__}")
+    if not 1 <= jobs <= MAX_JOBS:
+        raise ValueError(f"jobs: expected 1-{MAX_JOBS} worker processes, got {int(jobs)}")
+    return int(jobs)
 
 
 def _nan(value):
@@ -308,14 +382,21 @@ def claims(spec=None) -> Table:
 
 
 # --------------------------------------------------------------------------- simulate
-@dataclass
+@dataclass(repr=False)
 class Simulation:
     """A simulated entry: the validated ``case`` (SI inside), the ``runs`` by model ("flat",
     "spherical"), the closed form's ``prediction``, and as tables in the case file's units:
     ``summary`` (quantity, unit, closed_form, flat, spherical: the rows of ``glidecli
     simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
     model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
-    block or ``max_load``); ``notes``: how each run ended, which closed form, its domain.
+    block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
+    ``intervals`` (each with a ``width`` only between two boundaries found, NaN with
+    ``at_least`` where an end is the search's limit), its ``boundaries`` and, per model
+    without one, why there is no corridor (``empty``); ``notes``: how each run ended, which
+    closed form, its domain.
+    A notebook shows it (the image ``glidecli simulate`` writes, the summary table, the
+    corridor, the notes); ``repr()`` is one line: the case, its runs, the peak load factor and
+    the range by model.
 
     Notes
     -----
@@ -330,16 +411,81 @@ class Simulation:
     history: Table
     notes: list
     corridor: Any = None
+    _png: Any = field(default=None, init=False, repr=False, compare=False)
+
+    def _row(self, quantity):
+        """The summary row whose quantity is ``quantity`` (or starts with it and "_"), or
+        None."""
+        names = [str(q) for q in self.summary["quantity"]]
+        for k, name in enumerate(names):
+            if name == quantity or name.startswith(quantity + "_"):
+                return {c: self.summary[c][k] for c in self.summary.columns}
+        return None
+
+    def _headline(self, quantity, label):
+        """``label 25.46 g flat, 9.96 g spherical, 5.39 g closed form``: a summary row."""
+        from .writers.notebook import number
+
+        row = self._row(quantity)
+        if row is None:
+            return ""
+        unit = "" if row["unit"] == "1" else f" {row['unit']}"
+        parts = [f"{number(row[m])}{unit} {m}" for m in ("flat", "spherical") if m in self.runs]
+        if math.isfinite(float(row["closed_form"])):
+            parts.append(f"{number(row['closed_form'])}{unit} closed form")
+        return f"; {label} " + ", ".join(parts)
+
+    def __repr__(self):
+        from .writers.notebook import fit, shorten
+
+        case = self.case
+        section = f"Sec. {self.prediction.section}" if self.prediction.section else "none"
+        runs = " and ".join(f"{m} ({len(r.t)} points)" for m, r in self.runs.items())
+        text = (f"<Simulation {shorten(repr(str(case.name)), 40)} ({case.units.name} units, "
+                f"closed form {section}): {runs}"
+                + self._headline("peak_load_factor_g", "peak load factor")
+                + self._headline("range", "range") + f"; {len(self.notes)} notes"
+                + (f"; corridor for {self.corridor.max_load:g} g" if self.corridor else "")
+                + ">")
+        return fit(text)
+
+    def _repr_png_(self):
+        """The image as ``glidecli simulate`` writes it, at 100 dpi (made once)."""
+        if self._png is None:
+            from .simulation.output import render_image
+
+            self._png = render_image(self.case, self.runs, self.prediction, "png", dpi=100)
+        return self._png
+
+    def _repr_html_(self):
+        from .simulation.corridor import corridor_text
+        from .writers.notebook import columns_table, simulation_html
+
+        section = f"Sec. {self.prediction.section}" if self.prediction.section else "none"
+        heading = (f"{self.case.name} ({self.case.units.name} units): "
+                   f"{' and '.join(self.runs)} Earth; closed form {section}")
+        summary = columns_table(self.summary.columns, self.summary._data,   # every row
+                                caption=f"summary: {len(self.summary)} quantities",
+                                full=len(self.summary))
+        corridor = None if self.corridor is None else corridor_text(self.corridor,
+                                                                    self.case.units)
+        return simulation_html(heading, self._repr_png_(), summary, self.notes, corridor)
 
     def plot(self, figure=None):
         """The simulate figure (altitude against downrange and speed, load factor against
         time, heat flux with a nose radius) drawn into ``figure`` (a matplotlib Figure; a new
-        one, without pyplot, when None); returns the Figure."""
-        import matplotlib
+        one, without pyplot, when None, that shows itself at the end of a notebook cell);
+        returns the Figure."""
+        from matplotlib.figure import Figure
 
         from .simulation.output import SIMULATE_RC, draw_simulation, new_simulation_figure
+        from .writers.plot import rc_style
 
-        with matplotlib.rc_context(SIMULATE_RC):
+        if figure is not None and not isinstance(figure, Figure):
+            raise TypeError(f"figure: expected a matplotlib Figure or None, got "
+                            f"{type(figure).__name__}")
+
+        with rc_style(SIMULATE_RC):       # one thread at a time: rcParams left as found
             figure = new_simulation_figure(self.case) if figure is None else figure
             draw_simulation(figure, self.case, self.runs, self.prediction)
         return figure
@@ -352,20 +498,68 @@ def _case(case, name):
     if isinstance(case, (str, os.PathLike)):
         return load_case(os.fspath(case))
     if isinstance(case, Mapping):
-        return case_from_tree(_plain(case), "<case>", name, line=None)
+        return case_from_tree(_plain(case, "case"), "<case>", name, line=None)
     raise TypeError(f"case: expected a path or a mapping in the case-file schema, got "
                     f"{type(case).__name__}")
 
 
-def _plain(node):
-    """Nested mappings and sequences as the YAML loader's plain types (dicts, lists)."""
-    if isinstance(node, Mapping):
-        return {k: _plain(v) for k, v in node.items()}
-    if isinstance(node, (list, tuple)):
-        return [_plain(v) for v in node]
-    if isinstance(node, np.generic):
-        return node.item()
-    return node
+MAX_NODES = 100_000     # values in an argument's tree: a spec entry or a case has hundreds
+MAX_DEPTH = 64          # nesting: the schemas are at most four deep
+
+
+def _plain(node, argument):
+    """Nested mappings and sequences (numpy arrays and scalars too) as the YAML loader's
+    plain types (dicts, lists, numbers).  A tree that contains itself, nests deeper than
+    :data:`MAX_DEPTH` or holds more than :data:`MAX_NODES` values (a shared-structure bomb:
+    a few lists referring to each other expand to billions) is refused with a ValueError
+    naming ``argument`` and where, after at most MAX_NODES steps."""
+    budget = [MAX_NODES]
+    active: set[int] = set()
+
+    def walk(node, where):
+        budget[0] -= 1
+        if budget[0] < 0:
+            raise ValueError(f"{argument}: more than {MAX_NODES:,} values (lists or mappings "
+                             "shared many times over?); refused")
+        if isinstance(node, np.ndarray):
+            node = node.tolist()
+        elif isinstance(node, np.generic):
+            return node.item()
+        if not isinstance(node, (Mapping, list, tuple)):
+            return node
+        if id(node) in active:
+            raise ValueError(f"{argument}{where} contains itself (a cycle); refused")
+        if len(active) >= MAX_DEPTH:
+            raise ValueError(f"{argument}{where[:200]}: nested deeper than {MAX_DEPTH} "
+                             "levels; refused")
+        active.add(id(node))
+        try:
+            if isinstance(node, Mapping):
+                return {k: walk(v, f"{where}[{k!r}]"[:300]) for k, v in node.items()}
+            return [walk(v, f"{where}[{i}]"[:300]) for i, v in enumerate(node)]
+        finally:
+            active.discard(id(node))
+
+    return walk(node, "")
+
+
+def _name(name):
+    """``name`` checked as a case file's ``name`` key is: text, not blank, at most
+    MAX_NAME_CHARS characters."""
+    from .simulation.case import MAX_NAME_CHARS
+
+    if not isinstance(name, str):
+        raise TypeError(f"name: expected text, got {type(name).__name__}")
+    if not name.strip():
+        raise ValueError("name: expected a non-empty text")
+    try:
+        name.encode("utf-8")
+    except UnicodeEncodeError as err:
+        raise ValueError(f"name: not valid text (a lone surrogate at character {err.start})"
+                         ) from None
+    if len(name) > MAX_NAME_CHARS:
+        raise ValueError(f"name: at most {MAX_NAME_CHARS} characters, got {len(name):,}")
+    return name
 
 
 def simulate(case, *, max_load=None, name="case") -> Simulation:
@@ -406,9 +600,15 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     from .simulation.output import history_csv, notes_for, summary_rows
     from .simulation.run import simulate_case
 
+    if isinstance(max_load, np.generic):
+        max_load = max_load.item()
     if max_load is not None and (isinstance(max_load, bool) or not isinstance(
-            max_load, (int, float)) or not 0 < max_load <= 1000):
+            max_load, (int, float))):
+        raise TypeError(f"max_load: expected a number (a peak load factor in g) or None, got "
+                        f"{type(max_load).__name__}")
+    if max_load is not None and not 0 < max_load <= 1000:      # NaN fails this too
         raise ValueError(f"max_load: a peak load factor in (0, 1000] g, got {max_load!r}")
+    _name(name)
     loaded = _case(case, name)
     runs = simulate_case(loaded)
     pred = _prediction(loaded)

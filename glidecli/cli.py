@@ -4,10 +4,11 @@ errors, shell completion, options from the environment) with glidecli's exit sta
 one-line messages around it.
 
 Exit status: 0 success, 2 usage error or invalid input, 1 any other failure, 130 on Ctrl-C,
-143 on SIGTERM.  A reader of the output that goes away (``| head -1``) is not an error: the
-rest is dropped silently and the command ends with its own status (:func:`say`).  Every
-failure prints one line on stderr that says what and where, never a traceback
-(``GLIDECLI_DEBUG=1`` or ``--debug`` re-raises an internal error with its full traceback).
+143 on SIGTERM, 129 on SIGHUP.  A reader of the output that goes away (``| head -1``) is not
+an error: the rest is dropped silently and the command ends with its own status
+(:func:`say`).  Every failure prints one line on stderr (at most MAX_ERROR_LINE characters)
+that says what and where, never a traceback (``GLIDECLI_DEBUG=1`` or ``--debug`` re-raises an
+internal error with its full traceback).
 Numerical and plotting modules are imported inside the commands, so ``glidecli --help`` stays
 instant.
 
@@ -17,6 +18,7 @@ shares also as ``GLIDECLI_OUT``, ``GLIDECLI_SPEC`` and ``GLIDECLI_JOBS``.
 """
 from __future__ import annotations
 
+import math
 import os
 import sys
 import time
@@ -28,8 +30,8 @@ import click
 from . import LAST_FIGURE, REPORT_FIGURES, __version__
 from .inputs import InputError, escape_control
 from .interrupts import Stop, checkpoint, install
-from .options import IMAGE_FORMATS, RunOptions
-from .progress import Progress
+from .options import IMAGE_FORMATS, RunOptions, debugging
+from .progress import LogProgress, Progress
 from .spec import SpecError, load_spec
 
 if TYPE_CHECKING:
@@ -111,18 +113,22 @@ class Console:
     start: float = field(default_factory=time.perf_counter)
 
     def progress(self) -> Progress:
-        """A bar on stderr when it is a terminal and the run is not quiet; else silent."""
-        if self.quiet or not _isatty(sys.stderr):
+        """A bar per phase on stderr when it is a terminal; else (a log) a line now and then,
+        at most every :data:`~glidecli.progress.LOG_INTERVAL` seconds; nothing when quiet."""
+        if self.quiet:
             return Progress()
+        if not _isatty(sys.stderr):
+            return LogProgress.ticking(lambda line: say(line, err=True))
         return TerminalProgress()
 
     def note(self, text):
         if not self.quiet:
-            say(f"glidecli: note: {_one_line(text)}", err=True)
+            say(_fit(f"glidecli: note: {_one_line(text)}", _width(sys.stderr), "    "),
+                err=True)
 
     def summary(self, text):
         if not self.quiet:
-            say(text, err=True)
+            say(_fit(text, _width(sys.stderr), "    "), err=True)
 
     def written(self, paths):
         if self.verbose and not self.quiet:
@@ -140,11 +146,47 @@ def _isatty(stream):
         return False
 
 
+def _width(stream):
+    """The width a line printed on ``stream`` may take: the terminal's columns less one (a
+    terminal that wraps as soon as its last column is written would show a blank line):
+    ``COLUMNS`` when set, else the size of ``stream``'s own terminal (stderr's when stdout is
+    redirected), else shutil's terminal size; None when ``stream`` is not a terminal (a file
+    or a pipe gets whole lines)."""
+    import shutil
+
+    if not _isatty(stream):
+        return None
+    columns = shutil.get_terminal_size((80, 24)).columns
+    if not os.environ.get("COLUMNS"):
+        try:
+            columns = os.get_terminal_size(stream.fileno()).columns or columns
+        except (AttributeError, OSError, ValueError):
+            pass
+    return max(20, columns - 1)
+
+
+def _fit(text, width, indent=""):
+    """``text`` on lines of at most ``width`` characters (None: as it is), wrapped at spaces
+    (:func:`glidecli.writers.tables.wrap`, the verify table's), continuation lines after
+    ``indent``."""
+    if width is None:
+        return text
+    from .writers.tables import wrap
+
+    return "\n".join(wrap(text, width, indent))
+
+
 pass_console = click.make_pass_decorator(Console, ensure=True)
 
 
 class TerminalProgress(Progress):
-    """One click progress bar per phase, on stderr (phases of one step show none)."""
+    """One click progress bar per phase, on stderr (phases of one step show none), as wide as
+    the terminal leaves room for (:func:`_width`): a line wider than the terminal would wrap,
+    and each redraw would leave a line behind."""
+
+    BAR = 36            # click's own width, on a terminal wide enough
+    CLUTTER = 20        # the bar's brackets and gaps, "100%" and the ETA "  00:00:00"
+    ETA = 10
 
     def __init__(self):
         self.bar = None
@@ -152,7 +194,11 @@ class TerminalProgress(Progress):
     def phase(self, label, total):
         self.close()
         if total > 1:
-            self.bar = click.progressbar(length=total, label=label, file=sys.stderr)
+            room = (_width(sys.stderr) or 80) - len(label) - self.CLUTTER
+            show_eta = room >= 8
+            room += 0 if show_eta else self.ETA
+            self.bar = click.progressbar(length=total, label=label, file=sys.stderr,
+                                         show_eta=show_eta, width=max(1, min(self.BAR, room)))
             self.bar.__enter__()
 
     def advance(self, steps=1):
@@ -191,6 +237,24 @@ class FigureNumber(click.ParamType):
 
 
 # --------------------------------------------------------------------------- shared options
+class FiniteFloatRange(click.FloatRange):
+    """A float option's type: a finite number (NaN and infinities refused at the option, from
+    the command line or a GLIDECLI_* variable: NaN would pass every range check), then
+    click's range."""
+    name = "finite float range"
+
+    def convert(self, value, param, ctx):
+        number = click.FLOAT.convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{_shown(value)} is not a finite number", param, ctx)
+        return super().convert(number, param, ctx)
+
+
+def _shown(value):
+    text = repr(value) if isinstance(value, str) else str(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
 def spec_option(f):
     return click.option("--spec", type=click.Path(dir_okay=True), default=None,
                         envvar=f"{ENV_PREFIX}_SPEC", show_envvar=True, metavar="FILE",
@@ -365,6 +429,27 @@ class Group(click.Group):
         except BrokenPipeError:
             raise ClosedPipe() from None
 
+    def _main_shell_completion(self, ctx_args, prog_name, complete_var=None):
+        """click's shell completion, guarded: an instruction that names no shell click knows
+        (``_GLIDECLI_COMPLETE=tcsh_source``) is one line and status 1; COMP_WORDS or
+        COMP_CWORD missing or not a number (not the shell's script talking) ends in status 1
+        silently, as a completion that finds nothing must not print into the command line."""
+        from click.shell_completion import get_completion_class
+
+        variable = complete_var or f"_{prog_name.replace('-', '_').replace('.', '_')}_COMPLETE"
+        variable = variable.upper()
+        instruction = os.environ.get(variable)
+        if not instruction:
+            return
+        shell, _, action = instruction.partition("_")
+        if get_completion_class(shell) is None or action not in ("source", "complete"):
+            raise Failure(f"{variable}={_shown(instruction)}: not a completion instruction "
+                          "(bash_source, zsh_source or fish_source; see 'glidecli --help')")
+        try:
+            super()._main_shell_completion(ctx_args, prog_name, variable)
+        except (KeyError, ValueError, IndexError):
+            sys.exit(1)
+
 
 EPILOG = ("Every option can also be set in the environment: GLIDECLI_<COMMAND>_<OPTION> (e.g. "
           "GLIDECLI_FIG_DPI=300), and --out, --spec, --jobs as GLIDECLI_OUT, GLIDECLI_SPEC, "
@@ -393,9 +478,10 @@ def cli(ctx, debug):
 def list_cmd(spec):
     """List the figures the spec declares: number, section, equations and caption."""
     loaded = _load(spec)
+    width = _width(sys.stdout)
     for n, fig in loaded.figures.items():
-        say(_one_line(f"{n:2d}  Sec. {fig.section:<4}  {fig.caption}"))
-        say("    " + _one_line(fig.equations))
+        say(_fit(_one_line(f"{n:2d}  Sec. {fig.section:<4}  {fig.caption}"), width, "  "))
+        say(_fit("    " + _one_line(fig.equations), width, "      "))
 
 
 @cli.command("columns", short_help="The data dictionary: each CSV column, unit, meaning.")
@@ -409,7 +495,7 @@ def columns_cmd(numbers, spec, format):
 
     loaded = _load(spec)
     numbers = _numbers(loaded, numbers)
-    say(_guarded(lambda: render(numbers, format)), nl=False)
+    say(_guarded(lambda: render(numbers, format, width=_width(sys.stdout))), nl=False)
 
 
 @cli.command("fig", short_help="Write figures N... (CSV and images).")
@@ -465,8 +551,6 @@ def verify_cmd(console, numbers, out, spec, jobs, format, force):
     numbers = _numbers(loaded, numbers)
 
     def action():
-        import shutil
-
         from .checks import VERIFICATION_LIMIT, failures
         from .pipeline import check_output_path, verify_cached
         from .writers import verify_table
@@ -474,13 +558,18 @@ def verify_cmd(console, numbers, out, spec, jobs, format, force):
         _check_out(out)
         check_output_path(out)
         progress = console.progress()
+
+        def show(checks):         # before verify.csv is written: a standard output that
+            progress.close()      # cannot take the table fails the run first
+            say(verify_table.render(checks, format, width=_width(sys.stdout)), nl=False)
+            _flush_stdout()
+
         try:
             checks, outcome = verify_cached(loaded, numbers, out,
-                                            _options(jobs=jobs, force=force), progress=progress)
+                                            _options(jobs=jobs, force=force), progress=progress,
+                                            before_write=show)
         finally:
             progress.close()
-        width = shutil.get_terminal_size((120, 24)).columns if _isatty(sys.stdout) else None
-        say(verify_table.render(checks, format, width=width), nl=False)
         console.written(outcome.written)
         console.summary(f"{_plural(len(checks), 'check')} of {_plural(len(numbers), 'figure')}: "
                         f"{len(outcome.rebuilt)} computed, {len(outcome.up_to_date)} up to date "
@@ -512,7 +601,7 @@ def claims_cmd(console, spec, format):
             results = evaluate_all(loaded, on_done=progress.step, skipped=skipped)
         finally:
             progress.close()
-        say(render(results, format), nl=False)
+        say(render(results, format, width=_width(sys.stdout)), nl=False)
         more = (f" ({len(skipped)} skipped: their figures are not in the spec: "
                 + ", ".join(c.key for c in skipped) + ")") if skipped else ""
         console.summary(f"{_plural(len(results), 'claim')} evaluated in "
@@ -566,7 +655,7 @@ def report_cmd(console, out, spec, jobs, force):
 @click.option("--corridor", is_flag=True,
               help="Also search each case's entry corridor (DIR/CASE-corridor.csv and an "
                    "image): the entry angles between skipping out and exceeding --max-load.")
-@click.option("--max-load", type=click.FloatRange(0, 1000, min_open=True), default=None,
+@click.option("--max-load", type=FiniteFloatRange(0, 1000, min_open=True), default=None,
               metavar="N", help="The corridor's largest peak load factor, in g (implies "
                                 "--corridor; a case file's corridor block may give it).")
 @jobs_option
@@ -600,11 +689,12 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
                 files, text = run_map(formats, dpi, summary, _jobs(jobs), progress)
             else:
                 files, text = run_cases(case_files, formats, dpi, summary, progress,
-                                        max_load=max_load)
+                                        max_load=max_load, width=_width(sys.stdout))
         finally:
             progress.close()
+        say(text, nl=False)       # printed (and flushed) first: a standard output that cannot
+        _flush_stdout()           # be written fails the run before any file changes
         written, unchanged = write_files(out, files)
-        say(text, nl=False)
         console.written(written)
         what = "flat-Earth validity map" if validity else _plural(len(case_files), "case")
         console.summary(f"{what}: {len(written)} written, {len(unchanged)} unchanged -> "
@@ -659,20 +749,22 @@ def docs_cmd(topic):
     """Print one of glidecli's documents (Markdown) shipped with the package: csv (the CSV
     contract and every figure's columns), simulate (the case file and the models of glidecli
     simulate), nomenclature (the report's symbols), errata (the corrected equations).  Without
-    TOPIC: the list."""
-    from .resources import DOCUMENTS, document_text
+    TOPIC: the list, and where the HTML documentation site is."""
+    from .resources import DOCUMENTS, document_text, html_documentation
 
     if topic is None:
         width = max(len(name) for name in DOCUMENTS)
+        columns = _width(sys.stdout)
         for name, (_, what) in DOCUMENTS.items():
-            say(f"{name:<{width}}  {what}")
+            say(_fit(f"{name:<{width}}  {what}", columns, " " * (width + 2)))
+        say("\n" + _fit(html_documentation(), columns))
         return
     say(document_text(topic), nl=False)
 
 
 # --------------------------------------------------------------------------- entry point
 def _quiet_warnings():
-    if os.environ.get(f"{ENV_PREFIX}_DEBUG", "") in ("", "0"):
+    if not debugging():
         import warnings
 
         # numpy's floating-point warnings and library deprecations are not the user's business:
@@ -688,8 +780,32 @@ def _pipe_closed():
     return 0
 
 
+MAX_ERROR_LINE = 300      # characters of a line on stderr: its start and its end are kept
+
+
 def _report(text):
-    say(text, err=True)
+    say(_capped(text), err=True)
+
+
+MAX_WORD = 120            # a path or value longer than this is cut in its middle first
+
+
+def _capped(line, limit=MAX_ERROR_LINE):
+    """``line`` cut to ``limit`` characters (an argument or path of 130 KB echoed into a
+    message): each overlong word (a path, a value) is cut in its middle first, so the words
+    around it (what failed and why) stay; then, if still too long, the line's middle."""
+    if len(line) <= limit:
+        return line
+    import re
+
+    def cut(word, keep):
+        head = (keep - 3) * 2 // 3
+        return word[:head] + "..." + word[-(keep - 3 - head):]
+
+    line = re.sub(r"\S{%d,}" % (MAX_WORD + 1), lambda m: cut(m.group(), MAX_WORD), line)
+    if len(line) <= limit:
+        return line
+    return cut(line, limit)
 
 
 def main(argv=None):
@@ -730,7 +846,7 @@ def main(argv=None):
             _report(f"glidecli: {stop.message}")
             status = stop.status
         except Exception as err:  # a bug: one line and status 1, or the traceback when debugging
-            if os.environ.get(f"{ENV_PREFIX}_DEBUG", "") not in ("", "0"):
+            if debugging():
                 raise
             _report(f"glidecli: internal error: {type(err).__name__}: {_one_line(err)} "
                     "(run with GLIDECLI_DEBUG=1 for the traceback)")

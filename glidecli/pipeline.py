@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Union
 
-from .options import DEFAULTS, RunOptions
+from .options import DEFAULTS, RunOptions, debugging
 from .processes import parallel_map
 from .progress import SILENT, Progress
 from .spec import SpecError
@@ -66,12 +66,16 @@ def prepared(spec: Spec, number: int) -> tuple[FigureSpec, FigureDef[Schema, Fig
     return validated_figure(spec, number), figure_def(number)
 
 
-def validate_all(spec: Spec, numbers: Iterable[int]) -> None:
+def validate_all(spec: Spec, numbers: Iterable[int],
+                 on_each: Callable[[], object] | None = None) -> None:
     """Validate every requested figure (:func:`prepared`) and its plot before any work
-    starts."""
+    starts; ``on_each()`` after each figure (a progress heartbeat: the first figures import
+    the numerical and plotting libraries)."""
     for number in numbers:
         fig, _ = prepared(spec, number)
         _validate_plot(fig)
+        if on_each:
+            on_each()
 
 
 def _validate_plot(fig: FigureSpec) -> None:
@@ -90,19 +94,18 @@ def checked_compute(fig: FigureSpec, definition: FigureDef[Schema, FigureSpec],
                     constants: Mapping[str, float]) -> FigureResult:
     """Run a figure's builder; a non-finite result or a numerical failure becomes a SpecError
     at the figure (the spec's values drove the computation there)."""
-    import warnings
-
     import numpy as np
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")        # numpy warnings never reach the terminal
+    from .processes import warnings_filtered
+
+    with warnings_filtered("ignore"):        # numpy warnings never reach the terminal
         with np.errstate(all="ignore"):
             try:
                 return definition.compute(fig, constants)
             except (SpecError, MemoryError):
                 raise
             except Exception as err:   # values the schema let through but the closed forms
-                if os.environ.get("GLIDECLI_DEBUG", "") not in ("", "0"):   # cannot take
+                if debugging():                                           # cannot take
                     raise
                 reason = " ".join(f"{type(err).__name__}: {err}".split())[:200]
                 fig.fail(f"the figure cannot be computed with these values ({reason}); "
@@ -120,6 +123,20 @@ def renderer() -> Renderer:
 
         _RENDERER = Renderer()
     return _RENDERER
+
+
+def output_names(number: int, options: RunOptions = DEFAULTS) -> list[str]:
+    """The names of the files :func:`render_figure` writes for figure ``number`` (what an up
+    to date entry of the manifest must list): its CSV, an image per format, and the overlay's
+    CSV when the overlay is asked and the figure has one."""
+    stem = f"fig{number:02d}"
+    names = [f"{stem}.csv"] + [f"{stem}.{fmt}" for fmt in options.formats]
+    if options.overlay:
+        from .checks import overlay_function
+
+        if overlay_function(number) is not None:
+            names.append(f"{stem}-overlay.csv")
+    return names
 
 
 def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Rendered:
@@ -150,53 +167,133 @@ def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Re
 
 
 def run_verify(spec: Spec, numbers: Sequence[int], jobs: int = 1, guard: bool = False,
-               on_done: Callable[[Any], object] | None = None) -> list[Check]:
+               on_done: Callable[[Any], object] | None = None,
+               on_wait: Callable[[], object] | None = None) -> list[Check]:
     """Checks for ``numbers``, in figure order (worker processes when jobs > 1).  With
-    ``guard``, a figure whose verification raises becomes a failed row instead of an error."""
+    ``guard``, a figure whose verification raises becomes a failed row instead of an error.
+    ``on_done``, ``on_wait``: progress (:func:`parallel_map`)."""
     from .checks import guarded_verify, verify_figure
 
     validate_all(spec, numbers)
     parts = parallel_map(guarded_verify if guard else verify_figure,
-                         [(spec, n) for n in numbers], jobs, on_done=on_done)
+                         [(spec, n) for n in numbers], jobs, on_done=on_done, on_wait=on_wait)
     return [c for part in parts for c in part]
 
 
 # --------------------------------------------------------------------------- output folder
 def check_output_path(out: OutPath) -> None:
     """Refuse, before any work, an output path where files could not be written: a file, a
-    folder without write permission, or a missing folder whose nearest existing parent is
-    not a writable folder.  Creates nothing."""
+    dangling symlink, a folder without write permission, on a read-only mount or a kernel
+    file system (``/proc``), or a missing folder that could not be made.  Proven by doing:
+    a probe file made (and removed at once) in the folder, which is made for the probe and
+    removed again when it was missing.  Leaves nothing behind."""
     out = os.fspath(out)
+    if os.path.islink(out) and not os.path.exists(out):
+        raise OutputError(f"{out}: a symbolic link to {os.readlink(out)!r}, which does not "
+                          "exist (create its target, or choose another folder)")
     if os.path.exists(out) and not os.path.isdir(out):
         raise OutputError(f"{out}: the output path exists and is not a folder")
     probe = os.path.abspath(out)
-    while not os.path.exists(probe):
+    while not os.path.lexists(probe):
         parent = os.path.dirname(probe)
         if parent == probe:
             break
         probe = parent
     if not os.path.isdir(probe):
         raise OutputError(f"{out}: cannot create the output folder: {probe} is not a folder")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        what = "write in the output folder" if probe == os.path.abspath(out) else (
-            f"create the output folder in {probe}")
-        raise OutputError(f"{out}: cannot {what}: Permission denied")
+    existing = probe if probe != os.path.abspath(out) else None
+    for _ in range(3):                # another run's probe may remove a folder it made
+        try:
+            _probe(out, existing)
+            return
+        except _Vanished:
+            continue
+    _probe(out, existing, last=True)
+
+
+class _Vanished(Exception):
+    """The folder went away during the probe (another run's probe removed it)."""
+
+
+def _probe(out: str, existing: str | None, last: bool = False) -> None:
+    """Make a probe file in ``out`` (its missing folders too, below ``existing``) and remove
+    everything made again; OutputError naming what failed."""
+    import contextlib
+    import tempfile
+
+    made: list[str] = []
+    try:
+        folder = os.path.abspath(out)
+        chain = []
+        while existing is not None and folder != existing:
+            chain.append(folder)
+            folder = os.path.dirname(folder)
+        for folder in reversed(chain):
+            try:
+                os.mkdir(folder)
+            except FileExistsError:
+                if os.path.isdir(folder):     # another run made it meanwhile: it stays
+                    continue
+                raise OutputError(f"{out}: cannot create the output folder: {folder} is not "
+                                  "a folder") from None
+            except OSError as err:
+                if isinstance(err, FileNotFoundError) and not last:
+                    raise _Vanished() from None          # a parent went: try again
+                raise OutputError(f"{out}: cannot create the output folder in "
+                                  f"{os.path.dirname(folder)}: {_why(err)}") from None
+            made.append(folder)
+        try:
+            with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
+                pass
+        except FileNotFoundError as err:
+            if not last and existing is not None and not os.path.lexists(out):
+                raise _Vanished() from None
+            raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
+                              ) from None
+        except OSError as err:
+            raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
+                              ) from None
+    finally:
+        for folder in reversed(made):
+            with contextlib.suppress(OSError):
+                os.rmdir(folder)
+
+
+def _why(err: OSError) -> str:
+    """An OSError's reason, with what it means for an output folder where that is unclear."""
+    import errno
+
+    reason = err.strerror or str(err)
+    if err.errno in (errno.ENOENT, errno.EPERM, errno.EACCES) and _virtual(err.filename):
+        return f"{reason} (a file system of the kernel, such as /proc or /sys, takes no files)"
+    return reason
+
+
+def _virtual(path: object) -> bool:
+    """Whether ``path`` lies on a kernel file system (proc, sysfs, ...), from /proc/mounts."""
+    if not isinstance(path, str):
+        return False
+    try:
+        with open("/proc/mounts", encoding="utf-8", errors="replace") as mounts:
+            table = [line.split()[:3] for line in mounts]
+    except OSError:
+        return False
+    path = os.path.abspath(path)
+    best = ("", "")
+    for fields in table:
+        if len(fields) == 3:
+            point = fields[1]
+            if (path == point or path.startswith(point.rstrip("/") + "/")) and \
+                    len(point) > len(best[0]):
+                best = (point, fields[2])
+    return best[1] in ("proc", "sysfs", "devpts", "cgroup", "cgroup2", "debugfs", "securityfs",
+                       "configfs", "tracefs", "pstore", "bpf")
 
 
 def check_output_dir(out: OutPath) -> None:
-    """Make sure files can be written into ``out`` (OutputError if not), creating nothing: the
-    write creates the folder, and removes it again if it fails.  Where the folder exists, a
-    probe file (removed at once) proves it writable."""
-    out = os.fspath(out)
+    """:func:`check_output_path` again, just before the files are written (the folder may
+    have changed while the work ran)."""
     check_output_path(out)
-    if not os.path.isdir(out):
-        return
-    import tempfile
-    try:
-        with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
-            pass
-    except OSError as err:
-        raise OutputError(f"{out}: cannot write in the output folder: {err.strerror}") from None
 
 
 def write_files(out: OutPath, files: Mapping[str, bytes]) -> tuple[list[str], list[str]]:
@@ -248,15 +345,15 @@ def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOption
             for n in numbers}
     todo = []
     for n in numbers:
-        if not options.force and manifest.is_current(n, keys[n], out):
+        if not options.force and manifest.is_current(n, keys[n], out, output_names(n, options)):
             outcome.up_to_date.append(n)
         else:
             todo.append(n)
     if todo:
-        validate_all(spec, todo)        # an invalid spec must not even create the folder
         progress.phase("figures", len(todo))
+        validate_all(spec, todo, progress.beat)   # an invalid spec must not create the folder
         rendered = parallel_map(render_figure, [(spec, n, options) for n in todo], options.jobs,
-                                on_done=progress.step)
+                                on_done=progress.step, on_wait=progress.beat)
         files = {name: data for item in rendered for name, data in item.files.items()}
         written, unchanged = write_files(out, files)
         outcome.written, outcome.unchanged = written, unchanged
@@ -311,11 +408,13 @@ def checks_from_payload(payload: Any) -> list[Check] | None:
 
 
 def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
-                  options: RunOptions = DEFAULTS,
-                  progress: Progress = SILENT) -> tuple[list[Check], Outcome]:
+                  options: RunOptions = DEFAULTS, progress: Progress = SILENT,
+                  before_write: Callable[[list[Check]], object] | None = None,
+                  ) -> tuple[list[Check], Outcome]:
     """The checks of ``numbers`` (cached in the manifest per figure, like the figures), and
-    DIR/verify.csv written (not rewritten when its bytes are unchanged).  Returns
-    (checks, Outcome)."""
+    DIR/verify.csv written (not rewritten when its bytes are unchanged).  ``before_write``
+    is given the checks before anything is written (the command line prints them then, so a
+    standard output that fails leaves the folder as it was).  Returns (checks, Outcome)."""
     from .buildcache import Manifest, figure_key
     from .checks import guarded_verify
     from .writers.verify_table import csv_text
@@ -334,16 +433,18 @@ def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
         else:
             todo.append(n)
     if todo:
-        validate_all(spec, todo)
         progress.phase("checks", len(todo))
+        validate_all(spec, todo, progress.beat)
         # a check that raises is a failed row (exit 1) naming the error, not an internal error
         parts = parallel_map(guarded_verify, [(spec, n) for n in todo], options.jobs,
-                             on_done=progress.step)
+                             on_done=progress.step, on_wait=progress.beat)
         for n, part in zip(todo, parts):
             cached[n] = part
             manifest.record(f"verify-{n}", keys[n], {}, [_check_to_dict(c) for c in part])
         outcome.rebuilt = todo
     checks = [c for n in numbers for c in cached[n]]
+    if before_write is not None:
+        before_write(checks)
     written, unchanged = write_files(out, {"verify.csv": csv_text(checks).encode("utf-8")})
     outcome.written, outcome.unchanged = written, unchanged
     manifest.save(out)

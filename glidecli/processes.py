@@ -9,22 +9,59 @@ Python swallowed still ends the run there.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
-from collections.abc import Callable, Iterable, Sequence
-from typing import Any, TypeVar
+import threading
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from typing import Any, TypeVar, cast
 
 from .interrupts import checkpoint
 
 T = TypeVar("T")
+_FILTERS = threading.Lock()
+
+
+@contextlib.contextmanager
+def warnings_filtered(action: str, category: type[Warning] = Warning) -> Iterator[None]:
+    """``warnings.simplefilter(action, category)`` for the block, safe when callers of the
+    Python API run in threads: ``warnings.catch_warnings`` saves and restores the whole list,
+    so two threads that overlap restore each other's copies and leave "ignore" behind.  Here
+    each block inserts a filter of its own and removes exactly that one (by identity), so
+    ``warnings.filters`` is as it was found once every block has ended, in any order."""
+    import warnings
+
+    item = (action, None, category, None, 0)       # a new tuple: removed by identity below
+    filters = cast("list[Any]", warnings.filters)   # typeshed: a Sequence; it is the list
+    with _FILTERS:
+        filters.insert(0, item)
+        _filters_mutated(warnings)
+    try:
+        yield
+    finally:
+        with _FILTERS:
+            for i, entry in enumerate(filters):
+                if entry is item:
+                    del filters[i]
+                    break
+            _filters_mutated(warnings)
+
+
+def _filters_mutated(warnings: Any) -> None:
+    """Tell the warnings machinery that its filters changed (its caches keyed on them)."""
+    mutated = getattr(warnings, "_filters_mutated", None)
+    if mutated is not None:
+        mutated()
 
 
 def worker_init(parent_pid: int) -> None:
     """In a worker process: die with the parent, so a killed run leaves no workers behind, and
-    leave Ctrl-C to the parent (which stops the workers itself)."""
+    leave Ctrl-C and SIGHUP to the parent (which stops the workers itself)."""
     import sys
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "SIGHUP"):         # a closed terminal hangs up the whole group: the
+        signal.signal(signal.SIGHUP, signal.SIG_IGN)       # parent stops the workers itself
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     if sys.platform.startswith("linux"):
         import ctypes
@@ -37,12 +74,18 @@ def worker_init(parent_pid: int) -> None:
         os._exit(1)
 
 
+WAIT = 1.0      # seconds: how often a waiting parent calls on_wait
+
+
 def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], jobs: int = 1,
-                 on_done: Callable[[Any], object] | None = None) -> list[T]:
+                 on_done: Callable[[Any], object] | None = None,
+                 on_wait: Callable[[], object] | None = None) -> list[T]:
     """``[function(*item) for item in items]``, in ``jobs`` forked worker processes when
     jobs > 1.  Results come back in the order of ``items``; ``on_done(item)`` is called as each
-    one finishes (for progress reports).  The first exception is raised in the caller, and an
-    interruption (Ctrl-C, SIGTERM) kills the workers at once."""
+    one finishes (for progress reports), ``on_wait()`` every :data:`WAIT` seconds while the
+    parent waits for its workers (a heartbeat: a log hears of an item that takes long).  The
+    first exception is raised in the caller, and an interruption (Ctrl-C, SIGTERM) kills the
+    workers at once."""
     work = list(items)
     if jobs <= 1 or len(work) <= 1:
         results: list[T] = []
@@ -53,7 +96,7 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
                 on_done(item)
         return results
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     # The plotting stack is imported once here, before forking: the workers share it instead
     # of each importing matplotlib again (~0.3 s of CPU per worker).
@@ -66,12 +109,18 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
     try:
         futures = {pool.submit(function, *item): k for k, item in enumerate(work)}
         done: list[Any] = [None] * len(work)
-        for future in as_completed(futures):
-            k = futures[future]
-            done[k] = future.result()
+        pending = set(futures)
+        while pending:
+            finished, pending = wait(pending, timeout=WAIT, return_when=FIRST_COMPLETED)
             checkpoint()
-            if on_done:
-                on_done(work[k])
+            if on_wait and not finished:
+                on_wait()
+            for future in sorted(finished, key=futures.__getitem__):
+                k = futures[future]
+                done[k] = future.result()
+                checkpoint()
+                if on_done:
+                    on_done(work[k])
     except BaseException:
         _kill_workers(pool)
         raise

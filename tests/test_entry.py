@@ -157,17 +157,19 @@ def test_the_corridor_boundaries_hold_when_re_run():
 
     case = load_case(ROOT / "examples" / "entry_corridor.yaml")
     result = corridor(case, 12.0)
-    found = {(b.model, b.kind): b for b in result.boundaries}
-    over, under = found[("spherical", "overshoot")], found[("spherical", "undershoot")]
-    assert math.isfinite(over.gamma_deg) and math.isfinite(under.gamma_deg)
+    (interval,) = result.of("spherical")
+    over, under = interval.shallow, interval.steep
+    assert (over.kind, under.kind) == ("overshoot", "undershoot")
     run = run_model(at_angle(case, under.gamma_deg), "spherical", samples=2)
     assert abs(run.peak["load"] / 12.0 - 1) < 1e-6
     captured = run_model(at_angle(case, over.gamma_deg), "spherical", samples=2)
     skipping = run_model(at_angle(case, over.bracket), "spherical", samples=2)
     assert captured.terminated_by != "ceiling" and skipping.terminated_by == "ceiling"
     assert 0 < over.bracket - over.gamma_deg <= ANGLE_TOL_DEG
-    assert abs(result.widths["spherical"] - (abs(under.gamma_deg) - abs(over.gamma_deg))) < 1e-12
-    cf = found[("closed_form", "undershoot")]
+    assert abs(interval.width - (abs(under.gamma_deg) - abs(over.gamma_deg))) < 1e-12
+    assert "flat" in result.empty and not result.of("flat")
+    (cf,) = [b for b in result.boundaries if b.model == "closed_form"]
+    assert cf.kind == "load_limit"
     assert abs(predict(at_angle(case, cf.gamma_deg)).values["peak_load"] / 12.0 - 1) < 1e-9
 
 
@@ -179,32 +181,29 @@ def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
     path = tmp_path / "c.yaml"
     path.write_text("vehicle: {ballistic_coefficient: 400, lift_to_drag: 1.5}\n"
                     "entry: {altitude: 100000, speed: 7000, flight_path_angle_deg: -6}\n"
-                    "corridor: {max_load: 2}\n")
+                    "corridor: {max_load: 1}\n")
     status, out, err = run_cli("simulate", path, "--out", tmp_path / "o")
     assert status == 0, err
     assert "no corridor" in out and (tmp_path / "o" / "c-corridor.csv").is_file()
     rows = list(csv.DictReader(open(tmp_path / "o" / "c-corridor.csv")))
-    assert {r["boundary"] for r in rows} == {"overshoot", "undershoot", "width_deg"}
+    empty = [r for r in rows if r["boundary"] == "corridor"]
+    assert {r["model"] for r in empty} == {"flat", "spherical", "closed_form"}
+    assert all(r["note"].startswith("no corridor: ") and not r["width_deg"] for r in empty)
 
 
 # --------------------------------------------------------------------------- domains
-def test_domain_verdicts_and_the_measured_region_of_the_map():
-    """The capsule (-2 deg) is outside Sec. 5.3's domain, a steep fast entry inside; the
-    table of measured 10% thresholds agrees with the validity map's own cells on both sides
-    of one threshold (18 deg: from 0.8 of circular speed)."""
-    from glidecli.simulation import validity
+def test_domain_verdicts_of_the_capsule_and_of_a_steep_fast_entry():
+    """The capsule (-2 deg) is outside Sec. 5.3's and Allen-Eggers' domains (gravity turns
+    its path between the entry and the peak), a steep fast entry inside; the verdicts held
+    to the integrations on grids: tests/test_domains.py."""
     from glidecli.simulation.case import load_case
-    from glidecli.simulation.domain import WITHIN_10PCT, judge
+    from glidecli.simulation.domain import judge
 
     capsule = load_case(ROOT / "examples" / "capsule.yaml")
     (sec53, allen) = judge(capsule, predict(capsule))
     assert sec53.inside is False and allen.inside is False
     steep = heated(beta=1000, V=7300, gamma=-60, model="spherical")
     assert judge(steep, predict(steep))[0].inside is True
-    assert WITHIN_10PCT["5.3"][18.0] == 0.8
-    rel = {ratio: validity._cell((ratio, -18.0))[0] for ratio in (0.7, 0.8)}
-    errors = {ratio: abs(row[4] / row[5] - 1) for ratio, row in rel.items()}
-    assert errors[0.8] <= 0.10 < errors[0.7], errors
 
 
 def test_relative_differences_beyond_ten_print_as_ratios():
@@ -222,7 +221,7 @@ BASE = ("vehicle: {ballistic_coefficient: 300, lift_to_drag: 0.3%s}\n"
 
 @pytest.mark.parametrize("extra,key,words", [
     (BASE % ", nose_radius: 0", "vehicle.nose_radius", "must be > 0"),
-    (BASE % ", nose_radius: 1.0e+8", "vehicle.nose_radius", "below the planet's radius"),
+    (BASE % ", nose_radius: 1.0e+8", "vehicle.nose_radius", "must lie in [0.001, 100] m"),
     (BASE % "" + "planet: {sutton_graves_k: 0}\n", "planet.sutton_graves_k", "must be > 0"),
     (BASE % "" + "planet: {sutton_graves_k: .inf}\n", "planet.sutton_graves_k", "finite"),
     (BASE % "" + "corridor: {max_load: 0}\n", "corridor.max_load", "must be > 0"),
@@ -247,3 +246,90 @@ def test_corridor_options(tmp_path, args, words):
     path.write_text(BASE % "")
     status, _, err = run_cli("simulate", path, "--out", tmp_path / "o", *args)
     assert status == 2 and words in err and not (tmp_path / "o").exists()
+
+
+# --------------------------------------------------------------------------- labels
+def _summary(case, fmt):
+    from glidecli.simulation.output import summary_rows, summary_text
+    from glidecli.simulation.run import simulate_case
+
+    runs, pred = simulate_case(case, samples=2), predict(case)
+    rows = summary_rows(case, runs, pred)
+    return rows, summary_text(case, runs, pred, rows, fmt)
+
+
+def test_allen_eggers_heating_rows_are_named_for_it():
+    """The closed-form heating peak is Allen and Eggers', not the report's Sec. 5.3: its rows
+    carry the suffix (as the deceleration rows do) and hold its values; the runs' own heating
+    rows have no closed-form cell."""
+    case = heated(beta=1000, V=11000, gamma=-89, model="both")
+    ae = predict(case).allen_eggers
+    rows = {r[0]: r for r in _summary(case, "csv")[0]}
+    for name in ("peak_heat_flux", "altitude_at_peak_heat_flux", "speed_at_peak_heat_flux",
+                 "heat_load"):
+        assert math.isnan(rows[name][2]) and rows[name][4] > 0, name
+    assert abs(rows["peak_heat_flux_allen_eggers"][2] / (ae["heat_peak"] / 1e4) - 1) < 1e-15
+    assert rows["altitude_at_peak_heat_flux_allen_eggers"][2] == ae["h_heat"]
+    assert rows["speed_at_peak_heat_flux_allen_eggers"][2] == ae["V_heat"]
+    assert rows["peak_heat_flux_allen_eggers"][4] == rows["peak_heat_flux"][4]
+
+
+@pytest.mark.parametrize("fmt", ["text", "markdown", "csv", "json"])
+def test_an_underflowed_allen_eggers_final_speed_is_no_number(fmt):
+    """The capsule's gravity-free final speed is V1 x 1.56e-238 (1.2e-234 m/s): not printed as
+    a number in any format, and the text formats say why."""
+    import json
+
+    case = parse_case((ROOT / "examples" / "capsule.yaml").read_text())
+    rows, text = _summary(case, fmt)
+    row = next(r for r in rows if r[0] == "final_speed_allen_eggers")
+    assert math.isnan(row[2]) and row[3] > 1.0          # the runs' speeds stay
+    assert "e-234" not in text and "x5.2e+235" not in text      # 1.18e-234 m/s, its ratio
+    if fmt == "json":
+        out = json.loads(text)
+        cell = next(r for r in out["rows"] if r["quantity"] == "final_speed_allen_eggers")
+        assert cell["closed_form"] is None and cell["spherical_vs_closed"] is None
+        text = " ".join(out["notes"])
+    if fmt == "csv":
+        assert "final_speed_allen_eggers,m/s,,61.6" in text
+    else:
+        assert "Allen-Eggers final speed is not a result" in text and "V1 x 1.56e-238" in text
+
+
+def test_a_skipping_runs_heat_load_is_said_to_end_at_the_skip_out():
+    case = parse_case((ROOT / "examples" / "lunar_return.yaml").read_text())
+    rows, text = _summary(case, "text")
+    line = next(n for n in text.splitlines() if n.startswith("note: heat_load:"))
+    assert "the spherical run's at its skip-out (t = 238.16" in line
+    assert "the flat run's at the stop altitude (t = 467.9" in line
+    landing = heated(beta=1000, V=11000, gamma=-89, model="both")
+    assert "heat_load:" not in _summary(landing, "text")[1]
+
+
+def test_the_documented_heating_figures_are_as_measured():
+    """glidecli/data/SIMULATE.md states the BTU it converts with (International Table,
+    1055.05585262 J) and the heating figures of the entry it names, as measured here."""
+    import re
+
+    from glidecli.simulation.output import W_M2_PER_BTU_FT2_S
+
+    doc = " ".join((ROOT / "glidecli" / "data" / "SIMULATE.md").read_text().split())
+    assert "International Table BTU, 1 BTU = 1055.05585262 J" in doc
+    assert W_M2_PER_BTU_FT2_S == 1055.05585262 / 0.3048 ** 2
+    assert ("from 150 km, zero lift, m/(C_D S) = 1000 kg/m^2, R_n = 1 m, k = 1.7415e-4" in doc)
+    found = []
+    for V, gamma in ((11000, -89), (7000, -60)):
+        case = heated(beta=1000, V=V, gamma=gamma, model="both")
+        ae = predict(case).allen_eggers
+        for model in ("flat", "spherical"):
+            peak = run_model(case, model, samples=2).heat_peak
+            found += [100 * (peak["V"] / ae["V_heat"] - 1),
+                      100 * (peak["flux"] / ae["heat_peak"] - 1)]
+    text = re.search(r"at a speed (\S+)% above V\* and a flux (\S+)% above q_max \(the "
+                     r"spherical model: (\S+)% and (\S+)%; .*? at 7 km/s and -60 deg the "
+                     r"differences are (\S+)% and (\S+)% \(spherical (\S+)% and (\S+)%\)", doc)
+    assert text, "the heating figures' sentence changed"
+    documented = [float(x) for x in text.groups()]
+    # flat V, flat q, spherical V, spherical q at 11 km/s; the same at 7 km/s
+    for doc_value, measured_value in zip(documented, found):
+        assert abs(doc_value - measured_value) < 0.006, (documented, found)

@@ -38,16 +38,6 @@ def _built(tmp_path):
     return out
 
 
-def test_a_fifo_as_the_manifest_is_not_read(tmp_path):
-    out = _built(tmp_path)
-    (out / MANIFEST_NAME).unlink()
-    os.mkfifo(out / MANIFEST_NAME)
-    with no_hang(HANG):
-        status, _, err = run_cli("fig", "5", "--out", out)
-    assert status == 0 and "1 rebuilt" in err
-    assert (out / MANIFEST_NAME).is_file()          # replaced by a real manifest
-
-
 @pytest.mark.parametrize("target", ["manifest", "png"])
 def test_a_link_to_dev_zero_is_not_read(tmp_path, target):
     out = _built(tmp_path)
@@ -365,11 +355,12 @@ def _handles_sigterm(pid):
 @pytest.mark.slow
 @pytest.mark.skipif(not os.path.exists("/proc/self/status"), reason="needs /proc")
 def test_an_early_signal_never_prints_a_traceback(tmp_path):
-    """SIGINT and SIGTERM from the moment glidecli's handler is in place (before it imports
-    click, yaml, numpy): one line, 130/143 (or 0 had it finished), never a traceback.  (A
-    signal while the interpreter itself starts is Python's, before any code of ours.)"""
+    """SIGINT, SIGTERM and SIGHUP from the moment glidecli's handlers are in place (before it
+    imports click, yaml, numpy): one line, 130/143/129 (or 0 had it finished), never a
+    traceback.  (A signal while the interpreter itself starts is Python's, before any code
+    of ours.)"""
     for k in range(12):
-        sig = (signal.SIGINT, signal.SIGTERM)[k % 2]
+        sig = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)[k % 3]
         proc = subprocess.Popen([str(EXE), "fig", "5", "--out", str(tmp_path / f"o{k}")],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         with no_hang(HANG):
@@ -534,3 +525,564 @@ def test_a_null_where_a_number_belongs_is_a_spec_error_not_an_internal_one(tmp_p
             validate_all(spec, [n])
         except SpecError as err:
             assert "stop" in (err.key or "") or "stop" in err.message, str(err)
+
+
+# =========================================================================== round four (issue 32)
+# --------------------------------------------------------------------------- a path not a file
+def _reader(path, into):
+    """Read the FIFO ``path`` to its end in a thread (the writer's open blocks until then)."""
+    import threading
+
+    def read():
+        with open(path, "rb") as handle:
+            into.append(handle.read())
+
+    thread = threading.Thread(target=read, daemon=True)
+    thread.start()
+    return thread
+
+
+def test_to_csv_writes_through_a_fifo_and_never_replaces_it(tmp_path):
+    import stat
+
+    import glidecli
+
+    data = glidecli.figure(5)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got: list = []
+    thread = _reader(fifo, got)
+    with no_hang(HANG):
+        assert data.to_csv(fifo) == str(fifo)
+        thread.join()
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)          # still the pipe
+    assert got == [data.csv_text().encode("utf-8")]
+    assert os.listdir(tmp_path) == ["pipe"]                # no temporary, no file beside it
+
+
+def test_to_csv_writes_through_a_character_device(tmp_path):
+    import stat
+
+    import glidecli
+
+    null = tmp_path / "null"
+    try:
+        os.mknod(null, stat.S_IFCHR | 0o666, os.makedev(1, 3))   # a /dev/null of our own
+    except (PermissionError, AttributeError):
+        pytest.skip("making a device node needs root")
+    glidecli.figure(5).to_csv(null)
+    assert stat.S_ISCHR(os.lstat(null).st_mode)
+    assert os.listdir(tmp_path) == ["null"]
+
+
+@pytest.mark.parametrize("name", ["fig05.png", "fig05.csv"])
+def test_an_output_that_is_a_fifo_is_refused_not_replaced(tmp_path, name):
+    import stat
+
+    out = tmp_path / "out"
+    out.mkdir()
+    os.mkfifo(out / name)
+    with no_hang(HANG):
+        status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 1
+    line = one_line(err)
+    assert f"{out / name}: cannot write" in line and "named pipe (FIFO)" in line, line
+    assert ".tmp" not in line
+    assert stat.S_ISFIFO(os.lstat(out / name).st_mode)
+    assert os.listdir(out) == [name]                       # nothing else written either
+
+
+def test_a_fifo_as_the_manifest_is_neither_read_nor_replaced(tmp_path):
+    import stat
+
+    out = _built(tmp_path)
+    (out / MANIFEST_NAME).unlink()
+    os.mkfifo(out / MANIFEST_NAME)
+    with no_hang(HANG):
+        status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 0 and "1 rebuilt" in err
+    assert stat.S_ISFIFO(os.lstat(out / MANIFEST_NAME).st_mode)
+
+
+# --------------------------------------------------------------------------- closed stdout
+@pytest.mark.slow
+@pytest.mark.parametrize("args", [("--version",), ("list",), ("docs",), ("docs", "csv"),
+                                  ("examples", "--out", "{tmp}/ex"),
+                                  ("fig", "5", "--out", "{tmp}/f")])
+def test_a_closed_standard_output_is_no_error(tmp_path, args):
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in args]
+    proc = subprocess.run([str(EXE), *argv], stdin=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True, timeout=HANG, preexec_fn=lambda: os.close(1))
+    assert proc.returncode == 0, proc.stderr
+    assert "internal error" not in proc.stderr and "Traceback" not in proc.stderr
+    if args[0] == "fig":
+        assert sorted(os.listdir(tmp_path / "f")) == [MANIFEST_NAME, "fig05.csv", "fig05.png"]
+
+
+# --------------------------------------------------------------------------- the manifest
+def _manifest(out):
+    import json
+
+    return json.loads((out / MANIFEST_NAME).read_text())
+
+
+def _save_manifest(out, data):
+    import json
+
+    (out / MANIFEST_NAME).write_text(json.dumps(data))
+
+
+@pytest.mark.parametrize("keep", [["fig05.csv"], []])
+def test_a_manifest_listing_fewer_files_never_hides_a_missing_one(tmp_path, keep):
+    out = _built(tmp_path)
+    data = _manifest(out)
+    files = data["entries"]["5"]["files"]
+    data["entries"]["5"]["files"] = {k: v for k, v in files.items() if k in keep}
+    _save_manifest(out, data)
+    (out / "fig05.png").unlink()
+    status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 0 and "1 rebuilt" in err, err
+    assert (out / "fig05.png").is_file()
+
+
+def test_a_manifest_without_the_overlay_csv_rebuilds_it(tmp_path):
+    out = tmp_path / "out"
+    assert run_cli("fig", "4", "--overlay", "--out", out, "-q")[0] == 0
+    data = _manifest(out)
+    del data["entries"]["4"]["files"]["fig04-overlay.csv"]
+    _save_manifest(out, data)
+    (out / "fig04-overlay.csv").unlink()
+    status, _, err = run_cli("fig", "4", "--overlay", "--out", out)
+    assert status == 0 and "1 rebuilt" in err, err
+    assert (out / "fig04-overlay.csv").is_file()
+
+
+@pytest.mark.parametrize("how", ["bytes", "entries"])
+def test_a_tampered_manifest_larger_than_glidecli_writes_is_no_manifest(tmp_path, how):
+    out = _built(tmp_path)
+    data = _manifest(out)
+    if how == "bytes":        # a valid entry, and 5 MB of padding beside it
+        data["padding"] = "x" * (5 << 20)
+    else:                     # 5000 entries: more than any build of glidecli has
+        data["entries"].update({f"x{i}": data["entries"]["5"] for i in range(5000)})
+    _save_manifest(out, data)
+    with memory_cap(400 << 20):
+        status, _, err = run_cli("fig", "5", "--out", out)
+    assert status == 0 and "1 rebuilt" in err, err
+
+
+# --------------------------------------------------------------------------- exit 0 with nonsense
+@pytest.mark.parametrize("units,radius,shown", [
+    ("SI", "1.0e-30", "must lie in [0.001, 100] m, got 1e-30"),
+    ("SI", "5.0e-324", "must lie in [0.001, 100] m, got 4.94066e-324"),
+    ("SI", "0.0009", "must lie in [0.001, 100] m"),
+    ("SI", "101", "must lie in [0.001, 100] m"),
+    ("english", "0.003", "must lie in [0.00328084, 328.084] ft"),
+    ("english", "330", "must lie in [0.00328084, 328.084] ft"),
+])
+def test_the_nose_radius_is_bounded_physically_in_the_files_units(tmp_path, no_runs, units,
+                                                                   radius, shown):
+    text = (f"units: {units}\nvehicle: {{ballistic_coefficient: 300, nose_radius: {radius}}}\n"
+            "entry: {altitude: 120000, speed: 7000, flight_path_angle_deg: -30}\n")
+    status, _, err = run_cli("simulate", case_file(tmp_path, text), "--out", tmp_path / "o")
+    line = one_line(err)
+    assert status == 2 and " vehicle.nose_radius: " in line and shown in line, line
+    assert "Sutton-Graves" in line                     # the reason, not only the range
+
+
+@pytest.mark.parametrize("value", ["nan", "NaN", "inf", "-inf", "+Infinity", "1e400"])
+@pytest.mark.parametrize("source", ["option", "environment"])
+def test_a_float_option_refuses_nan_and_infinities(tmp_path, no_runs, monkeypatch, value,
+                                                   source):
+    args = ["simulate", case_file(tmp_path, CASE), "--out", tmp_path / "o"]
+    if source == "option":
+        args += ["--max-load", value]
+    else:
+        monkeypatch.setenv("GLIDECLI_SIMULATE_MAX_LOAD", value)
+    status, out, err = run_cli(*args)
+    line = one_line(err)
+    assert status == 2 and "'--max-load'" in line and "not a finite number" in line, line
+    if source == "environment":
+        assert "GLIDECLI_SIMULATE_MAX_LOAD" in line
+    assert out == "" and not (tmp_path / "o").exists()
+
+
+# --------------------------------------------------------------------------- the Python API
+@pytest.mark.parametrize("overrides,key,words", [
+    ({"plot": {"xlabel": "$\\frac{$"}}, "figures.5.plot.xlabel", "not valid matplotlib mathtext"),
+    ({"plot": {"legend_loc": "nowhere"}}, "figures.5.plot.legend_loc", "not a legend location"),
+    ({"caption": "x" * 450}, "figures.5.caption", "at most 400"),
+    ({"plot": {"xlabel": "$" + "{" * 60 + "x" + "}" * 60 + "$"}}, "figures.5.plot.xlabel",
+     "mathtext nested too deeply"),
+])
+def test_overrides_are_validated_as_fig_validates_the_spec(overrides, key, words):
+    import glidecli
+
+    with pytest.raises(glidecli.SpecError) as caught:
+        glidecli.figure(5, overrides=overrides)
+    assert caught.value.key == key and words in str(caught.value), caught.value
+
+
+def _shared_bomb(levels=12, width=10):
+    node: list = ["lol"]
+    for _ in range(levels):
+        node = [node] * width                 # 10**12 leaves, a few hundred bytes in memory
+    return node
+
+
+def _cycle():
+    node: dict = {"C": [30, 100]}
+    node["family"] = node
+    return node
+
+
+CASE_TREE = {"vehicle": {"ballistic_coefficient": 300},
+             "entry": {"altitude": 120000, "speed": 7000, "flight_path_angle_deg": -30}}
+
+
+@pytest.mark.parametrize("call,words", [
+    (lambda: __import__("glidecli").figure(5, overrides=_cycle()),
+     "overrides['family'] contains itself"),
+    (lambda: __import__("glidecli").figure(5, overrides={"notes": _shared_bomb()}),
+     "overrides: more than 100,000 values"),
+    (lambda: __import__("glidecli").simulate({**CASE_TREE, "notes": _shared_bomb()}),
+     "case: more than 100,000 values"),
+    (lambda: __import__("glidecli").simulate({**CASE_TREE, "vehicle": _cycle()}),
+     "case['vehicle']['family'] contains itself"),
+])
+def test_cycles_and_shared_structure_bombs_are_refused_at_once(no_runs, call, words):
+    with memory_cap(256 << 20), no_hang(HANG):
+        with pytest.raises(ValueError) as caught:
+            call()
+    assert words in str(caught.value), caught.value
+
+
+def test_threads_leave_the_warnings_filters_as_found():
+    import warnings
+    from concurrent.futures import ThreadPoolExecutor
+
+    import glidecli
+
+    glidecli.figure(6)                            # scipy's import adds its own filters once
+    before = list(warnings.filters)
+    with ThreadPoolExecutor(4) as pool:
+        columns = list(pool.map(lambda n: glidecli.figure(n).columns, [5, 6] * 8))
+    assert warnings.filters == before
+    assert len({tuple(c) for c in columns}) == 2
+
+
+@pytest.mark.parametrize("call,error,words", [
+    (lambda g: g.simulate(CASE_TREE, name=""), ValueError, "name: expected a non-empty text"),
+    (lambda g: g.simulate(CASE_TREE, name="   "), ValueError, "name: expected a non-empty"),
+    (lambda g: g.simulate(CASE_TREE, name="x" * 201), ValueError, "name: at most 200"),
+    (lambda g: g.simulate(CASE_TREE, name=5), TypeError, "name: expected text, got int"),
+    (lambda g: g.simulate(CASE_TREE, max_load="5"), TypeError, "max_load: expected a number"),
+    (lambda g: g.simulate(CASE_TREE, max_load=math.nan), ValueError, "max_load:"),
+    (lambda g: g.verify(5, jobs=0), ValueError, "jobs: expected 1-64"),
+    (lambda g: g.verify(5, jobs=True), TypeError, "jobs: expected an int"),
+    (lambda g: g.verify(5, jobs=2.0), TypeError, "jobs: expected an int"),
+    (lambda g: g.verify(5, jobs="2"), TypeError, "jobs: expected an int"),
+    (lambda g: g.figure(__import__("numpy").array([5, 6])), TypeError, "n: expected a figure"),
+])
+def test_api_arguments_are_checked_as_the_docstrings_promise(no_runs, call, error, words):
+    import glidecli
+
+    with pytest.raises(error) as caught:
+        call(glidecli)
+    assert words in str(caught.value), caught.value
+
+
+def test_simulation_plot_checks_its_figure_argument():
+    import glidecli
+    from glidecli.api import Simulation, Table
+
+    empty = Table((), {})
+    run = Simulation(None, {}, None, empty, empty, [])
+    with pytest.raises(TypeError, match="figure: expected a matplotlib Figure or None"):
+        run.plot(figure="fig.png")
+    assert glidecli.Simulation is Simulation
+
+
+def test_a_numpy_array_where_a_choice_is_expected_is_a_spec_error():
+    import numpy as np
+
+    import glidecli
+
+    data = glidecli.figure(5, overrides={"plot": {"xscale": np.array("log")}})
+    assert data.number == 5
+    with pytest.raises(glidecli.SpecError) as caught:
+        glidecli.figure(5, overrides={"plot": {"xscale": np.array(["log", "linear"])}})
+    assert caught.value.key == "figures.5.plot.xscale"
+
+
+# --------------------------------------------------------------------------- smaller ones
+def _internal_error(monkeypatch):
+    import glidecli.cli as cli
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(cli, "load_spec", broken)
+
+
+@pytest.mark.parametrize("value", ["false", "no", "off", "0", "False", " OFF ", ""])
+def test_glidecli_debug_false_keeps_tracebacks_off(monkeypatch, value):
+    _internal_error(monkeypatch)
+    monkeypatch.setenv("GLIDECLI_DEBUG", value)
+    status, _, err = run_cli("list")
+    assert status == 1 and "internal error: RuntimeError: a bug" in err, err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("value", ["1", "true", "yes", "on", "Y"])
+def test_glidecli_debug_true_shows_the_traceback(monkeypatch, value):
+    _internal_error(monkeypatch)
+    monkeypatch.setenv("GLIDECLI_DEBUG", value)
+    with pytest.raises(RuntimeError, match="a bug"):
+        run_cli("list")
+
+
+@pytest.mark.parametrize("shell,words,cword", [
+    *((shell, words, cword) for shell in ("bash", "zsh")
+      for words, cword in (("glidecli fi", "x"), ("glidecli fi", ""), ("glidecli fi", None),
+                           (None, "1"), (None, None))),
+    ("fish", None, "fi"), ("fish", None, None)])      # fish: COMP_CWORD is the word's text
+def test_completion_without_the_shells_variables_fails_silently(monkeypatch, shell, words,
+                                                                cword):
+    """(That completion itself works, through bash: tests/test_first_minute.py.)"""
+    monkeypatch.setenv("_GLIDECLI_COMPLETE", f"{shell}_complete")
+    for name, value in (("COMP_WORDS", words), ("COMP_CWORD", cword)):
+        if value is None:
+            monkeypatch.delenv(name, raising=False)
+        else:
+            monkeypatch.setenv(name, value)
+    status, out, err = run_cli()
+    assert (status, err) == (1, "") and "internal error" not in out
+
+
+@pytest.mark.parametrize("instruction", ["tcsh_source", "bash_sourc", "bash", "x" * 500])
+def test_completion_for_an_unknown_shell_is_one_line(monkeypatch, instruction):
+    monkeypatch.setenv("_GLIDECLI_COMPLETE", instruction)
+    status, out, err = run_cli()
+    line = one_line(err)
+    assert status == 1 and out == "" and "not a completion instruction" in line, line
+    assert "_GLIDECLI_COMPLETE=" in line and len(line) < 300
+
+
+def test_a_sighup_during_the_work_is_handled_as_sigterm(tmp_path, monkeypatch):
+    """SIGHUP (a closed terminal) unwinds the run as SIGTERM does: status 129, one line,
+    nothing written, no temporary."""
+    import glidecli.interrupts as interrupts
+    import glidecli.pipeline as pipeline
+
+    real = pipeline.write_files
+
+    def write_files(out, files):
+        handled = signal.getsignal(signal.SIGHUP) is interrupts._handler
+        os.kill(os.getpid(), signal.SIGHUP if handled else signal.SIGTERM)   # (SIGHUP unhandled
+        #                                                    would end the test run itself)
+        return real(out, files)
+
+    monkeypatch.setattr(pipeline, "write_files", write_files)
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")
+    assert status == 129 and err.strip() == "glidecli: hung up", err
+    assert not (tmp_path / "o").exists()
+    assert signal.getsignal(signal.SIGHUP) is not interrupts._handler    # restored
+
+
+@pytest.fixture
+def no_figures(monkeypatch):
+    """Fail if any figure is computed: the output path must be refused before the work."""
+    import glidecli.pipeline as pipeline
+
+    def forbidden(*a, **k):
+        raise AssertionError("computed before the output folder was proven usable")
+
+    monkeypatch.setattr(pipeline, "render_figure", forbidden)
+    monkeypatch.setattr(pipeline, "parallel_map", forbidden)
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs /proc")
+@pytest.mark.parametrize("out,words", [
+    ("/proc/glidecli-x", "cannot create the output folder in /proc: "),
+    ("/proc", "cannot write in the output folder: "),
+    ("/proc/self/glidecli-x", "cannot create the output folder in /proc/self: "),
+])
+def test_a_kernel_file_system_is_refused_before_any_work(no_figures, out, words):
+    status, _, err = run_cli("fig", "5", "--out", out)
+    line = one_line(err)
+    assert status == 1 and f"error: {out}: {words}" in line, line
+    assert "File exists" not in line and ".tmp" not in line
+
+
+def test_a_dangling_symlink_is_refused_before_any_work(tmp_path, no_figures):
+    (tmp_path / "link").symlink_to(tmp_path / "gone")
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "link")
+    line = one_line(err)
+    assert status == 1 and "a symbolic link to" in line and "which does not exist" in line, line
+    assert "File exists" not in line
+    assert sorted(os.listdir(tmp_path)) == ["link"]
+
+
+def test_a_missing_folder_is_proven_and_left_missing(tmp_path, no_figures, monkeypatch):
+    """The probe makes the missing folders and removes them again; a folder that cannot take
+    a file (here: the probe file fails) is refused with the real reason before the work."""
+    import tempfile
+
+    def full(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(tempfile, "TemporaryFile", full)
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / "a" / "b")
+    line = one_line(err)
+    assert status == 1 and "cannot write in the output folder: No space left" in line, line
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not os.path.exists("/usr/bin/unshare"), reason="needs unshare(1)")
+def test_a_read_only_mount_is_refused_before_any_work(tmp_path):
+    """A read-only tmpfs in a mount namespace of the test's own (nothing on the machine)."""
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    script = (f"mount -t tmpfs -o ro tmpfs {ro} || exit 77; "
+              f"{EXE} fig 5 --out {ro}/x; echo status $?; {EXE} fig 5 --out {ro}; echo status $?")
+    proc = subprocess.run(["unshare", "-rm", "sh", "-c", script], capture_output=True,
+                          text=True, timeout=HANG)
+    if proc.returncode == 77 or "unshare failed" in proc.stderr:
+        pytest.skip("no mount namespace here")
+    assert proc.stdout.split() == ["status", "1", "status", "1"], proc.stdout + proc.stderr
+    lines = proc.stderr.splitlines()
+    assert lines == [f"glidecli: error: {ro}/x: cannot create the output folder in {ro}: "
+                     "Read-only file system",
+                     f"glidecli: error: {ro}: cannot write in the output folder: "
+                     "Read-only file system"], lines
+
+
+@pytest.mark.parametrize("args", [
+    ("fig", "a" * 130_000),
+    ("fig", "5", "--out", "o" * 130_000),
+    ("fig", "5", "--format", "f" * 130_000),
+    ("docs", "d" * 130_000),
+    ("simulate", "c" * 130_000 + ".yaml"),
+    ("list", "--spec", "s" * 130_000),
+])
+def test_an_error_line_is_capped_and_keeps_its_start_and_reason(tmp_path, no_runs, args):
+    status, out, err = run_cli(*args)
+    line = one_line(err)
+    assert status in (1, 2) and len(line) <= 300 and "..." in line, len(line)
+    assert line.startswith("glidecli: error: ") and out == ""
+
+
+def test_a_capped_error_line_keeps_what_failed_and_why(tmp_path):
+    status, _, err = run_cli("fig", "5", "--out", tmp_path / ("x" * 5000))
+    line = one_line(err)
+    assert status == 1 and len(line) <= 300, line
+    assert "cannot create the output folder in" in line and "File name too long" in line
+
+
+def test_a_temporary_that_cannot_be_made_is_never_named(tmp_path):
+    import glidecli
+
+    target = tmp_path / "missing" / "fig05.csv"
+    with pytest.raises(FileNotFoundError) as caught:
+        glidecli.figure(5).to_csv(target)
+    assert caught.value.filename == str(target), caught.value.filename
+    assert ".tmp" not in str(caught.value)
+
+
+def test_a_case_file_whose_name_is_not_utf8_runs_with_the_name_escaped(tmp_path):
+    name = os.fsdecode(b"caso\xff")                         # a Latin-1 name, as Python holds it
+    path = case_file(tmp_path, CASE, name + ".yaml")
+    out = tmp_path / "o"
+    status, stdout, err = run_cli("simulate", path, "--out", out, "-q")
+    assert status == 0, err
+    assert "caso\\xff" in stdout and "internal error" not in err
+    assert sorted(os.listdir(out)) == sorted(f"{name}{end}" for end in
+                                             (".csv", ".png", "-summary.csv"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", ["simulate", "verify"])
+def test_a_full_standard_output_leaves_the_folder_as_it_was(tmp_path, command):
+    """The summary (the table) is printed and flushed before the files are written: a
+    standard output that cannot take it (exit 1, one line) leaves no folder behind."""
+    what = str(case_file(tmp_path, CASE)) if command == "simulate" else "5"
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([str(EXE), command, what, "--out", str(tmp_path / "o")],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=HANG)
+    assert proc.returncode == 1
+    assert "cannot write to standard output: No space left on device" in one_line(proc.stderr)
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("path,error,words", [
+    (5, TypeError, "path: expected a str or os.PathLike, got int"),
+    (None, TypeError, "path: expected a str or os.PathLike, got NoneType"),
+    ("", ValueError, "path: expected a file name"),
+    ("{tmp}", IsADirectoryError, "a folder: to_csv writes a file"),
+])
+def test_to_csv_checks_its_path(tmp_path, path, error, words):
+    import glidecli
+
+    data = glidecli.figure(5)
+    with pytest.raises(error) as caught:
+        data.to_csv(str(tmp_path) if path == "{tmp}" else path)
+    assert words in str(caught.value)
+    assert os.listdir(tmp_path) == []
+
+
+def test_simulate_refuses_a_name_that_is_not_text_it_can_draw(no_runs):
+    import glidecli
+
+    with pytest.raises(ValueError, match="name: not valid text"):
+        glidecli.simulate(CASE_TREE, name=os.fsdecode(b"caso\xff"))
+
+
+def test_a_spec_whose_path_is_not_utf8_is_named_in_the_report_escaped():
+    """The report named its spec as given: a path that is not UTF-8 failed the HTML's encode
+    after the whole build (an internal error)."""
+    from glidecli.report.content import provenance, spec_label
+
+    path = os.fsdecode(b"/data/sp\xff.yaml")
+    assert spec_label(path) == "/data/sp\\xff.yaml"
+    assert dict(provenance(path))["spec"].encode("utf-8") == b"/data/sp\\xff.yaml"
+
+
+def test_a_folder_another_run_makes_during_the_probe_is_no_error(tmp_path, monkeypatch):
+    """Two runs into one missing folder: the other run's mkdir wins the race (here: it makes
+    the folder just before ours), and ours goes on into it."""
+    real = os.mkdir
+    target = str(tmp_path / "o")
+    raced = []
+
+    def mkdir(path, *args, **kwargs):
+        if os.fspath(path) == target and not raced:
+            raced.append(path)
+            real(path)                      # the other run
+            raise FileExistsError(17, "File exists", path)
+        return real(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "mkdir", mkdir)
+    status, _, err = run_cli("fig", "5", "--out", target, "-q")
+    assert status == 0 and raced, err
+    assert sorted(os.listdir(target)) == [MANIFEST_NAME, "fig05.csv", "fig05.png"]
+
+
+def test_threads_leave_matplotlibs_rcparams_as_found():
+    """The same class as warnings.filters: rc_context saves and restores all of rcParams,
+    and overlapping threads left glidecli's style (font.size 9, svg.hashsalt) behind."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    import matplotlib
+
+    import glidecli
+
+    data = glidecli.figure(5)
+    data.plot()
+    before = {k: str(v) for k, v in matplotlib.rcParams.items()}
+    with ThreadPoolExecutor(4) as pool:
+        axes = list(pool.map(lambda _: data.plot(), range(12)))
+    after = {k: str(v) for k, v in matplotlib.rcParams.items()}
+    assert {k for k in before if before[k] != after[k]} == set()
+    assert len({ax.get_title() for ax in axes}) == 1

@@ -50,7 +50,7 @@ def check_outputs(case_files, formats):
             owner[name] = path
 
 
-def _case_outputs(case, runs, pred, base, formats, dpi, summary):
+def _case_outputs(case, runs, pred, base, formats, dpi, summary, width=None):
     from .output import history_csv, render_image, summary_csv, summary_rows, summary_text
 
     rows = summary_rows(case, runs, pred)
@@ -58,7 +58,7 @@ def _case_outputs(case, runs, pred, base, formats, dpi, summary):
                f"{base}-summary.csv": summary_csv(rows).encode("utf-8")}
     for fmt in formats:
         outputs[f"{base}.{fmt}"] = render_image(case, runs, pred, fmt, dpi)
-    return outputs, summary_text(case, runs, pred, rows, summary)
+    return outputs, summary_text(case, runs, pred, rows, summary, width)
 
 
 def _prediction(case):
@@ -73,21 +73,42 @@ def _prediction(case):
         return pred
 
 
-def _corridor_outputs(case, stem, formats, dpi, max_load):
-    from .corridor import corridor, corridor_csv, corridor_text, render_corridor
+def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):
+    """The corridor's files, and the summary ``text`` with the corridor added in the same
+    format (text, markdown, json; the csv summary is the case's rows only: the corridor's
+    CSV is its file)."""
+    from .corridor import (
+        corridor,
+        corridor_csv,
+        corridor_data,
+        corridor_markdown,
+        corridor_text,
+        render_corridor,
+    )
 
     result = corridor(case, max_load)
     files = {f"{stem}-corridor.csv": corridor_csv(result).encode("utf-8")}
     for fmt in formats:
         files[f"{stem}-corridor.{fmt}"] = render_corridor(case, result, fmt, dpi)
-    return files, corridor_text(result, case.units)
+    if summary == "text":
+        text += "\n" + corridor_text(result, case.units)
+    elif summary == "markdown":
+        text += "\n" + corridor_markdown(result)
+    elif summary == "json":
+        import json
+
+        data = json.loads(text)
+        data["corridor"] = corridor_data(result)
+        text = json.dumps(data, indent=2) + "\n"
+    return files, text
 
 
 def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SILENT,
-              max_load=None):
+              max_load=None, width=None):
     """Every case of ``case_files``: ({file name: bytes}, the summaries as text); the file
     names come from the case files' names.  ``max_load`` [g]: search each case's entry
-    corridor for that peak load factor (a case's own ``corridor`` block asks for it too)."""
+    corridor for that peak load factor (a case's own ``corridor`` block asks for it too).
+    ``width``: a text summary's lines fit a terminal that wide (None: whole lines)."""
     from .case import load_case
     from .run import simulate_case
 
@@ -99,15 +120,13 @@ def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SI
         runs = simulate_case(case)
         stem = os.path.splitext(os.path.basename(os.fspath(path)))[0]
         files, text = _case_outputs(case, runs, _prediction(case), stem, formats, dpi,
-                                    summary)
+                                    summary, width)
         limit = max_load if max_load is not None else case.corridor_max_load
         if limit is not None:
-            more, corridor_text = _corridor_outputs(case, stem, formats, dpi, limit)
+            more, text = _corridor_outputs(case, stem, formats, dpi, limit, summary, text)
             files.update(more)
-            if summary in ("text", "markdown"):
-                text += "\n" + corridor_text
         outputs.update(files)
-        texts.append(text)
+        texts.append(text if summary != "text" else _fitted(text, width))
         progress.advance()
     if summary == "json" and len(texts) > 1:
         import json
@@ -124,8 +143,16 @@ def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, 
     def mapper(function, cells):
         cells = list(cells)
         progress.phase("flat-Earth map", len(cells))
-        return parallel_map(function, [(c,) for c in cells], jobs, on_done=progress.step)
+        return parallel_map(function, [(c,) for c in cells], jobs, on_done=progress.step,
+                            on_wait=progress.beat)
 
     outputs, text = map_outputs("", formats, dpi=dpi, summary=summary, mapper=mapper, **grid)
     return {name: data if isinstance(data, bytes) else data.encode("utf-8")
             for name, data in outputs.items()}, text
+
+
+def _fitted(text, width):
+    """A text summary (the case's, then its corridor's) on a terminal ``width`` wide."""
+    from ..writers import tables
+
+    return tables.reflow(text, width)

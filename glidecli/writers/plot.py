@@ -3,17 +3,21 @@ version metadata, fixed SVG ids): the same inputs give byte-identical files.
 
 No pyplot and no global matplotlib state: figures are ``matplotlib.figure.Figure`` objects
 drawn by an explicit :class:`Renderer`, and the style (:data:`RC`) is applied in an
-``rc_context`` around drawing and saving only.
+``rc_context`` around drawing and saving only, one thread at a time (:func:`rc_style`), so
+that callers of the Python API in threads find matplotlib's rcParams as they left them.
 """
 from __future__ import annotations
 
+import contextlib
 import io
 import math
 import textwrap
+import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import matplotlib
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
@@ -43,9 +47,22 @@ RC: dict[RcKeyType, Any] = {
 FIGSIZE = (7.0, 5.0)   # inches
 
 
+_RC_LOCK = threading.RLock()
+
+
+@contextlib.contextmanager
+def rc_style(params):
+    """``matplotlib.rc_context(params)``, one thread at a time: rc_context saves and restores
+    the whole of rcParams, so two threads that overlap restore each other's copies and leave
+    glidecli's style behind in the caller's process (matplotlib's drawing is not thread-safe
+    in any case).  Re-entrant in one thread."""
+    with _RC_LOCK, matplotlib.rc_context(params):
+        yield
+
+
 def style():
     """The context in which glidecli draws and saves its figures (:data:`RC`)."""
-    return matplotlib.rc_context(RC)
+    return rc_style(RC)
 
 
 def new_figure(dpi=100):
@@ -53,6 +70,38 @@ def new_figure(dpi=100):
     figure = Figure(figsize=FIGSIZE, dpi=dpi)
     FigureCanvasAgg(figure)
     return figure
+
+
+def png_bytes(figure, dpi=None, tight=False):
+    """``figure`` as PNG bytes through its own Agg canvas (no pyplot; no version metadata);
+    ``tight``: cropped to what is drawn, as a notebook's inline backend saves it."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi or figure.dpi, metadata=METADATA["png"],
+                   **({"bbox_inches": "tight"} if tight else {}))
+    return buffer.getvalue()
+
+
+class ShownFigure(Figure):
+    """A Figure that shows itself in a notebook (Jupyter calls ``_repr_png_``): the API's
+    figures display without pyplot and without an inline backend."""
+
+    def _repr_png_(self):
+        return png_bytes(self, tight=True)
+
+
+class ShownAxes(Axes):
+    """An Axes that shows its Figure in a notebook, as :class:`ShownFigure` does: the
+    return value of ``FigureData.plot()`` at the end of a cell is the figure."""
+
+    def _repr_png_(self):
+        return png_bytes(self.figure, tight=True)
+
+
+def new_shown_axes(figsize=FIGSIZE, dpi=100):
+    """A :class:`ShownAxes` filling a new :class:`ShownFigure` (on its own Agg canvas)."""
+    figure = ShownFigure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(figure)
+    return figure.add_subplot(111, axes_class=ShownAxes)
 
 
 def draw(fig_spec, result, dpi=100, figure=None, title=True):
