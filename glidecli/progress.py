@@ -3,7 +3,7 @@
 A run passes a :class:`Progress` down; the work calls :meth:`Progress.phase` when it starts a
 phase of ``total`` steps (figures, checks, claims, the flat-Earth map, PDF pages) and
 :meth:`Progress.advance` after each step.  This base class shows nothing (a quiet run, the
-tests, the Python API); :class:`glidecli.cli.TerminalProgress` draws a bar on a terminal and
+tests, the Python API); :class:`glidecli.cli.console.TerminalProgress` draws a bar on a terminal and
 :class:`LogProgress` writes a line now and then to a log (standard error that is not a
 terminal: CI, ``2>log``).
 

@@ -628,3 +628,37 @@ def test_the_elapsed_time_checker_finds_speed_asserts(source):
 ], ids=["deadline-wait", "printed", "sleep-and-timeout", "not-a-clock"])
 def test_the_elapsed_time_checker_allows_waits_and_guards(source):
     assert clock_comparisons(source) == []
+
+
+def test_the_command_line_is_a_package_of_small_typed_modules():
+    """cli/ as pip-tools lays its scripts out: no module of 300 lines or more, every shared
+    option a decorator defined once (cli/options.py), one guard of the commands' failures and
+    one preamble of their work (cli/common.py: no command defines a closure to guard), and no
+    private name imported from one of its modules into another."""
+    import ast
+
+    folder = PACKAGE / "cli"
+    sizes = {p.name: len(p.read_text(encoding="utf-8").splitlines())
+             for p in folder.glob("*.py")}
+    assert max(sizes.values()) < 300, sizes
+    for path in folder.glob("*.py"):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                private = [a.name for a in node.names
+                           if a.name.startswith("_") and not a.name.startswith("__")]
+                assert not private, (path.name, node.module, private)
+            if isinstance(node, ast.FunctionDef) and node.name.endswith("_cmd"):
+                nested = [n.name for n in ast.walk(node)
+                          if isinstance(n, ast.FunctionDef) and n is not node]
+                assert nested in ([], ["show"]), (node.name, nested)   # verify's table hook
+                names = {d.id if isinstance(d, ast.Name) else getattr(d, "attr", "")
+                         for d in node.decorator_list}
+                assert "guarded" in names, node.name
+    options = (folder / "options.py").read_text(encoding="utf-8")
+    for name in ("spec_option", "out_option", "jobs_option", "image_options",
+                 "verbosity_options", "force_option", "table_format_option"):
+        assert f"def {name}(" in options
+        for path in folder.glob("*.py"):
+            if path.name != "options.py":
+                assert f"def {name}(" not in path.read_text(encoding="utf-8"), (path, name)

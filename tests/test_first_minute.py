@@ -150,7 +150,7 @@ def test_a_pipe_closed_before_the_first_write(args):
 def test_a_closed_pipe_keeps_the_commands_own_status(monkeypatch, tmp_path):
     """A failed verification still exits 1 when the table's reader has gone (the verdict does
     not depend on the reader)."""
-    import glidecli.cli as cli_module
+    import glidecli.cli.console as cli_module
     import glidecli.pipeline as pipeline
     from glidecli.results import Check
 
@@ -421,13 +421,13 @@ def test_verify_prints_one_line_per_check_when_not_on_a_terminal(tmp_path):
 def test_progress_appears_only_on_a_terminal_and_never_with_quiet(monkeypatch, tmp_path):
     """A bar on a terminal; off one, a run shorter than the log's interval prints its summary
     alone (the log's lines: test_progress)."""
-    import glidecli.cli as cli_module
+    import glidecli.cli.console as cli_module
     import glidecli.progress
 
     monkeypatch.setattr(glidecli.progress, "LOG_INTERVAL", 1e9)    # (a busy machine is slow)
     status, _, err = run_cli("fig", "5", "6", "--out", tmp_path / "a")
     assert status == 0 and err.splitlines() == [err.strip()] and "2 figures: 2 rebuilt" in err
-    monkeypatch.setattr(cli_module, "_isatty", lambda stream: True)
+    monkeypatch.setattr(cli_module, "isatty", lambda stream: True)
     status, _, err = run_cli("fig", "5", "6", "--out", tmp_path / "b")
     assert status == 0 and err.splitlines()[0].startswith("figures")    # click's bar
     status, _, err = run_cli("fig", "5", "6", "--out", tmp_path / "c", "-q")

@@ -817,7 +817,7 @@ def test_a_numpy_array_where_a_choice_is_expected_is_a_spec_error():
 
 # --------------------------------------------------------------------------- smaller ones
 def _internal_error(monkeypatch):
-    import glidecli.cli as cli
+    import glidecli.cli.common as cli
 
     def broken(*args, **kwargs):
         raise RuntimeError("a bug")

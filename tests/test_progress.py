@@ -7,7 +7,7 @@ import os
 import pytest
 from helpers import run_cli
 
-import glidecli.cli as cli_module
+import glidecli.cli.console as cli_module
 import glidecli.progress
 from glidecli.progress import LOG_INTERVAL, SILENT, LogProgress, Progress
 
@@ -103,7 +103,7 @@ def test_the_console_picks_lines_off_a_terminal_a_bar_on_one_nothing_when_quiet(
     log.close()
     assert type(log) is LogProgress
     assert type(cli_module.Console(quiet=True).progress()) is Progress
-    monkeypatch.setattr(cli_module, "_isatty", lambda stream: True)
+    monkeypatch.setattr(cli_module, "isatty", lambda stream: True)
     assert type(cli_module.Console().progress()) is cli_module.TerminalProgress
     assert type(cli_module.Console(quiet=True).progress()) is Progress
 
