@@ -46,7 +46,7 @@ class TooLarge(Exception):
     """A spec entry too large to key (e.g. nested YAML aliases): never cached."""
 
 
-def _canonical(value, budget=None):
+def canonical(value, budget=None):
     """Plain JSON-able data, with every number as a float (1000 == 1e3 == 1000.0).  Walks at
     most MAX_NODES values (TooLarge past that), so an alias bomb costs nothing here."""
     budget = [MAX_NODES] if budget is None else budget
@@ -54,9 +54,9 @@ def _canonical(value, budget=None):
     if budget[0] < 0:
         raise TooLarge
     if isinstance(value, dict):
-        return {str(k): _canonical(v, budget) for k, v in value.items()}
+        return {str(k): canonical(v, budget) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_canonical(v, budget) for v in value]
+        return [canonical(v, budget) for v in value]
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return value
     if isinstance(value, int):
@@ -101,9 +101,9 @@ def figure_key(spec, number, formats=("png",), dpi=150, overlay=False, kind="fig
     entry is too large to key (it is then always rebuilt, i.e. validated)."""
     entry = spec.figures[number].raw
     try:
-        payload = {"kind": kind, "figure": number, "entry": _canonical(entry),
+        payload = {"kind": kind, "figure": number, "entry": canonical(entry),
                    "section": spec.figures[number].section,    # as shown: "4.0" is not "4"
-                   "constants": _canonical(spec.constants), "code": code_fingerprint()}
+                   "constants": canonical(spec.constants), "code": code_fingerprint()}
     except TooLarge:
         return None
     if kind == "figure":

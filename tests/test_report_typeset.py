@@ -174,13 +174,13 @@ def _page_pdf(formula, shared):
 
     from matplotlib.figure import Figure
 
-    from glidecli.report.pdf.layout import PAGE_SIZE, _text
+    from glidecli.report.pdf.layout import PAGE_SIZE, draw_text
     from glidecli.writers.mathtext import share_mathtext
 
     page = Figure(figsize=PAGE_SIZE, dpi=72)
     if shared:
         share_mathtext(page)
-    _text(page, 100, 100, formula, 9)
+    draw_text(page, 100, 100, formula, 9)
     buffer = io.BytesIO()
     page.savefig(buffer, format="pdf", metadata={"CreationDate": None, "Producer": None})
     return buffer.getvalue()

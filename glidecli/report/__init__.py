@@ -62,7 +62,7 @@ from .content import (
     validity_intro,
     verify_rows,
 )
-from .html import BACK_LINK, _e, html_text
+from .html import BACK_LINK, escaped, html_text
 from .markdown import inline_markdown, markdown_blocks, markdown_html, plain_markdown
 from .pdf.layout import FAIL_FILL, PAGE_SIZE, Item, Metrics, paginate, table_items, text_items
 from .pdf.pages import PDF_METADATA, pdf_bytes
@@ -88,7 +88,7 @@ __all__ = [
     "markdown_blocks", "inline_markdown", "plain_markdown", "markdown_html",
     # html
     "BACK_LINK", "html_text",
-    "_e",          # the HTML escape, which the tests use to find escaped text in the page
+    "escaped",          # the HTML escape, which the tests use to find escaped text in the page
     # pdf
     "PAGE_SIZE", "FAIL_FILL", "PDF_METADATA", "Metrics", "Item", "paginate", "text_items",
     "table_items", "errata_items", "cover_items", "pdf_tables", "PdfPage", "PdfPlan",

@@ -33,12 +33,12 @@ def report_key(spec):
     import hashlib
     import json
 
-    from ..buildcache import TooLarge, _canonical, code_fingerprint
+    from ..buildcache import TooLarge, canonical, code_fingerprint
 
     try:
-        payload = {"figures": {str(n): _canonical(f.raw) for n, f in spec.figures.items()},
+        payload = {"figures": {str(n): canonical(f.raw) for n, f in spec.figures.items()},
                    "sections": {str(n): f.section for n, f in spec.figures.items()},
-                   "constants": _canonical(spec.constants), "spec": str(spec.file),
+                   "constants": canonical(spec.constants), "spec": str(spec.file),
                    "code": code_fingerprint()}
     except TooLarge:
         return None

@@ -227,7 +227,7 @@ def provenance(spec_file: str) -> list[tuple[str, str]]:
             ("spec", spec_label(spec_file))]
 
 
-def _provenance(data: ReportData) -> list[tuple[str, str]]:
+def data_provenance(data: ReportData) -> list[tuple[str, str]]:
     return data.provenance or provenance(data.spec_file)
 
 
@@ -245,7 +245,7 @@ def csv_shape(data: bytes) -> tuple[list[str], int]:
     return (lines[0].split(",") if lines else []), max(len(lines) - 1, 0)
 
 
-def _is_failure(check: Check) -> bool:
+def shown_as_failure(check: Check) -> bool:
     from ..checks import is_failure
 
     return is_failure(check)
@@ -298,7 +298,7 @@ def _verification_sentence(checks: Sequence[Check]) -> str:
     """The verifications above the limit (a bug), by figure and curve, or that there is none."""
     from ..checks import VERIFICATION_LIMIT
 
-    bad = [c for c in checks if _is_failure(c)]
+    bad = [c for c in checks if shown_as_failure(c)]
     if bad:
         return (f"{len(bad)} verification(s) above {VERIFICATION_LIMIT:g} "
                 "(a closed form disagrees with its own model): "
@@ -391,7 +391,7 @@ def claims_rows(claims: Iterable[tuple[Claim, Finding]]) -> list[tuple[str, ...]
 
 
 
-def _column_meanings(number: int) -> dict[str, Any]:
+def column_meanings(number: int) -> dict[str, Any]:
     """The data dictionary of figure ``number`` ({column: Column}), or {} if it has none."""
     from ..datadict import columns_of
 

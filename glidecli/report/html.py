@@ -22,15 +22,15 @@ from .content import (
     VALIDITY_TITLE,
     VALIDITY_WHAT,
     VERIFY_HEAD,
-    _column_meanings,
-    _is_failure,
-    _provenance,
     claims_intro,
     claims_rows,
+    column_meanings,
     columns_intro,
     csv_shape,
+    data_provenance,
     png_size,
     preview_intro,
+    shown_as_failure,
     summary_lines,
     unit_text,
     validity_intro,
@@ -94,7 +94,7 @@ BACK_LINK = '<p class="back"><a href="#contents">Back to contents</a></p>'
 PREVIEW_ROWS = 5
 
 
-def _e(text):
+def escaped(text):
     return html.escape(str(text), quote=True)
 
 
@@ -109,14 +109,14 @@ def _figure_html(entry):
     csv64 = base64.b64encode(entry.csv).decode("ascii")
     title = f"Fig. {entry.number}. {fig.caption}"
     parts = [f'<section class="figure" id="{stem}">',
-             f"<h2>Fig. {entry.number} <small>(Sec. {_e(fig.section)})</small></h2>",
+             f"<h2>Fig. {entry.number} <small>(Sec. {escaped(fig.section)})</small></h2>",
              f'<figure id="{stem}-image"><a href="#{stem}-image" class="zoom" '
              f'title="Fig. {entry.number} at full size (scroll sideways)">'
-             f'<img src="data:image/png;base64,{png64}" alt="{_e(plain(title))}" '
+             f'<img src="data:image/png;base64,{png64}" alt="{escaped(plain(title))}" '
              f'width="{width}" height="{height}"></a>',
              f"<figcaption>{typeset(title)}</figcaption></figure>",
              '<dl class="meta">',
-             f"<dt>Section</dt><dd>{_e(fig.section)}</dd>",
+             f"<dt>Section</dt><dd>{escaped(fig.section)}</dd>",
              f"<dt>Equations</dt><dd>{typeset(fig.equations)}</dd>"]
     if fig.notes:
         parts.append(f"<dt>Notes</dt><dd>{typeset(fig.notes)}</dd>")
@@ -126,23 +126,24 @@ def _figure_html(entry):
                  f'href="data:text/csv;base64,{csv64}">{stem}.csv</a> '
                  f"({nrows} rows, {len(columns)} columns)</dd>")
     parts.append("</dl>")
-    described = _column_meanings(entry.number)
+    described = column_meanings(entry.number)
     if described:
-        parts.append(f'<p class="intro">{_e(columns_intro(stem))}</p>')
+        parts.append(f'<p class="intro">{escaped(columns_intro(stem))}</p>')
         parts.append(_scroll(
             f'<table class="columns" aria-label="the columns of {stem}.csv"><thead>'
             "<tr><th>column</th><th>unit</th><th>meaning</th></tr></thead><tbody>"
-            + "".join(f"<tr><td><code>{_e(name)}</code></td><td>{typeset(unit_text(col.unit))}"
+            + "".join(f"<tr><td><code>{escaped(name)}</code></td><td>{typeset(unit_text(col.unit))}"
                       f"</td><td>{typeset(col.description)}</td></tr>"
                       for name, col in described.items())
             + "</tbody></table>"))
     lines = entry.csv.decode("utf-8").splitlines()[1:PREVIEW_ROWS + 1]
     if lines:
-        parts.append(f'<p class="intro">{_e(preview_intro(stem, len(lines)))}</p>')
+        parts.append(f'<p class="intro">{escaped(preview_intro(stem, len(lines)))}</p>')
         parts.append(_scroll(
             f'<table class="csv-preview" aria-label="first rows of {stem}.csv"><thead><tr>'
-            + "".join(f"<th><code>{_e(c)}</code></th>" for c in columns) + "</tr></thead><tbody>"
-            + "".join("<tr>" + "".join(f"<td>{_e(v)}</td>" for v in line.split(","))
+            + "".join(f"<th><code>{escaped(c)}</code></th>" for c in columns)
+            + "</tr></thead><tbody>"
+            + "".join("<tr>" + "".join(f"<td>{escaped(v)}</td>" for v in line.split(","))
                       + "</tr>" for line in lines)
             + "</tbody></table>"))
     parts.append(BACK_LINK)
@@ -158,8 +159,8 @@ def _scroll(table):
 def _table_html(table_id, caption, head, rows, classes=None, numeric=()):
     """A <table> in a scrolling container; ``rows`` hold HTML cells (the caller escapes
     them)."""
-    out = [f'<table id="{table_id}"><caption>{_e(caption)}</caption><thead><tr>'
-           + "".join(f'<th scope="col">{_e(h)}</th>' for h in head) + "</tr></thead><tbody>"]
+    out = [f'<table id="{table_id}"><caption>{escaped(caption)}</caption><thead><tr>'
+           + "".join(f'<th scope="col">{escaped(h)}</th>' for h in head) + "</tr></thead><tbody>"]
     for k, row in enumerate(rows):
         cls = f' class="{classes[k]}"' if classes and classes[k] else ""
         out.append(f"<tr{cls}>" + "".join(
@@ -171,7 +172,7 @@ def _table_html(table_id, caption, head, rows, classes=None, numeric=()):
 
 def _contents_html(data):
     items = [f'<li><a href="#{f.stem}"><span class="toc-num">Fig. {f.number}</span> '
-             f'<span class="toc-title">{_e(f.spec.caption)}</span></a></li>'
+             f'<span class="toc-title">{escaped(f.spec.caption)}</span></a></li>'
              for f in data.figures]
     parts: tuple[tuple[str, str, str], ...] = (
         ("errata", "Errata", "the printed equations glidecli corrects"),
@@ -180,14 +181,15 @@ def _contents_html(data):
     if data.validity is not None:
         parts += (("validity", "Flat Earth", VALIDITY_WHAT),)
     parts += (("developers", "Appendix", f"{DEVELOPER_TITLE}: commands and tests"),)
-    tables = [f'<li><a href="#{anchor}"><span class="toc-num">{_e(name)}</span> '
-              f'<span class="toc-title">{_e(what)}</span></a></li>' for anchor, name, what in parts]
+    tables = [f'<li><a href="#{anchor}"><span class="toc-num">{escaped(name)}</span> '
+              f'<span class="toc-title">{escaped(what)}</span></a></li>'
+              for anchor, name, what in parts]
     return ('<nav id="contents"><h2>Contents</h2><ol class="toc">' + "".join(items) + "</ol>"
             '<ol class="toc toc-parts">' + "".join(tables) + "</ol></nav>")
 
 
 def _footer_html(data):
-    rows = "".join(f"<dt>{_e(k)}</dt><dd>{_e(v)}</dd>" for k, v in _provenance(data))
+    rows = "".join(f"<dt>{escaped(k)}</dt><dd>{escaped(v)}</dd>" for k, v in data_provenance(data))
     return ('<footer id="provenance"><h2>Provenance</h2><dl class="meta">' + rows + "</dl>"
             f"<p>{len(data.figures)} figures · {len(data.checks)} checks · "
             f"{len(data.claims)} claims</p></footer>")
@@ -205,9 +207,9 @@ def _validity_html(validity):
     csv64 = base64.b64encode(csv).decode("ascii")
     columns, nrows = csv_shape(csv)
     return "\n".join([
-        f'<section id="validity"><h2>{_e(VALIDITY_TITLE)}</h2>',
+        f'<section id="validity"><h2>{escaped(VALIDITY_TITLE)}</h2>',
         f"<p>{typeset(validity_intro())}</p>",
-        f'<figure><img src="data:image/png;base64,{png64}" alt="{_e(VALIDITY_TITLE)}: the '
+        f'<figure><img src="data:image/png;base64,{png64}" alt="{escaped(VALIDITY_TITLE)}: the '
         f'flat-Earth validity map" width="{width}" height="{height}">',
         "<figcaption>The relative error of the closed forms against the spherical Earth, "
         + typeset("log10 |closed/spherical - 1|")
@@ -251,7 +253,7 @@ def _head_html():
         "<head>",
         '<meta charset="utf-8">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
-        f"<title>glidecli report: {_e(TITLE)}</title>",
+        f"<title>glidecli report: {escaped(TITLE)}</title>",
         f"<style>{CSS}</style>",
         "</head>"])
 
@@ -259,9 +261,9 @@ def _head_html():
 def _header_html():
     return "\n".join([
         "<header>",
-        f"<h1>{_e(TITLE)}</h1>",
-        f'<p class="subtitle">The figures of {_e(AUTHOR)}, recomputed from the closed forms '
-        f"by glidecli {_e(__version__)}, with the errata of the printed equations and the "
+        f"<h1>{escaped(TITLE)}</h1>",
+        f'<p class="subtitle">The figures of {escaped(AUTHOR)}, recomputed from the closed forms '
+        f"by glidecli {escaped(__version__)}, with the errata of the printed equations and the "
         "numerical checks of every figure.</p>",
         "</header>"])
 
@@ -300,10 +302,10 @@ def _verify_cells(data):
     known = {f.number for f in data.figures}
     rows, classes = [], []
     for check, row in zip(data.checks, verify_rows(data.checks)):
-        fig_cell = (f'<a href="#fig{check.figure:02d}">{_e(row[0])}</a>' if check.figure in known
-                    else _e(row[0]))
+        fig_cell = (f'<a href="#fig{check.figure:02d}">{escaped(row[0])}</a>'
+                    if check.figure in known else escaped(row[0]))
         rows.append((fig_cell, *(typeset(v) for v in row[1:])))
-        classes.append("fail" if _is_failure(check) else "")
+        classes.append("fail" if shown_as_failure(check) else "")
     return rows, classes
 
 
@@ -312,7 +314,7 @@ def _claims_html(claims):
         '<section id="claims"><h2>Claims</h2>',
         f"<p>{typeset(claims_intro())}</p>",
         _table_html("claims-table", f"{len(claims)} claims", CLAIMS_HEAD,
-                    [[_e(row[0]), *(typeset(v) for v in row[1:])]
+                    [[escaped(row[0]), *(typeset(v) for v in row[1:])]
                      for row in claims_rows(claims)]),
         BACK_LINK,
         "</section>"])
@@ -324,13 +326,13 @@ def _developer_html(data):
     from .markdown import errata_proofs
 
     proofs = errata_proofs(data.errata)
-    rows = "".join(f"<tr><td>{_e(label)}</td><td>"
-                   + "<br>".join(f"<code>{_e(t)}</code>" for t in tests) + "</td></tr>"
+    rows = "".join(f"<tr><td>{escaped(label)}</td><td>"
+                   + "<br>".join(f"<code>{escaped(t)}</code>" for t in tests) + "</td></tr>"
                    for label, tests in proofs)
     return "\n".join([
-        f'<section id="developers"><h2>{_e(DEVELOPER_TITLE)}</h2>',
+        f'<section id="developers"><h2>{escaped(DEVELOPER_TITLE)}</h2>',
         "<ul>" + "".join(f"<li>{_code_words(t)}</li>" for t in DEVELOPER_NOTES) + "</ul>",
-        f'<p class="intro">{_e(PROOFS_INTRO)}</p>' if proofs else "",
+        f'<p class="intro">{escaped(PROOFS_INTRO)}</p>' if proofs else "",
         _scroll('<table id="proofs"><caption>The tests that prove the errata</caption><thead>'
                 "<tr><th>erratum</th><th>tests</th></tr></thead><tbody>" + rows
                 + "</tbody></table>") if proofs else "",
@@ -342,4 +344,4 @@ def _code_words(text):
     """Escaped text, command lines and file names as code."""
     import re
 
-    return re.sub(CODE_WORDS, lambda m: f"<code>{m.group(1)}</code>", _e(text))
+    return re.sub(CODE_WORDS, lambda m: f"<code>{m.group(1)}</code>", escaped(text))

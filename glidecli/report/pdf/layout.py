@@ -50,7 +50,7 @@ class Metrics:
 
     A word's width is measured once per process: a plain run at 1 pt (:func:`_word_width`,
     scaled), a formula at the size it is drawn (:func:`_formula_extent`), for that parse is
-    the one the page's renderer draws (:func:`_text` draws a line run by run).  A mathtext parse
+    the one the page's renderer draws (:func:`draw_text` draws a line run by run).  A mathtext parse
     costs ~10 ms, and a report measures the same errata and notes for its page count and again
     for its pages (and a notebook or a test session builds several reports)."""
 
@@ -235,7 +235,7 @@ def _is_math(text):
     return _dollars(text) >= 2
 
 
-def _text(figure, x, y, s, size, weight="normal", color="black", ha="left", family=FONT,
+def draw_text(figure, x, y, s, size, weight="normal", color="black", ha="left", family=FONT,
           style="normal"):
     """Draw ``s`` with its baseline at ``y``.  A line holding formulas is drawn run by run
     (:func:`_runs`), each where the widths before it put it: its plain runs as text, each
@@ -261,7 +261,7 @@ def _text(figure, x, y, s, size, weight="normal", color="black", ha="left", fami
         left += width
 
 
-def _line(figure, x0, y0, x1, y1, width=0.5, color=RULE, style="-"):
+def draw_line(figure, x0, y0, x1, y1, width=0.5, color=RULE, style="-"):
     from matplotlib.lines import Line2D
 
     figure.add_artist(Line2D([x0 / PAGE_W, x1 / PAGE_W], [y0 / PAGE_H, y1 / PAGE_H], lw=width,
@@ -332,8 +332,8 @@ def text_items(metrics, text, size=TEXT_SIZE, width=BODY_W, x=LEFT, weight="norm
         def draw(figure, top, line=line, first=(k == 0), above=above):
             base = top - size - above
             if first and bullet:
-                _text(figure, x, base, bullet, size, weight, color, family=family)
-            _text(figure, x + indent, base, line, size, weight, color, family=family)
+                draw_text(figure, x, base, bullet, size, weight, color, family=family)
+            draw_text(figure, x + indent, base, line, size, weight, color, family=family)
         items.append(Item(size * leading + above + below, draw, before if k == 0 else 0.0,
                           keep=keep and k == len(lines) - 1,
                           anchor=anchor if k == 0 else None))
@@ -371,13 +371,14 @@ def table_items(metrics, head, rows, fractions, numeric=(), fills=None, size=TAB
                 for line, (above, below) in zip(lines, room):
                     y -= above
                     if j in numeric and weight == "normal":
-                        _text(figure, xs[j] + widths[j] - pad, y, line, size, weight, ha="right")
+                        draw_text(figure, xs[j] + widths[j] - pad, y, line, size, weight,
+                                  ha="right")
                     else:
-                        _text(figure, xs[j] + pad, y, line, size, weight)
+                        draw_text(figure, xs[j] + pad, y, line, size, weight)
                     y -= leading + below
-            _line(figure, LEFT, bottom, LEFT + width, bottom, 0.4)
+            draw_line(figure, LEFT, bottom, LEFT + width, bottom, 0.4)
             for x in [*xs, LEFT + width]:
-                _line(figure, x, top, x, bottom, 0.4)
+                draw_line(figure, x, top, x, bottom, 0.4)
         return Item(height, draw)
 
     header = row_item(head, "bold", HEAD_FILL)
@@ -385,7 +386,7 @@ def table_items(metrics, head, rows, fractions, numeric=(), fills=None, size=TAB
 
     def draw_head(figure, top):
         top_rule(figure, top)
-        _line(figure, LEFT, top, LEFT + width, top, 0.8, "0.3")
+        draw_line(figure, LEFT, top, LEFT + width, top, 0.8, "0.3")
     header.draw, header.keep = draw_head, True
     body = [row_item(r, fill=(fills[k] if fills else None)) for k, r in enumerate(rows)]
     for item in body:

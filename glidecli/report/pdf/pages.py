@@ -28,8 +28,8 @@ from .layout import (
     RIGHT,
     TITLE_Y,
     Metrics,
-    _line,
-    _text,
+    draw_line,
+    draw_text,
     line_room,
 )
 from .plan import pdf_plan
@@ -59,7 +59,7 @@ def _figure_page(figure, entry, metrics):
         for kind, line in lines:
             above, below = line_room(line, size, size * 1.3)
             top -= size * 1.3 + above
-            _text(figure, x, top, line, size, "bold" if kind == "label" else "normal")
+            draw_text(figure, x, top, line, size, "bold" if kind == "label" else "normal")
             top -= below
 
 
@@ -86,7 +86,7 @@ def _caption(figure, entry, metrics):
     """The caption under the plot; returns the baseline of its last line."""
     lines = _caption_lines(entry, metrics)
     for y, line in lines:
-        _text(figure, PAGE_W / 2, y, line, 10.5, style="italic", ha="center")
+        draw_text(figure, PAGE_W / 2, y, line, 10.5, style="italic", ha="center")
     return lines[-1][0]
 
 
@@ -193,23 +193,23 @@ def _validity_page(figure, validity, metrics):
             above, below = line_room(line, size, size * 1.3)
             y -= size * 1.3 + above
             if bullet and n == 0:
-                _text(figure, LEFT, y, "•", size)
-            _text(figure, LEFT + (12 if bullet else 0), y, line, size)
+                draw_text(figure, LEFT, y, "•", size)
+            draw_text(figure, LEFT + (12 if bullet else 0), y, line, size)
             y -= below
         y -= 4
 
 
 def _page_frame(figure, page, number, total, metrics):
     """Running header and footer: the page number on every page, a link to the contents."""
-    _text(figure, LEFT, HEADER_Y, f"glidecli report · {AUTHOR}, {TITLE}", 7.5, color=GREY)
+    draw_text(figure, LEFT, HEADER_Y, f"glidecli report · {AUTHOR}, {TITLE}", 7.5, color=GREY)
     if page.header:
-        _text(figure, RIGHT, HEADER_Y, page.header, 7.5, "bold", GREY, ha="right")
-    _line(figure, LEFT, HEADER_RULE, RIGHT, HEADER_RULE, 0.5, "0.7")
-    _line(figure, LEFT, FOOTER_RULE, RIGHT, FOOTER_RULE, 0.5, "0.7")
-    _text(figure, RIGHT, FOOTER_Y, f"Page {number} of {total}", 8, ha="right")
+        draw_text(figure, RIGHT, HEADER_Y, page.header, 7.5, "bold", GREY, ha="right")
+    draw_line(figure, LEFT, HEADER_RULE, RIGHT, HEADER_RULE, 0.5, "0.7")
+    draw_line(figure, LEFT, FOOTER_RULE, RIGHT, FOOTER_RULE, 0.5, "0.7")
+    draw_text(figure, RIGHT, FOOTER_Y, f"Page {number} of {total}", 8, ha="right")
     links = []
     if page.header != "Contents":
-        _text(figure, LEFT, FOOTER_Y, "Contents", 8, color="#1a4f8b")
+        draw_text(figure, LEFT, FOOTER_Y, "Contents", 8, color="#1a4f8b")
         links.append(((LEFT - 2, FOOTER_Y - 3, LEFT + metrics.width("Contents", 8) + 2,
                        FOOTER_Y + 9), "contents"))
     return links
@@ -226,12 +226,12 @@ def _draw_page(plan, index, metrics):
     if page.kind == "figure":
         _figure_page(figure, page.entry, metrics)
     elif page.kind == "validity":
-        _text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
+        draw_text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
         _validity_page(figure, page.entry, metrics)
     else:
         top = PAGE_H - 90 if not page.header else BODY_TOP
         if page.title:
-            _text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
+            draw_text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
         for item, offset in page.body:
             links += item.draw(figure, top - offset) or []
     targets = {"contents": plan.contents, **plan.targets}

@@ -21,12 +21,12 @@ from ..content import (
     VALIDITY_TITLE,
     VALIDITY_WHAT,
     VERIFY_HEAD,
-    _is_failure,
-    _provenance,
     claims_intro,
     claims_rows,
     code_mathtext,
+    data_provenance,
     outline_tables,
+    shown_as_failure,
     summary_lines,
     verify_intro,
     verify_rows,
@@ -48,8 +48,8 @@ from .layout import (
     VERIFY_FRACTIONS,
     Item,
     Metrics,
-    _line,
-    _text,
+    draw_line,
+    draw_text,
     paginate,
     table_items,
     text_items,
@@ -126,14 +126,14 @@ _ERRATA_ITEMS = {"heading": _errata_heading, "para": _errata_paragraph, "list": 
 
 def _marked_rows(checks):
     """The verify rows, a failed verification marked FAIL (also shaded in the PDF)."""
-    return [(*r[:3], r[3] + " FAIL" if _is_failure(c) else r[3], *r[4:])
+    return [(*r[:3], r[3] + " FAIL" if shown_as_failure(c) else r[3], *r[4:])
             for c, r in zip(checks, verify_rows(checks))]
 
 
 def pdf_tables(data):
     """[(outline title, head, rows, column fractions, numeric columns, row fills)] of the
     PDF's two result tables."""
-    fills = [FAIL_FILL if _is_failure(c) else None for c in data.checks]
+    fills = [FAIL_FILL if shown_as_failure(c) else None for c in data.checks]
     return [(OUTLINE_TABLES[1], VERIFY_HEAD, _typeset_rows(_marked_rows(data.checks), skip=1),
              VERIFY_FRACTIONS, (3, 4, 5), fills),
             (OUTLINE_TABLES[2], CLAIMS_HEAD, _typeset_rows(claims_rows(data.claims), skip=1),
@@ -172,8 +172,8 @@ def _proof_line(label, test, before, size=7.5):
     def draw(figure, top):
         base = top - size
         if label:
-            _text(figure, LEFT, base, label, 8.5, "bold")
-        _text(figure, LEFT + PROOF_INDENT, base, test, size, family=MONO)
+            draw_text(figure, LEFT, base, label, 8.5, "bold")
+        draw_text(figure, LEFT + PROOF_INDENT, base, test, size, family=MONO)
     return Item(size * 1.45, draw, before)
 
 
@@ -186,7 +186,7 @@ def cover_items(metrics, data):
     for line in summary_lines(data):
         items += text_items(metrics, mathtext(line), 10, before=4, bullet="•")
     items += text_items(metrics, "Provenance", 12.5, weight="bold", before=18, keep=True)
-    for key, value in _provenance(data):
+    for key, value in data_provenance(data):
         items += text_items(metrics, f"{key}: {value}", 9.5, before=2)
     return items
 
@@ -222,14 +222,14 @@ def _contents_items(metrics, entries, numbers=None):
 
         def draw(figure, top, label=label, title=title, page=page, key=key):
             base = top - size - 2
-            _text(figure, LEFT, base, label, size, "bold")
+            draw_text(figure, LEFT, base, label, size, "bold")
             room = RIGHT - 40 - (LEFT + 84)
             shown = metrics.fit(title, room, size)
-            _text(figure, LEFT + 84, base, shown, size)
+            draw_text(figure, LEFT + 84, base, shown, size)
             end = LEFT + 84 + metrics.width(shown, size) + 6
             if end < RIGHT - 30:
-                _line(figure, end, base + 1, RIGHT - 28, base + 1, 0.7, "0.6", ":")
-            _text(figure, RIGHT, base, page, size, ha="right")
+                draw_line(figure, end, base + 1, RIGHT - 28, base + 1, 0.7, "0.6", ":")
+            draw_text(figure, RIGHT, base, page, size, ha="right")
             return [((LEFT - 2, top - height + 2, RIGHT + 2, top + 1), key)]
         items.append(Item(height, draw, before=8.0 if label == OUTLINE_TABLES[0] else 0.0))
     return items
