@@ -235,6 +235,8 @@ TOP: dict[str, Field[Validator]] = {
     "planet": Field(_block, {}), "atmosphere": Field(_block, {}),
     "vehicle": Field(_block), "entry": Field(_block), "stop": Field(_block, {}),
     "corridor": Field(_block, None),
+    # glidecli montecarlo's blocks, checked by simulation.dispersions (simulate ignores them)
+    "dispersions": Field(_block, None), "montecarlo": Field(_block, None),
     "samples": Field(Number(ge=2, le=200000, integer=True), DEFAULT_SAMPLES),
     "notes": Field(Text(), ""),
 }

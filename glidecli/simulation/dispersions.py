@@ -1,0 +1,386 @@
+"""The ``dispersions:`` and ``montecarlo:`` blocks of a case file (``glidecli montecarlo``):
+declared and checked as the case's other blocks are (:mod:`.case`, :mod:`glidecli.inputs`),
+and the draws.
+
+``dispersions:`` maps a case-file key path (``entry.flight_path_angle_deg``) to a
+distribution about the case's value of that key, in the file's units:
+
+- ``{dist: normal, sigma: S}`` or ``sigma_rel: R`` (S = R |nominal|): nominal + S z;
+- ``{dist: truncnormal, sigma | sigma_rel, low: A, high: B}``: the normal about the nominal
+  truncated to [A, B], drawn by its inverse CDF (no rejection loop);
+- ``{dist: uniform, low: A, high: B}`` or ``rel: R`` (nominal (1 +- R)): A + (B - A) u;
+- ``{dist: lognormal, sigma: S}``: nominal exp(S z), a factor of median 1 (densities);
+- ``{dist: choice, values: [...], weights: [...]}``: one of the values (weights optional).
+
+Every distribution is a function of one uniform number u of sample i and key k, drawn from
+``numpy.random.default_rng([seed, i, zlib.crc32(k.encode())])`` and nothing else (not the
+order of the keys, the batches, the workers or the engine): u = (m + 1/2)/2^53 with m an
+integer in [0, 2^53), so z = ndtri(u) lies within +-:data:`Z_MAX` (8.2924) and a draw's
+reach is known exactly.  A distribution whose reach leaves the key's own bounds (those the
+case file's table declares) is refused before any work, naming the key.  A drawn number is
+rounded to the 12 significant digits the CSV writes, so that a sample's written inputs are
+exactly the inputs it ran with.  Sample 0 is the nominal case (no draw).
+
+``montecarlo:`` holds the defaults of the command's options: ``samples`` (sample 0 to N-1),
+``seed``, ``batch`` (samples per task) and ``limits`` (``max_load`` in g, ``max_heat_flux``
+in the summary's heat-flux unit, W/cm^2 or BTU/ft^2/s).
+"""
+from __future__ import annotations
+
+import copy
+import math
+import zlib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..inputs import CaseFileError, Choice, Field, Number, Where, mapping, read_fields
+from ..inputs.validators import Validator
+from ..writers.csvfile import format_number
+from .case import ATMOSPHERE_MODELS, ATMOSPHERES, ENTRY, MAX_LOAD, PLANET, STOP, VEHICLE
+from .case import Case, _fields, case_from_tree
+
+MAX_SAMPLES = 1_000_000       # samples of one run (a cap stated in the docs)
+MAX_SEED = 2 ** 63 - 1
+MAX_BATCH = 100_000
+MAX_CHOICES = 100
+DEFAULT_SEED = 0
+DEFAULT_MC_SAMPLES = 200
+U_STEPS = 2 ** 53
+# |z| of the extreme uniform numbers (1/2)/2^53 and 1 - (1/2)/2^53 (8.29236...), rounded up:
+# the reach of a normal draw
+Z_MAX = 8.2924
+
+DISTRIBUTIONS = ("normal", "truncnormal", "uniform", "lognormal", "choice")
+PARAMETERS = {"normal": ("dist", "sigma", "sigma_rel"),
+              "truncnormal": ("dist", "sigma", "sigma_rel", "low", "high"),
+              "uniform": ("dist", "low", "high", "rel"),
+              "lognormal": ("dist", "sigma"),
+              "choice": ("dist", "values", "weights")}
+# block -> {key: its table entry}: the keys a dispersion may name (planet.model is the set of
+# models run, not a property of the entry; the atmosphere's fields are its model's)
+BLOCKS: dict[str, Mapping[str, Any]] = {
+    "planet": {k: f for k, f in PLANET.items() if k != "model"},
+    "atmosphere": {}, "vehicle": VEHICLE, "entry": ENTRY, "stop": STOP}
+ATMOSPHERE_KEYS = ("model", "rho0", "scale_height", "rho")
+NONNEGATIVE = Number(ge=0)
+
+
+@dataclass(frozen=True)
+class Dispersion:
+    """The distribution of one key (values in the case file's units)."""
+    key: str
+    dist: str
+    nominal: Any
+    sigma: float = 0.0
+    low: float = -math.inf
+    high: float = math.inf
+    values: tuple[Any, ...] = ()
+    cumulative: tuple[float, ...] = ()
+
+    def draw(self, seed: int, sample: int) -> Any:
+        """The value of ``sample`` (0: the nominal), rounded as the CSV writes it."""
+        if sample == 0:
+            return self.nominal
+        return self.value(draw_index(seed, sample, self.key))
+
+    def value(self, m: int) -> Any:
+        """The value at the uniform number u = (m + 1/2)/2^53 (the inverse CDF at u)."""
+        u = (2 * m + 1) / (2 * U_STEPS)
+        if self.dist == "choice":
+            for value, edge in zip(self.values, self.cumulative):
+                if u < edge:
+                    return value
+            return self.values[-1]
+        if self.dist == "uniform":
+            x = self.low + (self.high - self.low) * u
+        elif self.dist == "lognormal":
+            x = self.nominal * math.exp(self.sigma * normal_z(m))
+        elif self.sigma == 0.0:
+            x = self.nominal
+        elif self.dist == "normal":
+            x = self.nominal + self.sigma * normal_z(m)
+        else:
+            from scipy.stats import truncnorm
+
+            a, b = (self.low - self.nominal) / self.sigma, (self.high - self.nominal) / self.sigma
+            x = float(truncnorm.ppf(u, a, b, loc=self.nominal, scale=self.sigma))
+            x = min(max(x, self.low), self.high)
+        return rounded(x)
+
+    def reach(self) -> list[Any]:
+        """The extreme values a draw can take (an interval's ends; every choice)."""
+        if self.dist == "choice":
+            return list(self.values)
+        if self.dist in ("uniform", "truncnormal"):
+            return [rounded(self.low), rounded(self.high)]
+        if self.dist == "lognormal":
+            return [rounded(self.nominal * math.exp(s * self.sigma * Z_MAX)) for s in (-1, 1)]
+        return [rounded(self.nominal + s * self.sigma * Z_MAX) for s in (-1, 1)]
+
+
+def rounded(x: float) -> float:
+    """``x`` as the CSV writes it (12 significant digits): the value a sample runs with."""
+    return float(format_number(float(x)))
+
+
+def draw_index(seed: int, sample: int, key: str) -> int:
+    """The integer m in [0, 2^53) of ``sample`` for ``key`` (its uniform number is
+    (m + 1/2)/2^53): a function of (seed, sample, key) only."""
+    import numpy as np
+
+    rng = np.random.default_rng([seed, sample, zlib.crc32(key.encode("utf-8"))])
+    return int(rng.integers(0, U_STEPS))
+
+
+def normal_z(m: int) -> float:
+    """The standard normal quantile of u = (m + 1/2)/2^53, computed on the nearer tail so that
+    its argument is exact (1 - u is not, near 1): |z| <= :data:`Z_MAX`."""
+    from scipy.special import ndtri
+
+    if m < U_STEPS // 2:
+        return float(ndtri((2 * m + 1) / (2 * U_STEPS)))
+    return -float(ndtri((2 * (U_STEPS - 1 - m) + 1) / (2 * U_STEPS)))
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The ``montecarlo:`` block (the options' defaults)."""
+    samples: int = DEFAULT_MC_SAMPLES
+    seed: int = DEFAULT_SEED
+    batch: int | None = None
+    max_load: float | None = None          # [g]
+    max_heat_flux: float | None = None     # [the summary's heat-flux unit]
+
+
+SAMPLES = Number(ge=1, le=MAX_SAMPLES, integer=True,
+                 why=f"sample 0 (the nominal) to N-1, at most {MAX_SAMPLES:,}")
+SEED = Number(ge=0, le=MAX_SEED, integer=True, why="a non-negative 64-bit integer")
+BATCH = Number(ge=1, le=MAX_BATCH, integer=True, why="samples per task")
+MONTECARLO: dict[str, Field[Validator]] = {
+    "samples": Field(SAMPLES, DEFAULT_MC_SAMPLES), "seed": Field(SEED, DEFAULT_SEED),
+    "batch": Field(BATCH, None), "limits": Field(lambda v, w: v, None)}
+LIMITS: dict[str, Field[Validator]] = {
+    "max_load": Field(MAX_LOAD, None),
+    "max_heat_flux": Field(Number(gt=0, why="a heat flux in W/cm^2 (SI) or BTU/ft^2/s "
+                                             "(english)"), None)}
+
+
+@dataclass
+class Plan:
+    """A Monte Carlo run read from a case file: the nominal case, its parsed tree (without
+    the two blocks), the dispersions, the settings."""
+    case: Case
+    tree: dict[str, Any]
+    dispersions: tuple[Dispersion, ...]
+    settings: Settings
+    file: str
+    name: str
+    where: Where = field(repr=False)
+
+    def sample_tree(self, seed: int, sample: int) -> tuple[dict[str, Any], dict[str, Any]]:
+        """(the case-file tree of ``sample``, {key: drawn value})."""
+        tree = copy.deepcopy(self.tree)
+        drawn = {}
+        for d in self.dispersions:
+            value = drawn[d.key] = d.draw(seed, sample)
+            block, key = d.key.split(".")
+            node = tree.setdefault(block, {})
+            if block == "atmosphere" and key == "model":
+                for other in [k for k in node if k != "model"]:
+                    if other not in ATMOSPHERES[value]:
+                        del node[other]          # another model's parameters
+            node[key] = value
+        return tree, drawn
+
+    def sample_case(self, seed: int, sample: int) -> tuple[Case, dict[str, Any]]:
+        """The validated :class:`Case` of ``sample`` and its drawn values; a case the draws
+        make invalid (a rule between keys: stop.speed above a drawn entry speed) is a
+        :class:`CaseFileError` at the ``dispersions`` block, naming the sample."""
+        if sample == 0 or not self.dispersions:
+            return self.case, {d.key: d.nominal for d in self.dispersions}
+        tree, drawn = self.sample_tree(seed, sample)
+        try:
+            return case_from_tree(tree, self.file, self.case.name, line=None), drawn
+        except CaseFileError as err:
+            values = ", ".join(f"{k} = {v}" for k, v in drawn.items())
+            self.where.fail(f"sample {sample} ({values}) is not a valid case: {err.key}: "
+                            f"{err.message}")
+
+
+def plain(node: Any) -> Any:
+    """A parsed tree as plain dicts and lists (no line tables)."""
+    if isinstance(node, dict):
+        return {k: plain(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [plain(v) for v in node]
+    return node
+
+
+def load_plan(path: str) -> Plan:
+    """Read and check a case file with its ``dispersions:`` and ``montecarlo:`` blocks."""
+    import os
+
+    from ..inputs import parse_yaml
+    from .case import read_case_text
+
+    path = os.fspath(path)
+    name = os.path.splitext(os.path.basename(path))[0]
+    tree = parse_yaml(read_case_text(path), path, CaseFileError)
+    return read_plan(tree, case_from_tree(tree, path, name), path)
+
+
+def read_plan(tree: Any, case: Case, file: str) -> Plan:
+    """The Monte Carlo plan of a parsed case file whose ``case`` is already validated."""
+    top = Where(file, 1, "", CaseFileError)
+    settings = read_settings(tree, top, case)
+    where = top.key(tree, "dispersions")
+    node = tree.get("dispersions")
+    dispersions: list[Dispersion] = []
+    if node is not None:
+        if not isinstance(node, dict) or not node:
+            where.fail("expected a mapping of case-file keys (entry.speed: {dist: normal, "
+                       "sigma: 10}) to distributions")
+        for key in node:
+            dispersions.append(read_dispersion(tree, node, key, where.key(node, key), case))
+        atmosphere = [d.key for d in dispersions if d.key.startswith("atmosphere.")]
+        if "atmosphere.model" in atmosphere and len(atmosphere) > 1:
+            where.key(node, "atmosphere.model").fail(
+                "a dispersed atmosphere model goes with no other dispersed atmosphere key")
+    rest = {k: plain(v) for k, v in tree.items() if k not in ("dispersions", "montecarlo")}
+    return Plan(case, rest, tuple(dispersions), settings, file, case.name, where)
+
+
+def read_settings(tree: Any, top: Where, case: Case) -> Settings:
+    node = tree.get("montecarlo")
+    if node is None:
+        return Settings()
+    where = top.key(tree, "montecarlo")
+    values = read_fields(node, where, MONTECARLO)
+    limits: dict[str, Any] = {"max_load": None, "max_heat_flux": None}
+    if values["limits"] is not None:
+        lw = where.key(node, "limits")
+        limits = read_fields(node["limits"], lw, LIMITS)
+        if limits["max_heat_flux"] is not None and case.nose_radius is None:
+            lw.key(node["limits"], "max_heat_flux").fail(
+                "a heat-flux limit needs the vehicle's nose_radius (the heating is computed "
+                "only with it)")
+    return Settings(values["samples"], values["seed"], values["batch"], limits["max_load"],
+                    limits["max_heat_flux"])
+
+
+def _key_table(block: str, key: str, case: Case) -> Validator | None:
+    """The validator of case-file key ``block.key`` in this case's units, or None."""
+    units = case.units
+    if block == "atmosphere":
+        if key == "model":
+            return Choice(ATMOSPHERE_MODELS)
+        table = ATMOSPHERES[case.atmosphere.kind]
+    else:
+        table = BLOCKS[block]
+    if key not in table:
+        return None
+    return _fields({key: table[key]}, units)[key].check
+
+
+def dispersible(case: Case) -> list[str]:
+    keys = [f"{b}.{k}" for b, t in BLOCKS.items() if b != "atmosphere" for k in t]
+    return keys + ["atmosphere.model"] + [f"atmosphere.{k}"
+                                          for k in ATMOSPHERES[case.atmosphere.kind]]
+
+
+def read_dispersion(tree: Any, node: Any, key: Any, where: Where, case: Case) -> Dispersion:
+    """One entry of the ``dispersions:`` block, checked: the key, the distribution, its
+    parameters, and its reach against the key's bounds."""
+    parts = key.split(".") if isinstance(key, str) else []
+    check = _key_table(*parts, case) if len(parts) == 2 and parts[0] in BLOCKS else None
+    if check is None:
+        where.fail(f"unknown key (dispersible: {', '.join(dispersible(case))})")
+    block, name = parts
+    spec = node[key]
+    if not isinstance(spec, dict) or "dist" not in spec:
+        where.fail(f"expected a mapping with dist: one of {', '.join(DISTRIBUTIONS)}")
+    dist = Choice(DISTRIBUTIONS)(spec["dist"], where.key(spec, "dist"))
+    mapping(spec, where, PARAMETERS[dist])
+    written = tree.get(block, {}) if isinstance(tree.get(block, {}), dict) else {}
+    if dist == "choice":
+        nominal = written.get(name, case.atmosphere.kind if key == "atmosphere.model" else None)
+        d = _choice(key, spec, where, nominal, check)
+    else:
+        if key == "atmosphere.model":
+            where.key(spec, "dist").fail("the atmosphere model takes dist: choice")
+        if name not in written:
+            where.fail(f"the case file gives no {key} to disperse about: write its nominal "
+                       "value in the file")
+        nominal = written[name]                # checked by the case already: a number
+        d = _numeric(key, dist, spec, where, float(nominal))
+    for value in d.reach():
+        try:
+            check(value, Where(where.file, where.line, key, CaseFileError))
+        except CaseFileError as err:
+            where.fail(f"the {dist} draw reaches {value!r}, outside the key's bounds "
+                       f"({err.message})")
+    return d
+
+
+def _sigma(spec: Any, where: Where, nominal: float) -> float:
+    given = [k for k in ("sigma", "sigma_rel") if k in spec]
+    if len(given) != 1:
+        where.fail("give exactly one of sigma, sigma_rel")
+    s = NONNEGATIVE(spec[given[0]], where.key(spec, given[0]))
+    return s * abs(nominal) if given[0] == "sigma_rel" else s
+
+
+def _numeric(key: str, dist: str, spec: Any, where: Where, nominal: float) -> Dispersion:
+    if dist == "lognormal":
+        if not nominal > 0:
+            where.fail(f"a lognormal factor needs a positive nominal value, got {nominal:g}")
+        return Dispersion(key, dist, nominal, sigma=NONNEGATIVE(spec.get("sigma"),
+                                                                where.key(spec, "sigma")))
+    if dist == "normal":
+        return Dispersion(key, dist, nominal, sigma=_sigma(spec, where, nominal))
+    if dist == "uniform" and "rel" in spec:
+        if "low" in spec or "high" in spec:
+            where.key(spec, "rel").fail("give rel or low and high, not both")
+        rel = NONNEGATIVE(spec["rel"], where.key(spec, "rel"))
+        return Dispersion(key, dist, nominal, low=nominal - rel * abs(nominal),
+                          high=nominal + rel * abs(nominal))
+    for bound in ("low", "high"):
+        if bound not in spec:
+            where.fail(f"missing key {bound!r}" + (" (or rel)" if dist == "uniform" else ""))
+    low = Number()(spec["low"], where.key(spec, "low"))
+    high = Number()(spec["high"], where.key(spec, "high"))
+    if low > high:
+        where.key(spec, "high").fail(f"the bounds cross: low {low:g} is above high {high:g}")
+    if dist == "uniform":
+        return Dispersion(key, dist, nominal, low=low, high=high)
+    if not low <= nominal <= high:
+        where.fail(f"the nominal value {nominal:g} lies outside [low, high] = [{low:g}, "
+                   f"{high:g}]")
+    return Dispersion(key, dist, nominal, sigma=_sigma(spec, where, nominal), low=low,
+                      high=high)
+
+
+def _choice(key: str, spec: Any, where: Where, nominal: Any, check: Validator) -> Dispersion:
+    at = where.key(spec, "values")
+    values = spec.get("values")
+    if not isinstance(values, list) or not 1 <= len(values) <= MAX_CHOICES:
+        at.fail(f"expected a list of 1 to {MAX_CHOICES} values")
+    if len({repr(v) for v in values}) != len(values):
+        at.fail("values repeat")
+    for i, v in enumerate(values):
+        check(v, Where(where.file, at.item(values, i).line, f"{key}[{i}]", CaseFileError))
+    weights = spec.get("weights")
+    if weights is None:
+        weights = [1.0] * len(values)
+    else:
+        ww = where.key(spec, "weights")
+        if not isinstance(weights, list) or len(weights) != len(values):
+            ww.fail(f"expected a list of {len(values)} weights, one per value")
+        weights = [Number(gt=0)(w, ww.item(weights, i)) for i, w in enumerate(weights)]
+    total, acc, cumulative = math.fsum(weights), 0.0, []
+    for w in weights:
+        acc += w
+        cumulative.append(acc / total)
+    return Dispersion(key, "choice", nominal, values=tuple(plain(values)),
+                      cumulative=tuple(cumulative))

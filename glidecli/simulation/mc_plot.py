@@ -1,0 +1,142 @@
+"""The figure of ``glidecli montecarlo`` (``CASE-mc.png``): histograms of the peak load
+factor, the peak heat flux and the range per model; the entry angle against the peak load
+factor with the limit drawn; the closed form's peak load and range over the spherical
+integration's, sample by sample.  Agg, no pyplot state, no metadata (the same run gives the
+same bytes)."""
+from __future__ import annotations
+
+import io
+import math
+from typing import Any
+
+COLOURS = {"flat": "tab:blue", "spherical": "tab:red", "closed_form": "tab:green"}
+LABELS = {"flat": "flat Earth", "spherical": "spherical Earth", "closed_form": "closed form"}
+BINS = 30
+
+
+def _finite(values):
+    return [v for v in values if v == v and math.isfinite(v)]
+
+
+def _histogram(ax, outcome, column, title, unit):
+    from .montecarlo import column_values
+
+    data = {m: _finite(column_values(outcome, m, column)) for m in outcome.models}
+    everything = [v for vs in data.values() for v in vs]
+    if not everything:
+        ax.text(0.5, 0.5, "no values (no heating: vehicle.nose_radius)" if "heat" in column
+                else "no values", ha="center", va="center", transform=ax.transAxes)
+    else:
+        lo, hi = min(everything), max(everything)
+        if hi == lo:
+            lo, hi = lo - 0.5 * (abs(lo) or 1.0), hi + 0.5 * (abs(hi) or 1.0)
+        for model, values in data.items():
+            if values:
+                ax.hist(values, bins=BINS, range=(lo, hi), histtype="step", linewidth=1.2,
+                        color=COLOURS[model], label=f"{LABELS[model]} ({len(values)})")
+        ax.legend(fontsize=6.5, loc="best")
+    ax.set_title(title)
+    ax.set_xlabel(unit)
+    ax.set_ylabel("samples")
+
+
+def _scatter(ax, outcome):
+    from .montecarlo import column_values
+
+    for model in outcome.models:
+        rows = [r for r in outcome.rows if r["model"] == model]
+        angles = ([float(r["drawn"]["entry.flight_path_angle_deg"]) for r in rows]
+                  if "entry.flight_path_angle_deg" in rows[0]["drawn"]
+                  else [math.degrees(outcome.case.gamma1)] * len(rows))
+        loads = column_values(outcome, model, "peak_load_factor_g")
+        skipped = [r["skipped_out"] == 1.0 for r in rows]
+        ax.scatter([a for a, s in zip(angles, skipped) if not s],
+                   [v for v, s in zip(loads, skipped) if not s], s=6, color=COLOURS[model],
+                   label=LABELS[model], alpha=0.6, linewidths=0)
+        if any(skipped):
+            ax.scatter([a for a, s in zip(angles, skipped) if s],
+                       [v for v, s in zip(loads, skipped) if s], s=10, marker="x",
+                       color=COLOURS[model], label=f"{LABELS[model]}: skipped out",
+                       linewidths=0.8)
+    if outcome.max_load is not None:
+        ax.axhline(outcome.max_load, color="k", linestyle="--", linewidth=1.0,
+                   label=f"load limit {outcome.max_load:g} g")
+    ax.set_title("entry angle against peak load factor")
+    ax.set_xlabel("entry flight-path angle [deg]")
+    ax.set_ylabel("peak load factor [g]")
+    ax.legend(fontsize=6.0, loc="best")
+
+
+def _ratios(ax, outcome):
+    from .montecarlo import column_values
+
+    range_column = outcome.case.units.range_name
+    shown = False
+    if "spherical" in outcome.case.models:
+        for column, label, colour in (("peak_load_factor_g", "peak load factor", "tab:purple"),
+                                      (range_column, "range", "tab:orange")):
+            closed = column_values(outcome, "closed_form", column)
+            sph = column_values(outcome, "spherical", column)
+            ratios = _finite([c / s for c, s in zip(closed, sph) if s == s and c == c and s])
+            if ratios:
+                ax.hist(ratios, bins=BINS, histtype="step", linewidth=1.2, color=colour,
+                        label=f"{label} ({len(ratios)})")
+                shown = True
+    if shown:
+        ax.axvline(1.0, color="k", linewidth=0.8)
+        ax.legend(fontsize=6.5, loc="best")
+    else:
+        ax.text(0.5, 0.5, "no closed form or no spherical run", ha="center", va="center",
+                transform=ax.transAxes)
+    ax.set_title("closed form / spherical integration")
+    ax.set_xlabel("ratio")
+    ax.set_ylabel("samples")
+
+
+def _probabilities(ax, outcome):
+    from .montecarlo import probabilities
+
+    ax.axis("off")
+    lines = [f"{outcome.samples} samples, seed {outcome.seed}", ""]
+    for model, event, limit, k, n, p, low, high in probabilities(outcome):
+        what = event.replace("_", " ") + (f" ({limit:g})" if limit != "" else "")
+        lines.append(f"{LABELS[model]}: {what}")
+        lines.append(f"    {k}/{n} = {p:.4f}  [{low:.4f}, {high:.4f}]")
+    ax.text(0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace", fontsize=6.5,
+            transform=ax.transAxes)
+    ax.set_title("probabilities (95% Wilson)")
+
+
+def figure(outcome: Any, dpi: int = 100):
+    """The Monte Carlo figure (its own Agg canvas)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from .montecarlo import quantities
+
+    fig = Figure(figsize=(13.0, 8.0), dpi=dpi)
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(2, 3)
+    cols = quantities(outcome.case)
+    _histogram(axes[0][0], outcome, cols[0][0], "peak load factor", "[g]")
+    _histogram(axes[0][1], outcome, cols[2][0], "peak heat flux", f"[{cols[2][1]}]")
+    _histogram(axes[0][2], outcome, cols[4][0], "range", f"[{cols[4][1]}]")
+    _scatter(axes[1][0], outcome)
+    _ratios(axes[1][1], outcome)
+    _probabilities(axes[1][2], outcome)
+    fig.suptitle(f"{outcome.case.name}: Monte Carlo, {outcome.samples} samples")
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.07, top=0.91, wspace=0.28, hspace=0.35)
+    return fig
+
+
+def render(outcome: Any, fmt: str = "png", dpi: int = 120) -> bytes:
+    import matplotlib
+
+    from ..writers.plot import METADATA
+    from .output import SIMULATE_RC
+
+    with matplotlib.rc_context(SIMULATE_RC):
+        fig = figure(outcome, dpi)
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
+    return buf.getvalue()

@@ -1,0 +1,395 @@
+"""``glidecli montecarlo``: a case run under dispersions (:mod:`.dispersions`), sample by
+sample, through the code of ``glidecli simulate`` (:func:`.run.run_model` for each model,
+:func:`.batch._prediction` for the closed form, :func:`.output.summary_rows` for the
+numbers), in batches on the project's process pool (:func:`glidecli.processes.parallel_map`)
+or on a Dask cluster (:mod:`.engines`).
+
+Every sample's case is drawn and validated in the parent before any run (a draw that makes
+an invalid case is an input error, nothing run); the rows come back sorted by sample and
+model whatever the engine, the workers or the batches.  A run that fails (an integration that
+does not reach its end) is a row with its ``error``, never a dropped sample.
+
+Statistics (:func:`statistics`): per quantity and model, over the samples where the value
+exists, n, the mean, the standard deviation (ddof = 1), the minimum, the 0.135, 2.275, 50,
+97.725 and 99.865 percentiles (numpy's linear interpolation between order statistics: the
++-3 sigma and +-2 sigma points of a normal) and the maximum.  Probabilities
+(:func:`probabilities`), per integrated model over all N samples (a failed run counts as a
+failure): captured (the run did not skip out), within the load limit (peak load factor <=
+max_load), within the heat limit (peak heat flux <= max_heat_flux) and all of them, each with
+its 95% Wilson score interval.
+"""
+from __future__ import annotations
+
+import io
+import json
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..progress import SILENT, Progress
+from .dispersions import MAX_SAMPLES, Plan, Settings
+
+MODELS = ("flat", "spherical", "closed_form")
+PERCENTILES = (0.135, 2.275, 50.0, 97.725, 99.865)
+PERCENTILE_NAMES = ("p0_135", "p2_275", "p50", "p97_725", "p99_865")
+STAT_HEADER = ("quantity", "unit", "model", "n", "mean", "std", "min", *PERCENTILE_NAMES, "max")
+PROB_HEADER = ("model", "event", "limit", "k", "n", "probability", "wilson_low", "wilson_high")
+Z_95 = 1.959963984540054      # the 97.5% point of the standard normal
+TARGET_TASKS_PER_WORKER = 4
+MAX_DEFAULT_BATCH = 100
+
+
+# --------------------------------------------------------------------------- one sample
+def quantities(case) -> list[tuple[str, str, str, str]]:
+    """[(column, unit, summary row name, statistic name)] of the per-sample table."""
+    from .output import heat_units
+
+    u = case.units
+    flux_tag, flux_unit, _, load_unit = heat_units(u)
+    load_tag = load_unit.replace("/", "_").replace("^", "")
+    return [("peak_load_factor_g", "g", "peak_load_factor_g", "peak_load_factor"),
+            (f"altitude_at_peak_load_factor_{u.length_tag}", u.length_unit,
+             "altitude_at_peak_load_factor", "altitude_at_peak_load_factor"),
+            (f"peak_heat_flux_{flux_tag}", flux_unit, "peak_heat_flux", "peak_heat_flux"),
+            (f"heat_load_{load_tag}", load_unit, "heat_load", "heat_load"),
+            (u.range_name, u.range_unit, u.range_name, "range"),
+            ("flight_time_s", "s", "flight_time_s", "flight_time")]
+
+
+def _one_line(err: BaseException) -> str:
+    return " ".join(str(err).split())[:300]
+
+
+def run_sample(sample: int, case, drawn: dict[str, Any]) -> list[dict[str, Any]]:
+    """The rows of one sample (one per model of the case, then the closed form's), computed
+    by the code of ``glidecli simulate``; a failed run is a row with its ``error``."""
+    from ..motion.integrate import IntegrationError
+    from .batch import _prediction
+    from .output import summary_rows
+    from .run import run_model
+
+    runs, errors = {}, {}
+    for model in case.models:
+        try:
+            # the time history's grid (samples) does not enter the peaks and ends, which are
+            # the integrator's own states; 2 points spare the dense output's evaluation
+            runs[model] = run_model(case, model, samples=2)
+        except (IntegrationError, ArithmeticError, ValueError) as err:
+            errors[model] = _one_line(err)
+    pred = _prediction(case)
+    by_name = {r[0]: r for r in summary_rows(case, runs, pred)}
+    columns = quantities(case)
+    out = []
+    for k, model in enumerate((*case.models, "closed_form")):
+        col = 2 if model == "closed_form" else 3 + ("flat", "spherical").index(model)
+        values = {c: float(by_name[row][col]) if row in by_name else math.nan
+                  for c, _, row, _ in columns}
+        run = runs.get(model)
+        if model == "closed_form":
+            error = "" if pred.section else next(
+                (n for n in pred.notes if n.startswith("no closed form")), "no closed form")
+            ended, skipped = "", math.nan
+        elif run is None:
+            error, ended, skipped = errors[model], "", math.nan
+        else:
+            error = ""
+            ended = run.terminated_by or "time"
+            skipped = float(run.terminated_by == "ceiling")
+        out.append({"sample": sample, "model": model, "order": k, "drawn": drawn,
+                    "values": values, "skipped_out": skipped, "terminated_by": ended,
+                    "error": error})
+    return out
+
+
+def run_batch(items: Sequence[tuple[int, Any, dict[str, Any]]]) -> list[dict[str, Any]]:
+    """The rows of a batch of (sample, case, drawn values): the unit of work of every engine."""
+    rows: list[dict[str, Any]] = []
+    for sample, case, drawn in items:
+        rows.extend(run_sample(sample, case, drawn))
+    return rows
+
+
+# --------------------------------------------------------------------------- the run
+@dataclass
+class Outcome:
+    """A Monte Carlo run: its plan, the options it ran with, the rows sorted by sample and
+    model, and the engine it ran on."""
+    plan: Plan
+    samples: int
+    seed: int
+    max_load: float | None
+    max_heat_flux: float | None
+    rows: list[dict[str, Any]]
+    engine: str = "local"
+    versions: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def case(self):
+        return self.plan.case
+
+    @property
+    def models(self) -> tuple[str, ...]:
+        return (*self.case.models, "closed_form")
+
+
+def versions() -> dict[str, str]:
+    import numpy
+    import scipy
+
+    from .. import __version__
+
+    return {"glidecli": __version__, "numpy": numpy.__version__, "scipy": scipy.__version__}
+
+
+def default_batch(samples: int, workers: int) -> int:
+    return max(1, min(MAX_DEFAULT_BATCH,
+                      math.ceil(samples / (TARGET_TASKS_PER_WORKER * max(1, workers)))))
+
+
+def draw_all(plan: Plan, samples: int, seed: int) -> list[tuple[int, Any, dict[str, Any]]]:
+    """Every sample's (index, validated case, drawn values), before any run."""
+    if not 1 <= samples <= MAX_SAMPLES:
+        plan.where.fail(f"samples: 1 to {MAX_SAMPLES:,}, got {samples:,}")
+    items = []
+    for i in range(samples):
+        case, drawn = plan.sample_case(seed, i)
+        items.append((i, case, drawn))
+    return items
+
+
+Mapper = Callable[[Callable[..., Any], list[tuple[Any, ...]]], list[Any]]
+
+
+def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
+             batch: int | None = None, jobs: int = 1, progress: Progress = SILENT,
+             mapper: Mapper | None = None, engine: str = "local",
+             max_load: float | None = None, max_heat_flux: float | None = None) -> Outcome:
+    """Run ``plan``: every sample drawn and checked, then the batches mapped (``mapper``:
+    an engine's map of :func:`run_batch` over the batches; default the process pool with
+    ``jobs`` workers), the rows sorted by (sample, model)."""
+    s: Settings = plan.settings
+    samples = s.samples if samples is None else samples
+    seed = s.seed if seed is None else seed
+    items = draw_all(plan, samples, seed)
+    size = batch or s.batch or default_batch(samples, jobs)
+    batches = [items[k:k + size] for k in range(0, len(items), size)]
+    progress.phase("montecarlo", samples)
+    if mapper is None:
+        from ..processes import parallel_map
+
+        results = parallel_map(run_batch, [(b,) for b in batches], jobs,
+                               on_done=lambda item: progress.advance(len(item[0])),
+                               on_wait=progress.beat)
+    else:
+        results = mapper(run_batch, batches)
+    rows = sorted((row for rs in results for row in rs),
+                  key=lambda r: (r["sample"], r["order"]))
+    expected = samples * (len(plan.case.models) + 1)
+    if len(rows) != expected or any(r["sample"] != i // (len(plan.case.models) + 1)
+                                    for i, r in enumerate(rows)):
+        raise RuntimeError(f"montecarlo: {len(rows)} rows came back for {expected}")
+    return Outcome(plan, samples, seed, s.max_load if max_load is None else max_load,
+                   s.max_heat_flux if max_heat_flux is None else max_heat_flux, rows, engine,
+                   versions())
+
+
+# --------------------------------------------------------------------------- statistics
+def percentiles(values: Sequence[float]) -> list[float]:
+    import numpy as np
+
+    return [float(v) for v in np.percentile(np.asarray(values, dtype=float), PERCENTILES)]
+
+
+def wilson(k: int, n: int, z: float = Z_95) -> tuple[float, float]:
+    """The Wilson score interval of k successes in n trials (n > 0)."""
+    p = k / n
+    denominator = 1.0 + z * z / n
+    centre = (p + z * z / (2 * n)) / denominator
+    half = z / denominator * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def column_values(outcome: Outcome, model: str, column: str) -> list[float]:
+    return [r["values"][column] for r in outcome.rows if r["model"] == model]
+
+
+def statistics(outcome: Outcome) -> list[tuple[Any, ...]]:
+    """[(quantity, unit, model, n, mean, std, min, p..., max)], NaN where a value does not
+    exist (no sample has it; std of one value)."""
+    import numpy as np
+
+    out = []
+    for column, unit, _, _ in quantities(outcome.case):
+        for model in outcome.models:
+            values = np.array([v for v in column_values(outcome, model, column) if v == v])
+            n = len(values)
+            if n == 0:
+                out.append((column, unit, model, 0, *[math.nan] * 9))
+                continue
+            std = float(np.std(values, ddof=1)) if n > 1 else math.nan
+            out.append((column, unit, model, n, float(np.mean(values)), std,
+                        float(values.min()), *percentiles(values), float(values.max())))
+    return out
+
+
+def probabilities(outcome: Outcome) -> list[tuple[Any, ...]]:
+    """[(model, event, limit, k, n, p, wilson_low, wilson_high)] per integrated model."""
+    flux_column = quantities(outcome.case)[2][0]
+    out = []
+    for model in outcome.case.models:
+        rows = [r for r in outcome.rows if r["model"] == model]
+        n = len(rows)
+        ok = [not r["error"] for r in rows]
+        events: list[tuple[str, Any, list[bool]]] = [
+            ("captured", "", [o and r["skipped_out"] == 0.0 for o, r in zip(ok, rows)])]
+        if outcome.max_load is not None:
+            events.append(("within_load_limit", outcome.max_load,
+                           [o and r["values"]["peak_load_factor_g"] <= outcome.max_load
+                            for o, r in zip(ok, rows)]))
+        if outcome.max_heat_flux is not None:
+            events.append(("within_heat_limit", outcome.max_heat_flux,
+                           [o and r["values"][flux_column] <= outcome.max_heat_flux
+                            for o, r in zip(ok, rows)]))
+        if len(events) > 1:
+            events.append(("all", "", [all(e[2][i] for e in events) for i in range(n)]))
+        for name, limit, hits in events:
+            k = sum(hits)
+            low, high = wilson(k, n)
+            out.append((model, name, limit, k, n, k / n, low, high))
+    return out
+
+
+def failures(outcome: Outcome) -> int:
+    return sum(1 for r in outcome.rows if r["error"] and r["model"] != "closed_form")
+
+
+# --------------------------------------------------------------------------- the outputs
+def per_sample_header(outcome: Outcome) -> list[str]:
+    keys = [d.key for d in outcome.plan.dispersions]
+    return (["sample", "model", *keys, *(c for c, _, _, _ in quantities(outcome.case)),
+             "skipped_out", "terminated_by", "error", "seed", "samples", "glidecli_version",
+             "numpy_version", "scipy_version"])
+
+
+def _cell(value: Any) -> str:
+    from ..writers.csvfile import format_number
+
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, (int, float)):
+        return format_number(float(value)) if isinstance(value, float) else str(value)
+    return "" if value is None else str(value)
+
+
+def per_sample_csv(outcome: Outcome) -> str:
+    """``CASE-mc.csv``: one row per sample and model (sorted by sample, then model)."""
+    from ..writers import tables
+
+    keys = [d.key for d in outcome.plan.dispersions]
+    columns = [c for c, _, _, _ in quantities(outcome.case)]
+    v = outcome.versions
+    tail = [str(outcome.seed), str(outcome.samples), v.get("glidecli", ""), v.get("numpy", ""),
+            v.get("scipy", "")]
+    body = [[str(r["sample"]), r["model"], *(_cell(r["drawn"][k]) for k in keys),
+             *(_cell(r["values"][c]) for c in columns), _cell(r["skipped_out"]),
+             r["terminated_by"], r["error"], *tail] for r in outcome.rows]
+    return tables.csv_text(per_sample_header(outcome), body)
+
+
+def statistics_csv(outcome: Outcome) -> str:
+    from ..writers import tables
+
+    return tables.csv_text(STAT_HEADER, [[_cell(v) for v in row] for row in statistics(outcome)])
+
+
+def probabilities_csv(outcome: Outcome) -> str:
+    from ..writers import tables
+
+    return tables.csv_text(PROB_HEADER, [[_cell(v) for v in row]
+                                         for row in probabilities(outcome)])
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, float):
+        return "" if v != v else f"{v:.6g}"
+    return str(v)
+
+
+def summary_text(outcome: Outcome, fmt: str = "text") -> str:
+    """The stdout summary: text, markdown, csv (statistics and probabilities in one table) or
+    json."""
+    from ..inputs import escape_control
+    from ..writers import tables
+
+    stats, probs = statistics(outcome), probabilities(outcome)
+    failed = failures(outcome)
+    if fmt == "json":
+        data = {"case": outcome.case.name, "samples": outcome.samples, "seed": outcome.seed,
+                "engine": outcome.engine, "versions": outcome.versions, "failed_runs": failed,
+                "dispersions": [d.key for d in outcome.plan.dispersions],
+                "statistics": [{k: (None if isinstance(v, float) and v != v else v)
+                                for k, v in zip(STAT_HEADER, row)} for row in stats],
+                "probabilities": [dict(zip(PROB_HEADER, row)) for row in probs]}
+        return json.dumps(data, indent=2) + "\n"
+    if fmt == "csv":
+        head = (*STAT_HEADER, "event", "limit", "k", "probability", "wilson_low", "wilson_high")
+        rows = [[_cell(v) for v in row] + [""] * 6 for row in stats]
+        rows += [["", "", p[0], str(p[4])] + [""] * 9 + [p[1], _cell(p[2]), str(p[3]),
+                                                         *(_cell(v) for v in p[5:])]
+                 for p in probs]
+        return tables.csv_text(head, rows)
+    shown = ("quantity", "model", "n", "mean", "std", "p0_135", "p50", "p99_865", "max")
+    index = [STAT_HEADER.index(h) for h in shown]
+    cells = [[_fmt(row[i]) for i in index] for row in stats]
+    pcells = [[p[0], p[1], _fmt(p[2]), f"{p[3]}/{p[4]}", f"{p[5]:.4f}",
+               f"[{p[6]:.4f}, {p[7]:.4f}]"] for p in probs]
+    phead = ("model", "event", "limit", "k/n", "probability", "95% Wilson")
+    name = escape_control(outcome.case.name)
+    title = (f"{name}: {outcome.samples} samples (sample 0 nominal), seed {outcome.seed}, "
+             f"{len(outcome.plan.dispersions)} dispersed keys, engine {outcome.engine}; "
+             f"{failed} failed runs")
+    if fmt == "markdown":
+        return (f"### {title}\n\n" + tables.markdown(shown, cells, "ll" + "r" * 7) + "\n"
+                + tables.markdown(phead, pcells, "lllrrr"))
+    return (title + "\n" + tables.text(shown, cells, "ll" + "r" * 7) + "\n"
+            + tables.text(phead, pcells, "lllrrr"))
+
+
+def output_names(stem: str, formats: Sequence[str]) -> list[str]:
+    return ([f"{stem}-mc.csv", f"{stem}-mc-summary.csv", f"{stem}-mc-probabilities.csv"]
+            + [f"{stem}-mc.{fmt}" for fmt in formats])
+
+
+def outputs(outcome: Outcome, stem: str, formats: Sequence[str] = ("png",),
+            dpi: int = 120) -> dict[str, bytes]:
+    """{file name: bytes} of a run (written by the caller, all or nothing)."""
+    from .mc_plot import render
+
+    files = {f"{stem}-mc.csv": per_sample_csv(outcome).encode("utf-8"),
+             f"{stem}-mc-summary.csv": statistics_csv(outcome).encode("utf-8"),
+             f"{stem}-mc-probabilities.csv": probabilities_csv(outcome).encode("utf-8")}
+    for fmt in formats:
+        files[f"{stem}-mc.{fmt}"] = render(outcome, fmt, dpi)
+    return files
+
+
+def digest(outcome: Outcome) -> str:
+    """A SHA-256 of the per-sample table without its engine-independent tail (the same
+    results give the same digest, whatever the engine, workers or batches)."""
+    import hashlib
+
+    return hashlib.sha256(per_sample_csv(outcome).encode("utf-8")).hexdigest()
+
+
+def table_columns(outcome: Outcome) -> dict[str, list[Any]]:
+    """The per-sample table as columns (numbers as floats, NaN where empty)."""
+    import csv
+
+    reader = list(csv.reader(io.StringIO(per_sample_csv(outcome))))
+    head, body = reader[0], reader[1:]
+    text = {"model", "terminated_by", "error", "glidecli_version", "numpy_version",
+            "scipy_version"}
+    choice = {d.key for d in outcome.plan.dispersions if d.dist == "choice"}
+    return {h: [row[j] if h in text or h in choice else (float(row[j]) if row[j] else math.nan)
+                for row in body] for j, h in enumerate(head)}
