@@ -655,6 +655,74 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
     _guarded(action)
 
 
+@cli.command("montecarlo", short_help="Run a case under its dispersions: statistics, "
+             "probabilities.")
+@click.argument("case_file", type=click.Path(dir_okay=True), metavar="CASE.yaml")
+@click.option("--samples", type=click.IntRange(1, 1_000_000), default=None, metavar="N",
+              help="Samples 0 (the nominal case) to N-1 (default: the case's montecarlo block, "
+                   "else 200).")
+@click.option("--seed", type=click.IntRange(0, 2 ** 63 - 1), default=None, metavar="S",
+              help="The seed of the draws (default: the montecarlo block's, else 0).")
+@click.option("--batch", type=click.IntRange(1, 100_000), default=None, metavar="N",
+              help="Samples per task (default: about four tasks per worker, at most 100); "
+                   "the results do not depend on it.")
+@click.option("--scheduler", default=None, metavar="dask-local|tcp://HOST:PORT",
+              help="Run on Dask (pip install 'glidecli[dask]'): a LocalCluster of --jobs "
+                   "workers, or a running scheduler.  Default: the local process pool.")
+@click.option("--scheduler-file", type=click.Path(dir_okay=False), default=None, metavar="F",
+              help="Run on the Dask scheduler that wrote F (dask scheduler --scheduler-file F).")
+@out_option()
+@image_options(default_dpi=120)
+@click.option("--summary", type=click.Choice(("text", "markdown", "csv", "json")), default="text",
+              show_default=True, help="Format of the summary on standard output.")
+@jobs_option
+@verbosity_options()
+@pass_console
+def montecarlo_cmd(console, case_file, samples, seed, batch, scheduler, scheduler_file, out,
+                   format, dpi, summary, jobs):
+    """Run CASE.yaml under the dispersions of its dispersions: block, each sample through the
+    code of glidecli simulate (flat, spherical, closed form): DIR/CASE-mc.csv (one row per
+    sample and model), DIR/CASE-mc-summary.csv (statistics), DIR/CASE-mc-probabilities.csv
+    (captured, within the limits, with 95% Wilson intervals) and DIR/CASE-mc.png.  Every
+    sample is drawn and checked before any run; nothing is written unless all succeed."""
+    def action():
+        from .pipeline import check_output_path, write_files
+        from .simulation.dispersions import load_plan
+        from .simulation.engines import SchedulerError, check_scheduler, execute
+        from .simulation.montecarlo import outputs, summary_text
+
+        try:
+            check_scheduler(scheduler)
+        except ValueError as err:
+            raise Failure(f"--scheduler: {err}", 2) from None
+        if scheduler is not None and scheduler_file is not None:
+            raise Failure("give --scheduler or --scheduler-file, not both", 2)
+        _check_out(out)
+        check_output_path(out)
+        plan = load_plan(case_file)
+        progress = console.progress()
+        try:
+            outcome = execute(plan, samples, seed, batch, _jobs(jobs), scheduler,
+                              scheduler_file, progress)
+        except SchedulerError as err:
+            raise Failure(str(err), 1) from None
+        finally:
+            progress.close()
+        stem = os.path.splitext(os.path.basename(os.fspath(case_file)))[0]
+        files = outputs(outcome, stem, format or ("png",), dpi)
+        written, unchanged = write_files(out, files)
+        say(summary_text(outcome, summary), nl=False)
+        console.written(written)
+        from .simulation.montecarlo import failures
+
+        console.summary(f"{_plural(outcome.samples, 'sample')} ({outcome.engine}), "
+                        f"{_plural(failures(outcome), 'failed run')}: {len(written)} written, "
+                        f"{len(unchanged)} unchanged -> {out}{os.sep} in "
+                        f"{console.elapsed():.1f} s")
+
+    _guarded(action)
+
+
 @cli.command("examples", short_help="Write the example case files and scripts.")
 @out_option(default="examples", what="Folder for the example case files and scripts.",
             shared=False)

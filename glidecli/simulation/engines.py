@@ -1,0 +1,183 @@
+"""Where the batches of ``glidecli montecarlo`` run: the project's process pool by default
+(:func:`glidecli.processes.parallel_map`, in :func:`.montecarlo.run_plan`), or a Dask cluster
+(the optional extra ``pip install 'glidecli[dask]'``):
+
+- ``dask-local``: a LocalCluster of ``jobs`` worker processes, one thread each, started for
+  the run and closed after it;
+- ``tcp://HOST:PORT`` or a scheduler file (``dask scheduler --scheduler-file F``): a running
+  cluster, reached within :data:`CONNECT_TIMEOUT` seconds or a clear error (not a hang);
+  a worker must join within :data:`WORKER_TIMEOUT` seconds.
+
+On connecting, every worker's glidecli, numpy and scipy versions are compared with this
+process's: a worker that would compute with other code is refused (the CSV records the
+versions).  Work goes out as batches of samples (one task per batch: Dask's cost per task
+is of the order of a sample's), and the results come back to the same sorting as the local
+pool's; Ctrl-C cancels the futures and closes the client.
+"""
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from ..progress import SILENT, Progress
+
+CONNECT_TIMEOUT = 5.0      # seconds to reach a scheduler
+WORKER_TIMEOUT = 30.0      # seconds for a first worker to join it
+POLL = 1.0                 # seconds between checks for Ctrl-C while the cluster works
+ADDRESS = re.compile(r"(tcp|tls)://(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):(\d{1,5})")
+
+
+class SchedulerError(RuntimeError):
+    """The Dask engine cannot run (no Dask installed, no scheduler, no worker, a worker of
+    other versions); the command line exits 1 with the message."""
+
+
+def check_scheduler(value: str | None) -> str | None:
+    """``value`` if it names an engine (``dask-local``, ``tcp://HOST:PORT``, ``tls://...``);
+    else a ValueError that says what is expected."""
+    if value is None or value == "dask-local":
+        return value
+    match = ADDRESS.fullmatch(value)
+    if not match or not 0 < int(match.group(3)) < 65536:
+        raise ValueError(f"{value!r} is not a scheduler: dask-local, or tcp://HOST:PORT with a "
+                         "port from 1 to 65535")
+    return value
+
+
+def _dask() -> Any:
+    try:
+        import distributed
+    except ImportError:
+        raise SchedulerError("--scheduler needs Dask's distributed scheduler, an optional "
+                             "extra: pip install 'glidecli[dask]'") from None
+    return distributed
+
+
+def worker_versions() -> tuple[str, str, str]:
+    """(glidecli, numpy, scipy) versions of the process it runs in (a worker)."""
+    from .montecarlo import versions
+
+    v = versions()
+    return v["glidecli"], v["numpy"], v["scipy"]
+
+
+def _check_versions(client: Any) -> None:
+    mine = worker_versions()
+    theirs = client.run(worker_versions)
+    for worker, found in sorted(theirs.items()):
+        if tuple(found) != mine:
+            raise SchedulerError(
+                f"the Dask worker {worker} runs glidecli {found[0]}, numpy {found[1]}, scipy "
+                f"{found[2]}; this process glidecli {mine[0]}, numpy {mine[1]}, scipy "
+                f"{mine[2]}: install the same versions on the workers")
+
+
+@contextmanager
+def dask_client(scheduler: str | None, scheduler_file: str | None = None,
+                jobs: int = 1) -> Iterator[Any]:
+    """A connected, checked Dask client (and its LocalCluster for ``dask-local``), closed
+    on leaving."""
+    distributed = _dask()
+    import logging
+
+    logging.getLogger("distributed").setLevel(logging.ERROR)
+    cluster = None
+    try:
+        if scheduler == "dask-local":
+            cluster = distributed.LocalCluster(n_workers=jobs, threads_per_worker=1,
+                                               processes=True, dashboard_address=None,
+                                               silence_logs=logging.ERROR)
+            client = distributed.Client(cluster)
+        else:
+            client = _connect(distributed, scheduler, scheduler_file)
+    except BaseException:
+        if cluster is not None:
+            cluster.close()
+        raise
+    try:
+        try:
+            client.wait_for_workers(1, timeout=WORKER_TIMEOUT)
+        except (TimeoutError, OSError):
+            raise SchedulerError(f"no Dask worker joined the scheduler within "
+                                 f"{WORKER_TIMEOUT:g} s (start one: dask worker "
+                                 "ADDRESS)") from None
+        _check_versions(client)
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _connect(distributed: Any, scheduler: str | None, scheduler_file: str | None) -> Any:
+    what = scheduler
+    try:
+        if scheduler_file is not None:
+            what = f"the scheduler of {scheduler_file}"
+            if not os.path.isfile(scheduler_file):
+                raise SchedulerError(f"{scheduler_file}: no such scheduler file (dask "
+                                     "scheduler --scheduler-file F writes it)")
+            return distributed.Client(scheduler_file=scheduler_file, timeout=CONNECT_TIMEOUT)
+        return distributed.Client(scheduler, timeout=CONNECT_TIMEOUT)
+    except SchedulerError:
+        raise
+    except (OSError, TimeoutError, ValueError) as err:
+        raise SchedulerError(f"cannot reach the Dask scheduler at {what} within "
+                             f"{CONNECT_TIMEOUT:g} s ({type(err).__name__}: "
+                             f"{' '.join(str(err).split())[:120]})") from None
+
+
+def dask_mapper(client: Any, progress: Progress = SILENT) -> Callable[..., list[Any]]:
+    """A mapper for :func:`.montecarlo.run_plan`: one Dask task per batch, results in the
+    order of the batches, progress as they finish, Ctrl-C honoured every :data:`POLL` s."""
+    from ..interrupts import checkpoint
+
+    distributed = _dask()
+
+    def mapper(function: Callable[..., Any], batches: list[Any]) -> list[Any]:
+        futures = client.map(function, batches, pure=False)
+        index = {future.key: k for k, future in enumerate(futures)}
+        results: list[Any] = [None] * len(batches)
+        pending = set(futures)
+        try:
+            while pending:
+                try:
+                    done, pending = distributed.wait(pending, timeout=POLL,
+                                                     return_when="FIRST_COMPLETED")
+                except TimeoutError:
+                    done = set()
+                checkpoint()
+                if not done:
+                    progress.beat()
+                for future in done:
+                    k = index[future.key]
+                    results[k] = future.result()
+                    progress.advance(len(batches[k]))
+        except BaseException:
+            client.cancel(futures)
+            raise
+        return results
+    return mapper
+
+
+def execute(plan: Any, samples: int | None = None, seed: int | None = None,
+            batch: int | None = None, jobs: int = 1, scheduler: str | None = None,
+            scheduler_file: str | None = None, progress: Progress = SILENT) -> Any:
+    """Run ``plan`` (:func:`.montecarlo.run_plan`) on the engine named: the process pool
+    (``scheduler`` None), a LocalCluster (``dask-local``) or a running cluster (an address or
+    ``scheduler_file``); an :class:`.montecarlo.Outcome`."""
+    from .montecarlo import run_plan
+
+    check_scheduler(scheduler)
+    if scheduler is None and scheduler_file is None:
+        return run_plan(plan, samples, seed, batch, jobs, progress)
+    if scheduler is not None and scheduler_file is not None:
+        raise ValueError("give a scheduler or a scheduler file, not both")
+    with dask_client(scheduler, scheduler_file, jobs) as client:
+        workers = len(client.scheduler_info().get("workers", {})) or 1
+        return run_plan(plan, samples, seed, batch, workers, progress,
+                        mapper=dask_mapper(client, progress),
+                        engine="dask-local" if scheduler == "dask-local" else "dask")
