@@ -10,7 +10,8 @@ SECTION_MODULES = ("homogeneous", "shallow_sounding", "reentry", "skip")
 
 # The Python API (glidecli.api), importable from here: loaded on first use, so that
 # ``import glidecli`` (and ``glidecli --help``) imports neither numpy nor matplotlib.
-_API = ("figure", "verify", "claims", "simulate", "FigureData", "Simulation", "Table",
+_API = ("figure", "verify", "claims", "simulate", "montecarlo", "FigureData", "Simulation",
+        "MonteCarlo", "Table",
         "InputError", "SpecError", "CaseFileError", "IntegrationError")
 __all__ = ["__version__", "REPORT_FIGURES", *_API]
 

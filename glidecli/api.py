@@ -39,7 +39,8 @@ from . import REPORT_FIGURES
 from .inputs import CaseFileError, InputError, SpecError
 from .motion.integrate import IntegrationError
 
-__all__ = ["figure", "verify", "claims", "simulate", "FigureData", "Simulation", "Table",
+__all__ = ["figure", "verify", "claims", "simulate", "montecarlo", "FigureData", "Simulation",
+           "MonteCarlo", "Table",
            "InputError", "SpecError", "CaseFileError", "IntegrationError"]
 
 
@@ -539,3 +540,98 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
 
         result.corridor = corridor(loaded, float(limit))
     return result
+
+
+# --------------------------------------------------------------------------- montecarlo
+class MonteCarlo:
+    """A Monte Carlo run of a case under its dispersions, as ``glidecli montecarlo`` makes it:
+    ``table`` (the per-sample table, ``CASE-mc.csv``'s columns: one row per sample and
+    model), ``summary`` (``CASE-mc-summary.csv``: per quantity and model n, mean, std, min,
+    the 0.135/2.275/50/97.725/99.865 percentiles, max), ``probabilities``
+    (``CASE-mc-probabilities.csv``: captured, within the limits, all, with 95% Wilson
+    intervals), ``digest`` (a SHA-256 of the per-sample CSV: equal digests, equal results)
+    and :meth:`plot` (``CASE-mc.png``'s figure).
+
+    Units: the case file's, as ``glidecli simulate`` writes them (each column's name carries
+    its unit: ``range_km``, ``peak_heat_flux_W_cm2``; load factors in g); the dispersed
+    inputs in the case file's units."""
+
+    def __init__(self, outcome):
+        from .simulation import montecarlo as mc
+
+        self.outcome = outcome
+        self.case = outcome.case
+        self.samples, self.seed = outcome.samples, outcome.seed
+        self.table = Table(mc.per_sample_header(outcome), mc.table_columns(outcome))
+        stats = mc.statistics(outcome)
+        self.summary = Table(mc.STAT_HEADER, {k: [r[i] for r in stats]
+                                              for i, k in enumerate(mc.STAT_HEADER)})
+        probs = mc.probabilities(outcome)
+        self.probabilities = Table(mc.PROB_HEADER, {k: [r[i] for r in probs]
+                                                    for i, k in enumerate(mc.PROB_HEADER)})
+        self.digest = mc.digest(outcome)
+
+    def __repr__(self):
+        return (f"<MonteCarlo {self.case.name}: {self.samples} samples, seed {self.seed}, "
+                f"{len(self.outcome.plan.dispersions)} dispersed keys>")
+
+    def summary_text(self, format="text") -> str:
+        """The summary as the command prints it (text, markdown, csv, json)."""
+        from .simulation.montecarlo import summary_text
+
+        return summary_text(self.outcome, format)
+
+    def plot(self, dpi=100):
+        """The Monte Carlo figure (a matplotlib Figure on its own Agg canvas)."""
+        from .simulation.mc_plot import figure
+
+        return figure(self.outcome, dpi)
+
+
+def montecarlo(case, *, samples=None, seed=None, scheduler=None, scheduler_file=None,
+               jobs=1, batch=None, name="case") -> MonteCarlo:
+    """Run a case under the dispersions of its ``dispersions:`` block, as ``glidecli
+    montecarlo`` does.
+
+    Parameters
+    ----------
+    case : str, os.PathLike or mapping
+        A case file, or a mapping in the case-file schema (with ``dispersions`` and
+        optionally ``montecarlo``).
+    samples, seed : int, optional
+        Samples 0 (the nominal case) to N-1, and the seed of the draws (defaults: the
+        ``montecarlo`` block's, else 200 and 0).
+    scheduler : str, optional
+        None: this process (``jobs`` forked workers); ``"dask-local"``: a Dask LocalCluster
+        of ``jobs`` workers; ``"tcp://HOST:PORT"``: a running Dask scheduler.
+    scheduler_file : str, optional
+        The scheduler file of a running Dask scheduler.
+    jobs, batch : int
+        Worker processes, and samples per task (the results depend on neither).
+
+    Returns
+    -------
+    MonteCarlo
+
+    Raises
+    ------
+    CaseFileError
+        The case or its dispersions are invalid, or a draw makes an invalid case.
+
+    Notes
+    -----
+    Units: the dispersions and the results in the case file's units (see
+    :class:`MonteCarlo`).
+    """
+    from .simulation.dispersions import load_plan, read_plan
+    from .simulation.engines import execute
+
+    if isinstance(case, (str, os.PathLike)):
+        plan = load_plan(os.fspath(case))
+    else:
+        nominal = _case(case, name)
+        tree = _plain(case)
+        if "name" not in tree:
+            tree["name"] = name
+        plan = read_plan(tree, nominal, "<case>", line=None)
+    return MonteCarlo(execute(plan, samples, seed, batch, jobs, scheduler, scheduler_file))

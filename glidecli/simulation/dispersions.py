@@ -230,9 +230,10 @@ def load_plan(path: str) -> Plan:
     return read_plan(tree, case_from_tree(tree, path, name), path)
 
 
-def read_plan(tree: Any, case: Case, file: str) -> Plan:
-    """The Monte Carlo plan of a parsed case file whose ``case`` is already validated."""
-    top = Where(file, 1, "", CaseFileError)
+def read_plan(tree: Any, case: Case, file: str, line: int | None = 1) -> Plan:
+    """The Monte Carlo plan of a parsed case file whose ``case`` is already validated
+    (``line`` None: a mapping that did not come from a file)."""
+    top = Where(file, line, "", CaseFileError)
     settings = read_settings(tree, top, case)
     where = top.key(tree, "dispersions")
     node = tree.get("dispersions")
