@@ -370,7 +370,7 @@ def _choice(key: str, spec: Any, where: Where, nominal: Any, check: Validator) -
     if len({repr(v) for v in values}) != len(values):
         at.fail("values repeat")
     for i, v in enumerate(values):
-        check(v, Where(where.file, at.item(values, i).line, f"{key}[{i}]", CaseFileError))
+        check(v, at.item(values, i))
     weights = spec.get("weights")
     if weights is None:
         weights = [1.0] * len(values)

@@ -1,0 +1,151 @@
+"""Hostile input to glidecli montecarlo (the armour of tests/test_hostile.py for the
+``dispersions:`` and ``montecarlo:`` blocks and the command's options): every fault is exit 2
+with one line on stderr, ``file:line: key: message`` where the fault is in the file, before
+any run, and no output folder created."""
+from __future__ import annotations
+
+import re
+
+import pytest
+from helpers import run_cli
+
+CASE = """\
+name: hostile
+units: SI
+planet: {model: both}
+atmosphere: {model: exponential, rho0: 1.225, scale_height: 7200}
+vehicle: {mass: 2000, area: 2, cd: 1.2, lift_to_drag: 0.2}
+entry: {altitude: 120000, speed: 7000, flight_path_angle_deg: -30}
+stop: {altitude: 0, speed: 300}
+"""
+
+# (id, the blocks appended to CASE, the key the error names, words of the message)
+BAD = [
+    ("unknown-key", "dispersions:\n  entry.speeed: {dist: normal, sigma: 1}\n",
+     "dispersions.entry.speeed", "unknown key (dispersible: "),
+    ("unknown-block", "dispersions:\n  name.x: {dist: normal, sigma: 1}\n",
+     "dispersions.name.x", "unknown key"),
+    ("no-path", "dispersions:\n  speed: {dist: normal, sigma: 1}\n",
+     "dispersions.speed", "unknown key"),
+    ("planet-model", "dispersions:\n  planet.model: {dist: choice, values: [flat]}\n",
+     "dispersions.planet.model", "unknown key"),
+    ("not-a-mapping", "dispersions: [entry.speed]\n", "dispersions", "expected a mapping"),
+    ("empty", "dispersions: {}\n", "dispersions", "expected a mapping"),
+    ("no-dist", "dispersions:\n  entry.speed: {sigma: 1}\n", "dispersions.entry.speed",
+     "expected a mapping with dist"),
+    ("unknown-dist", "dispersions:\n  entry.speed: {dist: gauss, sigma: 1}\n",
+     "dispersions.entry.speed.dist", "must be one of normal, truncnormal"),
+    ("unknown-parameter", "dispersions:\n  entry.speed: {dist: normal, sigam: 1}\n",
+     "dispersions.entry.speed.sigam", "unknown key (allowed: dist, sigma, sigma_rel)"),
+    ("negative-sigma", "dispersions:\n  entry.speed: {dist: normal, sigma: -1}\n",
+     "dispersions.entry.speed.sigma", "must be >= 0"),
+    ("negative-sigma-rel", "dispersions:\n  entry.speed: {dist: normal, sigma_rel: -0.1}\n",
+     "dispersions.entry.speed.sigma_rel", "must be >= 0"),
+    ("both-sigmas", "dispersions:\n  entry.speed: {dist: normal, sigma: 1, sigma_rel: 0.1}\n",
+     "dispersions.entry.speed", "exactly one of sigma, sigma_rel"),
+    ("nan-sigma", "dispersions:\n  entry.speed: {dist: normal, sigma: .nan}\n",
+     "dispersions.entry.speed.sigma", "finite"),
+    ("text-sigma", "dispersions:\n  entry.speed: {dist: normal, sigma: ten}\n",
+     "dispersions.entry.speed.sigma", "expected a number"),
+    ("crossed-bounds", "dispersions:\n  vehicle.mass: {dist: uniform, low: 2100, high: 1900}\n",
+     "dispersions.vehicle.mass.high", "the bounds cross"),
+    ("crossed-truncnormal", "dispersions:\n  entry.flight_path_angle_deg: {dist: truncnormal, "
+     "sigma: 1, low: -20, high: -40}\n", "dispersions.entry.flight_path_angle_deg.high",
+     "the bounds cross"),
+    ("nominal-outside", "dispersions:\n  entry.flight_path_angle_deg: {dist: truncnormal, "
+     "sigma: 1, low: -29, high: -20}\n", "dispersions.entry.flight_path_angle_deg",
+     "nominal value -30 lies outside"),
+    ("missing-high", "dispersions:\n  vehicle.mass: {dist: uniform, low: 1900}\n",
+     "dispersions.vehicle.mass", "missing key 'high'"),
+    ("rel-and-bounds", "dispersions:\n  vehicle.mass: {dist: uniform, rel: 0.1, low: 1}\n",
+     "dispersions.vehicle.mass.rel", "not both"),
+    ("normal-leaves-angle", "dispersions:\n  entry.flight_path_angle_deg: {dist: normal, "
+     "sigma: 10}\n", "dispersions.entry.flight_path_angle_deg",
+     "the normal draw reaches -112.924, outside the key's bounds (must be >= -90"),
+    ("normal-leaves-speed", "dispersions:\n  entry.speed: {dist: normal, sigma_rel: 0.2}\n",
+     "dispersions.entry.speed", "outside the key's bounds"),
+    ("uniform-leaves-mass", "dispersions:\n  vehicle.mass: {dist: uniform, rel: 1.5}\n",
+     "dispersions.vehicle.mass", "the uniform draw reaches -1000.0, outside"),
+    ("lognormal-leaves-rho0", "dispersions:\n  atmosphere.rho0: {dist: lognormal, sigma: 5}\n",
+     "dispersions.atmosphere.rho0", "outside the key's bounds"),
+    ("lognormal-negative", "dispersions:\n  entry.flight_path_angle_deg: {dist: lognormal, "
+     "sigma: 0.1}\n", "dispersions.entry.flight_path_angle_deg", "positive nominal"),
+    ("choice-bad-value", "dispersions:\n  atmosphere.model: {dist: choice, values: "
+     "[exponential, jupiter]}\n", "dispersions.atmosphere.model.values[1]", "must be one of"),
+    ("choice-repeats", "dispersions:\n  vehicle.cd: {dist: choice, values: [1.2, 1.2]}\n",
+     "dispersions.vehicle.cd.values", "values repeat"),
+    ("choice-weights", "dispersions:\n  vehicle.cd: {dist: choice, values: [1.1, 1.2], "
+     "weights: [1]}\n", "dispersions.vehicle.cd.weights", "a list of 2 weights"),
+    ("choice-negative-weight", "dispersions:\n  vehicle.cd: {dist: choice, values: [1.1, 1.2],"
+     " weights: [1, -1]}\n", "dispersions.vehicle.cd.weights[1]", "must be > 0"),
+    ("model-not-choice", "dispersions:\n  atmosphere.model: {dist: normal, sigma: 1}\n",
+     "dispersions.atmosphere.model.dist", "takes dist: choice"),
+    ("other-model-key", "dispersions:\n  atmosphere.rho: {dist: normal, sigma: 1}\n",
+     "dispersions.atmosphere.rho", "unknown key"),
+    ("absent-nominal", "dispersions:\n  vehicle.cl: {dist: normal, sigma: 0.01}\n",
+     "dispersions.vehicle.cl", "gives no vehicle.cl to disperse about"),
+    ("a-draw-breaks-a-rule", "dispersions:\n  stop.speed: {dist: uniform, low: 300, "
+     "high: 9000}\n", "dispersions", "is not a valid case: stop.speed: must be below the "
+     "entry speed"),
+    ("samples-over-cap", "montecarlo: {samples: 2000000}\n", "montecarlo.samples",
+     "must be <= 1000000"),
+    ("samples-zero", "montecarlo: {samples: 0}\n", "montecarlo.samples", "must be >= 1"),
+    ("seed-negative", "montecarlo: {seed: -1}\n", "montecarlo.seed", "must be >= 0"),
+    ("seed-fraction", "montecarlo: {seed: 1.5}\n", "montecarlo.seed", "expected an integer"),
+    ("montecarlo-unknown", "montecarlo: {sample: 10}\n", "montecarlo.sample", "unknown key"),
+    ("limits-unknown", "montecarlo: {limits: {max_g: 3}}\n", "montecarlo.limits.max_g",
+     "unknown key"),
+    ("limit-negative", "montecarlo: {limits: {max_load: -3}}\n", "montecarlo.limits.max_load",
+     "must be > 0"),
+    ("heat-limit-without-nose", "montecarlo: {limits: {max_heat_flux: 100}}\n",
+     "montecarlo.limits.max_heat_flux", "needs the vehicle's nose_radius"),
+]
+
+
+@pytest.mark.parametrize("blocks,key,words", [b[1:] for b in BAD], ids=[b[0] for b in BAD])
+def test_a_bad_block_is_one_line_at_its_key_and_nothing_is_written(tmp_path, blocks, key,
+                                                                   words):
+    path = tmp_path / "hostile.yaml"
+    text = CASE + blocks
+    path.write_text(text)
+    out = tmp_path / "out"
+    status, stdout, err = run_cli("montecarlo", path, "--out", out, "--samples", "30",
+                                  "--jobs", "1")
+    assert status == 2, err
+    assert stdout == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    match = re.match(rf"glidecli: error: {re.escape(str(path))}(:(\d+))?: (\S+): (.*)$",
+                     lines[0])
+    assert match, lines[0]
+    assert match.group(3) == key, lines[0]
+    assert words in match.group(4), lines[0]
+    first_line = len(CASE.splitlines()) + 1
+    if key != "dispersions" or "not a valid case" not in words:
+        assert match.group(2) is not None and int(match.group(2)) >= first_line, lines[0]
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--samples", "0"], "'--samples'"),
+    (["--samples", "1000001"], "'--samples'"),
+    (["--seed", "-1"], "'--seed'"),
+    (["--batch", "0"], "'--batch'"),
+    (["--scheduler", "localhost:8786"], "--scheduler: 'localhost:8786' is not a scheduler"),
+    (["--scheduler", "tcp://host:99999"], "is not a scheduler"),
+    (["--scheduler", "tcp://h:1", "--scheduler-file", "f.json"], "not both"),
+])
+def test_bad_options_are_usage_errors(tmp_path, args, words):
+    path = tmp_path / "ok.yaml"
+    path.write_text(CASE)
+    status, _, err = run_cli("montecarlo", path, "--out", tmp_path / "out", *args)
+    assert status == 2 and words in err and len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "out").exists()
+
+
+def test_simulate_ignores_the_blocks_it_does_not_run(tmp_path):
+    path = tmp_path / "ok.yaml"
+    path.write_text(CASE + "dispersions:\n  entry.speed: {dist: normal, sigma: 10}\n")
+    status, _, err = run_cli("simulate", path, "--out", tmp_path / "out", "-q", "--format",
+                             "svg")
+    assert status == 0, err
