@@ -5,7 +5,6 @@ failed runs kept as rows, and the Dask cluster for real (slow)."""
 from __future__ import annotations
 
 import csv
-import io
 import math
 import os
 import pathlib
@@ -76,7 +75,8 @@ def test_a_draw_is_numpys_generator_seeded_by_seed_sample_and_key(tmp_path):
         rng = np.random.default_rng([7, i, zlib.crc32(b"entry.speed")])
         u = (int(rng.integers(0, 2 ** 53)) + 0.5) / 2 ** 53
         expected = 7000 + 30 * stats.norm.ppf(u)
-        assert by_key["entry.speed"].draw(7, i) == pytest.approx(expected, rel=6e-12)  # rounded to 12 digits
+        # the draws are rounded to the 12 digits the CSV writes
+        assert by_key["entry.speed"].draw(7, i) == pytest.approx(expected, rel=6e-12)
         m = draw_index(7, i, "vehicle.mass")
         low, high = 2000 * 0.95, 2000 * 1.05
         assert by_key["vehicle.mass"].draw(7, i) == pytest.approx(
@@ -195,7 +195,7 @@ def test_the_summary_recomputed_from_the_per_sample_csv(cheap_run):
                          values.max()])
         assert got == pytest.approx(want, rel=1e-10, abs=1e-12), (quantity, model)
     _, prows = read_csv(out / "cheap-mc-probabilities.csv")
-    for model, event, limit, k, n, p, low, high in prows:
+    for model, event, _, k, n, _, low, high in prows:
         mine = [r for r in rows if r[col["model"]] == model]
         hits = {"captured": [r[col["skipped_out"]] == "0" for r in mine],
                 "within_load_limit": [float(r[col["peak_load_factor_g"]]) <= 100 for r in mine],

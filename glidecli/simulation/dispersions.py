@@ -37,8 +37,18 @@ from typing import Any
 from ..inputs import CaseFileError, Choice, Field, Number, Where, mapping, read_fields
 from ..inputs.validators import Validator
 from ..writers.csvfile import format_number
-from .case import ATMOSPHERE_MODELS, ATMOSPHERES, ENTRY, MAX_LOAD, PLANET, STOP, VEHICLE
-from .case import Case, _fields, case_from_tree
+from .case import (
+    ATMOSPHERE_MODELS,
+    ATMOSPHERES,
+    ENTRY,
+    MAX_LOAD,
+    PLANET,
+    STOP,
+    VEHICLE,
+    Case,
+    _fields,
+    case_from_tree,
+)
 
 MAX_SAMPLES = 1_000_000       # samples of one run (a cap stated in the docs)
 MAX_SEED = 2 ** 63 - 1
@@ -273,6 +283,7 @@ def read_settings(tree: Any, top: Where, case: Case) -> Settings:
 def _key_table(block: str, key: str, case: Case) -> Validator | None:
     """The validator of case-file key ``block.key`` in this case's units, or None."""
     units = case.units
+    table: Mapping[str, Any]
     if block == "atmosphere":
         if key == "model":
             return Choice(ATMOSPHERE_MODELS)
@@ -294,7 +305,8 @@ def read_dispersion(tree: Any, node: Any, key: Any, where: Where, case: Case) ->
     """One entry of the ``dispersions:`` block, checked: the key, the distribution, its
     parameters, and its reach against the key's bounds."""
     parts = key.split(".") if isinstance(key, str) else []
-    check = _key_table(*parts, case) if len(parts) == 2 and parts[0] in BLOCKS else None
+    check = (_key_table(parts[0], parts[1], case) if len(parts) == 2 and parts[0] in BLOCKS
+             else None)
     if check is None:
         where.fail(f"unknown key (dispersible: {', '.join(dispersible(case))})")
     block, name = parts

@@ -182,7 +182,7 @@ def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
                                on_done=lambda item: progress.advance(len(item[0])),
                                on_wait=progress.beat)
     else:
-        results = mapper(run_batch, batches)
+        results = mapper(run_batch, [tuple(b) for b in batches])
     rows = sorted((row for rs in results for row in rs),
                   key=lambda r: (r["sample"], r["order"]))
     expected = samples * (len(plan.case.models) + 1)
@@ -195,7 +195,7 @@ def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
 
 
 # --------------------------------------------------------------------------- statistics
-def percentiles(values: Sequence[float]) -> list[float]:
+def percentiles(values: Any) -> list[float]:
     import numpy as np
 
     return [float(v) for v in np.percentile(np.asarray(values, dtype=float), PERCENTILES)]
