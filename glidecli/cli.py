@@ -689,7 +689,8 @@ def montecarlo_cmd(console, case_file, samples, seed, batch, scheduler, schedule
         from .pipeline import check_output_path, write_files
         from .simulation.dispersions import load_plan
         from .simulation.engines import SchedulerError, check_scheduler, execute
-        from .simulation.montecarlo import outputs, summary_text
+        from .simulation.mc_files import outputs
+        from .simulation.montecarlo import summary_text
 
         try:
             check_scheduler(scheduler)

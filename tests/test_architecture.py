@@ -47,7 +47,8 @@ ALLOWED = {
     "statements": {"figures", "motion", "solver", "units", "results", "spec", "checks", "writers"},
     "writers": {"results", "spec", "checks", "interrupts"},
     "simulation": {"spec", "units", "motion", "solver", "writers", "results", "processes",
-                 "progress", "inputs"},
+                 "progress", "inputs",
+                 "interrupts"},     # montecarlo's Dask engine: Ctrl-C while it waits
     "datadict": {"figures", "spec", "writers"},
     "resources": {"datadict"},
     "buildcache": {"writers"},

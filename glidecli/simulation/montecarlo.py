@@ -361,19 +361,6 @@ def output_names(stem: str, formats: Sequence[str]) -> list[str]:
             + [f"{stem}-mc.{fmt}" for fmt in formats])
 
 
-def outputs(outcome: Outcome, stem: str, formats: Sequence[str] = ("png",),
-            dpi: int = 120) -> dict[str, bytes]:
-    """{file name: bytes} of a run (written by the caller, all or nothing)."""
-    from .mc_plot import render
-
-    files = {f"{stem}-mc.csv": per_sample_csv(outcome).encode("utf-8"),
-             f"{stem}-mc-summary.csv": statistics_csv(outcome).encode("utf-8"),
-             f"{stem}-mc-probabilities.csv": probabilities_csv(outcome).encode("utf-8")}
-    for fmt in formats:
-        files[f"{stem}-mc.{fmt}"] = render(outcome, fmt, dpi)
-    return files
-
-
 def digest(outcome: Outcome) -> str:
     """A SHA-256 of the per-sample table without its engine-independent tail (the same
     results give the same digest, whatever the engine, workers or batches)."""
