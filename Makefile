@@ -5,6 +5,8 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
+MC_SAMPLES ?= 2000
+
 .PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
@@ -84,8 +86,9 @@ gallery: $(STAMP)              ## README thumbnails in docs/gallery
 golden: $(STAMP)               ## regenerate tests/golden (deliberately!)
 	$(BIN)/python scripts/make_golden.py
 
-bench: $(STAMP)                ## performance table (whole processes)
+bench: $(STAMP)                ## performance table (whole processes); montecarlo samples/s
 	$(BIN)/python scripts/bench.py
+	$(BIN)/python scripts/bench_montecarlo.py --samples $(MC_SAMPLES)
 
 verify: $(STAMP)
 	$(BIN)/glidecli verify --out $(OUT)

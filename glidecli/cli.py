@@ -666,6 +666,9 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
 @click.option("--batch", type=click.IntRange(1, 100_000), default=None, metavar="N",
               help="Samples per task (default: about four tasks per worker, at most 100); "
                    "the results do not depend on it.")
+@click.option("--sweep", default=None, metavar="KEY=START:STOP:STEP",
+              help="Instead of the draws: one sample per point of a grid of one case-file key "
+                   "(e.g. entry.flight_path_angle_deg=-8:-5:0.05), the other keys nominal.")
 @click.option("--scheduler", default=None, metavar="dask-local|tcp://HOST:PORT",
               help="Run on Dask (pip install 'glidecli[dask]'): a LocalCluster of --jobs "
                    "workers, or a running scheduler.  Default: the local process pool.")
@@ -678,8 +681,8 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
 @jobs_option
 @verbosity_options()
 @pass_console
-def montecarlo_cmd(console, case_file, samples, seed, batch, scheduler, scheduler_file, out,
-                   format, dpi, summary, jobs):
+def montecarlo_cmd(console, case_file, samples, seed, batch, sweep, scheduler, scheduler_file,
+                   out, format, dpi, summary, jobs):
     """Run CASE.yaml under the dispersions of its dispersions: block, each sample through the
     code of glidecli simulate (flat, spherical, closed form): DIR/CASE-mc.csv (one row per
     sample and model), DIR/CASE-mc-summary.csv (statistics), DIR/CASE-mc-probabilities.csv
@@ -700,7 +703,16 @@ def montecarlo_cmd(console, case_file, samples, seed, batch, scheduler, schedule
             raise Failure("give --scheduler or --scheduler-file, not both", 2)
         _check_out(out)
         check_output_path(out)
+        if sweep is not None and (samples is not None or seed is not None):
+            raise Failure("--sweep runs its grid's points: it takes no --samples or --seed", 2)
         plan = load_plan(case_file)
+        if sweep is not None:
+            from .simulation.dispersions import sweep_plan
+
+            try:
+                plan = sweep_plan(plan, sweep)
+            except ValueError as err:
+                raise Failure(f"--sweep: {err}", 2) from None
         progress = console.progress()
         try:
             outcome = execute(plan, samples, seed, batch, _jobs(jobs), scheduler,

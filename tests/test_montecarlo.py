@@ -419,3 +419,19 @@ def test_a_real_dask_cluster_gives_the_local_results(tmp_path):
                 proc.kill()
                 proc.wait(timeout=20)
         log.close()
+
+
+def test_a_sweep_runs_one_sample_per_grid_point(tmp_path):
+    case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS)
+    status, out, err = run_cli("montecarlo", case, "--sweep",
+                               "entry.flight_path_angle_deg=-40:-30:5", "--out", tmp_path / "o",
+                               "--jobs", "1", "-q")
+    assert status == 0, err
+    assert "a sweep of entry.flight_path_angle_deg over 3 points" in out
+    head, rows = read_csv(tmp_path / "o" / "cheap-mc.csv")
+    assert head[2] == "entry.flight_path_angle_deg" and head[3] == "peak_load_factor_g"
+    assert [r[2] for r in rows] == ["-40"] * 3 + ["-35"] * 3 + ["-30"] * 3
+    # the last point is the nominal case: the nominal rows of the Monte Carlo run
+    nominal = mc.run_plan(load_plan(case), samples=1, jobs=1)
+    assert [row[3] for row in rows[6:]] == [
+        mc.per_sample_csv(nominal).splitlines()[k + 1].split(",")[7] for k in range(3)]

@@ -149,3 +149,31 @@ def test_simulate_ignores_the_blocks_it_does_not_run(tmp_path):
     status, _, err = run_cli("simulate", path, "--out", tmp_path / "out", "-q", "--format",
                              "svg")
     assert status == 0, err
+
+
+@pytest.mark.parametrize("sweep,words", [
+    ("entry.flight_path_angle_deg=-8:-5:0", "--sweep: the step is zero"),
+    ("entry.flight_path_angle_deg=-8:-5:-0.1", "goes away from stop"),
+    ("entry.flight_path_angle_deg=-8:-5", "expected KEY=start:stop:step"),
+    ("entry.flight_path_angle_deg=a:b:c", "must be numbers"),
+    ("entry.flight_path_angle_deg=-8:-5:nan", "must be finite"),
+    ("entry.flight_path_angle_deg=-8:-5:1e-9", "more than 100,000"),
+    ("entry.foo=1:2:1", "--sweep: entry.foo: not a numeric key"),
+    ("atmosphere.model=1:2:1", "not a numeric key"),
+    ("entry.flight_path_angle_deg=-100:-5:1", "the grid reaches -100.0, outside the key's "
+     "bounds (must be >= -90"),
+])
+def test_a_bad_sweep_is_a_usage_error(tmp_path, sweep, words):
+    path = tmp_path / "ok.yaml"
+    path.write_text(CASE)
+    status, _, err = run_cli("montecarlo", path, "--out", tmp_path / "out", "--sweep", sweep)
+    assert status == 2 and words in err and len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_sweep_takes_no_samples(tmp_path):
+    path = tmp_path / "ok.yaml"
+    path.write_text(CASE)
+    status, _, err = run_cli("montecarlo", path, "--sweep", "entry.speed=7000:7100:50",
+                             "--samples", "3", "--out", tmp_path / "out")
+    assert status == 2 and "takes no --samples" in err

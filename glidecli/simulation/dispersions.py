@@ -31,7 +31,7 @@ import copy
 import math
 import zlib
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from ..inputs import CaseFileError, Choice, Field, Number, Where, mapping, read_fields
@@ -90,6 +90,8 @@ class Dispersion:
 
     def draw(self, seed: int, sample: int) -> Any:
         """The value of ``sample`` (0: the nominal), rounded as the CSV writes it."""
+        if self.dist == "grid":              # a sweep (--sweep): the grid's point
+            return self.values[sample]
         if sample == 0:
             return self.nominal
         return self.value(draw_index(seed, sample, self.key))
@@ -207,7 +209,7 @@ class Plan:
         """The validated :class:`Case` of ``sample`` and its drawn values; a case the draws
         make invalid (a rule between keys: stop.speed above a drawn entry speed) is a
         :class:`CaseFileError` at the ``dispersions`` block, naming the sample."""
-        if sample == 0 or not self.dispersions:
+        if not self.dispersions or (sample == 0 and self.dispersions[0].dist != "grid"):
             return self.case, {d.key: d.nominal for d in self.dispersions}
         tree, drawn = self.sample_tree(seed, sample)
         try:
@@ -397,3 +399,57 @@ def _choice(key: str, spec: Any, where: Where, nominal: Any, check: Validator) -
         cumulative.append(acc / total)
     return Dispersion(key, "choice", nominal, values=tuple(plain(values)),
                       cumulative=tuple(cumulative))
+
+
+MAX_SWEEP_POINTS = 100_000
+
+
+def parse_sweep(text: str) -> tuple[str, float, float, float]:
+    """``KEY=start:stop:step`` -> (key, start, stop, step); a ValueError that says what is
+    wrong (no '=', not three numbers, a zero step, a step away from stop)."""
+    key, sep, grid = text.partition("=")
+    parts = grid.split(":")
+    if not sep or not key or len(parts) != 3:
+        raise ValueError(f"expected KEY=start:stop:step (entry.flight_path_angle_deg=-8:-5:0.05),"
+                         f" got {text!r}")
+    try:
+        start, stop, step = (float(p) for p in parts)
+    except ValueError:
+        raise ValueError(f"start, stop and step must be numbers, got {grid!r}") from None
+    if not all(math.isfinite(v) for v in (start, stop, step)):
+        raise ValueError(f"start, stop and step must be finite, got {grid!r}")
+    if step == 0:
+        raise ValueError("the step is zero: the sweep would never end")
+    if (stop - start) * step < 0:
+        raise ValueError(f"a step of {step:g} goes away from stop ({start:g} to {stop:g}): the "
+                         "sweep would never end")
+    return key, start, stop, step
+
+
+def sweep_plan(plan: Plan, text: str) -> Plan:
+    """``plan`` with its dispersions replaced by a grid of one key (``--sweep``): sample i is
+    start + i step, up to stop (within 1e-9 of a step); ValueError or CaseFileError (the key,
+    a grid point outside its bounds) before any work."""
+    key, start, stop, step = parse_sweep(text)
+    n = math.floor((stop - start) / step + 1e-9) + 1
+    if n > MAX_SWEEP_POINTS:
+        raise ValueError(f"{n:,} grid points, more than {MAX_SWEEP_POINTS:,}")
+    values = [rounded(start + i * step) for i in range(n)]
+    where = Where("--sweep", None, key, CaseFileError)
+    parts = key.split(".")
+    check = (_key_table(parts[0], parts[1], plan.case) if len(parts) == 2 and parts[0] in BLOCKS
+             else None)
+    if check is None or key == "atmosphere.model":
+        where.fail(f"not a numeric key of the case (sweepable: "
+                   f"{', '.join(k for k in dispersible(plan.case) if k != 'atmosphere.model')})")
+    for value in (values[0], values[-1]):          # the grid is monotonic: its ends
+        try:
+            check(value, Where("--sweep", None, key, CaseFileError))
+        except CaseFileError as err:
+            where.fail(f"the grid reaches {value!r}, outside the key's bounds ({err.message})")
+    block, name = parts
+    written = plan.tree.get(block, {})
+    sweep = Dispersion(key, "grid", written.get(name) if isinstance(written, dict) else None,
+                       values=tuple(values))
+    return Plan(plan.case, plan.tree, (sweep,), replace(plan.settings, samples=n), plan.file,
+                plan.name, where)

@@ -346,9 +346,11 @@ def summary_text(outcome: Outcome, fmt: str = "text") -> str:
                f"[{p[6]:.4f}, {p[7]:.4f}]"] for p in probs]
     phead = ("model", "event", "limit", "k/n", "probability", "95% Wilson")
     name = escape_control(outcome.case.name)
-    title = (f"{name}: {outcome.samples} samples (sample 0 nominal), seed {outcome.seed}, "
-             f"{len(outcome.plan.dispersions)} dispersed keys, engine {outcome.engine}; "
-             f"{failed} failed runs")
+    grid = [d for d in outcome.plan.dispersions if d.dist == "grid"]
+    what = (f"a sweep of {grid[0].key} over {outcome.samples} points" if grid else
+            f"{outcome.samples} samples (sample 0 nominal), seed {outcome.seed}, "
+            f"{len(outcome.plan.dispersions)} dispersed keys")
+    title = f"{name}: {what}, engine {outcome.engine}; {failed} failed runs"
     if fmt == "markdown":
         return (f"### {title}\n\n" + tables.markdown(shown, cells, "ll" + "r" * 7) + "\n"
                 + tables.markdown(phead, pcells, "lllrrr"))
