@@ -435,3 +435,35 @@ def test_a_sweep_runs_one_sample_per_grid_point(tmp_path):
     nominal = mc.run_plan(load_plan(case), samples=1, jobs=1)
     assert [row[3] for row in rows[6:]] == [
         mc.per_sample_csv(nominal).splitlines()[k + 1].split(",")[7] for k in range(3)]
+
+
+def test_a_worker_of_other_versions_is_refused():
+    from glidecli.simulation import engines
+
+    mine = engines.worker_versions()
+
+    class Client:
+        def __init__(self, found):
+            self.found = found
+
+        def run(self, function):
+            assert function is engines.worker_versions
+            return {"tcp://10.0.0.2:4000": self.found}
+
+    engines._check_versions(Client(mine))            # the same versions: accepted
+    with pytest.raises(engines.SchedulerError, match=r"runs glidecli 0\.0\.1, numpy"):
+        engines._check_versions(Client(("0.0.1", *mine[1:])))
+    with pytest.raises(engines.SchedulerError, match="install the same versions"):
+        engines._check_versions(Client((mine[0], "1.0.0", mine[2])))
+
+
+def test_a_dispersed_atmosphere_model_drops_the_other_models_parameters(tmp_path):
+    # (below the top of the us1976 atmosphere, 86 km: a draw of it above would be refused)
+    text = CHEAP.replace("altitude: 120000", "altitude: 80000") + (
+        "dispersions:\n  atmosphere.model: {dist: choice, values: [exponential, us1976]}\n")
+    plan = load_plan(write(tmp_path, text))
+    kinds = {plan.sample_case(0, i)[0].atmosphere.kind for i in range(12)}
+    assert kinds == {"exponential", "us1976"}
+    tree, drawn = next(plan.sample_tree(0, i) for i in range(1, 12)
+                       if plan.sample_tree(0, i)[1]["atmosphere.model"] == "us1976")
+    assert tree["atmosphere"] == {"model": "us1976"}
