@@ -660,15 +660,16 @@ def simulate_cmd(console, case_files, out, format, dpi, summary, validity, corri
 @click.argument("case_file", type=click.Path(dir_okay=True), metavar="CASE.yaml")
 @click.option("--samples", type=click.IntRange(1, 1_000_000), default=None, metavar="N",
               help="Samples 0 (the nominal case) to N-1 (default: the case's montecarlo block, "
-                   "else 200).")
+                   "else 200); with --sweep, per grid point (default 1).")
 @click.option("--seed", type=click.IntRange(0, 2 ** 63 - 1), default=None, metavar="S",
               help="The seed of the draws (default: the montecarlo block's, else 0).")
 @click.option("--batch", type=click.IntRange(1, 100_000), default=None, metavar="N",
               help="Samples per task (default: about four tasks per worker, at most 100); "
                    "the results do not depend on it.")
 @click.option("--sweep", default=None, metavar="KEY=START:STOP:STEP",
-              help="Instead of the draws: one sample per point of a grid of one case-file key "
-                   "(e.g. entry.flight_path_angle_deg=-8:-5:0.05), the other keys nominal.")
+              help="A grid of one case-file key (e.g. entry.flight_path_angle_deg=-8:-5:0.05): "
+                   "at each point --samples draws of the other keys (default 1: the nominal "
+                   "case), and DIR/CASE-mc-sweep.csv: each point's probabilities.")
 @click.option("--scheduler", default=None, metavar="dask-local|tcp://HOST:PORT",
               help="Run on Dask (pip install 'glidecli[dask]'): a LocalCluster of --jobs "
                    "workers, or a running scheduler.  Default: the local process pool.")
@@ -703,19 +704,19 @@ def montecarlo_cmd(console, case_file, samples, seed, batch, sweep, scheduler, s
             raise Failure("give --scheduler or --scheduler-file, not both", 2)
         _check_out(out)
         check_output_path(out)
-        if sweep is not None and (samples is not None or seed is not None):
-            raise Failure("--sweep runs its grid's points: it takes no --samples or --seed", 2)
         plan = load_plan(case_file)
+        runs = samples
         if sweep is not None:
             from .simulation.dispersions import sweep_plan
 
             try:
-                plan = sweep_plan(plan, sweep)
+                plan = sweep_plan(plan, sweep, samples or 1)
             except ValueError as err:
                 raise Failure(f"--sweep: {err}", 2) from None
+            runs = None
         progress = console.progress()
         try:
-            outcome = execute(plan, samples, seed, batch, _jobs(jobs), scheduler,
+            outcome = execute(plan, runs, seed, batch, _jobs(jobs), scheduler,
                               scheduler_file, progress)
         except SchedulerError as err:
             raise Failure(str(err), 1) from None

@@ -467,3 +467,42 @@ def test_a_dispersed_atmosphere_model_drops_the_other_models_parameters(tmp_path
     tree, drawn = next(plan.sample_tree(0, i) for i in range(1, 12)
                        if plan.sample_tree(0, i)[1]["atmosphere.model"] == "us1976")
     assert tree["atmosphere"] == {"model": "us1976"}
+
+
+def test_the_corridor_under_dispersions(tmp_path):
+    """--sweep with --samples N: at each grid point the same N draws of the other keys (draw
+    0 the nominal); DIR/CASE-mc-sweep.csv's probabilities recomputed from the per-sample rows,
+    and the draw-0 rows equal the sweep without draws."""
+    case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS)
+    status, out, err = run_cli("montecarlo", case, "--sweep",
+                               "entry.flight_path_angle_deg=-40:-30:10", "--samples", "3",
+                               "--out", tmp_path / "o", "--jobs", "1", "-q")
+    assert status == 0, err
+    assert "a sweep of entry.flight_path_angle_deg over 2 points, 3 samples each" in out
+    head, rows = read_csv(tmp_path / "o" / "cheap-mc.csv")
+    col = {h: j for j, h in enumerate(head)}
+    assert len(rows) == 2 * 3 * 3 and head[2] == "entry.flight_path_angle_deg"
+    angle = [r[2] for r in rows]
+    assert angle == ["-40"] * 9 + ["-30"] * 9
+    speeds = [r[col["entry.speed"]] for r in rows]
+    assert speeds[:9] == speeds[9:] and speeds[0] == "7000" and len(set(speeds)) == 3
+    _, sweep = read_csv(tmp_path / "o" / "cheap-mc-sweep.csv")
+    for value, model, event, _, k, n, _, low, high in sweep:
+        mine = [r for r in rows if r[2] == value and r[col["model"]] == model]
+        hits = {"captured": [r[col["skipped_out"]] == "0" for r in mine],
+                "within_load_limit": [float(r[col["peak_load_factor_g"]]) <= 100 for r in mine],
+                "within_heat_limit": [float(r[col["peak_heat_flux_W_cm2"]]) <= 1000
+                                      for r in mine]}
+        hits["all"] = [all(h) for h in zip(*hits.values())]
+        assert (int(k), int(n)) == (sum(hits[event]), 3)
+        ci = stats.binomtest(int(k), 3).proportion_ci(method="wilson")
+        assert (float(low), float(high)) == pytest.approx((ci.low, ci.high), abs=1e-11)
+    status, _, err = run_cli("montecarlo", case, "--sweep",
+                             "entry.flight_path_angle_deg=-40:-30:10", "--out", tmp_path / "g",
+                             "--jobs", "1", "-q")
+    assert status == 0, err
+    _, grid = read_csv(tmp_path / "g" / "cheap-mc.csv")
+    by_angle = [r for r in rows if r[col["sample"]] in ("0", "3")]
+    assert [r[:2] for r in grid] == [["0", m] for m in ("flat", "spherical", "closed_form")] + [
+        ["1", m] for m in ("flat", "spherical", "closed_form")]
+    assert [r[2] + r[3] for r in grid] == [r[2] + r[col["peak_load_factor_g"]] for r in by_angle]

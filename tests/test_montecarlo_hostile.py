@@ -171,9 +171,10 @@ def test_a_bad_sweep_is_a_usage_error(tmp_path, sweep, words):
     assert not (tmp_path / "out").exists()
 
 
-def test_a_sweep_takes_no_samples(tmp_path):
+def test_a_sweep_of_too_many_samples_is_refused(tmp_path):
     path = tmp_path / "ok.yaml"
     path.write_text(CASE)
-    status, _, err = run_cli("montecarlo", path, "--sweep", "entry.speed=7000:7100:50",
-                             "--samples", "3", "--out", tmp_path / "out")
-    assert status == 2 and "takes no --samples" in err
+    status, _, err = run_cli("montecarlo", path, "--sweep", "entry.speed=7000:7100:1",
+                             "--samples", "100000", "--out", tmp_path / "out")
+    assert status == 2 and "101 grid points of 100,000 samples: more than 1,000,000" in err
+    assert not (tmp_path / "out").exists()

@@ -90,8 +90,6 @@ class Dispersion:
 
     def draw(self, seed: int, sample: int) -> Any:
         """The value of ``sample`` (0: the nominal), rounded as the CSV writes it."""
-        if self.dist == "grid":              # a sweep (--sweep): the grid's point
-            return self.values[sample]
         if sample == 0:
             return self.nominal
         return self.value(draw_index(seed, sample, self.key))
@@ -189,14 +187,30 @@ class Plan:
     file: str
     name: str
     where: Where = field(repr=False)
+    sweep: Dispersion | None = None      # --sweep: the grid (values) of one key
+    per_point: int = 1                   # --sweep: draws per grid point (1: the nominal only)
+
+    @property
+    def keys(self) -> list[str]:
+        """The keys that vary: the swept one first, then the dispersed ones."""
+        swept = [] if self.sweep is None else [self.sweep.key]
+        return swept + [d.key for d in self.dispersions]
+
+    def point(self, sample: int) -> tuple[int, int]:
+        """(grid point, draw) of ``sample``: with a sweep, sample = point * per_point + draw
+        (every point sees the same draws of the other keys); without, (0, sample)."""
+        return divmod(sample, self.per_point) if self.sweep is not None else (0, sample)
 
     def sample_tree(self, seed: int, sample: int) -> tuple[dict[str, Any], dict[str, Any]]:
         """(the case-file tree of ``sample``, {key: drawn value})."""
         tree = copy.deepcopy(self.tree)
-        drawn = {}
-        for d in self.dispersions:
-            value = drawn[d.key] = d.draw(seed, sample)
-            block, key = d.key.split(".")
+        drawn: dict[str, Any] = {}
+        point, draw = self.point(sample)
+        values = [] if self.sweep is None else [(self.sweep.key, self.sweep.values[point])]
+        values += [(d.key, d.draw(seed, draw)) for d in self.dispersions]
+        for name, value in values:
+            drawn[name] = value
+            block, key = name.split(".")
             node = tree.setdefault(block, {})
             if block == "atmosphere" and key == "model":
                 for other in [k for k in node if k != "model"]:
@@ -209,7 +223,7 @@ class Plan:
         """The validated :class:`Case` of ``sample`` and its drawn values; a case the draws
         make invalid (a rule between keys: stop.speed above a drawn entry speed) is a
         :class:`CaseFileError` at the ``dispersions`` block, naming the sample."""
-        if not self.dispersions or (sample == 0 and self.dispersions[0].dist != "grid"):
+        if self.sweep is None and (sample == 0 or not self.dispersions):
             return self.case, {d.key: d.nominal for d in self.dispersions}
         tree, drawn = self.sample_tree(seed, sample)
         try:
@@ -426,14 +440,18 @@ def parse_sweep(text: str) -> tuple[str, float, float, float]:
     return key, start, stop, step
 
 
-def sweep_plan(plan: Plan, text: str) -> Plan:
-    """``plan`` with its dispersions replaced by a grid of one key (``--sweep``): sample i is
-    start + i step, up to stop (within 1e-9 of a step); ValueError or CaseFileError (the key,
-    a grid point outside its bounds) before any work."""
+def sweep_plan(plan: Plan, text: str, per_point: int = 1) -> Plan:
+    """``plan`` on a grid of one key (``--sweep``): point g is start + g step, up to stop
+    (within 1e-9 of a step); at each point ``per_point`` samples, the draws 0 (the nominal) to
+    per_point - 1 of the other dispersed keys (1: the nominal case at every point).
+    ValueError or CaseFileError (the key, a grid point outside its bounds) before any work."""
     key, start, stop, step = parse_sweep(text)
     n = math.floor((stop - start) / step + 1e-9) + 1
     if n > MAX_SWEEP_POINTS:
         raise ValueError(f"{n:,} grid points, more than {MAX_SWEEP_POINTS:,}")
+    if n * per_point > MAX_SAMPLES:
+        raise ValueError(f"{n:,} grid points of {per_point:,} samples: more than "
+                         f"{MAX_SAMPLES:,} samples")
     values = [rounded(start + i * step) for i in range(n)]
     where = Where("--sweep", None, key, CaseFileError)
     parts = key.split(".")
@@ -451,5 +469,7 @@ def sweep_plan(plan: Plan, text: str) -> Plan:
     written = plan.tree.get(block, {})
     sweep = Dispersion(key, "grid", written.get(name) if isinstance(written, dict) else None,
                        values=tuple(values))
-    return Plan(plan.case, plan.tree, (sweep,), replace(plan.settings, samples=n), plan.file,
-                plan.name, where)
+    others = tuple(d for d in plan.dispersions if d.key != key)
+    return Plan(plan.case, plan.tree, others if per_point > 1 else (),
+                replace(plan.settings, samples=n * per_point), plan.file, plan.name, plan.where,
+                sweep=sweep, per_point=per_point)

@@ -233,31 +233,66 @@ def statistics(outcome: Outcome) -> list[tuple[Any, ...]]:
     return out
 
 
+def _events(outcome: Outcome, rows: list[dict[str, Any]]) -> list[tuple[str, Any, list[bool]]]:
+    """[(event, limit, hit of each row)]: captured, within each limit given, all of them; a
+    failed run hits none."""
+    flux_column = quantities(outcome.case)[2][0]
+    ok = [not r["error"] for r in rows]
+    events: list[tuple[str, Any, list[bool]]] = [
+        ("captured", "", [o and r["skipped_out"] == 0.0 for o, r in zip(ok, rows)])]
+    if outcome.max_load is not None:
+        events.append(("within_load_limit", outcome.max_load,
+                       [o and r["values"]["peak_load_factor_g"] <= outcome.max_load
+                        for o, r in zip(ok, rows)]))
+    if outcome.max_heat_flux is not None:
+        events.append(("within_heat_limit", outcome.max_heat_flux,
+                       [o and r["values"][flux_column] <= outcome.max_heat_flux
+                        for o, r in zip(ok, rows)]))
+    if len(events) > 1:
+        events.append(("all", "", [all(e[2][i] for e in events) for i in range(len(rows))]))
+    return events
+
+
 def probabilities(outcome: Outcome) -> list[tuple[Any, ...]]:
     """[(model, event, limit, k, n, p, wilson_low, wilson_high)] per integrated model."""
-    flux_column = quantities(outcome.case)[2][0]
     out = []
     for model in outcome.case.models:
         rows = [r for r in outcome.rows if r["model"] == model]
-        n = len(rows)
-        ok = [not r["error"] for r in rows]
-        events: list[tuple[str, Any, list[bool]]] = [
-            ("captured", "", [o and r["skipped_out"] == 0.0 for o, r in zip(ok, rows)])]
-        if outcome.max_load is not None:
-            events.append(("within_load_limit", outcome.max_load,
-                           [o and r["values"]["peak_load_factor_g"] <= outcome.max_load
-                            for o, r in zip(ok, rows)]))
-        if outcome.max_heat_flux is not None:
-            events.append(("within_heat_limit", outcome.max_heat_flux,
-                           [o and r["values"][flux_column] <= outcome.max_heat_flux
-                            for o, r in zip(ok, rows)]))
-        if len(events) > 1:
-            events.append(("all", "", [all(e[2][i] for e in events) for i in range(n)]))
-        for name, limit, hits in events:
-            k = sum(hits)
+        for name, limit, hits in _events(outcome, rows):
+            k, n = sum(hits), len(rows)
             low, high = wilson(k, n)
             out.append((model, name, limit, k, n, k / n, low, high))
     return out
+
+
+SWEEP_HEADER = ("point", "model", "event", "limit", "k", "n", "probability", "wilson_low",
+                "wilson_high")
+
+
+def sweep_rows(outcome: Outcome) -> list[tuple[Any, ...]]:
+    """With a sweep: [(grid value, model, event, limit, k, n, p, low, high)] per grid point
+    and integrated model, over the point's samples (the corridor under dispersions: "all" is
+    the probability that the point is captured within the limits); else []."""
+    plan = outcome.plan
+    if plan.sweep is None:
+        return []
+    out = []
+    for g, value in enumerate(plan.sweep.values):
+        for model in outcome.case.models:
+            rows = [r for r in outcome.rows
+                    if r["model"] == model and plan.point(r["sample"])[0] == g]
+            for name, limit, hits in _events(outcome, rows):
+                k, n = sum(hits), len(rows)
+                low, high = wilson(k, n)
+                out.append((value, model, name, limit, k, n, k / n, low, high))
+    return out
+
+
+def sweep_csv(outcome: Outcome) -> str:
+    from ..writers import tables
+
+    head = (outcome.plan.sweep.key if outcome.plan.sweep else "point", *SWEEP_HEADER[1:])
+    return tables.csv_text(head, [[_cell(v) for v in row] for row in sweep_rows(outcome)])
 
 
 def failures(outcome: Outcome) -> int:
@@ -266,7 +301,7 @@ def failures(outcome: Outcome) -> int:
 
 # --------------------------------------------------------------------------- the outputs
 def per_sample_header(outcome: Outcome) -> list[str]:
-    keys = [d.key for d in outcome.plan.dispersions]
+    keys = outcome.plan.keys
     return (["sample", "model", *keys, *(c for c, _, _, _ in quantities(outcome.case)),
              "skipped_out", "terminated_by", "error", "seed", "samples", "glidecli_version",
              "numpy_version", "scipy_version"])
@@ -286,7 +321,7 @@ def per_sample_csv(outcome: Outcome) -> str:
     """``CASE-mc.csv``: one row per sample and model (sorted by sample, then model)."""
     from ..writers import tables
 
-    keys = [d.key for d in outcome.plan.dispersions]
+    keys = outcome.plan.keys
     columns = [c for c, _, _, _ in quantities(outcome.case)]
     v = outcome.versions
     tail = [str(outcome.seed), str(outcome.samples), v.get("glidecli", ""), v.get("numpy", ""),
@@ -328,6 +363,7 @@ def summary_text(outcome: Outcome, fmt: str = "text") -> str:
         data = {"case": outcome.case.name, "samples": outcome.samples, "seed": outcome.seed,
                 "engine": outcome.engine, "versions": outcome.versions, "failed_runs": failed,
                 "dispersions": [d.key for d in outcome.plan.dispersions],
+                "sweep": sweep_rows(outcome),
                 "statistics": [{k: (None if isinstance(v, float) and v != v else v)
                                 for k, v in zip(STAT_HEADER, row)} for row in stats],
                 "probabilities": [dict(zip(PROB_HEADER, row)) for row in probs]}
@@ -346,16 +382,26 @@ def summary_text(outcome: Outcome, fmt: str = "text") -> str:
                f"[{p[6]:.4f}, {p[7]:.4f}]"] for p in probs]
     phead = ("model", "event", "limit", "k/n", "probability", "95% Wilson")
     name = escape_control(outcome.case.name)
-    grid = [d for d in outcome.plan.dispersions if d.dist == "grid"]
-    what = (f"a sweep of {grid[0].key} over {outcome.samples} points" if grid else
-            f"{outcome.samples} samples (sample 0 nominal), seed {outcome.seed}, "
-            f"{len(outcome.plan.dispersions)} dispersed keys")
+    plan = outcome.plan
+    what = (f"{outcome.samples} samples (sample 0 nominal), seed {outcome.seed}, "
+            f"{len(plan.dispersions)} dispersed keys")
+    if plan.sweep is not None:
+        what = (f"a sweep of {plan.sweep.key} over {len(plan.sweep.values)} points"
+                + (f", {plan.per_point} samples each ({len(plan.dispersions)} dispersed keys, "
+                   f"seed {outcome.seed})" if plan.per_point > 1 else ""))
     title = f"{name}: {what}, engine {outcome.engine}; {failed} failed runs"
+    sweep = sweep_rows(outcome)
+    scells = [[_fmt(r[0]), r[1], r[2], f"{r[4]}/{r[5]}", f"{r[6]:.4f}",
+               f"[{r[7]:.4f}, {r[8]:.4f}]"] for r in sweep if r[2] == "all"]
+    shead = (plan.sweep.key if plan.sweep else "", "model", "event", "k/n", "probability",
+             "95% Wilson")
     if fmt == "markdown":
         return (f"### {title}\n\n" + tables.markdown(shown, cells, "ll" + "r" * 7) + "\n"
-                + tables.markdown(phead, pcells, "lllrrr"))
+                + tables.markdown(phead, pcells, "lllrrr")
+                + ("\n" + tables.markdown(shead, scells, "rllrrr") if scells else ""))
     return (title + "\n" + tables.text(shown, cells, "ll" + "r" * 7) + "\n"
-            + tables.text(phead, pcells, "lllrrr"))
+            + tables.text(phead, pcells, "lllrrr")
+            + ("\n" + tables.text(shead, scells, "rllrrr") if scells else ""))
 
 
 def output_names(stem: str, formats: Sequence[str]) -> list[str]:
@@ -380,5 +426,6 @@ def table_columns(outcome: Outcome) -> dict[str, list[Any]]:
     text = {"model", "terminated_by", "error", "glidecli_version", "numpy_version",
             "scipy_version"}
     choice = {d.key for d in outcome.plan.dispersions if d.dist == "choice"}
+    choice -= {outcome.plan.sweep.key} if outcome.plan.sweep else set()
     return {h: [row[j] if h in text or h in choice else (float(row[j]) if row[j] else math.nan)
                 for row in body] for j, h in enumerate(head)}
