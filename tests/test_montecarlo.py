@@ -17,7 +17,7 @@ import zlib
 import numpy as np
 import pytest
 import yaml
-from helpers import run_cli
+from helpers import PROCESS_TIMEOUT, child_env, glidecli_argv, run_cli
 from scipy import stats
 from scipy.special import ndtri
 
@@ -506,3 +506,46 @@ def test_the_corridor_under_dispersions(tmp_path):
     assert [r[:2] for r in grid] == [["0", m] for m in ("flat", "spherical", "closed_form")] + [
         ["1", m] for m in ("flat", "spherical", "closed_form")]
     assert [r[2] + r[3] for r in grid] == [r[2] + r[col["peak_load_factor_g"]] for r in by_angle]
+
+
+def _processes_mentioning(marker):
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as handle:
+                if marker.encode() in handle.read():
+                    found.append(int(pid))
+        except OSError:
+            pass
+    return found
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
+def test_ctrl_c_stops_the_pool_and_writes_nothing(tmp_path):
+    """Ctrl-C while the pool's two workers run samples: exit 130, one line, no worker left,
+    no output folder.  (The deadlines are hang guards, not measurements.)"""
+    import signal
+
+    case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS)
+    folder = tmp_path / "out"
+    proc = subprocess.Popen(glidecli_argv("montecarlo", case, "--samples", "2000", "--jobs",
+                                          "2", "--out", folder), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, env=child_env())
+    deadline = time.monotonic() + PROCESS_TIMEOUT
+    while (len(_processes_mentioning(str(folder))) < 3 and proc.poll() is None
+           and time.monotonic() < deadline):
+        time.sleep(0.02)
+    assert proc.poll() is None, "the run ended before it could be interrupted"
+    proc.send_signal(signal.SIGINT)
+    rest = proc.stderr.read()
+    assert proc.wait(timeout=PROCESS_TIMEOUT) == 130
+    lines = [line for line in rest.splitlines() if not line.startswith("montecarlo ")]
+    assert lines == ["glidecli: interrupted"], rest
+    deadline = time.monotonic() + 60
+    while _processes_mentioning(str(folder)) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not _processes_mentioning(str(folder)), "worker processes outlived the run"
+    assert not folder.exists()
