@@ -1,7 +1,8 @@
 """The figure of ``glidecli montecarlo`` (``CASE-mc.png``): histograms of the peak load
 factor, the peak heat flux and the range per model; the entry angle against the peak load
 factor with the limit drawn; the closed form's peak load and range over the spherical
-integration's, sample by sample.  Agg, no pyplot state, no metadata (the same run gives the
+integration's, sample by sample; the probabilities (with a sweep: each point's probability of
+being captured within the limits, the corridor under dispersions).  Agg, no pyplot state, no metadata (the same run gives the
 same bytes)."""
 from __future__ import annotations
 
@@ -64,7 +65,9 @@ def _scatter(ax, outcome):
     ax.set_title("entry angle against peak load factor")
     ax.set_xlabel("entry flight-path angle [deg]")
     ax.set_ylabel("peak load factor [g]")
-    ax.legend(fontsize=6.0, loc="best")
+    # under the axes, outside them: the legend never covers a point
+    ax.legend(fontsize=6.0, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3,
+              frameon=False)
 
 
 def _ratios(ax, outcome):
@@ -107,6 +110,27 @@ def _probabilities(ax, outcome):
     ax.set_title("probabilities (95% Wilson)")
 
 
+def _sweep(ax, outcome):
+    """With a sweep: each point's probability of "all" (captured within the limits; without
+    limits, captured) per integrated model, with its 95% Wilson band."""
+    from .montecarlo import sweep_rows
+
+    rows = sweep_rows(outcome)
+    event = "all" if any(r[2] == "all" for r in rows) else "captured"
+    for model in outcome.case.models:
+        mine = [r for r in rows if r[1] == model and r[2] == event]
+        x = [float(r[0]) for r in mine]
+        ax.fill_between(x, [r[7] for r in mine], [r[8] for r in mine], color=COLOURS[model],
+                        alpha=0.2, linewidth=0)
+        ax.plot(x, [r[6] for r in mine], color=COLOURS[model], marker=".", label=LABELS[model])
+    ax.set_ylim(-0.03, 1.03)
+    ax.set_xlabel(outcome.plan.sweep.key)
+    ax.set_ylabel("probability")
+    ax.set_title("captured within the limits (95% Wilson)" if event == "all" else
+                 "captured (95% Wilson)")
+    ax.legend(fontsize=6.5, loc="best")
+
+
 def figure(outcome: Any, dpi: int = 100):
     """The Monte Carlo figure (its own Agg canvas)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -123,9 +147,15 @@ def figure(outcome: Any, dpi: int = 100):
     _histogram(axes[0][2], outcome, cols[4][0], "range", f"[{cols[4][1]}]")
     _scatter(axes[1][0], outcome)
     _ratios(axes[1][1], outcome)
-    _probabilities(axes[1][2], outcome)
-    fig.suptitle(f"{outcome.case.name}: Monte Carlo, {outcome.samples} samples")
-    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.07, top=0.91, wspace=0.28, hspace=0.35)
+    if outcome.plan.sweep is not None:
+        _sweep(axes[1][2], outcome)
+    else:
+        _probabilities(axes[1][2], outcome)
+    sweep = outcome.plan.sweep
+    fig.suptitle(f"{outcome.case.name}: Monte Carlo, {outcome.samples} samples" if sweep is None
+                 else f"{outcome.case.name}: a sweep of {sweep.key}, {len(sweep.values)} points"
+                 f" of {outcome.plan.per_point} samples")
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.15, top=0.92, wspace=0.28, hspace=0.32)
     return fig
 
 
