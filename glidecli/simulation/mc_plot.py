@@ -2,8 +2,8 @@
 factor, the peak heat flux and the range per model; the entry angle against the peak load
 factor with the limit drawn; the closed form's peak load and range over the spherical
 integration's, sample by sample; the probabilities (with a sweep: each point's probability of
-being captured within the limits, the corridor under dispersions).  Agg, no pyplot state, no metadata (the same run gives the
-same bytes)."""
+being captured within the limits, the corridor under dispersions).  Agg, no pyplot state, no
+metadata (the same run gives the same bytes)."""
 from __future__ import annotations
 
 import io
