@@ -549,3 +549,23 @@ def test_ctrl_c_stops_the_pool_and_writes_nothing(tmp_path):
         time.sleep(0.05)
     assert not _processes_mentioning(str(folder)), "worker processes outlived the run"
     assert not folder.exists()
+
+
+def test_the_figure_draws_what_it_says(tmp_path):
+    """The histograms count every sample of each model, the scatter draws the load limit,
+    the ratio panel histograms closed form / spherical per sample."""
+    plan = load_plan(write(tmp_path, CHEAP + CHEAP_DISPERSIONS))
+    outcome = mc.run_plan(plan, samples=5, jobs=1)
+    from glidecli.simulation.mc_plot import figure
+
+    axes = figure(outcome).axes
+    load, heat, rng, scatter, ratio, _ = axes
+    labels = [t.get_text() for t in load.get_legend().get_texts()]
+    assert labels == ["flat Earth (5)", "spherical Earth (5)", "closed form (5)"]
+    # Allen and Eggers' heating peak: the closed form's heat flux of a ballistic entry
+    assert [t.get_text() for t in heat.get_legend().get_texts()] == labels
+    assert [t.get_text() for t in rng.get_legend().get_texts()] == labels
+    limits = [line for line in scatter.get_lines() if list(line.get_ydata()) == [100, 100]]
+    assert len(limits) == 1
+    assert [t.get_text() for t in ratio.get_legend().get_texts()] == [
+        "peak load factor (5)", "range (5)"]
