@@ -562,8 +562,14 @@ def test_the_figure_draws_what_it_says(tmp_path):
     load, heat, rng, scatter, ratio, _ = axes
     labels = [t.get_text() for t in load.get_legend().get_texts()]
     assert labels == ["flat Earth (5)", "spherical Earth (5)", "closed form (5)"]
-    # Allen and Eggers' heating peak: the closed form's heat flux of a ballistic entry
-    assert [t.get_text() for t in heat.get_legend().get_texts()] == labels
+    # the heat flux: each model that has one, with its count (the closed form has one only
+    # where Allen and Eggers' heating peak applies)
+    names = {"flat": "flat Earth", "spherical": "spherical Earth", "closed_form": "closed form"}
+    counts = {m: sum(v == v for v in mc.column_values(outcome, m, "peak_heat_flux_W_cm2"))
+              for m in outcome.models}
+    assert counts["flat"] == counts["spherical"] == 5
+    assert [t.get_text() for t in heat.get_legend().get_texts()] == [
+        f"{names[m]} ({n})" for m, n in counts.items() if n]
     assert [t.get_text() for t in rng.get_legend().get_texts()] == labels
     limits = [line for line in scatter.get_lines() if list(line.get_ydata()) == [100, 100]]
     assert len(limits) == 1

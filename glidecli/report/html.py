@@ -13,10 +13,11 @@ from ..writers.notation import plain
 from .content import (
     AUTHOR,
     CLAIMS_HEAD,
+    CODE_WORDS,
     DEVELOPER_NOTES,
     DEVELOPER_TITLE,
     MAP_CSV,
-    SPHERE,
+    PROOFS_INTRO,
     TITLE,
     VALIDITY_TITLE,
     VALIDITY_WHAT,
@@ -24,12 +25,16 @@ from .content import (
     _column_meanings,
     _is_failure,
     _provenance,
+    claims_intro,
     claims_rows,
+    columns_intro,
     csv_shape,
     png_size,
+    preview_intro,
     summary_lines,
     unit_text,
     validity_intro,
+    verify_intro,
     verify_rows,
 )
 from .markdown import markdown_html
@@ -58,6 +63,7 @@ h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
 code,pre,.num{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:.88em}
 section.figure{margin-bottom:2.5em;page-break-inside:avoid}
 figure{margin:0}figure img{max-width:100%;height:auto;border:1px solid #ddd}
+figure:target{overflow-x:auto}figure:target img{max-width:none}a.zoom{cursor:zoom-in}
 figcaption{font-style:italic;margin:.3em 0}
 dl.meta{display:grid;grid-template-columns:max-content minmax(0,1fr);gap:.2em 1em;margin:.6em 0}
 dl.meta dt{font-weight:bold}dl.meta dd{margin:0;overflow-wrap:anywhere}
@@ -79,6 +85,7 @@ nav#contents li a{display:block;text-decoration:none;color:#1a4f8b}
 nav#contents li a:hover .toc-title{text-decoration:underline}
 nav#contents .toc-num{display:block;font-weight:bold;color:#1a1a1a;font-size:.85em}
 nav#contents ol.toc-parts{border-top:1px solid #ddd;padding-top:.5em}
+p.intro{margin:.8em 0 .2em;font-size:.92em}
 p.back{margin:.4em 0 0;font-size:.85em}p.back a{color:#1a4f8b}
 footer{margin-top:3em;color:#555;font-size:.85em;border-top:1px solid #ccc;padding-top:.5em}
 footer h2{font-size:1.1em;border:0;margin:.2em 0}
@@ -92,6 +99,9 @@ def _e(text):
 
 
 def _figure_html(entry):
+    """A figure's section: its image (a link to itself: followed, the image is shown at its
+    full size in a container that scrolls sideways, for a phone), caption, equations, notes,
+    data and the meaning of its CSV's columns."""
     fig, stem = entry.spec, entry.stem
     width, height = png_size(entry.png)
     columns, nrows = csv_shape(entry.csv)
@@ -100,8 +110,10 @@ def _figure_html(entry):
     title = f"Fig. {entry.number}. {fig.caption}"
     parts = [f'<section class="figure" id="{stem}">',
              f"<h2>Fig. {entry.number} <small>(Sec. {_e(fig.section)})</small></h2>",
-             f'<figure><img src="data:image/png;base64,{png64}" alt="{_e(plain(title))}" '
-             f'width="{width}" height="{height}">',
+             f'<figure id="{stem}-image"><a href="#{stem}-image" class="zoom" '
+             f'title="Fig. {entry.number} at full size (scroll sideways)">'
+             f'<img src="data:image/png;base64,{png64}" alt="{_e(plain(title))}" '
+             f'width="{width}" height="{height}"></a>',
              f"<figcaption>{typeset(title)}</figcaption></figure>",
              '<dl class="meta">',
              f"<dt>Section</dt><dd>{_e(fig.section)}</dd>",
@@ -116,6 +128,7 @@ def _figure_html(entry):
     parts.append("</dl>")
     described = _column_meanings(entry.number)
     if described:
+        parts.append(f'<p class="intro">{_e(columns_intro(stem))}</p>')
         parts.append(_scroll(
             f'<table class="columns" aria-label="the columns of {stem}.csv"><thead>'
             "<tr><th>column</th><th>unit</th><th>meaning</th></tr></thead><tbody>"
@@ -125,6 +138,7 @@ def _figure_html(entry):
             + "</tbody></table>"))
     lines = entry.csv.decode("utf-8").splitlines()[1:PREVIEW_ROWS + 1]
     if lines:
+        parts.append(f'<p class="intro">{_e(preview_intro(stem, len(lines)))}</p>')
         parts.append(_scroll(
             f'<table class="csv-preview" aria-label="first rows of {stem}.csv"><thead><tr>'
             + "".join(f"<th><code>{_e(c)}</code></th>" for c in columns) + "</tr></thead><tbody>"
@@ -254,7 +268,8 @@ def _header_html():
 
 def _summary_html(data):
     return ('<section id="summary"><h2>Summary</h2><ul>'
-            + "".join(f"<li>{_e(line)}</li>" for line in summary_lines(data)) + "</ul></section>")
+            + "".join(f"<li>{typeset(line)}</li>" for line in summary_lines(data))
+            + "</ul></section>")
 
 
 def _errata_html(errata):
@@ -269,17 +284,10 @@ def _errata_html(errata):
 def _verify_html(data):
     """The section of the verify table: what its columns mean, then the table (a failed
     verification's row marked, each figure linked to its section)."""
-    from ..checks import VERIFICATION_LIMIT
-
     rows, classes = _verify_cells(data)
     return "\n".join([
         '<section id="verify"><h2>Verification</h2>',
-        f"<p>For every curve: <em>verification</em> is the closed form against a numerical "
-        f"integration of the same simplified model (above {VERIFICATION_LIMIT:g} is a bug and the "
-        "row is marked); <em>validation</em> is the closed form against the unsimplified "
-        "equations of motion (what the report's approximation costs); <em>spherical</em> "
-        f"(Figs. 12-31) is the same against the unsimplified equations over {_e(SPHERE)}, "
-        "from the same entry state.</p>",
+        f"<p>{typeset(verify_intro())}</p>",
         _table_html("verify-table", f"{len(data.checks)} checks", VERIFY_HEAD, rows, classes,
                     numeric=(3, 4, 5)),
         BACK_LINK,
@@ -302,8 +310,7 @@ def _verify_cells(data):
 def _claims_html(claims):
     return "\n".join([
         '<section id="claims"><h2>Claims</h2>',
-        "<p>Every quantitative statement of the report, with the number computed behind it and "
-        "a verdict.</p>",
+        f"<p>{typeset(claims_intro())}</p>",
         _table_html("claims-table", f"{len(claims)} claims", CLAIMS_HEAD,
                     [[_e(row[0]), *(typeset(v) for v in row[1:])]
                      for row in claims_rows(claims)]),
@@ -323,6 +330,7 @@ def _developer_html(data):
     return "\n".join([
         f'<section id="developers"><h2>{_e(DEVELOPER_TITLE)}</h2>',
         "<ul>" + "".join(f"<li>{_code_words(t)}</li>" for t in DEVELOPER_NOTES) + "</ul>",
+        f'<p class="intro">{_e(PROOFS_INTRO)}</p>' if proofs else "",
         _scroll('<table id="proofs"><caption>The tests that prove the errata</caption><thead>'
                 "<tr><th>erratum</th><th>tests</th></tr></thead><tbody>" + rows
                 + "</tbody></table>") if proofs else "",
@@ -334,6 +342,4 @@ def _code_words(text):
     """Escaped text, command lines and file names as code."""
     import re
 
-    return re.sub(r"(glidecli (?:verify|claims|simulate --map|columns N|docs errata)"
-                  r"|[\w./-]+\.(?:csv|md|html))",
-                  lambda m: f"<code>{m.group(1)}</code>", _e(text))
+    return re.sub(CODE_WORDS, lambda m: f"<code>{m.group(1)}</code>", _e(text))

@@ -248,10 +248,10 @@ def load_plan(path: str) -> Plan:
     import os
 
     from ..inputs import parse_yaml
-    from .case import read_case_text
+    from .case import read_case_text, shown_name
 
     path = os.fspath(path)
-    name = os.path.splitext(os.path.basename(path))[0]
+    name = shown_name(os.path.splitext(os.path.basename(path))[0])
     tree = parse_yaml(read_case_text(path), path, CaseFileError)
     return read_plan(tree, case_from_tree(tree, path, name), path)
 

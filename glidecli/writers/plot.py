@@ -3,13 +3,16 @@ version metadata, fixed SVG ids): the same inputs give byte-identical files.
 
 No pyplot and no global matplotlib state: figures are ``matplotlib.figure.Figure`` objects
 drawn by an explicit :class:`Renderer`, and the style (:data:`RC`) is applied in an
-``rc_context`` around drawing and saving only.
+``rc_context`` around drawing and saving only, one thread at a time (:func:`rc_style`), so
+that callers of the Python API in threads find matplotlib's rcParams as they left them.
 """
 from __future__ import annotations
 
+import contextlib
 import io
 import math
 import textwrap
+import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -44,9 +47,22 @@ RC: dict[RcKeyType, Any] = {
 FIGSIZE = (7.0, 5.0)   # inches
 
 
+_RC_LOCK = threading.RLock()
+
+
+@contextlib.contextmanager
+def rc_style(params):
+    """``matplotlib.rc_context(params)``, one thread at a time: rc_context saves and restores
+    the whole of rcParams, so two threads that overlap restore each other's copies and leave
+    glidecli's style behind in the caller's process (matplotlib's drawing is not thread-safe
+    in any case).  Re-entrant in one thread."""
+    with _RC_LOCK, matplotlib.rc_context(params):
+        yield
+
+
 def style():
     """The context in which glidecli draws and saves its figures (:data:`RC`)."""
-    return matplotlib.rc_context(RC)
+    return rc_style(RC)
 
 
 def new_figure(dpi=100):
@@ -101,7 +117,9 @@ def draw(fig_spec, result, dpi=100, figure=None, title=True):
 # Layout (figure fractions).  Fixed margins instead of tight_layout(): the layout pass would
 # draw every tick label an extra time (a third of the rendering).  The legend sits outside the
 # axes, on the right, so it never covers data, whatever the curves do.
-LEFT, BOTTOM, NOTE_HEIGHT, NOTE_LINE = 0.105, 0.095, 0.035, 0.034
+LEFT, BOTTOM, NOTE_LINE = 0.105, 0.095, 0.034
+NOTE_GAP_PT = 6.5                # the note's first line below the x label: at least 4 pt clear
+NOTE_HEIGHT = 0.035 + NOTE_GAP_PT / 72 / FIGSIZE[1]
 RIGHT_PLAIN, RIGHT_WITH_LEGEND, RIGHT_AXIS_ROOM = 0.975, 0.77, 0.075
 TITLE_LINE, SECONDARY_X_ROOM = 0.038, 0.085
 TITLE_WRAP = 80                  # characters of a title line on a 7 in figure
@@ -123,12 +141,13 @@ def _visible_length(text):
 
 
 def wrap_label(text, width=LEGEND_WRAP):
-    """A legend label wrapped at spaces outside $...$ math, to lines of about ``width``."""
+    """A legend label wrapped at spaces outside $...$ math, to lines of about ``width`` (a
+    no-break space joins its two words: "Eqs.\u00a0(84)")."""
     import re
 
     if _visible_length(text) <= width:
         return text
-    words = re.findall(r"(?:\$[^$]*\$|[^\s$])+", text)
+    words = re.findall(r"(?:\$[^$]*\$|[^ \t\n$])+", text)
     lines, line = [], ""
     for word in words:
         trial = f"{line} {word}" if line else word
@@ -485,9 +504,9 @@ def _paint_insets(ax, insets, colour_of):
     labels and ticks, a light grid."""
     for inset in insets:
         sub = ax.inset_axes(inset.bounds)
-        for curve in inset.curves:
-            sub.plot(curve.x, curve.y, LINESTYLES[curve.style], color=colour_of(curve.group),
-                     lw=1.0)
+        for curve in inset.curves:      # a guide in the main plot's grey
+            sub.plot(curve.x, curve.y, LINESTYLES[curve.style], lw=1.0,
+                     color="0.45" if curve.guide else colour_of(curve.group))
         for mark in inset.marks:
             sub.plot([mark.x], [mark.y], mark.marker, color=colour_of(mark.group), ms=4,
                      mfc="white", mew=1.0)
