@@ -71,6 +71,9 @@ def montecarlo_cmd(console: Console, case_file: str, samples: int | None, seed: 
             except ValueError as err:
                 raise Failure(f"--sweep: {err}", 2) from None
             runs = None
+        if not plan.dispersions and (plan.sweep is None or plan.per_point > 1):
+            console.note(f"{case_file} has no dispersions: block: every sample is the nominal "
+                         "case")
         try:
             outcome = execute(plan, runs, seed, batch, jobs_or_cores(jobs), scheduler,
                               scheduler_file, progress)
