@@ -16,13 +16,14 @@ The package, as pip-tools' scripts are laid out: :mod:`.console` (what a command
 how), :mod:`.options` (every shared option, a decorator defined once, and the parameter
 types), :mod:`.common` (what every command does around its work: :func:`.common.guarded`,
 :func:`.common.working`), :mod:`.group` (the ``glidecli`` group), the commands in
-:mod:`.figures` and :mod:`.simulate`, and :mod:`.exits` (the entry and its exit statuses).
+:mod:`.figures`, :mod:`.simulate` and :mod:`.montecarlo`, and :mod:`.exits` (the entry and
+its exit statuses).
 
 Every option can also come from the environment: ``GLIDECLI_<COMMAND>_<OPTION>`` (click's
 ``auto_envvar_prefix``, e.g. ``GLIDECLI_FIG_DPI=300``), and the options that every command
 shares also as ``GLIDECLI_OUT``, ``GLIDECLI_SPEC`` and ``GLIDECLI_JOBS``.
 """
-from . import figures, simulate  # noqa: F401  (the commands join the group)
+from . import figures, montecarlo, simulate  # noqa: F401  (the commands join the group)
 from .exits import main
 from .group import cli
 
