@@ -370,3 +370,15 @@ def pytest_report_header(config):
     disabled = os.environ.get("NPY_DISABLE_CPU_FEATURES", "").split()
     return (f"numpy {np.__version__}: SIMD dispatch to {' '.join(active) or 'the baseline only'}"
             + (f" (disabled: {' '.join(disabled)})" if disabled else ""))
+
+
+@pytest.fixture(autouse=True)
+def _signal_handlers_restored():
+    """Every test leaves the process's handlers of SIGINT, SIGTERM and SIGHUP as it found
+    them: a test that runs glidecli's main() in-process (which installs its own, as the
+    console script does) cannot leave them to the next test (which would find glidecli's
+    handlers already there)."""
+    from helpers import signals_restored
+
+    with signals_restored():
+        yield

@@ -173,24 +173,38 @@ def run_cli(*args):
     such a test; tests about the process itself start a real one (:func:`glidecli_argv`)."""
     import contextlib
     import io
-    import signal
 
     from glidecli.cli import main
 
     out, err = io.StringIO(), io.StringIO()
-    signals = [getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, n)]
-    handlers = {signum: signal.getsignal(signum) for signum in signals}
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            try:
-                main([str(a) for a in args])
-                status = 0
-            except SystemExit as exit_:
-                status = exit_.code if isinstance(exit_.code, int) else 1
-    finally:
-        for signum, handler in handlers.items():
-            signal.signal(signum, handler)
+    with signals_restored(), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            main([str(a) for a in args])
+            status = 0
+        except SystemExit as exit_:
+            status = exit_.code if isinstance(exit_.code, int) else 1
     return status, out.getvalue(), err.getvalue()
+
+
+def signals_restored():
+    """A context in which glidecli's main() may install its handlers of SIGINT, SIGTERM and
+    SIGHUP (as the console script does): the test process's handlers are back after it, so
+    no later test finds glidecli's handlers already installed."""
+    import contextlib
+    import signal
+
+    @contextlib.contextmanager
+    def restored():
+        names = ("SIGINT", "SIGTERM", "SIGHUP")
+        signals = [getattr(signal, n) for n in names if hasattr(signal, n)]
+        handlers = {signum: signal.getsignal(signum) for signum in signals}
+        try:
+            yield
+        finally:
+            for signum, handler in handlers.items():
+                signal.signal(signum, handler)
+
+    return restored()
 
 
 def glidecli_argv(*args):

@@ -29,6 +29,7 @@ from helpers import (
     memory_cap,
     no_hang,
     plain,
+    signals_restored,
 )
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
@@ -44,7 +45,7 @@ FIG_NAME = re.compile(r"^fig\d\d\.(csv|png|svg|pdf)$")
 def run(argv):
     """(exit status, stdout, stderr) of ``glidecli ARGV``, run in-process through main()."""
     runner = CliRunner()
-    with runner.isolation() as (out, err, _):
+    with signals_restored(), runner.isolation() as (out, err, _):
         try:
             main([str(a) for a in argv])
             status = 0
