@@ -36,8 +36,10 @@ def _histogram(ax, outcome, column, title, unit):
                 ax.hist(values, bins=BINS, range=(lo, hi), histtype="step", linewidth=1.2,
                         color=COLOURS[model], label=f"{LABELS[model]} ({len(values)})")
         ax.legend(fontsize=6.5, loc="best")
+    from ..writers.notation import mathtext
+
     ax.set_title(title)
-    ax.set_xlabel(unit)
+    ax.set_xlabel(mathtext(unit))         # W/cm^2 typeset as the simulate figure's units
     ax.set_ylabel("samples")
 
 
