@@ -513,8 +513,13 @@ def _plain(node, argument):
     plain types (dicts, lists, numbers).  A tree that contains itself, nests deeper than
     :data:`MAX_DEPTH` or holds more than :data:`MAX_NODES` values (a shared-structure bomb:
     a few lists referring to each other expand to billions) is refused with a ValueError
-    naming ``argument`` and where, after at most MAX_NODES steps."""
+    naming ``argument`` and where, after at most MAX_NODES steps; so is more text in all
+    than a spec file may hold (:data:`~glidecli.spec.MAX_SPEC_BYTES` characters: a 10 MB
+    note is no figure's)."""
+    from .spec import MAX_SPEC_BYTES
+
     budget = [MAX_NODES]
+    text = [MAX_SPEC_BYTES]
     active: set[int] = set()
 
     def walk(node, where):
@@ -526,6 +531,12 @@ def _plain(node, argument):
             node = node.tolist()
         elif isinstance(node, np.generic):
             return node.item()
+        if isinstance(node, str):
+            text[0] -= len(node)
+            if text[0] < 0:
+                raise ValueError(f"{argument}{where[:200]}: more than {MAX_SPEC_BYTES:,} "
+                                 "characters of text in all (what a spec file may hold); "
+                                 "refused")
         if not isinstance(node, (Mapping, list, tuple)):
             return node
         if id(node) in active:

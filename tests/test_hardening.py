@@ -749,6 +749,11 @@ CASE_TREE = {"vehicle": {"ballistic_coefficient": 300},
      "case: more than 100,000 values"),
     (lambda: __import__("glidecli").simulate({**CASE_TREE, "vehicle": _cycle()}),
      "case['vehicle']['family'] contains itself"),
+    (lambda: __import__("glidecli").figure(5, overrides={"notes": "x" * 10_000_000}),
+     "overrides['notes']: more than 1,000,000 characters of text"),
+    (lambda: __import__("glidecli").simulate({**CASE_TREE, "name": "n",
+                                              "notes": ["y" * 600_000] * 2}),
+     "case['notes'][1]: more than 1,000,000 characters of text"),
 ])
 def test_cycles_and_shared_structure_bombs_are_refused_at_once(no_runs, call, words):
     with memory_cap(256 << 20), no_hang(HANG):
