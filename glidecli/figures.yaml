@@ -87,11 +87,11 @@ figures:
     equations: Eq. (49), η = ln K_L + 2 ln u (shallow path, Eq. (48))
     family: {K_L: [5, 10, 20, 50, 100, 200]}
     grid:
-      u: {start: 0.1, stop: 1, n: 201}      # each curve starts where eta = eta_min if that is above 0.1
+      u: {start: 0.07, stop: 1, n: 201}     # each curve starts where eta = eta_min (K_L = 200: u = 0.0707)
     params: {eta_min: 0}                    # the ground: curves only where eta >= eta_min
     validation: {E: 10, u_start: 1}         # the full Eqs. (45) run from the shallow path at u_start
     plot: {xlabel: 'velocity $u = V/\sqrt{\lambda g}$', ylabel: 'altitude $\eta = h/\lambda$, Eq. (49)', xlim: [0, 1]}
-    notes: Low subsonic regime; each curve starts at the grid start or where it reaches the ground (u = 1/sqrt(K_L)).
+    notes: Low subsonic regime; each curve starts where it reaches the ground (u = 1/sqrt(K_L)).
 
   8:
     caption: Relationship between path inclination, instantaneous velocity, and lift to drag ratio for a shallow path.

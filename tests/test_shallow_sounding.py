@@ -92,20 +92,17 @@ def test_fig07_altitude_matches_the_dae(figure):
 
 
 def test_fig07_curves_only_above_the_ground(figure):
-    """Each curve runs from u = max(0.1, 1/sqrt(K_L)) (where eta = 0) to u = 1, >= 200 points."""
+    """Each curve runs from u = 1/sqrt(K_L) (where eta = 0; the grid starts at 0.07, below
+    K_L = 200's 0.0707) to u = 1, >= 200 points."""
     fig, res = figure(7)
     assert sorted(curves_of(res, "K_L")) == [5, 10, 20, 50, 100, 200]
+    assert fig.grid["u"].start < 1 / np.sqrt(200)
     for K_L, m in curves_of(res, "K_L").items():
         u, eta = res.column("u")[m], res.column("eta")[m]
         assert m.sum() >= 200 and np.all(eta >= 0) and np.all(np.diff(u) > 0)
-        assert u[0] == pytest.approx(max(0.1, 1 / np.sqrt(K_L)), rel=1e-14) and u[-1] == 1
-        if K_L <= 100:              # starts on the ground: exactly 0, not a logarithm's residue
-            assert eta[0] == 0 and res.column("h_ft")[m][0] == 0
+        assert u[0] == pytest.approx(1 / np.sqrt(K_L), rel=1e-14) and u[-1] == 1
+        assert eta[0] == 0 and res.column("h_ft")[m][0] == 0     # exactly: no log's residue
         assert eta[-1] == pytest.approx(np.log(K_L), rel=1e-14)     # at u = 1, sigma = 1/K_L
-    m = curves_of(res, "K_L")[200]
-    assert res.column("eta")[m][0] == pytest.approx(np.log(2), rel=1e-14)   # 200 * 0.1^2 = 2
-    k = np.nonzero(m)[0][0]
-    assert res.column("h_ft")[k] == pytest.approx(np.log(2) * 23200, rel=1e-12)
 
 
 # --------------------------------------------------------------------------- Fig. 8
@@ -565,16 +562,17 @@ def test_spec_errors_name_the_key(tmp_path, number, old, new, key, words):
 def test_fig07_ground_starts_are_exact_zeros(figure):
     """A curve that starts on the ground starts at eta = 0 and h = 0 exactly (Eq. 49 through
     its logarithms gave 4.4e-16 for K_L = 10 and 8.9e-16 for K_L = 100, h = 1e-11 ft), at the
-    ground speed 1/sqrt(K_L) to rounding; K_L = 200 starts at the grid start, above ground."""
+    ground speed 1/sqrt(K_L) to rounding: every curve, K_L = 200 (u = 0.0707) too, is drawn
+    down to its end on the ground."""
     _, res = figure(7)
-    for K_L, m in curves_of(res, "K_L").items():
+    curves = curves_of(res, "K_L")
+    assert sorted(curves) == [5, 10, 20, 50, 100, 200]
+    for K_L, m in curves.items():
         u, eta, h = res.column("u")[m], res.column("eta")[m], res.column("h_ft")[m]
-        if K_L <= 100:
-            assert eta[0] == 0.0 and h[0] == 0.0, K_L
-            assert u[0] == pytest.approx(max(0.1, 1 / np.sqrt(K_L)), rel=2e-16)
-        else:
-            assert eta[0] == pytest.approx(np.log(K_L * 0.01), rel=1e-15)
+        assert eta[0] == 0.0 and h[0] == 0.0, K_L
+        assert u[0] == pytest.approx(1 / np.sqrt(K_L), rel=2e-16)
         assert np.all(eta[1:] > 0)
+    assert len(res.marks) == 6 and not [a for a in res.annotations if "mid-air" in a.text]
 
 
 def test_exact_altitude_above_a_floor():
@@ -619,14 +617,14 @@ def test_fig07_marks_are_the_solvers_ground_speeds(figure):
     point of that curve, and Eq. (49) gives 0 there to rounding."""
     fig, res = figure(7)
     curves = curves_of(res, "K_L")
-    assert len(res.marks) == 5
+    assert len(res.marks) == 6
     for mark in res.marks:
         K_L = fig.family[mark.group]
         assert mark.x == pytest.approx(1 / np.sqrt(K_L), rel=2e-16) and mark.y == 0.0
         m = curves[K_L]
         assert res.column("u")[m][0] == mark.x and res.column("eta")[m][0] == mark.y
         assert abs(np.log(K_L) + 2 * np.log(mark.x)) < 1e-15
-    assert 200 not in [fig.family[mark.group] for mark in res.marks]
+    assert sorted(fig.family[mark.group] for mark in res.marks) == [5, 10, 20, 50, 100, 200]
     assert "1/\\sqrt{K_L}" in res.annotations[0].text
 
 
@@ -691,7 +689,7 @@ def test_fig10_11_inset_is_the_climb_fraction(figure, number, fam):
 # --------------------------------------------------------------------------- bounds
 FIG10_GRID = "K_D: [0, 0.01, 0.1, 1]}\n    grid:\n      u1: {start: 0, stop: 10, n: 401}"
 FIG11_GRID = "eta1: [0, 1, 2, 4]}\n    grid:\n      u1: {start: 0, stop: 10, n: 401}"
-FIG7_GRID = "u: {start: 0.1, stop: 1, n: 201}"
+FIG7_GRID = "u: {start: 0.07, stop: 1, n: 201}"
 FIG7_VALIDATION = "validation: {E: 10, u_start: 1}"
 FIG8_VALIDATION = "validation: {K_L: 100, u_start: 1}"
 FIG9_VALIDATION = "validation: {K_L: 200, E: 10, u_start: 1.5}"
