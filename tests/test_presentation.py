@@ -143,3 +143,24 @@ def test_pdf_and_svg_keep_their_text_in_truetype(subset_vectors, tmp_path):
     assert "entrance angle" in reader.pages[0].extract_text()
     svg = subset_vectors["fig31.svg"].decode("utf-8")
     assert svg.count("<text") > 20 and "Total acceleration at the lowest point" in svg
+
+
+def test_fig16_alpha_max_label_stands_off_the_peak_markers(drawn):
+    """The label of the deceleration maxima (Fig. 16) stands at least 20 points off every
+    marker at the peak (each C's maximum, the light body's cross: it ended 8 points from them,
+    read as one of their labels) and touches no inset."""
+    _, result, figure = drawn[16]
+    figure.canvas.draw()
+    ax = figure.axes[0]
+    (label,) = [t for t in ax.texts if t.get_text().startswith(r"$\alpha_{\max}$")]
+    box = label.get_window_extent().expanded(1.0, 1.0)
+    peaks = [(m.x, m.y) for m in result.marks if m.y > 0.3]
+    assert len(peaks) >= 3
+    clear = 20 * figure.dpi / 72
+    for x, y in peaks:
+        px, py = ax.transData.transform((x, y))
+        dx = max(box.x0 - px, 0.0, px - box.x1)
+        dy = max(box.y0 - py, 0.0, py - box.y1)
+        assert (dx * dx + dy * dy) ** 0.5 >= clear, (x, y, dx, dy)
+    for inset in figure.axes[1:]:
+        assert not box.overlaps(inset.get_window_extent()), "the label touches the inset"

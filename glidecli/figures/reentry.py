@@ -229,7 +229,7 @@ def deceleration_distribution(fig, const):
         first = k == 0
         marks.append(Mark(float(rs.deceleration_max_point(C)), float(rs.deceleration_max(C)) / C,
                           r"$\alpha_{\max}$ (Eq. (75); inset)" if first else None, group=k,
-                          offset=(-8.0, -3.0), align="right"))
+                          offset=(-40.0, -3.0), align="right"))
         marks.append(Mark(float(rs.velocity_max_point(C)), 0.0,
                           r"$\alpha = 0$ at $u_{\max}$" if first else None, group=k,
                           offset=(4.0, -11.0)))
