@@ -601,13 +601,15 @@ def test_secondary_scales_physical_units(figure):
 
 
 def test_notes_state_the_reference_speed_from_the_constants(tmp_path):
-    """The note under Figs. 25-31 gives sqrt(lambda g) = 864 ft/s, computed: another lambda
-    changes it (and Figs. 22-24 state lambda)."""
+    """The note under Figs. 26-31 (whose u1 is a speed) gives sqrt(lambda g) = 864 ft/s,
+    computed: another lambda changes it (and Figs. 22-24 state lambda); Fig. 25, angles only,
+    names no speed that belongs to none of its curves."""
     from glidecli.pipeline import compute
 
     spec = load_spec()
-    for n in range(25, 32):
+    for n in range(26, 32):
         assert "= 864 ft/s" in compute(spec, n)[1].note
+    assert "ft/s" not in compute(spec, 25)[1].note
     assert "23,200 ft" in compute(spec, 22)[1].note
     path = tmp_path / "spec.yaml"
     path.write_text(default_spec_text().replace("lambda_ft: 23200", "lambda_ft: 20000"),

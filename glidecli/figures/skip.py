@@ -303,10 +303,10 @@ def entry_speed_factor(fig, const):
 
 def _acceleration_note(number, const):
     ref = display_number(round(reference_speed_sec5(const)))
-    if number == 25:
+    if number == 25:      # angles only: no speed belongs to any curve here
         return ("The report's Eq. (99), $K_L\\sigma_1$ dropped: $\\gamma^*$ depends on "
                 "$\\gamma_1$ and $E$ alone and lies between $\\gamma_1$ and 0 (the descending "
-                f"branch); $\\sqrt{{\\lambda g}}$ = {ref} ft/s.")
+                "branch).")
     equation = "(98)" if QUANTITY[number][1] == "max" else "(100)"
     return (f"Divided by $u_1^2$, $K_L\\sigma_1$ dropped: the report's Eq. {equation} with "
             f"$u_1^2$ for $u_1$; $u_1 = V_1/\\sqrt{{\\lambda g}}$, $\\sqrt{{\\lambda g}}$ = "
