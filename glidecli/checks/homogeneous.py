@@ -287,7 +287,8 @@ def verify05(fig, const):
         # units.max_relative_deviation would divide 0 by 0
         return float(np.max(np.abs(q - f[sel]) / np.maximum(np.abs(q), 1e-12)))
 
-    note = "quadrature of dxi/du, dtau/du (Sec. 4.4); exact for level flight, no validation"
+    note = ("quadrature over u of the range and time integrands (Sec. 4.4); exact for level "
+            "flight, no validation")
     return [Check(5, "A", "A(u)", dev(qa, A), None, note=note, key="A"),
             Check(5, "B", "B(u)", dev(qb, B), None, note=note, key="B")]
 
