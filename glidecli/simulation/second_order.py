@@ -1,0 +1,243 @@
+"""Chapman's second-order theory for a case of ``glidecli simulate`` (the ``second_order``
+column): Eq. (C8) of :mod:`glidecli.solver.chapman` integrated once in u, from the entry to
+the first stop condition, and mapped back to altitude, speed, time, deceleration and heat flux.
+
+The reference radius and gravity of Chapman's variables (his first assumption holds r
+constant) are the entry's, r = R + h1 and g = g0 (R/r)^2, so that u1 is the entry speed over
+the circular speed there (the surface's, r = R, was measured 3-7% high on the shallow
+ballistic entries at circular speed, the entry's within 2%); the exponential
+atmosphere's scale height is H.  The entry state is (u1, Z1) from the entry density, Z1 > 0.
+Stop conditions, as named events of the one integration (:func:`glidecli.motion.integrate.
+integrate`): ``ceiling`` (the density falls back to the ceiling's: Chapman's "Z returns to
+Z1" read for the density, Z/u, since u has fallen meanwhile; a skip-out, one pulse only),
+``ground`` (the density reaches the stop altitude's), ``slow`` (the mapped speed falls to
+stop.speed), ``vertical`` (the theory's path turns vertical, cos gamma -> 0, where u no longer
+measures the speed), and u = u1 / 1000 as the last resort.
+
+Not evaluated (a note says why, nothing else changes): no atmosphere, a homogeneous one (no
+scale height: Eq. C7 needs the exponential law), the us1976 atmosphere (not exponential), an
+entry with no horizontal speed (|gamma1| = 90 deg: u1 = 0).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..motion.chapman import chapman_rhs, chapman_state
+from ..motion.heating import stagnation_heat_flux
+from ..motion.integrate import Event, IntegrationError, Trajectory, event, integrate
+from ..solver import chapman as ch
+
+if TYPE_CHECKING:
+    from .case import Case
+
+U_END_FRACTION = 1e-3          # the integration ends at u1 / 1000 if nothing stops it first
+VERTICAL_SINE = 1.0 - 1e-9     # |sin gamma| at which the theory's path counts as vertical
+QUANTITIES = ("peak_load", "peak_decel", "h_peak", "V_peak", "t_peak", "x_peak", "heat_peak",
+              "h_heat", "V_heat", "t_heat", "heat_load", "range", "time", "V_final")
+STOPS = {"ceiling": "the density fell back to the ceiling's: a skip-out (one pulse only)",
+         "ground": "reached the stop altitude", "slow": "slowed to the stop speed",
+         "vertical": "its path turned vertical (cos gamma -> 0), where u no longer measures "
+                     "the speed",
+         None: f"u fell to u1/{1 / U_END_FRACTION:g} without meeting a stop condition"}
+
+
+@dataclass
+class SecondOrder:
+    """The second-order prediction of a case (SI; NaN where none).  ``evaluated``: whether the
+    theory could be evaluated at all (else ``notes`` say why); ``groups``: u1, Z1,
+    sqrt(R/H); ``inside``/``reasons``: the domain verdict (see :func:`judge`)."""
+    evaluated: bool = False
+    values: dict[str, float] = field(default_factory=lambda: dict.fromkeys(QUANTITIES, math.nan))
+    groups: dict[str, float] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    inside: bool | None = None
+    reasons: list[str] = field(default_factory=list)
+    stop: str | None = None
+    peak_interior: bool = False
+    lift_tangent: float = math.nan     # max |E tan gamma| from the entry to the peak
+    curve: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Scales:
+    """The dimensional constants of one case: the reference radius and gravity of Chapman's
+    variables, the scale height, beta, g0 (for loads in g0), rho0."""
+    r: float
+    g: float
+    H: float
+    beta: float
+    g0: float
+    rho0: float
+
+    @property
+    def k(self) -> float:
+        return math.sqrt(self.r / self.H)
+
+    def density(self, Z, u):
+        return ch.density(Z, u, self.beta, self.r, self.H)
+
+    def altitude(self, Z, u):
+        return ch.altitude_exponential(self.density(Z, u), self.rho0, self.H)
+
+    def rho_group(self, rho):
+        """Z/u for the density rho (Eq. C5): the density in the state's terms."""
+        return rho / (2.0 * self.beta) * math.sqrt(self.r * self.H)
+
+
+def scales(case: Case) -> Scales:
+    """The :class:`Scales` of an exponential-atmosphere case (r = R + h1, g = g0 (R/r)^2)."""
+    atm = case.atmosphere
+    r = case.radius + case.h1
+    return Scales(r, case.g0 * (case.radius / r) ** 2, atm.H, case.beta, case.g0, atm.rho0)
+
+
+def solve(u1: float, Z1: float, gamma1: float, k: float, E: float, *, gravity: bool = True,
+          ceiling: float | None = None, ground: float | None = None,
+          slow: float | None = None, u_end: float | None = None, what: str = "Chapman",
+          profile: str = "tight") -> Trajectory:
+    """Integrate Eq. (C8) from (u1, Z1) downwards in u; a Trajectory of (Z, Z', tau, theta, w)
+    with the events ``peak`` (deceleration maximum), ``heating`` (heat-flux maximum) and the
+    terminal ``ceiling`` (Z/u falls to ``ceiling``), ``ground`` (Z/u rises to ``ground``),
+    ``slow`` (u / cos gamma falls to ``slow`` = V_stop / sqrt(g r)) and ``vertical``."""
+    Z, dZ = ch.initial_state(u1, Z1, gamma1, k)
+    args = (k, E, gravity)
+
+    def decel_slope(u, y, *a):
+        Z_, dZ_, d2Z, _, _ = chapman_state(u, y, *a)
+        return ch.log_deceleration_slope(u, Z_, dZ_, d2Z, k)
+
+    def heat_slope(u, y, *a):
+        Z_, dZ_, d2Z, _, _ = chapman_state(u, y, *a)
+        return ch.log_heat_flux_slope(u, Z_, dZ_, d2Z, k)
+
+    events: list[Event] = [
+        event("peak", decel_slope, direction=1),
+        event("heating", heat_slope, direction=1),
+        event("vertical", lambda u, y, *a: chapman_state(u, y, *a)[3] + VERTICAL_SINE,
+              terminal=True, direction=-1)]
+    if ceiling is not None:
+        # just below the entry's own value, so that the start (exactly on it) is no crossing
+        level = ceiling * (1.0 - 1e-12)
+        events.append(event("ceiling", lambda u, y, *a: y[0] / u - level, terminal=True,
+                            direction=-1))
+    if ground is not None:
+        events.append(event("ground", lambda u, y, *a: y[0] / u - ground, terminal=True,
+                            direction=1))
+    if slow is not None:
+        events.append(event("slow", lambda u, y, *a: u / chapman_state(u, y, *a)[4] - slow,
+                            terminal=True, direction=-1))
+    end = u1 * U_END_FRACTION if u_end is None else u_end
+    return integrate(chapman_rhs, (u1, end), [Z, dZ, 0.0, 0.0, 0.0], args=args,
+                     events=events, profile=profile, dense=True, what=what)
+
+
+def not_evaluated(case: Case) -> str | None:
+    """Why the theory cannot be evaluated for ``case``, or None."""
+    atm = case.atmosphere
+    if atm.vacuum:
+        return "no atmosphere"
+    if atm.kind == "homogeneous":
+        return "a homogeneous atmosphere has no scale height (Eq. C7 needs rho ~ exp(-h/H))"
+    if atm.kind != "exponential":
+        return f"the theory needs the exponential atmosphere (this case: {atm.kind})"
+    if abs(case.gamma1) >= 0.5 * math.pi * (1.0 - 1e-12):
+        return "a vertical entry has no horizontal speed (u1 = 0)"
+    return None
+
+
+def predict_second_order(case: Case) -> SecondOrder:
+    """The second-order prediction of ``case`` (:class:`SecondOrder`)."""
+    out = SecondOrder()
+    why = not_evaluated(case)
+    if why is not None:
+        out.notes.append(f"second order (Chapman): not evaluated: {why}")
+        return out
+    sc = scales(case)
+    k = sc.k
+    rho = case.atmosphere.density
+    u1 = float(ch.speed_ratio(case.V1, case.gamma1, sc.g, sc.r))
+    Z1 = float(ch.density_group(rho(case.h1), u1, sc.beta, sc.r, sc.H))
+    out.groups = {"u1_chapman": u1, "Z1": Z1, "sqrt_R_over_H": k}
+    try:
+        traj = solve(u1, Z1, case.gamma1, k, case.E, ceiling=sc.rho_group(rho(case.ceiling)),
+                     ground=sc.rho_group(rho(case.stop_altitude)),
+                     slow=None if case.stop_speed is None
+                     else case.stop_speed / math.sqrt(sc.g * sc.r),
+                     what=f"second order (Chapman), {case.name}")
+    except (IntegrationError, ValueError, ArithmeticError) as err:
+        out.notes.append(f"second order (Chapman): no solution: {err}")
+        return out
+    out.evaluated = True
+    out.stop = traj.terminated_by
+    _fill(case, sc, traj, out)
+    judge(case, out)
+    return out
+
+
+def _point(case, sc, u, y):
+    """The dimensional state at one point of the solution: dict t, x, h, V, gamma, decel,
+    load, flux."""
+    Z, _, _, s, c = chapman_state(u, y, sc.k, case.E)
+    tau, theta = float(y[2]), float(y[3])
+    rho = float(sc.density(Z, u))
+    V = float(ch.speed(u, c, sc.g, sc.r))
+    decel = float(ch.deceleration(u, Z, c, sc.k)) * sc.g / sc.g0
+    flux = (stagnation_heat_flux(rho, V, case.nose_radius, case.heat_k)
+            if case.nose_radius is not None else math.nan)
+    return {"t": tau * math.sqrt(sc.H / sc.g), "x": case.radius * theta,
+            "h": float(ch.altitude_exponential(rho, sc.rho0, sc.H)), "V": V,
+            "gamma": math.asin(max(-1.0, min(1.0, s))), "decel": decel,
+            "load": decel * math.sqrt(1.0 + case.E ** 2), "flux": flux}
+
+
+def _largest(case, sc, traj, name, key):
+    """The largest ``key`` among the event ``name``'s occurrences and the two ends."""
+    candidates = [(float(traj.t[0]), traj.y[:, 0], "entry"),
+                  (traj.t_final, traj.y_final, "stop")]
+    candidates += [(u, y, "maximum") for u, y in zip(*traj.events[name])]
+    points = [dict(_point(case, sc, float(u), y), u=float(u), kind=kind)
+              for u, y, kind in candidates]
+    return max(points, key=lambda p: p[key])
+
+
+def _fill(case, sc, traj, out):
+    v = out.values
+    peak = _largest(case, sc, traj, "peak", "decel")
+    end = _point(case, sc, traj.t_final, traj.y_final)
+    v.update(peak_load=peak["load"], peak_decel=peak["decel"], h_peak=peak["h"],
+             V_peak=peak["V"], t_peak=peak["t"], x_peak=peak["x"], range=end["x"],
+             time=end["t"], V_final=end["V"])
+    if case.nose_radius is not None:
+        heat = _largest(case, sc, traj, "heating", "flux")
+        v.update(heat_peak=heat["flux"], h_heat=heat["h"], V_heat=heat["V"], t_heat=heat["t"])
+        c_q = case.heat_k * math.sqrt(2.0 * sc.beta / (case.nose_radius * math.sqrt(
+            sc.r * sc.H))) * (sc.g * sc.r) ** 1.5
+        v["heat_load"] = c_q * math.sqrt(sc.H / sc.g) * float(traj.y_final[4])
+    u = np.linspace(float(traj.t[0]), traj.t_final, 400)
+    pts = [_point(case, sc, float(x), y) for x, y in zip(u, traj(u).T)]
+    out.curve = {key: np.array([p[key] for p in pts]) for key in pts[0]}
+    out.notes.append(f"second order (Chapman): {STOPS[out.stop]}")
+    out.peak_interior = peak["kind"] == "maximum"
+    if not out.peak_interior:
+        out.notes.append("second order (Chapman): the largest deceleration is at an end of "
+                         "the solution, not at an interior maximum")
+    # Chapman's second assumption along the path, from the entry to the peak
+    u_to_peak = np.linspace(float(traj.t[0]), peak["u"], 200)
+    sines = [chapman_state(float(x), y, sc.k, case.E)[3] for x, y in zip(u_to_peak,
+                                                                          traj(u_to_peak).T)]
+    out.lift_tangent = max(abs(case.E * math.tan(math.asin(max(-1.0, min(1.0, s_)))))
+                           if abs(s_) < 1.0 else math.inf for s_ in sines)
+
+
+def judge(case: Case, out: SecondOrder) -> None:
+    """The domain verdict (filled in by the measured grid; see docs/SIMULATE.md)."""
+    out.inside = None
+    out.reasons = ["not yet judged"]
+
+
+def result_row_values(pred: SecondOrder) -> dict[str, Any]:
+    return dict(pred.values)
