@@ -357,7 +357,7 @@ def claims(spec=None) -> Table:
 class Simulation:
     """A simulated entry: the validated ``case`` (SI inside), the ``runs`` by model ("flat",
     "spherical"), the closed form's ``prediction``, and as tables in the case file's units:
-    ``summary`` (quantity, unit, closed_form, flat, spherical: the rows of ``glidecli
+    ``summary`` (quantity, unit, closed_form, flat, spherical, second_order: the rows of ``glidecli
     simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
     model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
     block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
@@ -515,7 +515,7 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     import io
 
     from .simulation.batch import _prediction
-    from .simulation.output import history_csv, notes_for, summary_rows
+    from .simulation.output import SUMMARY_HEADER, history_csv, notes_for, summary_rows
     from .simulation.run import simulate_case
 
     if max_load is not None and (isinstance(max_load, bool) or not isinstance(
@@ -525,9 +525,8 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     runs = simulate_case(loaded)
     pred = _prediction(loaded)
     rows = summary_rows(loaded, runs, pred)
-    summary = Table(("quantity", "unit", "closed_form", "flat", "spherical"),
-                    {k: [r[i] for r in rows] for i, k in enumerate(
-                        ("quantity", "unit", "closed_form", "flat", "spherical"))})
+    summary = Table(SUMMARY_HEADER, {k: [r[i] for r in rows]
+                                     for i, k in enumerate(SUMMARY_HEADER)})
     reader = list(csv.reader(io.StringIO(history_csv(loaded, runs))))
     head, body = reader[0], reader[1:]
     history = Table(head, {h: [row[j] if j == 0 else float(row[j]) if row[j] else math.nan

@@ -63,14 +63,16 @@ def _case_outputs(case, runs, pred, base, formats, dpi, summary):
 
 def _prediction(case):
     from .closed_form import Prediction, groups_for, predict
+    from .second_order import attach
 
     try:
-        return predict(case)
+        pred = predict(case)
     except (ValueError, ArithmeticError) as err:    # the closed form cannot take this case
         pred = Prediction(groups=groups_for(case))
         pred.notes.append(f"no closed form: the report's formulas cannot take this case "
                           f"({' '.join(str(err).split())[:160]})")
-        return pred
+    attach(case, pred)                  # Chapman's second-order theory, beside it
+    return pred
 
 
 def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):

@@ -51,6 +51,7 @@ import numpy as np
 if TYPE_CHECKING:
     from .case import Case
     from .domain import Domain
+    from .second_order import SecondOrder
 
 GLIDE_MAX_ANGLE_DEG = 5.0
 GLIDE_EQUILIBRIUM_TOLERANCE = 0.25
@@ -72,6 +73,7 @@ class Prediction:
     groups: dict[str, float] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     domains: list[Domain] = field(default_factory=list)
+    second_order: SecondOrder | None = None     # Chapman's theory (second_order.attach)
 
 
 def quadrature(f, a, b, what, rtol=1e-11):

@@ -18,7 +18,7 @@ if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
 
 MODEL_ORDER = ("flat", "spherical")
-SUMMARY_HEADER = ("quantity", "unit", "closed_form", "flat", "spherical")
+SUMMARY_HEADER = ("quantity", "unit", "closed_form", "flat", "spherical", "second_order")
 GROUP_ROWS = ("C", "C_skip", "K_B", "K_L", "K_D", "E", "u1", "eta1", "pi1", "V1_over_circular")
 W_M2_PER_BTU_FT2_S = 1055.05585262 / 0.09290304     # 1 BTU (IT) / (ft^2 s) in W/m^2
 
@@ -55,8 +55,47 @@ def history_csv(case, runs):
     return "\n".join(lines) + "\n"
 
 
+# summary row -> (the second-order value's key in SecondOrder.values, its scale's name)
+SECOND_ORDER_ROWS = {
+    "peak_load_factor_g": "peak_load", "altitude_at_peak_load_factor": "h_peak",
+    "speed_at_peak_load_factor": "V_peak", "time_at_peak_load_factor_s": "t_peak",
+    "peak_deceleration_g": "peak_decel", "altitude_at_peak_deceleration": "h_peak",
+    "speed_at_peak_deceleration": "V_peak", "time_at_peak_deceleration_s": "t_peak",
+    "peak_dynamic_pressure": "peak_q", "altitude_at_peak_dynamic_pressure": "h_peak",
+    "time_at_peak_dynamic_pressure_s": "t_peak", "range_km": "range", "range_mi": "range",
+    "flight_time_s": "time", "final_speed": "V_final", "final_altitude": "h_final",
+    "peak_heat_flux": "heat_peak", "time_at_peak_heat_flux_s": "t_heat",
+    "altitude_at_peak_heat_flux": "h_heat", "speed_at_peak_heat_flux": "V_heat",
+    "heat_load": "heat_load"}
+
+
+def _second_order_column(case, rows, so):
+    """Each row extended by Chapman's second-order value (NaN where the theory has none), in
+    the row's unit; then the theory's groups and its domain verdict."""
+    from .second_order import second_order_value
+
+    u = case.units
+    _, _, flux, _ = heat_units(u)
+    scales = {"h": u.length, "V": u.length, "range": u.range_length, "q": u.pressure,
+              "flux": flux, "1": 1.0}
+    out = []
+    for r in rows:
+        value, scale = second_order_value(so, SECOND_ORDER_ROWS.get(r[0]))
+        out.append(r + (value / scales[scale],))
+    nan = math.nan
+    for name, value in so.groups.items():
+        out.append((name, "1", nan, nan, nan, value))
+    if so.evaluated:
+        out.append(("second_order_in_domain", "1", nan, nan, nan,
+                    nan if so.inside is None else float(so.inside)))
+    return out
+
+
 def summary_rows(case, runs, pred):
-    """[(quantity, unit, closed_form, flat, spherical)] with NaN for a missing value."""
+    """[(quantity, unit, closed_form, flat, spherical, second_order)] with NaN for a missing
+    value (the second-order column: Chapman's theory, :mod:`.second_order`)."""
+    from .second_order import attach
+
     u = case.units
     L = u.length
     nan = math.nan
@@ -112,7 +151,7 @@ def summary_rows(case, runs, pred):
         key = verdict.name.lower().replace("sec. ", "sec").replace(".", "_").replace("-", "_")
         value = nan if verdict.inside is None else float(verdict.inside)
         rows.append((f"{key}_in_domain", "1", value, nan, nan))
-    return rows
+    return _second_order_column(case, rows, attach(case, pred))
 
 
 def _heating_rows(case, row, ae):
@@ -145,11 +184,14 @@ def relative(a, b):
 
 
 def with_relatives(rows):
-    """Each row extended by flat/closed - 1, spherical/closed - 1, spherical/flat - 1."""
-    return [r + (relative(r[3], r[2]), relative(r[4], r[2]), relative(r[4], r[3])) for r in rows]
+    """Each row extended by flat/closed - 1, spherical/closed - 1, spherical/flat - 1 and
+    second_order/spherical - 1."""
+    return [r + (relative(r[3], r[2]), relative(r[4], r[2]), relative(r[4], r[3]),
+                 relative(r[5], r[4])) for r in rows]
 
 
-REL_HEADER = ("flat_vs_closed", "spherical_vs_closed", "spherical_vs_flat")
+REL_HEADER = ("flat_vs_closed", "spherical_vs_closed", "spherical_vs_flat",
+              "second_order_vs_spherical")
 
 
 def summary_csv(rows, relatives=False):
@@ -189,8 +231,8 @@ def summary_text(case, runs, pred, rows, fmt="text"):
                          for k, v in zip(keys, r)} for r in full],
                "stop": {m: r.stop_reason for m, r in runs.items()}, "notes": notes}
         return json.dumps(out, indent=2) + "\n"
-    head = SUMMARY_HEADER + ("flat/closed-1", "sph/closed-1", "sph/flat-1")
-    cells = [[r[0], r[1]] + [_fmt(v) for v in r[2:5]] + [_fmt(v, True) for v in r[5:]]
+    head = SUMMARY_HEADER + ("flat/closed-1", "sph/closed-1", "sph/flat-1", "2nd/sph-1")
+    cells = [[r[0], r[1]] + [_fmt(v) for v in r[2:6]] + [_fmt(v, True) for v in r[6:]]
              for r in full]
     section = f"Sec. {pred.section}" if pred.section else "none"
     name = escape_control(case.name)             # the user's text on a terminal: escaped
@@ -208,6 +250,10 @@ def notes_for(case, runs, pred):
         notes += [n for n in r.notes if "time limit" not in n and "skipped out" not in n]
     notes += pred.notes
     notes += [d.sentence() for d in pred.domains]
+    from .second_order import attach, sentence
+
+    so = attach(case, pred)
+    notes += so.notes + ([sentence(so)] if so.evaluated else [])
     return notes
 
 

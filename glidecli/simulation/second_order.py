@@ -36,7 +36,7 @@ if TYPE_CHECKING:
 
 U_END_FRACTION = 1e-3          # the integration ends at u1 / 1000 if nothing stops it first
 VERTICAL_SINE = 1.0 - 1e-9     # |sin gamma| at which the theory's path counts as vertical
-QUANTITIES = ("peak_load", "peak_decel", "h_peak", "V_peak", "t_peak", "x_peak", "heat_peak",
+QUANTITIES = ("peak_load", "peak_decel", "peak_q", "h_final", "h_peak", "V_peak", "t_peak", "x_peak", "heat_peak",
               "h_heat", "V_heat", "t_heat", "heat_load", "range", "time", "V_final")
 STOPS = {"ceiling": "the density fell back to the ceiling's: a skip-out (one pulse only)",
          "ground": "reached the stop altitude", "slow": "slowed to the stop speed",
@@ -209,14 +209,20 @@ def _fill(case, sc, traj, out):
     peak = _largest(case, sc, traj, "peak", "decel")
     end = _point(case, sc, traj.t_final, traj.y_final)
     v.update(peak_load=peak["load"], peak_decel=peak["decel"], h_peak=peak["h"],
-             V_peak=peak["V"], t_peak=peak["t"], x_peak=peak["x"], range=end["x"],
-             time=end["t"], V_final=end["V"])
+             V_peak=peak["V"], t_peak=peak["t"], x_peak=peak["x"],
+             peak_q=peak["decel"] * case.beta * case.g0)
+    if out.stop in ("ground", "ceiling", "slow"):     # the simulation's own stops
+        v.update(range=end["x"], time=end["t"], V_final=end["V"], h_final=end["h"])
+    else:
+        out.notes.append("second order (Chapman): its solution ends before the simulation's "
+                         "stop (range, flight time and final state not shown)")
     if case.nose_radius is not None:
         heat = _largest(case, sc, traj, "heating", "flux")
         v.update(heat_peak=heat["flux"], h_heat=heat["h"], V_heat=heat["V"], t_heat=heat["t"])
         c_q = case.heat_k * math.sqrt(2.0 * sc.beta / (case.nose_radius * math.sqrt(
             sc.r * sc.H))) * (sc.g * sc.r) ** 1.5
-        v["heat_load"] = c_q * math.sqrt(sc.H / sc.g) * float(traj.y_final[4])
+        if out.stop in ("ground", "ceiling", "slow"):
+            v["heat_load"] = c_q * math.sqrt(sc.H / sc.g) * float(traj.y_final[4])
     u = np.linspace(float(traj.t[0]), traj.t_final, 400)
     pts = [_point(case, sc, float(x), y) for x, y in zip(u, traj(u).T)]
     out.curve = {key: np.array([p[key] for p in pts]) for key in pts[0]}
@@ -233,11 +239,101 @@ def _fill(case, sc, traj, out):
                            if abs(s_) < 1.0 else math.inf for s_ in sines)
 
 
+# The verdict, from the measured map (docs/SIMULATE.md, tests/test_second_order.py): 560 cells
+# against the spherical integration (V1 / V_circ(h1) 0.3-1.4, gamma1 -0.5 to -45 deg, L/D 0,
+# 0.3, 1, 1.5, m/(C_D S) 1000 kg/m^2; and 10, 1e5 kg/m^2 at L/D 0 and 0.3), entry at 120 km,
+# Earth (R 6,371 km, g0 9.80665 m/s^2, H 7,200 m).  Inside the three criteria below, the 209
+# cells are within 7% of the spherical peak load factor and peak heat flux (at zero lift
+# within 2.2% and 3.5%).
+LIFT_TANGENT_MAX = 0.1        # Chapman's second assumption, |E tan gamma|, entry to peak
+GRAZING_ANGLE_DEG = 8.0       # above circular speed: |gamma1| at least this
+ACCURACY = "within 7% of the spherical peak load and peak heat flux (2.2% and 3.5% at zero lift)"
+GRID = {"speed_ratio": (0.3, 1.4), "angle_deg": (0.5, 45.0), "E": (0.0, 1.5), "Z1": 1e-3}
+EARTH = {"radius": 6371000.0, "g0": 9.80665, "H": 7200.0}
+
+
+def circular_ratio(case: Case) -> float:
+    """V1 over the circular speed at the entry altitude, sqrt(g0 R^2 / (R + h1))."""
+    return case.V1 / math.sqrt(case.g0 * case.radius ** 2 / (case.radius + case.h1))
+
+
+def outside_grid(case: Case, out: SecondOrder) -> list[str]:
+    """Why the case lies outside the measured map (empty when inside it)."""
+    why = []
+    if not (abs(case.radius / EARTH["radius"] - 1) <= 0.1 and abs(case.g0 / EARTH["g0"] - 1)
+            <= 0.1 and abs(case.atmosphere.H / EARTH["H"] - 1) <= 0.2):
+        why.append("not an Earth-like planet (radius and g0 within 10%, H within 20% of "
+                   "6,371 km, 9.80665 m/s^2, 7,200 m)")
+    ratio, angle = circular_ratio(case), abs(math.degrees(case.gamma1))
+    lo, hi = GRID["speed_ratio"]
+    if not lo <= ratio <= hi:
+        why.append(f"V1 / V_circ = {ratio:.3g} outside the map's [{lo:g}, {hi:g}]")
+    lo, hi = GRID["angle_deg"]
+    if not (lo <= angle <= hi and case.gamma1 < 0):
+        why.append(f"gamma1 = {math.degrees(case.gamma1):.3g} deg outside the map's "
+                   f"[-{hi:g}, -{lo:g}] deg")
+    if case.E > GRID["E"][1]:
+        why.append(f"L/D = {case.E:.3g} above the map's {GRID['E'][1]:g}")
+    if out.groups.get("Z1", 0.0) > GRID["Z1"]:
+        why.append(f"Z1 = {out.groups['Z1']:.3g} above the map's {GRID['Z1']:g} (an entry "
+                   "deep in the atmosphere)")
+    return why
+
+
 def judge(case: Case, out: SecondOrder) -> None:
-    """The domain verdict (filled in by the measured grid; see docs/SIMULATE.md)."""
-    out.inside = None
-    out.reasons = ["not yet judged"]
+    """``out.inside`` and ``out.reasons``: None outside the measured map (the reasons say
+    where), else True when all three criteria hold, False naming each that fails:
+
+    - Chapman's second assumption along the theory's own path, |E tan gamma| <= 0.1 from the
+      entry to the peak (:data:`LIFT_TANGENT_MAX`);
+    - the theory's largest deceleration an interior maximum (a shallow lifting entry from
+      circular speed has it at the end, where the equilibrium glide tends to 1/E);
+    - at or below circular speed, or |gamma1| >= 8 deg: above it, within a few degrees of the
+      grazing angle, the theory's capture and the integration's differ (+16% at 1.3 of
+      circular speed, -5 deg, zero lift; a factor of 25 at 1.1, -3 deg).
+    """
+    grid = outside_grid(case, out)
+    if grid:
+        out.inside, out.reasons = None, ["outside the measured map: " + "; ".join(grid)]
+        return
+    failing = []
+    if not out.lift_tangent <= LIFT_TANGENT_MAX:
+        failing.append(f"|(L/D) tan gamma| reaches {out.lift_tangent:.3g} before the peak "
+                       f"(> {LIFT_TANGENT_MAX:g}: Chapman's second assumption)")
+    if not out.peak_interior:
+        failing.append("the theory's largest deceleration is at an end of its solution, not "
+                       "at an interior maximum")
+    if circular_ratio(case) > 1.0 and abs(math.degrees(case.gamma1)) < GRAZING_ANGLE_DEG:
+        failing.append(f"above circular speed at |gamma1| < {GRAZING_ANGLE_DEG:g} deg (near "
+                       "the grazing angle the theory's capture is not the integration's)")
+    out.inside = not failing
+    out.reasons = failing or [f"measured {ACCURACY}"]
 
 
-def result_row_values(pred: SecondOrder) -> dict[str, Any]:
-    return dict(pred.values)
+def sentence(out: SecondOrder) -> str:
+    """The verdict in words, for the notes."""
+    head = {True: " is inside its domain", False: " is outside its domain",
+            None: ": domain not judged"}[out.inside]
+    return f"second order (Chapman){head}: " + "; ".join(out.reasons)
+
+
+def attach(case: Case, pred: Any) -> SecondOrder:
+    """The second-order prediction carried by a closed-form Prediction (computed once)."""
+    if getattr(pred, "second_order", None) is None:
+        pred.second_order = predict_second_order(case)
+    return pred.second_order
+
+
+SCALE_OF = {"peak_load": "1", "peak_decel": "1", "peak_q": "q", "h_peak": "h", "V_peak": "V",
+            "t_peak": "1", "x_peak": "range", "heat_peak": "flux", "h_heat": "h", "V_heat": "V",
+            "t_heat": "1", "heat_load": "flux", "range": "range", "time": "1", "V_final": "V",
+            "h_final": "h"}
+
+
+def second_order_value(out: SecondOrder, key: str | None) -> tuple[float, str]:
+    """(the SI value of ``key``, the name of its unit's scale) for a summary row; NaN where
+    the theory has none (not evaluated, no such quantity, or a quantity of the run's end when
+    the theory ended at another stop than the spherical integration would)."""
+    if key is None or not out.evaluated:
+        return math.nan, "1"
+    return float(out.values.get(key, math.nan)), SCALE_OF[key]
