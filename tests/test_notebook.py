@@ -229,7 +229,8 @@ def test_a_tables_html_shows_units_and_the_ends_of_a_long_table(fig19, capsule):
 def test_a_simulations_html_has_its_summary_notes_and_image(capsule):
     page = parsed(capsule._repr_html_())
     assert "capsule (SI units)" in page.all_text and "Sec. 5.3" in page.all_text
-    assert page.rows[0] == ["quantity", "unit", "closed_form", "flat", "spherical"]
+    assert page.rows[0] == ["quantity", "unit", "closed_form", "flat", "spherical",
+                            "second_order"]
     rows = {r[0]: r for r in page.rows[1:]}
     assert len(rows) == len(capsule.summary)
     peak = rows["peak_load_factor_g"]

@@ -228,7 +228,7 @@ def test_every_example_runs(examples_at_once, example):
     assert result.exit_code == 0, result.output
     summary = (out / f"{example.stem}-summary.csv").read_text()
     assert "nan" not in summary.lower()
-    assert summary.splitlines()[0] == "quantity,unit,closed_form,flat,spherical"
+    assert summary.splitlines()[0] == "quantity,unit,closed_form,flat,spherical,second_order"
     names = [r.split(",")[0] for r in summary.splitlines()]
     for q in ("peak_deceleration_g", "altitude_at_peak_deceleration",
               "speed_at_peak_deceleration", "flight_time_s", "final_speed"):
@@ -250,9 +250,10 @@ def test_summary_csv_on_stdout(tmp_path):
     assert "nan" not in result.stdout.lower()
     assert "1 case: 3 written" in result.stderr
     rows = list(csv.reader(io.StringIO(result.stdout)))
-    assert rows[0][:5] == ["quantity", "unit", "closed_form", "flat", "spherical"]
+    assert rows[0][:6] == ["quantity", "unit", "closed_form", "flat", "spherical",
+                           "second_order"]
     summary = (tmp_path / f"{example.stem}-summary.csv").read_text()
-    assert list(csv.reader(io.StringIO(summary))) == [r[:5] for r in rows]
+    assert list(csv.reader(io.StringIO(summary))) == [r[:6] for r in rows]
 
 
 @pytest.mark.slow

@@ -71,7 +71,7 @@ SECOND_ORDER_ROWS = {
 
 def _second_order_column(case, rows, so):
     """Each row extended by Chapman's second-order value (NaN where the theory has none), in
-    the row's unit; then the theory's groups and its domain verdict."""
+    the row's unit; then its domain verdict (its groups u1, Z1, sqrt(R/H) are in a note)."""
     from .second_order import second_order_value
 
     u = case.units
@@ -83,8 +83,6 @@ def _second_order_column(case, rows, so):
         value, scale = second_order_value(so, SECOND_ORDER_ROWS.get(r[0]))
         out.append(r + (value / scales[scale],))
     nan = math.nan
-    for name, value in so.groups.items():
-        out.append((name, "1", nan, nan, nan, value))
     if so.evaluated:
         out.append(("second_order_in_domain", "1", nan, nan, nan,
                     nan if so.inside is None else float(so.inside)))

@@ -36,8 +36,9 @@ if TYPE_CHECKING:
 
 U_END_FRACTION = 1e-3          # the integration ends at u1 / 1000 if nothing stops it first
 VERTICAL_SINE = 1.0 - 1e-9     # |sin gamma| at which the theory's path counts as vertical
-QUANTITIES = ("peak_load", "peak_decel", "peak_q", "h_final", "h_peak", "V_peak", "t_peak", "x_peak", "heat_peak",
-              "h_heat", "V_heat", "t_heat", "heat_load", "range", "time", "V_final")
+QUANTITIES = ("peak_load", "peak_decel", "peak_q", "h_final", "h_peak", "V_peak", "t_peak",
+              "x_peak", "heat_peak", "h_heat", "V_heat", "t_heat", "heat_load", "range",
+              "time", "V_final")
 STOPS = {"ceiling": "the density fell back to the ceiling's: a skip-out (one pulse only)",
          "ground": "reached the stop altitude", "slow": "slowed to the stop speed",
          "vertical": "its path turned vertical (cos gamma -> 0), where u no longer measures "
@@ -173,6 +174,8 @@ def predict_second_order(case: Case) -> SecondOrder:
         return out
     out.evaluated = True
     out.stop = traj.terminated_by
+    out.notes.append(f"second order (Chapman): u1 = {u1:.6g}, Z1 = {Z1:.6g}, "
+                     f"sqrt(R/H) = {k:.6g} (r = R + h1)")
     _fill(case, sc, traj, out)
     judge(case, out)
     return out
@@ -239,16 +242,19 @@ def _fill(case, sc, traj, out):
                            if abs(s_) < 1.0 else math.inf for s_ in sines)
 
 
-# The verdict, from the measured map (docs/SIMULATE.md, tests/test_second_order.py): 560 cells
-# against the spherical integration (V1 / V_circ(h1) 0.3-1.4, gamma1 -0.5 to -45 deg, L/D 0,
+# The verdict, from the measured map (docs/SIMULATE.md, tests/test_second_order.py): 600 cells
+# against the spherical integration (V1 / V_circ(h1) 0.3-1.5, gamma1 -0.5 to -45 deg, L/D 0,
 # 0.3, 1, 1.5, m/(C_D S) 1000 kg/m^2; and 10, 1e5 kg/m^2 at L/D 0 and 0.3), entry at 120 km,
-# Earth (R 6,371 km, g0 9.80665 m/s^2, H 7,200 m).  Inside the three criteria below, the 209
+# Earth (R 6,371 km, g0 9.80665 m/s^2, H 7,200 m).  Inside the three criteria below, the 217
 # cells are within 7% of the spherical peak load factor and peak heat flux (at zero lift
 # within 2.2% and 3.5%).
 LIFT_TANGENT_MAX = 0.1        # Chapman's second assumption, |E tan gamma|, entry to peak
 GRAZING_ANGLE_DEG = 8.0       # above circular speed: |gamma1| at least this
 ACCURACY = "within 7% of the spherical peak load and peak heat flux (2.2% and 3.5% at zero lift)"
-GRID = {"speed_ratio": (0.3, 1.4), "angle_deg": (0.5, 45.0), "E": (0.0, 1.5), "Z1": 1e-3}
+GRID_SPEED_RATIO = (0.3, 1.5)      # V1 / V_circ(h1)
+GRID_ANGLE_DEG = (0.5, 45.0)       # |gamma1|, descending
+GRID_MAX_E = 1.5
+GRID_MAX_Z1 = 1e-3
 EARTH = {"radius": 6371000.0, "g0": 9.80665, "H": 7200.0}
 
 
@@ -265,17 +271,17 @@ def outside_grid(case: Case, out: SecondOrder) -> list[str]:
         why.append("not an Earth-like planet (radius and g0 within 10%, H within 20% of "
                    "6,371 km, 9.80665 m/s^2, 7,200 m)")
     ratio, angle = circular_ratio(case), abs(math.degrees(case.gamma1))
-    lo, hi = GRID["speed_ratio"]
+    lo, hi = GRID_SPEED_RATIO
     if not lo <= ratio <= hi:
         why.append(f"V1 / V_circ = {ratio:.3g} outside the map's [{lo:g}, {hi:g}]")
-    lo, hi = GRID["angle_deg"]
+    lo, hi = GRID_ANGLE_DEG
     if not (lo <= angle <= hi and case.gamma1 < 0):
         why.append(f"gamma1 = {math.degrees(case.gamma1):.3g} deg outside the map's "
                    f"[-{hi:g}, -{lo:g}] deg")
-    if case.E > GRID["E"][1]:
-        why.append(f"L/D = {case.E:.3g} above the map's {GRID['E'][1]:g}")
-    if out.groups.get("Z1", 0.0) > GRID["Z1"]:
-        why.append(f"Z1 = {out.groups['Z1']:.3g} above the map's {GRID['Z1']:g} (an entry "
+    if case.E > GRID_MAX_E:
+        why.append(f"L/D = {case.E:.3g} above the map's {GRID_MAX_E:g}")
+    if out.groups.get("Z1", 0.0) > GRID_MAX_Z1:
+        why.append(f"Z1 = {out.groups['Z1']:.3g} above the map's {GRID_MAX_Z1:g} (an entry "
                    "deep in the atmosphere)")
     return why
 

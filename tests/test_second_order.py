@@ -1,0 +1,146 @@
+"""The second_order column of ``glidecli simulate`` (Chapman's theory, glidecli.simulation.
+second_order): in every summary format and the API, its verdict held against the spherical
+integration on both sides of each criterion, and the cases it cannot evaluate."""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+
+import pytest
+
+from glidecli.simulation.case import parse_case
+from glidecli.simulation.closed_form import predict
+from glidecli.simulation.output import summary_rows, summary_text
+from glidecli.simulation.run import run_model, simulate_case
+from glidecli.simulation.second_order import (
+    ACCURACY,
+    circular_ratio,
+    predict_second_order,
+)
+
+V_CIRC_120 = math.sqrt(9.80665 * 6371000.0 ** 2 / 6491000.0)
+
+
+def _case(ratio, gamma_deg, beta=1000.0, E=0.0, nose=1.0, atmosphere=None):
+    atm = atmosphere or "{model: exponential, rho0: 1.225, scale_height: 7200}"
+    return parse_case(
+        f"atmosphere: {atm}\n"
+        f"vehicle: {{ballistic_coefficient: {beta!r}, lift_to_drag: {E!r}, "
+        f"nose_radius: {nose!r}}}\n"
+        f"entry: {{altitude: 120000.0, speed: {ratio * V_CIRC_120!r}, "
+        f"flight_path_angle_deg: {gamma_deg!r}}}\n"
+        "stop: {altitude: 0, time: 10800}\n", "<test>")
+
+
+def _against_spherical(case):
+    so = predict_second_order(case)
+    sph = run_model(case, "spherical", samples=2, profile="validation")
+    return so, so.values["peak_load"] / sph.peak["load"] - 1, (
+        so.values["heat_peak"] / sph.heat_peak["flux"] - 1)
+
+
+# --------------------------------------------------------------------------- the verdict
+@pytest.mark.parametrize("ratio, gamma_deg, E", [
+    (1.0, -2.0, 0.0), (0.4, -0.5, 0.0), (0.5, -8.0, 0.3), (1.0, -3.0, 0.3),
+    (0.8, -1.0, 1.0), (1.3, -12.0, 0.0), (1.5, -18.0, 0.3)])
+def test_inside_its_domain_it_is_within_7_percent(ratio, gamma_deg, E):
+    """Cells of the measured map on the inside (the worst ones among them: 0.4/-0.5 deg at zero
+    lift is the -2.1% and -3.5% of the ballistic bound, 0.5/-8 deg at L/D 0.3 the -5.8% and
+    -6.6% of the lifting one): peak load and peak heat flux within the promise."""
+    so, load, heat = _against_spherical(_case(ratio, gamma_deg, E=E))
+    assert so.inside is True, so.reasons
+    assert abs(load) <= 0.07 and abs(heat) <= 0.07
+    if E == 0:
+        assert abs(load) <= 0.022 and abs(heat) <= 0.035
+
+
+@pytest.mark.parametrize("ratio, gamma_deg, E, criterion, off", [
+    (1.0, -27.0, 1.0, "second assumption", 0.10),      # -12.1%
+    (0.3, -0.5, 1.0, "second assumption", 0.10),       # -13.6%
+    (1.0, -1.0, 1.0, "not at an interior maximum", 0.10),   # +15.4%
+    (1.3, -5.0, 0.0, "grazing angle", 0.10),            # +16.5%
+])
+def test_outside_its_domain_it_names_the_failing_criterion(ratio, gamma_deg, E, criterion,
+                                                          off):
+    so, load, _ = _against_spherical(_case(ratio, gamma_deg, E=E))
+    assert so.inside is False
+    assert any(criterion in r for r in so.reasons), so.reasons
+    assert abs(load) > off
+
+
+def test_outside_the_measured_map_it_is_not_judged():
+    so = predict_second_order(_case(1.7, -20.0))
+    assert so.evaluated and so.inside is None
+    assert "outside the measured map" in so.reasons[0] and "V1 / V_circ" in so.reasons[0]
+    assert circular_ratio(_case(1.7, -20.0)) == pytest.approx(1.7, rel=1e-12)
+
+
+# --------------------------------------------------------------------------- the column
+@pytest.fixture(scope="module")
+def capsule():
+    from pathlib import Path
+
+    case = parse_case((Path(__file__).parents[1] / "examples" / "capsule.yaml").read_text(),
+                      "capsule.yaml")
+    return case, simulate_case(case, samples=101), predict(case)
+
+
+def test_the_column_in_every_format(capsule):
+    case, runs, pred = capsule
+    rows = summary_rows(case, runs, pred)
+    by = {r[0]: r for r in rows}
+    so = pred.second_order
+    assert so is not None and so.evaluated
+    assert by["peak_load_factor_g"][5] == so.values["peak_load"]
+    assert by["altitude_at_peak_load_factor"][5] == so.values["h_peak"]
+    assert by["second_order_in_domain"][5] == 1.0
+    table = list(csv.reader(io.StringIO(summary_text(case, runs, pred, rows, "csv"))))
+    assert table[0][5] == "second_order" and table[0][-1] == "second_order_vs_spherical"
+    peak = next(r for r in table if r[0] == "peak_load_factor_g")
+    assert float(peak[-1]) == pytest.approx(so.values["peak_load"] / runs["spherical"].peak[
+        "load"] - 1, rel=1e-9)
+    data = json.loads(summary_text(case, runs, pred, rows, "json"))
+    row = next(r for r in data["rows"] if r["quantity"] == "peak_load_factor_g")
+    assert row["second_order"] == pytest.approx(so.values["peak_load"], rel=1e-12)
+    assert any("second order (Chapman) is inside its domain" in n for n in data["notes"])
+    text = summary_text(case, runs, pred, rows, "text")
+    assert "second_order" in text.splitlines()[1] and "2nd/sph-1" in text.splitlines()[1]
+    assert ACCURACY in text
+    assert "| second_order |" in summary_text(case, runs, pred, rows, "markdown")
+
+
+def test_the_api_summary_has_the_column():
+    from glidecli.api import simulate
+
+    run = simulate({"atmosphere": {"model": "exponential"},
+                    "vehicle": {"ballistic_coefficient": 500, "lift_to_drag": 0},
+                    "entry": {"altitude": 100000, "speed": 6000,
+                              "flight_path_angle_deg": -20},
+                    "stop": {"altitude": 0}})
+    assert "second_order" in run.summary.columns
+    k = list(run.summary["quantity"]).index("peak_load_factor_g")
+    assert run.summary["second_order"][k] == pytest.approx(
+        run.prediction.second_order.values["peak_load"], rel=1e-12)
+
+
+@pytest.mark.parametrize("atmosphere, why", [
+    ("{model: homogeneous, rho: 1.0}", "no scale height"),
+    ("{model: us1976}", "needs the exponential atmosphere"),
+    ("{model: none}", "no atmosphere")])
+def test_where_it_cannot_be_evaluated_a_note_says_why_and_nothing_else_changes(atmosphere,
+                                                                            why):
+    text = (f"atmosphere: {atmosphere}\nvehicle: {{ballistic_coefficient: 300, lift_to_drag: 0}}\n"
+            "entry: {altitude: 80000, speed: 3000, flight_path_angle_deg: -30}\n"
+            "stop: {altitude: 0}\nplanet: {model: spherical}\n")
+    case = parse_case(text, "<test>")
+    runs = simulate_case(case, samples=11)
+    pred = predict(case)
+    rows = summary_rows(case, runs, pred)
+    assert all(math.isnan(r[5]) for r in rows)
+    assert "second_order_in_domain" not in [r[0] for r in rows]
+    from glidecli.simulation.output import notes_for
+
+    chapman = [n for n in notes_for(case, runs, pred) if "Chapman" in n]
+    assert len(chapman) == 1 and "not evaluated: " in chapman[0] and why in chapman[0]
