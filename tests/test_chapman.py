@@ -119,7 +119,7 @@ def test_where_the_vehicle_matters_it_matters_to_the_theory_as_to_the_integratio
     g1, V1 = math.radians(gamma_deg), 0.8 * V_CIRCULAR
     exact = [_spherical_peak(V1, g1, b, 0.0) for b in (100.0, 10000.0)]
     theory = [_second_order_peak(V1, g1, b, 0.0) for b in (100.0, 10000.0)]
-    assert exact[0] / exact[1] < 0.9
+    assert 0.835 <= exact[0] / exact[1] <= 0.885        # 12-16% (docs/SIMULATE.md)
     assert theory[0] / theory[1] == pytest.approx(exact[0] / exact[1], rel=0.006)
 
 
@@ -132,6 +132,7 @@ def test_the_results_converge_as_the_entry_density_goes_to_zero():
     g1 = math.radians(-2.0)
     peaks = [_peak(solve(1.0, Z1, g1, K, 0.0, u_end=0.2), K)[1]
              for Z1 in (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)]
+    assert peaks[:5] == pytest.approx([9.1387, 9.1601, 9.1632, 9.16365, 9.16370], abs=6e-5)
     steps = np.abs(np.diff(peaks))
     assert np.all(steps[1:] < 0.2 * steps[:-1])
     assert steps[-1] < 1e-6 * peaks[-1]

@@ -57,17 +57,18 @@ def test_inside_its_domain_it_is_within_7_percent(ratio, gamma_deg, E):
 
 
 @pytest.mark.parametrize("ratio, gamma_deg, E, criterion, off", [
-    (1.0, -27.0, 1.0, "second assumption", 0.10),      # -12.1%
-    (0.3, -0.5, 1.0, "second assumption", 0.10),       # -13.6%
-    (1.0, -1.0, 1.0, "not at an interior maximum", 0.10),   # +15.4%
-    (1.3, -5.0, 0.0, "grazing angle", 0.10),            # +16.5%
+    (1.0, -27.0, 1.0, "second assumption", -0.121),
+    (0.3, -0.5, 1.0, "second assumption", -0.136),
+    (1.0, -1.0, 1.0, "not at an interior maximum", 0.154),
+    (1.3, -5.0, 0.0, "grazing angle", 0.165),
 ])
 def test_outside_its_domain_it_names_the_failing_criterion(ratio, gamma_deg, E, criterion,
                                                           off):
+    """The cells docs/SIMULATE.md quotes for each criterion, off by more than the 7%."""
     so, load, _ = _against_spherical(_case(ratio, gamma_deg, E=E))
     assert so.inside is False
     assert any(criterion in r for r in so.reasons), so.reasons
-    assert abs(load) > off
+    assert load == pytest.approx(off, abs=6e-4)
 
 
 def test_outside_the_measured_map_it_is_not_judged():
@@ -93,6 +94,7 @@ def test_the_column_in_every_format(capsule):
     by = {r[0]: r for r in rows}
     so = pred.second_order
     assert so is not None and so.evaluated
+    assert so.groups["Z1"] == pytest.approx(3.2155e-5, rel=1e-4)        # docs/SIMULATE.md
     assert by["peak_load_factor_g"][5] == so.values["peak_load"]
     assert by["altitude_at_peak_load_factor"][5] == so.values["h_peak"]
     assert by["second_order_in_domain"][5] == 1.0

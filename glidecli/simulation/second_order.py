@@ -3,9 +3,8 @@ column): Eq. (C8) of :mod:`glidecli.solver.chapman` integrated once in u, from t
 the first stop condition, and mapped back to altitude, speed, time, deceleration and heat flux.
 
 The reference radius and gravity of Chapman's variables (his first assumption holds r
-constant) are the entry's, r = R + h1 and g = g0 (R/r)^2, so that u1 is the entry speed over
-the circular speed there (the surface's, r = R, was measured 3-7% high on the shallow
-ballistic entries at circular speed, the entry's within 2%); the exponential
+constant) are the entry's, r = R + h1 and g = g0 (R/r)^2, so that u1 is the entry's
+horizontal speed over the circular speed there; the exponential
 atmosphere's scale height is H.  The entry state is (u1, Z1) from the entry density, Z1 > 0.
 Stop conditions, as named events of the one integration (:func:`glidecli.motion.integrate.
 integrate`): ``ceiling`` (the density falls back to the ceiling's: Chapman's "Z returns to
@@ -255,6 +254,7 @@ GRID_SPEED_RATIO = (0.3, 1.5)      # V1 / V_circ(h1)
 GRID_ANGLE_DEG = (0.5, 45.0)       # |gamma1|, descending
 GRID_MAX_E = 1.5
 GRID_MAX_Z1 = 1e-3
+GRID_SLACK = 1e-9                  # the map's own edge cells, through unit conversions
 EARTH = {"radius": 6371000.0, "g0": 9.80665, "H": 7200.0}
 
 
@@ -272,10 +272,10 @@ def outside_grid(case: Case, out: SecondOrder) -> list[str]:
                    "6,371 km, 9.80665 m/s^2, 7,200 m)")
     ratio, angle = circular_ratio(case), abs(math.degrees(case.gamma1))
     lo, hi = GRID_SPEED_RATIO
-    if not lo <= ratio <= hi:
+    if not lo * (1 - GRID_SLACK) <= ratio <= hi * (1 + GRID_SLACK):
         why.append(f"V1 / V_circ = {ratio:.3g} outside the map's [{lo:g}, {hi:g}]")
     lo, hi = GRID_ANGLE_DEG
-    if not (lo <= angle <= hi and case.gamma1 < 0):
+    if not (lo * (1 - GRID_SLACK) <= angle <= hi * (1 + GRID_SLACK) and case.gamma1 < 0):
         why.append(f"gamma1 = {math.degrees(case.gamma1):.3g} deg outside the map's "
                    f"[-{hi:g}, -{lo:g}] deg")
     if case.E > GRID_MAX_E:
@@ -343,3 +343,52 @@ def second_order_value(out: SecondOrder, key: str | None) -> tuple[float, str]:
     if key is None or not out.evaluated:
         return math.nan, "1"
     return float(out.values.get(key, math.nan)), SCALE_OF[key]
+
+
+# --------------------------------------------------------------------------- the measured map
+MAP_SPEED_RATIOS = tuple(round(0.3 + 0.1 * k, 6) for k in range(13))     # 0.3 ... 1.5
+MAP_ANGLES_DEG = (-0.5, -1.0, -2.0, -3.0, -5.0, -8.0, -12.0, -18.0, -27.0, -45.0)
+MAP_LIFT_TO_DRAG = (0.0, 0.3, 1.0, 1.5)
+MAP_BETA = 1000.0                 # kg/m^2; the map adds 10 and 1e5 at L/D 0 and 0.3
+MAP_EXTRA = ((10.0, (0.0, 0.3), (0.5, 1.0)), (1e5, (0.0, 0.3), (0.5, 1.0)))
+MAP_ENTRY_M = 120000.0
+
+
+def map_case(ratio: float, gamma_deg: float, E: float, beta: float = MAP_BETA) -> Case:
+    """A cell of the measured map: Earth, H = 7,200 m, entry at 120 km at ``ratio`` of the
+    circular speed there, a nose radius of 1 m (for the heat flux), down to the ground."""
+    from .case import parse_case
+
+    V1 = ratio * math.sqrt(9.80665 * 6371000.0 ** 2 / (6371000.0 + MAP_ENTRY_M))
+    return parse_case(
+        "atmosphere: {model: exponential, rho0: 1.225, scale_height: 7200}\n"
+        f"vehicle: {{ballistic_coefficient: {beta!r}, lift_to_drag: {E!r}, nose_radius: 1.0}}\n"
+        f"entry: {{altitude: {MAP_ENTRY_M!r}, speed: {V1!r}, "
+        f"flight_path_angle_deg: {gamma_deg!r}}}\n"
+        "stop: {altitude: 0, time: 10800}\n", "<second-order map>")
+
+
+def map_cell(ratio: float, gamma_deg: float, E: float,
+             beta: float = MAP_BETA) -> dict[str, Any]:
+    """One cell: the theory's peak load and heat flux against the spherical integration's
+    (:func:`.run.run_model`, validation tolerances), and the verdict."""
+    from .run import run_model
+
+    case = map_case(ratio, gamma_deg, E, beta)
+    so = predict_second_order(case)
+    sph = run_model(case, "spherical", samples=2, profile="validation")
+    assert sph.heat_peak is not None
+    return {"speed_ratio": ratio, "gamma1_deg": gamma_deg, "E": E, "beta": beta,
+            "second_order": so.values["peak_load"], "spherical": sph.peak["load"],
+            "rel_load": so.values["peak_load"] / sph.peak["load"] - 1.0,
+            "rel_heat": so.values["heat_peak"] / sph.heat_peak["flux"] - 1.0,
+            "inside": so.inside}
+
+
+def map_cells() -> list[tuple[float, float, float, float]]:
+    """(ratio, gamma1_deg, E, beta) of every cell of the measured map (600)."""
+    cells = [(r, g, E, MAP_BETA) for E in MAP_LIFT_TO_DRAG for r in MAP_SPEED_RATIOS
+             for g in MAP_ANGLES_DEG]
+    for beta, lifts, ratios in MAP_EXTRA:
+        cells += [(r, g, E, beta) for E in lifts for r in ratios for g in MAP_ANGLES_DEG]
+    return cells
