@@ -146,3 +146,30 @@ def test_where_it_cannot_be_evaluated_a_note_says_why_and_nothing_else_changes(a
 
     chapman = [n for n in notes_for(case, runs, pred) if "Chapman" in n]
     assert len(chapman) == 1 and "not evaluated: " in chapman[0] and why in chapman[0]
+
+
+def test_the_figure_draws_the_second_order_solution(capsule):
+    """Each panel has the dash-dotted second-order curve; the load panel marks its peak at the
+    column's time and load."""
+    import matplotlib
+
+    from glidecli.simulation.output import (
+        SECOND_ORDER_LABEL,
+        SIMULATE_RC,
+        simulation_figure,
+    )
+
+    case, runs, pred = capsule
+    with matplotlib.rc_context(SIMULATE_RC):
+        fig = simulation_figure(case, runs, pred)
+    so = pred.second_order
+    for ax in fig.axes[:3]:
+        assert any(line.get_label() == SECOND_ORDER_LABEL and line.get_linestyle() == "-."
+                   for line in ax.get_lines())
+    (mark,) = [line for line in fig.axes[2].get_lines()
+               if line.get_label() == SECOND_ORDER_LABEL and line.get_marker() == "+"]
+    assert mark.get_xdata()[0] == so.values["t_peak"]
+    assert mark.get_ydata()[0] == so.values["peak_load"]
+    load = [line for line in fig.axes[2].get_lines()
+            if line.get_label() == SECOND_ORDER_LABEL and line.get_linestyle() == "-."][0]
+    assert max(load.get_ydata()) <= so.values["peak_load"] * (1 + 1e-9)

@@ -380,6 +380,7 @@ def draw_simulation(fig, case, runs, pred):
                 entries.add(2, label, axes[3].plot(
                     [r.heat_peak["t"]], [r.heat_peak["flux"] / scale], "o", ms=3.5,
                     color=st["color"], label=label))
+    _second_order_curve(axes, case, pred, A, rl, entries)
     _closed_form_marks(axes, case, pred, A, rl, entries)
     _label_panels(axes, case, alt_unit, heating)
     fig.suptitle(_title(case), y=1.0 - 0.06 / fig.get_figheight(), va="top")
@@ -423,6 +424,31 @@ def _place(fig, entries, rows):
         fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.04 / height),
                    ncols=-(-len(handles) // rows), frameon=True, fontsize=LEGEND_FONT,
                    handler_map={tuple: HandlerTuple(ndivide=None)})
+
+
+SECOND_ORDER_LABEL = "second order (Chapman)"
+SECOND_ORDER_STYLE = dict(color="C2", ls="-.", lw=1.0)
+
+
+def _second_order_curve(axes, case, pred, A, rl, entries):
+    """Chapman's second-order solution (:mod:`.second_order`) as a dash-dotted curve on every
+    panel, where the theory was evaluated; its largest load marked with a + (one legend entry
+    for both)."""
+    from .second_order import attach
+
+    so = attach(case, pred)
+    if not so.evaluated or not so.curve:
+        return
+    c, u, st = so.curve, case.units, SECOND_ORDER_STYLE
+    label = SECOND_ORDER_LABEL
+    entries.add(0, label, axes[0].plot(c["x"] / rl, c["h"] / A, label=label, **st))
+    entries.add(0, label, axes[1].plot(c["V"] / u.length, c["h"] / A, label=label, **st))
+    entries.add(0, label, axes[2].plot(c["t"], c["load"], label=label, **st))
+    entries.add(0, label, axes[2].plot([so.values["t_peak"]], [so.values["peak_load"]], "+",
+                                       ms=6, color=st["color"], label=label))
+    if len(axes) > 3 and case.nose_radius is not None:
+        entries.add(0, label, axes[3].plot(c["t"], c["flux"] / heat_units(u)[2], label=label,
+                                           **st))
 
 
 def _closed_form_marks(axes, case, pred, A, rl, entries):
