@@ -173,3 +173,31 @@ def test_the_figure_draws_the_second_order_solution(capsule):
     load = [line for line in fig.axes[2].get_lines()
             if line.get_label() == SECOND_ORDER_LABEL and line.get_linestyle() == "-."][0]
     assert max(load.get_ydata()) <= so.values["peak_load"] * (1 + 1e-9)
+
+
+def test_the_map_of_simulate_map_in_csv_text_and_image():
+    """A corner of the map ``simulate --map`` writes: its CSV, text and image agree with the
+    cells (the verdict column too)."""
+    from glidecli.simulation.second_order import (
+        MAP_HEADER,
+        coarse_cells,
+        map_cell,
+        map_csv,
+        map_text,
+        render_map,
+    )
+
+    assert len(coarse_cells()) == 210
+    cells = [map_cell(r, g, E) for r, g, E in coarse_cells((0.5, 1.0), (-5.0, -27.0),
+                                                           (0.0, 1.0))]
+    table = list(csv.reader(io.StringIO(map_csv(cells))))
+    assert tuple(table[0]) == MAP_HEADER and len(table) == 9
+    for row, cell in zip(table[1:], cells):
+        assert float(row[6]) == pytest.approx(cell["rel_load"], rel=1e-9)
+        assert row[8] == ("" if cell["inside"] is None else str(int(cell["inside"])))
+    steep = next(c for c in cells if c["E"] == 1.0 and c["gamma1_deg"] == -27.0
+                 and c["speed_ratio"] == 1.0)
+    assert steep["inside"] is False and steep["rel_load"] == pytest.approx(-0.121, abs=6e-4)
+    text = map_text(cells)
+    assert "L/D = 1: peak load" in text and f"{100 * steep['rel_load']:.2f}*" in text
+    assert render_map(cells)[:4] == b"\x89PNG"

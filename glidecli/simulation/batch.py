@@ -148,5 +148,17 @@ def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, 
                             on_wait=progress.beat)
 
     outputs, text = map_outputs("", formats, dpi=dpi, summary=summary, mapper=mapper, **grid)
+    if not grid:                # the default map: Chapman's second-order map beside it
+        from . import second_order as so
+
+        cells = so.coarse_cells()
+        progress.phase("second-order map", len(cells))
+        found = parallel_map(so.map_cell, cells, jobs, on_done=progress.step,
+                             on_wait=progress.beat)
+        outputs["second-order-validity.csv"] = so.map_csv(found)
+        for fmt in formats:
+            outputs[f"second-order-validity.{fmt}"] = so.render_map(found, fmt, dpi)
+        if summary == "text":
+            text += "\n" + so.map_text(found)
     return {name: data if isinstance(data, bytes) else data.encode("utf-8")
             for name, data in outputs.items()}, text

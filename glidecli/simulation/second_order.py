@@ -376,13 +376,17 @@ def map_cell(ratio: float, gamma_deg: float, E: float,
 
     case = map_case(ratio, gamma_deg, E, beta)
     so = predict_second_order(case)
-    sph = run_model(case, "spherical", samples=2, profile="validation")
-    assert sph.heat_peak is not None
+    load, flux = math.nan, math.nan
+    try:
+        sph = run_model(case, "spherical", samples=2, profile="validation")
+        load = sph.peak["load"]
+        flux = sph.heat_peak["flux"] if sph.heat_peak else math.nan
+    except IntegrationError:        # an empty cell, never a number
+        pass
     return {"speed_ratio": ratio, "gamma1_deg": gamma_deg, "E": E, "beta": beta,
-            "second_order": so.values["peak_load"], "spherical": sph.peak["load"],
-            "rel_load": so.values["peak_load"] / sph.peak["load"] - 1.0,
-            "rel_heat": so.values["heat_peak"] / sph.heat_peak["flux"] - 1.0,
-            "inside": so.inside}
+            "second_order": so.values["peak_load"], "spherical": load,
+            "rel_load": so.values["peak_load"] / load - 1.0,
+            "rel_heat": so.values["heat_peak"] / flux - 1.0, "inside": so.inside}
 
 
 def map_cells() -> list[tuple[float, float, float, float]]:
@@ -392,3 +396,106 @@ def map_cells() -> list[tuple[float, float, float, float]]:
     for beta, lifts, ratios in MAP_EXTRA:
         cells += [(r, g, E, beta) for E in lifts for r in ratios for g in MAP_ANGLES_DEG]
     return cells
+
+
+# --------------------------------------------------------------------------- simulate --map
+MAP_HEADER = ("speed_ratio", "gamma1_deg", "lift_to_drag", "ballistic_coefficient_kg_m2",
+              "second_order_peak_load_g", "spherical_peak_load_g", "rel_load", "rel_heat_flux",
+              "second_order_in_domain")
+COARSE_SPEED_RATIOS = (0.3, 0.5, 0.7, 0.9, 1.0, 1.2, 1.4)
+COARSE_LIFT_TO_DRAG = (0.0, 0.3, 1.0)
+
+
+def coarse_cells(speed_ratios=COARSE_SPEED_RATIOS, angles_deg=MAP_ANGLES_DEG,
+                 lifts=COARSE_LIFT_TO_DRAG) -> list[tuple[float, float, float]]:
+    """(ratio, gamma1_deg, E) of the map ``simulate --map`` draws (210 cells by default)."""
+    return [(float(r), float(g), float(E)) for E in lifts for g in angles_deg
+            for r in speed_ratios]
+
+
+def map_csv(cells: list[dict[str, Any]]) -> str:
+    """``second-order-validity.csv``: one row per cell, :data:`MAP_HEADER` order."""
+    from ..writers import tables
+    from ..writers.csvfile import format_number
+
+    rows = []
+    for c in cells:
+        verdict = "" if c["inside"] is None else str(int(c["inside"]))
+        rows.append([format_number(c[k]) for k in ("speed_ratio", "gamma1_deg", "E", "beta",
+                                                    "second_order", "spherical", "rel_load",
+                                                    "rel_heat")] + [verdict])
+    return tables.csv_text(MAP_HEADER, rows)
+
+
+def render_map(cells: list[dict[str, Any]], fmt: str = "png", dpi: int = 120) -> bytes:
+    """One panel per L/D: log10 |second order / spherical - 1| of the peak load over the
+    speed ratio and |gamma1|, contours at 2% (white) and 7% (red), a dot on every cell outside
+    the verdict's domain (deterministic bytes)."""
+    import io
+
+    import matplotlib
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+
+    from ..writers.plot import METADATA
+
+    lifts = sorted({c["E"] for c in cells})
+    with matplotlib.rc_context({"svg.hashsalt": "glidecli-second-order", "font.size": 8}):
+        fig = Figure(figsize=(4.6 * len(lifts), 4.2), dpi=dpi)
+        FigureCanvasAgg(fig)
+        axes = fig.subplots(1, len(lifts), squeeze=False)[0]
+        for ax, E in zip(axes, lifts):
+            mine = [c for c in cells if c["E"] == E]
+            ratios = sorted({c["speed_ratio"] for c in mine})
+            angles = sorted({-c["gamma1_deg"] for c in mine})
+            Z = np.full((len(angles), len(ratios)), np.nan)
+            for c in mine:
+                if c["rel_load"] == c["rel_load"]:
+                    Z[angles.index(-c["gamma1_deg"]), ratios.index(c["speed_ratio"])] = \
+                        math.log10(max(abs(c["rel_load"]), 1e-6))
+            mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
+                                 vmin=-4, vmax=1, cmap="viridis")
+            if len(ratios) > 1 and len(angles) > 1 and np.sum(np.isfinite(Z)) >= 4:
+                ax.contour(ratios, angles, np.ma.masked_invalid(Z),
+                           levels=[math.log10(0.02), math.log10(0.07)], colors=["w", "r"],
+                           linewidths=1.0)
+            out = [c for c in mine if c["inside"] is False]
+            ax.plot([c["speed_ratio"] for c in out], [-c["gamma1_deg"] for c in out], "k.",
+                    ms=3)
+            ax.set_yscale("log")      # |gamma1| on a log axis, labelled in degrees
+            ax.yaxis.set_major_locator(FixedLocator([t for t in (0.5, 1, 2, 5, 10, 20, 45)
+                                                     if min(angles) <= t <= max(angles)]))
+            ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.yaxis.set_minor_locator(NullLocator())
+            ax.set_xlabel("entry speed / circular speed")
+            ax.set_ylabel("|entry angle| [deg]")
+            ax.set_title(f"second order (Chapman), L/D = {E:g}\nlog10 |peak load / "
+                         "spherical - 1|")
+            fig.colorbar(mesh, ax=ax)
+        fig.suptitle("Chapman's second-order theory against the spherical integration: "
+                     "contours at 2% (white) and 7% (red); a dot on each cell outside its "
+                     "domain", y=0.985)
+        fig.subplots_adjust(left=0.05, right=0.98, bottom=0.12, top=0.82, wspace=0.3)
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
+    return buf.getvalue()
+
+
+def map_text(cells: list[dict[str, Any]]) -> str:
+    """The map's errors [%] as text, a block per L/D (rows |gamma1|, columns V1/V_circ; a *
+    marks a cell outside the verdict's domain)."""
+    lines = []
+    for E in sorted({c["E"] for c in cells}):
+        mine = [c for c in cells if c["E"] == E]
+        ratios = sorted({c["speed_ratio"] for c in mine})
+        lines.append(f"second order (Chapman), L/D = {E:g}: peak load / spherical - 1 [%] "
+                     "(* outside its domain)")
+        lines.append("gamma1_deg " + "".join(f"{r:>9g}" for r in ratios) + "   (V1/V_circ)")
+        for g in sorted({c["gamma1_deg"] for c in mine}, reverse=True):
+            row = {c["speed_ratio"]: c for c in mine if c["gamma1_deg"] == g}
+            lines.append(f"{g:>10g} " + "".join(
+                f"{100 * row[r]['rel_load']:>8.2f}{'*' if row[r]['inside'] is False else ' '}"
+                for r in ratios))
+        lines.append("")
+    return "\n".join(lines)
