@@ -14,8 +14,9 @@ stop.speed), ``vertical`` (the theory's path turns vertical, cos gamma -> 0, whe
 measures the speed), and u = u1 / 1000 as the last resort.
 
 Not evaluated (a note says why, nothing else changes): no atmosphere, a homogeneous one (no
-scale height: Eq. C7 needs the exponential law), the us1976 atmosphere (not exponential), an
-entry with no horizontal speed (|gamma1| = 90 deg: u1 = 0).
+scale height: Eq. C7 needs the exponential law), an entry with no horizontal speed
+(|gamma1| = 90 deg: u1 = 0).  The us1976 atmosphere is taken as exponential with its own scale
+height at the theory's peak (iterated), the altitudes from its density.
 """
 from __future__ import annotations
 
@@ -72,6 +73,7 @@ class Scales:
     beta: float
     g0: float
     rho0: float
+    atmosphere: Any = None      # us1976: its density inverted for the altitude
 
     @property
     def k(self) -> float:
@@ -80,19 +82,40 @@ class Scales:
     def density(self, Z, u):
         return ch.density(Z, u, self.beta, self.r, self.H)
 
-    def altitude(self, Z, u):
-        return ch.altitude_exponential(self.density(Z, u), self.rho0, self.H)
+    def altitude_of(self, rho: float) -> float:
+        """The altitude of the density rho: the exponential law inverted, or the us1976
+        density by brentq in ln rho (it falls monotonically with altitude)."""
+        if self.atmosphere is None:
+            return float(ch.altitude_exponential(rho, self.rho0, self.H))
+        from scipy.optimize import brentq
+
+        target = math.log(rho)
+        f = lambda h: math.log(self.atmosphere.density(h)) - target    # noqa: E731
+        lo, hi = -5000.0, 300000.0
+        if f(lo) < 0 or f(hi) > 0:
+            raise ArithmeticError(f"the density {rho:.6g} kg/m^3 lies outside the us1976 "
+                                  "table's -5 to 300 km")
+        return float(brentq(f, lo, hi, xtol=1e-9, rtol=1e-14))
 
     def rho_group(self, rho):
         """Z/u for the density rho (Eq. C5): the density in the state's terms."""
         return rho / (2.0 * self.beta) * math.sqrt(self.r * self.H)
 
 
-def scales(case: Case) -> Scales:
-    """The :class:`Scales` of an exponential-atmosphere case (r = R + h1, g = g0 (R/r)^2)."""
+def scales(case: Case, H: float | None = None) -> Scales:
+    """The :class:`Scales` of a case (r = R + h1, g = g0 (R/r)^2): the exponential
+    atmosphere's H, or for us1976 the scale height ``H`` given (:func:`predict_second_order`
+    finds it) with the standard's density for the altitudes."""
     atm = case.atmosphere
     r = case.radius + case.h1
-    return Scales(r, case.g0 * (case.radius / r) ** 2, atm.H, case.beta, case.g0, atm.rho0)
+    g = case.g0 * (case.radius / r) ** 2
+    if atm.kind == "exponential":
+        return Scales(r, g, atm.H, case.beta, case.g0, atm.rho0)
+    assert H is not None
+    return Scales(r, g, H, case.beta, case.g0, atm.density(0.0), atm)
+
+
+US1976_ITERATIONS = 4      # the scale height at the theory's own peak, found by iteration
 
 
 def solve(u1: float, Z1: float, gamma1: float, k: float, E: float, *, gravity: bool = True,
@@ -142,8 +165,8 @@ def not_evaluated(case: Case) -> str | None:
         return "no atmosphere"
     if atm.kind == "homogeneous":
         return "a homogeneous atmosphere has no scale height (Eq. C7 needs rho ~ exp(-h/H))"
-    if atm.kind != "exponential":
-        return f"the theory needs the exponential atmosphere (this case: {atm.kind})"
+    if atm.kind not in ("exponential", "us1976"):
+        return f"the theory needs an exponential-like atmosphere (this case: {atm.kind})"
     if abs(case.gamma1) >= 0.5 * math.pi * (1.0 - 1e-12):
         return "a vertical entry has no horizontal speed (u1 = 0)"
     return None
@@ -156,21 +179,28 @@ def predict_second_order(case: Case) -> SecondOrder:
     if why is not None:
         out.notes.append(f"second order (Chapman): not evaluated: {why}")
         return out
-    sc = scales(case)
-    k = sc.k
-    rho = case.atmosphere.density
-    u1 = float(ch.speed_ratio(case.V1, case.gamma1, sc.g, sc.r))
-    Z1 = float(ch.density_group(rho(case.h1), u1, sc.beta, sc.r, sc.H))
-    out.groups = {"u1_chapman": u1, "Z1": Z1, "sqrt_R_over_H": k}
+    H: float | None = None
     try:
-        traj = solve(u1, Z1, case.gamma1, k, case.E, ceiling=sc.rho_group(rho(case.ceiling)),
-                     ground=sc.rho_group(rho(case.stop_altitude)),
-                     slow=None if case.stop_speed is None
-                     else case.stop_speed / math.sqrt(sc.g * sc.r),
-                     what=f"second order (Chapman), {case.name}")
+        if case.atmosphere.kind == "us1976":
+            # Eq. (C8) needs one scale height: the standard's own -1/(d ln rho/dh) at the
+            # theory's peak, found by iterating from the entry's
+            H = -1.0 / case.atmosphere.dlog_density(case.h1)
+            for _ in range(US1976_ITERATIONS):
+                sc, traj = _solve_case(case, scales(case, H))
+                peak = _largest(case, sc, traj, "peak", "decel")
+                H = -1.0 / case.atmosphere.dlog_density(peak["h"])
+        sc, traj = _solve_case(case, scales(case, H))
     except (IntegrationError, ValueError, ArithmeticError) as err:
         out.notes.append(f"second order (Chapman): no solution: {err}")
         return out
+    k = sc.k
+    u1 = float(traj.t[0])
+    Z1 = float(traj.y[0, 0])
+    out.groups = {"u1_chapman": u1, "Z1": Z1, "sqrt_R_over_H": k}
+    if case.atmosphere.kind == "us1976":
+        out.notes.append(f"second order (Chapman): us1976 taken as exponential with its scale "
+                         f"height at the theory's peak, H = {sc.H:.6g} m (the altitudes from "
+                         "the standard's density)")
     out.evaluated = True
     out.stop = traj.terminated_by
     out.notes.append(f"second order (Chapman): u1 = {u1:.6g}, Z1 = {Z1:.6g}, "
@@ -178,6 +208,19 @@ def predict_second_order(case: Case) -> SecondOrder:
     _fill(case, sc, traj, out)
     judge(case, out)
     return out
+
+
+def _solve_case(case, sc):
+    """(sc, the Trajectory of Eq. C8) for ``case`` with the scales ``sc``."""
+    rho = case.atmosphere.density
+    u1 = float(ch.speed_ratio(case.V1, case.gamma1, sc.g, sc.r))
+    Z1 = float(ch.density_group(rho(case.h1), u1, sc.beta, sc.r, sc.H))
+    traj = solve(u1, Z1, case.gamma1, sc.k, case.E, ceiling=sc.rho_group(rho(case.ceiling)),
+                 ground=sc.rho_group(rho(case.stop_altitude)),
+                 slow=None if case.stop_speed is None
+                 else case.stop_speed / math.sqrt(sc.g * sc.r),
+                 what=f"second order (Chapman), {case.name}")
+    return sc, traj
 
 
 def _point(case, sc, u, y):
@@ -191,7 +234,7 @@ def _point(case, sc, u, y):
     flux = (stagnation_heat_flux(rho, V, case.nose_radius, case.heat_k)
             if case.nose_radius is not None else math.nan)
     return {"t": tau * math.sqrt(sc.H / sc.g), "x": case.radius * theta,
-            "h": float(ch.altitude_exponential(rho, sc.rho0, sc.H)), "V": V,
+            "h": sc.altitude_of(rho), "V": V,
             "gamma": math.asin(max(-1.0, min(1.0, s))), "decel": decel,
             "load": decel * math.sqrt(1.0 + case.E ** 2), "flux": flux}
 
@@ -266,8 +309,11 @@ def circular_ratio(case: Case) -> float:
 def outside_grid(case: Case, out: SecondOrder) -> list[str]:
     """Why the case lies outside the measured map (empty when inside it)."""
     why = []
-    if not (abs(case.radius / EARTH["radius"] - 1) <= 0.1 and abs(case.g0 / EARTH["g0"] - 1)
-            <= 0.1 and abs(case.atmosphere.H / EARTH["H"] - 1) <= 0.2):
+    if case.atmosphere.kind != "exponential":
+        why.append(f"measured in the exponential atmosphere (this case: "
+                   f"{case.atmosphere.kind})")
+    elif not (abs(case.radius / EARTH["radius"] - 1) <= 0.1 and abs(case.g0 / EARTH["g0"] - 1)
+              <= 0.1 and abs(case.atmosphere.H / EARTH["H"] - 1) <= 0.2):
         why.append("not an Earth-like planet (radius and g0 within 10%, H within 20% of "
                    "6,371 km, 9.80665 m/s^2, 7,200 m)")
     ratio, angle = circular_ratio(case), abs(math.degrees(case.gamma1))
