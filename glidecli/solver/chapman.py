@@ -43,9 +43,11 @@ with cos gamma from (C7).  Gravity and the centrifugal term are its (1 - u^2): w
 (C8) is u Z'' = Z' - Z/u at zero lift, sin gamma is constant (the straight path) and
 Z = u (Z1/u1 + sqrt(r/H) sin gamma1 ln(u/u1)), Allen and Eggers' solution
 (:func:`gravity_free_Z`).  A lifting entry along which Z'' and Z' - Z/u are small is the
-equilibrium glide Z_II = (1 - u^2)/(u sqrt(r/H) E) (:func:`equilibrium_glide_Z`); for small
-angles (cos gamma = 1) (C8) is the form Vinh, Busemann and Culp (Hypersonic and Planetary Entry
-Flight Mechanics, 1980) give as Yaroshevskii's and Chapman's equation.
+equilibrium glide Z_II = (1 - u^2)/(u sqrt(r/H) E) (:func:`equilibrium_glide_Z`).  Its
+small-angle form (cos gamma = 1) is the one cited beside Yaroshevskii's equation in Vinh,
+Busemann and Culp (Hypersonic and Planetary Entry Flight Mechanics, 1980); neither that book
+nor TR R-11 was at hand: the form here is derived, not copied.  Divided by u it reads
+Z'' - (Z' - Z/u)/u = (1 - u^2) cos^4 gamma / (u^2 Z) - sqrt(r/H) E cos^3 gamma / u.
 
 The form differs from a derivation through the flight-path-angle equation
 V dgamma/dt = L/m - (g - V^2/r) cos gamma, which gives (cos^2 gamma - u^2) cos^2 gamma in
