@@ -226,3 +226,30 @@ def test_steep_lifting_entries_are_off_by_more_than_5_percent():
     exact = _spherical_peak(V_CIRCULAR, g1, 1000.0, 1.0)
     rel = _second_order_peak(V_CIRCULAR, g1, 1000.0, 1.0) / exact - 1
     assert -0.25 < rel < -0.15
+
+
+@pytest.mark.parametrize("E, gamma_deg, u1", [(0.0, -2.0, 0.97), (0.3, -5.0, 1.0),
+                                               (1.0, -3.0, 0.9)])
+def test_the_integration_is_eq_c8_as_documented(E, gamma_deg, u1):
+    """Eq. (C8) as docs/SIMULATE.md prints it, integrated here by solve_ivp from the same
+    entry: the module's Z(u), and its time (C6), agree to 1e-8."""
+    from scipy.integrate import solve_ivp
+
+    g1 = math.radians(gamma_deg)
+    Z1 = float(ch.density_group(RHO0 * math.exp(-H1 / H), u1, 500.0, R1, H))
+
+    def c8(u, y):
+        Z, dZ, _ = y
+        s = (dZ - Z / u) / K                                  # (C7)
+        c = math.sqrt(1 - s * s)
+        d2Z = ((dZ - Z / u) + (1 - u * u) * c ** 4 / (u * Z) - K * E * c ** 3) / u
+        return [dZ, d2Z, -c / (u * Z)]                        # (C8), (C6)
+
+    u_end = 0.3
+    ref = solve_ivp(c8, (u1, u_end), [Z1, Z1 / u1 + K * math.sin(g1), 0.0], method="DOP853",
+                    rtol=1e-12, atol=1e-14, dense_output=True)
+    traj = solve(u1, Z1, g1, K, E, u_end=u_end)
+    assert traj.terminated_by is None
+    u = np.linspace(u1, u_end, 40)
+    assert np.allclose(traj(u)[0], ref.sol(u)[0], rtol=1e-8, atol=0)
+    assert np.allclose(traj(u)[2], ref.sol(u)[2], rtol=1e-8, atol=1e-12)
