@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Union
 
-from .options import DEFAULTS, RunOptions
+from .options import DEFAULTS, RunOptions, debugging
 from .processes import parallel_map
 from .progress import SILENT, Progress
 from .spec import SpecError
@@ -94,19 +94,18 @@ def checked_compute(fig: FigureSpec, definition: FigureDef[Schema, FigureSpec],
                     constants: Mapping[str, float]) -> FigureResult:
     """Run a figure's builder; a non-finite result or a numerical failure becomes a SpecError
     at the figure (the spec's values drove the computation there)."""
-    import warnings
-
     import numpy as np
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")        # numpy warnings never reach the terminal
+    from .processes import warnings_filtered
+
+    with warnings_filtered("ignore"):        # numpy warnings never reach the terminal
         with np.errstate(all="ignore"):
             try:
                 return definition.compute(fig, constants)
             except (SpecError, MemoryError):
                 raise
             except Exception as err:   # values the schema let through but the closed forms
-                if os.environ.get("GLIDECLI_DEBUG", "") not in ("", "0"):   # cannot take
+                if debugging():                                           # cannot take
                     raise
                 reason = " ".join(f"{type(err).__name__}: {err}".split())[:200]
                 fig.fail(f"the figure cannot be computed with these values ({reason}); "
@@ -124,6 +123,20 @@ def renderer() -> Renderer:
 
         _RENDERER = Renderer()
     return _RENDERER
+
+
+def output_names(number: int, options: RunOptions = DEFAULTS) -> list[str]:
+    """The names of the files :func:`render_figure` writes for figure ``number`` (what an up
+    to date entry of the manifest must list): its CSV, an image per format, and the overlay's
+    CSV when the overlay is asked and the figure has one."""
+    stem = f"fig{number:02d}"
+    names = [f"{stem}.csv"] + [f"{stem}.{fmt}" for fmt in options.formats]
+    if options.overlay:
+        from .checks import overlay_function
+
+        if overlay_function(number) is not None:
+            names.append(f"{stem}-overlay.csv")
+    return names
 
 
 def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Rendered:
@@ -170,39 +183,117 @@ def run_verify(spec: Spec, numbers: Sequence[int], jobs: int = 1, guard: bool = 
 # --------------------------------------------------------------------------- output folder
 def check_output_path(out: OutPath) -> None:
     """Refuse, before any work, an output path where files could not be written: a file, a
-    folder without write permission, or a missing folder whose nearest existing parent is
-    not a writable folder.  Creates nothing."""
+    dangling symlink, a folder without write permission, on a read-only mount or a kernel
+    file system (``/proc``), or a missing folder that could not be made.  Proven by doing:
+    a probe file made (and removed at once) in the folder, which is made for the probe and
+    removed again when it was missing.  Leaves nothing behind."""
     out = os.fspath(out)
+    if os.path.islink(out) and not os.path.exists(out):
+        raise OutputError(f"{out}: a symbolic link to {os.readlink(out)!r}, which does not "
+                          "exist (create its target, or choose another folder)")
     if os.path.exists(out) and not os.path.isdir(out):
         raise OutputError(f"{out}: the output path exists and is not a folder")
     probe = os.path.abspath(out)
-    while not os.path.exists(probe):
+    while not os.path.lexists(probe):
         parent = os.path.dirname(probe)
         if parent == probe:
             break
         probe = parent
     if not os.path.isdir(probe):
         raise OutputError(f"{out}: cannot create the output folder: {probe} is not a folder")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        what = "write in the output folder" if probe == os.path.abspath(out) else (
-            f"create the output folder in {probe}")
-        raise OutputError(f"{out}: cannot {what}: Permission denied")
+    existing = probe if probe != os.path.abspath(out) else None
+    for _ in range(3):                # another run's probe may remove a folder it made
+        try:
+            _probe(out, existing)
+            return
+        except _Vanished:
+            continue
+    _probe(out, existing, last=True)
+
+
+class _Vanished(Exception):
+    """The folder went away during the probe (another run's probe removed it)."""
+
+
+def _probe(out: str, existing: str | None, last: bool = False) -> None:
+    """Make a probe file in ``out`` (its missing folders too, below ``existing``) and remove
+    everything made again; OutputError naming what failed."""
+    import contextlib
+    import tempfile
+
+    made: list[str] = []
+    try:
+        folder = os.path.abspath(out)
+        chain = []
+        while existing is not None and folder != existing:
+            chain.append(folder)
+            folder = os.path.dirname(folder)
+        for folder in reversed(chain):
+            try:
+                os.mkdir(folder)
+            except FileExistsError:
+                if os.path.isdir(folder):     # another run made it meanwhile: it stays
+                    continue
+                raise OutputError(f"{out}: cannot create the output folder: {folder} is not "
+                                  "a folder") from None
+            except OSError as err:
+                if isinstance(err, FileNotFoundError) and not last:
+                    raise _Vanished() from None          # a parent went: try again
+                raise OutputError(f"{out}: cannot create the output folder in "
+                                  f"{os.path.dirname(folder)}: {_why(err)}") from None
+            made.append(folder)
+        try:
+            with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
+                pass
+        except FileNotFoundError as err:
+            if not last and existing is not None and not os.path.lexists(out):
+                raise _Vanished() from None
+            raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
+                              ) from None
+        except OSError as err:
+            raise OutputError(f"{out}: cannot write in the output folder: {_why(err)}"
+                              ) from None
+    finally:
+        for folder in reversed(made):
+            with contextlib.suppress(OSError):
+                os.rmdir(folder)
+
+
+def _why(err: OSError) -> str:
+    """An OSError's reason, with what it means for an output folder where that is unclear."""
+    import errno
+
+    reason = err.strerror or str(err)
+    if err.errno in (errno.ENOENT, errno.EPERM, errno.EACCES) and _virtual(err.filename):
+        return f"{reason} (a file system of the kernel, such as /proc or /sys, takes no files)"
+    return reason
+
+
+def _virtual(path: object) -> bool:
+    """Whether ``path`` lies on a kernel file system (proc, sysfs, ...), from /proc/mounts."""
+    if not isinstance(path, str):
+        return False
+    try:
+        with open("/proc/mounts", encoding="utf-8", errors="replace") as mounts:
+            table = [line.split()[:3] for line in mounts]
+    except OSError:
+        return False
+    path = os.path.abspath(path)
+    best = ("", "")
+    for fields in table:
+        if len(fields) == 3:
+            point = fields[1]
+            if (path == point or path.startswith(point.rstrip("/") + "/")) and \
+                    len(point) > len(best[0]):
+                best = (point, fields[2])
+    return best[1] in ("proc", "sysfs", "devpts", "cgroup", "cgroup2", "debugfs", "securityfs",
+                       "configfs", "tracefs", "pstore", "bpf")
 
 
 def check_output_dir(out: OutPath) -> None:
-    """Make sure files can be written into ``out`` (OutputError if not), creating nothing: the
-    write creates the folder, and removes it again if it fails.  Where the folder exists, a
-    probe file (removed at once) proves it writable."""
-    out = os.fspath(out)
+    """:func:`check_output_path` again, just before the files are written (the folder may
+    have changed while the work ran)."""
     check_output_path(out)
-    if not os.path.isdir(out):
-        return
-    import tempfile
-    try:
-        with tempfile.TemporaryFile(prefix=".glidecli-check.", suffix=".tmp", dir=out):
-            pass
-    except OSError as err:
-        raise OutputError(f"{out}: cannot write in the output folder: {err.strerror}") from None
 
 
 def write_files(out: OutPath, files: Mapping[str, bytes]) -> tuple[list[str], list[str]]:
@@ -254,7 +345,7 @@ def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOption
             for n in numbers}
     todo = []
     for n in numbers:
-        if not options.force and manifest.is_current(n, keys[n], out):
+        if not options.force and manifest.is_current(n, keys[n], out, output_names(n, options)):
             outcome.up_to_date.append(n)
         else:
             todo.append(n)
@@ -317,11 +408,13 @@ def checks_from_payload(payload: Any) -> list[Check] | None:
 
 
 def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
-                  options: RunOptions = DEFAULTS,
-                  progress: Progress = SILENT) -> tuple[list[Check], Outcome]:
+                  options: RunOptions = DEFAULTS, progress: Progress = SILENT,
+                  before_write: Callable[[list[Check]], object] | None = None,
+                  ) -> tuple[list[Check], Outcome]:
     """The checks of ``numbers`` (cached in the manifest per figure, like the figures), and
-    DIR/verify.csv written (not rewritten when its bytes are unchanged).  Returns
-    (checks, Outcome)."""
+    DIR/verify.csv written (not rewritten when its bytes are unchanged).  ``before_write``
+    is given the checks before anything is written (the command line prints them then, so a
+    standard output that fails leaves the folder as it was).  Returns (checks, Outcome)."""
     from .buildcache import Manifest, figure_key
     from .checks import guarded_verify
     from .writers.verify_table import csv_text
@@ -350,6 +443,8 @@ def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
             manifest.record(f"verify-{n}", keys[n], {}, [_check_to_dict(c) for c in part])
         outcome.rebuilt = todo
     checks = [c for n in numbers for c in cached[n]]
+    if before_write is not None:
+        before_write(checks)
     written, unchanged = write_files(out, {"verify.csv": csv_text(checks).encode("utf-8")})
     outcome.written, outcome.unchanged = written, unchanged
     manifest.save(out)

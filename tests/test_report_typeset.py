@@ -96,6 +96,43 @@ def test_html_has_no_ascii_notation_and_typesets_mathml(built):
     assert figure.count("<figcaption>") == 1
 
 
+# What a page shows only where a formula went out as its source (issue 31): a dollar sign, a
+# backslash command, a power or a braced index, a root written as a call.
+SOURCE_TEXT = re.compile(r"\$|\\[A-Za-z]+|\^|_\{|sqrt\(")
+
+
+def _source_text(text):
+    return sorted({text[max(0, m.start() - 30):m.end() + 20]
+                   for m in SOURCE_TEXT.finditer(text)})
+
+
+def _outside_math(shipped):
+    """The HTML's text outside its MathML formulas (and its style sheet), tags dropped."""
+    text = shipped[shipped.index("<body>"):]
+    text = re.sub(r"<math>.*?</math>|<style>.*?</style>", " ", text, flags=re.S)
+    return html.unescape(re.sub(r"<[^>]+>", " ", text))
+
+
+@pytest.mark.slow
+def test_no_formula_is_shown_as_its_source(full, report_layout):
+    """The full report (conftest ``full``: every figure page, the real rows of Fig. 22 among
+    the stand-in checks) shows no text outside a formula that is a formula's source: every
+    page of the PDF as its text is extracted, the HTML outside its <math> elements, as written
+    and as headless Chromium renders it (conftest ``report_layout``)."""
+    from helpers import REAL_CHECKED
+
+    data, out = full
+    real = [c for c in data.checks if c.figure in REAL_CHECKED]
+    assert real and all(c.family_value is not None for c in real)     # a family's rows
+    for k, text in enumerate(pdf_texts(out / "report.pdf")):
+        assert not _source_text(text), (k + 1, _source_text(text))
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    assert not _source_text(_outside_math(shipped)), _source_text(_outside_math(shipped))
+    rendered = report_layout["text"]
+    assert "verification along the integrated path" in rendered     # the real rows, shown
+    assert not _source_text(rendered), _source_text(rendered)
+
+
 @pytest.mark.slow
 def test_html_fits_a_phone_in_headless_chromium(report_layout):
     """The page in an iframe 390 px wide (conftest ``report_layout``): the document is no wider
@@ -124,6 +161,10 @@ def test_validity_map_labels_the_entry_angle_in_degrees():
         assert labels == ["1", "5", "10", "20", "40", "60"], labels
         assert ax.get_yscale() == "log"
         assert not [t for t in ax.get_yticklabels(minor=True) if t.get_text()]
+        # a title at the body's size, a labelled colour bar (issue 31)
+        assert ax.title.get_fontsize() == pytest.approx(ax.xaxis.label.get_fontsize())
+    bars = [a for a in figure.axes if a not in list(axes)]
+    assert len(bars) == 2 and all("log_{10}" in bar.get_ylabel() for bar in bars)
 
 
 # --------------------------------------------------------------------------- mathtext parses
@@ -133,13 +174,13 @@ def _page_pdf(formula, shared):
 
     from matplotlib.figure import Figure
 
-    from glidecli.report.pdf.layout import PAGE_SIZE, _text
+    from glidecli.report.pdf.layout import PAGE_SIZE, draw_text
     from glidecli.writers.mathtext import share_mathtext
 
     page = Figure(figsize=PAGE_SIZE, dpi=72)
     if shared:
         share_mathtext(page)
-    _text(page, 100, 100, formula, 9)
+    draw_text(page, 100, 100, formula, 9)
     buffer = io.BytesIO()
     page.savefig(buffer, format="pdf", metadata={"CreationDate": None, "Producer": None})
     return buffer.getvalue()
@@ -337,6 +378,22 @@ NOTATION = [      # (as the notes and errata write it, mathtext for the PDF, its
     ("exp(-pi1)", r"$\exp{}(-\pi_{1})$", "exp(−π₁)"),
     ("eta_low", r"$\eta_{\mathrm{low}}$", "ηlow"),
     ("Ei(K0)", r"$\mathrm{Ei}(K_{0})$", "Ei(K₀)"),
+    # one renderer each for numbers, lists, ranges and units (issue 31)
+    ("above 1e-07", r"above $10^{-7}$", "above 10⁻⁷"),
+    ("gamma* = -4.4e-05", r"$\gamma^{*}=-4.4\times10^{-5}$", "γ* = −4.4 × 10⁻⁵"),
+    ("R = 20,900,000 ft", r"$R=20{,}900{,}000$ ft", "R = 20,900,000 ft"),
+    ("H = 7200 m", r"$H=7200\,\mathrm{m}$", "H = 7200 m"),
+    ("u = 0.6-1", "$u=0.6–1$", "u = 0.6–1"),
+    ("12.3-15.8 deg, Eqs. (34)-(35)", "12.3–15.8 deg, Eqs. (34)–(35)",
+     "12.3–15.8 deg, Eqs. (34)–(35)"),
+    ("by gamma1: -40: 0.03, -5: 0.5", r"by $\gamma_{1}$: −40: 0.03, −5: 0.5",
+     "by γ₁: −40: 0.03, −5: 0.5"),
+    ("within 80% +- 5, r <= 1", r"within 80% ± 5, $r\leq{}1$", "within 80% ± 5, r ≤ 1"),
+    ("x = -0.0 here", "$x=0.0$ here", "x = 0.0 here"),
+    ("the report - K_B", "the report – $K_{B}$", "the report – KB"),
+    ("on 1970-01-02", "on 1970-01-02", "on 1970-01-02"),
+    ("the rule's r ~ 1 - x", "the rule’s $r\\sim{}1-x$", "the rule’s r ∼ 1 − x"),
+    ('"about 60%" for x = 0.4', "“about 60%” for $x=0.4$", "“about 60%” for x = 0.4"),
 ]
 
 
@@ -357,3 +414,134 @@ def test_the_notation_writes_mathml_by_element():
     root = html("sqrt(2W/(rho S))")
     assert "<msqrt><mn>2</mn><mi>W</mi><mo>/</mo><mo>(</mo><mi>ρ</mi>" in root
     assert "<mo>W</mo>" not in root and "<mo>2</mo>" not in root
+    # a sign is no binary operator: C = −2 is drawn as −2, not as "C = − 2"
+    assert "<mo>=</mo><mn>−2</mn>" in html("C = -2")
+    assert '<mo form="prefix">−</mo><msub><mi>π</mi>' in html("exp(-pi1)")
+    assert "<mn>1</mn><mo>−</mo><mi>cos</mi>" in html("1 - cos gamma1")      # a subtraction
+    assert '<mi mathvariant="normal">m</mi>' in html("H = 7200 m")           # a unit, upright
+    assert "<msup><mn>10</mn><mn>−7</mn></msup>" in html("above 1e-07")
+
+
+# --------------------------------------------------------------------------- tables explained
+def _tables_with_intros(shipped):
+    """[(table's headings, the text of the paragraph just before it or None)] of the HTML."""
+    out = []
+    for m in re.finditer(r"<table\b.*?</table>", shipped, flags=re.S):
+        before = shipped[:m.start()]
+        before = re.sub(r'\s*<div class="scroll">\s*$', "", before)
+        intro = re.search(r"<p\b[^>]*>((?:(?!<p\b).)*?)</p>\s*$", before, flags=re.S)
+        heads = [html.unescape(re.sub(r"<[^>]+>", "", h)).strip()
+                 for h in re.findall(r"<th\b[^>]*>(.*?)</th>", m.group(), flags=re.S)]
+        text = intro and " ".join(html.unescape(re.sub(r"<[^>]+>", "", intro.group(1))).split())
+        out.append((heads, text))
+    return out
+
+
+@pytest.mark.slow
+def test_every_table_is_introduced_by_what_its_columns_are(full):
+    """Each table of the HTML stands right after a paragraph; where its headings are words
+    (not a CSV's column names), that paragraph names each of them.  The PDF's two tables stand
+    after the same paragraphs (one text: report.content), and its cover says what a
+    validation deviation is."""
+    data, out = full
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    tables = _tables_with_intros(shipped)
+    assert len(tables) >= 2 * len(data.figures) + 3
+    for heads, intro in tables:
+        assert intro, heads
+        if heads[0] != "column" and heads[:1] != [report.VERIFY_HEAD[0]] and \
+                heads[0] not in ("claim", "erratum"):
+            assert "rows of" in intro, (heads, intro)          # a CSV's preview
+            continue
+        words = intro.lower().replace("’", "'")
+        assert all(h.lower().rstrip(".") in words for h in heads), (heads, intro)
+    intros = (report.content.verify_intro(), report.content.claims_intro())
+    assert all(f"<p>{report.notation.html(t)}</p>" in shipped for t in intros)
+    verify_intro, claims_intro = (report.notation.plain(t) for t in intros)
+    pages = [" ".join(t.split()) for t in pdf_texts(out / "report.pdf")]
+    plan = report.pdf_plan(data)
+    for title, intro in (("Verification", verify_intro), ("Claims", claims_intro)):
+        first = plan.targets[("table", title)]
+        head = {"Verification": "fig curve quantity", "Claims": "claim Sec."}[title]
+        text = pages[first]
+        assert intro[:60] in text and text.index(intro[:60]) < text.index(head), (title, text[:300])
+    cover = pages[0]
+    assert "a difference between two models, not an error" in cover
+    assert "a difference between two models, not an error" in _outside_math(shipped)
+
+
+# --------------------------------------------------------------------------- figure-page notes
+@pytest.mark.slow
+def test_figure_page_notes_break_only_between_entries(full):
+    """Under each figure's caption (every figure of the full build): the section, equations,
+    notes and data in at most three columns, or one block across the page, each column
+    starting with an entry's label and holding whole entries (none split between columns,
+    none cut), within the room under the caption; at the largest size, 8.5 pt, for the
+    default spec."""
+    from glidecli.report.pdf import pages
+    from glidecli.report.pdf.layout import BODY_W, Metrics, line_room
+
+    data, _ = full
+    metrics = Metrics()
+    for entry in data.figures:
+        blocks = pages._side_blocks(entry)
+        room = pages.notes_room(entry, metrics)
+        size, width, columns = pages.notes_layout(metrics, blocks, room)
+        assert 1 <= len(columns) <= pages.FIGURE_COLUMNS, entry.number
+        assert len(columns) * width + (len(columns) - 1) * pages.NOTE_GAP <= BODY_W + 1e-6
+        assert all(column and column[0][0] == "label" for column in columns), entry.number
+        labels = [line for column in columns for kind, line in column if kind == "label"]
+        assert labels == [label for label, _ in blocks], entry.number
+        shown = " ".join(line for column in columns for kind, line in column if kind == "text")
+        assert "…" not in shown and shown.split() == " ".join(
+            " ".join(metrics.wrap(text, width, size)) for _, text in blocks).split()
+        for column in columns:
+            assert sum(size * 1.3 + sum(line_room(line, size, size * 1.3))
+                       for _, line in column) <= room + 1e-6, entry.number
+        assert size == pages.NOTE_SIZES[0], entry.number
+
+
+def test_a_table_never_leaves_its_last_row_alone_on_a_page():
+    """Whatever the number of rows, a table that continues on another page takes at least two
+    rows there (the claims table's last row stood alone on a page), and no row is lost."""
+    metrics = report.Metrics()
+    broke = 0
+    for count in range(20, 90):
+        rows = [(f"row {k}", "a cell") for k in range(count)]
+        items = report.table_items(metrics, ("name", "value"), rows, [1, 1])
+        pages = report.paginate(items)
+        bodies = [[item for item, _ in page if item.head is not None] for page in pages]
+        assert sum(len(b) for b in bodies) == count
+        if len(pages) > 1:
+            broke += 1
+            assert len(bodies[-1]) >= 2, (count, [len(b) for b in bodies])
+    assert broke       # some of these tables do continue on a second page
+
+
+def test_a_figure_image_links_to_its_full_size():
+    """On a phone a figure's PNG is shrunk to the page; it is a link to its own figure, which
+    the style sheet then shows at full size in a container that scrolls sideways (no second
+    copy of the image in the page)."""
+    from glidecli.report.html import CSS, _figure_html
+
+    section = _figure_html(report.figure_entry(load_spec(), 2, dpi=30))
+    found = re.search(r'<figure id="(fig02-image)"><a href="#(fig02-image)"[^>]*>(<img [^>]*>)</a>',
+                      section)
+    assert found and found.group(1) == found.group(2), section[:400]
+    assert section.count("<img ") == 1
+    assert "figure:target img{max-width:none}" in CSS and "figure:target{overflow-x:auto}" in CSS
+
+
+def test_commands_are_monospace_in_both_formats():
+    """The developer notes' commands and file names: <code> in the HTML, monospace mathtext
+    words in the PDF, the same words in both (report.content.CODE_WORDS)."""
+    from glidecli.report.content import DEVELOPER_NOTES, code_mathtext
+    from glidecli.report.html import _code_words
+
+    html_words = [w for note in DEVELOPER_NOTES
+                  for w in re.findall(r"<code>(.*?)</code>", _code_words(note))]
+    pdf_words = [w.replace("\\ ", " ").replace("\u2010", "-").replace("\\_", "_")
+                 for note in DEVELOPER_NOTES
+                 for w in re.findall(r"\$\\mathtt\{(.*?)\}\$", code_mathtext(note))]
+    assert html_words == pdf_words and "glidecli simulate --map" in pdf_words
+    assert {"glidecli verify", "docs/CSV.md", "report.html"} <= set(pdf_words)

@@ -4,24 +4,41 @@ along an entry) and the state y = (Z, Z', tau, theta, w): Z and dZ/du (Eq. C8 of
 :mod:`glidecli.solver.chapman`), the time tau in sqrt(H/g) (Eq. C6), the central angle theta
 and the heat-load integral w (:func:`~glidecli.solver.chapman.heat_load_rate`), all by the
 same integration.  The theory's derivation and its variables are in
-:mod:`glidecli.solver.chapman`.
+:mod:`glidecli.solver.chapman`; here the same formulas in Python's math on the state's floats
+(the integrator calls them once per stage: numpy's scalar functions cost several times more),
+held to the solver's numpy forms by tests/test_chapman.py.
 """
 from __future__ import annotations
 
-from ..solver import chapman as ch
+import math
+
+
+def _sine_cosine(u, Z, dZ, k):
+    """(sin gamma, cos gamma) of Eq. (C7), cos gamma = 0 past the vertical."""
+    s = (dZ - Z / u) / k
+    if s <= -1.0 or s >= 1.0:
+        return s, 0.0
+    return s, math.sqrt((1.0 - s) * (1.0 + s))
+
+
+def _second(u, Z, dZ, k, E, gravity, c):
+    """Z'' of Eq. (C8) at cos gamma = c."""
+    c2 = c * c
+    weight = (1.0 - u * u) * c2 * c2 / (u * Z) if gravity else 0.0
+    return ((dZ - Z / u) + weight - k * E * c2 * c) / u
 
 
 def chapman_rhs(u, y, k, E, gravity=True):
     """d/du of (Z, Z', tau, theta, w) along Eq. (C8); ``k`` = sqrt(r/H), ``E`` = L/D,
     ``gravity`` False for the Allen-Eggers limit (no gravity or centrifugal term)."""
     Z, dZ = float(y[0]), float(y[1])
-    c = float(ch.cosine(ch.flight_path_sine(u, Z, dZ, k)))
-    return [dZ, ch.second_derivative(u, Z, dZ, k, E, gravity), ch.time_rate(u, Z, c),
-            ch.range_rate(Z, c, k), ch.heat_load_rate(u, Z, c)]
+    _, c = _sine_cosine(u, Z, dZ, k)
+    return [dZ, _second(u, Z, dZ, k, E, gravity, c), -c / (u * Z), -c / (k * Z),
+            -u * math.sqrt(u / Z) / (c * c) if c else -math.inf]
 
 
 def chapman_state(u, y, k, E, gravity=True):
     """(Z, Z', Z'', sin gamma, cos gamma) at one point of a solution of Eq. (C8)."""
     Z, dZ = float(y[0]), float(y[1])
-    s = float(ch.flight_path_sine(u, Z, dZ, k))
-    return Z, dZ, ch.second_derivative(u, Z, dZ, k, E, gravity), s, float(ch.cosine(s))
+    s, c = _sine_cosine(u, Z, dZ, k)
+    return Z, dZ, _second(u, Z, dZ, k, E, gravity, c), s, c

@@ -12,6 +12,8 @@ from .content import build
 from .html import html_text
 from .pdf.pages import pdf_bytes
 
+REPORT_FILES = ("report.html", "report.pdf")    # what write_report writes, in that order
+
 
 def write_report(out, data, progress=SILENT):
     """Render both files in memory, then write DIR/report.html and DIR/report.pdf atomically.
@@ -20,7 +22,7 @@ def write_report(out, data, progress=SILENT):
 
     html = html_text(data).encode("utf-8")
     progress.beat()
-    files = {"report.html": html, "report.pdf": pdf_bytes(data, progress)}
+    files = dict(zip(REPORT_FILES, (html, pdf_bytes(data, progress))))
     write_files(out, files)      # (its return value differs between versions of the pipeline)
     return [os.path.join(os.fspath(out), name) for name in files]
 
@@ -31,12 +33,12 @@ def report_key(spec):
     import hashlib
     import json
 
-    from ..buildcache import TooLarge, _canonical, code_fingerprint
+    from ..buildcache import TooLarge, canonical, code_fingerprint
 
     try:
-        payload = {"figures": {str(n): _canonical(f.raw) for n, f in spec.figures.items()},
+        payload = {"figures": {str(n): canonical(f.raw) for n, f in spec.figures.items()},
                    "sections": {str(n): f.section for n, f in spec.figures.items()},
-                   "constants": _canonical(spec.constants), "spec": str(spec.file),
+                   "constants": canonical(spec.constants), "spec": str(spec.file),
                    "code": code_fingerprint()}
     except TooLarge:
         return None
@@ -54,7 +56,7 @@ def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
 
     manifest = Manifest.load(out)
     key = report_key(spec)
-    if not options.force and manifest.is_current("report", key, out):
+    if not options.force and manifest.is_current("report", key, out, REPORT_FILES):
         return [], False
     numbers = list(spec.figures)
     progress.phase("report: spec", len(numbers))

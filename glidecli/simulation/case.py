@@ -198,6 +198,9 @@ ATMOSPHERES: dict[str, Table] = {           # model -> the fields beside "model"
 BETA_RANGE = (1e-3, 1e7)
 BETA_WHY = "a ballistic coefficient m/(C_D S) from 1e-3 to 1e7 kg/m^2"
 MAX_LIFT_TO_DRAG = 20.0
+NOSE_RADIUS_RANGE = (1e-3, 100.0)
+NOSE_RADIUS_WHY = ("a blunt nose from 1 mm to 100 m, where the Sutton-Graves stagnation-point "
+                   "relation holds")
 VEHICLE: Table = {                # one of three forms: {mass, area, cd}, {wing_loading, cd},
     "mass": Field(Quantity("mass", POSITIVE), None),              # {ballistic_coefficient}
     "area": Field(Quantity("area", POSITIVE), None),
@@ -206,7 +209,11 @@ VEHICLE: Table = {                # one of three forms: {mass, area, cd}, {wing_
     "wing_loading": Field(Quantity("pressure", POSITIVE), None),
     "ballistic_coefficient": Field(Quantity("areal_mass", POSITIVE), None),
     "lift_to_drag": Field(Number(ge=0), None),
-    "nose_radius": Field(Quantity("length", POSITIVE), None),
+    # the Sutton-Graves relation is a blunt body's stagnation point in continuum flow: below a
+    # millimetre the boundary layer is as thick as the nose (and the flux 1/sqrt(R_n) runs
+    # away), above 100 m no vehicle's nose
+    "nose_radius": Field(Quantity("length", POSITIVE, NOSE_RADIUS_RANGE, NOSE_RADIUS_WHY),
+                         None),
 }
 ENTRY: Table = {
     "altitude": Field(Quantity("length", Number(ge=0))),
@@ -235,6 +242,8 @@ TOP: dict[str, Field[Validator]] = {
     "planet": Field(_block, {}), "atmosphere": Field(_block, {}),
     "vehicle": Field(_block), "entry": Field(_block), "stop": Field(_block, {}),
     "corridor": Field(_block, None),
+    # glidecli montecarlo's blocks, checked by simulation.dispersions (simulate ignores them)
+    "dispersions": Field(_block, None), "montecarlo": Field(_block, None),
     "samples": Field(Number(ge=2, le=200000, integer=True), DEFAULT_SAMPLES),
     "notes": Field(Text(), ""),
 }
@@ -365,8 +374,14 @@ def read_case_text(path: InputPath) -> str:
 def load_case(path: str | os.PathLike[str]) -> Case:
     """Read, parse and validate a case file; a :class:`Case` (CaseFileError on any fault)."""
     path = os.fspath(path)
-    name = os.path.splitext(os.path.basename(path))[0]
+    name = shown_name(os.path.splitext(os.path.basename(path))[0])
     return parse_case(read_case_text(path), path, name)
+
+
+def shown_name(text: str) -> str:
+    """A file name as text that can be drawn and printed: the bytes of a name that is not
+    UTF-8 (which Python holds as lone surrogates) written as ``\xff`` escapes."""
+    return text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
 
 
 def parse_case(text: str, file: str = "<case>", name: str = "case") -> Case:
@@ -387,8 +402,6 @@ def case_from_tree(tree: Any, file: str = "<case>", name: str = "case",
     atmosphere = _atmosphere(tree, top, units)
     vehicle, vw = read_block(tree, "vehicle", top, VEHICLE, units)
     beta, E = _vehicle(vehicle, tree["vehicle"], vw, units, planet["g0"])
-    if vehicle["nose_radius"] is not None and not vehicle["nose_radius"] < planet["radius"]:
-        vw.key(tree["vehicle"], "nose_radius").fail("must be below the planet's radius")
     entry, ew = read_block(tree, "entry", top, ENTRY, units)
     _entry_rules(entry, tree["entry"], ew, units, planet["radius"], atmosphere, E)
     stop, sw = read_block(tree, "stop", top, STOP, units)

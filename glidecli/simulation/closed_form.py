@@ -42,11 +42,13 @@ Which closed form (exponential and homogeneous atmospheres; the report has none 
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from ..processes import warnings_filtered
+from .integrals import quadrature, skip_time
 
 if TYPE_CHECKING:
     from .case import Case
@@ -74,63 +76,6 @@ class Prediction:
     notes: list[str] = field(default_factory=list)
     domains: list[Domain] = field(default_factory=list)
     second_order: SecondOrder | None = None     # Chapman's theory (second_order.attach)
-
-
-def quadrature(f, a, b, what, rtol=1e-11):
-    """The integral of a smooth scalar ``f`` over [a, b] by adaptive quadrature (QUADPACK's
-    QAGS to ``rtol``).  A result the quadrature did not reach (a non-finite value, or its own
-    error estimate above 1e-9 of the value) raises ArithmeticError naming ``what``: it never
-    passes as a number."""
-    import warnings
-
-    from scipy.integrate import IntegrationWarning, quad
-
-    if a == b:
-        return 0.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", IntegrationWarning)   # judged by the error estimate
-        value, error = quad(f, a, b, epsabs=0.0, epsrel=rtol, limit=400)
-    if not (math.isfinite(value) and error <= 1e-9 * abs(value)):
-        raise ArithmeticError(f"the quadrature of {what} did not converge (estimated error "
-                              f"{error:.3g} of {value:.6g})")
-    return value
-
-
-def skip_time(gamma1, gamma_a, gamma_b, s, E, u1):
-    """tau from gamma_a to gamma_b on the Sec. 5.4 skip path: the integral of Eq. (88),
-    dtau = dgamma / (K_L sigma u), with K_L sigma = s + cos gamma - cos gamma1 (Eq. 90,
-    s = K_L sigma1) and u = u1 exp((gamma1 - gamma)/E) (Eq. 92).
-
-    Near the entry and the exit (gamma = +-gamma1) K_L sigma falls to s, which is tiny for a
-    high entry: the integrand is a peak of width a = s/|sin gamma1| at each end (1e-5 rad and
-    less), far narrower than any fixed rule's panels (a 40-panel Gauss-Legendre rule was 10.8%
-    short on an Apollo-like entry).  Each half path is therefore integrated in z, with the
-    distance from its end written a (e^z - 1): the end peak becomes flat in z, and the rest of
-    the half is covered in a few units of z (:func:`quadrature`)."""
-    g1 = abs(gamma1)
-    a = s / max(abs(math.sin(gamma1)), 1e-300)
-
-    def integrand(gam):       # cos gamma - cos gamma1 without cancellation near gamma1 = 0
-        ks = s + 2.0 * math.sin(0.5 * (gam + gamma1)) * math.sin(0.5 * (gamma1 - gam))
-        return 1.0 / (ks * u1 * math.exp((gamma1 - gam) / E))
-
-    def from_end(end, direction, lo, hi):
-        """The integral over the part [lo, hi] (distances from ``end``) of one half."""
-        def f(z):
-            d = a * math.expm1(z)
-            return integrand(end + direction * d) * a * math.exp(z)
-        return quadrature(f, math.log1p(lo / a), math.log1p(hi / a), "the Sec. 5.4 time")
-
-    def piece(x, y):          # x <= y, both on one half of [-g1, g1]
-        if y <= 0.0:          # the entry half: distances from gamma1 = -g1
-            return from_end(-g1, +1.0, x + g1, y + g1)
-        return from_end(g1, -1.0, g1 - y, g1 - x)   # the exit half, from +g1 downwards
-
-    lo, hi = sorted((gamma_a, gamma_b))
-    total = piece(lo, min(hi, 0.0)) if lo < 0.0 else 0.0
-    if hi > 0.0:
-        total += piece(max(lo, 0.0), hi)
-    return total if gamma_b >= gamma_a else -total
 
 
 def groups(case):
@@ -269,6 +214,19 @@ def _ballistic(case, pred):
                       "unchanged gravity; it is exact for neither.")
 
 
+AE_FINAL_SPEED_FLOOR = 1e-6     # of V1: below it the Allen-Eggers final speed is no result
+
+
+def _power_of_ten(log_value):
+    """exp(log_value) written as 1.2e-234 even where it underflows a float (to 1e-308 and
+    beyond)."""
+    exponent = math.floor(log_value / math.log(10.0))
+    mantissa = math.exp(log_value - exponent * math.log(10.0))
+    if mantissa >= 9.995:
+        mantissa, exponent = mantissa / 10.0, exponent + 1
+    return f"{mantissa:.3g}e{exponent:+d}"
+
+
 def _allen_eggers(case, pred):
     """Allen and Eggers' gravity-free straight-path solution (Sec. 5.3.1, Eqs. 78-83)."""
     H, rho0, beta = case.atmosphere.H, case.atmosphere.rho0, case.beta
@@ -282,6 +240,15 @@ def _allen_eggers(case, pred):
         sig_star = max((sig1, sig2), key=decel)
     pred.allen_eggers = {"peak_decel": decel(sig_star), "h_peak": -H * math.log(sig_star),
                          "V_peak": speed(sig_star), "V_final": speed(sig2)}
+    decay = -0.5 * K_B * (sig2 - sig1)          # ln(V_final / V1)
+    if decay < math.log(AE_FINAL_SPEED_FLOOR):
+        pred.allen_eggers["V_final"] = math.nan
+        pred.notes.append(
+            "the Allen-Eggers final speed is not a result (left empty): the gravity-free "
+            f"closed form's speed at the stop altitude is V1 exp(-K_B (sigma2 - sigma1)/2) = "
+            f"V1 x {_power_of_ten(decay)}, below 1e-6 of the entry speed "
+            "(its drag stops the vehicle above the stop altitude; gravity, which keeps a real "
+            "one falling, is neglected)")
     if sig_star == 1.0 / K_B:      # the formula of the brief, exactly
         pred.allen_eggers["peak_decel"] = (case.V1 ** 2 * s1 * math.exp(K_B * sig1)
                                            / (2.0 * math.e * case.g0 * H))
@@ -446,9 +413,8 @@ class ZeroLiftPath:
 
         def q(f, a, b, points=()):
             inside = [p for p in points if a < p < b] or None
-            with warnings.catch_warnings():       # round-off at 1e-12: retry at 1e-10
-                warnings.simplefilter("error", IntegrationWarning)
-                try:
+            with warnings_filtered("error", IntegrationWarning):  # round-off at 1e-12:
+                try:                                                # retry at 1e-10
                     return quad(f, a, b, epsabs=QUAD_ATOL, epsrel=QUAD_RTOL, limit=400,
                                 points=inside)[0]
                 except IntegrationWarning:

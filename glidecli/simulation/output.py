@@ -131,7 +131,7 @@ def summary_rows(case, runs, pred):
     ]
     ae = pred.allen_eggers
     if case.nose_radius is not None:
-        rows += _heating_rows(case, row, ae)
+        rows += _heating_rows(case, row)
     if ae:
         rows += [
             row("peak_deceleration_g_allen_eggers", "g", ae["peak_decel"],
@@ -142,6 +142,8 @@ def summary_rows(case, runs, pred):
                 lambda r: r.peak["V"], L),
             row("final_speed_allen_eggers", u.speed_unit, ae["V_final"], lambda r: r.end["V"], L),
         ]
+    if "heat_peak" in ae:
+        rows += _allen_eggers_heating_rows(case, row, ae)
     for name in GROUP_ROWS:
         if name in pred.groups:
             rows.append((name, "1", pred.groups[name], nan, nan))
@@ -152,25 +154,37 @@ def summary_rows(case, runs, pred):
     return _second_order_column(case, rows, attach(case, pred))
 
 
-def _heating_rows(case, row, ae):
-    """The heating rows: peak heat flux (its time, altitude, speed), heat load; Allen and
-    Eggers' heating peak beside them in the closed-form column where it applies."""
+def _heat(key):
+    return lambda r: r.heat_peak[key] if r.heat_peak else math.nan
+
+
+def _heating_rows(case, row):
+    """The heating rows of the runs: peak heat flux (its time, altitude, speed), heat load;
+    no closed form of the report has them (Allen and Eggers' peak has rows of its own)."""
     u = case.units
     _, flux_unit, factor, load_unit = heat_units(u)
     nan = math.nan
-
-    def heat(key):
-        return lambda r: r.heat_peak[key] if r.heat_peak else nan
-
     return [
-        row("peak_heat_flux", flux_unit, ae.get("heat_peak", nan) if ae else nan,
-            heat("flux"), factor),
-        row("time_at_peak_heat_flux_s", "s", nan, heat("t")),
-        row("altitude_at_peak_heat_flux", u.length_unit, ae.get("h_heat", nan) if ae else nan,
-            heat("h"), u.length),
-        row("speed_at_peak_heat_flux", u.speed_unit, ae.get("V_heat", nan) if ae else nan,
-            heat("V"), u.length),
+        row("peak_heat_flux", flux_unit, nan, _heat("flux"), factor),
+        row("time_at_peak_heat_flux_s", "s", nan, _heat("t")),
+        row("altitude_at_peak_heat_flux", u.length_unit, nan, _heat("h"), u.length),
+        row("speed_at_peak_heat_flux", u.speed_unit, nan, _heat("V"), u.length),
         row("heat_load", load_unit, nan, lambda r: r.heat_load, factor),
+    ]
+
+
+def _allen_eggers_heating_rows(case, row, ae):
+    """Allen and Eggers' heating peak (gravity-free straight path) in the closed-form column,
+    beside the runs' peaks: named for it, as the deceleration rows are."""
+    u = case.units
+    factor = heat_units(u)[2]
+    return [
+        row("peak_heat_flux_allen_eggers", heat_units(u)[1], ae["heat_peak"], _heat("flux"),
+            factor),
+        row("altitude_at_peak_heat_flux_allen_eggers", u.length_unit, ae["h_heat"],
+            _heat("h"), u.length),
+        row("speed_at_peak_heat_flux_allen_eggers", u.speed_unit, ae["V_heat"], _heat("V"),
+            u.length),
     ]
 
 
@@ -216,8 +230,11 @@ def _fmt(v, rel=False):
     return f"x{ratio:.2g}"
 
 
-def summary_text(case, runs, pred, rows, fmt="text"):
-    """The stdout summary: 'text' (aligned table + notes), 'markdown', 'csv' or 'json'."""
+def summary_text(case, runs, pred, rows, fmt="text", width=None):
+    """The stdout summary: 'text' (aligned table + notes), 'markdown', 'csv' or 'json'.
+    ``width``: the text's lines fit a terminal that wide (a table too wide for it is a block
+    of lines per quantity, :func:`_stacked`; every line wrapped at spaces); None: whole
+    lines."""
     notes = notes_for(case, runs, pred)
     if fmt == "csv":
         return summary_csv(rows, relatives=True)
@@ -237,9 +254,23 @@ def summary_text(case, runs, pred, rows, fmt="text"):
     if fmt == "markdown":
         return (f"### {name}: closed form {section}\n\n" + tables.markdown(head, cells)
                 + "\n" + "".join(f"- {n}\n" for n in notes))
-    return (f"{name} ({case.units.name} units); closed form: {section}\n"
-            + tables.text(head, cells, "ll" + "r" * (len(head) - 2))
-            + "".join(f"note: {n}\n" for n in notes))
+    table = tables.text(head, cells, "ll" + "r" * (len(head) - 2))
+    if width is not None and max(map(len, table.splitlines())) > width:
+        table = _stacked(head, cells, width)
+    return tables.reflow(f"{name} ({case.units.name} units); closed form: {section}\n"
+                         + table + "".join(f"note: {n}\n" for n in notes), width)
+
+
+def _stacked(head, cells, width):
+    """The summary table on a terminal narrower than its columns: each quantity a line of its
+    own (``name [unit]``), then its cells as ``column value`` pairs, each pair whole."""
+    from ..writers import tables
+
+    out = []
+    for name, unit, *values in cells:
+        out.append(f"{name} [{unit}]" if unit else name)
+        out += tables.packed([f"{h} {v}" for h, v in zip(head[2:], values) if v], width)
+    return "\n".join(out) + "\n"
 
 
 def notes_for(case, runs, pred):
@@ -248,11 +279,34 @@ def notes_for(case, runs, pred):
         notes += [n for n in r.notes if "time limit" not in n and "skipped out" not in n]
     notes += pred.notes
     notes += [d.sentence() for d in pred.domains]
+    notes += _heat_load_notes(case, runs)
     from .second_order import attach, sentence
 
     so = attach(case, pred)
     notes += so.notes + ([sentence(so)] if so.evaluated else [])
     return notes
+
+
+def _heat_load_notes(case, runs):
+    """A run that skipped out integrated its heat load only to the skip-out: said beside the
+    comparison with a run that landed."""
+    if case.nose_radius is None:
+        return []
+    skipped = [m for m in MODEL_ORDER if m in runs and runs[m].terminated_by == "ceiling"]
+    if not skipped:
+        return []
+    where = {"ground": "the stop altitude", "slow": "the stop speed", None: "the time limit"}
+    landed = [m for m in MODEL_ORDER if m in runs and m not in skipped]
+    ends = "; ".join(f"the {m} run's at its skip-out (t = {runs[m].end['t']:.6g} s)"
+                     for m in skipped)
+    text = f"heat_load: {ends}: the heat of a later entry is not in it"
+    if landed:
+        text += "; " + "; ".join(
+            f"the {m} run's at {where.get(runs[m].terminated_by, 'its end')} "
+            f"(t = {runs[m].end['t']:.6g} s)" for m in landed)
+        text += (": the relative differences compare the skipping phase's heat load with a "
+                 "whole flight's")
+    return [text]
 
 
 CLOSED_FORM_LABELS = {"5.3": "closed-form peak load (Sec. 5.3, straight path)",
@@ -310,11 +364,9 @@ def _title(case):
 def render_image(case, runs, pred, fmt="png", dpi=120):
     """The figure of :func:`draw_simulation` as bytes (Agg, matplotlib.figure.Figure, no
     pyplot state; no timestamps or version metadata: the same case gives the same bytes)."""
-    import matplotlib
+    from ..writers.plot import METADATA, rc_style
 
-    from ..writers.plot import METADATA
-
-    with matplotlib.rc_context(SIMULATE_RC):
+    with rc_style(SIMULATE_RC):
         fig = simulation_figure(case, runs, pred, dpi)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
@@ -437,9 +489,10 @@ def _second_order_curve(axes, case, pred, A, rl, entries):
     from .second_order import attach
 
     so = attach(case, pred)
-    if not so.evaluated or not so.curve:
+    c = so.curve(case)
+    if not so.evaluated or not c:
         return
-    c, u, st = so.curve, case.units, SECOND_ORDER_STYLE
+    u, st = case.units, SECOND_ORDER_STYLE
     label = SECOND_ORDER_LABEL
     entries.add(0, label, axes[0].plot(c["x"] / rl, c["h"] / A, label=label, **st))
     entries.add(0, label, axes[1].plot(c["V"] / u.length, c["h"] / A, label=label, **st))

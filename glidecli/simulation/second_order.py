@@ -60,7 +60,17 @@ class SecondOrder:
     stop: str | None = None
     peak_interior: bool = False
     lift_tangent: float = math.nan     # max |E tan gamma| from the entry to the peak
-    curve: dict[str, np.ndarray] = field(default_factory=dict)
+    solution: Any = field(default=None, repr=False)     # (Scales, Trajectory) for the curve
+
+    def curve(self, case: Case, points: int = 400) -> dict[str, np.ndarray]:
+        """The solution sampled uniformly in u (t, x, h, V, gamma, decel, load, flux; SI),
+        for the figure; {} where the theory was not evaluated."""
+        if self.solution is None:
+            return {}
+        sc, traj = self.solution
+        u = np.linspace(float(traj.t[0]), traj.t_final, points)
+        pts = [_point(case, sc, float(x), y) for x, y in zip(u, traj(u).T)]
+        return {key: np.array([p[key] for p in pts]) for key in pts[0]}
 
 
 @dataclass(frozen=True)
@@ -129,13 +139,20 @@ def solve(u1: float, Z1: float, gamma1: float, k: float, E: float, *, gravity: b
     Z, dZ = ch.initial_state(u1, Z1, gamma1, k)
     args = (k, E, gravity)
 
-    def decel_slope(u, y, *a):
-        Z_, dZ_, d2Z, _, _ = chapman_state(u, y, *a)
-        return ch.log_deceleration_slope(u, Z_, dZ_, d2Z, k)
+    def turn(u, y, *a):
+        """(Z, Z', tan gamma dgamma/du) (the event functions' scalar form of
+        :func:`~glidecli.solver.chapman.log_deceleration_slope`)."""
+        Z_, dZ_, d2Z, s_, c_ = chapman_state(u, y, *a)
+        curvature = d2Z - dZ_ / u + Z_ / (u * u)
+        return Z_, dZ_, s_ * curvature / (k * c_ * c_) if c_ else math.inf
 
-    def heat_slope(u, y, *a):
-        Z_, dZ_, d2Z, _, _ = chapman_state(u, y, *a)
-        return ch.log_heat_flux_slope(u, Z_, dZ_, d2Z, k)
+    def decel_slope(u, y, *a):        # d ln(D/(m g))/du
+        Z_, dZ_, t = turn(u, y, *a)
+        return dZ_ / Z_ + 1.0 / u + 2.0 * t
+
+    def heat_slope(u, y, *a):         # d ln q/du
+        Z_, dZ_, t = turn(u, y, *a)
+        return 0.5 * dZ_ / Z_ + 2.5 / u + 3.0 * t
 
     events: list[Event] = [
         event("peak", decel_slope, direction=1),
@@ -219,7 +236,10 @@ def _solve_case(case, sc):
                  ground=sc.rho_group(rho(case.stop_altitude)),
                  slow=None if case.stop_speed is None
                  else case.stop_speed / math.sqrt(sc.g * sc.r),
-                 what=f"second order (Chapman), {case.name}")
+                 what=f"second order (Chapman), {case.name}",
+                 # a theory of a few percent: rtol 1e-9 moves its peaks by 1e-10 of the
+                 # "tight" profile's, at half the cost (every Monte Carlo sample runs it)
+                 profile="validation")
     return sc, traj
 
 
@@ -268,16 +288,14 @@ def _fill(case, sc, traj, out):
             sc.r * sc.H))) * (sc.g * sc.r) ** 1.5
         if out.stop in ("ground", "ceiling", "slow"):
             v["heat_load"] = c_q * math.sqrt(sc.H / sc.g) * float(traj.y_final[4])
-    u = np.linspace(float(traj.t[0]), traj.t_final, 400)
-    pts = [_point(case, sc, float(x), y) for x, y in zip(u, traj(u).T)]
-    out.curve = {key: np.array([p[key] for p in pts]) for key in pts[0]}
+    out.solution = (sc, traj)
     out.notes.append(f"second order (Chapman): {STOPS[out.stop]}")
     out.peak_interior = peak["kind"] == "maximum"
     if not out.peak_interior:
         out.notes.append("second order (Chapman): the largest deceleration is at an end of "
                          "the solution, not at an interior maximum")
     # Chapman's second assumption along the path, from the entry to the peak
-    u_to_peak = np.linspace(float(traj.t[0]), peak["u"], 200)
+    u_to_peak = np.linspace(float(traj.t[0]), peak["u"], 100)
     sines = [chapman_state(float(x), y, sc.k, case.E)[3] for x, y in zip(u_to_peak,
                                                                           traj(u_to_peak).T)]
     out.lift_tangent = max(abs(case.E * math.tan(math.asin(max(-1.0, min(1.0, s_)))))
