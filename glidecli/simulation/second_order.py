@@ -237,9 +237,10 @@ def _solve_case(case, sc):
                  slow=None if case.stop_speed is None
                  else case.stop_speed / math.sqrt(sc.g * sc.r),
                  what=f"second order (Chapman), {case.name}",
-                 # a theory of a few percent: rtol 1e-9 moves its peaks by 1e-10 of the
-                 # "tight" profile's, at half the cost (every Monte Carlo sample runs it)
-                 profile="validation")
+                 # a theory of a few percent: rtol 1e-11 moves its peaks by 1e-11 of the
+                 # "tight" profile's at 4/5 of the cost (every Monte Carlo sample runs it);
+                 # 1e-9 would part an SI case from its english twin by 4e-12
+                 profile="full")
     return sc, traj
 
 
