@@ -63,14 +63,16 @@ def _case_outputs(case, runs, pred, base, formats, dpi, summary, width=None):
 
 def _prediction(case):
     from .closed_form import Prediction, groups_for, predict
+    from .second_order import attach
 
     try:
-        return predict(case)
+        pred = predict(case)
     except (ValueError, ArithmeticError) as err:    # the closed form cannot take this case
         pred = Prediction(groups=groups_for(case))
         pred.notes.append(f"no closed form: the report's formulas cannot take this case "
                           f"({' '.join(str(err).split())[:160]})")
-        return pred
+    attach(case, pred)                  # Chapman's second-order theory, beside it
+    return pred
 
 
 def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):
@@ -147,6 +149,18 @@ def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, 
                             on_wait=progress.beat)
 
     outputs, text = map_outputs("", formats, dpi=dpi, summary=summary, mapper=mapper, **grid)
+    if not grid:                # the default map: Chapman's second-order map beside it
+        from . import second_order as so
+
+        cells = so.coarse_cells()
+        progress.phase("second-order map", len(cells))
+        found = parallel_map(so.map_cell, cells, jobs, on_done=progress.step,
+                             on_wait=progress.beat)
+        outputs["second-order-validity.csv"] = so.map_csv(found)
+        for fmt in formats:
+            outputs[f"second-order-validity.{fmt}"] = so.render_map(found, fmt, dpi)
+        if summary == "text":
+            text += "\n" + so.map_text(found)
     return {name: data if isinstance(data, bytes) else data.encode("utf-8")
             for name, data in outputs.items()}, text
 
