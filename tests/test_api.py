@@ -147,8 +147,9 @@ def test_simulate_of_a_mapping_equals_glidecli_simulate_of_the_file(examples_at_
         tree.pop("corridor", None)       # its search is tested elsewhere; the summary is the same
         run = api.simulate(tree, name=tree.get("name", path.stem))
         written = list(csv.reader(open(out / f"{path.stem}-summary.csv")))
-        got = [[q, u] + [format_number(float(v)) for v in (c, f, s)]
-               for q, u, c, f, s in zip(*(run.summary[k] for k in run.summary.columns))]
+        got = [[q, u] + [format_number(float(v)) for v in values]     # every model's column
+               for q, u, *values in zip(*(run.summary[k] for k in run.summary.columns))]
+        assert written[0] == list(run.summary.columns)
         assert got == written[1:], path.stem
         assert len(run.history) == len(open(out / f"{path.stem}.csv").readlines()) - 1
 

@@ -103,7 +103,7 @@ def _stated():
         6: [f"V_1 = {_p(6, 'V1_ft_s')} ft/s", f"V_2 = {_p(6, 'V2_ft_s')} ft/s",
             f"W/S = {_p(6, 'wing_loading_lb_ft2')} lb/ft^2",
             f"C_D = {_p(6, 'CD0')} + {_p(6, 'K')} C_L^2", "(left)", "(right)"],
-        7: ["K_L = 200: no circle, starts in mid-air", "u = 0.1", "u = 0.071"],
+        7: ["start on the ground", "Eq. (49)"],
         8: ["γ → -1/E"],
         11: [f"K_D = {_p(11, 'K_D')}"],
         12: kb_sigma, 13: kb_sigma, 16: kb_sigma + ["the peak magnified"],
