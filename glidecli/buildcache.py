@@ -103,7 +103,7 @@ def figure_key(spec, number, formats=("png",), dpi=150, overlay=False, kind="fig
     try:
         payload = {"kind": kind, "figure": number, "entry": _canonical(entry),
                    "section": spec.figures[number].section,    # as shown: "4.0" is not "4"
-                   "constants": _canonical(spec.constants), "code": code_fingerprint()}
+                   "constants": _canonical(dict(spec.constants)), "code": code_fingerprint()}
     except TooLarge:
         return None
     if kind == "figure":

@@ -240,7 +240,8 @@ figures:
     family: {K_B: [0.01, 0.1, 1, 10, 100]}
     grid:
       eta: {start: 0, stop: 10, n: 401}
-    validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1 = 19,000 ft/s
+    params: {u1: 22}                    # entry speed u1 = V1/sqrt(lambda g): V1 = 19,000 ft/s
+    validation: {eta1: 12, gamma1_deg: -30}
     plot: {xlabel: "$u/\\sqrt{2C}$ (Eq. 81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [0, 1.05], ylim: [0, 10]}
     notes: The report - K_B < 0.1 loses less than 5% of the velocity.
 
@@ -251,7 +252,8 @@ figures:
     family: {K_B: [0.01, 0.1, 1, 10, 100]}
     grid:
       eta: {start: 0, stop: 10, n: 401}
-    validation: {u1: 22, eta1: 12, gamma1_deg: -30}
+    params: {u1: 22}
+    validation: {eta1: 12, gamma1_deg: -30}
     plot: {xlabel: "$\\alpha/C$ (Eq. 83)", ylabel: "altitude $\\eta = h/\\lambda$", xscale: log, xlim: [1.0e-7, 1], ylim: [0, 10]}
 
   22:

@@ -24,11 +24,11 @@ from .spec import SpecError
 if TYPE_CHECKING:
     # The types the pipeline hands on, named for its callers too (the report imports neither
     # the spec nor the results layer).
+    from .figures import Definition
     from .results import Check as Check
-    from .results import FigureDef
     from .results import FigureResult as FigureResult
+    from .spec import Constants
     from .spec import FigureSpec as FigureSpec
-    from .spec import Schema
     from .spec import Spec as Spec
     from .writers.plot import Renderer
 
@@ -57,22 +57,33 @@ class Outcome:
     notes: list[str] = field(default_factory=list)
 
 
-def prepared(spec: Spec, number: int) -> tuple[FigureSpec, FigureDef[Schema, FigureSpec]]:
-    """The validated FigureSpec (:func:`glidecli.checks.validated_figure`: the figure's schema
-    with its check's validation inputs) and the FigureDef of figure ``number``."""
-    from .checks import validated_figure
-    from .figures import figure_def
+def prepared(spec: Spec, number: int) -> tuple[FigureSpec, Definition]:
+    """The validated FigureSpec and the FigureDef of figure ``number``.  A typed figure is
+    validated by its own schema alone (:func:`glidecli.figures.figure_entry`: no check is
+    imported); the others with their check's validation inputs
+    (:func:`glidecli.checks.validated_figure`)."""
+    from .figures import figure_def, figure_entry
 
-    return validated_figure(spec, number), figure_def(number)
+    definition = figure_def(number)
+    if definition.schema.typed:
+        return figure_entry(spec, number), definition
+    from .checks import validated_figure
+
+    return validated_figure(spec, number), definition
 
 
 def validate_all(spec: Spec, numbers: Iterable[int],
-                 on_each: Callable[[], object] | None = None) -> None:
-    """Validate every requested figure (:func:`prepared`) and its plot before any work
-    starts; ``on_each()`` after each figure (a progress heartbeat: the first figures import
-    the numerical and plotting libraries)."""
+                 on_each: Callable[[], object] | None = None, checks: bool = True) -> None:
+    """Validate every requested figure (:func:`prepared`), with ``checks`` its check's
+    validation inputs too (verify, an overlay), and its plot before any work starts;
+    ``on_each()`` after each figure (a progress heartbeat: the first figures import the
+    numerical and plotting libraries)."""
     for number in numbers:
-        fig, _ = prepared(spec, number)
+        fig, definition = prepared(spec, number)
+        if checks and definition.schema.typed:
+            from .checks import checked
+
+            checked(fig)
         _validate_plot(fig)
         if on_each:
             on_each()
@@ -90,8 +101,8 @@ def compute(spec: Spec, number: int) -> tuple[FigureSpec, FigureResult]:
     return fig, checked_compute(fig, definition, spec.constants)
 
 
-def checked_compute(fig: FigureSpec, definition: FigureDef[Schema, FigureSpec],
-                    constants: Mapping[str, float]) -> FigureResult:
+def checked_compute(fig: FigureSpec, definition: Definition,
+                    constants: Constants) -> FigureResult:
     """Run a figure's builder; a non-finite result or a numerical failure becomes a SpecError
     at the figure (the spec's values drove the computation there)."""
     import numpy as np
@@ -143,22 +154,24 @@ def render_figure(spec: Spec, number: int, options: RunOptions = DEFAULTS) -> Re
     """Compute figure ``number`` and render its CSV and images (``options.formats`` at
     ``options.dpi``, with the overlay if asked) into memory."""
     formats, dpi, overlay = options.formats, options.dpi, options.overlay
-    from .checks import overlay_function
     from .writers.csvfile import csv_text
 
     fig, definition = prepared(spec, number)
     result = checked_compute(fig, definition, spec.constants)
     notes: list[str] = []
-    draw_full = overlay_function(number) if overlay else None
+    curves = None
+    if overlay:                          # the checks are imported only for an overlay
+        from .checks import overlay_curves
+
+        curves = overlay_curves(spec, number)
     stem = f"fig{number:02d}"
     files = {f"{stem}.csv": csv_text(result).encode("utf-8")}
-    if overlay and draw_full is None:
+    if overlay and curves is None:
         notes.append(f"fig{number:02d}: no overlay: its closed form has no trajectory of the "
                      "full equations to draw (see `glidecli verify` for its checks)")
-    elif draw_full is not None:          # overlay asked, and the figure has one
+    elif curves is not None:          # overlay asked, and the figure has one
         from .results import overlay_table
 
-        curves = draw_full(fig, spec.constants)
         result.curves.extend(curves)
         files[f"{stem}-overlay.csv"] = csv_text(overlay_table(number, fig, curves)).encode()
     for fmt in formats:
@@ -351,7 +364,9 @@ def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOption
             todo.append(n)
     if todo:
         progress.phase("figures", len(todo))
-        validate_all(spec, todo, progress.beat)   # an invalid spec must not create the folder
+        # an invalid spec must not create the folder; a figure's check's inputs are validated
+        # only where they are used (an overlay)
+        validate_all(spec, todo, progress.beat, checks=options.overlay)
         rendered = parallel_map(render_figure, [(spec, n, options) for n in todo], options.jobs,
                                 on_done=progress.step, on_wait=progress.beat)
         files = {name: data for item in rendered for name, data in item.files.items()}

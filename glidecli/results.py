@@ -227,16 +227,18 @@ class Column:
 
 SchemaT = TypeVar("SchemaT")
 SpecT = TypeVar("SpecT")
+ConstT = TypeVar("ConstT")
 
 
 @dataclass(frozen=True)
-class FigureDef(Generic[SchemaT, SpecT]):
+class FigureDef(Generic[SchemaT, SpecT, ConstT]):
     """A figure: its spec schema, its builder, the meaning of its CSV columns and which of
-    them lead every row by the CSV contract.  Generic in the schema and the validated spec
-    entry (:class:`glidecli.spec.Schema`, :class:`glidecli.spec.FigureSpec`: this module
-    imports no other layer; :mod:`glidecli.figures` fixes them)."""
+    them lead every row by the CSV contract.  Generic in the schema, the validated spec
+    entry and the constants (:class:`glidecli.spec.Schema`, :class:`glidecli.spec.FigureSpec`,
+    :class:`glidecli.spec.Constants`: this module imports no other layer;
+    :mod:`glidecli.figures` fixes them)."""
     schema: SchemaT
-    compute: Callable[[SpecT, Mapping[str, float]], FigureResult]   # (fig, constants)
+    compute: Callable[[SpecT, ConstT], FigureResult]   # (entry, constants)
     columns: dict[str, Column] = field(default_factory=dict)   # CSV column name -> Column
     required: tuple[str, ...] = ()      # the contract's leading column names, in order
 

@@ -12,10 +12,10 @@ This module imports neither numpy nor matplotlib, so ``glidecli list`` stays ins
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field, replace
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field, fields, replace
 from importlib import resources
-from typing import Any, NoReturn
+from typing import Any, Generic, NoReturn, TypeVar
 
 from . import FIRST_FIGURE, LAST_FIGURE, REPORT_FIGURES
 from .inputs import loader as _loader
@@ -32,28 +32,31 @@ from .inputs.validators import (
     Flag,
     Grid,
     GridSpec,
+    NoParams,
     Number,
     NumberList,
     Pair,
     Text,
     Validator,
+    declared,
+    fields_of,
+    typed_value,
 )
 from .inputs.validators import Where as _Where
 
 # The validators and errors a figure module declares its schema with, importable from here.
 __all__ = ["Bounded", "Choice", "FigureSpec", "Grid", "GridSpec", "MAX_FAMILY", "MAX_GRID_POINTS",
-           "MAX_KEY_CHARS", "MAX_LIMIT", "MAX_MESSAGE_CHARS", "Number", "NumberList", "POSITIVE",
-           "Pair", "Schema", "Spec", "SpecError", "Text", "UndeclaredFigure", "Validator", "Where",
-           "apply_schema", "default_spec_text", "describe", "escape_control", "key_text",
-           "load_spec", "parse_yaml", "read_spec_file", "short_repr"]
+           "MAX_KEY_CHARS", "MAX_LIMIT", "MAX_MESSAGE_CHARS", "NoParams", "Number", "NumberList",
+           "POSITIVE", "Pair", "Schema", "Spec", "SpecError", "Text", "UndeclaredFigure",
+           "Validator", "Where", "apply_schema", "declared", "default_spec_text", "describe",
+           "escape_control", "key_text", "load_spec", "parse_yaml", "read_section",
+           "read_spec_file", "rules_of", "short_repr", "typed_value"]
 
 DEFAULT_SPEC_NAME = "figures.yaml"
 FIGURE_KEYS = ("caption", "section", "equations", "family", "grid", "params", "plot",
                "validation", "notes")
 PLOT_KEYS = ("xlabel", "ylabel", "y2label", "xscale", "yscale", "y2scale", "xlim", "ylim",
              "y2lim", "legend_title", "legend_loc", "invert_x", "note")
-CONSTANT_KEYS = {"g_ft_s2": "acceleration of gravity (ft/s^2)",
-                 "lambda_ft": "scale height of the exponential atmosphere (ft)"}
 MAX_SPEC_BYTES = 1_000_000    # the default spec is 20 kB; a spec past this is refused at once
 MAX_CAPTION_CHARS = 400       # the title is wrapped at 80 characters a line
 LOG_SCALED = (("xscale", "xlim"), ("yscale", "ylim"), ("y2scale", "y2lim"))
@@ -83,29 +86,77 @@ def where_in(file: str) -> Where:
 
 # --------------------------------------------------------------------------- the spec
 @dataclass(frozen=True)
+class Constants(Mapping[str, float]):
+    """The report's constants (the spec's ``constants``), a frozen value: ``const.lambda_ft``.
+    Each field is declared by its validator (:func:`declared`); a Mapping too ({name: value},
+    the canonical form of the build keys and the sections whose builders still index it)."""
+    g_ft_s2: float = declared(POSITIVE, "acceleration of gravity (ft/s^2)")
+    lambda_ft: float = declared(POSITIVE, "scale height of the exponential atmosphere (ft)")
+
+    def __getitem__(self, key: str) -> float:
+        if key not in CONSTANT_KEYS:
+            raise KeyError(key)
+        return float(getattr(self, key))
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(CONSTANT_KEYS)
+
+    def __len__(self) -> int:
+        return len(CONSTANT_KEYS)
+
+
+# {name: description} of the constants, in the order of Constants
+CONSTANT_KEYS = {f.name: f.metadata["what"] for f in fields(Constants)}
+
+
+@dataclass(frozen=True)
 class Schema:
     """What one figure's spec entry holds: the family (one name -> NumberList), the grid
-    variables (name -> Grid), scalar parameters and validation inputs (name -> validator).
-    ``check`` runs after the fields, for conditions between them; it gets the FigureSpec."""
+    variables and scalar parameters, and the figure's own conditions between them (``check``,
+    run after the fields; it gets the FigureSpec).
+
+    A *typed* schema (re-entry, Sec. 5.3) gives ``grid`` and ``params`` as frozen parameter
+    classes whose fields are declared by their validators
+    (:func:`glidecli.inputs.validators.declared`): the entry's ``grid`` and ``params`` are
+    then values of those classes (``entry.params.u1``), its validation inputs are its check's
+    own (:func:`glidecli.checks.verifies`) and the figure is validated without them.  A
+    schema of dicts ({name: validator}) gives dicts and is validated together with its check's
+    inputs (the sections not yet typed)."""
     family: tuple[str, Validator] | None = None          # (name, validator)
-    grid: dict[str, Grid] = field(default_factory=dict)
-    params: dict[str, Validator] = field(default_factory=dict)
+    grid: dict[str, Grid] | type[Any] = field(default_factory=dict)
+    params: dict[str, Validator] | type[Any] = field(default_factory=dict)
     validation: dict[str, Validator] = field(default_factory=dict)
-    check: Callable[[FigureSpec], None] | None = None
+    check: Callable[[Any], None] | None = None
+
+    @property
+    def typed(self) -> bool:
+        """Whether grid and params are parameter classes (the figure validates its own part)."""
+        return isinstance(self.params, type)
+
+
+def rules_of(declaration: Mapping[str, Validator] | type[Any]) -> Mapping[str, Validator]:
+    """{key: validator} of a schema's section: a dict as it is, a parameter class's fields."""
+    return fields_of(declaration) if isinstance(declaration, type) else declaration
+
+
+GridT = TypeVar("GridT")
+ParamsT = TypeVar("ParamsT")
 
 
 @dataclass
-class FigureSpec:
+class FigureSpec(Generic[GridT, ParamsT]):
     """One figure's entry: the keys every entry has, checked at loading, and (after
-    :func:`apply_schema`) its family, grid, params and validation inputs."""
+    :func:`apply_schema`) its family, grid, params and, for a schema of dicts, validation
+    inputs.  Generic in the grid and params values (the classes of a typed :class:`Schema`;
+    dicts otherwise)."""
     number: int
     caption: str
     section: str
     equations: str
     family_name: str | None = None
     family: tuple[float, ...] = ()
-    grid: dict[str, GridSpec] = field(default_factory=dict)
-    params: dict[str, Any] = field(default_factory=dict)
+    grid: GridT = field(default_factory=dict)  # type: ignore[assignment]
+    params: ParamsT = field(default_factory=dict)  # type: ignore[assignment]
     plot: dict[str, Any] = field(default_factory=dict)
     validation: dict[str, Any] = field(default_factory=dict)
     notes: str = ""
@@ -138,7 +189,7 @@ class FigureSpec:
 class Spec:
     """A loaded spec: its file, the constants and the figures it declares."""
     file: str
-    constants: dict[str, float]
+    constants: Constants
     figures: dict[int, FigureSpec]          # number -> FigureSpec (schema not yet applied)
 
     def has(self, number: int) -> bool:
@@ -202,18 +253,18 @@ def load_spec(path: InputPath | None = None) -> Spec:
     return Spec(file=file, constants=constants, figures=dict(sorted(figures.items())))
 
 
-def _constants(node: Any, where: _Where) -> dict[str, float]:
+def _constants(node: Any, where: _Where) -> Constants:
     if not isinstance(node, dict):
         where.fail("expected a mapping")
-    out = {}
     for key in node:
         if key not in CONSTANT_KEYS:
             where.key(node, key).fail(f"unknown constant (allowed: {', '.join(CONSTANT_KEYS)})")
-    for key in CONSTANT_KEYS:
+    out = {}
+    for key, check in fields_of(Constants).items():
         if key not in node:
             where.fail(f"missing key {key!r}")
-        out[key] = Number(gt=0)(node[key], where.key(node, key))
-    return out
+        out[key] = check(node[key], where.key(node, key))
+    return typed_value(Constants, out)
 
 
 def _figure(number: int, entry: Any, where: _Where) -> FigureSpec:
@@ -275,32 +326,44 @@ def check_plot_limits(plot: Mapping[str, Any], fail: Callable[[str, str], Any]) 
 
 def apply_schema(fig: FigureSpec, schema: Schema) -> FigureSpec:
     """A new FigureSpec: ``fig`` with its family, grid, params and validation entries checked
-    against its schema (``fig`` itself is not changed)."""
+    against its schema (``fig`` itself is not changed); a typed schema's grid and params are
+    values of its classes, and its entry's ``validation`` mapping is left to its check."""
     where, raw = fig.located()
     family_rules = {schema.family[0]: schema.family[1]} if schema.family else {}
     sections: dict[str, Mapping[str, Validator]] = {
-        "family": family_rules, "grid": schema.grid, "params": schema.params,
-        "validation": schema.validation}
-    checked: dict[str, dict[str, Any]] = {}
-    for section, rules in sections.items():
-        node = raw.get(section, {})
-        w = where.key(raw, section)
-        if rules and section not in raw:
-            where.fail(f"missing key {section!r}")
-        for key in node:
-            if key not in rules:
-                allowed = ", ".join(rules) or "nothing"
-                w.key(node, key).fail(f"unknown key (allowed: {allowed})")
-        checked[section] = {}
-        for key, rule in rules.items():
-            if key not in node:
-                w.fail(f"missing key {key!r}")
-            checked[section][key] = rule(node[key], w.key(node, key))
+        "family": family_rules, "grid": rules_of(schema.grid),
+        "params": rules_of(schema.params)}
+    if not schema.typed:
+        sections["validation"] = schema.validation
+    checked = {section: read_section(fig, section, rules) for section, rules in sections.items()}
     family: dict[str, Any] = {}
     if schema.family:
         family = {"family_name": schema.family[0], "family": checked["family"][schema.family[0]]}
-    out = replace(fig, grid=checked["grid"], params=checked["params"],
-                  validation=checked["validation"], **family)
+    grid, params = checked["grid"], checked["params"]
+    if isinstance(schema.grid, type):
+        grid = typed_value(schema.grid, grid)
+    if isinstance(schema.params, type):
+        params = typed_value(schema.params, params)
+    out = replace(fig, grid=grid, params=params, validation=checked.get("validation", {}),
+                  **family)
     if schema.check is not None:
         schema.check(out)
     return out
+
+
+def read_section(fig: FigureSpec, section: str,
+                 rules: Mapping[str, Validator]) -> dict[str, Any]:
+    """{key: checked value} of the mapping ``section`` of ``fig``'s entry as written
+    (``validation``, ``params``, ...) by ``rules`` ({key: validator}): every key required,
+    unknown keys refused (SpecError at the key)."""
+    where, raw = fig.located()
+    node = raw.get(section, {})
+    w = where.key(raw, section)
+    if rules and section not in raw:
+        where.fail(f"missing key {section!r}")
+    for key in node:
+        if key not in rules:
+            allowed = ", ".join(rules) or "nothing"
+            w.key(node, key).fail(f"unknown key (allowed: {allowed})")
+    return {key: rule(node[key], w.key(node, key)) if key in node else w.fail(
+        f"missing key {key!r}") for key, rule in rules.items()}

@@ -382,7 +382,61 @@ def test_the_validation_inputs_are_declared_by_the_checks_and_applied_at_one_doo
         assert check_def(number).function is not None, f"fig {number} has no check"
     callers = sorted(p.relative_to(PACKAGE).as_posix() for p in _sources()
                      if "apply_schema(" in p.read_text(encoding="utf-8"))
-    assert callers == ["checks/__init__.py", "spec.py"]
+    assert callers == ["checks/__init__.py", "figures/__init__.py", "spec.py"]
+
+
+TYPED_SECTIONS = ("reentry",)      # issue 33: the sections whose figure entries are typed
+
+
+def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
+    """A typed section's schemas give frozen values (grid, params) declared once by their
+    validators, its checks a frozen value of validation inputs; no string lookup of a figure
+    parameter is left in its figure, check and claims modules."""
+    import dataclasses
+    import re
+
+    from glidecli.checks import check_def
+    from glidecli.figures import registry
+    from glidecli.spec import rules_of as fields_of
+
+    for number, definition in registry().items():
+        if definition.schema.typed:
+            for kind in (definition.schema.grid, definition.schema.params,
+                         check_def(number).validation):
+                assert isinstance(kind, type) and kind.__dataclass_params__.frozen, number
+                names = [f.name for f in dataclasses.fields(kind)]
+                assert list(fields_of(kind)) == names and all(map(callable,
+                                                                  fields_of(kind).values()))
+    lookup = re.compile(r"""(params|validation|grid|const|constants)\[["']""")
+    for section in TYPED_SECTIONS:
+        for layer in ("figures", "checks", "statements"):
+            text = (PACKAGE / layer / f"{section}.py").read_text(encoding="utf-8")
+            assert not lookup.search(text), (layer, section, lookup.search(text))
+    sections = {definition.schema.typed for number, definition in registry().items()
+                if 12 <= number <= 21}
+    assert sections == {True}
+
+
+@pytest.mark.slow
+def test_the_fig_command_of_a_typed_figure_imports_no_check(tmp_path):
+    """``glidecli fig 19`` validates and builds the figure from its own part of the spec entry:
+    no module of glidecli.checks is imported (a process of its own, as the command runs)."""
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from glidecli.cli import main\n"
+            "try:\n"
+            f"    main(['fig', '19', '--out', {str(tmp_path)!r}, '-q', '--format', 'png'])\n"
+            "except SystemExit as done:\n"
+            "    assert not done.code, done.code\n"
+            "loaded = sorted(m for m in sys.modules if m.startswith('glidecli.checks'))\n"
+            "assert 'glidecli.figures.reentry' in sys.modules\n"
+            "assert not loaded, loaded\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "fig19.png").is_file() and (tmp_path / "fig19.csv").is_file()
 
 
 def test_registering_a_figure_twice_is_refused():

@@ -20,11 +20,11 @@ import pytest
 from helpers import curves_of
 from scipy.integrate import quad
 
-from glidecli.checks import overlay_function, verify_function
+from glidecli.checks import check_subject, overlay_function, verify_function
 from glidecli.motion import IntegrationError, event, integrate
-from glidecli.pipeline import prepared
+from glidecli.pipeline import validate_all
 from glidecli.solver import reentry as rs
-from glidecli.spec import SpecError, load_spec
+from glidecli.spec import Constants, SpecError, load_spec
 from glidecli.statements import reentry as claims_53
 
 TIGHT = "tight_small"     # DOP853, rtol 1e-12, atol 1e-14
@@ -460,7 +460,7 @@ def test_cost_of_the_fixed_inclination_assumption(C, gamma1_deg, u_dev, a_dev):
 
 # --------------------------------------------------------------------------- verify / overlay
 def test_verify_numbers_are_small_and_catch_a_perturbed_closed_form(spec, monkeypatch):
-    fig, _ = prepared(spec, 12)
+    fig = check_subject(spec, 12)   # the figure's entry and its check's inputs
     checks = verify_function(12)(fig, spec.constants)
     assert all(c.verification < 1e-8 for c in checks)
     original = rs.velocity_ratio
@@ -468,7 +468,7 @@ def test_verify_numbers_are_small_and_catch_a_perturbed_closed_form(spec, monkey
     perturbed = verify_function(12)(fig, spec.constants)
     assert perturbed[0].verification > 1e-6
     monkeypatch.undo()
-    fig, _ = prepared(spec, 18)
+    fig = check_subject(spec, 18)   # the figure's entry and its check's inputs
     original = rs.deceleration_max_excess
     monkeypatch.setattr(rs, "deceleration_max_excess", lambda C: original(C) * (1 + 1e-4))
     assert max(c.verification for c in verify_function(18)(fig, spec.constants)) > 1e-6
@@ -477,7 +477,7 @@ def test_verify_numbers_are_small_and_catch_a_perturbed_closed_form(spec, monkey
 def test_verify_validation_number_matches_an_integration_here(spec):
     """Fig. 18, C = 100: the validation number is |closed/full - 1| of alpha_max with the full
     Eqs. (45) from (eta1 = 12, gamma1 = -30 deg, K_B = 10): 0.1178 here too."""
-    fig, _ = prepared(spec, 18)
+    fig = check_subject(spec, 18)   # the figure's entry and its check's inputs
     checks = {c.curve: c for c in verify_function(18)(fig, spec.constants)}
     _, _, a_full = full_run(100.0, 10.0, math.radians(-30.0))
     expect = abs(float(rs.deceleration_max(100.0)) / a_full - 1)
@@ -488,7 +488,7 @@ def test_verify_validation_number_matches_an_integration_here(spec):
 @pytest.mark.slow
 def test_overlay_curves_are_dashed_and_finite(spec):
     for n in (12, 16, 19, 20):
-        fig, _ = prepared(spec, n)
+        fig = check_subject(spec, n)   # the figure's entry and its check's inputs
         curves = overlay_function(n)(fig, spec.constants)
         assert curves and all(c.style == "dashed" and c.width == 0.8 for c in curves)
         assert all(np.all(np.isfinite(c.y)) for c in curves)
@@ -502,7 +502,7 @@ def test_a_failed_integration_of_the_checks_names_the_figure(spec, monkeypatch):
     from glidecli.checks import is_failure, verify_figure
     from glidecli.checks import reentry as checks_53
 
-    fig, _ = prepared(spec, 18)
+    fig = check_subject(spec, 18)   # the figure's entry and its check's inputs
     with pytest.raises(IntegrationError, match=r"^fig 18, C = 10 \(change figures\.18\.validation"
                        r": C, K_B, eta1, gamma1_deg\): Eq\. \(65\): more than 50 "):
         checks_53._maxima_runs(fig, budget=50)
@@ -524,7 +524,7 @@ def test_claim_C_100_intermediate_and_300_long_range():
     order-of-magnitude statement (an intermediate-range missile of the time flew 1,500 nmi,
     C = 166 by the same measure; an ICBM 5,500 nmi, C = 383).  C >~ 440 is beyond circular
     speed (no ballistic range: NaN)."""
-    const = {"lambda_ft": 23200, "g_ft_s2": 32.174}
+    const = Constants(lambda_ft=23200.0, g_ft_s2=32.174)
     V, R = claims_53.entry_speed_and_range(np.array([100.0, 300.0]), 8.62, 10.0, const)
     unit = math.sqrt(23200 * 32.174)
     for C, v in zip((100.0, 300.0), V):
@@ -598,15 +598,15 @@ def _spec_with(tmp_path, old, new):
 
 @pytest.mark.parametrize("number, old, new, key", [
     (19, "family: {C: [30, 100, 300, 1000]}", "family: {C: [0.5, 100]}", "family.C[0]"),
-    (20, "validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1",
-     "validation: {u1: 22, eta1: 5, gamma1_deg: -30}   # V1", "validation.eta1"),
+    (20, "validation: {eta1: 12, gamma1_deg: -30}\n",      # Fig. 20's, the first
+     "validation: {eta1: 5, gamma1_deg: -30}\n", "validation.eta1"),
     (12, "validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
      "validation: {K_B: 10, eta1: 12, gamma1_deg: 30}   # entry", "validation.gamma1_deg"),
 ])
 def test_spec_errors_name_the_key(tmp_path, number, old, new, key):
     spec = _spec_with(tmp_path, old, new)
     with pytest.raises(SpecError) as info:
-        prepared(spec, number)
+        validate_all(spec, [number])
     assert key in str(info.value) and "spec.yaml:" in str(info.value)
 
 
@@ -696,13 +696,15 @@ def test_secondary_scales_are_physical(figure):
 
 def test_notes_follow_the_constants(spec):
     """The reference speed in the notes is computed from the constants: sqrt(lambda g) =
-    864 ft/s by default, 1,000 ft/s with g = 1e6/23200; Fig. 20's V1 from validation u1."""
+    864 ft/s by default, 1,000 ft/s with g = 1e6/23200; Fig. 20's V1 from params u1."""
     from glidecli.pipeline import compute
 
     assert "= 864 ft/s" in compute(spec, 12)[1].note
     assert "19,007 ft/s" in compute(spec, 20)[1].note
+    from dataclasses import replace
+
     changed = load_spec()
-    changed.constants["g_ft_s2"] = 1e6 / 23200
+    changed = replace(changed, constants=replace(changed.constants, g_ft_s2=1e6 / 23200))
     assert "= 1,000 ft/s" in compute(changed, 14)[1].note
     assert "22,000 ft/s" in compute(changed, 20)[1].note
 
@@ -730,8 +732,7 @@ _WIDE_C = "family: {C: [" + ", ".join(str(10 + i) for i in range(51)) + "]}"
     (12, "validation: {K_B: 10, eta1: 12, gamma1_deg: -30}   # entry",
      "validation: {K_B: 10, eta1: 12, gamma1_deg: -1.0e-300}   # entry",
      "figures.12.validation.gamma1_deg"),
-    (20, "validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1",
-     "validation: {u1: 1.0e+300, eta1: 12, gamma1_deg: -30}   # V1", "figures.20.validation.u1"),
+    (20, "params: {u1: 22}  ", "params: {u1: 1.0e+300}  ", "figures.20.params.u1"),
     (20, "eta: {start: 0, stop: 10, n: 401}", "eta: {start: 0, stop: 1.0e+300, n: 401}",
      "figures.20.grid.eta.stop"),
     (20, "family: {K_B: [0.01, 0.1, 1, 10, 100]}", "family: {K_B: [0.01, 1.0e+300]}",
@@ -747,7 +748,7 @@ _WIDE_C = "family: {C: [" + ", ".join(str(10 + i) for i in range(51)) + "]}"
 def test_bounds_fail_at_their_key(tmp_path, number, old, new, key):
     spec = _spec_with(tmp_path, old, new)
     with pytest.raises(SpecError) as info:
-        prepared(spec, number)
+        validate_all(spec, [number])
     assert f" {key}: " in str(info.value), str(info.value)
 
 
@@ -759,21 +760,20 @@ def test_a_pi_grid_above_the_real_states_fails_at_its_start(tmp_path):
                       "    validation: {K_B: 10, eta1: 1, gamma1_deg: -30}   # entry")
     spec.figures[12].raw["family"]["C"][0] = 20
     with pytest.raises(SpecError, match=r"figures\.12\.grid\.pi\.start: C = 20 has no real"):
-        prepared(spec, 12)
+        validate_all(spec, [12])
 
 
 def test_cli_exits_2_with_one_line_naming_the_key(tmp_path, capsys):
     from glidecli.cli import main
 
-    old = "validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1"
+    old = "params: {u1: 22}  "
     from glidecli.spec import default_spec_text
     path = tmp_path / "spec.yaml"
-    path.write_text(default_spec_text().replace(
-        old, "validation: {u1: 1.0e-300, eta1: 12, gamma1_deg: -30}   # V1", 1), "utf-8")
+    path.write_text(default_spec_text().replace(old, "params: {u1: 1.0e-300}  ", 1), "utf-8")
     with pytest.raises(SystemExit) as done:
         main(["fig", "20", "--spec", str(path), "--out", str(tmp_path / "out"), "-q"])
     err = capsys.readouterr().err.strip().splitlines()
-    assert done.value.code == 2 and len(err) == 1 and "figures.20.validation.u1" in err[0]
+    assert done.value.code == 2 and len(err) == 1 and "figures.20.params.u1" in err[0]
     assert not (tmp_path / "out").exists()
 
 

@@ -663,7 +663,7 @@ def test_physical_scales_and_note_from_the_constants(spec, number):
         assert "(1,000 ft)" in sides["y"].label and "23,200 ft" in res.note
     else:
         assert "y" not in sides          # gamma in degrees, alpha and beta: no altitude
-    other = replace(spec, constants={"lambda_ft": 30000.0, "g_ft_s2": 32.174})
+    other = replace(spec, constants=replace(spec.constants, lambda_ft=30000.0, g_ft_s2=32.174))
     _, changed = compute(other, number)
     assert changed.secondary[0].factor == pytest.approx(np.sqrt(30000 * 32.174), rel=1e-15)
     assert f"{np.sqrt(30000 * 32.174):,.0f} ft/s" in changed.note

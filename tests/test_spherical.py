@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 
 import glidecli.checks.spherical as sp
 from glidecli import report
-from glidecli.checks import validated_figure, verify_function
+from glidecli.checks import check_subject, validated_figure, verify_function
 from glidecli.results import Check, grid
 from glidecli.solver import reentry as rs
 from glidecli.solver import skip as sk
@@ -34,7 +34,7 @@ def fresh_cache():
 
 
 def _rows(spec, number):
-    fig = validated_figure(spec, number)
+    fig = check_subject(spec, number)      # a re-entry figure's check gets a Checked
     checks = verify_function(number)(fig, spec.constants)
     return fig, sp.add_spherical(number, fig, spec.constants, checks)
 
@@ -61,9 +61,9 @@ def _sphere(t, y, K_L, K_D, rho):
 def test_reentry_column_equals_an_independent_integration(spec):
     """Fig. 12, C = 100, heavy body: u/sqrt(2C) of a spherical path integrated here in time,
     read at the grid altitudes by events, against Eq. (69)."""
-    fig, rows = _rows(spec, 12)
-    v = fig.validation
-    C, K_B, eta1, g1 = 100.0, v["K_B"], v["eta1"], v["gamma1_deg"] * DEG
+    chk, rows = _rows(spec, 12)
+    v = chk.inputs
+    C, K_B, eta1, g1 = 100.0, v.K_B, v.eta1, v.gamma1_deg * DEG
     rho = EARTH_RADIUS_FT / spec.constants["lambda_ft"]
     pi1 = K_B * math.exp(-eta1)
     u1 = math.sqrt(2.0 * float(rs.entry_energy(C, pi1)))
@@ -76,7 +76,7 @@ def test_reentry_column_equals_an_independent_integration(spec):
                     [0.0, eta1, u1, g1], method="DOP853", rtol=1e-12, atol=1e-13,
                     dense_output=True, events=ground)
     assert sol.status == 1                                  # reached the ground
-    pi = grid(fig.grid["pi"])
+    pi = grid(chk.entry.grid.pi)
     pi = pi[(pi >= pi1) & (pi <= K_B)]
     eta_target = np.log(K_B / pi)
     # the time at each altitude: eta decreases monotonically, invert the dense output
@@ -130,7 +130,7 @@ def test_skip_column_equals_an_independent_integration(spec):
 def test_column_tends_to_the_flat_validation_as_the_radius_grows(spec, number, monkeypatch):
     """The spherical column of the same flat checks (verify's rows do not depend on the
     radius: computed once), at the Earth's radius and at 10^4 times it."""
-    fig = validated_figure(spec, number)
+    fig = check_subject(spec, number)
     flat = verify_function(number)(fig, spec.constants)
     near = sp.add_spherical(number, fig, spec.constants, flat)
     monkeypatch.setattr(sp, "EARTH_RADIUS_FT", 1e4 * EARTH_RADIUS_FT)

@@ -14,20 +14,26 @@ list[Curve]``).  A check declares what it needs and what it spends beside itself
 (``check``) and the evaluations its integrations may take together (``budget``).  The figure
 modules declare only family, grid, params and their own conditions; :func:`validated_figure`
 applies both, once, for every command.
+
+A check of a typed figure (re-entry, Sec. 5.3) declares its validation inputs as a frozen
+parameter class (``validation=EntryState``, fields :func:`glidecli.inputs.validators.declared`);
+it then receives, as do its conditions and its overlay, a :class:`Checked`: the figure's
+validated entry and that second typed value, which only the check sees (the figure's builder
+gets the entry alone, validated without the check: :func:`glidecli.figures.figure_entry`).
 """
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from importlib import import_module
-from typing import TYPE_CHECKING, Any, Callable, TypeVar, Union
+from typing import TYPE_CHECKING, Any, Callable, Generic, NoReturn, TypeVar, Union
 
 from .. import SECTION_MODULES
 from ..options import debugging
 from ..results import Check, Curve
 
 if TYPE_CHECKING:
-    from ..spec import FigureSpec, Schema, Spec, Validator
+    from ..spec import Constants, FigureSpec, Schema, Spec, Validator
 
 VERIFICATION_LIMIT = 1e-7   # above this the closed form and its own model disagree: a bug
 EVALUATIONS_PER_SECOND = 1e5   # right-hand-side evaluations an integration makes a second
@@ -36,12 +42,33 @@ EVALUATIONS_PER_SECOND = 1e5   # right-hand-side evaluations an integration make
 FIGURE_CONDITIONS = "the figure's own conditions"
 
 # (fig, constants) -> the rows of ``glidecli verify``; (fig, constants) -> the --overlay curves
-VerifyFunction = Callable[["FigureSpec", Mapping[str, float]], Iterable[Check]]
-OverlayFunction = Callable[["FigureSpec", Mapping[str, float]], Sequence[Curve]]
-# A condition on a validated entry (raises its SpecError), or where the figure's own run
-Condition = Callable[["FigureSpec"], None]
+# (a typed figure's check: (Checked, constants))
+VerifyFunction = Callable[[Any, "Constants"], Iterable[Check]]
+OverlayFunction = Callable[[Any, "Constants"], Sequence[Curve]]
+# A condition on a validated entry or a Checked (raises its SpecError), or where the figure's
+# own run
+Condition = Callable[[Any], None]
 Step = Union[Condition, str, None]
 F = TypeVar("F", bound=Callable[..., Any])
+EntryT = TypeVar("EntryT", bound="FigureSpec")
+InputsT = TypeVar("InputsT")
+
+
+@dataclass(frozen=True)
+class Checked(Generic[EntryT, InputsT]):
+    """What the check of a typed figure receives: the figure's validated entry (``entry``,
+    the builder's) and the check's own validation inputs (``inputs``, a value of the class
+    its :func:`verifies` declares)."""
+    entry: EntryT
+    inputs: InputsT
+
+    @property
+    def number(self) -> int:
+        return self.entry.number
+
+    def fail(self, message: str, *path: Any) -> NoReturn:
+        """Raise a SpecError located at ``figures.N.path...`` (:meth:`FigureSpec.fail`)."""
+        self.entry.fail(message, *path)
 
 
 @dataclass(frozen=True)
@@ -72,7 +99,7 @@ class CheckDef:
     the figure's own conditions run) and its :class:`Budget` (None: bounded by the
     validators)."""
     function: VerifyFunction | None = None
-    validation: dict[str, Validator] = field(default_factory=dict)
+    validation: dict[str, Validator] | type[Any] = field(default_factory=dict)
     check: tuple[Step, ...] = ()
     budget: Budget | None = None
 
@@ -93,7 +120,7 @@ def _register(table: dict[int, Any], kind: str, numbers: tuple[int, ...],
     return register
 
 
-def verifies(*numbers: int, validation: Mapping[str, Validator] | None = None,
+def verifies(*numbers: int, validation: Mapping[str, Validator] | type[Any] | None = None,
              check: Step | Sequence[Step] = (),
              budget: Budget | None = None) -> Callable[[F], F]:
     """Decorator: ``function(fig, constants) -> list[Check]`` checks figures ``numbers``.
@@ -105,8 +132,9 @@ def verifies(*numbers: int, validation: Mapping[str, Validator] | None = None,
     integrations together.  All are applied by :func:`validated_figure` after the figure's
     fields and before any work."""
     steps = tuple(check) if isinstance(check, (tuple, list)) else (check,)
+    inputs = validation if isinstance(validation, type) else dict(validation or {})
     return _register(_VERIFY, "verify", numbers,
-                     CheckDef(validation=dict(validation or {}), check=steps, budget=budget))
+                     CheckDef(validation=inputs, check=steps, budget=budget))
 
 
 def overlays(*numbers: int) -> Callable[[F], F]:
@@ -154,6 +182,8 @@ def validated_schema(schema: Schema, declared: CheckDef) -> Schema:
     order the check gives (the figure's own first unless it places them), then the budget."""
     if schema.validation:
         raise RuntimeError("a figure's schema declares no validation inputs: its check does")
+    if isinstance(declared.validation, type):
+        raise RuntimeError("typed validation inputs are read by checked(), not in the schema")
     steps = declared.check
     if FIGURE_CONDITIONS not in steps:
         steps = (FIGURE_CONDITIONS, *steps)
@@ -173,15 +203,57 @@ def validated_schema(schema: Schema, declared: CheckDef) -> Schema:
 
 def validated_figure(spec: Spec, number: int) -> FigureSpec:
     """The validated FigureSpec of figure ``number``: its spec entry checked, once, against
-    the figure's schema together with what its check declares (:func:`validated_schema`).
-    The one door of every command (pipeline, verify, overlays, claims, the report); a
+    the figure's schema together with what its check declares (:func:`validated_schema`; for
+    a typed figure, its own schema and then its check's inputs, :func:`checked`).  The one
+    door of every command that checks (verify, overlays, claims, the report); a
     :class:`~glidecli.spec.SpecError` at the key otherwise."""
-    from ..figures import figure_def
+    from ..figures import figure_def, figure_entry
     from ..spec import apply_schema
 
     fig = spec.figure(number)        # the loader admits only the report's figures
     definition = figure_def(number)
+    if definition.schema.typed:
+        entry = figure_entry(spec, number)
+        checked(entry)
+        return entry
     return apply_schema(fig, validated_schema(definition.schema, check_def(number)))
+
+
+def checked(entry: FigureSpec) -> Checked[FigureSpec, Any]:
+    """A typed figure's validated ``entry`` with its check's validation inputs read from the
+    entry's ``validation`` mapping (by the class its check declares) and its check's
+    conditions and budget applied, in the order declared; a SpecError at the key otherwise."""
+    from ..spec import NoParams, read_section, rules_of, typed_value
+
+    declared = check_def(entry.number)
+    kind = declared.validation if isinstance(declared.validation, type) else NoParams
+    if declared.validation and not isinstance(declared.validation, type):
+        raise RuntimeError(f"figure {entry.number}: a typed figure's check declares its "
+                           "validation inputs as a parameter class")
+    inputs = typed_value(kind, read_section(entry, "validation", rules_of(kind)))
+    subject: Checked[FigureSpec, Any] = Checked(entry, inputs)
+    for step in declared.check:
+        if callable(step):
+            step(subject)
+    if declared.budget is not None:
+        raise RuntimeError(f"figure {entry.number}: a budget of typed inputs is not supported")
+    return subject
+
+
+def check_subject(spec: Spec, number: int) -> FigureSpec | Checked[FigureSpec, Any]:
+    """What the check and the overlay of figure ``number`` receive: a :class:`Checked` for a
+    typed figure, the validated FigureSpec otherwise."""
+    fig = validated_figure(spec, number)
+    from ..figures import figure_def
+
+    return checked(fig) if figure_def(number).schema.typed else fig
+
+
+def overlay_curves(spec: Spec, number: int) -> list[Curve] | None:
+    """The ``--overlay`` curves of figure ``number`` (its check's inputs validated first), or
+    None where it has no overlay."""
+    draw = overlay_function(number)
+    return None if draw is None else list(draw(check_subject(spec, number), spec.constants))
 
 
 def verify_figure(spec: Spec, number: int) -> list[Check]:
@@ -189,18 +261,18 @@ def verify_figure(spec: Spec, number: int) -> list[Check]:
     An :class:`~glidecli.motion.IntegrationError` becomes one failed row that names it."""
     from ..motion import IntegrationError
 
-    fig = validated_figure(spec, number)
+    subject = check_subject(spec, number)
     function = verify_function(number)
     if function is None:
         return [Check(number, "all", "-", None, None, note="no numerical check implemented")]
     try:
-        checks = list(function(fig, spec.constants))
+        checks = list(function(subject, spec.constants))
     except IntegrationError as err:
         return [Check(number, "all", "-", float("nan"), None, measure="error",
                       note=f"integration failed: {err}")]
     from .spherical import add_spherical
 
-    return add_spherical(number, fig, spec.constants, checks)
+    return add_spherical(number, subject, spec.constants, checks)
 
 
 def guarded_verify(spec: Spec, number: int) -> list[Check]:

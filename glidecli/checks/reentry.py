@@ -10,14 +10,28 @@ as thin dashed curves.  For the full equations the deceleration is -u'/|sin gamm
 
 Every integration goes through :func:`glidecli.motion.integrate`; the ``**options`` of the run
 helpers (e.g. ``budget``, ``max_step``) are passed on to it.
+
+The validation inputs are typed: each check declares the frozen class of its inputs (fields
+declared by their validators) and receives a :class:`~glidecli.checks.Checked`, the figure's
+entry (``chk.entry``, e.g. ``chk.entry.params.u1``) with those inputs (``chk.inputs.eta1``).
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any, Union
 
 import numpy as np
 
-from ..figures.reentry import C_VALUE, K_B_VALUE
+from ..figures.reentry import (
+    C_VALUE,
+    K_B_VALUE,
+    Distribution,
+    Envelope,
+    Light,
+    Maxima,
+)
 from ..motion import event, integrate
 from ..motion.equations import (
     full_equations_altitude_rhs,
@@ -28,11 +42,12 @@ from ..motion.equations import (
     simplified_rhs,
     simplified_velocity_max_condition,
 )
-from ..results import OVERLAY_LABEL, Check, grid, overlay_curve
+from ..motion.integrate import Trajectory
+from ..results import OVERLAY_LABEL, Check, Curve, grid, overlay_curve
 from ..solver import reentry as rs
-from ..spec import MAX_GRID_POINTS, Grid, Number
+from ..spec import MAX_GRID_POINTS, Constants, Grid, GridSpec, Number, declared
 from ..units import DEG, max_relative_deviation, relative_deviation
-from . import FIGURE_CONDITIONS, overlays, verifies
+from . import Checked, overlays, verifies
 
 VELOCITY_MAX, DECELERATION_MAX = "velocity maximum", "deceleration maximum"
 BOTH_MAXIMA = (VELOCITY_MAX, DECELERATION_MAX)
@@ -49,97 +64,148 @@ ETA1 = Number(gt=0, le=30,
 ENTRY_ANGLE = Number(gt=-90, le=-1,
                      why="a re-entry descends steeply (Sec. 5.3): -90 < gamma1 <= -1 deg; at "
                      "gamma1 -> 0 the integration in altitude is singular")
-U1 = Number(ge=0.1, le=50, why="u1 = V1/sqrt(lambda g) from 0.1 to 50 (escape speed is about 42)")
-ENTRY = {"K_B": K_B_VALUE, "eta1": ETA1, "gamma1_deg": ENTRY_ANGLE}
 VALIDATION_C_GRID = Grid(C_VALUE, default_spacing="log", max_n=MAX_VALIDATION_C)
 
 
-def _check_entry(fig, Cs, K_B, key_path, remedy="raise C or lower eta1"):
+@dataclass(frozen=True)
+class EntryState:
+    """The validation inputs of Figs. 12, 13, 16: the entry state of the checked paths, sea
+    level at pi = K_B."""
+    K_B: float = declared(K_B_VALUE)
+    eta1: float = declared(ETA1)
+    gamma1_deg: float = declared(ENTRY_ANGLE)
+
+
+@dataclass(frozen=True)
+class MaximaEntry:
+    """The validation inputs of Figs. 14, 15, 17, 18: the C of the checked paths and their
+    entry state."""
+    C: GridSpec = declared(VALIDATION_C_GRID)
+    K_B: float = declared(K_B_VALUE)
+    eta1: float = declared(ETA1)
+    gamma1_deg: float = declared(ENTRY_ANGLE)
+
+
+@dataclass(frozen=True)
+class EnvelopeEntry:
+    """The validation inputs of Fig. 19: the entry (altitude, angle) of the checked paths and
+    every how many grid K_B one is checked."""
+    eta1: float = declared(ETA1)
+    gamma1_deg: float = declared(ENTRY_ANGLE)
+    K_B_stride: int = declared(Number(ge=1, le=MAX_GRID_POINTS, integer=True))
+
+
+@dataclass(frozen=True)
+class LightEntry:
+    """The validation inputs of Figs. 20, 21: the entry altitude and angle of the checked paths
+    (their entry speed is the figure's ``params.u1``)."""
+    eta1: float = declared(ETA1)
+    gamma1_deg: float = declared(ENTRY_ANGLE)
+
+
+DistributionCheck = Checked[Distribution, EntryState]
+MaximaCheck = Checked[Maxima, MaximaEntry]
+EnvelopeCheck = Checked[Envelope, EnvelopeEntry]
+LightCheck = Checked[Light, LightEntry]
+AnyCheck = Union[DistributionCheck, MaximaCheck, EnvelopeCheck, LightCheck]
+Options = Any                    # the keyword options of motion.integrate
+Array = np.ndarray
+
+
+def _check_entry(chk: AnyCheck, Cs: Sequence[float] | Array, K_B: float,
+                 key_path: tuple[str, ...], remedy: str = "raise C or lower eta1") -> None:
     """Every C must give a real entry speed at the validation entry point (eps1 > 0)."""
-    pi1 = K_B * math.exp(-fig.validation["eta1"])
+    pi1 = K_B * math.exp(-chk.inputs.eta1)
     eps1 = rs.entry_energy(np.asarray(Cs, dtype=float), pi1)
     if np.any(eps1 <= 0):
         bad = np.asarray(Cs)[eps1 <= 0][0]
-        fig.fail(f"C = {bad:g} has no real entry speed at eta1 = {fig.validation['eta1']:g} "
+        chk.fail(f"C = {bad:g} has no real entry speed at eta1 = {chk.inputs.eta1:g} "
                  f"with K_B = {K_B:g} (C + Ei(pi1) <= 0): {remedy}", *key_path)
 
 
-def _check_entry_speed(fig):
+def _low(g: GridSpec) -> float:
+    """The smaller end of a grid whose stop is required."""
+    assert g.stop is not None
+    return min(g.start, g.stop)
+
+
+def _check_entry_speed(chk: DistributionCheck) -> None:
     """Figs. 12, 13, 16: a real entry speed for every C at the validation entry."""
-    _check_entry(fig, fig.family, fig.validation["K_B"], ("validation", "eta1"))
+    _check_entry(chk, chk.entry.family, chk.inputs.K_B, ("validation", "eta1"))
 
 
-def _check_sea_level(fig):
+def _check_sea_level(chk: DistributionCheck) -> None:
     """Figs. 12, 13, 16: sea level (pi = K_B) lies above the grid's first pi."""
-    g = fig.grid["pi"]
-    lo = min(g.start, g.stop)
-    if lo >= fig.validation["K_B"]:
-        fig.fail("validation K_B (sea level, pi = K_B) must lie above the grid's first pi",
+    if _low(chk.entry.grid.pi) >= chk.inputs.K_B:
+        chk.fail("validation K_B (sea level, pi = K_B) must lie above the grid's first pi",
                  "validation", "K_B")
 
 
-def _check_points_on_path(fig):
+def _check_points_on_path(chk: DistributionCheck) -> None:
     """Figs. 12, 13, 16: at least 2 grid points on the checked path."""
-    v, g = fig.validation, fig.grid["pi"]
-    pi, pi1 = grid(g), v["K_B"] * math.exp(-v["eta1"])
-    if np.count_nonzero((pi >= pi1) & (pi <= v["K_B"])) < 2:
-        fig.fail(f"fewer than 2 grid points lie on the checked path, pi from pi1 = "
-                 f"K_B exp(-eta1) = {pi1:.3g} to K_B = {v['K_B']:g}: raise eta1 or widen the "
+    v = chk.inputs
+    pi, pi1 = grid(chk.entry.grid.pi), v.K_B * math.exp(-v.eta1)
+    if np.count_nonzero((pi >= pi1) & (pi <= v.K_B)) < 2:
+        chk.fail(f"fewer than 2 grid points lie on the checked path, pi from pi1 = "
+                 f"K_B exp(-eta1) = {pi1:.3g} to K_B = {v.K_B:g}: raise eta1 or widen the "
                  "grid", "validation", "eta1")
 
 
-# the conditions of Figs. 12, 13, 16, in the order they have always been checked
-DISTRIBUTION_CHECKS = (_check_entry_speed, _check_sea_level, FIGURE_CONDITIONS,
-                       _check_points_on_path)
+# the conditions of Figs. 12, 13, 16, in order (after the figure's own, its grid's speed)
+DISTRIBUTION_CHECKS = (_check_entry_speed, _check_sea_level, _check_points_on_path)
 
 
-def _check_maxima(fig):
-    v = fig.validation
-    Cs = grid(v["C"])
-    _check_entry(fig, Cs, v["K_B"], ("validation", "eta1"))
-    pi1 = v["K_B"] * math.exp(-v["eta1"])
+def _check_maxima(chk: MaximaCheck) -> None:
+    v = chk.inputs
+    Cs = grid(v.C)
+    _check_entry(chk, Cs, v.K_B, ("validation", "eta1"))
+    pi1 = v.K_B * math.exp(-v.eta1)
     if np.any(rs.velocity_max_point(Cs) <= pi1):
-        fig.fail("the velocity maximum must lie below the entry altitude: raise eta1",
+        chk.fail("the velocity maximum must lie below the entry altitude: raise eta1",
                  "validation", "eta1")
-    if np.any(rs.deceleration_max_point(Cs) >= v["K_B"]):
-        fig.fail("the deceleration maximum must lie above sea level: K_B must exceed the root "
+    if np.any(rs.deceleration_max_point(Cs) >= v.K_B):
+        chk.fail("the deceleration maximum must lie above sea level: K_B must exceed the root "
                  "of Eq. (74) for every validation C", "validation", "K_B")
 
 
-def _check_envelope(fig):
-    g = fig.grid["K_B"]
+def _check_envelope(chk: EnvelopeCheck) -> None:
+    fig = chk.entry
+    g = fig.grid.K_B
+    assert g.stop is not None
     low_end = "start" if g.start <= g.stop else "stop"
-    _check_entry(fig, fig.family, min(g.start, g.stop), ("grid", "K_B", low_end),
+    _check_entry(chk, fig.family, min(g.start, g.stop), ("grid", "K_B", low_end),
                  remedy="raise the grid's smallest K_B, raise C or lower validation.eta1")
     # the checks integrate from the entry down: it must lie above every deceleration maximum,
     # which is at pi > 1 (E18), so pi1 = K_B exp(-eta1) < 1 for the grid's largest K_B
-    pi1 = max(abs(g.start), abs(g.stop)) * math.exp(-fig.validation["eta1"])
+    pi1 = max(abs(g.start), abs(g.stop)) * math.exp(-chk.inputs.eta1)
     if pi1 >= 1.0:
-        fig.fail(f"the entry must lie above the deceleration maxima (pi1 = K_B exp(-eta1) < 1 "
+        chk.fail(f"the entry must lie above the deceleration maxima (pi1 = K_B exp(-eta1) < 1 "
                  f"for the largest K_B, per E18), got pi1 = {pi1:.3g}: raise eta1",
                  "validation", "eta1")
-    stride = fig.validation["K_B_stride"]
+    stride = chk.inputs.K_B_stride
     runs = len(fig.family) * -(-g.n // stride)
     if runs > MAX_ENVELOPE_RUNS:
-        fig.fail(f"the check integrates 3 paths for each C and every K_B_stride-th K_B: at "
+        chk.fail(f"the check integrates 3 paths for each C and every K_B_stride-th K_B: at "
                  f"most {MAX_ENVELOPE_RUNS} (C, K_B) pairs (~30 s), got {runs}: raise "
                  "K_B_stride", "validation", "K_B_stride")
 
 
-def _check_light(fig):
-    g = fig.grid["eta"]
-    if fig.validation["eta1"] < max(g.start, g.stop):
-        fig.fail("the entry altitude must be at or above the grid's highest eta",
+def _check_light(chk: LightCheck) -> None:
+    g = chk.entry.grid.eta
+    assert g.stop is not None
+    if chk.inputs.eta1 < max(g.start, g.stop):
+        chk.fail("the entry altitude must be at or above the grid's highest eta",
                  "validation", "eta1")
 
 
-def _label(fig, curve, keys):
+def _label(chk: AnyCheck, curve: str, keys: str) -> str:
     """The start of an IntegrationError message: figure, curve and the spec keys to change."""
-    return f"fig {fig.number}, {curve} (change figures.{fig.number}.{keys})"
+    return f"fig {chk.number}, {curve} (change figures.{chk.number}.{keys})"
 
 
 # --------------------------------------------------------------------------- integrations
-def simplified_path(pi1, eps1, pi_end, what, light=False, require=(), **options):
+def simplified_path(pi1: float, eps1: float, pi_end: float, what: str, light: bool = False,
+                    require: Sequence[str] = (), **options: Options) -> Trajectory:
     """Eq. (65), d eps/ds = 1 - pi eps (heavy body), or d eps/ds = -pi eps (light body,
     Sec. 5.3.1), integrated in s = ln pi and y = ln eps from (pi1, eps1 > 0) to ``pi_end``.
 
@@ -156,7 +222,8 @@ def simplified_path(pi1, eps1, pi_end, what, light=False, require=(), **options)
                      what=what, **{"budget": CHECK_BUDGET, **options})
 
 
-def full_path(u1, gamma1, eta1, K_D, what, require=(), **options):
+def full_path(u1: float, gamma1: float, eta1: float, K_D: float, what: str,
+              require: Sequence[str] = (), **options: Options) -> Trajectory:
     """Eqs. (62) with gamma free (Eqs. 45, zero lift) from the entry state (eta1, u1, gamma1)
     down to sea level, in altitude eta; events :data:`VELOCITY_MAX` (u' = 0) and
     :data:`DECELERATION_MAX` (d/dtau of -u' = 0), those named in ``require`` must occur.
@@ -170,7 +237,7 @@ def full_path(u1, gamma1, eta1, K_D, what, require=(), **options):
                      **{"budget": CHECK_BUDGET, **options})
 
 
-def _entry(C, K_B, eta1, gamma1_deg):
+def _entry(C: float, K_B: float, eta1: float, gamma1_deg: float) -> tuple[float, float, float]:
     """The entry state of the heavy body with constant C: pi1 = K_B exp(-eta1),
     eps1 from Eq. (66) at pi1, and the drag factor K_D = -K_B sin(gamma1)/2."""
     pi1 = K_B * math.exp(-eta1)
@@ -179,30 +246,31 @@ def _entry(C, K_B, eta1, gamma1_deg):
     return pi1, eps1, K_D
 
 
-def _eps(run, s):
+def _eps(run: Trajectory, s: Array | float) -> Array:
     """eps at s = ln pi from a :func:`simplified_path` run (its state is ln eps)."""
     return np.exp(run(np.asarray(s, dtype=float))[0])
 
 
-def _maxabs(a, b):
+def _maxabs(a: Array | float, b: Array | float) -> float:
     return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
 
 
-def _full_alpha(state, eta, K_D, gamma1):
+def _full_alpha(state: Array, eta: Array | float, K_D: float, gamma1: float) -> Array:
     """-u'/|sin gamma1| of Eqs. (45) at the states ``state`` (deceleration in g per |sin g1|)."""
     return full_equations_deceleration(eta, state, K_D) / -math.sin(gamma1)
 
 
 # --------------------------------------------------------------------------- Figs. 12, 13, 16
-def _distribution_runs(fig, C, **options):
+def _distribution_runs(chk: DistributionCheck, C: float, **options: Options
+                       ) -> tuple[Array, Trajectory, Trajectory, Array, float, float]:
     """For one C of Figs. 12, 13, 16: the grid points on the path (pi1 <= pi <= K_B), the
     simplified-model runs (heavy, light) and the full-equation states from the entry state."""
-    v = fig.validation
-    K_B, eta1, g1 = v["K_B"], v["eta1"], v["gamma1_deg"]
+    v = chk.inputs
+    K_B, eta1, g1 = v.K_B, v.eta1, v.gamma1_deg
     pi1, eps1, K_D = _entry(C, K_B, eta1, g1)
-    pi = grid(fig.grid["pi"])
+    pi = grid(chk.entry.grid.pi)
     pi = pi[(pi >= pi1) & (pi <= K_B)]
-    what = _label(fig, f"C = {C:g}", "validation: K_B, eta1, gamma1_deg")
+    what = _label(chk, f"C = {C:g}", "validation: K_B, eta1, gamma1_deg")
     heavy = simplified_path(pi1, eps1, K_B, f"{what}: Eq. (65), heavy body", **options)
     light = simplified_path(pi1, C * math.exp(-pi1), K_B, f"{what}: light body", light=True,
                             **options)
@@ -212,12 +280,12 @@ def _distribution_runs(fig, C, **options):
     return pi, heavy, light, state, K_D, g1 * DEG
 
 
-@verifies(12, 13, validation=ENTRY, check=DISTRIBUTION_CHECKS)
-def verify_velocity(fig, const):
+@verifies(12, 13, validation=EntryState, check=DISTRIBUTION_CHECKS)
+def verify_velocity(chk: DistributionCheck, const: Constants) -> list[Check]:
     """Figs. 12-13: Eqs. (69) and (80) against Eq. (65) and the full Eqs. (45)."""
-    checks = []
+    fig, checks = chk.entry, []
     for C in fig.family:
-        pi, heavy, light, state, _, _ = _distribution_runs(fig, C)
+        pi, heavy, light, state, _, _ = _distribution_runs(chk, C)
         s = np.log(pi)
         scale = math.sqrt(2.0 * C)
         full = state[2] / scale
@@ -239,24 +307,24 @@ def verify_velocity(fig, const):
 
 
 @overlays(12, 13)
-def overlay_velocity(fig, const):
+def overlay_velocity(chk: DistributionCheck, const: Constants) -> list[Curve]:
     """Figs. 12-13: u/sqrt(2C) along the full Eqs. (45)."""
     curves = []
-    for k, C in enumerate(fig.family):
-        pi, _, _, state, _, _ = _distribution_runs(fig, C)
+    for k, C in enumerate(chk.entry.family):
+        pi, _, _, state, _, _ = _distribution_runs(chk, C)
         curves.append(overlay_curve(pi, state[2] / math.sqrt(2.0 * C),
                                     OVERLAY_LABEL if k == 0 else None, group=k))
     return curves
 
 
-@verifies(16, validation=ENTRY, check=DISTRIBUTION_CHECKS)
-def verify_deceleration(fig, const):
+@verifies(16, validation=EntryState, check=DISTRIBUTION_CHECKS)
+def verify_deceleration(chk: DistributionCheck, const: Constants) -> list[Check]:
     """Fig. 16: Eqs. (73) and (82) against Eq. (65) and the full Eqs. (45)."""
     checks = []
-    for C in fig.family:
-        pi, heavy, light, state, K_D, g1 = _distribution_runs(fig, C)
+    for C in chk.entry.family:
+        pi, heavy, light, state, K_D, g1 = _distribution_runs(chk, C)
         s = np.log(pi)
-        eta = np.log(fig.validation["K_B"] / pi)
+        eta = np.log(chk.inputs.K_B / pi)
         full = _full_alpha(state, eta, K_D, g1) / C
         closed = rs.deceleration(pi, C) / C
         closed_light = rs.light_deceleration_ratio(pi)
@@ -273,19 +341,20 @@ def verify_deceleration(fig, const):
 
 
 @overlays(16)
-def overlay_deceleration(fig, const):
+def overlay_deceleration(chk: DistributionCheck, const: Constants) -> list[Curve]:
     """Fig. 16: alpha/C along the full Eqs. (45)."""
     curves = []
-    for k, C in enumerate(fig.family):
-        pi, _, _, state, K_D, g1 = _distribution_runs(fig, C)
-        eta = np.log(fig.validation["K_B"] / pi)
+    for k, C in enumerate(chk.entry.family):
+        pi, _, _, state, K_D, g1 = _distribution_runs(chk, C)
+        eta = np.log(chk.inputs.K_B / pi)
         curves.append(overlay_curve(pi, _full_alpha(state, eta, K_D, g1) / C,
                                     OVERLAY_LABEL if k == 0 else None, group=k))
     return curves
 
 
 # --------------------------------------------------------------------------- Figs. 14, 15, 17, 18
-def _best_event(run, name, value):
+def _best_event(run: Trajectory, name: str, value: Callable[[float, Array], float]
+                ) -> tuple[float, Array]:
     """The occurrence of event ``name`` of a run where ``value(t, y)`` is largest (a run of
     the full equations also meets the deceleration minimum of the early, gravity-driven
     phase).  Returns (t, y)."""
@@ -294,19 +363,20 @@ def _best_event(run, name, value):
     return ts[k], ys[k]
 
 
-def _maxima_runs(fig, **options):
+def _maxima_runs(chk: MaximaCheck, **options: Options
+                 ) -> tuple[Array, dict[str, Array], dict[str, Array]]:
     """For Figs. 14, 15, 17, 18: per validation C, the simplified model's maxima (events of
     Eq. 65 in ln pi) and the full equations' maxima (events of Eqs. 45), from the entry state.
     Returns arrays C, and dicts of pi_umax, u_max, pi_alphamax, alpha_max for both."""
-    v = fig.validation
-    Cs = grid(v["C"])
-    K_B, eta1, g1 = v["K_B"], v["eta1"], v["gamma1_deg"]
+    v = chk.inputs
+    Cs = grid(v.C)
+    K_B, eta1, g1 = v.K_B, v.eta1, v.gamma1_deg
     simp: dict[str, list[float]] = {k: [] for k in ("pi_umax", "u_max", "pi_alphamax",
                                                     "alpha_max")}
     full: dict[str, list[float]] = {k: [] for k in simp}
     for C in Cs:
         pi1, eps1, K_D = _entry(C, K_B, eta1, g1)
-        what = _label(fig, f"C = {C:g}", "validation: C, K_B, eta1, gamma1_deg")
+        what = _label(chk, f"C = {C:g}", "validation: C, K_B, eta1, gamma1_deg")
         run = simplified_path(pi1, eps1, K_B, f"{what}: Eq. (65)", require=BOTH_MAXIMA,
                               **options)
         s_u, y_u = _best_event(run, VELOCITY_MAX, lambda t, y: y[0])
@@ -318,8 +388,9 @@ def _maxima_runs(fig, **options):
         sol = full_path(math.sqrt(2.0 * eps1), g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)",
                         require=BOTH_MAXIMA, **options)
         e_u, y_u = _best_event(sol, VELOCITY_MAX, lambda t, y: y[2])
+        # (called at once: the lambda's K_D is this C's)
         e_a, y_a = _best_event(sol, DECELERATION_MAX,
-                               lambda t, y, K_D=K_D: full_equations_deceleration(t, y, K_D))
+                               lambda t, y: full_equations_deceleration(t, y, K_D))  # noqa: B023
         full["pi_umax"].append(K_B * math.exp(-e_u))
         full["u_max"].append(y_u[2])
         full["pi_alphamax"].append(K_B * math.exp(-e_a))
@@ -327,7 +398,7 @@ def _maxima_runs(fig, **options):
     return Cs, {k: np.array(x) for k, x in simp.items()}, {k: np.array(x) for k, x in full.items()}
 
 
-def _closed_maxima(C):
+def _closed_maxima(C: Array) -> dict[str, Array]:
     pi_u = rs.velocity_max_point(C)
     d = rs.deceleration_max_excess(C)
     return {"pi_umax": pi_u, "u_max": np.sqrt(2.0 / pi_u), "pi_alphamax": 1.0 + d,
@@ -340,44 +411,46 @@ _MAXIMA = {14: ("pi_umax", "pi at the velocity maximum (Eq. 70)"),
            18: ("alpha_max", "alpha_max (Eq. 75)")}
 
 
-@verifies(14, 15, 17, 18, validation={"C": VALIDATION_C_GRID, **ENTRY},
-          check=_check_maxima)
-def verify_maxima(fig, const):
+@verifies(14, 15, 17, 18, validation=MaximaEntry, check=_check_maxima)
+def verify_maxima(chk: MaximaCheck, const: Constants) -> list[Check]:
     """Figs. 14-15, 17-18: the roots of Eqs. (70), (74) and Eqs. (71), (75) against events."""
-    key, what = _MAXIMA[fig.number]
-    Cs, simp, full = _maxima_runs(fig)
+    key, what = _MAXIMA[chk.number]
+    Cs, simp, full = _maxima_runs(chk)
     closed = _closed_maxima(Cs)[key]
-    return [Check(fig.number, f"C = {C:g}", what,
+    return [Check(chk.number, f"C = {C:g}", what,
                   max_relative_deviation(closed[i], simp[key][i]),
                   max_relative_deviation(closed[i], full[key][i]), family_value=float(C), key=key,
                   note="events on Eq. (65) and on Eqs. (45), entry eta1 = "
-                       f"{fig.validation['eta1']:g}, gamma1 = {fig.validation['gamma1_deg']:g} deg")
+                       f"{chk.inputs.eta1:g}, gamma1 = {chk.inputs.gamma1_deg:g} deg")
             for i, C in enumerate(Cs)]
 
 
 @overlays(14, 15, 17, 18)
-def overlay_maxima(fig, const):
+def overlay_maxima(chk: MaximaCheck, const: Constants) -> list[Curve]:
     """Figs. 14-15, 17-18: the maxima of the full Eqs. (45)."""
-    key, _ = _MAXIMA[fig.number]
-    Cs, _, full = _maxima_runs(fig)
+    key, _ = _MAXIMA[chk.number]
+    Cs, _, full = _maxima_runs(chk)
     y = full[key]
-    if fig.number == 15:
+    if chk.number == 15:
         y = y / np.sqrt(2.0 * Cs)
     return [overlay_curve(Cs, y, OVERLAY_LABEL)]
 
 
 # --------------------------------------------------------------------------- Fig. 19
-def _envelope_runs(fig, C, **options):
+def _envelope_runs(chk: EnvelopeCheck, C: float, **options: Options
+                   ) -> tuple[Array, Array, Array, Array]:
     """For one C of Fig. 19: the subsampled K_B, the brute-force largest alpha along the
     simplified model (Eq. 65 from the entry to sea level: events and end points) and along
     the full Eqs. (45); and the light body's largest drag deceleration along its own model."""
-    v = fig.validation
-    K_B = grid(fig.grid["K_B"])[::v["K_B_stride"]]
-    eta1, g1 = v["eta1"], v["gamma1_deg"]
-    simp, light, full = [], [], []
+    v = chk.inputs
+    K_B = grid(chk.entry.grid.K_B)[::v.K_B_stride]
+    eta1, g1 = v.eta1, v.gamma1_deg
+    simp: list[float] = []
+    light: list[float] = []
+    full: list[float] = []
     for kb in K_B:
         pi1, eps1, K_D = _entry(C, kb, eta1, g1)
-        what = _label(fig, f"C = {C:g}, K_B = {kb:.4g}",
+        what = _label(chk, f"C = {C:g}, K_B = {kb:.4g}",
                       "validation: eta1, gamma1_deg, or grid.K_B")
         run = simplified_path(pi1, eps1, kb, f"{what}: Eq. (65), heavy body", **options)
         s = np.concatenate([run.events[DECELERATION_MAX][0], run.t[[0, -1]]])
@@ -393,14 +466,12 @@ def _envelope_runs(fig, C, **options):
     return K_B, np.array(simp), np.array(light), np.array(full)
 
 
-@verifies(19, validation={"eta1": ETA1, "gamma1_deg": ENTRY_ANGLE,
-                         "K_B_stride": Number(ge=1, le=MAX_GRID_POINTS, integer=True)},
-          check=_check_envelope)
-def verify_envelope(fig, const):
+@verifies(19, validation=EnvelopeEntry, check=_check_envelope)
+def verify_envelope(chk: EnvelopeCheck, const: Constants) -> list[Check]:
     """Fig. 19: Eqs. (74)-(77) and (84)-(85) against brute-force maxima of integrated paths."""
     checks = []
-    for C in fig.family:
-        K_B, simp, light_num, full = _envelope_runs(fig, C)
+    for C in chk.entry.family:
+        K_B, simp, light_num, full = _envelope_runs(chk, C)
         closed = rs.largest_deceleration(C, K_B)[0]
         checks.append(Check(19, f"C = {C:g}", "largest alpha along the path (Eqs. 74-77)",
                             max_relative_deviation(closed, simp),
@@ -420,42 +491,42 @@ def verify_envelope(fig, const):
 
 
 @overlays(19)
-def overlay_envelope(fig, const):
+def overlay_envelope(chk: EnvelopeCheck, const: Constants) -> list[Curve]:
     """Fig. 19: the largest deceleration along the full Eqs. (45)."""
     curves = []
-    for k, C in enumerate(fig.family):
-        K_B, _, _, full = _envelope_runs(fig, C)
+    for k, C in enumerate(chk.entry.family):
+        K_B, _, _, full = _envelope_runs(chk, C)
         curves.append(overlay_curve(K_B, full, OVERLAY_LABEL if k == 0 else None, group=k))
     return curves
 
 
 # --------------------------------------------------------------------------- Figs. 20, 21
-def _light_runs(fig, K_B, **options):
+def _light_runs(chk: LightCheck, K_B: float, **options: Options
+                ) -> tuple[float, Array, Trajectory, Array, float, float]:
     """For one K_B of Figs. 20-21: the light-body constant C = eps1 exp(pi1) of the entry
-    state, the grid eta below the entry, the light-body run (in ln pi) and the full states."""
-    v = fig.validation
-    u1, eta1, g1 = v["u1"], v["eta1"], v["gamma1_deg"]
-    eta = grid(fig.grid["eta"])
+    state (u1 of the figure's params), the grid eta below the entry, the light-body run (in
+    ln pi) and the full states."""
+    u1, eta1, g1 = chk.entry.params.u1, chk.inputs.eta1, chk.inputs.gamma1_deg
+    eta = grid(chk.entry.grid.eta)
     eta = eta[eta <= eta1]
     pi1, eps1 = K_B * math.exp(-eta1), 0.5 * u1 * u1
     C = float(rs.light_integration_constant(eps1, pi1))
-    what = _label(fig, f"K_B = {K_B:g}", "validation: u1, eta1, gamma1_deg")
+    what = _label(chk, f"K_B = {K_B:g}", "params.u1 or validation: eta1, gamma1_deg")
     light = simplified_path(pi1, eps1, K_B, f"{what}: light body", light=True, **options)
     K_D = -0.5 * K_B * math.sin(g1 * DEG)
     full = full_path(u1, g1 * DEG, eta1, K_D, f"{what}: full Eqs. (45)", **options)
     return C, eta, light, full(eta), K_D, g1 * DEG
 
 
-@verifies(20, 21, validation={"u1": U1, "eta1": ETA1, "gamma1_deg": ENTRY_ANGLE},
-          check=_check_light)
-def verify_light(fig, const):
+@verifies(20, 21, validation=LightEntry, check=_check_light)
+def verify_light(chk: LightCheck, const: Constants) -> list[Check]:
     """Figs. 20-21: Eqs. (81), (83) against the light-body model and the full Eqs. (45)."""
     checks = []
-    for K_B in fig.family:
-        C, eta, light, state, K_D, g1 = _light_runs(fig, K_B)
+    for K_B in chk.entry.family:
+        C, eta, light, state, K_D, g1 = _light_runs(chk, K_B)
         pi = K_B * np.exp(-eta)
         eps = _eps(light, np.log(pi))
-        if fig.number == 20:
+        if chk.number == 20:
             closed = rs.light_velocity_ratio_altitude(eta, K_B)
             full = state[2] / math.sqrt(2.0 * C)
             worst = eta[np.argmax(relative_deviation(closed, full))]
@@ -464,7 +535,7 @@ def verify_light(fig, const):
                                 max_relative_deviation(closed, full),
                                 family_value=float(K_B), key="u_over_sqrt2C",
                                 note=f"C = eps1 exp(pi1) = {C:.6g} from "
-                                     f"u1 = {fig.validation['u1']:g}; full Eqs. (45) worst at "
+                                     f"u1 = {chk.entry.params.u1:g}; full Eqs. (45) worst at "
                                      f"eta = {worst:.3g}"))
         else:
             closed = rs.light_deceleration_ratio_altitude(eta, K_B)
@@ -478,12 +549,12 @@ def verify_light(fig, const):
 
 
 @overlays(20, 21)
-def overlay_light(fig, const):
+def overlay_light(chk: LightCheck, const: Constants) -> list[Curve]:
     """Figs. 20-21: u/sqrt(2C) or alpha/C along the full Eqs. (45), against altitude."""
     curves = []
-    for k, K_B in enumerate(fig.family):
-        C, eta, _, state, K_D, g1 = _light_runs(fig, K_B)
-        y = (state[2] / math.sqrt(2.0 * C) if fig.number == 20
+    for k, K_B in enumerate(chk.entry.family):
+        C, eta, _, state, K_D, g1 = _light_runs(chk, K_B)
+        y = (state[2] / math.sqrt(2.0 * C) if chk.number == 20
              else _full_alpha(state, eta, K_D, g1) / C)
         curves.append(overlay_curve(y, eta, OVERLAY_LABEL if k == 0 else None, group=k))
     return curves

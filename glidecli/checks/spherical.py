@@ -96,23 +96,25 @@ def _entry(C, K_B, eta1, gamma1_deg):
 
 
 def _reentry_from(C, K_B, v, radius):
-    u1, K_D = _entry(C, K_B, v["eta1"], v["gamma1_deg"])
-    return reentry_run(u1, v["gamma1_deg"] * DEG, v["eta1"], K_D, radius)
+    """The spherical run of the heavy body with constant C from the entry ``v`` (a re-entry
+    check's inputs: eta1, gamma1_deg)."""
+    u1, K_D = _entry(C, K_B, v.eta1, v.gamma1_deg)
+    return reentry_run(u1, v.gamma1_deg * DEG, v.eta1, K_D, radius)
 
 
 def _maxabs(a, b):
     return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
 
 
-def _distribution(fig, const):
+def _distribution(chk, const):
     """Figs. 12, 13, 16: u/sqrt(2C) and alpha/C along the path at the grid pi."""
-    v, radius = fig.validation, radius_ratio(const)
-    K_B, s1 = v["K_B"], abs(math.sin(v["gamma1_deg"] * DEG))
+    fig, v, radius = chk.entry, chk.inputs, radius_ratio(const)
+    K_B, s1 = v.K_B, abs(math.sin(v.gamma1_deg * DEG))
     out = {}
     for C in fig.family:
         run, p = _reentry_from(C, K_B, v, radius)
-        pi1 = K_B * math.exp(-v["eta1"])
-        pi = grid(fig.grid["pi"])
+        pi1 = K_B * math.exp(-v.eta1)
+        pi = grid(fig.grid.pi)
         pi = pi[(pi >= pi1) & (pi <= K_B)]
         eta = np.log(K_B / pi)
         state = run(eta)
@@ -140,13 +142,13 @@ def _best(run, name, value):
 _MAXIMA = {14: "pi_umax", 15: "u_max", 17: "pi_alphamax", 18: "alpha_max"}
 
 
-def _maxima(fig, const):
+def _maxima(chk, const):
     """Figs. 14, 15, 17, 18: the maxima of the spherical path against Eqs. (70)-(75)."""
-    v, radius = fig.validation, radius_ratio(const)
-    K_B, s1 = v["K_B"], abs(math.sin(v["gamma1_deg"] * DEG))
-    key = _MAXIMA[fig.number]
+    v, radius = chk.inputs, radius_ratio(const)
+    K_B, s1 = v.K_B, abs(math.sin(v.gamma1_deg * DEG))
+    key = _MAXIMA[chk.number]
     out = {}
-    for C in grid(v["C"]):
+    for C in grid(v.C):
         run, p = _reentry_from(C, K_B, v, radius)
         e_u, z_u = _best(run, "velocity maximum", lambda e, z: z[2])
         e_a, z_a = _best(run, "deceleration maximum", lambda e, z, p=p: deceleration(e, z, p))
@@ -161,14 +163,14 @@ def _maxima(fig, const):
     return out
 
 
-def _envelope(fig, const):
+def _envelope(chk, const):
     """Fig. 19: the brute-force largest alpha of each spherical path (deceleration-maximum
     events and end points) against Eqs. (74)-(77) and (84)-(85)."""
-    v, radius = fig.validation, radius_ratio(const)
-    K_B = grid(fig.grid["K_B"])[::v["K_B_stride"]]
-    s1 = abs(math.sin(v["gamma1_deg"] * DEG))
+    v, radius = chk.inputs, radius_ratio(const)
+    K_B = grid(chk.entry.grid.K_B)[::v.K_B_stride]
+    s1 = abs(math.sin(v.gamma1_deg * DEG))
     out = {}
-    for C in fig.family:
+    for C in chk.entry.family:
         maxima = []
         for kb in K_B:
             run, p = _reentry_from(C, kb, v, radius)
@@ -182,13 +184,14 @@ def _envelope(fig, const):
     return out
 
 
-def _light(fig, const):
-    """Figs. 20, 21: u/sqrt(2C) and alpha/C of the spherical path at the grid eta."""
-    v, radius = fig.validation, radius_ratio(const)
-    u1, eta1, g1 = v["u1"], v["eta1"], v["gamma1_deg"] * DEG
+def _light(chk, const):
+    """Figs. 20, 21: u/sqrt(2C) and alpha/C of the spherical path at the grid eta (the entry
+    speed u1 the figure's params)."""
+    fig, v, radius = chk.entry, chk.inputs, radius_ratio(const)
+    u1, eta1, g1 = fig.params.u1, v.eta1, v.gamma1_deg * DEG
     out, (key,) = {}, COLUMN_KEYS[fig.number]
     for K_B in fig.family:
-        eta = grid(fig.grid["eta"])
+        eta = grid(fig.grid.eta)
         eta = eta[eta <= eta1]
         C = float(rs.light_integration_constant(0.5 * u1 * u1, K_B * math.exp(-eta1)))
         run, p = reentry_run(u1, g1, eta1, -0.5 * K_B * math.sin(g1), radius)

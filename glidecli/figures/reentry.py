@@ -10,19 +10,26 @@ Figs. 20-21 the light body against altitude (Eqs. 81, 83).  The science is in
 
 Presentation: every text is matplotlib mathtext; the marks (velocity and deceleration maxima,
 the knees of Fig. 19, the light-body maxima of Fig. 21) are computed by the solver; the
-physical scales (energy height, altitude, speed, deceleration at the validation entry speed)
+physical scales (energy height, altitude, speed at the entry speed u1 of Fig. 20's params)
 and the note under the axes (reference speed sqrt(lambda g), the normalisation of alpha) are
-computed from the spec's constants and validation inputs, so a changed constant changes them.
+computed from the spec's constants and the figure's params, so a changed constant changes
+them.
 
 Bounds: every number of these figures' spec entries is bounded where the closed forms lose
 meaning or the checks' integrations would run long (see the ``Ranged`` validators below);
 conditions between fields are the schemas' ``check`` functions; all fail as SpecError at the
-key (exit 2).  The ``validation`` inputs (the entry state of the checks) and their conditions
-are declared by the checks (:mod:`glidecli.checks.reentry`).
+key (exit 2).  The schemas are typed: each figure's grid and params are frozen values of the
+classes below, each field declared by its validator (``entry.grid.pi``, ``entry.params.u1``).
+The ``validation`` inputs (the rest of the entry state of the checks) and their conditions
+are declared by the checks (:mod:`glidecli.checks.reentry`), which alone receive them; the
+entry speed u1 of Figs. 20-21 is a figure parameter (Fig. 20 draws V1 = u1 sqrt(lambda g)).
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -31,6 +38,7 @@ from ..results import (
     DOTTED,
     Annotation,
     Curve,
+    FigureResult,
     Inset,
     Mark,
     SecondaryAxis,
@@ -40,7 +48,17 @@ from ..results import (
     long_table,
 )
 from ..solver import reentry as rs
-from ..spec import Grid, Number, NumberList, Schema
+from ..spec import (
+    Constants,
+    FigureSpec,
+    Grid,
+    GridSpec,
+    NoParams,
+    Number,
+    NumberList,
+    Schema,
+    declared,
+)
 from ..units import reference_speed_sec5
 from . import figure
 from .shallow_sounding import altitude_axis
@@ -60,12 +78,51 @@ PI_GRID = Grid(PI_VALUE, default_spacing="log")
 K_B_GRID = Grid(K_B_VALUE, default_spacing="log")
 C_GRID = Grid(C_VALUE, default_spacing="log")
 C_FAMILY = NumberList(C_VALUE)
+U1 = Number(ge=0.1, le=50, why="u1 = V1/sqrt(lambda g) from 0.1 to 50 (escape speed is about 42)")
+
+
+@dataclass(frozen=True)
+class PiGrid:
+    """The grid of Figs. 12, 13, 16: pi = K_B sigma along the path (Eq. 63)."""
+    pi: GridSpec = declared(PI_GRID)
+
+
+@dataclass(frozen=True)
+class CGrid:
+    """The grid of Figs. 14, 15, 17, 18: the constant C of Eq. (66)."""
+    C: GridSpec = declared(C_GRID)
+
+
+@dataclass(frozen=True)
+class KBGrid:
+    """The grid of Fig. 19: the ballistic factor K_B."""
+    K_B: GridSpec = declared(K_B_GRID)
+
+
+@dataclass(frozen=True)
+class EtaGrid:
+    """The grid of Figs. 20, 21: the altitude eta = h/lambda."""
+    eta: GridSpec = declared(Grid(ETA_VALUE))
+
+
+@dataclass(frozen=True)
+class LightParams:
+    """The params of Figs. 20, 21: the entry speed u1 = V1/sqrt(lambda g) of the light-body
+    paths (Fig. 20's top scale is V = (u/sqrt(2C)) V1, Eq. 79; the checks enter there)."""
+    u1: float = declared(U1)
+
+
+Distribution = FigureSpec[PiGrid, NoParams]
+Maxima = FigureSpec[CGrid, NoParams]
+Envelope = FigureSpec[KBGrid, NoParams]
+Light = FigureSpec[EtaGrid, LightParams]
 
 
 # --------------------------------------------------------------------------- spec checks
-def _check_speed_on_grid(fig):
+def _check_speed_on_grid(fig: Distribution) -> None:
     """Figs. 12, 13, 16: every C must have a real speed at the grid's smallest pi (eps > 0)."""
-    g = fig.grid["pi"]
+    g = fig.grid.pi
+    assert g.stop is not None      # the grid's stop is required
     lo = min(g.start, g.stop)
     eps = rs.energy(lo, np.asarray(fig.family, dtype=float))
     if np.any(eps <= 0):
@@ -76,15 +133,16 @@ def _check_speed_on_grid(fig):
 
 
 # The validation inputs (the entry state of the checks) and their conditions are declared by
-# the checks, glidecli.checks.reentry.
-DISTRIBUTION = Schema(family=("C", C_FAMILY), grid={"pi": PI_GRID}, check=_check_speed_on_grid)
-MAXIMA = Schema(grid={"C": C_GRID})
-ENVELOPE = Schema(family=("C", C_FAMILY), grid={"K_B": K_B_GRID})
-LIGHT = Schema(family=("K_B", NumberList(K_B_VALUE)), grid={"eta": Grid(ETA_VALUE)})
+# the checks, glidecli.checks.reentry (which read u1 of Figs. 20-21 from the params).
+DISTRIBUTION = Schema(family=("C", C_FAMILY), grid=PiGrid, params=NoParams,
+                      check=_check_speed_on_grid)
+MAXIMA = Schema(grid=CGrid, params=NoParams)
+ENVELOPE = Schema(family=("C", C_FAMILY), grid=KBGrid, params=NoParams)
+LIGHT = Schema(family=("K_B", NumberList(K_B_VALUE)), grid=EtaGrid, params=LightParams)
 
 
 # --------------------------------------------------------------------------- presentation
-def _speed_note(const):
+def _speed_note(const: Constants) -> str:
     """The reference speed of Sec. 5 from the constants, for the note under the axes."""
     return (r"$u = V/\sqrt{\lambda g}$, $\sqrt{\lambda g}$ = "
             f"{reference_speed_sec5(const):,.0f} ft/s")
@@ -98,16 +156,16 @@ LIGHT_CURVES = "light body (gravity neglected): solid curves"
 HEAVY_LIGHT = "solid: heavy body; dotted: light body"
 
 
-def _energy_height_axis(const):
+def _energy_height_axis(const: Constants) -> SecondaryAxis:
     """Top axis of Figs. 14-15: the entry speed V1 = sqrt(2 C lambda g) [ft/s] that the
     constant C stands for (C ~ u1^2/2, Eq. 68, its kinetic-energy term)."""
-    return SecondaryAxis("x", math.sqrt(2.0 * const["lambda_ft"] * const["g_ft_s2"]),
+    return SecondaryAxis("x", math.sqrt(2.0 * const.lambda_ft * const.g_ft_s2),
                          r"entry speed $V_1 \approx \sqrt{2C\lambda g}$ (ft/s)", power=0.5)
 
 
-def _entry_speed(fig, const):
-    """V1 = u1 sqrt(lambda g) [ft/s] of the validation entry (Figs. 20-21)."""
-    return fig.validation["u1"] * reference_speed_sec5(const)
+def _entry_speed(fig: Light, const: Constants) -> float:
+    """V1 = u1 sqrt(lambda g) [ft/s] of the light-body entry (Figs. 20-21)."""
+    return float(fig.params.u1 * reference_speed_sec5(const))
 
 
 # --------------------------------------------------------------------------- CSV columns
@@ -142,13 +200,15 @@ LIGHT_ALTITUDE_TAIL = {
 # --------------------------------------------------------------------------- Figs. 12, 13
 @figure(12, schema=DISTRIBUTION, columns=VELOCITY_COLUMNS, required=4)
 @figure(13, schema=DISTRIBUTION, columns=VELOCITY_COLUMNS, required=4)
-def velocity_distribution(fig, const):
+def velocity_distribution(fig: Distribution, const: Constants) -> FigureResult:
     """Figs. 12 and 13 (one C each): u/sqrt(2C) of Eq. (69) and the light body Eq. (80); the
     velocity maximum (root of Eq. 70, Eq. 71) marked on each heavy-body curve."""
-    pi = grid(fig.grid["pi"])
+    pi = grid(fig.grid.pi)
     unit = reference_speed_sec5(const)
     light = rs.light_velocity_ratio(pi)
-    blocks, curves, marks = [], [], []
+    blocks: list[dict[str, Any]] = []
+    curves: list[Curve] = []
+    marks: list[Mark] = []
     for k, C in enumerate(fig.family):
         ratio = rs.velocity_ratio(pi, C)
         scale = math.sqrt(2.0 * C)
@@ -171,9 +231,9 @@ def velocity_distribution(fig, const):
 # --------------------------------------------------------------------------- Figs. 14, 15
 @figure(14, schema=MAXIMA, columns={"C": _C, "pi_umax": _PI_UMAX, "u_max": _U_MAX,
                                     "V_max_ft_s": _V_MAX}, required=2)
-def velocity_maximum_point(fig, const):
+def velocity_maximum_point(fig: Maxima, const: Constants) -> FigureResult:
     """Fig. 14: pi at the velocity maximum, the root of Eq. (70)."""
-    C = grid(fig.grid["C"])
+    C = grid(fig.grid.C)
     pi_umax = rs.velocity_max_point(C)
     u_max = np.sqrt(2.0 / pi_umax)
     block = {"C": C, "pi_umax": pi_umax, "u_max": u_max,
@@ -188,9 +248,9 @@ def velocity_maximum_point(fig, const):
     "C": _C, "u_max": _U_MAX,
     "u_max_over_sqrt2C": ("1", "u_max/sqrt(2C), the plotted maximum speed ratio, Eq. (71)"),
     "pi_umax": _PI_UMAX, "V_max_ft_s": _V_MAX}, required=3)
-def velocity_maximum(fig, const):
+def velocity_maximum(fig: Maxima, const: Constants) -> FigureResult:
     """Fig. 15: the velocity maximum, Eq. (71), plotted as u_max/sqrt(2C)."""
-    C = grid(fig.grid["C"])
+    C = grid(fig.grid.C)
     pi_umax = rs.velocity_max_point(C)
     u_max = np.sqrt(2.0 / pi_umax)
     ratio = u_max / np.sqrt(2.0 * C)
@@ -212,14 +272,16 @@ def velocity_maximum(fig, const):
     "alpha": ("1", "alpha = (dV/dt)/(g sin gamma), deceleration in g per |sin gamma|, "
                    "Eqs. (72)-(73)"),
     "alpha_light": ("1", "alpha = C pi exp(-pi) of the light body, Eq. (82)")}, required=4)
-def deceleration_distribution(fig, const):
+def deceleration_distribution(fig: Distribution, const: Constants) -> FigureResult:
     """Fig. 16: alpha/C of Eq. (73) for each C and the light body Eq. (82) (corrected, E19).
     Marked: each deceleration maximum (Eqs. 74-75), the zero of alpha at the velocity maximum
     (Eq. 70: alpha = eps pi - 1 = 0 exactly there) and the light body's maximum 1/e at pi = 1
     (Eq. 84), a cross; the peak magnified in an inset (:func:`peak_inset`)."""
-    pi = grid(fig.grid["pi"])
+    pi = grid(fig.grid.pi)
     light = rs.light_deceleration_ratio(pi)
-    blocks, curves, marks = [], [], []
+    blocks: list[dict[str, Any]] = []
+    curves: list[Curve] = []
+    marks: list[Mark] = []
     for k, C in enumerate(fig.family):
         alpha = rs.deceleration(pi, C)
         blocks.append({"C": C, "pi": pi, "alpha_over_C": alpha / C, "alpha_over_C_light": light,
@@ -248,7 +310,8 @@ def deceleration_distribution(fig, const):
 PEAK_ZOOM = (0.8, 1.3)      # pi: Fig. 16's inset, where the maxima lie within 1% of 1/e
 
 
-def peak_inset(pi, ratios, light, maxima):
+def peak_inset(pi: np.ndarray, ratios: Sequence[np.ndarray], light: np.ndarray,
+               maxima: Sequence[Mark]) -> Inset:
     """Fig. 16's inset: the peak of alpha/C (Eqs. 73, 82) magnified, where the maxima of every
     C (Eq. 75) and the light body's 1/e (Eq. 84), a few pixels apart on the main plot, are
     told apart.  Upper left, above every curve."""
@@ -265,9 +328,9 @@ def peak_inset(pi, ratios, light, maxima):
 # --------------------------------------------------------------------------- Figs. 17, 18
 @figure(17, schema=MAXIMA, columns={"C": _C, "pi_alphamax": _PI_ALPHAMAX,
                                     "alpha_max": _ALPHA_MAX}, required=2)
-def deceleration_maximum_point(fig, const):
+def deceleration_maximum_point(fig: Maxima, const: Constants) -> FigureResult:
     """Fig. 17: pi at the deceleration maximum, the root pi > 1 of Eq. (74)."""
-    C = grid(fig.grid["C"])
+    C = grid(fig.grid.C)
     d = rs.deceleration_max_excess(C)
     block = {"C": C, "pi_alphamax": 1.0 + d, "alpha_max": 1.0 / d}
     result = long_table(17, tuple(block), [block],
@@ -280,9 +343,9 @@ def deceleration_maximum_point(fig, const):
     "C": _C, "alpha_max": _ALPHA_MAX,
     "alpha_max_over_C": ("1", "alpha_max/C, Eq. (75) over C (tends to 1/e, Eq. 84)"),
     "pi_alphamax": _PI_ALPHAMAX}, required=3)
-def deceleration_maximum(fig, const):
+def deceleration_maximum(fig: Maxima, const: Constants) -> FigureResult:
     """Fig. 18: the deceleration maximum, Eq. (75)."""
-    C = grid(fig.grid["C"])
+    C = grid(fig.grid.C)
     d = rs.deceleration_max_excess(C)
     block = {"C": C, "alpha_max": 1.0 / d, "alpha_max_over_C": 1.0 / (d * C),
              "pi_alphamax": 1.0 + d}
@@ -308,13 +371,15 @@ def deceleration_maximum(fig, const):
     "h_at_max_ft": ("ft", "h = eta lambda, altitude of the largest deceleration"),
     "K_B_knee": ("1", "K_B where this C's maximum reaches sea level: root pi > 1 of Eq. (74)")},
         required=6)
-def largest_deceleration_envelope(fig, const):
+def largest_deceleration_envelope(fig: Envelope, const: Constants) -> FigureResult:
     """Fig. 19: the largest deceleration against K_B (Eqs. 74-77), the boundary line (E18) and
     the light body (Eqs. 84-85); marked: each C's knee, where its maximum reaches sea level
     (K_B = root pi > 1 of Eq. 74, alpha = Eq. 75 = 1/(K_B - 1) on the boundary)."""
-    K_B = grid(fig.grid["K_B"])
+    K_B = grid(fig.grid.K_B)
     boundary = rs.boundary_deceleration(K_B)
-    blocks, curves, marks = [], [], []
+    blocks: list[dict[str, Any]] = []
+    curves: list[Curve] = []
+    marks: list[Mark] = []
     for k, C in enumerate(fig.family):
         alpha, at_sea, pi_at = rs.largest_deceleration(C, K_B)
         light = C * rs.light_largest_deceleration_ratio(K_B)
@@ -323,7 +388,7 @@ def largest_deceleration_envelope(fig, const):
         blocks.append({"C": C, "K_B": K_B, "alpha_env": alpha, "alpha_env_light": light,
                        "at_sea_level": at_sea.astype(float), "alpha_boundary": boundary,
                        "pi_at_max": pi_at, "eta_at_max": eta_at,
-                       "h_at_max_ft": eta_at * const["lambda_ft"], "K_B_knee": knee})
+                       "h_at_max_ft": eta_at * const.lambda_ft, "K_B_knee": knee})
         curves.append(Curve(K_B, alpha, family_label(fig, C), group=k))
         curves.append(Curve(K_B, light, style=DOTTED, group=k))
         if K_B.min() <= knee <= K_B.max():
@@ -348,22 +413,24 @@ def largest_deceleration_envelope(fig, const):
 
 
 # --------------------------------------------------------------------------- Figs. 20, 21
-def _light_body_altitude(fig, const, column, closed_form):
+def _light_body_altitude(fig: Light, const: Constants, column: str,
+                         closed_form: Callable[[np.ndarray, float], np.ndarray]) -> FigureResult:
     """Figs. 20-21: a light-body distribution against altitude, one solid curve per K_B, with
     the altitude h in thousands of ft on the right."""
-    eta = grid(fig.grid["eta"])
-    blocks, curves = [], []
+    eta = grid(fig.grid.eta)
+    blocks: list[dict[str, Any]] = []
+    curves: list[Curve] = []
     for k, K_B in enumerate(fig.family):
         ratio = closed_form(eta, K_B)
         blocks.append({"K_B": K_B, "eta": eta, column: ratio, "pi": K_B * np.exp(-eta),
-                       "h_ft": eta * const["lambda_ft"]})
+                       "h_ft": eta * const.lambda_ft})
         curves.append(Curve(ratio, eta, family_label(fig, K_B), group=k))
     result = long_table(fig.number, tuple(blocks[0]), blocks, curves)
     result.secondary = [altitude_axis(const)]
     return result
 
 
-def velocity_loss_inset(eta, K_Bs):
+def velocity_loss_inset(eta: np.ndarray, K_Bs: Sequence[float]) -> Inset:
     """Fig. 20's inset: the velocity loss 1 - u/sqrt(2C) of Eq. (81), -expm1(-(K_B/2) sigma),
     on a log scale against altitude, where the curves that merge against 1 on the main plot
     are parallel lines a decade of K_B apart.  Upper left, above every curve."""
@@ -377,16 +444,16 @@ def velocity_loss_inset(eta, K_Bs):
     "K_B": _K_B, "eta": _ETA,
     "u_over_sqrt2C": ("1", "u/sqrt(2C) of the light body against altitude, Eq. (81)"),
     **LIGHT_ALTITUDE_TAIL}, required=3)
-def light_velocity_altitude(fig, const):
+def light_velocity_altitude(fig: Light, const: Constants) -> FigureResult:
     """Fig. 20: u/sqrt(2C) of the light body against altitude, Eq. (81); the note gives V1
-    of the validation entry (sqrt(2C) ~ u1, Eq. 79): the abscissa times V1 is V."""
+    of the entry, params u1 (sqrt(2C) ~ u1, Eq. 79): the abscissa times V1 is V."""
     result = _light_body_altitude(fig, const, "u_over_sqrt2C", rs.light_velocity_ratio_altitude)
     V1 = _entry_speed(fig, const)
-    result.insets = [velocity_loss_inset(grid(fig.grid["eta"]), fig.family)]
+    result.insets = [velocity_loss_inset(grid(fig.grid.eta), fig.family)]
     result.secondary.insert(0, SecondaryAxis(
         "x", V1, f"velocity $V$ (ft/s) for an entry at $V_1$ = {V1:,.0f} ft/s"))
     result.note = (f"{LIGHT_CURVES}; top scale: $V \\approx (u/\\sqrt{{2C}})\\,V_1$ (Eq. 79), "
-                   f"$V_1$ = {V1:,.0f} ft/s ($u_1$ = {display_number(fig.validation['u1'])})")
+                   f"$V_1$ = {V1:,.0f} ft/s ($u_1$ = {display_number(fig.params.u1)})")
     return result
 
 
@@ -394,13 +461,13 @@ def light_velocity_altitude(fig, const):
     "K_B": _K_B, "eta": _ETA,
     "alpha_over_C": ("1", "alpha/C of the light body against altitude, Eq. (83) (alpha per E19)"),
     **LIGHT_ALTITUDE_TAIL}, required=3)
-def light_deceleration_altitude(fig, const):
+def light_deceleration_altitude(fig: Light, const: Constants) -> FigureResult:
     """Fig. 21: alpha/C of the light body against altitude, Eq. (83); marked: the maximum 1/e
     at pi = 1, eta = ln K_B (Eq. 84) for K_B >= 1 (at sea level, eta = 0 exactly, for
     K_B = 1), on the dotted line alpha/C = 1/e."""
     result = _light_body_altitude(fig, const, "alpha_over_C",
                                   rs.light_deceleration_ratio_altitude)
-    eta = grid(fig.grid["eta"])
+    eta = grid(fig.grid.eta)
     peak = float(rs.light_deceleration_ratio(1.0))
     for k, K_B in enumerate(fig.family):
         eta_max = rs.light_deceleration_max_altitude(K_B)

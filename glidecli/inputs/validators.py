@@ -7,6 +7,7 @@ demanded, defaults filled in.  The figure spec and the case files use these and 
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -266,3 +267,39 @@ def read_fields(node: Any, where: Where,
         else:
             out[key] = spec.default
     return out
+
+
+# --------------------------------------------------------------------------- typed values
+ValueT = TypeVar("ValueT")
+
+
+def declared(check: Validator, what: str = "") -> Any:
+    """A field of a frozen parameter class, declared by its validator: the one declaration of
+    a mapping's key, its type (the class's annotation) and its check (:func:`fields_of` reads
+    it back, :func:`typed_value` builds the value), e.g.
+    ``eta1: float = declared(Number(gt=0))``; ``what``: what it is, for the documentation."""
+    return dataclasses.field(metadata={"check": check, "what": what})
+
+
+def fields_of(cls: type[Any]) -> dict[str, Validator]:
+    """{key: validator} of a frozen parameter class (:func:`declared` fields, in their
+    order): the table :func:`read_fields` and the spec's schemas check a mapping by."""
+    params = vars(cls).get("__dataclass_params__")
+    if params is None or not params.frozen:
+        raise TypeError(f"{cls.__name__}: a parameter class is a frozen dataclass")
+    out = {}
+    for f in dataclasses.fields(cls):
+        if "check" not in f.metadata:
+            raise TypeError(f"{cls.__name__}.{f.name}: declare it with declared(validator)")
+        out[f.name] = f.metadata["check"]
+    return out
+
+
+def typed_value(cls: type[ValueT], checked: Mapping[str, Any]) -> ValueT:
+    """The frozen value of ``cls`` from its checked fields ({key: value})."""
+    return cls(**checked)
+
+
+@dataclass(frozen=True)
+class NoParams:
+    """The parameter value of a figure that has none."""

@@ -38,7 +38,7 @@ def report_key(spec):
     try:
         payload = {"figures": {str(n): _canonical(f.raw) for n, f in spec.figures.items()},
                    "sections": {str(n): f.section for n, f in spec.figures.items()},
-                   "constants": _canonical(spec.constants), "spec": str(spec.file),
+                   "constants": _canonical(dict(spec.constants)), "spec": str(spec.file),
                    "code": code_fingerprint()}
     except TooLarge:
         return None

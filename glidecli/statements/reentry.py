@@ -6,6 +6,7 @@ conversions to ft/s and nautical miles are made here, with :mod:`glidecli.units`
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -14,11 +15,17 @@ from ..units import EARTH_RADIUS_FT, FT_PER_NMI, reference_speed_sec5, relative_
 from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
 from . import fig_params as _fig_params
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from ..spec import Constants, Spec
+
 ENTRY_ETA1_200KFT = 200000.0   # ft: the report's "initial altitudes in the order of 200,000 ft"
 
 
 # --------------------------------------------------------------------------- reentry-C
-def entry_speed_and_range(C, eta1, K_B, const):
+def entry_speed_and_range(C: ArrayLike, eta1: ArrayLike, K_B: ArrayLike, const: Constants
+                          ) -> tuple[np.ndarray, np.ndarray]:
     """"Typical values are C = 100 for intermediate range missiles and C = 300 for long range
     missiles" (after Eq. 68).  The entry speed V1 (ft/s) that a constant C means at entry
     altitude eta1 for ballistic factor K_B (exact relation, Eq. 66 at pi1), and, to put a range
@@ -28,14 +35,14 @@ def entry_speed_and_range(C, eta1, K_B, const):
     (circular speed: no ballistic range exists)."""
     pi1 = np.asarray(K_B, dtype=float) * np.exp(-np.asarray(eta1, dtype=float))
     V1 = np.sqrt(2.0 * rs.entry_energy(C, pi1)) * reference_speed_sec5(const)
-    nu = V1**2 / (const["g_ft_s2"] * EARTH_RADIUS_FT)
+    nu = V1**2 / (const.g_ft_s2 * EARTH_RADIUS_FT)
     ok = nu < 1.0
     phi = 2.0 * np.arcsin(np.where(ok, nu, 0.0) / (2.0 - np.where(ok, nu, 0.0)))
     return V1, np.where(ok, phi * EARTH_RADIUS_FT / FT_PER_NMI, np.nan)
 
 
-def claim_entry_C(spec):
-    eta1 = ENTRY_ETA1_200KFT / spec.constants["lambda_ft"]
+def claim_entry_C(spec: Spec) -> Finding:
+    eta1 = ENTRY_ETA1_200KFT / spec.constants.lambda_ft
     V, R = entry_speed_and_range(np.array([100.0, 300.0]), eta1, 10.0, spec.constants)
     return Finding(f"C = 100: V1 = {V[0]:,.0f} ft/s (minimum-energy range ~{R[0]:,.0f} nmi); "
                    f"C = 300: V1 = {V[1]:,.0f} ft/s (~{R[1]:,.0f} nmi)", CONDITIONAL,
@@ -44,7 +51,9 @@ def claim_entry_C(spec):
 
 
 # --------------------------------------------------------------------------- alpha-over-C
-def alpha_over_C_spread(C_a=100.0, C_b=300.0, pi_range=(1e-3, 10.0), n=4001):
+def alpha_over_C_spread(C_a: float = 100.0, C_b: float = 300.0,
+                        pi_range: tuple[float, float] = (1e-3, 10.0), n: int = 4001
+                        ) -> tuple[float, float, float]:
     """"alpha/C ... is roughly independent of C" (Fig. 16, C = 100 and 300): the largest
     difference of alpha/C (Eq. 73) between the two over the pi range of Fig. 16, as a fraction
     of the peak 1/e, and the two maxima alpha_max/C (Eq. 75).  Returns
@@ -56,7 +65,7 @@ def alpha_over_C_spread(C_a=100.0, C_b=300.0, pi_range=(1e-3, 10.0), n=4001):
             float(rs.deceleration_max(C_b) / C_b))
 
 
-def claim_alpha_over_C(spec):
+def claim_alpha_over_C(spec: Spec) -> Finding:
     frac, m100, m300 = alpha_over_C_spread()
     return Finding(f"alpha/C for C = 100 and 300 differ by at most {frac:.1%} of the peak; "
                    f"alpha_max/C = {m100:.4f} and {m300:.4f}", HOLDS if frac < 0.05 else FAILS,
@@ -64,7 +73,8 @@ def claim_alpha_over_C(spec):
 
 
 # --------------------------------------------------------------------------- light-body-pi
-def light_body_distribution_error(C, pi_min=0.2, pi_max=10.0, tol=0.05, n=4001):
+def light_body_distribution_error(C: float, pi_min: float = 0.2, pi_max: float = 10.0,
+                                  tol: float = 0.05, n: int = 4001) -> dict[str, float]:
     """"for values of pi > 0.2, the light body approximation is sufficiently precise in the
     prediction of both the velocity distribution and the acceleration distribution" (Sec. 5.3.1,
     E36): over pi_min <= pi <= pi_max, the largest deviation of Eq. (80) from Eq. (69) and of
@@ -84,7 +94,7 @@ def light_body_distribution_error(C, pi_min=0.2, pi_max=10.0, tol=0.05, n=4001):
             "pi_within_tol": float(pi[ok][-1]) if ok.any() else math.nan}
 
 
-def claim_light_body_pi(spec):
+def claim_light_body_pi(spec: Spec) -> Finding:
     r100, r300 = light_body_distribution_error(100.0), light_body_distribution_error(300.0)
     return Finding(f"on the plotted axes, deviation <= {r100['velocity_abs']:.3f} (velocity) and "
                    f"{r100['decel_abs']:.3f} (alpha/C) for C = 100; relative deceleration error at "
@@ -97,7 +107,8 @@ def claim_light_body_pi(spec):
 
 
 # --------------------------------------------------------------------------- light-body-K_B
-def light_body_envelope_error(C, K_B_min=0.2, K_B_max=50.0, n=4001):
+def light_body_envelope_error(C: float, K_B_min: float = 0.2, K_B_max: float = 50.0,
+                              n: int = 4001) -> tuple[float, float]:
     """"the light-body approximation is also sufficiently precise [for the largest deceleration,
     Fig. 19], provided the ballistic factor exceeds 0.2" (E36): the largest relative deviation
     of Eqs. (84)-(85) from the heavy-body envelope (Eqs. 74-77) for K_B in [K_B_min, K_B_max]
@@ -108,7 +119,7 @@ def light_body_envelope_error(C, K_B_min=0.2, K_B_max=50.0, n=4001):
     return float(dev.max()), float(K_B[np.argmax(dev)])
 
 
-def claim_light_body_K_B(spec):
+def claim_light_body_K_B(spec: Spec) -> Finding:
     fig = _fig_params(spec, 19)
     devs = {C: light_body_envelope_error(C)[0] for C in fig.family}
     text = ", ".join(f"{d:.1%} (C = {C:g})" for C, d in devs.items())
@@ -119,14 +130,14 @@ def claim_light_body_K_B(spec):
 
 
 # --------------------------------------------------------------------------- velocity-loss
-def sea_level_velocity_loss(K_B):
+def sea_level_velocity_loss(K_B: ArrayLike) -> np.ndarray:
     """"values of K_B < 0.1 yield re-entry paths characterized by velocity drops of less than 5%
     of the initial velocity" (Fig. 20): the light-body velocity loss at sea level, where it is
     largest, 1 - exp(-K_B/2) (Eq. 81 at eta = 0)."""
     return 1.0 - rs.light_velocity_ratio_altitude(0.0, K_B)
 
 
-def claim_velocity_loss(spec):
+def claim_velocity_loss(spec: Spec) -> Finding:
     loss = float(sea_level_velocity_loss(0.1))
     return Finding(f"velocity loss at sea level for K_B = 0.1: {loss:.2%} (light body, Eq. 81)",
                    HOLDS if loss < 0.05 else FAILS,
@@ -134,7 +145,8 @@ def claim_velocity_loss(spec):
 
 
 # --------------------------------------------------------------------------- variable-geometry
-def variable_geometry_rule(x, K_B1, u1, eta1):
+def variable_geometry_rule(x: float, K_B1: float, u1: float, eta1: float
+                           ) -> tuple[float, float, float]:
     """"the maximum deceleration occurring in a variable geometry missile such that x = 0.4 is
     about 60% of [that of] a constant geometry missile" (r ~ 1 - x, Sec. 5.3.2, E35): the exact
     ratio, the rule, and the transformed entry pi1 = K_B1 sigma1^(1-x)/(1-x) on whose
@@ -143,7 +155,8 @@ def variable_geometry_rule(x, K_B1, u1, eta1):
     return float(rs.deceleration_ratio(x, K_B1, u1, eta1)), 1.0 - x, float(pi1)
 
 
-def variable_geometry_rule_validity(K_B1, u1, eta1, tol=0.05, n=181):
+def variable_geometry_rule_validity(K_B1: float, u1: float, eta1: float, tol: float = 0.05,
+                                    n: int = 181) -> tuple[float, float]:
     """The range of validity of r ~ 1 - x for one entry state (E35): the largest x (scanning
     0 < x <= 0.9) up to which |r/(1 - x) - 1| <= tol, and the transformed entry pi1 there.
     Returns (x_max, pi1_at_x_max)."""
@@ -157,10 +170,11 @@ def variable_geometry_rule_validity(K_B1, u1, eta1, tol=0.05, n=181):
     return x, float(rs.variable_geometry_coordinates(math.exp(-eta1), u1, K_B1, x)[0])
 
 
-def claim_variable_geometry(spec):
-    K_B1, C, out = 10.0, 100.0, []
-    for h_ft in (ENTRY_ETA1_200KFT, 12 * spec.constants["lambda_ft"]):
-        eta1 = h_ft / spec.constants["lambda_ft"]
+def claim_variable_geometry(spec: Spec) -> Finding:
+    K_B1, C = 10.0, 100.0
+    out: list[tuple[float, float, float]] = []
+    for h_ft in (ENTRY_ETA1_200KFT, 12 * spec.constants.lambda_ft):
+        eta1 = h_ft / spec.constants.lambda_ft
         u1 = math.sqrt(2.0 * float(rs.entry_energy(C, K_B1 * math.exp(-eta1))))
         r, rule, _ = variable_geometry_rule(0.4, K_B1, u1, eta1)
         x_max, _ = variable_geometry_rule_validity(K_B1, u1, eta1)
