@@ -107,7 +107,7 @@ def _stated():
         8: ["γ → -1/E"],
         11: [f"K_D = {_p(11, 'K_D')}"],
         12: kb_sigma, 13: kb_sigma, 16: kb_sigma + ["the peak magnified"],
-        19: kb_sigma + ["light body (Eqs. 84–85)"],
+        19: kb_sigma + ["light body, Eqs. (84)–(85)"],
         20: ["velocity V (ft/s) for an entry at V_1 = 19,007 ft/s", "velocity loss 1 - u/√(2C)"],
         22: ["vertical exaggeration 10×", f"K_L = {_p(22, 'K_L')}",
              f"η_1 = {_p(22, 'eta1')}"],
@@ -346,3 +346,91 @@ def test_a_note_drawn_on_an_axes_keeps_its_paragraphs(n):
     for paragraph in paragraphs:
         first = paragraph.split()[:3]
         assert any(line.split()[:3] == first for line in lines), (paragraph, lines)
+
+
+# --------------------------------------------------------------------------- notes and picture
+# A line style a text names, as matplotlib reports the drawn line's (Line2D.get_linestyle).
+STYLE_WORDS = {"solid": "-", "dotted": ":", "dashed": "--", "dot-dash": "-.", "dash-dot": "-."}
+
+
+def _line_styles(figure):
+    """The line styles of the data lines of every Axes of ``figure`` (insets included)."""
+    return {line.get_linestyle() for ax in _axes_tree(figure) for line in ax.lines
+            if line.get_visible() and len(line.get_xdata())} - {"None", "none", ""}
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_a_note_describes_only_what_its_picture_shows(rendered, n):
+    """The figure's texts (the spec's equations and notes, which the report prints beside the
+    plot, its computed notes and what it draws) name a line style only where a line of that
+    style is drawn, as `glidecli fig N` draws it (without --overlay); "solid" only where
+    another style is drawn beside it; nothing is described "where drawn"."""
+    drawing = rendered[n]
+    spec = drawing.spec
+    texts = [str(spec.notes), str(spec.equations), *(drawing.result.notes or []),
+             *_read(drawing.figure)["texts"]]
+    text = " ".join(" ".join(texts).split())
+    styles = _line_styles(drawing.figure)
+    assert "where drawn" not in text.lower(), text
+    for word, style in STYLE_WORDS.items():
+        if re.search(rf"\b{word}\b", text, re.I):
+            assert style in styles, (word, sorted(styles))
+            if word == "solid":
+                assert len(styles) > 1, (word, sorted(styles))   # every line is solid
+
+
+# --------------------------------------------------------------------------- equation references
+BARE_REFERENCE = re.compile(r"\bEqs?\.(?![ \u00a0]\(\d)")   # "Eq. 68", not "Eq. (68)"
+
+
+def test_the_bare_reference_pattern_catches_what_the_figures_used_to_say():
+    for old in ("(Eq. 81)", "light body (Eqs. 84–85)", "Eq.68"):
+        assert BARE_REFERENCE.search(old), old
+    for new in ("Eq. (81)", "Eqs. (84)–(85)", "Eqs. (69), (73)", "Eq. (35-2)"):
+        assert not BARE_REFERENCE.search(new), new
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_one_style_of_equation_reference_in_the_svg(read_back, n):
+    """Every equation a figure cites in its SVG's text (each <text> and each labelled group's
+    string: axis labels, legend, notes, marks, annotations) is written "Eq. (n)" or
+    "Eqs. (n)–(m)", never "Eq. n", and nowhere in parentheses inside parentheses alone."""
+    strings = _readable_strings(read_back[n][1])
+    bare = [s for s in strings if BARE_REFERENCE.search(s)]
+    assert not bare, f"fig {n}: {bare}"
+    nested = [s for s in strings if re.search(r"\(Eqs?\. \([^()]*\)\)", s)]
+    assert not nested, f"fig {n}: {nested}"
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_the_note_keeps_clear_of_the_x_label(rendered, n):
+    """The note under the axes starts at least 4 pt below the lowest x label (Figs. 7-11 and
+    20 touched it or ran into it)."""
+    figure = rendered[n].figure
+    notes = [t for t in figure.texts if t.get_text().strip() and t.get_position()[1] < 0.05]
+    if not notes:
+        return
+    scale = 72.0 / figure.dpi                     # display units to points
+    top = max(t.get_window_extent().y1 for t in notes) * scale
+    labels = [ax.xaxis.label for ax in _axes_tree(figure)
+              if ax.xaxis.label.get_text().strip() and ax.get_position().y0 < 0.3]
+    bottom = min(label.get_window_extent().y0 for label in labels) * scale
+    assert bottom - top >= 4.0, (n, bottom - top)
+
+
+@slow
+def test_an_inset_draws_a_curve_in_the_main_plots_colour(rendered):
+    """Fig. 16's inset magnifies the peak: its light-body curve (dotted) has the colour of the
+    main plot's light-body curve, not a colour of its own."""
+    from matplotlib.colors import to_hex
+
+    figure = rendered[16].figure
+    main, *insets = _axes_tree(figure)
+    dotted = {ax: {to_hex(line.get_color()) for line in ax.lines
+                   if line.get_linestyle() == ":" and len(line.get_xdata())}
+              for ax in (main, *insets)}
+    inset = next(ax for ax in insets if dotted[ax])
+    assert dotted[main] and dotted[inset] == dotted[main], dotted

@@ -261,7 +261,8 @@ def _verdict_counts(claims: Iterable[tuple[Claim, Finding]]) -> dict[str, int]:
 def summary_lines(data: ReportData) -> list[str]:
     """The summary, as plain sentences (the HTML and the PDF cover both show them)."""
     return [*_figures_sentences(data), _checks_sentence(data.checks),
-            _verification_sentence(data.checks), _claims_sentence(data.claims)]
+            _verification_sentence(data.checks), deviations_sentence(),
+            _claims_sentence(data.claims)]
 
 
 def _figures_sentences(data: ReportData) -> list[str]:
@@ -323,6 +324,61 @@ def _ranges(numbers: Sequence[int]) -> str:
     return ("Fig. " if len(numbers) == 1 else "Figs. ") + ", ".join(parts)
 
 
+# --------------------------------------------------------------------------- the tables' columns
+# Each table of the report stands after the paragraph that says what its columns are: these,
+# the one text of both formats (typeset by .notation in each).
+def deviations_sentence() -> str:
+    """What the two kinds of deviation are (the cover's summary and the verification
+    section): a verification deviation is an error, a validation deviation is not."""
+    from ..checks import VERIFICATION_LIMIT
+
+    return (f"A verification above {VERIFICATION_LIMIT:g} would be an error of glidecli (a "
+            "closed form against its own simplified model); a validation is how far the "
+            "report's simplified model is from the unsimplified equations of motion: a "
+            "difference between two models, not an error.")
+
+
+def verify_intro() -> str:
+    """What the verification table's columns are (the paragraph before it, HTML and PDF)."""
+    from ..checks import VERIFICATION_LIMIT
+
+    return ("One row per checked quantity of a curve (fig, curve, quantity). Verification: the "
+            "closed form against a numerical integration of the same simplified model (above "
+            f"{VERIFICATION_LIMIT:g} is a bug, and the row is marked). Validation: the closed "
+            "form against the unsimplified equations of motion over the flat Earth, what the "
+            "report's approximation costs (a difference between models, not an error). "
+            f"Spherical (Figs. 12-31): the same against the unsimplified equations over {SPHERE}, "
+            "from the same entry state. Measure: how the three numbers are measured; note: "
+            "where and how they were computed. An empty cell: the row has no such number.")
+
+
+def claims_intro() -> str:
+    """What the claims table's columns are (the paragraph before it, HTML and PDF)."""
+    from ..statements import CONDITIONAL, FAILS, HOLDS
+
+    return ("Every quantitative statement of the report, with the number computed behind it "
+            "and a verdict. Claim: its name (glidecli claims); Sec.: the section of the report "
+            "that makes it; the report says: its words; computed: the numbers behind it; "
+            f"verdict: {HOLDS}, {CONDITIONAL} or {FAILS}; condition: the condition under "
+            "which it holds, where there is one.")
+
+
+def columns_intro(stem: str) -> str:
+    """What the HTML's table of a figure's CSV columns holds."""
+    return (f"The columns of {stem}.csv: each column as the file names it, its unit and its "
+            "meaning.")
+
+
+def preview_intro(stem: str, count: int) -> str:
+    """What the HTML's preview of a figure's CSV holds."""
+    return (f"The first {count} rows of {stem}.csv as written, one number a column (named "
+            "above).")
+
+
+PROOFS_INTRO = ("Each erratum (its number in the errata) and the tests, and claims, that prove "
+                "its correction.")
+
+
 def verify_rows(checks: Iterable[Check]) -> list[tuple[str, ...]]:
     from ..writers.verify_table import rows
 
@@ -361,14 +417,29 @@ def validity_intro() -> str:
             f"entering at {ENTRY_ALTITUDE_M / 1000:g} km with {len(SPEED_RATIOS)} speeds "
             f"({SPEED_RATIOS[0]:g} to {SPEED_RATIOS[-1]:g} of the circular speed) and "
             f"{len(ANGLES_DEG)} angles ({ANGLES_DEG[0]:g} to {ANGLES_DEG[-1]:g} deg).  Re-entry: "
-            "zero lift, m/(C_D S) = 1000 kg/m^2, the Sec. 5.3 peak deceleration (Eq. 74).  "
-            "Skip: L/D = 1.5, m/(C_D S) = 400 kg/m^2, the Sec. 5.4 skip range (Eq. 93) against "
+            "zero lift, m/(C_D S) = 1000 kg/m^2, the Sec. 5.3 peak deceleration, Eq. (74).  "
+            "Skip: L/D = 1.5, m/(C_D S) = 400 kg/m^2, the Sec. 5.4 skip range, Eq. (93), against "
             "the spherical vehicle flown until it climbs back through the entry altitude.")
 
 
 def unit_text(unit: str) -> str:
     """A CSV column's unit as the report prints it: "dimensionless" for "1", else the unit."""
     return "dimensionless" if str(unit).strip() in ("1", "[1]", "") else str(unit)
+
+
+# The commands and file names of the developer notes, set in monospace by both formats
+CODE_WORDS = (r"(glidecli (?:verify|claims|simulate --map|columns N|docs errata)"
+              r"|[\w./-]+\.(?:csv|md|html))")
+
+
+def code_mathtext(text: str) -> str:
+    """``text`` with each of its :data:`CODE_WORDS` as a monospace mathtext word (the PDF):
+    spaces kept, hyphens as U+2010 (mathtext draws "-" as a minus), underscores escaped."""
+    def tt(match: re.Match[str]) -> str:
+        word = match.group(1).replace("_", r"\_").replace("-", "\u2010").replace(" ", r"\ ")
+        return r"$\mathtt{" + word + "}$"
+
+    return re.sub(CODE_WORDS, tt, text.replace("$", r"\$"))
 
 
 # What a developer needs and a reader does not: the appendix "For developers" of both formats

@@ -9,22 +9,26 @@ from typing import TYPE_CHECKING, Any
 
 from ... import __version__
 from ...progress import SILENT
-from ...writers.notation import mathtext
+from ...writers.notation import mathtext, prose
 from ..content import (
     AUTHOR,
     CLAIMS_HEAD,
     DEVELOPER_NOTES,
     DEVELOPER_TITLE,
     OUTLINE_TABLES,
+    PROOFS_INTRO,
     TITLE,
     VALIDITY_TITLE,
     VALIDITY_WHAT,
     VERIFY_HEAD,
     _is_failure,
     _provenance,
+    claims_intro,
     claims_rows,
+    code_mathtext,
     outline_tables,
     summary_lines,
+    verify_intro,
     verify_rows,
 )
 from ..markdown import errata_proofs, mathtext_markdown, plain_markdown, report_errata
@@ -74,7 +78,7 @@ _ERRATA_HEADING_SIZES = {1: 12.5, 2: 11.0, 3: 9.8}      # and 9.5 below
 
 
 def _errata_heading(metrics, block):
-    title = plain_markdown(block[2])
+    title = prose(plain_markdown(block[2]))
     return text_items(metrics, title, _ERRATA_HEADING_SIZES.get(block[1], 9.5), weight="bold",
                       before=12.0, keep=True,
                       anchor=("errata", title) if block[1] == 2 else None)
@@ -146,11 +150,12 @@ def developer_items(metrics, data):
     prove each erratum (monospace)."""
     items = []
     for note in DEVELOPER_NOTES:
-        items += text_items(metrics, note, before=4, bullet="•")
+        items += text_items(metrics, code_mathtext(note), before=4, bullet="•")
     proofs = errata_proofs(data.errata)
     if proofs:
         items += text_items(metrics, "The tests that prove the errata", 11.0, weight="bold",
                             before=12.0, keep=True)
+        items += text_items(metrics, PROOFS_INTRO, before=2.0, keep=True)
         for label, tests in proofs:
             for k, test in enumerate(tests):
                 items.append(_proof_line(mathtext_markdown(label) if k == 0 else "", test,
@@ -179,7 +184,7 @@ def cover_items(metrics, data):
                         "the numerical checks of every figure.", 11, color=GREY, before=6)
     items += text_items(metrics, "Summary", 12.5, weight="bold", before=18, keep=True)
     for line in summary_lines(data):
-        items += text_items(metrics, line, 10, before=4, bullet="•")
+        items += text_items(metrics, mathtext(line), 10, before=4, bullet="•")
     items += text_items(metrics, "Provenance", 12.5, weight="bold", before=18, keep=True)
     for key, value in _provenance(data):
         items += text_items(metrics, f"{key}: {value}", 9.5, before=2)
@@ -272,14 +277,18 @@ def _contents_entries(data):
 
 
 def _flows(metrics, data, progress=SILENT):
-    """[(outline title, running header, Items)] of the flowing parts: the errata, the tables
-    (a phase of ``progress``: one step per block of the errata and per table)."""
+    """[(outline title, running header, Items)] of the flowing parts: the errata, the tables,
+    each table after the paragraph that says what its columns are (a phase of ``progress``:
+    one step per block of the errata and per table)."""
     tables = pdf_tables(data)
     progress.phase("report: PDF layout", len(report_errata(data.errata)) + len(tables))
     flows = [(OUTLINE_TABLES[0], "Errata", errata_items(metrics, data.errata, progress.step))]
+    intros = {OUTLINE_TABLES[1]: verify_intro(), OUTLINE_TABLES[2]: claims_intro()}
     for title, head, rows, fractions, numeric, fills in tables:
-        flows.append((title, title.split(" (")[0],
-                      table_items(metrics, head, rows, fractions, numeric, fills)))
+        intro = text_items(metrics, mathtext(intros[title]), 9.0, keep=True)
+        table = table_items(metrics, head, rows, fractions, numeric, fills)
+        table[0].before = 8.0
+        flows.append((title, title.split(" (")[0], intro + table))
         progress.advance()
     return flows
 
