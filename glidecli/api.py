@@ -305,7 +305,9 @@ def figure(n, spec=None, overrides=None) -> FigureData:
     loaded = _spec(spec)
     if overrides is not None:
         loaded = _with_overrides(loaded, number, overrides)
-    validate_all(loaded, [number])      # the plot fields too, as `glidecli fig` checks them
+    # the plot fields too, as `glidecli fig` checks them (a figure's check's inputs are its
+    # check's to validate: verify)
+    validate_all(loaded, [number], checks=False)
     fig, result = compute(loaded, number)
     described = columns_of(number)
     units = {c: described[c].unit for c in result.columns if c in described}

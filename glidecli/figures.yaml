@@ -311,8 +311,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}          # only for the *_exact columns (K_L sigma1 kept)
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}   # eta1, K_L: only for the *_exact columns (K_L sigma1 kept); V1: the scale in g
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: 'inclination of the maximum load $|\gamma^*|$ (deg)', xlim: [0, 40], ylim: [0, 40]}
     notes: >-
       The report's normalisation (K_L sigma1 dropped, Eq. (99) as printed): gamma* depends on gamma1
@@ -326,8 +326,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{n,\max}/u_1^2$', xlim: [0, 40]}
     notes: &accnotes >-
       Divided by u1^2 (the report's Eqs. (98) and (100) with u1^2 for u1, see the errata) and with
@@ -343,8 +343,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{t,\max}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
@@ -355,9 +355,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1, inset_gamma1_deg: -20}   # inset: alpha_max/u1^2 against E at this angle
+    params: {eta1: 10, K_L: 1, inset_gamma1_deg: -20, V1_ft_s: 26000}   # inset: alpha_max/u1^2 against E at this angle
     validation:
-      V1_ft_s: 26000
       gamma1_deg: [-40, -30, -20, -10, -5]
       eta1_far: 40
       overlay_n: 30
@@ -372,8 +371,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{n,\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
@@ -384,8 +383,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{t,\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
@@ -396,7 +395,7 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: "The caption of Fig. 31 is not legible in the report; the one here says what is plotted. Divided by u1^2 with K_L sigma1 dropped, as Figs. 26-30; the data's exact columns keep K_L sigma1, its columns in g are those times u1^2 for V1 = 26,000 ft/s."

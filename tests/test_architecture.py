@@ -385,7 +385,7 @@ def test_the_validation_inputs_are_declared_by_the_checks_and_applied_at_one_doo
     assert callers == ["checks/__init__.py", "figures/__init__.py", "spec.py"]
 
 
-TYPED_SECTIONS = ("reentry",)      # issue 33: the sections whose figure entries are typed
+TYPED_SECTIONS = ("reentry", "skip")    # issue 33: the sections whose figure entries are typed
 
 
 def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
@@ -413,7 +413,7 @@ def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
             text = (PACKAGE / layer / f"{section}.py").read_text(encoding="utf-8")
             assert not lookup.search(text), (layer, section, lookup.search(text))
     sections = {definition.schema.typed for number, definition in registry().items()
-                if 12 <= number <= 21}
+                if 12 <= number <= 31}
     assert sections == {True}
 
 

@@ -15,11 +15,17 @@ from helpers import curves_of
 from scipy.integrate import quad
 from scipy.optimize import brentq, minimize_scalar
 
-from glidecli.checks import is_failure, overlay_function, verify_figure, verify_function
+from glidecli.checks import (
+    check_subject,
+    is_failure,
+    overlay_function,
+    verify_figure,
+    verify_function,
+)
 from glidecli.checks.skip import skip_path
 from glidecli.motion import IntegrationError, event
 from glidecli.motion import integrate as door
-from glidecli.pipeline import prepared
+from glidecli.pipeline import prepared, validate_all
 from glidecli.solver import skip as sk
 from glidecli.spec import SpecError, default_spec_text, load_spec
 from glidecli.statements import skip as claims_54
@@ -104,9 +110,9 @@ def test_path_geometry_against_integration(n, figure):
     fig, res = figure(n)
     fam = "gamma1_deg" if n == 22 else "K_L"
     for value, mask in curves_of(res, fam).items():
-        g1_deg = value if n == 22 else fig.params["gamma1_deg"]
-        K_L = fig.params["K_L"] if n == 22 else value
-        eta1, g1 = fig.params["eta1"], g1_deg * DEG
+        g1_deg = value if n == 22 else fig.params.gamma1_deg
+        K_L = fig.params.K_L if n == 22 else value
+        eta1, g1 = fig.params.eta1, g1_deg * DEG
         E = 1.7                                   # any E: the geometry does not depend on it
         sol = integrate(1.0, g1, K_L, K_L / E, eta1)
         xi_exit, eta_exit, u_exit, g_exit = sol.events["leave"][1][0]
@@ -164,7 +170,7 @@ def test_range_closed_forms_against_quadrature():
 # --------------------------------------------------------------------------- Fig. 24
 def test_total_range_against_integration(figure):
     fig, res = figure(24)
-    eta1 = fig.params["eta1"]
+    eta1 = fig.params.eta1
     dev95 = {}
     for K_L, mask in curves_of(res, "K_L").items():
         assert mask.sum() >= 200
@@ -187,7 +193,7 @@ def test_total_range_against_integration(figure):
 
 def test_fig24_curve_stops_where_the_path_would_reach_the_ground(figure):
     fig, res = figure(24)
-    eta1 = fig.params["eta1"]
+    eta1 = fig.params.eta1
     m = res.column("K_L") == 0.1
     g_end = res.column("gamma1_deg")[m][-1]
     assert g_end == pytest.approx(-np.degrees(np.arccos(1 - 0.1 * (1 - np.exp(-eta1)))), rel=1e-12)
@@ -212,7 +218,7 @@ def peak_runs(figure):
     """For each E and target gamma1: integrations from eta1 = 40 (sigma1 -> 0: the report's
     normalisation) and from the spec's eta1 (the *_exact columns), u1 = 1."""
     fig, res = figure(26)
-    K_L, eta1 = fig.params["K_L"], fig.params["eta1"]
+    K_L, eta1 = fig.params.K_L, fig.params.eta1
     out = {}
     for E in fig.family:
         for g in TARGETS:
@@ -227,7 +233,7 @@ def peak_runs(figure):
 @pytest.mark.parametrize("n", [25, 26, 27, 28])
 def test_maxima_against_brute_force(n, figure, peak_runs):
     fig, res = figure(n)
-    K_L = fig.params["K_L"]
+    K_L = fig.params.K_L
     name = {25: "gamma_star_deg", 26: "alpha_n_max_over_u1sq", 27: "alpha_t_max_over_u1sq",
             28: "alpha_max_over_u1sq"}[n]
     for (E, g), (g1, far, near) in peak_runs.items():
@@ -252,7 +258,7 @@ def test_maxima_against_brute_force(n, figure, peak_runs):
 @pytest.mark.parametrize("n", [29, 30, 31])
 def test_lowest_point_values(n, figure, peak_runs):
     fig, res = figure(n)
-    K_L = fig.params["K_L"]
+    K_L = fig.params.K_L
     name = {29: "alpha_n_low_over_u1sq", 30: "alpha_t_low_over_u1sq", 31: "alpha_low_over_u1sq"}[n]
     for (E, g), (_g1, far, near) in peak_runs.items():
         i = nearest_row(res, E, g)
@@ -341,7 +347,7 @@ def fresh_spec():
 
 
 def _verify(spec, n):
-    fig, _ = prepared(spec, n)
+    fig = check_subject(spec, n)          # the figure's entry with its check's inputs
     return verify_function(n)(fig, spec.constants)
 
 
@@ -350,9 +356,9 @@ def test_verify_is_tight_and_validation_matches_the_test_integration(fresh_spec,
     checks = _verify(fresh_spec, 26)
     assert all(c.verification < 1e-10 for c in checks)
     fig, res = figure(26)
-    u1 = fig.validation["V1_ft_s"] / np.sqrt(LAMBDA * G)
+    u1 = fig.params.V1_ft_s / np.sqrt(LAMBDA * G)
     devs = []
-    for g in fig.validation["gamma1_deg"]:
+    for g in check_subject(fresh_spec, 26).inputs.gamma1_deg:
         i = nearest_row(res, 1.0, g)
         sol = integrate(u1, res.column("gamma1_deg")[i] * DEG, 1.0, 1.0, 10.0, gravity=True)
         pk = max(sol.events["peak"][1], key=lambda y: np.exp(-y[1]) * y[2] ** 2)
@@ -384,7 +390,7 @@ def test_verify_catches_perturbed_closed_forms(monkeypatch, fresh_spec):
 
 
 def test_overlay_curves(fresh_spec):
-    fig, _ = prepared(fresh_spec, 22)
+    fig = check_subject(fresh_spec, 22)
     curves = overlay_function(22)(fig, fresh_spec.constants)
     assert len(curves) == 4 and all(c.style == "dashed" and c.width == 0.8 for c in curves)
     assert [c.group for c in curves] == [0, 1, 2, 3]
@@ -400,7 +406,7 @@ def test_a_failed_integration_names_its_figure(monkeypatch, fresh_spec):
     from glidecli.checks import skip as checks_skip
 
     monkeypatch.setattr(checks_skip, "BUDGET", 50)
-    fig, _ = prepared(fresh_spec, 22)
+    fig = check_subject(fresh_spec, 22)
     what = "^fig 22, gamma1 = -5 deg: Eqs\\. \\(87\\)-\\(88\\): "
     with pytest.raises(IntegrationError, match=what) as err:
         verify_function(22)(fig, fresh_spec.constants)
@@ -420,7 +426,7 @@ def test_a_failed_integration_names_its_figure(monkeypatch, fresh_spec):
 def test_claim_range_decreases_with_K_L_and_entrance_angle(figure):
     fig, res = figure(24)
     g = -np.linspace(3, 40, 400) * DEG
-    out = claims_54.range_trends(g, np.geomspace(0.1, 10, 41), fig.params["eta1"])
+    out = claims_54.range_trends(g, np.geomspace(0.1, 10, 41), fig.params.eta1)
     assert all(v < 0 for v in out.values())                # holds on the figure's range
     # ... but only above the entrance angle of largest range (holds with a condition)
     peaks = [np.degrees(claims_54.range_peak_entrance_angle(K, 10.0)) for K in (0.1, 1.0, 10.0)]
@@ -456,11 +462,11 @@ def test_claim_optimal_E_about_one():
     assert opt == pytest.approx([2.690, 0.5757, 0.3576], abs=1e-3)     # it is not one elsewhere
 
 
-def test_claim_twenty_to_thirty_g(figure):
+def test_claim_twenty_to_thirty_g(figure, spec):
     fig, res = figure(28)
     for mask in curves_of(res, "E").values():              # grows with |gamma1| (and as u1^2)
         assert np.all(np.diff(res.column("alpha_max_over_u1sq")[mask]) < 0)
-    speeds = fig.validation["entry_speeds_ft_s"]
+    speeds = check_subject(spec, 28).inputs.entry_speeds_ft_s
     band = {V: claims_54.twenty_to_thirty_g_band(V, 1.0, CONST) for V in speeds}
     lo20, hi20 = band[20000]["abs_gamma1_deg_at_band"]
     lo26, hi26 = band[26000]["abs_gamma1_deg_at_band"]
@@ -500,15 +506,15 @@ def _spec_with(tmp_path, old, new):
      "figures.22.family.gamma1_deg[3]"),
     (24, "gamma1_deg: {start: -3, stop: -40, n: 400}", "gamma1_deg: {start: -40, stop: -3, n: 400}",
      "figures.24.grid.gamma1_deg.start"),
-    (26, "params: {eta1: 10, K_L: 1}\n    validation: {V1_ft_s: 26000, gamma1_deg: [-40",
-     "params: {eta1: 10, K_L: 0.1}\n    validation: {V1_ft_s: 26000, gamma1_deg: [-40",
+    (26, "params: {eta1: 10, K_L: 1, V1_ft_s: 26000}\n    validation: {gamma1_deg: [-40",
+     "params: {eta1: 10, K_L: 0.1, V1_ft_s: 26000}\n    validation: {gamma1_deg: [-40",
      "figures.26.params.K_L"),
     (25, "family: {E: [0.5, 1, 2, 4]}", "family: {E: [0, 1, 2, 4]}", "figures.25.family.E[0]"),
 ])
 def test_spec_rejects_unphysical_entries(tmp_path, n, old, new, key):
     spec, line = _spec_with(tmp_path, old, new)
     with pytest.raises(SpecError) as err:
-        prepared(spec, n)
+        validate_all(spec, [n])
     assert err.value.key == key and err.value.line == line
     if n in (23, 26):
         assert "reaches the ground" in str(err.value)
@@ -695,8 +701,8 @@ def test_exact_zero_at_the_grazing_entry(tmp_path):
      "figures.22.family.gamma1_deg", "at most 50 curves"),
     (25, "family: {E: [0.5, 1, 2, 4]}", "family: {E: [0.01, 1, 2, 4]}", "figures.25.family.E[0]",
      "stiff"),
-    (25, "validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5]",
-     "validation: {V1_ft_s: 26000, gamma1_deg: [" + ", ".join(str(-1 - i) for i in range(25))
+    (25, "validation: {gamma1_deg: [-40, -30, -20, -10, -5]",
+     "validation: {gamma1_deg: [" + ", ".join(str(-1 - i) for i in range(25))
      + "]", "figures.25.validation.gamma1_deg", "at most 20"),
     (25, "gamma1_deg: {start: -40, stop: -0.1, n: 400}",
      "gamma1_deg: {start: -40, stop: -1e-300, n: 400}", "figures.25.grid.gamma1_deg.stop",
@@ -705,15 +711,15 @@ def test_exact_zero_at_the_grazing_entry(tmp_path):
      "figures.28.validation.entry_speeds_ft_s[1]", "[2000, 40000]"),
     (28, "inset_gamma1_deg: -20", "inset_gamma1_deg: -1e-300", "figures.28.params.inset_gamma1_deg",
      "[-60, -1]"),
-    (26, "params: {eta1: 10, K_L: 1}\n    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, "
-         "-20, -10, -5], eta1_far: 40", "params: {eta1: 10, K_L: 1}\n    validation: {V1_ft_s: "
-         "26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 1e300",
+    (26, "params: {eta1: 10, K_L: 1, V1_ft_s: 26000}\n    validation: {gamma1_deg: [-40, -30, "
+         "-20, -10, -5], eta1_far: 40", "params: {eta1: 10, K_L: 1, V1_ft_s: 26000}\n    "
+         "validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 1e300",
      "figures.26.validation.eta1_far", "(0, 200]"),
 ])
 def test_spec_bounds(tmp_path, n, old, new, key, says):
     spec, line = _spec_with(tmp_path, old, new)
     with pytest.raises(SpecError) as err:
-        prepared(spec, n)
+        validate_all(spec, [n])
     assert err.value.key == key and says in err.value.message
     assert line - 2 <= err.value.line <= line + 2
 
@@ -726,10 +732,10 @@ def test_spec_bounds_the_overlay_work(tmp_path):
     path = tmp_path / "spec.yaml"
     path.write_text(text, encoding="utf-8")
     with pytest.raises(SpecError, match="2,004 integrations") as err:
-        prepared(load_spec(path), 25)
+        validate_all(load_spec(path), [25])
     assert err.value.key == "figures.25.validation.overlay_n"
     path.write_text(text.replace("overlay_n: 334}", "overlay_n: 333}", 1), encoding="utf-8")
-    prepared(load_spec(path), 25)                             # 1,998 runs: accepted
+    validate_all(load_spec(path), [25])                             # 1,998 runs: accepted
 
 
 @pytest.mark.parametrize("args, old, new, key", [
@@ -761,7 +767,7 @@ def test_integration_budget_and_message_name_the_key(monkeypatch, fresh_spec):
 
     assert checks_skip.BUDGET == 200_000
     monkeypatch.setattr(checks_skip, "BUDGET", 50)
-    fig, _ = prepared(fresh_spec, 24)
+    fig = check_subject(fresh_spec, 24)
     with pytest.raises(IntegrationError, match="more than 50 evaluations") as err:
         overlay_function(24)(fig, fresh_spec.constants)
     assert "change figures.24.validation" in str(err.value)
@@ -782,7 +788,7 @@ def test_figs25_31_entry_too_deep_for_the_checks_is_a_spec_error(tmp_path):
     block, rest = tail.split("\n  27:\n", 1)
     for eta1, ok in ((3, False), (4, True)):
         path = tmp_path / f"s{eta1}.yaml"
-        edited = block.replace("params: {eta1: 10, K_L: 1}", f"params: {{eta1: {eta1}, K_L: 1}}")
+        edited = block.replace("params: {eta1: 10, K_L: 1,", f"params: {{eta1: {eta1}, K_L: 1,")
         assert edited != block
         path.write_text(head + "\n  26:\n" + edited + "\n  27:\n" + rest, encoding="utf-8")
         if ok:

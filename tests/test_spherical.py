@@ -96,12 +96,12 @@ def test_reentry_column_equals_an_independent_integration(spec):
 def test_skip_column_equals_an_independent_integration(spec):
     """Fig. 22, gamma1 = -20 deg: the lowest altitude and the total range at the exit of a
     spherical skipping path integrated here, against Eqs. (91) and (93)."""
-    fig, rows = _rows(spec, 22)
-    g1_deg, K_L, eta1, E = -20.0, fig.params["K_L"], fig.params["eta1"], fig.validation["E"]
+    chk, rows = _rows(spec, 22)
+    g1_deg, K_L, eta1, E = -20.0, chk.entry.params.K_L, chk.entry.params.eta1, chk.inputs.E
     g1 = g1_deg * DEG
     rho = EARTH_RADIUS_FT / spec.constants["lambda_ft"]
-    u1 = fig.validation["V1_ft_s"] / math.sqrt(spec.constants["lambda_ft"]
-                                               * spec.constants["g_ft_s2"])
+    u1 = chk.inputs.V1_ft_s / math.sqrt(spec.constants["lambda_ft"]
+                                        * spec.constants["g_ft_s2"])
 
     def low(t, y):
         return y[3]
@@ -171,10 +171,11 @@ def test_rows_are_found_by_their_keys_not_their_labels(spec):
     quantity text keeps its spherical number."""
     from dataclasses import replace
 
-    fig, rows = _rows(spec, 22)
+    chk, rows = _rows(spec, 22)
+    fig = chk.entry
     assert all(c.family_value in fig.family and c.key for c in rows)
     reworded = [replace(c, curve="reworded", quantity="reworded", spherical=None) for c in rows]
-    again = sp.add_spherical(22, fig, spec.constants, reworded)
+    again = sp.add_spherical(22, chk, spec.constants, reworded)
     assert [c.spherical for c in again] == [c.spherical for c in rows]
     assert sum(c.spherical is not None for c in again) >= 3 * len(fig.family)
 

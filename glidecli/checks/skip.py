@@ -19,70 +19,104 @@ from ..figures.skip import (
     QUANTITY,
     RATIO,
     ROW_KEYS,
+    SPEED,
     check_entry,
     curve_end_fig24,
 )
 from ..motion import Trajectory, event, exponential_rhs, integrate
 from ..results import OVERLAY_LABEL, Check, family_text, number_list, overlay_curve
 from ..solver import skip as sk
-from ..spec import Bounded, NumberList, Validator
+from ..spec import Bounded, NumberList, declared
 from ..units import DEG, reference_speed_sec5, relative_deviation
-from . import FIGURE_CONDITIONS, overlays, verifies
+from . import overlays, verifies
 
 MAX_SAMPLES = 20              # entrance angles (or speeds) of verify: 3 integrations each
 MAX_OVERLAY_RUNS = 2_000      # integrations of the full Eqs. (45) for --overlay (~10 ms each)
 
 
 # --------------------------------------------------------------------------- validation inputs
-SPEED = Bounded("an entry speed in [2000, 40000] ft/s: a skip needs u1 >> 1, and beyond "
-                "escape speed (36,700 ft/s) a flat Earth means nothing", ge=2000, le=40000)
 OVERLAY_N = Bounded("2 to 400 integrations of the full Eqs. (45) per curve", ge=2, le=400,
                     integer=True)
-PATH_VALIDATION = {"V1_ft_s": SPEED, "E": RATIO}
-ACC_VALIDATION: dict[str, Validator] = {"V1_ft_s": SPEED, "gamma1_deg": NumberList(ACC_ANGLE),
-                  "eta1_far": Bounded("eta1_far in (0, 200]: the entry of the sigma1 -> 0 "
-                                      "check", gt=0, le=200),
-                  "overlay_n": OVERLAY_N}
+FAR = Bounded("eta1_far in (0, 200]: the entry of the sigma1 -> 0 check", gt=0, le=200)
 
 
-def _check_work(fig):
+@dataclass(frozen=True)
+class PathInputs:
+    """The validation inputs of Figs. 22-23: the entry speed and lift-to-drag ratio of the
+    full Eqs. (45)."""
+    V1_ft_s: float = declared(SPEED)
+    E: float = declared(RATIO)
+
+
+@dataclass(frozen=True)
+class RangeInputs:
+    """The validation inputs of Fig. 24: those of Figs. 22-23, the checked entrance angles and
+    the integrations per --overlay curve."""
+    V1_ft_s: float = declared(SPEED)
+    E: float = declared(RATIO)
+    gamma1_deg: tuple[float, ...] = declared(NumberList(ANGLE))
+    overlay_n: int = declared(OVERLAY_N)
+
+
+@dataclass(frozen=True)
+class AccelerationInputs:
+    """The validation inputs of Figs. 25-27, 29-31: the checked entrance angles, the entry of
+    the sigma1 -> 0 check and the integrations per --overlay curve (the entry speed is the
+    figure's params.V1_ft_s)."""
+    gamma1_deg: tuple[float, ...] = declared(NumberList(ACC_ANGLE))
+    eta1_far: float = declared(FAR)
+    overlay_n: int = declared(OVERLAY_N)
+
+
+@dataclass(frozen=True)
+class Fig28Inputs:
+    """Fig. 28: those of Figs. 25-31 and the entry speeds of the 20-30 g claim."""
+    gamma1_deg: tuple[float, ...] = declared(NumberList(ACC_ANGLE))
+    eta1_far: float = declared(FAR)
+    overlay_n: int = declared(OVERLAY_N)
+    entry_speeds_ft_s: tuple[float, ...] = declared(NumberList(SPEED))
+
+
+def _check_work(chk):
     """Bounds on the integrations of verify and --overlay (points per curve and curves per
     figure are bounded for every figure by spec.Grid and spec.NumberList)."""
+    fig, val = chk.entry, chk.inputs
     for key in ("gamma1_deg", "entry_speeds_ft_s"):
-        if len(fig.validation.get(key, ())) > MAX_SAMPLES:
+        if len(getattr(val, key, ())) > MAX_SAMPLES:
             fig.fail(f"at most {MAX_SAMPLES} values (each costs integrations of verify), got "
-                     f"{len(fig.validation[key]):,}", "validation", key)
-    n = fig.validation.get("overlay_n")
+                     f"{len(getattr(val, key)):,}", "validation", key)
+    n = getattr(val, "overlay_n", None)
     if n is not None and n * len(fig.family) > MAX_OVERLAY_RUNS:
         fig.fail(f"overlay_n x {len(fig.family)} curves = {n * len(fig.family):,} integrations "
                  f"of the full Eqs. (45); at most {MAX_OVERLAY_RUNS:,}", "validation",
                  "overlay_n")
 
 
-def _check_checked_entries(fig):
+def _check_checked_entries(chk):
     """Figs. 25-31: every checked entrance angle enters the outer atmosphere, clears the
     ground and has a load that still rises after the entry; eta1_far lies far outside."""
+    fig, val = chk.entry, chk.inputs
     p = fig.params
-    for g1 in fig.validation["gamma1_deg"]:
-        check_entry(fig, g1, p["K_L"], p["eta1"], "params", "K_L")
+    for g1 in val.gamma1_deg:
+        check_entry(fig, g1, p.K_L, p.eta1, "params", "K_L")
     # verify integrates Eqs. (87)-(88) from the spec's eta1 to the load's maximum: the load
     # K_L sigma u^2 must still rise after the entry, d ln(sigma u^2)/dt = u (sin|gamma1| -
     # 2 K_D sigma1) > 0 with K_D = K_L/E, at every checked entrance angle
-    sigma1 = float(np.exp(-p["eta1"]))
+    sigma1 = float(np.exp(-p.eta1))
     for E in fig.family:
-        for g1 in fig.validation["gamma1_deg"]:
-            if 2.0 * p["K_L"] / E * sigma1 >= np.sin(abs(g1) * DEG):
+        for g1 in val.gamma1_deg:
+            if 2.0 * p.K_L / E * sigma1 >= np.sin(abs(g1) * DEG):
                 fig.fail(f"the entry is too deep for the checked entry at gamma1 = {g1:g} deg "
                          f"(E = {E:g}): the load would fall from the start (2 K_L sigma1 / E >= "
                          f"sin|gamma1|, Eqs. 87-88): raise eta1 or lower K_L", "params", "eta1")
-    if fig.validation["eta1_far"] < p["eta1"] + 20:
+    if val.eta1_far < p.eta1 + 20:
         fig.fail("must be at least params.eta1 + 20 (K_L sigma1 negligible there)",
                  "validation", "eta1_far")
 
 
-# the conditions of Figs. 24-31, in the order they have always been checked: the work first
-WORK_FIRST = (_check_work, FIGURE_CONDITIONS)
-ACC_CHECKS = (_check_work, FIGURE_CONDITIONS, _check_checked_entries)
+# the conditions of Figs. 24-31, after the figure's own: the work first
+WORK_FIRST = (_check_work,)
+ACC_CHECKS = (_check_work, _check_checked_entries)
 
 
 # --------------------------------------------------------------------------- integration
@@ -180,9 +214,9 @@ def skip_path(u1, gamma1, K_L, K_D, eta1, *, gravity, what, need=(), profile="ti
                    run.occurred("ground"), run.occurred("apex"), run)
 
 
-def _validation_state(fig, const, K_L, E):
+def _validation_state(V1_ft_s, const, K_L, E):
     """(u1, K_D) of the validation entry: V1 / sqrt(lambda g) and K_L / E."""
-    return float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)), K_L / E
+    return float(V1_ft_s / reference_speed_sec5(const)), K_L / E
 
 
 def _rel(a, b):
@@ -193,16 +227,16 @@ def _model(number, curve):
     return f"fig {number}, {curve}: Eqs. (87)-(88)"
 
 
-def _full(number, curve, fig):
+def _full(number, curve, V1_ft_s):
     """The ``what`` of a run of the full Eqs. (45): it names the validation keys to change."""
-    return (f"fig {number}, {curve}: full Eqs. (45), V1 = {fig.validation['V1_ft_s']:g} ft/s "
+    return (f"fig {number}, {curve}: full Eqs. (45), V1 = {V1_ft_s:g} ft/s "
             f"(change figures.{number}.validation)")
 
 
 # --------------------------------------------------------------------------- Figs. 22-23
-def _verify_path(number, fig, const, label, value, gamma1_deg, K_L):
+def _verify_path(number, chk, const, label, value, gamma1_deg, K_L):
     """The rows of one path of Figs. 22-23 (``value``: its family value, gamma1_deg or K_L)."""
-    eta1, E = fig.params["eta1"], fig.validation["E"]
+    eta1, E, V1 = chk.entry.params.eta1, chk.inputs.E, chk.inputs.V1_ft_s
     g1 = gamma1_deg * DEG
     model = skip_path(1.0, g1, K_L, K_L / E, eta1, gravity=False, dense=True, need=("exit",),
                       what=_model(number, label))
@@ -216,9 +250,9 @@ def _verify_path(number, fig, const, label, value, gamma1_deg, K_L):
     d_xi94 = float(np.max(np.abs(sk.range_report(g_n, g1, K_L, eta1) - xi_n))) / xi2
     d_exit = _rel(-model.exit[3], g1)
 
-    u1, K_D = _validation_state(fig, const, K_L, E)
-    full = skip_path(u1, g1, K_L, K_D, eta1, gravity=True, what=_full(number, label, fig))
-    where = (f"full Eqs. (45) from the same entry state, V1 = {fig.validation['V1_ft_s']:g} ft/s "
+    u1, K_D = _validation_state(V1, const, K_L, E)
+    full = skip_path(u1, g1, K_L, K_D, eta1, gravity=True, what=_full(number, label, V1))
+    where = (f"full Eqs. (45) from the same entry state, V1 = {V1:g} ft/s "
              f"(u1 = {u1:.4g}), E = {E:g}")
     fex, flow = full.exit, full.low
     eta_low = float(sk.lowest_altitude(g1, K_L, eta1))
@@ -247,26 +281,29 @@ def _verify_path(number, fig, const, label, value, gamma1_deg, K_L):
     ]
 
 
-@verifies(22, validation=PATH_VALIDATION)
-def verify22(fig, const):
+@verifies(22, validation=PathInputs)
+def verify22(chk, const):
+    fig = chk.entry
     return [c for g1 in fig.family
-            for c in _verify_path(22, fig, const, family_text(fig, g1), g1, g1,
-                                  fig.params["K_L"])]
+            for c in _verify_path(22, chk, const, family_text(fig, g1), g1, g1,
+                                  fig.params.K_L)]
 
 
-@verifies(23, validation=PATH_VALIDATION)
-def verify23(fig, const):
+@verifies(23, validation=PathInputs)
+def verify23(chk, const):
+    fig = chk.entry
     return [c for K_L in fig.family
-            for c in _verify_path(23, fig, const, family_text(fig, K_L), K_L,
-                                  fig.params["gamma1_deg"], K_L)]
+            for c in _verify_path(23, chk, const, family_text(fig, K_L), K_L,
+                                  fig.params.gamma1_deg, K_L)]
 
 
-def _overlay_path(number, fig, const, cases):
+def _overlay_path(number, chk, const, cases):
     curves = []
+    V1 = chk.inputs.V1_ft_s
     for k, (label, g1_deg, K_L) in enumerate(cases):
-        u1, K_D = _validation_state(fig, const, K_L, fig.validation["E"])
-        run = skip_path(u1, g1_deg * DEG, K_L, K_D, fig.params["eta1"], gravity=True,
-                        dense=True, profile="overlay", what=_full(number, label, fig))
+        u1, K_D = _validation_state(V1, const, K_L, chk.inputs.E)
+        run = skip_path(u1, g1_deg * DEG, K_L, K_D, chk.entry.params.eta1, gravity=True,
+                        dense=True, profile="overlay", what=_full(number, label, V1))
         t = np.linspace(0.0, run.path.t[-1], 600)
         xi, eta = run.path(t)[:2]
         curves.append(overlay_curve(xi, eta, OVERLAY_LABEL if k == 0 else None, group=k))
@@ -274,28 +311,30 @@ def _overlay_path(number, fig, const, cases):
 
 
 @overlays(22)
-def overlay22(fig, const):
-    return _overlay_path(22, fig, const, [(family_text(fig, g1), g1, fig.params["K_L"])
+def overlay22(chk, const):
+    fig = chk.entry
+    return _overlay_path(22, chk, const, [(family_text(fig, g1), g1, fig.params.K_L)
                                           for g1 in fig.family])
 
 
 @overlays(23)
-def overlay23(fig, const):
-    return _overlay_path(23, fig, const, [(family_text(fig, K), fig.params["gamma1_deg"], K)
+def overlay23(chk, const):
+    fig = chk.entry
+    return _overlay_path(23, chk, const, [(family_text(fig, K), fig.params.gamma1_deg, K)
                                           for K in fig.family])
 
 
 # --------------------------------------------------------------------------- Fig. 24
-@verifies(24, validation={**PATH_VALIDATION, "gamma1_deg": NumberList(ANGLE),
-                         "overlay_n": OVERLAY_N}, check=WORK_FIRST)
-def verify24(fig, const):
-    eta1, E = fig.params["eta1"], fig.validation["E"]
+@verifies(24, validation=RangeInputs, check=WORK_FIRST)
+def verify24(chk, const):
+    fig = chk.entry
+    eta1, E, V1 = fig.params.eta1, chk.inputs.E, chk.inputs.V1_ft_s
     checks = []
     for K_L in fig.family:
         label = family_text(fig, K_L)
-        end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
-        sample = [g for g in fig.validation["gamma1_deg"] if abs(g) <= abs(end)]
-        u1, K_D = _validation_state(fig, const, K_L, E)
+        end = curve_end_fig24(fig.grid.gamma1_deg, K_L, eta1)
+        sample = [g for g in chk.inputs.gamma1_deg if abs(g) <= abs(end)]
+        u1, K_D = _validation_state(V1, const, K_L, E)
         d93, d95, v93, v95, lost = [], [], [], [], []
         for g1_deg in sample:
             g1 = g1_deg * DEG
@@ -307,14 +346,14 @@ def verify24(fig, const):
             d93.append(_rel(x93, xi_m))
             d95.append(_rel(x95, xi_m))
             fex = skip_path(u1, g1, K_L, K_D, eta1, gravity=True,
-                            what=_full(24, curve, fig)).exit
+                            what=_full(24, curve, V1)).exit
             if fex is None:
                 lost.append(g1_deg)
                 continue
             v93.append(_rel(x93, fex[0]))
             v95.append(_rel(x95, fex[0]))
         where = (f"{len(sample)} entrance angles {number_list(sample)} deg; validation: full "
-                 f"Eqs. (45), V1 = {fig.validation['V1_ft_s']:g} ft/s, E = {E:g}")
+                 f"Eqs. (45), V1 = {V1:g} ft/s, E = {E:g}")
         if lost:
             where += f"; no exit from the atmosphere at {number_list(lost)} deg"
         checks.append(Check(24, label, "xi_total_exact, Eq. (93)", max(d93),
@@ -329,18 +368,19 @@ def verify24(fig, const):
 
 
 @overlays(24)
-def overlay24(fig, const):
-    eta1, E, n = fig.params["eta1"], fig.validation["E"], fig.validation["overlay_n"]
+def overlay24(chk, const):
+    fig, V1 = chk.entry, chk.inputs.V1_ft_s
+    eta1, E, n = fig.params.eta1, chk.inputs.E, chk.inputs.overlay_n
     curves = []
     for k, K_L in enumerate(fig.family):
-        end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
-        g1_deg = np.linspace(fig.grid["gamma1_deg"].start, end, n)
-        u1, K_D = _validation_state(fig, const, K_L, E)
+        end = curve_end_fig24(fig.grid.gamma1_deg, K_L, eta1)
+        g1_deg = np.linspace(fig.grid.gamma1_deg.start, end, n)
+        u1, K_D = _validation_state(V1, const, K_L, E)
         xi = []
         for g in g1_deg:
             curve = f"{family_text(fig, K_L)}, gamma1 = {g:g} deg"
             fex = skip_path(u1, g * DEG, K_L, K_D, eta1, gravity=True, profile="validation",
-                            what=_full(24, curve, fig)).exit
+                            what=_full(24, curve, V1)).exit
             xi.append(np.nan if fex is None else fex[0])
         curves.append(overlay_curve(-g1_deg, np.array(xi), OVERLAY_LABEL if k == 0 else None,
                                     group=k))
@@ -379,46 +419,47 @@ _WHAT = {25: "gamma*, Eq. (99)", 26: "alpha_n,max/u1^2", 27: "alpha_t,max/u1^2",
          31: "alpha_low/u1^2"}
 
 
-@verifies(25, 26, 27, 29, 30, 31, validation=ACC_VALIDATION, check=ACC_CHECKS)
-@verifies(28, validation={**ACC_VALIDATION, "entry_speeds_ft_s": NumberList(SPEED)},
+@verifies(25, 26, 27, 29, 30, 31, validation=AccelerationInputs, check=ACC_CHECKS)
+@verifies(28, validation=Fig28Inputs,
           check=ACC_CHECKS)           # the entry speeds of the 20-30 g claim (claims.skip)
-def verify_acceleration(fig, const):
+def verify_acceleration(chk, const):
     """Figs. 25-31: the plotted value (K_L sigma1 dropped) against Eqs. (87)-(88) integrated
     from far outside (eta1_far, sigma1 -> 0), the exact column from the spec's eta1, and the
     plotted value against the full Eqs. (45) (validation)."""
+    fig = chk.entry
     number = fig.number
-    p, val = fig.params, fig.validation
-    s = float(sk.entry_lift(p["K_L"], p["eta1"]))
+    p, val = fig.params, chk.inputs
+    s = float(sk.entry_lift(p.K_L, p.eta1))
     q = QUANTITY[number]
     what = _WHAT[number]
-    far = val["eta1_far"]
+    far = val.eta1_far
     checks = []
     for E in fig.family:
-        K_L = p["K_L"]
+        K_L = p.K_L
         K_D = K_L / E
         label = family_text(fig, E)
-        u1, _ = _validation_state(fig, const, K_L, E)
+        u1, _ = _validation_state(p.V1_ft_s, const, K_L, E)
         d_rep, d_exact, v_rep, per = [], [], [], []
-        for g1_deg in val["gamma1_deg"]:
+        for g1_deg in val.gamma1_deg:
             g1 = g1_deg * DEG
             curve = f"{label}, gamma1 = {g1_deg:g} deg"
             # the report's normalisation is the limit sigma1 -> 0: an entry from far outside
             m_far = _measured(skip_path(1.0, g1, K_L, K_D, far, gravity=False, need=_needed(q),
                                         what=_model(number, f"{curve}, eta1 = {far:g}")),
                               K_L, K_D, q)
-            m_exact = _measured(skip_path(1.0, g1, K_L, K_D, p["eta1"], gravity=False,
+            m_exact = _measured(skip_path(1.0, g1, K_L, K_D, p.eta1, gravity=False,
                                           need=_needed(q), what=_model(number, curve)),
                                 K_L, K_D, q)
             d_rep.append(_rel(_closed(number, g1, E, 0.0), m_far))
             d_exact.append(_rel(_closed(number, g1, E, s), m_exact))
-            m_full = _measured(skip_path(u1, g1, K_L, K_D, p["eta1"], gravity=True,
-                                         what=_full(number, curve, fig)), K_L, K_D, q)
+            m_full = _measured(skip_path(u1, g1, K_L, K_D, p.eta1, gravity=True,
+                                         what=_full(number, curve, p.V1_ft_s)), K_L, K_D, q)
             if m_full is not None:
                 v = _rel(_closed(number, g1, E, 0.0), m_full)
                 v_rep.append(v)
                 per.append(f"{g1_deg:g}: {v:.3g}")
-        where = (f"gamma1 = {number_list(val['gamma1_deg'])} deg, K_L = {K_L:g}; validation: full "
-                 f"Eqs. (45) from eta1 = {p['eta1']:g}, V1 = {val['V1_ft_s']:g} ft/s "
+        where = (f"gamma1 = {number_list(val.gamma1_deg)} deg, K_L = {K_L:g}; validation: full "
+                 f"Eqs. (45) from eta1 = {p.eta1:g}, V1 = {p.V1_ft_s:g} ft/s "
                  f"(u1 = {u1:.4g}), aerodynamic loads (Eq. 97); by gamma1: {', '.join(per)}")
         checks.append(Check(number, label, f"{what} (plotted, K_L sigma1 dropped)", max(d_rep),
                             max(v_rep) if v_rep else None,
@@ -427,28 +468,29 @@ def verify_acceleration(fig, const):
                                  f"(sigma1 -> 0); {where}"))
         checks.append(Check(number, label, f"{what} (exact column, with K_L sigma1)",
                             max(d_exact), None, family_value=float(E), key=ROW_KEYS[number][1],
-                            note=f"Eqs. (87)-(88) integrated from eta1 = {p['eta1']:g}"))
+                            note=f"Eqs. (87)-(88) integrated from eta1 = {p.eta1:g}"))
     return checks
 
 
 @overlays(*QUANTITY)
-def overlay_acceleration(fig, const):
+def overlay_acceleration(chk, const):
     """Figs. 25-31: the plotted quantity measured on the full Eqs. (45), at overlay_n entrance
     angles across the grid."""
+    fig = chk.entry
     number = fig.number
-    p, val = fig.params, fig.validation
-    g = fig.grid["gamma1_deg"]
-    g1_deg = np.linspace(g.start, g.stop, val["overlay_n"])
+    p, val = fig.params, chk.inputs
+    g = fig.grid.gamma1_deg
+    g1_deg = np.linspace(g.start, g.stop, val.overlay_n)
     q = QUANTITY[number]
     curves = []
     for k, E in enumerate(fig.family):
-        K_L = p["K_L"]
-        u1, K_D = _validation_state(fig, const, K_L, E)
+        K_L = p.K_L
+        u1, K_D = _validation_state(p.V1_ft_s, const, K_L, E)
         label = family_text(fig, E)
         y = []
         for gd in g1_deg:
-            run = skip_path(u1, gd * DEG, K_L, K_D, p["eta1"], gravity=True, profile="validation",
-                            what=_full(number, f"{label}, gamma1 = {gd:g} deg", fig))
+            run = skip_path(u1, gd * DEG, K_L, K_D, p.eta1, gravity=True, profile="validation",
+                            what=_full(number, f"{label}, gamma1 = {gd:g} deg", p.V1_ft_s))
             m = _measured(run, K_L, K_D, q)
             y.append(np.nan if m is None else (-m / DEG if q == "gamma_star" else m))
         curves.append(overlay_curve(-g1_deg, np.array(y), OVERLAY_LABEL if k == 0 else None,

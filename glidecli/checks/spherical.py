@@ -261,8 +261,8 @@ def skip_run(u1, gamma1, K_L, K_D, eta1, radius):
     return SkipEnd(first("exit"), first("low"), peak, run.terminated_by)
 
 
-def _skip_entry(fig, const, K_L, E, gamma1_deg, eta1):
-    u1 = float(fig.validation["V1_ft_s"] / reference_speed_sec5(const))
+def _skip_entry(V1_ft_s, const, K_L, E, gamma1_deg, eta1):
+    u1 = float(V1_ft_s / reference_speed_sec5(const))
     return skip_run(u1, gamma1_deg * DEG, K_L, K_L / E, eta1, radius_ratio(const))
 
 
@@ -270,15 +270,16 @@ def _rel(a, b):
     return abs(float(a) / float(b) - 1.0)
 
 
-def _paths(fig, const):
+def _paths(chk, const):
     """Figs. 22, 23: lowest altitude, total range (Eqs. 93, 94) and exit angle."""
-    eta1, E = fig.params["eta1"], fig.validation["E"]
+    fig = chk.entry
+    eta1, E = fig.params.eta1, chk.inputs.E
     out = {}
     for value in fig.family:
-        g1_deg, K_L = ((value, fig.params["K_L"]) if fig.number == 22
-                       else (fig.params["gamma1_deg"], value))
+        g1_deg, K_L = ((value, fig.params.K_L) if fig.number == 22
+                       else (fig.params.gamma1_deg, value))
         g1 = g1_deg * DEG
-        end = _skip_entry(fig, const, K_L, E, g1_deg, eta1)
+        end = _skip_entry(chk.inputs.V1_ft_s, const, K_L, E, g1_deg, eta1)
         if end.low is not None:
             out[(value, "eta")] = _rel(end.low[1], sk.lowest_altitude(g1, K_L, eta1))
         if end.exit is not None:
@@ -288,17 +289,18 @@ def _paths(fig, const):
     return out
 
 
-def _total_range(fig, const):
+def _total_range(chk, const):
     """Fig. 24: total range at the validation entrance angles (Eqs. 93, 95)."""
     from ..figures.skip import curve_end_fig24
 
-    eta1, E = fig.params["eta1"], fig.validation["E"]
+    fig, val = chk.entry, chk.inputs
+    eta1, E = fig.params.eta1, val.E
     out = {}
     for K_L in fig.family:
-        end_angle = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
+        end_angle = curve_end_fig24(fig.grid.gamma1_deg, K_L, eta1)
         d93, d95 = [], []
-        for g1_deg in [g for g in fig.validation["gamma1_deg"] if abs(g) <= abs(end_angle)]:
-            end = _skip_entry(fig, const, K_L, E, g1_deg, eta1)
+        for g1_deg in [g for g in val.gamma1_deg if abs(g) <= abs(end_angle)]:
+            end = _skip_entry(val.V1_ft_s, const, K_L, E, g1_deg, eta1)
             if end.exit is None:
                 continue
             g1 = g1_deg * DEG
@@ -309,22 +311,23 @@ def _total_range(fig, const):
     return out
 
 
-def _accelerations(fig, const):
+def _accelerations(chk, const):
     """Figs. 25-31: the plotted quantity (K_L sigma1 dropped) against its value measured on
     the spherical path (aerodynamic loads, Eq. 97, per u1^2; gamma at the peak load)."""
     from ..figures.skip import KIND, QUANTITY
 
+    fig = chk.entry
     q = QUANTITY[fig.number]
-    p, val = fig.params, fig.validation
+    p, val = fig.params, chk.inputs
     out = {}
     for E in fig.family:
-        K_L = p["K_L"]
+        K_L = p.K_L
         K_D = K_L / E
         devs = []
-        for g1_deg in val["gamma1_deg"]:
+        for g1_deg in val.gamma1_deg:
             g1 = g1_deg * DEG
-            end = _skip_entry(fig, const, K_L, E, g1_deg, p["eta1"])
-            u1 = float(val["V1_ft_s"] / reference_speed_sec5(const))
+            end = _skip_entry(p.V1_ft_s, const, K_L, E, g1_deg, p.eta1)
+            u1 = float(p.V1_ft_s / reference_speed_sec5(const))
             if q == "gamma_star":
                 closed = float(sk.max_acceleration_inclination(g1, E, 0.0))
                 found = None if end.peak is None else end.peak[3]

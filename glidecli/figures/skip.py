@@ -5,10 +5,12 @@ Figs. 22-24: the geometry of the path, Eqs. (91), (93)-(95).  Figs. 25-31: the a
 divided by u1^2 (Eqs. (98)–(100) corrected per E25), which then depend on gamma1 and E alone.  The
 science is in :mod:`glidecli.solver.skip`; the checks against numerical integrations are in
 :mod:`glidecli.checks.skip`, which also declares the ``validation`` inputs of these figures
-(entry speed, E, the checked entrance angles, overlay_n, ...) and their conditions.
+(E, the checked entrance angles, overlay_n, ...) and their conditions; the schemas are typed
+(``entry.params.K_L``), the entry speed V1 of Figs. 25-31's scale in g a figure parameter.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -26,7 +28,7 @@ from ..results import (
     long_table,
 )
 from ..solver import skip as sk
-from ..spec import Bounded, Grid, NumberList, Schema
+from ..spec import Bounded, Grid, GridSpec, NumberList, Schema, declared
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
 from . import figure
 
@@ -44,8 +46,68 @@ ETA1 = Bounded("eta1 = h1/lambda in (0, 100]: an entry above the sensible atmosp
 LIFT = Bounded("K_L in (0, 1000]: beyond it the entry lies in dense air", gt=0, le=1000)
 RATIO = Bounded("E = K_L/K_D in [0.1, 100]: below 0.1 the integrations get stiff (their "
                 "time grows as 1/E)", ge=0.1, le=100)
-PATH_GRID = {"gamma_over_gamma1": Grid(Bounded("gamma/gamma1 runs from 1 (entry) to -1 (exit)",
-                                               ge=-1, le=1))}
+SPEED = Bounded("an entry speed in [2000, 40000] ft/s: a skip needs u1 >> 1, and beyond "
+                "escape speed (36,700 ft/s) a flat Earth means nothing", ge=2000, le=40000)
+INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1] deg",
+                      ge=-60, le=-1)
+
+
+# --------------------------------------------------------------------------- typed entries
+@dataclass(frozen=True)
+class PathGrid:
+    """The grid of Figs. 22-23: gamma/gamma1 along the path, 1 (entry) to -1 (exit)."""
+    gamma_over_gamma1: GridSpec = declared(Grid(Bounded(
+        "gamma/gamma1 runs from 1 (entry) to -1 (exit)", ge=-1, le=1)))
+
+
+@dataclass(frozen=True)
+class AngleGrid:
+    """The grid of Fig. 24: the entrance angle gamma1 (log spacing in |gamma1|)."""
+    gamma1_deg: GridSpec = declared(Grid(ANGLE, magnitude_log=True))
+
+
+@dataclass(frozen=True)
+class AccelerationGrid:
+    """The grid of Figs. 25-31: the entrance angle gamma1 (log spacing in |gamma1|)."""
+    gamma1_deg: GridSpec = declared(Grid(ACC_ANGLE, magnitude_log=True))
+
+
+@dataclass(frozen=True)
+class Fig22Params:
+    """Fig. 22: the entry altitude and the lift factor of every path."""
+    eta1: float = declared(ETA1)
+    K_L: float = declared(LIFT)
+
+
+@dataclass(frozen=True)
+class Fig23Params:
+    """Fig. 23: the entry altitude and the entrance angle of every path."""
+    eta1: float = declared(ETA1)
+    gamma1_deg: float = declared(ANGLE)
+
+
+@dataclass(frozen=True)
+class Fig24Params:
+    """Fig. 24: the entry altitude."""
+    eta1: float = declared(ETA1)
+
+
+@dataclass(frozen=True)
+class AccelerationParams:
+    """Figs. 25-31: the entry altitude and lift factor (the *_exact columns keep K_L sigma1)
+    and the entry speed V1 of the scale in g (u1 = V1/sqrt(lambda g))."""
+    eta1: float = declared(ETA1)
+    K_L: float = declared(LIFT)
+    V1_ft_s: float = declared(SPEED)
+
+
+@dataclass(frozen=True)
+class Fig28Params:
+    """Fig. 28: those of Figs. 25-31 and the entrance angle of the inset's optimum E."""
+    eta1: float = declared(ETA1)
+    K_L: float = declared(LIFT)
+    inset_gamma1_deg: float = declared(INSET_ANGLE)
+    V1_ft_s: float = declared(SPEED)
 
 
 # --------------------------------------------------------------------------- schemas
@@ -73,53 +135,51 @@ def _check_phi(fig, gamma1_deg, K_L, eta1, *path):
 
 def _check_fig22(fig):
     for g1 in fig.family:
-        check_entry(fig, g1, fig.params["K_L"], fig.params["eta1"], "family", "gamma1_deg")
-        _check_phi(fig, g1, fig.params["K_L"], fig.params["eta1"], "family", "gamma1_deg")
+        check_entry(fig, g1, fig.params.K_L, fig.params.eta1, "family", "gamma1_deg")
+        _check_phi(fig, g1, fig.params.K_L, fig.params.eta1, "family", "gamma1_deg")
 
 
 def _check_fig23(fig):
     for K_L in fig.family:
-        check_entry(fig, fig.params["gamma1_deg"], K_L, fig.params["eta1"], "family", "K_L")
-        _check_phi(fig, fig.params["gamma1_deg"], K_L, fig.params["eta1"], "family", "K_L")
+        check_entry(fig, fig.params.gamma1_deg, K_L, fig.params.eta1, "family", "K_L")
+        _check_phi(fig, fig.params.gamma1_deg, K_L, fig.params.eta1, "family", "K_L")
 
 
 def _check_fig24(fig):
-    g = fig.grid["gamma1_deg"]
+    g = fig.grid.gamma1_deg
     if abs(g.start) >= abs(g.stop):
         fig.fail("start must be the shallower end (|start| < |stop|): a curve runs from start "
                  "until stop or until its path would reach the ground", "grid", "gamma1_deg",
                  "start")
     for K_L in fig.family:
-        check_entry(fig, g.start, K_L, fig.params["eta1"], "family", "K_L")
-        _check_phi(fig, g.start, K_L, fig.params["eta1"], "grid", "gamma1_deg", "start")
-        end = curve_end_fig24(g, K_L, fig.params["eta1"])
-        check_entry(fig, end * (1 - 1e-12), K_L, fig.params["eta1"], "family", "K_L")
+        check_entry(fig, g.start, K_L, fig.params.eta1, "family", "K_L")
+        _check_phi(fig, g.start, K_L, fig.params.eta1, "grid", "gamma1_deg", "start")
+        end = curve_end_fig24(g, K_L, fig.params.eta1)
+        check_entry(fig, end * (1 - 1e-12), K_L, fig.params.eta1, "family", "K_L")
 
 
 def _check_acceleration(fig):
     """Figs. 25-31: both ends of the grid enter the outer atmosphere and clear the ground."""
-    g = fig.grid["gamma1_deg"]
+    g = fig.grid.gamma1_deg
     p = fig.params
     for g1 in (g.start, g.stop):
-        check_entry(fig, g1, p["K_L"], p["eta1"], "params", "K_L")
+        check_entry(fig, g1, p.K_L, p.eta1, "params", "K_L")
 
 
-def _acceleration_schema(params=None):
+def _acceleration_schema(params: type[Any] = AccelerationParams) -> Schema:
     """The schema of Figs. 25-31 (Fig. 28 adds the entrance angle of its optimum E)."""
-    return Schema(family=("E", NumberList(RATIO)),
-                  grid={"gamma1_deg": Grid(ACC_ANGLE, magnitude_log=True)},
-                  params={"eta1": ETA1, "K_L": LIFT, **(params or {})},
+    return Schema(family=("E", NumberList(RATIO)), grid=AccelerationGrid, params=params,
                   check=_check_acceleration)
 
 
 # --------------------------------------------------------------------------- presentation
 def _lam_text(const):
-    return f"$\\lambda$ = {display_number(const['lambda_ft'])} ft"
+    return f"$\\lambda$ = {display_number(const.lambda_ft)} ft"
 
 
 def _path_scales(const):
     """Figs. 22-23: range X in miles on top, altitude h in thousands of ft on the right."""
-    lam = const["lambda_ft"]
+    lam = const.lambda_ft
     return [SecondaryAxis("x", lam / FT_PER_MILE, "range $X = \\xi\\lambda$ (mi)"),
             SecondaryAxis("y", lam / 1000.0, "altitude $h = \\eta\\lambda$ (1,000 ft)")]
 
@@ -155,47 +215,47 @@ def _path_block(gamma1_deg, K_L, eta1, ratio, const):
     g = gamma_deg * DEG
     xi, xi_exact = sk.range_report(g, g1, K_L, eta1), sk.range_exact(g, g1, K_L, eta1)
     eta = sk.altitude(g, g1, K_L, eta1)
-    lam = const["lambda_ft"]
+    lam = const.lambda_ft
     return {"gamma_deg": gamma_deg, "xi": xi, "eta": eta, "xi_exact": xi_exact,
             "h_ft": eta * lam, "X_mi": xi * lam / FT_PER_MILE,
             "X_exact_mi": xi_exact * lam / FT_PER_MILE}
 
 
-@figure(22, schema=Schema(family=("gamma1_deg", NumberList(ANGLE)), grid=PATH_GRID,
-                          params={"eta1": ETA1, "K_L": LIFT}, check=_check_fig22),
+@figure(22, schema=Schema(family=("gamma1_deg", NumberList(ANGLE)), grid=PathGrid,
+                          params=Fig22Params, check=_check_fig22),
         columns={"gamma1_deg": ("deg", "gamma1, entrance angle of the path (the family)"),
                  **PATH_COLUMNS}, required=4)
 def fig22(fig, const):
-    p, ratio = fig.params, grid(fig.grid["gamma_over_gamma1"])
+    p, ratio = fig.params, grid(fig.grid.gamma_over_gamma1)
     blocks, curves = [], []
     for k, g1 in enumerate(fig.family):
-        block = {"gamma1_deg": g1, **_path_block(g1, p["K_L"], p["eta1"], ratio, const)}
+        block = {"gamma1_deg": g1, **_path_block(g1, p.K_L, p.eta1, ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, g1), group=k))
     result = long_table(22, ("gamma1_deg",) + tuple(PATH_COLUMNS), blocks, curves)
     result.secondary = _path_scales(const)
     result.aspect = EXAGGERATION[22]
-    result.note = _path_note(22, const, f"$K_L$ = {display_number(p['K_L'])}, "
-                                    f"$\\eta_1$ = {display_number(p['eta1'])}")
+    result.note = _path_note(22, const, f"$K_L$ = {display_number(p.K_L)}, "
+                                    f"$\\eta_1$ = {display_number(p.eta1)}")
     return result
 
 
-@figure(23, schema=Schema(family=("K_L", NumberList(LIFT)), grid=PATH_GRID,
-                          params={"eta1": ETA1, "gamma1_deg": ANGLE}, check=_check_fig23),
+@figure(23, schema=Schema(family=("K_L", NumberList(LIFT)), grid=PathGrid,
+                          params=Fig23Params, check=_check_fig23),
         columns={"K_L": ("1", "K_L, lift factor of Eq. (47) (the family)"), **PATH_COLUMNS},
         required=4)
 def fig23(fig, const):
-    p, ratio = fig.params, grid(fig.grid["gamma_over_gamma1"])
+    p, ratio = fig.params, grid(fig.grid.gamma_over_gamma1)
     blocks, curves = [], []
     for k, K_L in enumerate(fig.family):
-        block = {"K_L": K_L, **_path_block(p["gamma1_deg"], K_L, p["eta1"], ratio, const)}
+        block = {"K_L": K_L, **_path_block(p.gamma1_deg, K_L, p.eta1, ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, K_L), group=k))
     result = long_table(23, ("K_L",) + tuple(PATH_COLUMNS), blocks, curves)
     result.secondary = _path_scales(const)
     result.aspect = EXAGGERATION[23]
-    result.note = _path_note(23, const, f"$\\gamma_1$ = {display_number(p['gamma1_deg'])}\u00b0, "
-                                    f"$\\eta_1$ = {display_number(p['eta1'])}")
+    result.note = _path_note(23, const, f"$\\gamma_1$ = {display_number(p.gamma1_deg)}\u00b0, "
+                                    f"$\\eta_1$ = {display_number(p.eta1)}")
     return result
 
 
@@ -212,9 +272,8 @@ def curve_end_fig24(spec_grid, K_L, eta1):
 GRAZE_TEXT = "grazes the ground"
 
 
-@figure(24, schema=Schema(family=("K_L", NumberList(LIFT)),
-                          grid={"gamma1_deg": Grid(ANGLE, magnitude_log=True)},
-                          params={"eta1": ETA1}, check=_check_fig24),
+@figure(24, schema=Schema(family=("K_L", NumberList(LIFT)), grid=AngleGrid,
+                          params=Fig24Params, check=_check_fig24),
         columns={
             "K_L": ("1", "K_L, lift factor of Eq. (47) (the family)"),
             "gamma1_deg": ("deg", "gamma1, entrance angle"),
@@ -230,17 +289,17 @@ GRAZE_TEXT = "grazes the ground"
                                        "statute miles"),
         }, required=3)
 def fig24(fig, const):
-    eta1, lam = fig.params["eta1"], const["lambda_ft"]
+    eta1, lam = fig.params.eta1, const.lambda_ft
     blocks, curves, exact, notes, marks = [], [], [], [], []
     # (Eq. (95) / Eq. (93 - 1), gamma1_deg, K_L); the angle and K_L are None until a curve is larger
     worst: tuple[float, Any, Any] = (-np.inf, None, None)
     for k, K_L in enumerate(fig.family):
-        end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
-        grazes = end != fig.grid["gamma1_deg"].stop
+        end = curve_end_fig24(fig.grid.gamma1_deg, K_L, eta1)
+        grazes = end != fig.grid.gamma1_deg.stop
         if grazes:
             notes.append(f"K_L = {K_L:g}: the curve ends at gamma1 = {end:.6g} deg, where the "
                          "path grazes the ground (K_L = 1 + C); steeper entries hit it")
-        g1_deg = grid(fig.grid["gamma1_deg"], stop=end)
+        g1_deg = grid(fig.grid.gamma1_deg, stop=end)
         g1 = g1_deg * DEG
         xi = sk.total_range_report(g1, K_L, eta1)
         xi_exact = sk.total_range_exact(g1, K_L, eta1)
@@ -296,9 +355,9 @@ def _max_values(g1, E, s):
 
 
 def entry_speed_factor(fig, const):
-    """u1^2 = (V1 / sqrt(lambda g))^2 at the validation entry speed V1: alpha [g] =
+    """u1^2 = (V1 / sqrt(lambda g))^2 at the entry speed V1 of the params: alpha [g] =
     (alpha/u1^2) u1^2 (Eq. (96), alpha in g)."""
-    return float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)) ** 2
+    return float(fig.params.V1_ft_s / reference_speed_sec5(const)) ** 2
 
 
 def _acceleration_note(number, const):
@@ -317,9 +376,9 @@ def _acceleration_figure(number, fig, const):
     """Figs. 25-31 against gamma1 for each E (the quantity is :data:`QUANTITY` [number])."""
     quantity = QUANTITY[number]
     p = fig.params
-    s = float(sk.entry_lift(p["K_L"], p["eta1"]))
+    s = float(sk.entry_lift(p.K_L, p.eta1))
     u1sq = entry_speed_factor(fig, const)
-    g1_deg = grid(fig.grid["gamma1_deg"])
+    g1_deg = grid(fig.grid.gamma1_deg)
     g1 = g1_deg * DEG
     blocks, curves = [], []
     for k, E in enumerate(fig.family):
@@ -351,7 +410,7 @@ def _acceleration_figure(number, fig, const):
     result = long_table(number, tuple(blocks[0]), blocks, curves)
     result.note = _acceleration_note(number, const)
     if number in TEX:
-        V1 = display_number(fig.validation["V1_ft_s"])
+        V1 = display_number(fig.params.V1_ft_s)
         result.secondary = [SecondaryAxis(
             "y", u1sq, f"${TEX[number]}$ (g) at $V_1$ = {V1} ft/s")]
     return result
@@ -408,7 +467,7 @@ def optimum_inset(fig, optimum):
     """Fig. 28's inset: alpha_max/u1^2 against E at the entrance angle params.inset_gamma1_deg
     (the report: at 20 deg the minimum lies near E = 1, E34), its minimum ``optimum`` (E, alpha:
     :func:`glidecli.solver.skip.optimal_lift_to_drag`) marked.  Upper left, above the curves."""
-    g1_deg = fig.params["inset_gamma1_deg"]
+    g1_deg = fig.params.inset_gamma1_deg
     g1 = g1_deg * DEG
     E_opt, a_opt = optimum
     lo, hi = min(min(fig.family), E_opt / 2.0), max(max(fig.family), 2.0 * E_opt)
@@ -421,17 +480,13 @@ def optimum_inset(fig, optimum):
                  marks=[Mark(E_opt, a_opt, group=None)])
 
 
-INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1] deg",
-                      ge=-60, le=-1)
-
-
-@figure(28, schema=_acceleration_schema(params={"inset_gamma1_deg": INSET_ANGLE}),
+@figure(28, schema=_acceleration_schema(Fig28Params),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_max", "alpha_max", "maximum total acceleration",
             "alpha_n,max sqrt(1 + E^2)/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
 def fig28(fig, const):
     result = _acceleration_figure(28, fig, const)
-    optimum = sk.optimal_lift_to_drag(fig.params["inset_gamma1_deg"] * DEG)    # a search: once
+    optimum = sk.optimal_lift_to_drag(fig.params.inset_gamma1_deg * DEG)    # a search: once
     result.insets = [optimum_inset(fig, optimum)]
     result.curves.append(inset_entry_line(fig))
     result.marks.append(inset_entry_mark(fig, optimum))
@@ -441,9 +496,9 @@ def fig28(fig, const):
 def inset_entry_line(fig):
     """Fig. 28: the inset's entrance angle on the main plot, a thin vertical line from 0 to the
     largest alpha_max/u1^2 (Eq. (98) at gamma*, total) of the family there."""
-    g1 = fig.params["inset_gamma1_deg"] * DEG
+    g1 = fig.params.inset_gamma1_deg * DEG
     top = max(float(sk.total_acceleration_max(g1, E)) for E in fig.family)
-    x = abs(fig.params["inset_gamma1_deg"])
+    x = abs(fig.params.inset_gamma1_deg)
     return Curve(np.array([x, x]), np.array([0.0, top]), style=DOTTED, group=None, width=0.8)
 
 
@@ -451,7 +506,7 @@ def inset_entry_mark(fig, optimum):
     """Fig. 28: the inset's minimum over E, ``optimum`` (E, alpha:
     :func:`glidecli.solver.skip.optimal_lift_to_drag`) at its entrance angle, on the main
     plot."""
-    g1_deg = fig.params["inset_gamma1_deg"]
+    g1_deg = fig.params.inset_gamma1_deg
     E_opt, a_opt = optimum
     return Mark(abs(g1_deg), float(a_opt),
                 f"inset: {display_number(abs(g1_deg))}\u00b0, least over $E$ ($E$ = {E_opt:.2f})",

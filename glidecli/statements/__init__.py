@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from importlib import import_module
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .. import SECTION_MODULES
 
@@ -40,6 +40,14 @@ def fig_params(spec: Spec, number: int) -> FigureSpec:
     from ..checks import validated_figure
 
     return validated_figure(spec, number)
+
+
+def check_inputs(spec: Spec, number: int) -> Any:
+    """The validation inputs of figure ``number``'s check (a typed figure's: the frozen value
+    its check declares, :func:`glidecli.checks.checked`), validated as verify validates them."""
+    from ..checks import checked
+
+    return checked(fig_params(spec, number)).inputs
 
 
 def all_claims() -> list[Claim]:

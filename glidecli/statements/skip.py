@@ -10,11 +10,12 @@ import numpy as np
 from ..solver import skip as sk
 from ..units import FT_PER_MILE, reference_speed_sec5
 from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
+from . import check_inputs as _check_inputs
 from . import fig_params as _fig_params
 
 
 def _gamma1_grid(fig):
-    g = fig.grid["gamma1_deg"]
+    g = fig.grid.gamma1_deg
     return np.radians(np.linspace(g.start, g.stop, g.n))
 
 
@@ -28,12 +29,12 @@ def skip_distance_miles(gamma1, K_L, eta1, lambda_ft):
 def claim_skip_distance(spec):
     fig = _fig_params(spec, 22)
     g1 = np.radians(np.array(sorted(fig.family)))
-    miles = skip_distance_miles(g1, fig.params["K_L"], fig.params["eta1"],
-                                spec.constants["lambda_ft"])
+    miles = skip_distance_miles(g1, fig.params.K_L, fig.params.eta1,
+                                spec.constants.lambda_ft)
     ok = bool(np.all((miles > 30) & (miles < 3000)))
     return Finding(", ".join(f"{m:.0f} mi at {np.degrees(g):g} deg" for g, m in zip(g1, miles)),
-                   HOLDS if ok else FAILS, f"Fig. 22 paths (K_L = {fig.params['K_L']:g}, eta1 = "
-                                           f"{fig.params['eta1']:g}), exact Eq. (93)")
+                   HOLDS if ok else FAILS, f"Fig. 22 paths (K_L = {fig.params.K_L:g}, eta1 = "
+                                           f"{fig.params.eta1:g}), exact Eq. (93)")
 
 
 # --------------------------------------------------------------------------- skip-range
@@ -75,7 +76,7 @@ def range_peak_entrance_angle(K_L, eta1):
 
 def claim_skip_range(spec):
     fig = _fig_params(spec, 24)
-    eta1, K_L = fig.params["eta1"], np.array(sorted(fig.family))
+    eta1, K_L = fig.params.eta1, np.array(sorted(fig.family))
     trends = range_trends(_gamma1_grid(fig), np.geomspace(K_L[0], K_L[-1], 41), eta1)
     peaks = [np.degrees(range_peak_entrance_angle(K, eta1)) for K in K_L]
     ok = all(v < 0 for v in trends.values())
@@ -179,9 +180,8 @@ def twenty_to_thirty_g_band(V1_ft_s, E, const, band=(20.0, 30.0), gamma1_max_deg
 
 
 def claim_twenty_to_thirty_g(spec):
-    fig = _fig_params(spec, 28)
     parts, reached = [], False
-    for V in fig.validation["entry_speeds_ft_s"]:
+    for V in _check_inputs(spec, 28).entry_speeds_ft_s:
         out = twenty_to_thirty_g_band(V, 1.0, spec.constants)
         lo, hi = out["abs_gamma1_deg_at_band"]
         reached |= lo == lo
