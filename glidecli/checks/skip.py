@@ -7,8 +7,9 @@ goes through :func:`glidecli.motion.integrate` (:func:`skip_path`).
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Union
 
 import numpy as np
 
@@ -20,15 +21,20 @@ from ..figures.skip import (
     RATIO,
     ROW_KEYS,
     SPEED,
+    Acceleration,
+    Fig28,
+    Paths22,
+    Paths23,
+    Ranges,
     check_entry,
     curve_end_fig24,
 )
 from ..motion import Trajectory, event, exponential_rhs, integrate
-from ..results import OVERLAY_LABEL, Check, family_text, number_list, overlay_curve
+from ..results import OVERLAY_LABEL, Check, Curve, family_text, number_list, overlay_curve
 from ..solver import skip as sk
-from ..spec import Bounded, NumberList, declared
+from ..spec import Bounded, Constants, NumberList, declared
 from ..units import DEG, reference_speed_sec5, relative_deviation
-from . import overlays, verifies
+from . import Checked, overlays, verifies
 
 MAX_SAMPLES = 20              # entrance angles (or speeds) of verify: 3 integrations each
 MAX_OVERLAY_RUNS = 2_000      # integrations of the full Eqs. (45) for --overlay (~10 ms each)
@@ -77,7 +83,15 @@ class Fig28Inputs:
     entry_speeds_ft_s: tuple[float, ...] = declared(NumberList(SPEED))
 
 
-def _check_work(chk):
+PathCheck = Union[Checked[Paths22, PathInputs], Checked[Paths23, PathInputs]]
+RangeCheck = Checked[Ranges, RangeInputs]
+AccelerationCheck = Union[Checked[Acceleration, AccelerationInputs], Checked[Fig28, Fig28Inputs]]
+AnyCheck = Union[RangeCheck, AccelerationCheck]
+Quantity = Any                  # an entry of figures.skip.QUANTITY: "gamma_star" or (kind, where)
+Array = np.ndarray
+
+
+def _check_work(chk: AnyCheck) -> None:
     """Bounds on the integrations of verify and --overlay (points per curve and curves per
     figure are bounded for every figure by spec.Grid and spec.NumberList)."""
     fig, val = chk.entry, chk.inputs
@@ -92,7 +106,7 @@ def _check_work(chk):
                  "overlay_n")
 
 
-def _check_checked_entries(chk):
+def _check_checked_entries(chk: AccelerationCheck) -> None:
     """Figs. 25-31: every checked entrance angle enters the outer atmosphere, clears the
     ground and has a load that still rises after the entry; eta1_far lies far outside."""
     fig, val = chk.entry, chk.inputs
@@ -120,18 +134,19 @@ ACC_CHECKS = (_check_work, _check_checked_entries)
 
 
 # --------------------------------------------------------------------------- integration
-def _lowest(t, y, K_L, K_D, w):          # gamma = 0, rising: the lowest point
+# gamma = 0, rising: the lowest point
+def _lowest(t: float, y: Array, K_L: float, K_D: float, w: float) -> float:
     return y[3]
 
 
-def _load_rate(t, y, K_L, K_D, w):
+def _load_rate(t: float, y: Array, K_L: float, K_D: float, w: float) -> float:
     """d ln(sigma u^2) / dt = -eta' + 2 u'/u by Eqs. (45-2), (45-3) (w = 1) or (87) (w = 0): it
     falls through 0 at the largest aerodynamic load K_L sigma u^2 (Eq. 97)."""
     xi, eta, u, g = y
     return -u * np.sin(g) + 2.0 * (-K_D * u * u * np.exp(-eta) - w * np.sin(g)) / u
 
 
-def _ground(t, y, K_L, K_D, w):
+def _ground(t: float, y: Array, K_L: float, K_D: float, w: float) -> float:
     return y[1]
 
 
@@ -152,8 +167,9 @@ class SkipRun:
     path: Trajectory
 
 
-def skip_path(u1, gamma1, K_L, K_D, eta1, *, gravity, what, need=(), profile="tight_small",
-              dense=False):
+def skip_path(u1: float, gamma1: float, K_L: float, K_D: float, eta1: float, *, gravity: bool,
+              what: str, need: Sequence[str] = (), profile: str = "tight_small",
+              dense: bool = False) -> SkipRun:
     """Integrate a skipping path in time from (xi, eta, u, gamma) = (0, eta1, u1, gamma1).
 
     The right-hand side is :func:`glidecli.motion.exponential_rhs`: with ``gravity`` False,
@@ -190,7 +206,8 @@ def skip_path(u1, gamma1, K_L, K_D, eta1, *, gravity, what, need=(), profile="ti
     """
     w = 1.0 if gravity else 0.0
 
-    def leave(t, y, *args):            # eta back to eta1, climbing: the exit
+    # eta back to eta1, climbing: the exit
+    def leave(t: float, y: Array, *args: float) -> float:
         return y[1] - eta1
 
     # time scale: the descent in near vacuum plus the turn at the lowest point's speed
@@ -214,27 +231,29 @@ def skip_path(u1, gamma1, K_L, K_D, eta1, *, gravity, what, need=(), profile="ti
                    run.occurred("ground"), run.occurred("apex"), run)
 
 
-def _validation_state(V1_ft_s, const, K_L, E):
+def _validation_state(V1_ft_s: float, const: Constants, K_L: float, E: float
+                      ) -> tuple[float, float]:
     """(u1, K_D) of the validation entry: V1 / sqrt(lambda g) and K_L / E."""
     return float(V1_ft_s / reference_speed_sec5(const)), K_L / E
 
 
-def _rel(a, b):
+def _rel(a: float | Array, b: float | Array) -> float:
     return float(relative_deviation(a, b))
 
 
-def _model(number, curve):
+def _model(number: int, curve: str) -> str:
     return f"fig {number}, {curve}: Eqs. (87)-(88)"
 
 
-def _full(number, curve, V1_ft_s):
+def _full(number: int, curve: str, V1_ft_s: float) -> str:
     """The ``what`` of a run of the full Eqs. (45): it names the validation keys to change."""
     return (f"fig {number}, {curve}: full Eqs. (45), V1 = {V1_ft_s:g} ft/s "
             f"(change figures.{number}.validation)")
 
 
 # --------------------------------------------------------------------------- Figs. 22-23
-def _verify_path(number, chk, const, label, value, gamma1_deg, K_L):
+def _verify_path(number: int, chk: PathCheck, const: Constants, label: str, value: float,
+                 gamma1_deg: float, K_L: float) -> list[Check]:
     """The rows of one path of Figs. 22-23 (``value``: its family value, gamma1_deg or K_L)."""
     eta1, E, V1 = chk.entry.params.eta1, chk.inputs.E, chk.inputs.V1_ft_s
     g1 = gamma1_deg * DEG
@@ -248,6 +267,7 @@ def _verify_path(number, chk, const, label, value, gamma1_deg, K_L):
     d_eta = float(np.max(np.abs(sk.altitude(g_n, g1, K_L, eta1) / eta_n - 1)))
     d_xi93 = float(np.max(np.abs(sk.range_exact(g_n, g1, K_L, eta1) - xi_n))) / xi2
     d_xi94 = float(np.max(np.abs(sk.range_report(g_n, g1, K_L, eta1) - xi_n))) / xi2
+    assert model.exit is not None              # needed: an IntegrationError otherwise
     d_exit = _rel(-model.exit[3], g1)
 
     u1, K_D = _validation_state(V1, const, K_L, E)
@@ -282,7 +302,7 @@ def _verify_path(number, chk, const, label, value, gamma1_deg, K_L):
 
 
 @verifies(22, validation=PathInputs)
-def verify22(chk, const):
+def verify22(chk: Checked[Paths22, PathInputs], const: Constants) -> list[Check]:
     fig = chk.entry
     return [c for g1 in fig.family
             for c in _verify_path(22, chk, const, family_text(fig, g1), g1, g1,
@@ -290,14 +310,15 @@ def verify22(chk, const):
 
 
 @verifies(23, validation=PathInputs)
-def verify23(chk, const):
+def verify23(chk: Checked[Paths23, PathInputs], const: Constants) -> list[Check]:
     fig = chk.entry
     return [c for K_L in fig.family
             for c in _verify_path(23, chk, const, family_text(fig, K_L), K_L,
                                   fig.params.gamma1_deg, K_L)]
 
 
-def _overlay_path(number, chk, const, cases):
+def _overlay_path(number: int, chk: PathCheck, const: Constants,
+                  cases: Sequence[tuple[str, float, float]]) -> list[Curve]:
     curves = []
     V1 = chk.inputs.V1_ft_s
     for k, (label, g1_deg, K_L) in enumerate(cases):
@@ -311,14 +332,14 @@ def _overlay_path(number, chk, const, cases):
 
 
 @overlays(22)
-def overlay22(chk, const):
+def overlay22(chk: Checked[Paths22, PathInputs], const: Constants) -> list[Curve]:
     fig = chk.entry
     return _overlay_path(22, chk, const, [(family_text(fig, g1), g1, fig.params.K_L)
                                           for g1 in fig.family])
 
 
 @overlays(23)
-def overlay23(chk, const):
+def overlay23(chk: Checked[Paths23, PathInputs], const: Constants) -> list[Curve]:
     fig = chk.entry
     return _overlay_path(23, chk, const, [(family_text(fig, K), fig.params.gamma1_deg, K)
                                           for K in fig.family])
@@ -326,7 +347,7 @@ def overlay23(chk, const):
 
 # --------------------------------------------------------------------------- Fig. 24
 @verifies(24, validation=RangeInputs, check=WORK_FIRST)
-def verify24(chk, const):
+def verify24(chk: RangeCheck, const: Constants) -> list[Check]:
     fig = chk.entry
     eta1, E, V1 = fig.params.eta1, chk.inputs.E, chk.inputs.V1_ft_s
     checks = []
@@ -339,8 +360,10 @@ def verify24(chk, const):
         for g1_deg in sample:
             g1 = g1_deg * DEG
             curve = f"{label}, gamma1 = {g1_deg:g} deg"
-            xi_m = skip_path(1.0, g1, K_L, K_L / E, eta1, gravity=False, need=("exit",),
-                             what=_model(24, curve)).exit[0]
+            exit_m = skip_path(1.0, g1, K_L, K_L / E, eta1, gravity=False, need=("exit",),
+                               what=_model(24, curve)).exit
+            assert exit_m is not None          # needed: an IntegrationError otherwise
+            xi_m = exit_m[0]
             x93 = float(sk.total_range_exact(g1, K_L, eta1))
             x95 = float(sk.total_range_report(g1, K_L, eta1))
             d93.append(_rel(x93, xi_m))
@@ -368,7 +391,7 @@ def verify24(chk, const):
 
 
 @overlays(24)
-def overlay24(chk, const):
+def overlay24(chk: RangeCheck, const: Constants) -> list[Curve]:
     fig, V1 = chk.entry, chk.inputs.V1_ft_s
     eta1, E, n = fig.params.eta1, chk.inputs.E, chk.inputs.overlay_n
     curves = []
@@ -388,12 +411,12 @@ def overlay24(chk, const):
 
 
 # --------------------------------------------------------------------------- Figs. 25-31
-def _needed(q):
+def _needed(q: Quantity) -> tuple[str, ...]:
     """The event a figure's quantity is measured at."""
     return ("low",) if q != "gamma_star" and q[1] == "low" else ("peak",)
 
 
-def _measured(run, K_L, K_D, kind):
+def _measured(run: SkipRun, K_L: float, K_D: float, kind: Quantity) -> float | None:
     """What a figure plots, measured on an integrated path (aerodynamic loads, Eq. 97, per u1^2)."""
     u1 = run.path.y[2, 0]
     if kind == "gamma_star":
@@ -405,7 +428,7 @@ def _measured(run, K_L, K_D, kind):
     return factor * np.exp(-state[1]) * state[2] ** 2 / u1**2
 
 
-def _closed(number, g1, E, s):
+def _closed(number: int, g1: float, E: float, s: float) -> float:
     q = QUANTITY[number]
     if q == "gamma_star":
         return float(sk.max_acceleration_inclination(g1, E, s))
@@ -422,7 +445,7 @@ _WHAT = {25: "gamma*, Eq. (99)", 26: "alpha_n,max/u1^2", 27: "alpha_t,max/u1^2",
 @verifies(25, 26, 27, 29, 30, 31, validation=AccelerationInputs, check=ACC_CHECKS)
 @verifies(28, validation=Fig28Inputs,
           check=ACC_CHECKS)           # the entry speeds of the 20-30 g claim (claims.skip)
-def verify_acceleration(chk, const):
+def verify_acceleration(chk: AccelerationCheck, const: Constants) -> list[Check]:
     """Figs. 25-31: the plotted value (K_L sigma1 dropped) against Eqs. (87)-(88) integrated
     from far outside (eta1_far, sigma1 -> 0), the exact column from the spec's eta1, and the
     plotted value against the full Eqs. (45) (validation)."""
@@ -450,6 +473,7 @@ def verify_acceleration(chk, const):
             m_exact = _measured(skip_path(1.0, g1, K_L, K_D, p.eta1, gravity=False,
                                           need=_needed(q), what=_model(number, curve)),
                                 K_L, K_D, q)
+            assert m_far is not None and m_exact is not None   # their events were needed
             d_rep.append(_rel(_closed(number, g1, E, 0.0), m_far))
             d_exact.append(_rel(_closed(number, g1, E, s), m_exact))
             m_full = _measured(skip_path(u1, g1, K_L, K_D, p.eta1, gravity=True,
@@ -473,14 +497,14 @@ def verify_acceleration(chk, const):
 
 
 @overlays(*QUANTITY)
-def overlay_acceleration(chk, const):
+def overlay_acceleration(chk: AccelerationCheck, const: Constants) -> list[Curve]:
     """Figs. 25-31: the plotted quantity measured on the full Eqs. (45), at overlay_n entrance
     angles across the grid."""
     fig = chk.entry
     number = fig.number
     p, val = fig.params, chk.inputs
     g = fig.grid.gamma1_deg
-    g1_deg = np.linspace(g.start, g.stop, val.overlay_n)
+    g1_deg = np.linspace(g.start, g.end, val.overlay_n)
     q = QUANTITY[number]
     curves = []
     for k, E in enumerate(fig.family):

@@ -11,7 +11,7 @@ science is in :mod:`glidecli.solver.skip`; the checks against numerical integrat
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Union
 
 import numpy as np
 
@@ -19,6 +19,7 @@ from ..results import (
     DASHDOT,
     DOTTED,
     Curve,
+    FigureResult,
     Inset,
     Mark,
     SecondaryAxis,
@@ -28,7 +29,7 @@ from ..results import (
     long_table,
 )
 from ..solver import skip as sk
-from ..spec import Bounded, Grid, GridSpec, NumberList, Schema, declared
+from ..spec import Bounded, Constants, FigureSpec, Grid, GridSpec, NumberList, Schema, declared
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
 from . import figure
 
@@ -110,8 +111,18 @@ class Fig28Params:
     V1_ft_s: float = declared(SPEED)
 
 
+Paths22 = FigureSpec[PathGrid, Fig22Params]
+Paths23 = FigureSpec[PathGrid, Fig23Params]
+Ranges = FigureSpec[AngleGrid, Fig24Params]
+Acceleration = FigureSpec[AccelerationGrid, AccelerationParams]
+Fig28 = FigureSpec[AccelerationGrid, Fig28Params]
+AnyAcceleration = Union[Acceleration, Fig28]
+Array = np.ndarray
+
+
 # --------------------------------------------------------------------------- schemas
-def check_entry(fig, gamma1_deg, K_L, eta1, *path):
+def check_entry(fig: FigureSpec, gamma1_deg: float, K_L: float, eta1: float,
+                *path: str) -> None:
     """Ground clearance K_L > 1 + C (Sec. 5.4, E21) and C < 1 (entry in the outer atmosphere)."""
     g1 = gamma1_deg * DEG
     if sk.ground_clearance_margin(g1, K_L, eta1) <= 0:
@@ -124,7 +135,8 @@ def check_entry(fig, gamma1_deg, K_L, eta1, *path):
                  "in the thin outer atmosphere (K_L sigma1 < 1 + cos gamma1)", *path)
 
 
-def _check_phi(fig, gamma1_deg, K_L, eta1, *path):
+def _check_phi(fig: FigureSpec, gamma1_deg: float, K_L: float, eta1: float,
+               *path: str) -> None:
     """phi = K_L sigma1 / sin^2 gamma1 <= 1: Eqs. (94)-(95) are expansions in phi (E22)."""
     phi = float(sk.phi_parameter(gamma1_deg * DEG, K_L, eta1))
     if phi > MAX_PHI:
@@ -133,21 +145,21 @@ def _check_phi(fig, gamma1_deg, K_L, eta1, *path):
                  "(a steeper entry, a smaller K_L or a higher eta1)", *path)
 
 
-def _check_fig22(fig):
+def _check_fig22(fig: Paths22) -> None:
     for g1 in fig.family:
         check_entry(fig, g1, fig.params.K_L, fig.params.eta1, "family", "gamma1_deg")
         _check_phi(fig, g1, fig.params.K_L, fig.params.eta1, "family", "gamma1_deg")
 
 
-def _check_fig23(fig):
+def _check_fig23(fig: Paths23) -> None:
     for K_L in fig.family:
         check_entry(fig, fig.params.gamma1_deg, K_L, fig.params.eta1, "family", "K_L")
         _check_phi(fig, fig.params.gamma1_deg, K_L, fig.params.eta1, "family", "K_L")
 
 
-def _check_fig24(fig):
+def _check_fig24(fig: Ranges) -> None:
     g = fig.grid.gamma1_deg
-    if abs(g.start) >= abs(g.stop):
+    if abs(g.start) >= abs(g.end):
         fig.fail("start must be the shallower end (|start| < |stop|): a curve runs from start "
                  "until stop or until its path would reach the ground", "grid", "gamma1_deg",
                  "start")
@@ -158,11 +170,11 @@ def _check_fig24(fig):
         check_entry(fig, end * (1 - 1e-12), K_L, fig.params.eta1, "family", "K_L")
 
 
-def _check_acceleration(fig):
+def _check_acceleration(fig: AnyAcceleration) -> None:
     """Figs. 25-31: both ends of the grid enter the outer atmosphere and clear the ground."""
     g = fig.grid.gamma1_deg
     p = fig.params
-    for g1 in (g.start, g.stop):
+    for g1 in (g.start, g.end):
         check_entry(fig, g1, p.K_L, p.eta1, "params", "K_L")
 
 
@@ -173,11 +185,11 @@ def _acceleration_schema(params: type[Any] = AccelerationParams) -> Schema:
 
 
 # --------------------------------------------------------------------------- presentation
-def _lam_text(const):
+def _lam_text(const: Constants) -> str:
     return f"$\\lambda$ = {display_number(const.lambda_ft)} ft"
 
 
-def _path_scales(const):
+def _path_scales(const: Constants) -> list[SecondaryAxis]:
     """Figs. 22-23: range X in miles on top, altitude h in thousands of ft on the right."""
     lam = const.lambda_ft
     return [SecondaryAxis("x", lam / FT_PER_MILE, "range $X = \\xi\\lambda$ (mi)"),
@@ -189,7 +201,7 @@ def _path_scales(const):
 EXAGGERATION = {22: 10.0, 23: 5.0}
 
 
-def _path_note(number, const, fixed):
+def _path_note(number: int, const: Constants, fixed: str) -> str:
     return (f"Gravity neglected, Eqs. (87)–(88), {fixed}; independent of the speed; "
             f"{_lam_text(const)}; vertical exaggeration "
             f"{display_number(EXAGGERATION[number])}\u00d7.")
@@ -208,7 +220,8 @@ PATH_COLUMNS = {
 }
 
 
-def _path_block(gamma1_deg, K_L, eta1, ratio, const):
+def _path_block(gamma1_deg: float, K_L: float, eta1: float, ratio: Array, const: Constants
+                ) -> dict[str, Array]:
     """One skipping path from gamma1 to -gamma1: Eq. (91) altitude, Eq. (94) and Eq. (93) range."""
     g1 = gamma1_deg * DEG
     gamma_deg = gamma1_deg * ratio
@@ -225,11 +238,11 @@ def _path_block(gamma1_deg, K_L, eta1, ratio, const):
                           params=Fig22Params, check=_check_fig22),
         columns={"gamma1_deg": ("deg", "gamma1, entrance angle of the path (the family)"),
                  **PATH_COLUMNS}, required=4)
-def fig22(fig, const):
+def fig22(fig: Paths22, const: Constants) -> FigureResult:
     p, ratio = fig.params, grid(fig.grid.gamma_over_gamma1)
     blocks, curves = [], []
     for k, g1 in enumerate(fig.family):
-        block = {"gamma1_deg": g1, **_path_block(g1, p.K_L, p.eta1, ratio, const)}
+        block: dict[str, Any] = {"gamma1_deg": g1, **_path_block(g1, p.K_L, p.eta1, ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, g1), group=k))
     result = long_table(22, ("gamma1_deg",) + tuple(PATH_COLUMNS), blocks, curves)
@@ -244,11 +257,11 @@ def fig22(fig, const):
                           params=Fig23Params, check=_check_fig23),
         columns={"K_L": ("1", "K_L, lift factor of Eq. (47) (the family)"), **PATH_COLUMNS},
         required=4)
-def fig23(fig, const):
+def fig23(fig: Paths23, const: Constants) -> FigureResult:
     p, ratio = fig.params, grid(fig.grid.gamma_over_gamma1)
     blocks, curves = [], []
     for k, K_L in enumerate(fig.family):
-        block = {"K_L": K_L, **_path_block(p.gamma1_deg, K_L, p.eta1, ratio, const)}
+        block: dict[str, Any] = {"K_L": K_L, **_path_block(p.gamma1_deg, K_L, p.eta1, ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, K_L), group=k))
     result = long_table(23, ("K_L",) + tuple(PATH_COLUMNS), blocks, curves)
@@ -260,12 +273,12 @@ def fig23(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 24
-def curve_end_fig24(spec_grid, K_L, eta1):
+def curve_end_fig24(spec_grid: GridSpec, K_L: float, eta1: float) -> float:
     """Where the Fig. 24 curve of ``K_L`` ends (deg): the grid's stop, or the entrance angle at
     which the path grazes the ground (K_L = 1 + C, E21) if that comes first."""
     graze = float(sk.grazing_entrance_angle(K_L, eta1)) / DEG
-    if np.isnan(graze) or abs(graze) >= abs(spec_grid.stop):
-        return spec_grid.stop
+    if np.isnan(graze) or abs(graze) >= abs(spec_grid.end):
+        return spec_grid.end
     return graze
 
 
@@ -288,7 +301,7 @@ GRAZE_TEXT = "grazes the ground"
             "X_total_exact_mi": ("mi", "X2 = xi2 lambda, total range by the exact Eq. (93), "
                                        "statute miles"),
         }, required=3)
-def fig24(fig, const):
+def fig24(fig: Ranges, const: Constants) -> FigureResult:
     eta1, lam = fig.params.eta1, const.lambda_ft
     blocks, curves, exact, notes, marks = [], [], [], [], []
     # (Eq. (95) / Eq. (93 - 1), gamma1_deg, K_L); the angle and K_L are None until a curve is larger
@@ -348,19 +361,19 @@ TEX = {26: r"\alpha_{n,\max}", 27: r"\alpha_{t,\max}", 28: r"\alpha_{\max}",
        29: r"\alpha_{n,\mathrm{low}}", 30: r"\alpha_{t,\mathrm{low}}", 31: r"\alpha_{\mathrm{low}}"}
 
 
-def _max_values(g1, E, s):
+def _max_values(g1: Array, E: float, s: float) -> tuple[Array, Array, Array, Array]:
     """(gamma*, alpha_n,max/u1^2) for the report's normalisation (s dropped) and exactly."""
     return (sk.max_acceleration_inclination(g1, E), sk.max_normal_acceleration(g1, E),
             sk.max_acceleration_inclination(g1, E, s), sk.max_normal_acceleration(g1, E, s))
 
 
-def entry_speed_factor(fig, const):
+def entry_speed_factor(fig: AnyAcceleration, const: Constants) -> float:
     """u1^2 = (V1 / sqrt(lambda g))^2 at the entry speed V1 of the params: alpha [g] =
     (alpha/u1^2) u1^2 (Eq. (96), alpha in g)."""
     return float(fig.params.V1_ft_s / reference_speed_sec5(const)) ** 2
 
 
-def _acceleration_note(number, const):
+def _acceleration_note(number: int, const: Constants) -> str:
     ref = display_number(round(reference_speed_sec5(const)))
     if number == 25:
         return ("The report's Eq. (99), $K_L\\sigma_1$ dropped: $\\gamma^*$ depends on "
@@ -372,7 +385,7 @@ def _acceleration_note(number, const):
             f"{ref} ft/s.")
 
 
-def _acceleration_figure(number, fig, const):
+def _acceleration_figure(number: int, fig: AnyAcceleration, const: Constants) -> FigureResult:
     """Figs. 25-31 against gamma1 for each E (the quantity is :data:`QUANTITY` [number])."""
     quantity = QUANTITY[number]
     p = fig.params
@@ -423,7 +436,8 @@ _GAMMA_STAR = ("gamma*, inclination of the maximum acceleration, root of Eq. (99
 GAMMA_STAR = {"gamma_star_deg": ("deg", _GAMMA_STAR)}
 
 
-def _acceleration_columns(name, symbol, meaning, equation):
+def _acceleration_columns(name: str, symbol: str, meaning: str, equation: str
+                          ) -> dict[str, tuple[str, str]]:
     """The columns of Figs. 26-31: ``symbol`` over u1^2 as plotted (K_L sigma1 dropped, as in
     the report), exactly (K_L sigma1 kept), and in g at the spec's entry speed V1."""
     return {f"{name}_over_u1sq": ("1", f"{symbol}/u1^2, {meaning} over u1^2, {equation}; "
@@ -443,7 +457,7 @@ _AT_MAX = "Eq. (98) at gamma* of Eq. (99)"
                  "alpha_n_max_over_u1sq": ("1", "alpha_n,max/u1^2, maximum normal acceleration "
                                                 f"over u1^2, {_AT_MAX}; K_L sigma1 dropped")},
         required=3)
-def fig25(fig, const):
+def fig25(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(25, fig, const)
 
 
@@ -451,7 +465,7 @@ def fig25(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_n_max", "alpha_n,max", "maximum normal acceleration", _AT_MAX), **GAMMA_STAR},
         required=3)
-def fig26(fig, const):
+def fig26(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(26, fig, const)
 
 
@@ -459,11 +473,11 @@ def fig26(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_t_max", "alpha_t,max", "maximum tangential deceleration",
             "alpha_n,max/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
-def fig27(fig, const):
+def fig27(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(27, fig, const)
 
 
-def optimum_inset(fig, optimum):
+def optimum_inset(fig: Fig28, optimum: tuple[float, float]) -> Inset:
     """Fig. 28's inset: alpha_max/u1^2 against E at the entrance angle params.inset_gamma1_deg
     (the report: at 20 deg the minimum lies near E = 1, E34), its minimum ``optimum`` (E, alpha:
     :func:`glidecli.solver.skip.optimal_lift_to_drag`) marked.  Upper left, above the curves."""
@@ -484,7 +498,7 @@ def optimum_inset(fig, optimum):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_max", "alpha_max", "maximum total acceleration",
             "alpha_n,max sqrt(1 + E^2)/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
-def fig28(fig, const):
+def fig28(fig: Fig28, const: Constants) -> FigureResult:
     result = _acceleration_figure(28, fig, const)
     optimum = sk.optimal_lift_to_drag(fig.params.inset_gamma1_deg * DEG)    # a search: once
     result.insets = [optimum_inset(fig, optimum)]
@@ -493,7 +507,7 @@ def fig28(fig, const):
     return result
 
 
-def inset_entry_line(fig):
+def inset_entry_line(fig: Fig28) -> Curve:
     """Fig. 28: the inset's entrance angle on the main plot, a thin vertical line from 0 to the
     largest alpha_max/u1^2 (Eq. (98) at gamma*, total) of the family there."""
     g1 = fig.params.inset_gamma1_deg * DEG
@@ -502,7 +516,7 @@ def inset_entry_line(fig):
     return Curve(np.array([x, x]), np.array([0.0, top]), style=DOTTED, group=None, width=0.8)
 
 
-def inset_entry_mark(fig, optimum):
+def inset_entry_mark(fig: Fig28, optimum: tuple[float, float]) -> Mark:
     """Fig. 28: the inset's minimum over E, ``optimum`` (E, alpha:
     :func:`glidecli.solver.skip.optimal_lift_to_drag`) at its entrance angle, on the main
     plot."""
@@ -517,7 +531,7 @@ def inset_entry_mark(fig, optimum):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_n_low", "alpha_n,low", "normal acceleration at the lowest point (gamma = 0)",
             "Eq. (100)")}, required=3)
-def fig29(fig, const):
+def fig29(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(29, fig, const)
 
 
@@ -525,7 +539,7 @@ def fig29(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_t_low", "alpha_t,low", "tangential deceleration at the lowest point",
             "alpha_n,low/E (after Eq. (97))")}, required=3)
-def fig30(fig, const):
+def fig30(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(30, fig, const)
 
 
@@ -533,7 +547,7 @@ def fig30(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_low", "alpha_low", "total acceleration at the lowest point",
             "alpha_n,low sqrt(1 + E^2)/E (after Eq. (97))")}, required=3)
-def fig31(fig, const):
+def fig31(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(31, fig, const)
 
 

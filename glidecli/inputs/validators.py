@@ -203,6 +203,13 @@ class GridSpec:
     n: int
     spacing: str
 
+    @property
+    def end(self) -> float:
+        """The stop of a grid whose stop is required (its validator's ``stop_optional`` off)."""
+        if self.stop is None:
+            raise RuntimeError("an open grid (no stop) has no end")
+        return self.stop
+
 
 class Where:
     """Where a value sits in an input file (file, line, key path), and the error class to raise

@@ -5,6 +5,9 @@ conversions to miles and to g are made here, with :mod:`glidecli.units`.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from ..solver import skip as sk
@@ -13,20 +16,26 @@ from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
 from . import check_inputs as _check_inputs
 from . import fig_params as _fig_params
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
-def _gamma1_grid(fig):
+    from ..spec import FigureSpec, Spec
+
+
+def _gamma1_grid(fig: FigureSpec) -> np.ndarray:
     g = fig.grid.gamma1_deg
     return np.radians(np.linspace(g.start, g.stop, g.n))
 
 
 # --------------------------------------------------------------------------- skip-distance
-def skip_distance_miles(gamma1, K_L, eta1, lambda_ft):
+def skip_distance_miles(gamma1: ArrayLike, K_L: float, eta1: float, lambda_ft: float
+                        ) -> np.ndarray:
     """"The relatively short distance covered in the skipping phase (order of magnitude:
     10^2 miles)": the exact total range of Eq. (93) in statute miles, xi2 lambda / FT_PER_MILE."""
     return sk.total_range_exact(gamma1, K_L, eta1) * lambda_ft / FT_PER_MILE
 
 
-def claim_skip_distance(spec):
+def claim_skip_distance(spec: Spec) -> Finding:
     fig = _fig_params(spec, 22)
     g1 = np.radians(np.array(sorted(fig.family)))
     miles = skip_distance_miles(g1, fig.params.K_L, fig.params.eta1,
@@ -38,7 +47,7 @@ def claim_skip_distance(spec):
 
 
 # --------------------------------------------------------------------------- skip-range
-def range_trends(gamma1, K_L, eta1):
+def range_trends(gamma1: ArrayLike, K_L: ArrayLike, eta1: float) -> dict[str, float]:
     """"The range flown during the skipping phase decreases as the lift factor and the modulus
     of the entrance angle increase" (Sec. 5.4, Figs. 22-24).
 
@@ -59,7 +68,7 @@ def range_trends(gamma1, K_L, eta1):
     return out
 
 
-def range_peak_entrance_angle(K_L, eta1):
+def range_peak_entrance_angle(K_L: float, eta1: float) -> float:
     """The |gamma1| (radians) at which the exact total range (Eq. 93) is largest, for scalar
     K_L, eta1.  Below it the range falls again as the entry gets shallower (the path then runs
     ever closer to the entry density, phi = K_L sigma1 / sin^2 gamma1 is no longer small), so
@@ -74,7 +83,7 @@ def range_peak_entrance_angle(K_L, eta1):
     return float(res.x)
 
 
-def claim_skip_range(spec):
+def claim_skip_range(spec: Spec) -> Finding:
     fig = _fig_params(spec, 24)
     eta1, K_L = fig.params.eta1, np.array(sorted(fig.family))
     trends = range_trends(_gamma1_grid(fig), np.geomspace(K_L[0], K_L[-1], 41), eta1)
@@ -90,7 +99,7 @@ def claim_skip_range(spec):
 
 
 # --------------------------------------------------------------------------- skip-descending
-def descending_branch(gamma1, E, s=0.0):
+def descending_branch(gamma1: ArrayLike, E: ArrayLike, s: float = 0.0) -> dict[str, float]:
     """"The point of maximum acceleration occurs during the descending portion of the flight
     trajectory": returns the largest gamma* (must be < 0, before the lowest point) and the
     smallest gamma* - gamma1 (must be > 0, after the entry) over the grid (Eq. 99)."""
@@ -100,7 +109,7 @@ def descending_branch(gamma1, E, s=0.0):
             "min_gamma_star_minus_gamma1": float(np.min(gs - g))}
 
 
-def claim_descending_branch(spec):
+def claim_descending_branch(spec: Spec) -> Finding:
     fig = _fig_params(spec, 25)
     out = descending_branch(_gamma1_grid(fig), np.array(fig.family))
     ok = out["max_gamma_star"] < 0 and out["min_gamma_star_minus_gamma1"] > 0
@@ -110,7 +119,7 @@ def claim_descending_branch(spec):
 
 
 # --------------------------------------------------------------------------- skip-trends
-def acceleration_trends(gamma1, E):
+def acceleration_trends(gamma1: ArrayLike, E: ArrayLike) -> dict[str, float]:
     """"The maximum normal acceleration increases with the lift to drag ratio, the maximum
     tangential deceleration decreases" (Sec. 5.4 and Conclusions).  Over the grid of
     ``gamma1`` (radians) and increasing ``E`` returns the smallest relative step of
@@ -125,7 +134,7 @@ def acceleration_trends(gamma1, E):
             "max_rel_step_alpha_t_max": float(np.max(np.diff(at, axis=1) / at[:, :-1]))}
 
 
-def claim_acceleration_trends(spec):
+def claim_acceleration_trends(spec: Spec) -> Finding:
     fig = _fig_params(spec, 26)
     E = np.geomspace(min(fig.family), max(fig.family), 50)
     out = acceleration_trends(_gamma1_grid(fig), E)
@@ -137,7 +146,7 @@ def claim_acceleration_trends(spec):
 
 
 # --------------------------------------------------------------------------- skip-optimal-E
-def claim_optimal_E(spec):
+def claim_optimal_E(spec: Spec) -> Finding:
     E20, a20 = sk.optimal_lift_to_drag(np.radians(-20.0))
     others = {g: sk.optimal_lift_to_drag(np.radians(-g))[0] for g in (10, 30, 40)}
     ok = 0.8 <= E20 <= 1.25
@@ -148,13 +157,16 @@ def claim_optimal_E(spec):
 
 
 # --------------------------------------------------------------------------- skip-20-30g
-def acceleration_in_g(alpha_over_u1sq, V1_ft_s, const):
+def acceleration_in_g(alpha_over_u1sq: ArrayLike, V1_ft_s: float, const: Mapping[str, float]
+                      ) -> np.ndarray:
     """An acceleration in g from its value over u1^2: alpha is already in g (Eq. 96) and
     u1 = V1 / sqrt(lambda g), so alpha = (alpha/u1^2) V1^2 / (lambda g)."""
     return np.asarray(alpha_over_u1sq) * (V1_ft_s / reference_speed_sec5(const)) ** 2
 
 
-def twenty_to_thirty_g_band(V1_ft_s, E, const, band=(20.0, 30.0), gamma1_max_deg=40.0, s=0.0):
+def twenty_to_thirty_g_band(V1_ft_s: float, E: float, const: Mapping[str, float],
+                            band: tuple[float, float] = (20.0, 30.0),
+                            gamma1_max_deg: float = 40.0, s: float = 0.0) -> dict[str, Any]:
     """"Accelerations in the order of 20-30 g are not impossible during the skipping phase."
 
     For entry speed ``V1_ft_s`` and lift-to-drag ratio ``E`` (scalars), the total acceleration
@@ -164,7 +176,7 @@ def twenty_to_thirty_g_band(V1_ft_s, E, const, band=(20.0, 30.0), gamma1_max_deg
     constants (lambda_ft, g_ft_s2); ``s`` = K_L sigma1 (0: the report's normalisation)."""
     from ..solver.numerics import bisect
 
-    def alpha_g(abs_deg):
+    def alpha_g(abs_deg: float) -> np.ndarray:
         return acceleration_in_g(sk.total_acceleration_max(-np.radians(abs_deg), E, s),
                                  V1_ft_s, const)
 
@@ -179,7 +191,7 @@ def twenty_to_thirty_g_band(V1_ft_s, E, const, band=(20.0, 30.0), gamma1_max_deg
     return {"abs_gamma1_deg_at_band": tuple(ends), "alpha_g_at_max_angle": top}
 
 
-def claim_twenty_to_thirty_g(spec):
+def claim_twenty_to_thirty_g(spec: Spec) -> Finding:
     parts, reached = [], False
     for V in _check_inputs(spec, 28).entry_speeds_ft_s:
         out = twenty_to_thirty_g_band(V, 1.0, spec.constants)
