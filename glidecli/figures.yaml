@@ -23,8 +23,7 @@ figures:
     family: {C: [-2, -1, 0, 0.25, 1, 4]}
     grid:
       gamma_deg: {start: -90, n: 400}     # stop: where u reaches u_clip (before the asymptote)
-    params: {u_clip: 3}
-    validation: {reference_speed_ft_s: 300}   # V_R of Eq. (29): the density then varies over eta
+    params: {u_clip: 3, reference_speed_ft_s: 300}   # V_R of Eq. (29): the density then varies over eta
     plot: {xlabel: 'path inclination $\gamma$ (deg)', ylabel: 'velocity $u = V/V_R$', xlim: [-90, 90], ylim: [0, 3]}
     notes: Each curve runs from the vertical dive (u -> 1) up to its asymptote gamma_a(C), cut at u = 3.
 
@@ -43,8 +42,7 @@ figures:
     family: {u1: [0.5, 1, 2]}
     grid:
       gamma_deg: {start: 0, n: 400}       # stop: where eta reaches eta_cut
-    params: {eta_cut: -3}
-    validation: {reference_speed_ft_s: 300}
+    params: {eta_cut: -3, reference_speed_ft_s: 300}
     # drawn with equal scales (xi and eta share the unit V_R^2/g): the x limits follow the axes' shape
     plot: {xlabel: 'horizontal distance $\xi = Xg/V_R^2$', ylabel: 'altitude $\eta = hg/V_R^2$', ylim: [-3.1, 0.1]}
 
@@ -54,7 +52,7 @@ figures:
     equations: "ξlim = ∫ u² dγ from -π/2 to 0, Eqs. (34)-(35)"
     grid:
       u1: {start: 0.01, stop: 5, n: 400}
-    validation: {reference_speed_ft_s: 300}
+    params: {reference_speed_ft_s: 300}
     plot: {xlabel: 'initial velocity $u_1 = V_1/V_R$', ylabel: 'limiting distance $\xi_\mathrm{lim}$', xlim: [0, 5]}
 
   5:

@@ -344,7 +344,7 @@ BOMB_FIELDS = [   # (figure asked for, field set to the bomb, key path the error
     (5, "figures.5.grid.u.n", "figures.5.grid.u.n"),
     (5, "figures.5.grid.u.spacing", "figures.5.grid.u.spacing"),
     (6, "figures.6.params.CD0", "figures.6.params.CD0"),
-    (1, "figures.1.validation.reference_speed_ft_s", "figures.1.validation.reference_speed_ft_s"),
+    (1, "figures.1.params.reference_speed_ft_s", "figures.1.params.reference_speed_ft_s"),
 ]
 
 

@@ -385,7 +385,8 @@ def test_the_validation_inputs_are_declared_by_the_checks_and_applied_at_one_doo
     assert callers == ["checks/__init__.py", "figures/__init__.py", "spec.py"]
 
 
-TYPED_SECTIONS = ("reentry", "skip")    # issue 33: the sections whose figure entries are typed
+# issue 33: the sections whose figure entries are typed
+TYPED_SECTIONS = ("homogeneous", "reentry", "skip")
 
 
 def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
@@ -401,8 +402,9 @@ def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
 
     for number, definition in registry().items():
         if definition.schema.typed:
-            for kind in (definition.schema.grid, definition.schema.params,
-                         check_def(number).validation):
+            inputs = check_def(number).validation      # {}: a check without inputs
+            for kind in (definition.schema.grid, definition.schema.params) + (
+                    (inputs,) if inputs else ()):
                 assert isinstance(kind, type) and kind.__dataclass_params__.frozen, number
                 names = [f.name for f in dataclasses.fields(kind)]
                 assert list(fields_of(kind)) == names and all(map(callable,
@@ -413,7 +415,7 @@ def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
             text = (PACKAGE / layer / f"{section}.py").read_text(encoding="utf-8")
             assert not lookup.search(text), (layer, section, lookup.search(text))
     sections = {definition.schema.typed for number, definition in registry().items()
-                if 12 <= number <= 31}
+                if number <= 6 or 12 <= number <= 31}
     assert sections == {True}
 
 

@@ -79,7 +79,7 @@ def test_fig01_terminal_speed_and_clip(figure):
     for mask in curves_of(res, "C").values():
         u = res.column("u")[mask]
         assert res.column("gamma_deg")[mask][0] == -90 and u[0] == 1.0
-        assert abs(u[-1] - fig.params["u_clip"]) < 1e-9
+        assert abs(u[-1] - fig.params.u_clip) < 1e-9
         assert mask.sum() >= 200
     # and the time integration reaches the terminal speed
     sol = integrate_zero_lift(0.5, 0.0, 40.0)
@@ -266,16 +266,16 @@ def test_a_failed_integration_in_the_checks_raises_naming_the_figure(figure, spe
     reach its end (here: an evaluation budget far too small) is an IntegrationError that names
     the figure and curve, and verify turns it into a failed row, never a number."""
     import glidecli.checks.homogeneous as checks
-    from glidecli.checks import failures, verify_figure
+    from glidecli.checks import check_subject, failures, verify_figure
     from glidecli.motion import IntegrationError
 
-    fig, _ = figure(2)
+    fig = check_subject(spec, 2)      # what the check receives
     with pytest.raises(IntegrationError, match=r"^fig 2, C = -5: more than 50 evaluations"):
         checks.verify02(fig, spec.constants, budget=50)
-    fig, _ = figure(4)
+    fig = check_subject(spec, 4)      # what the check receives
     with pytest.raises(IntegrationError, match=r"^fig 4, u1 = 0\.01: more than 50 "):
         checks.verify04(fig, spec.constants, budget=50)
-    fig, _ = figure(6)
+    fig = check_subject(spec, 6)      # what the check receives
     with pytest.raises(IntegrationError, match=r"^fig 6, h = 0 ft: more than 50 evaluations"):
         checks.verify06(fig, spec.constants, budget=50)
 
@@ -348,14 +348,14 @@ def test_fig06_marks_are_the_solvers_maxima(figure, spec):
 
     fig, res = figure(6)
     p = fig.params
-    hX, ht = deceleration_maxima(p["V1_ft_s"], p["V2_ft_s"], p["wing_loading_lb_ft2"], p["CD0"],
-                                 p["K"])
+    hX, ht = deceleration_maxima(p.V1_ft_s, p.V2_ft_s, p.wing_loading_lb_ft2, p.CD0,
+                                 p.K)
     mX, mt = res.marks
     assert (mX.x, mX.axis, mX.group) == (hX, 0, 0) and (mt.x, mt.axis, mt.group) == (ht, 1, 1)
 
     def Xt(h):
-        return level_deceleration(p["V1_ft_s"], p["V2_ft_s"], density_slug_ft3(np.asarray(h)),
-                                  p["wing_loading_lb_ft2"], p["CD0"], p["K"], 32.174)
+        return level_deceleration(p.V1_ft_s, p.V2_ft_s, density_slug_ft3(np.asarray(h)),
+                                  p.wing_loading_lb_ft2, p.CD0, p.K, 32.174)
 
     assert mX.y == Xt(hX)[0] / 5280 and mt.y == Xt(ht)[1]
     X, _ = Xt([hX - 10, hX, hX + 10])
@@ -375,12 +375,12 @@ def test_fig06_shading_where_CL_at_V2_exceeds_CL_max(figure):
 
     fig, res = figure(6)
     p = fig.params
-    assert p["CL_max"] == 1.5
+    assert p.CL_max == 1.5
     h, rho, CL2 = res.column("h_ft"), res.column("rho_slug_ft3"), res.column("CL2")
     assert res.columns[-1] == "CL2"
     np.testing.assert_allclose(CL2, 2 * 60 / (rho * 300.0**2), rtol=1e-14)
     (span,) = res.spans
-    h_stall = stall_altitude(p["V2_ft_s"], p["wing_loading_lb_ft2"], p["CL_max"])
+    h_stall = stall_altitude(p.V2_ft_s, p.wing_loading_lb_ft2, p.CL_max)
     assert (span.lo, span.hi, span.axis) == (h_stall, h[-1], "x")
     assert 2 * 60 / (density_slug_ft3(h_stall) * 300.0**2) == pytest.approx(1.5, rel=1e-12)
     assert h_stall == pytest.approx(30012, abs=1)
@@ -389,13 +389,13 @@ def test_fig06_shading_where_CL_at_V2_exceeds_CL_max(figure):
 
 def test_notes_state_the_reference_speed(figure, tmp_path):
     """Each figure states its normalisation and reference speed; the number comes from the
-    spec (a changed validation speed changes the note)."""
+    spec (a changed reference speed in the params changes the note)."""
     for n in (1, 2, 3, 4, 5, 6):
         assert figure(n)[1].note
     assert "V_R$ = 300 ft/s" in figure(4)[1].note
     assert "291 ft/s at 0 ft" in figure(6)[1].note
-    _, res = _compute_with(tmp_path, 4, "    validation: {reference_speed_ft_s: 300}\n    plot: "
-                           "{xlabel: 'initial", "    validation: {reference_speed_ft_s: 250}\n"
+    _, res = _compute_with(tmp_path, 4, "    params: {reference_speed_ft_s: 300}\n    plot: "
+                           "{xlabel: 'initial", "    params: {reference_speed_ft_s: 250}\n"
                            "    plot: {xlabel: 'initial")
     assert "V_R$ = 250 ft/s" in res.note
 
@@ -426,12 +426,12 @@ BAD = [
      "at most 50 curves"),
     (1, GRID1, "      gamma_deg: {start: -90, n: 1000000}", "grid.gamma_deg.n", "at most 20,000"),
     (1, GRID1, "      gamma_deg: {start: 0, n: 400}", "grid.gamma_deg.start", "C = -2 ends at"),
-    (1, "    params: {u_clip: 3}", "    params: {u_clip: 1e6}", "params.u_clip", "<= 100"),
-    (1, "    validation: {reference_speed_ft_s: 300}   #", "    validation: "
-     "{reference_speed_ft_s: 1e6}   #", "validation.reference_speed_ft_s", "<= 1000"),
+    (1, "    params: {u_clip: 3,", "    params: {u_clip: 1e6,", "params.u_clip", "<= 100"),
+    (1, "reference_speed_ft_s: 300}   #", "reference_speed_ft_s: 1e6}   #",
+     "params.reference_speed_ft_s", "<= 1000"),
     (2, "      C: {start: -5, stop: 10, n: 301}", "      C: {start: -5, stop: 1e300, n: 301}",
      "grid.C.stop", "<= 10000"),
-    (3, "    params: {eta_cut: -3}", "    params: {eta_cut: -1e300}", "params.eta_cut", ">= -4"),
+    (3, "    params: {eta_cut: -3,", "    params: {eta_cut: -1e300,", "params.eta_cut", ">= -4"),
     (3, "    family: {u1: [0.5, 1, 2]}", "    family: {u1: [1e-300]}", "family.u1[0]", ">= 0.3"),
     (3, "      gamma_deg: {start: 0, n: 400}", "      gamma_deg: {start: 0, n: 5}",
      "grid.gamma_deg.n", "at least 20"),
@@ -481,13 +481,13 @@ def test_a_bad_value_exits_2_with_one_line_naming_the_key(tmp_path, capsys):
 
 @pytest.mark.parametrize("n, old, new", [
     (1, FAMILY1 + "\n    grid:\n" + GRID1 + "     # stop: where u reaches u_clip (before the "
-     "asymptote)\n    params: {u_clip: 3}", "    family: {C: [-100, 100]}\n    grid:\n"
-     "      gamma_deg: {start: -90, n: 400}\n    params: {u_clip: 100}"),
+     "asymptote)\n    params: {u_clip: 3,", "    family: {C: [-100, 100]}\n    grid:\n"
+     "      gamma_deg: {start: -90, n: 400}\n    params: {u_clip: 100,"),
     (2, "      C: {start: -5, stop: 10, n: 301}", "      C: {start: -10000, stop: 10000, n: 21}"),
     (3, "    family: {u1: [0.5, 1, 2]}\n    grid:\n      gamma_deg: {start: 0, n: 400}       "
-     "# stop: where eta reaches eta_cut\n    params: {eta_cut: -3}",
+     "# stop: where eta reaches eta_cut\n    params: {eta_cut: -3,",
      "    family: {u1: [0.3, 10]}\n    grid:\n      gamma_deg: {start: 0, n: 20}\n"
-     "    params: {eta_cut: -4}"),
+     "    params: {eta_cut: -4,"),
     (4, "      u1: {start: 0.01, stop: 5, n: 400}", "      u1: {start: 0.01, stop: 100, n: 50}"),
     (5, "      u: {start: 0, stop: 3, n: 301}", "      u: {start: 0, stop: 100, n: 50}"),
     (6, "      wing_loading_lb_ft2: 60\n      CD0: 0.015\n      K: 0.042\n      V1_ft_s: 750\n"
@@ -527,7 +527,9 @@ def test_fig04_overlay_stops_at_the_vertical_and_matches_verify(figure, spec):
         checks._vertical_range_overlay(5.0, s, "test")
     finally:
         checks.OVERLAY_BUDGET = monkey
-    curves = checks.overlay04(fig, spec.constants)
+    from glidecli.checks import check_subject
+
+    curves = checks.overlay04(check_subject(spec, 4), spec.constants)
     assert len(curves) == 1 and len(curves[0].x) == 40
 
 

@@ -41,6 +41,7 @@ def test_verify_catches_a_perturbed_closed_form(monkeypatch, fresh_spec):
 def test_verify_catches_a_perturbed_velocity(monkeypatch, fresh_spec):
     """Fig. 3's check of Eqs. (34)-(35) on one curve (the perturbation moves every curve
     alike; each costs two integrations both ways to t = 200)."""
+    from glidecli.checks import Checked
     from glidecli.pipeline import prepared
     from glidecli.solver import homogeneous as hom
 
@@ -48,7 +49,7 @@ def test_verify_catches_a_perturbed_velocity(monkeypatch, fresh_spec):
     one = dataclasses.replace(fig, family=fig.family[:1])
     original = hom.velocity_zero_lift
     monkeypatch.setattr(hom, "velocity_zero_lift", lambda g, C: original(g, C * (1 + 1e-4)))
-    (check,) = verify_function(3)(one, fresh_spec.constants)
+    (check,) = verify_function(3)(Checked(one, None), fresh_spec.constants)   # no inputs
     assert check.curve == f"u1 = {fig.family[0]:g}" and check.verification > 1e-6
 
 

@@ -16,20 +16,12 @@ from ..motion.equations import level_flight_rhs
 from ..results import Check, overlay_curve
 from ..solver import homogeneous as hom
 from ..solver.numerics import bisect
-from ..spec import Bounded
 from ..units import DEG, max_relative_deviation
 from . import overlays, verifies
 
 OVERLAY_TEXT = "exponential atmosphere"   # the --overlay legend of Figs. 1, 3 and 4
-VALIDATION_KEY = "figures.{}.validation.reference_speed_ft_s"   # named by a failed run
+VALIDATION_KEY = "figures.{}.params.reference_speed_ft_s"   # named by a failed run
 VERTICAL = -np.pi / 2 + 1e-12             # "the path has turned vertical" (Fig. 4's limit)
-# V_R of Eq. (29) for the validation: above 1,000 ft/s the density of the exponential
-# atmosphere changes by orders of magnitude along the fall (s = V_R^2/(g lambda) > 1.3), the
-# validation deviation exceeds 50%.
-VALIDATION_SPEED = {"reference_speed_ft_s": Bounded(
-    "V_R of Eq. (29) in (0, 1000] ft/s: faster, the validation's exponential atmosphere "
-    "varies by orders of magnitude over the fall and the deviation exceeds 50%", gt=0,
-    le=1000)}
 
 
 # --------------------------------------------------------------------------- integrations
@@ -97,14 +89,15 @@ def runs_through(u0, g0, gammas, density_scale, what="", **options):
 
 
 def _density_scale(fig, const):
-    """V_R^2 / (g lambda): the exponential atmosphere in the units of Sec. 4 (validation)."""
-    VR = fig.validation["reference_speed_ft_s"]
-    return VR**2 / (const["g_ft_s2"] * const["lambda_ft"])
+    """V_R^2 / (g lambda): the exponential atmosphere in the units of Sec. 4 (validation), at
+    the figure's params.reference_speed_ft_s."""
+    VR = fig.params.reference_speed_ft_s
+    return VR**2 / (const.g_ft_s2 * const.lambda_ft)
 
 
 def _validation_note(fig):
     return (f"validation: exponential atmosphere, V_R = "
-            f"{fig.validation['reference_speed_ft_s']:g} ft/s")
+            f"{fig.params.reference_speed_ft_s:g} ft/s")
 
 
 def _finite_max_rel(value, reference):
@@ -129,9 +122,10 @@ def _fig01_curve(res, C):
     return g, u, g > -89.5 * DEG, _start_index(g)
 
 
-@verifies(1, validation=VALIDATION_SPEED)
-def verify01(fig, const, **options):
+@verifies(1)
+def verify01(chk, const, **options):
     """Eq. (34) against Eq. (31), zero lift, integrated both ways from a point of each curve."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, checks = fig01(fig, const), []
     s = _density_scale(fig, const)
     for C in fig.family:
@@ -148,8 +142,9 @@ def verify01(fig, const, **options):
 
 
 @overlays(1)
-def overlay01(fig, const):
+def overlay01(chk, const):
     """Fig. 1 with the density varying (exponential atmosphere, validation speed)."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, curves = fig01(fig, const), []
     s = _density_scale(fig, const)
     for k, C in enumerate(fig.family):
@@ -163,8 +158,9 @@ def overlay01(fig, const):
 
 # --------------------------------------------------------------------------- Fig. 2
 @verifies(2)
-def verify02(fig, const, **options):
+def verify02(chk, const, **options):
     """gamma_a is where the backward motion goes as u -> infinity: integrate back to u = 1e6."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res = fig02(fig, const)
     C, ga = res.column("C"), res.column("gamma_a_deg") * DEG
     worst = 0.0
@@ -181,9 +177,10 @@ def verify02(fig, const, **options):
 
 
 # --------------------------------------------------------------------------- Fig. 3
-@verifies(3, validation=VALIDATION_SPEED)
-def verify03(fig, const, **options):
+@verifies(3)
+def verify03(chk, const, **options):
     """Eqs. (34)-(35) against Eq. (31), zero lift, from the horizontal launch."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, checks = fig03(fig, const), []
     s = _density_scale(fig, const)
     for u1 in fig.family:
@@ -206,8 +203,9 @@ def verify03(fig, const, **options):
 
 
 @overlays(3)
-def overlay03(fig, const):
+def overlay03(chk, const):
     """Fig. 3 with the density varying (exponential atmosphere, validation speed)."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, curves = fig03(fig, const), []
     s = _density_scale(fig, const)
     for k, u1 in enumerate(fig.family):
@@ -232,9 +230,10 @@ def _vertical_range(u1, density_scale, what, profile="tight", **options):
     return float(run.first("vertical")[1][0])
 
 
-@verifies(4, validation=VALIDATION_SPEED)
-def verify04(fig, const, **options):
+@verifies(4)
+def verify04(chk, const, **options):
     """xi_lim of Eq. (35-1) against the range of Eq. (31), zero lift, run to the vertical."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res = fig04(fig, const)
     s = _density_scale(fig, const)
     u1, xil = res.column("u1"), res.column("xi_lim")
@@ -257,9 +256,10 @@ def _vertical_range_overlay(u1, density_scale, what):
 
 
 @overlays(4)
-def overlay04(fig, const):
+def overlay04(chk, const):
     """Fig. 4 with the density varying (exponential atmosphere, validation speed), 40 launches,
     each run only until the path has turned vertical."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res = fig04(fig, const)
     s = _density_scale(fig, const)
     u1 = res.column("u1")
@@ -271,8 +271,9 @@ def overlay04(fig, const):
 
 # --------------------------------------------------------------------------- Fig. 5
 @verifies(5)
-def verify05(fig, const):
+def verify05(chk, const):
     """A(u), B(u) of Eqs. (41)-(42) against quadrature of dxi/du and dtau/du (Sec. 4.4)."""
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
     from scipy.integrate import quad
 
     res = fig05(fig, const)
@@ -294,16 +295,17 @@ def verify05(fig, const):
 
 # --------------------------------------------------------------------------- Fig. 6
 @verifies(6)
-def verify06(fig, const, **options):
+def verify06(chk, const, **options):
     """Eqs. (43)-(44) against the level-flight deceleration integrated in time, 9 altitudes."""
-    res, p, g = fig06(fig, const), fig.params, const["g_ft_s2"]
+    fig = chk.entry                # its check reads the figure's params, no inputs of its own
+    res, p, g = fig06(fig, const), fig.params, const.g_ft_s2
     h, X_ft, t_s, rho = (res.column(c) for c in ("h_ft", "X_ft", "t_s", "rho_slug_ft3"))
     idx = np.linspace(0, len(h) - 1, 9).astype(int)
-    V2 = p["V2_ft_s"]
+    V2 = p.V2_ft_s
     X_num, t_num = [], []
     for k in idx:
-        run = integrate(level_flight_rhs, (0, 1e5), [0, p["V1_ft_s"]],
-                        args=(rho[k], g, p["wing_loading_lb_ft2"], p["CD0"], p["K"]),
+        run = integrate(level_flight_rhs, (0, 1e5), [0, p.V1_ft_s],
+                        args=(rho[k], g, p.wing_loading_lb_ft2, p.CD0, p.K),
                         events=[event("V2", lambda t, y, *a: y[1] - V2, terminal=True,
                                       required=True)],
                         profile="tight_dimensional", what=f"fig 6, h = {h[k]:g} ft", **options)

@@ -7,6 +7,8 @@ numerical integrations in :mod:`glidecli.checks.homogeneous`.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..results import (
@@ -25,7 +27,7 @@ from ..results import (
 from ..solver import homogeneous as hom
 from ..solver.atmosphere import density_slug_ft3
 from ..solver.numerics import bisect
-from ..spec import Bounded, Grid, NumberList, Schema
+from ..spec import Bounded, Grid, GridSpec, NoParams, NumberList, Schema, declared
 from ..units import DEG, FT_PER_MILE
 from . import figure
 
@@ -54,17 +56,103 @@ ETA_CUT = Bounded("eta_cut in [-4, 0): deeper, the path is within 0.1 deg of the
 U1_LAUNCH = Bounded("u1 in [0.01, 100]: C = 1/u1^2 between 1e-4 and 1e4", ge=0.01, le=100)
 U_LEVEL = Bounded("u = V/V_R in [0, 100]: a level-flight deceleration spans speeds of the "
                   "order of V_R; beyond, u^4 in Eqs. (41)-(42) grows past 1e8", ge=0, le=100)
+# V_R of Eq. (29) of Figs. 1, 3, 4 (their notes' example, their checks' exponential atmosphere):
+# above 1,000 ft/s the density of the exponential atmosphere changes by orders of magnitude
+# along the fall (s = V_R^2/(g lambda) > 1.3), the validation deviation exceeds 50%.
+REFERENCE_SPEED = Bounded(
+    "V_R of Eq. (29) in (0, 1000] ft/s: faster, the validation's exponential atmosphere "
+    "varies by orders of magnitude over the fall and the deviation exceeds 50%", gt=0,
+    le=1000)
+SPEED_FIG6 = "a speed in [1, 3000] ft/s: Sec. 4.4 takes a polar with constant coefficients"
+
+
+# --------------------------------------------------------------------------- typed entries
+@dataclass(frozen=True)
+class Fig1Grid:
+    """Fig. 1: the inclination gamma (the stop optional: each curve ends at u = u_clip)."""
+    gamma_deg: GridSpec = declared(Grid(Bounded("an inclination in [-90, 90) deg", ge=-90,
+                                                lt=90), stop_optional=True))
+
+
+@dataclass(frozen=True)
+class Fig1Params:
+    """Fig. 1: where the curves are cut, and the reference speed of the note's example."""
+    u_clip: float = declared(Bounded(
+        "u_clip in (1, 100]: the curves leave u = 1 at the vertical dive; beyond 100 they are "
+        "vertical lines at their asymptotes", gt=1, le=100))
+    reference_speed_ft_s: float = declared(REFERENCE_SPEED)
+
+
+@dataclass(frozen=True)
+class Fig2Grid:
+    """Fig. 2: the constant C of Eq. (34)."""
+    C: GridSpec = declared(Grid(C_FIG2))
+
+
+@dataclass(frozen=True)
+class Fig3Grid:
+    """Fig. 3: the inclination gamma from the horizontal launch (the stop optional)."""
+    gamma_deg: GridSpec = declared(Grid(Bounded(
+        "an inclination in (-90, 0] deg: the path falls from the horizontal launch", le=0,
+        gt=-90), stop_optional=True))
+
+
+@dataclass(frozen=True)
+class Fig3Params:
+    """Fig. 3: the altitude where the paths are cut, and the reference speed of the note."""
+    eta_cut: float = declared(ETA_CUT)
+    reference_speed_ft_s: float = declared(REFERENCE_SPEED)
+
+
+@dataclass(frozen=True)
+class Fig4Grid:
+    """Fig. 4: the launch speed u1."""
+    u1: GridSpec = declared(Grid(U1_LAUNCH))
+
+
+@dataclass(frozen=True)
+class Fig4Params:
+    """Fig. 4: the reference speed of the note's example."""
+    reference_speed_ft_s: float = declared(REFERENCE_SPEED)
+
+
+@dataclass(frozen=True)
+class Fig5Grid:
+    """Fig. 5: the speed u of Eqs. (41)-(42)."""
+    u: GridSpec = declared(Grid(U_LEVEL))
+
+
+@dataclass(frozen=True)
+class Fig6Grid:
+    """Fig. 6: the altitude of the level flight."""
+    h_ft: GridSpec = declared(Grid(Bounded("an altitude of the standard atmosphere, 0 to "
+                                           "65,616 ft", ge=0, le=65616)))
+
+
+@dataclass(frozen=True)
+class Fig6Params:
+    """Fig. 6: the aircraft (wing loading, polar, maximum lift) and the two speeds."""
+    wing_loading_lb_ft2: float = declared(Bounded(
+        "W/S in [1, 500] lb/ft^2 (gliders about 5, jet transports about 100)", ge=1, le=500))
+    CD0: float = declared(Bounded("C_D0 of the polar C_D = C_D0 + K C_L^2 in [0.001, 1]",
+                                  ge=0.001, le=1))
+    K: float = declared(Bounded("K of the polar C_D = C_D0 + K C_L^2 in [0.001, 1]",
+                                ge=0.001, le=1))
+    V1_ft_s: float = declared(Bounded(SPEED_FIG6, ge=1, le=3000))
+    V2_ft_s: float = declared(Bounded(SPEED_FIG6, ge=1, le=3000))
+    CL_max: float = declared(Bounded("a maximum lift coefficient in (0, 5] (transports: about "
+                                     "1.5 clean, 2.5-3 with flaps)", gt=0, le=5))
 
 
 def reference_speed_note(fig, const, length=True):
     """The note of Figs. 1-4: the reference speed, the terminal speed of Eq. (29), and what
-    the nondimensional scales are for a body of the spec's example speed (the one their
-    checks integrate, :data:`glidecli.checks.homogeneous.VALIDATION_SPEED`): the unit of
-    length V_R^2/g of xi and eta (``length``), else the speed V of u."""
-    V_R = fig.validation["reference_speed_ft_s"]
+    the nondimensional scales are for a body of the figure's params.reference_speed_ft_s (the
+    one their checks integrate): the unit of length V_R^2/g of xi and eta (``length``), else
+    the speed V of u."""
+    V_R = fig.params.reference_speed_ft_s
     speed = f"$V_R$ = {display_number(V_R)} ft/s"
     example = (f"$\\xi$ and $\\eta$ in units of $V_R^2/g$ (for example "
-               f"{display_number(round(V_R ** 2 / const['g_ft_s2']))} ft at {speed})" if length
+               f"{display_number(round(V_R ** 2 / const.g_ft_s2))} ft at {speed})" if length
                else f"for example $V = {display_number(V_R)}\\,u$ ft/s at {speed}")
     return (f"$u = V/V_R$, $V_R = \\sqrt{{2W/(C_D\\rho S)}}$, the terminal speed, Eq. (29); "
             f"{example}")
@@ -87,7 +175,7 @@ def fig01_ends(fig):
     """The last inclination [deg] of each Fig. 1 curve: where u reaches u_clip, or the grid's
     stop when the spec gives one below that.  A curve that would end at or below the grid's
     start is a SpecError at the start."""
-    g, u_clip = fig.grid["gamma_deg"], fig.params["u_clip"]
+    g, u_clip = fig.grid.gamma_deg, fig.params.u_clip
     ends = []
     for C in fig.family:
         end = clip_inclination(C, u_clip) / DEG
@@ -100,14 +188,7 @@ def fig01_ends(fig):
     return ends
 
 
-@figure(1, schema=Schema(family=("C", NumberList(C_FIG1)),
-                         grid={"gamma_deg": Grid(Bounded(
-                             "an inclination in [-90, 90) deg", ge=-90, lt=90),
-                             stop_optional=True)},
-                         params={"u_clip": Bounded(
-                             "u_clip in (1, 100]: the curves leave u = 1 at the vertical dive; "
-                             "beyond 100 they are vertical lines at their asymptotes",
-                             gt=1, le=100)},
+@figure(1, schema=Schema(family=("C", NumberList(C_FIG1)), grid=Fig1Grid, params=Fig1Params,
                          check=_checks(fig01_ends)),
         columns={
             "C": ("1", "C, the integration constant of Eq. (34) (C = 1/u1^2 for a horizontal "
@@ -119,11 +200,11 @@ def fig01_ends(fig):
 def fig01(fig, const):
     """Fig. 1: u(gamma) of Eq. (34) for each C, from the vertical dive up to u = u_clip; the
     asymptote gamma_a(C) of each curve as a thin vertical line in its colour."""
-    u_clip = fig.params["u_clip"]
+    u_clip = fig.params.u_clip
     blocks, curves = [], []
     gamma_a = hom.asymptotic_inclination(np.array(fig.family)) / DEG
     for k, (C, end) in enumerate(zip(fig.family, fig01_ends(fig))):
-        gamma_deg = grid(fig.grid["gamma_deg"], stop=end)
+        gamma_deg = grid(fig.grid.gamma_deg, stop=end)
         u = hom.velocity_zero_lift(gamma_deg * DEG, C)
         blocks.append({"C": C, "gamma_deg": gamma_deg, "u": u})
         # C > 0 is also a horizontal start, at u1 = 1/sqrt(C) (Eq. (34) at gamma = 0)
@@ -145,7 +226,7 @@ def fig01(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 2
-@figure(2, schema=Schema(grid={"C": Grid(C_FIG2)}, check=_checks()),
+@figure(2, schema=Schema(grid=Fig2Grid, params=NoParams, check=_checks()),
         columns={
             "C": ("1", "C, the integration constant of Eq. (34)"),
             "gamma_a_deg": ("deg", "gamma_a, the asymptotic path inclination: the root of "
@@ -153,7 +234,7 @@ def fig01(fig, const):
         }, required=2)
 def fig02(fig, const):
     """Fig. 2: the asymptotic inclination gamma_a(C) (Sec. 4.2); exactly 0 at C = 0."""
-    C = grid(fig.grid["C"])
+    C = grid(fig.grid.C)
     gamma_a = hom.asymptotic_inclination(C) / DEG
     result = long_table(2, ("C", "gamma_a_deg"), [{"C": C, "gamma_a_deg": gamma_a}],
                         [Curve(C, gamma_a)])
@@ -164,18 +245,18 @@ def fig02(fig, const):
 
 # --------------------------------------------------------------------------- Fig. 3
 def _check_fig03(fig):
-    if fig.grid["gamma_deg"].start != 0:
+    if fig.grid.gamma_deg.start != 0:
         fig.fail("must be 0: the launch is horizontal (gamma1 = 0)", "grid", "gamma_deg", "start")
-    if fig.grid["gamma_deg"].n < 20:
+    if fig.grid.gamma_deg.n < 20:
         fig.fail(f"at least 20 points: Eq. (35) is integrated between neighbouring points, got "
-                 f"{fig.grid['gamma_deg'].n}", "grid", "gamma_deg", "n")
+                 f"{fig.grid.gamma_deg.n}", "grid", "gamma_deg", "n")
 
 
 def fig03_ends(fig):
     """The last inclination [deg] of each Fig. 3 path: where eta reaches eta_cut, or the
     grid's stop when the spec gives one above that.  A root that cannot be bracketed is a
     SpecError at eta_cut."""
-    eta_cut, stop = fig.params["eta_cut"], fig.grid["gamma_deg"].stop
+    eta_cut, stop = fig.params.eta_cut, fig.grid.gamma_deg.stop
     ends = []
     for u1 in fig.family:
         try:
@@ -187,11 +268,8 @@ def fig03_ends(fig):
     return ends
 
 
-@figure(3, schema=Schema(family=("u1", NumberList(U1_PATH)),
-                         grid={"gamma_deg": Grid(Bounded(
-                             "an inclination in (-90, 0] deg: the path falls from the "
-                             "horizontal launch", le=0, gt=-90), stop_optional=True)},
-                         params={"eta_cut": ETA_CUT}, check=_checks(_check_fig03)),
+@figure(3, schema=Schema(family=("u1", NumberList(U1_PATH)), grid=Fig3Grid, params=Fig3Params,
+                         check=_checks(_check_fig03)),
         columns={
             "u1": ("1", "u1 = V1/V_R, the launch velocity of the horizontal launch (C = 1/u1^2)"),
             "gamma_deg": ("deg", "gamma, the path inclination along the path (0 at the launch)"),
@@ -204,7 +282,7 @@ def fig03(fig, const):
     drawn with equal scales (xi and eta are the same length unit V_R^2/g)."""
     blocks, curves = [], []
     for k, (u1, end) in enumerate(zip(fig.family, fig03_ends(fig))):
-        gamma_deg = grid(fig.grid["gamma_deg"], stop=end)
+        gamma_deg = grid(fig.grid.gamma_deg, stop=end)
         xi, eta = hom.path_horizontal_launch(gamma_deg * DEG, u1)
         blocks.append({"u1": u1, "gamma_deg": gamma_deg, "xi": xi, "eta": eta})
         curves.append(Curve(xi, eta, family_label(fig, u1), group=k))
@@ -215,7 +293,7 @@ def fig03(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 4
-@figure(4, schema=Schema(grid={"u1": Grid(U1_LAUNCH)}, check=_checks()),
+@figure(4, schema=Schema(grid=Fig4Grid, params=Fig4Params, check=_checks()),
         columns={
             "u1": ("1", "u1 = V1/V_R, the launch velocity of the horizontal launch"),
             "xi_lim": ("1", "xi_lim, the limiting horizontal distance as the path turns "
@@ -223,7 +301,7 @@ def fig03(fig, const):
         }, required=2)
 def fig04(fig, const):
     """Fig. 4: the limiting distance xi_lim(u1) of a horizontal launch (Eq. (35-1))."""
-    u1 = grid(fig.grid["u1"])
+    u1 = grid(fig.grid.u1)
     xi_lim = hom.limiting_distance(u1)
     # labelled so that --overlay (a second labelled curve) gets a legend; alone, it has none
     result = long_table(4, ("u1", "xi_lim"), [{"u1": u1, "xi_lim": xi_lim}],
@@ -233,7 +311,7 @@ def fig04(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 5
-@figure(5, schema=Schema(grid={"u": Grid(U_LEVEL)}, check=_checks()),
+@figure(5, schema=Schema(grid=Fig5Grid, params=NoParams, check=_checks()),
         columns={
             "u": ("1", "u = V/V_R, the velocity over the reference speed of Sec. 4.4"),
             "A": ("1", "A(u) = 1/2 ln(1 + u^4), Eq. (41)"),
@@ -241,7 +319,7 @@ def fig04(fig, const):
         }, required=3)
 def fig05(fig, const):
     """Fig. 5: the functions A(u) and B(u), Eqs. (41)-(42)."""
-    u = grid(fig.grid["u"])
+    u = grid(fig.grid.u)
     A, B = hom.A_function(u), hom.B_function(u)
     curves = [Curve(u, A, "$A(u)$, Eq. (41)", group=0),
               Curve(u, B, "$B(u)$, Eq. (42)", group=1)]
@@ -252,33 +330,16 @@ def fig05(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 6
-SPEED_FIG6 = "a speed in [1, 3000] ft/s: Sec. 4.4 takes a polar with constant coefficients"
-
-
 def _check_fig06(fig):
-    if fig.params["V2_ft_s"] >= fig.params["V1_ft_s"]:
+    if fig.params.V2_ft_s >= fig.params.V1_ft_s:
         fig.fail("V2_ft_s must be below V1_ft_s (the glider decelerates)", "params", "V2_ft_s")
-    g = fig.grid["h_ft"]
+    g = fig.grid.h_ft
     if max(g.start, g.stop) > 65616:
         fig.fail("the standard atmosphere here ends at 65,616 ft (20 km geopotential)",
                  "grid", "h_ft")
 
 
-@figure(6, schema=Schema(
-            grid={"h_ft": Grid(Bounded("an altitude of the standard atmosphere, 0 to 65,616 ft",
-                                       ge=0, le=65616))},
-            params={"wing_loading_lb_ft2": Bounded(
-                        "W/S in [1, 500] lb/ft^2 (gliders about 5, jet transports about 100)",
-                        ge=1, le=500),
-                    "CD0": Bounded("C_D0 of the polar C_D = C_D0 + K C_L^2 in [0.001, 1]",
-                                   ge=0.001, le=1),
-                    "K": Bounded("K of the polar C_D = C_D0 + K C_L^2 in [0.001, 1]",
-                                 ge=0.001, le=1),
-                    "V1_ft_s": Bounded(SPEED_FIG6, ge=1, le=3000),
-                    "V2_ft_s": Bounded(SPEED_FIG6, ge=1, le=3000),
-                    "CL_max": Bounded("a maximum lift coefficient in (0, 5] (transports: about "
-                                      "1.5 clean, 2.5-3 with flaps)", gt=0, le=5)},
-            check=_checks(_check_fig06)),
+@figure(6, schema=Schema(grid=Fig6Grid, params=Fig6Params, check=_checks(_check_fig06)),
         columns={
             "h_ft": ("ft", "h, the (geopotential) altitude of the level flight"),
             "X_mi": ("mi", "X2 - X1, the deceleration distance in statute miles, Eq. (43)"),
@@ -299,10 +360,9 @@ def fig06(fig, const):
     (:func:`~glidecli.solver.homogeneous.deceleration_maxima`) and the altitudes where the
     lift coefficient at V2 (Eq. (38)) exceeds CL_max shaded."""
     p = fig.params
-    WS, CD0, K, V1, V2 = (p[k] for k in ("wing_loading_lb_ft2", "CD0", "K", "V1_ft_s",
-                                         "V2_ft_s"))
-    g_ft = const["g_ft_s2"]
-    h = grid(fig.grid["h_ft"])
+    WS, CD0, K, V1, V2 = p.wing_loading_lb_ft2, p.CD0, p.K, p.V1_ft_s, p.V2_ft_s
+    g_ft = const.g_ft_s2
+    h = grid(fig.grid.h_ft)
     rho = density_slug_ft3(h)
     X_ft, t_s = hom.level_deceleration(V1, V2, rho, WS, CD0, K, g_ft)
     VR = hom.reference_speed_level(WS, rho, CD0, K)
@@ -325,12 +385,12 @@ def fig06(fig, const):
     if found:
         result.annotations.append(Annotation(0.03, 0.9, "circles: " + ",\n".join(found),
                                              align="left"))
-    h_stall = hom.stall_altitude(V2, WS, p["CL_max"])
+    h_stall = hom.stall_altitude(V2, WS, p.CL_max)
     if np.isfinite(h_stall) and h_stall < hi:
         result.spans.append(Span(max(h_stall, lo), hi))
         result.annotations.append(Annotation(
             0.985, 0.08, f"shaded: $C_L$ at $V_2$ above\n$C_{{L,\\max}}$ = "
-                         f"{display_number(p['CL_max'])}, Eq. (38)", align="right"))
+                         f"{display_number(p.CL_max)}, Eq. (38)", align="right"))
     result.note = (f"Level flight from $V_1$ = {display_number(V1)} ft/s to $V_2$ = "
                    f"{display_number(V2)} ft/s; $W/S$ = {display_number(WS)} lb/ft$^2$, polar "
                    f"$C_D = {display_number(CD0)} + {display_number(K)}\\,C_L^2$.\n"

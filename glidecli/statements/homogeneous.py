@@ -16,10 +16,10 @@ def jet_transport_distances(spec):
     from ..solver.atmosphere import density_slug_ft3
     from ..solver.homogeneous import level_deceleration
 
-    p, g = _fig_params(spec, 6).params, spec.constants["g_ft_s2"]
-    X, _ = level_deceleration(p["V1_ft_s"], p["V2_ft_s"],
+    p, g = _fig_params(spec, 6).params, spec.constants.g_ft_s2
+    X, _ = level_deceleration(p.V1_ft_s, p.V2_ft_s,
                               density_slug_ft3(np.array([0.0, 30000.0])),
-                              p["wing_loading_lb_ft2"], p["CD0"], p["K"], g)
+                              p.wing_loading_lb_ft2, p.CD0, p.K, g)
     return X / FT_PER_MILE
 
 
@@ -38,10 +38,10 @@ def jet_transport_turnover(spec):
     from ..solver.atmosphere import density_slug_ft3
     from ..solver.homogeneous import level_deceleration
 
-    p, g = _fig_params(spec, 6).params, spec.constants["g_ft_s2"]
+    p, g = _fig_params(spec, 6).params, spec.constants.g_ft_s2
     h = np.linspace(0.0, 65000.0, 65001)
-    X, t = level_deceleration(p["V1_ft_s"], p["V2_ft_s"], density_slug_ft3(h),
-                              p["wing_loading_lb_ft2"], p["CD0"], p["K"], g)
+    X, t = level_deceleration(p.V1_ft_s, p.V2_ft_s, density_slug_ft3(h),
+                              p.wing_loading_lb_ft2, p.CD0, p.K, g)
     return float(h[np.argmax(X)]), float(h[np.argmax(t)])
 
 

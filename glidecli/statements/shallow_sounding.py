@@ -26,10 +26,10 @@ def flattest_and_slowest_descent(CD0, K):
 
 def claim_flattest_descent(spec):
     p = _fig_params(spec, 6).params
-    d = flattest_and_slowest_descent(p["CD0"], p["K"])
+    d = flattest_and_slowest_descent(p.CD0, p.K)
     return Finding(f"C_L = {d['CL_flattest']:.3f} (flattest) vs {d['CL_slowest']:.3f} (slowest); "
                    f"speed ratio {d['speed_ratio']:.3f} = 3^(1/4)", HOLDS,
-                   f"parabolic polar of Fig. 6 (C_D0 = {p['CD0']:g}, K = {p['K']:g})")
+                   f"parabolic polar of Fig. 6 (C_D0 = {p.CD0:g}, K = {p.K:g})")
 
 
 # --------------------------------------------------------------------------- Sec. 5.2
