@@ -386,7 +386,7 @@ def test_the_validation_inputs_are_declared_by_the_checks_and_applied_at_one_doo
 
 
 # issue 33: the sections whose figure entries are typed
-TYPED_SECTIONS = ("homogeneous", "reentry", "skip")
+TYPED_SECTIONS = ("homogeneous", "reentry", "shallow_sounding", "skip")
 
 
 def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
@@ -414,9 +414,7 @@ def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
         for layer in ("figures", "checks", "statements"):
             text = (PACKAGE / layer / f"{section}.py").read_text(encoding="utf-8")
             assert not lookup.search(text), (layer, section, lookup.search(text))
-    sections = {definition.schema.typed for number, definition in registry().items()
-                if number <= 6 or 12 <= number <= 31}
-    assert sections == {True}
+    assert {definition.schema.typed for definition in registry().values()} == {True}
 
 
 @pytest.mark.slow

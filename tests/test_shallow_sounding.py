@@ -20,8 +20,8 @@ from scipy.integrate import quad, solve_ivp
 from scipy.optimize import brentq
 from scipy.special import exp1
 
-from glidecli.checks import verify_function
-from glidecli.pipeline import prepared
+from glidecli.checks import check_subject, verify_function
+from glidecli.pipeline import validate_all
 from glidecli.spec import SpecError, default_spec_text, load_spec
 from glidecli.units import DEG
 
@@ -277,6 +277,12 @@ MEASURED_GAMMA_DEV = [0.0612, 0.0313, 0.0210, 0.0158, 0.0106, 0.0079]
 
 
 @pytest.mark.slow
+def _subject(spec, number, **changes):
+    """What figure ``number``'s check receives (its entry, with ``changes``, and its inputs)."""
+    chk = check_subject(spec, number)
+    return dataclasses.replace(chk, entry=dataclasses.replace(chk.entry, **changes))
+
+
 @pytest.mark.parametrize("E,measured", list(zip(E_FIG8, MEASURED_GAMMA_DEV)))
 def test_fig08_shallow_path_against_full_equations(figure, spec, E, measured):
     """How far the shallow path is from Eqs. (45) started on it: gamma within 0.35/E (relative)
@@ -288,8 +294,7 @@ def test_fig08_shallow_path_against_full_equations(figure, spec, E, measured):
     assert dev == pytest.approx(measured, abs=5e-4)
     assert run[2, -1] == pytest.approx(0.1, abs=1e-3)       # reached the ground near u = 0.1
     if E == 10:
-        fig, _ = figure(8)
-        (check,) = verify_function(8)(dataclasses.replace(fig, family=(E,)), spec.constants)
+        (check,) = verify_function(8)(_subject(spec, 8, family=(E,)), spec.constants)
         assert check.curve == "E = 10"
         assert check.validation == pytest.approx(dev, rel=0.01)
         assert check.verification < 1e-9
@@ -326,7 +331,7 @@ def test_fig09_shallow_path_against_full_equations():
 
 
 @pytest.mark.slow
-def test_verify_catches_a_perturbed_closed_form(figure, monkeypatch):
+def test_verify_catches_a_perturbed_closed_form(spec, monkeypatch):
     """Verify's rows of Figs. 8 and 10 are tight, and a closed form off by 1e-4 shows in them.
     Fig. 8's verification numbers come from Eqs. (48) as a DAE alone: its runs of Eqs. (45)
     (the validation, ~8 CPU-s, tested in test_fig08_shallow_path_against_full_equations) are
@@ -337,20 +342,19 @@ def test_verify_catches_a_perturbed_closed_form(figure, monkeypatch):
     from glidecli.solver import shallow as sh
     from glidecli.solver import sounding as snd
 
-    const = {"lambda_ft": 23200, "g_ft_s2": 32.174}
-    fig8, _ = figure(8)
-    fig10, _ = figure(10)
+    const = spec.constants
+    fig8, fig10 = _subject(spec, 8), _subject(spec, 10)
     with monkeypatch.context() as patch:
         far = np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.5], [1.0, 1.0], [0.0, 1.0]])
         patch.setattr(chk, "full_run", lambda *args, **kwargs: far)   # (xi, eta, u, gamma, tau)
         rows8 = verify_function(8)(fig8, const)
-    assert [c.curve for c in rows8] == [f"E = {E:g}" for E in fig8.family]
+    assert [c.curve for c in rows8] == [f"E = {E:g}" for E in fig8.entry.family]
     assert min(c.validation for c in rows8) > 1             # the stand-in's, not the DAE's
     good8 = max(c.verification for c in rows8)
     good10 = max(c.verification for c in verify_function(10)(fig10, const))
     assert good8 < 1e-9 and good10 < 1e-9
-    cheapest8 = dataclasses.replace(fig8, family=(min(fig8.family),))
-    assert min(fig8.family) == 5
+    cheapest8 = _subject(spec, 8, family=(min(fig8.entry.family),))
+    assert min(fig8.entry.family) == 5
     incl, climb = sh.shallow_inclination, snd.peak_climb
     monkeypatch.setattr(sh, "shallow_inclination", lambda u, E: incl(u, E) * (1 + 1e-4))
     monkeypatch.setattr(snd, "peak_climb", lambda *a: climb(*a) * (1 + 1e-4))
@@ -367,7 +371,7 @@ def test_a_failed_integration_is_an_error_that_names_the_figure(figure, spec, mo
     from glidecli.checks import shallow_sounding as chk
     from glidecli.motion import IntegrationError, integrate
 
-    fig8, _ = figure(8)
+    fig8 = _subject(spec, 8)
     const = spec.constants
     with pytest.raises(IntegrationError, match=r"^fig 8, E = 10: Eqs\. \(45\): more than 50 "):
         chk.full_run(1.0, 0.1, 100.0, 10.0, 0.0, "fig 8, E = 10: Eqs. (45)", budget=50)
@@ -461,7 +465,7 @@ def test_fig10_tiny_pi2_at_u1_10(figure):
 @pytest.mark.parametrize("eta1", [0.0, 1.0, 2.0, 4.0])
 def test_fig11_absolute_peak_matches_integration(figure, eta1):
     fig, res = figure(11)
-    K_D = fig.params["K_D"]
+    K_D = fig.params.K_D
     assert K_D == 0.1
     m = curves_of(res, "eta1")[eta1]
     u1, eta2 = res.column("u1")[m], res.column("eta2")[m]
@@ -557,7 +561,7 @@ def spec_with(tmp_path, old, new):
 def test_spec_errors_name_the_key(tmp_path, number, old, new, key, words):
     spec = spec_with(tmp_path, old, new)
     with pytest.raises(SpecError) as info:
-        prepared(spec, number)
+        validate_all(spec, [number])
     assert info.value.key.startswith(key) and words in info.value.message
 
 
@@ -601,7 +605,7 @@ def test_sounding_exact_at_u1_zero(figure):
         for value, m in curves_of(res, fam).items():
             k = np.nonzero(m)[0][0]
             assert res.column("u1")[k] == 0
-            eta1 = value if fam == "eta1" else fig.params["eta1"]
+            eta1 = value if fam == "eta1" else fig.params.eta1
             assert res.column("eta2")[k] == eta1 and res.column("h2_ft")[k] == eta1 * 23200
             assert res.column("climb_over_vacuum")[k] == 1.0
     peak = snd.peak_solution(np.array([0.0, 3.0]), 0.1, 1.7)
@@ -737,7 +741,7 @@ def test_bounds_fail_at_their_key(tmp_path, number, old, new, key, words):
     """Each bound: a SpecError at figures.N.<key> saying the range and why, on one line."""
     spec = spec_with(tmp_path, old, new)
     with pytest.raises(SpecError) as info:
-        prepared(spec, number)
+        validate_all(spec, [number])
     err = info.value
     assert err.key == f"figures.{number}.{key}", str(err)
     for word in words:

@@ -74,16 +74,17 @@ class Checked(Generic[EntryT, InputsT]):
 @dataclass(frozen=True)
 class Budget:
     """What the validation runs of one figure may spend together: ``cost(fig)`` estimates
-    their right-hand-side evaluations from the validated entry; above ``limit`` the spec is
+    their right-hand-side evaluations from the validated entry (a typed figure's
+    :class:`Checked`); above ``limit`` the spec is
     refused (SpecError at ``key``, under ``figures.N``) before any work, naming the
     ``equations`` integrated and a ``remedy``."""
-    cost: Callable[[FigureSpec], float]
+    cost: Callable[[Any], float]
     limit: int
     key: tuple[Any, ...]
     equations: str
     remedy: str
 
-    def enforce(self, fig: FigureSpec) -> None:
+    def enforce(self, fig: FigureSpec | Checked[Any, Any]) -> None:
         cost = self.cost(fig)
         if cost > self.limit:
             fig.fail(f"the validation runs of {self.equations} would take about {cost:,.0f} "
@@ -236,7 +237,7 @@ def checked(entry: FigureSpec) -> Checked[FigureSpec, Any]:
         if callable(step):
             step(subject)
     if declared.budget is not None:
-        raise RuntimeError(f"figure {entry.number}: a budget of typed inputs is not supported")
+        declared.budget.enforce(subject)
     return subject
 
 

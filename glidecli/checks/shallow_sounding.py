@@ -12,6 +12,8 @@ which set the run's length (an IntegrationError then says which key to change).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..figures.shallow_sounding import (
@@ -29,7 +31,7 @@ from ..motion import event, integrate
 from ..motion.equations import exponential_timed_rhs, shallow_dae_rhs, vertical_rhs
 from ..results import OVERLAY_LABEL, Check, grid, overlay_curve
 from ..solver import shallow as sh
-from ..spec import Number
+from ..spec import Number, declared
 from ..units import DEG, max_relative_deviation
 from . import Budget, overlays, verifies
 
@@ -53,9 +55,37 @@ LIFT_GROUND = Number(gt=0, le=K_L_GROUND_MAX,
                      why=f"K_L of Eq. (47) up to {K_L_GROUND_MAX}: the validation run ends on the "
                      f"ground at u = 1/sqrt(K_L), which must stay >= {U_LOW} (below, the runs "
                      "take minutes)")
-PEAK_CHECKS = {"n_points": Number(ge=2, le=MAX_CHECK_POINTS, integer=True,
-                                  why=f"u1 values per curve at which two paths are integrated to "
-                                  f"the apex: 2 to {MAX_CHECK_POINTS}")}
+
+
+@dataclass(frozen=True)
+class ShallowFamilyInputs:
+    """Fig. 7: the lift-to-drag ratio of the validation runs and the speed they start at."""
+    E: float = declared(LIFT_DRAG)
+    u_start: float = declared(START_SPEED)
+
+
+@dataclass(frozen=True)
+class GroundInputs:
+    """Fig. 8: the lift factor of the validation runs (they end on the ground) and their
+    start."""
+    K_L: float = declared(LIFT_GROUND)
+    u_start: float = declared(START_SPEED)
+
+
+@dataclass(frozen=True)
+class ShallowInputs:
+    """Fig. 9: the lift factor and lift-to-drag ratio of the validation run and its start."""
+    K_L: float = declared(LIFT)
+    E: float = declared(LIFT_DRAG)
+    u_start: float = declared(START_SPEED)
+
+
+@dataclass(frozen=True)
+class PeakInputs:
+    """Figs. 10-11: the u1 values per curve at which two paths are integrated to the apex."""
+    n_points: int = declared(Number(ge=2, le=MAX_CHECK_POINTS, integer=True,
+                                    why=f"u1 values per curve at which two paths are integrated "
+                                    f"to the apex: 2 to {MAX_CHECK_POINTS}"))
 
 # A validation run of Eqs. (45) from the shallow path down to speed u_low costs about
 # RUN_COST * E / u_low^2 evaluations (measured: 390,000 at E = 100, u_low = 0.05, ~4 s); the
@@ -76,49 +106,56 @@ def _shallow_budget(runs, *key):
                   "Eqs. (45)", "fewer values, a smaller E or a higher grid start")
 
 
-def validation_low(fig):
+def validation_low(chk):
     """Figs. 8-9: the speed where the validation runs end, the grid start or the ground
     (Eq. 49 at eta = 0), whichever is higher."""
-    ground = float(sh.shallow_speed_at_altitude(0.0, fig.validation["K_L"]))
-    return max(fig.grid["u"].start, ground)
+    fig, v = chk.entry, chk.inputs
+    ground = float(sh.shallow_speed_at_altitude(0.0, v.K_L))
+    return max(fig.grid.u.start, ground)
 
 
-def _runs_fig07(fig):
+def _runs_fig07(chk):
     """Fig. 7: one validation run per K_L, from u_start down to the curve's first speed."""
-    return [(fig.validation["E"], max(floor_speed(fig, K_L), fig.grid["u"].start))
+    fig, v = chk.entry, chk.inputs
+    return [(v.E, max(floor_speed(fig, K_L), fig.grid.u.start))
             for K_L in fig.family]
 
 
-def _runs_fig08(fig):
+def _runs_fig08(chk):
     """Fig. 8: one validation run per E of the family, down to :func:`validation_low`."""
-    return [(E, validation_low(fig)) for E in fig.family]
+    fig = chk.entry
+    return [(E, validation_low(chk)) for E in fig.family]
 
 
-def _runs_fig09(fig):
+def _runs_fig09(chk):
     """Fig. 9: one validation run at validation.E, down to :func:`validation_low`."""
-    return [(fig.validation["E"], validation_low(fig))]
+    v = chk.inputs
+    return [(v.E, validation_low(chk))]
 
 
-def _check_start_fig07(fig):
+def _check_start_fig07(chk):
     """Fig. 7: the validation runs start above the first speed of every curve."""
+    fig, v = chk.entry, chk.inputs
     for K_L in fig.family:
-        first = max(floor_speed(fig, K_L), fig.grid["u"].start)
-        if fig.validation["u_start"] <= first:
+        first = max(floor_speed(fig, K_L), fig.grid.u.start)
+        if v.u_start <= first:
             fig.fail(f"must be above the first speed of every curve ({first:.4g}"
                      f" for K_L = {K_L:g})", "validation", "u_start")
 
 
-def _check_low_end(fig):
+def _check_low_end(chk):
     """Figs. 8-9: the validation run starts above the grid start and above the ground."""
-    low = validation_low(fig)
-    if fig.validation["u_start"] <= low:
+    fig, v = chk.entry, chk.inputs
+    low = validation_low(chk)
+    if v.u_start <= low:
         fig.fail(f"must be above {low:.4g} (the grid start and the ground speed 1/sqrt(K_L))",
                  "validation", "u_start")
 
 
-def _check_points_fig10_11(fig):
+def _check_points_fig10_11(chk):
     """Figs. 10-11: the check points are grid points."""
-    if fig.validation["n_points"] > fig.grid["u1"].n:
+    fig, v = chk.entry, chk.inputs
+    if v.n_points > fig.grid.u1.n:
         fig.fail("cannot exceed the grid's n", "validation", "n_points")
 
 
@@ -199,14 +236,15 @@ def full_apex(u1, K_D, eta1, what, **limits):
 
 
 # --------------------------------------------------------------------------- Figs. 7-9
-@verifies(7, validation={"E": LIFT_DRAG, "u_start": START_SPEED}, check=_check_start_fig07,
+@verifies(7, validation=ShallowFamilyInputs, check=_check_start_fig07,
           budget=_shallow_budget(_runs_fig07, "validation", "E"))
-def verify07(fig, const):
+def verify07(chk, const):
     """Eq. (49) against Eqs. (48) as a DAE and against Eqs. (45), one row per K_L."""
-    E, u0 = fig.validation["E"], fig.validation["u_start"]
+    fig, v = chk.entry, chk.inputs
+    E, u0 = v.E, v.u_start
     checks, why = [], keys(7, "validation", "grid.u.start")
     for K_L in fig.family:
-        low, eta_min = fig07_start(fig, K_L), fig.params["eta_min"]
+        low, eta_min = fig07_start(fig, K_L), fig.params.eta_min
         xi, sigma, u, tau = dae_run(u0, low, K_L, E,
                                     f"fig 7, K_L = {K_L:g}: Eqs. (48) as a DAE{why}")
         ver = np.max(np.abs(-np.log(sigma) - sh.shallow_altitude(u, K_L)))
@@ -220,13 +258,14 @@ def verify07(fig, const):
     return checks
 
 
-@verifies(8, validation={"K_L": LIFT_GROUND, "u_start": START_SPEED}, check=_check_low_end,
+@verifies(8, validation=GroundInputs, check=_check_low_end,
           budget=_shallow_budget(_runs_fig08, "family", "E"))
-def verify08(fig, const):
+def verify08(chk, const):
     """Eq. (50) against the algebraic gamma of Eqs. (48) as a DAE and against Eqs. (45), one
     row per E."""
-    K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
-    low, checks, why = validation_low(fig), [], keys(8, "family.E", "validation")
+    fig, v = chk.entry, chk.inputs
+    K_L, u0 = v.K_L, v.u_start
+    low, checks, why = validation_low(chk), [], keys(8, "family.E", "validation")
     for E in fig.family:
         xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 8, E = {E:g}: Eqs. (48) as a DAE{why}")
         gamma_dae = sh.dae_inclination(u, sigma, K_L / E)
@@ -240,14 +279,14 @@ def verify08(fig, const):
     return checks
 
 
-@verifies(9, validation={"K_L": LIFT, "E": LIFT_DRAG, "u_start": START_SPEED},
+@verifies(9, validation=ShallowInputs,
           check=_check_low_end, budget=_shallow_budget(_runs_fig09, "validation", "E"))
-def verify09(fig, const):
+def verify09(chk, const):
     """Eqs. (51)-(52): xi/E and tau/E along Eqs. (48) as a DAE and along Eqs. (45) against
     alpha(u) and beta(u), relative to the functions' range."""
-    v = fig.validation
-    K_L, E, u0 = v["K_L"], v["E"], v["u_start"]
-    low, why = validation_low(fig), keys(9, "validation", "grid.u.start")
+    v = chk.inputs
+    K_L, E, u0 = v.K_L, v.E, v.u_start
+    low, why = validation_low(chk), keys(9, "validation", "grid.u.start")
     dae = dae_run(u0, low, K_L, E, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (48) as a DAE{why}")
     full = full_run(u0, low, K_L, E, 0.0, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (45){why}")
     checks = []
@@ -267,12 +306,13 @@ def verify09(fig, const):
 
 
 @overlays(7)
-def overlay07(fig, const):
+def overlay07(chk, const):
     """Eqs. (45) from the shallow path at u_start, eta against u, one curve per K_L."""
-    E, u0 = fig.validation["E"], fig.validation["u_start"]
+    fig, v = chk.entry, chk.inputs
+    E, u0 = v.E, v.u_start
     curves = []
     for k, K_L in enumerate(fig.family):
-        run = full_run(u0, fig07_start(fig, K_L), K_L, E, fig.params["eta_min"],
+        run = full_run(u0, fig07_start(fig, K_L), K_L, E, fig.params.eta_min,
                        f"fig 7 overlay, K_L = {K_L:g}: Eqs. (45)"
                        + keys(7, "validation", "grid.u.start"))
         curves.append(overlay_curve(run[2], run[1], OVERLAY_LABEL if k == 0 else None, group=k))
@@ -280,12 +320,13 @@ def overlay07(fig, const):
 
 
 @overlays(8)
-def overlay08(fig, const):
+def overlay08(chk, const):
     """Eqs. (45) from the shallow path at u_start, gamma (deg) against u, one curve per E."""
-    K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
+    fig, v = chk.entry, chk.inputs
+    K_L, u0 = v.K_L, v.u_start
     curves = []
     for k, E in enumerate(fig.family):
-        run = full_run(u0, validation_low(fig), K_L, E, 0.0,
+        run = full_run(u0, validation_low(chk), K_L, E, 0.0,
                        f"fig 8 overlay, E = {E:g}: Eqs. (45)" + keys(8, "family.E", "validation"))
         curves.append(overlay_curve(run[2], run[3] / DEG, OVERLAY_LABEL if k == 0 else None,
                                     group=k))
@@ -293,25 +334,26 @@ def overlay08(fig, const):
 
 
 @overlays(9)
-def overlay09(fig, const):
+def overlay09(chk, const):
     """Eqs. (45) from the shallow path at u_start: xi/E and tau/E shifted to alpha and beta at
     u_start."""
-    v = fig.validation
-    u0 = v["u_start"]
-    run = full_run(u0, validation_low(fig), v["K_L"], v["E"], 0.0,
+    v = chk.inputs
+    u0 = v.u_start
+    run = full_run(u0, validation_low(chk), v.K_L, v.E, 0.0,
                    f"fig 9 overlay, K_L = {v['K_L']:g}, E = {v['E']:g}: Eqs. (45)"
                    + keys(9, "validation", "grid.u.start"))
-    return [overlay_curve(run[2], (run[0] - run[0][0]) / v["E"] + sh.alpha_function(u0),
+    return [overlay_curve(run[2], (run[0] - run[0][0]) / v.E + sh.alpha_function(u0),
                           OVERLAY_LABEL, group=0),
-            overlay_curve(run[2], (run[4] - run[4][0]) / v["E"] + sh.beta_function(u0),
+            overlay_curve(run[2], (run[4] - run[4][0]) / v.E + sh.beta_function(u0),
                           None, group=1)]
 
 
 # --------------------------------------------------------------------------- Figs. 10-11
-def _check_points(fig):
+def _check_points(chk):
     """Grid indices (u1 > 0) at which the peak is integrated for verify and the overlay."""
-    u1 = grid(fig.grid["u1"])
-    idx = np.unique(np.linspace(0, len(u1) - 1, fig.validation["n_points"]).round().astype(int))
+    fig, v = chk.entry, chk.inputs
+    u1 = grid(fig.grid.u1)
+    idx = np.unique(np.linspace(0, len(u1) - 1, v.n_points).round().astype(int))
     return u1, idx[u1[idx] > 0]
 
 
@@ -320,8 +362,8 @@ def _peak_keys(number, family_col):
     return keys(number, "grid.u1", drag)
 
 
-def _verify_peaks(number, fig, res, family_col, cases):
-    u1, idx = _check_points(fig)
+def _verify_peaks(number, chk, res, family_col, cases):
+    u1, idx = _check_points(chk)
     checks, why = [], _peak_keys(number, family_col)
     for fam, K_D, eta1 in cases:
         m = res.column(family_col) == fam
@@ -343,22 +385,24 @@ def _verify_peaks(number, fig, res, family_col, cases):
     return checks
 
 
-@verifies(10, validation=PEAK_CHECKS, check=_check_points_fig10_11)
-def verify10(fig, const):
+@verifies(10, validation=PeakInputs, check=_check_points_fig10_11)
+def verify10(chk, const):
     """The peak of Fig. 10 against Eqs. (57) and Eqs. (45) integrated to the apex, per K_D."""
-    eta1 = fig.params["eta1"]
-    return _verify_peaks(10, fig, fig10(fig, const), "K_D", [(K, K, eta1) for K in fig.family])
+    fig = chk.entry
+    eta1 = fig.params.eta1
+    return _verify_peaks(10, chk, fig10(fig, const), "K_D", [(K, K, eta1) for K in fig.family])
 
 
-@verifies(11, validation=PEAK_CHECKS, check=_check_points_fig10_11)
-def verify11(fig, const):
+@verifies(11, validation=PeakInputs, check=_check_points_fig10_11)
+def verify11(chk, const):
     """The peak of Fig. 11 against Eqs. (57) and Eqs. (45) integrated to the apex, per eta1."""
-    K_D = fig.params["K_D"]
-    return _verify_peaks(11, fig, fig11(fig, const), "eta1", [(e, K_D, e) for e in fig.family])
+    fig = chk.entry
+    K_D = fig.params.K_D
+    return _verify_peaks(11, chk, fig11(fig, const), "eta1", [(e, K_D, e) for e in fig.family])
 
 
-def _overlay_peaks(number, fig, family_col, cases):
-    u1, idx = _check_points(fig)
+def _overlay_peaks(number, chk, family_col, cases):
+    u1, idx = _check_points(chk)
     return [overlay_curve(u1[idx], [full_apex(u1[j], K_D, eta1,
                                               f"fig {number} overlay, {family_col} = {fam:g}, "
                                               f"u1 = {u1[j]:g}: Eqs. (45) to the apex"
@@ -369,14 +413,16 @@ def _overlay_peaks(number, fig, family_col, cases):
 
 
 @overlays(10)
-def overlay10(fig, const):
+def overlay10(chk, const):
     """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per K_D."""
-    eta1 = fig.params["eta1"]
-    return _overlay_peaks(10, fig, "K_D", [(K, K, eta1) for K in fig.family])
+    fig = chk.entry
+    eta1 = fig.params.eta1
+    return _overlay_peaks(10, chk, "K_D", [(K, K, eta1) for K in fig.family])
 
 
 @overlays(11)
-def overlay11(fig, const):
+def overlay11(chk, const):
     """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per eta1."""
-    K_D = fig.params["K_D"]
-    return _overlay_peaks(11, fig, "eta1", [(e, K_D, e) for e in fig.family])
+    fig = chk.entry
+    K_D = fig.params.K_D
+    return _overlay_peaks(11, chk, "eta1", [(e, K_D, e) for e in fig.family])

@@ -24,6 +24,7 @@ conditions and the budget of the validation runs are declared by the checks
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,7 +42,7 @@ from ..results import (
 )
 from ..solver import shallow as sh
 from ..solver import sounding as snd
-from ..spec import Grid, Number, NumberList, Schema
+from ..spec import Grid, GridSpec, NoParams, Number, NumberList, Schema, declared
 from ..units import DEG, reference_speed_sec5
 from . import figure
 
@@ -70,8 +71,45 @@ DRAG = Number(ge=0, le=100,
 ALTITUDE = Number(ge=0, le=50,
                   why="eta = h/lambda from 0 (the ground) to 50 (sigma = 2e-22: no atmosphere "
                   "left)")
-SPEED_GRID = {"u": Grid(SPEED_LOG)}
-LAUNCH_GRID = {"u1": Grid(LAUNCH_SPEED)}
+
+
+# --------------------------------------------------------------------------- typed entries
+@dataclass(frozen=True)
+class SpeedGrid:
+    """Figs. 7, 9: the speed u along the shallow path (from U_LOW: the validation runs)."""
+    u: GridSpec = declared(Grid(SPEED_LOG))
+
+
+@dataclass(frozen=True)
+class SpeedFromZeroGrid:
+    """Fig. 8: the speed u along the shallow path, from 0."""
+    u: GridSpec = declared(Grid(SPEED_ZERO))
+
+
+@dataclass(frozen=True)
+class LaunchGrid:
+    """Figs. 10, 11: the launch speed u1 of the vertical sounding."""
+    u1: GridSpec = declared(Grid(LAUNCH_SPEED))
+
+
+@dataclass(frozen=True)
+class FloorParams:
+    """Fig. 7: the floor eta_min (the curves are drawn only where eta >= eta_min)."""
+    eta_min: float = declared(ALTITUDE)
+
+
+@dataclass(frozen=True)
+class LaunchAltitude:
+    """Fig. 10: the launch altitude eta1 of every curve."""
+    eta1: float = declared(ALTITUDE)
+
+
+@dataclass(frozen=True)
+class LaunchDrag:
+    """Fig. 11: the drag factor K_D of every curve."""
+    K_D: float = declared(DRAG)
+
+
 
 SPEED = ("1", "u = V / sqrt(lambda g), nondimensional velocity (Sec. 5)")
 V_FT_S = ("ft/s", "V = u sqrt(lambda g), the velocity")
@@ -83,7 +121,7 @@ def speed_note(const):
     constants."""
     return (r"$u = V/\sqrt{\lambda g}$, $\sqrt{\lambda g}$ = "
             f"{reference_speed_sec5(const):,.0f} ft/s; "
-            rf"$\eta = h/\lambda$, $\lambda$ = {const['lambda_ft']:,.0f} ft")
+            rf"$\eta = h/\lambda$, $\lambda$ = {const.lambda_ft:,.0f} ft")
 
 
 def speed_axis(const, symbol="V"):
@@ -93,32 +131,32 @@ def speed_axis(const, symbol="V"):
 
 def altitude_axis(const, label="altitude $h$ (1,000 ft)"):
     """Right axis: h = eta lambda in thousands of ft."""
-    return SecondaryAxis("y", const["lambda_ft"] / 1000.0, label)
+    return SecondaryAxis("y", const.lambda_ft / 1000.0, label)
 
 
 # --------------------------------------------------------------------------- checks of the spec
-def _check_increasing(fig, name):
-    g = fig.grid[name]
+def _check_increasing(fig, g, name):
+    """The grid ``g`` (key ``name``) must run upwards."""
     if g.stop <= g.start:
         fig.fail("stop must be above start", "grid", name, "stop")
 
 
 def _check_u(fig):
-    _check_increasing(fig, "u")
+    _check_increasing(fig, fig.grid.u, "u")
 
 
 def _check_u1(fig):
-    _check_increasing(fig, "u1")
+    _check_increasing(fig, fig.grid.u1, "u1")
 
 
 def floor_speed(fig, K_L):
     """Fig. 7: the speed where the shallow path of ``K_L`` is at eta_min, Eq. (49) inverted."""
-    return float(sh.shallow_speed_at_altitude(fig.params["eta_min"], K_L))
+    return float(sh.shallow_speed_at_altitude(fig.params.eta_min, K_L))
 
 
 def _check_fig07(fig):
-    _check_increasing(fig, "u")
-    stop = fig.grid["u"].stop
+    _check_increasing(fig, fig.grid.u, "u")
+    stop = fig.grid.u.stop
     for i, K_L in enumerate(fig.family):
         u0 = floor_speed(fig, K_L)
         if u0 >= stop:
@@ -131,15 +169,15 @@ def fig07_start(fig, K_L):
     """The first speed of the K_L curve of Fig. 7: the grid start, or the speed where the
     shallow path is at eta_min (Eq. (49) inverted: the ground for eta_min = 0) if that is
     higher."""
-    return max(fig.grid["u"].start, floor_speed(fig, K_L))
+    return max(fig.grid.u.start, floor_speed(fig, K_L))
 
 
 def fig07_floor_marks(fig):
     """Fig. 7: the points (u, eta_min) where a curve starts on the floor, Eq. (49) inverted
     (not where the grid start cuts it): {family index: Mark}."""
-    eta_min = fig.params["eta_min"]
+    eta_min = fig.params.eta_min
     return {k: Mark(floor_speed(fig, K_L), eta_min, group=k)
-            for k, K_L in enumerate(fig.family) if floor_speed(fig, K_L) >= fig.grid["u"].start}
+            for k, K_L in enumerate(fig.family) if floor_speed(fig, K_L) >= fig.grid.u.start}
 
 
 FIG07_COLUMNS = {
@@ -152,20 +190,20 @@ FIG07_COLUMNS = {
 }
 
 
-@figure(7, schema=Schema(family=("K_L", NumberList(LIFT)), grid=SPEED_GRID,
-                         params={"eta_min": ALTITUDE}, check=_check_fig07),
+@figure(7, schema=Schema(family=("K_L", NumberList(LIFT)), grid=SpeedGrid, params=FloorParams,
+                         check=_check_fig07),
         columns=FIG07_COLUMNS, required=3)
 def fig07(fig, const):
     """Eq. (49), eta(u) of the shallow path, one curve per K_L, only where eta >= eta_min; a
     curve that starts on the floor starts at exactly eta = eta_min
     (:func:`glidecli.solver.shallow.shallow_altitude_above`)."""
-    g, VR, eta_min = fig.grid["u"], reference_speed_sec5(const), fig.params["eta_min"]
+    g, VR, eta_min = fig.grid.u, reference_speed_sec5(const), fig.params.eta_min
     blocks, curves = [], []
     for k, K_L in enumerate(fig.family):
         u = grid(dataclasses.replace(g, start=fig07_start(fig, K_L)))
         eta = sh.shallow_altitude_above(u, K_L, eta_min)
         blocks.append({"K_L": K_L, "u": u, "eta": eta, "V_ft_s": u * VR,
-                       "h_ft": eta * const["lambda_ft"]})
+                       "h_ft": eta * const.lambda_ft})
         curves.append(Curve(u, eta, family_label(fig, K_L), group=k))
     result = long_table(7, tuple(FIG07_COLUMNS), blocks, curves)
     result.marks = list(fig07_floor_marks(fig).values())
@@ -201,12 +239,12 @@ FIG08_COLUMNS = {
 }
 
 
-@figure(8, schema=Schema(family=("E", NumberList(LIFT_DRAG)),
-                         grid={"u": Grid(SPEED_ZERO)}, check=_check_u),
+@figure(8, schema=Schema(family=("E", NumberList(LIFT_DRAG)), grid=SpeedFromZeroGrid,
+                         params=NoParams, check=_check_u),
         columns=FIG08_COLUMNS, required=3)
 def fig08(fig, const):
     """Eq. (50), gamma(u) of the shallow path in degrees, one curve per E."""
-    u, VR = grid(fig.grid["u"]), reference_speed_sec5(const)
+    u, VR = grid(fig.grid.u), reference_speed_sec5(const)
     blocks, curves = [], []
     for k, E in enumerate(fig.family):
         gamma_deg = sh.shallow_inclination(u, E) / DEG
@@ -236,11 +274,11 @@ def fig09_marks():
             Mark(ub, 0.0, r"$\beta(\sqrt{2}) = 0$", group=1, offset=(-5.0, 9.0), align="right")]
 
 
-@figure(9, schema=Schema(grid=SPEED_GRID, check=_check_u),
+@figure(9, schema=Schema(grid=SpeedGrid, params=NoParams, check=_check_u),
         columns=FIG09_COLUMNS, required=3)
 def fig09(fig, const):
     """Eqs. (51)-(52), the range and time functions alpha(u) and beta(u)."""
-    u = grid(fig.grid["u"])
+    u = grid(fig.grid.u)
     alpha, beta = sh.alpha_function(u), sh.beta_function(u)
     curves = [Curve(u, alpha, r"$\alpha(u)$, Eq. (51)", group=0),
               Curve(u, beta, r"$\beta(u)$, Eq. (52)", group=1)]
@@ -275,7 +313,7 @@ FIG11_COLUMNS = {"eta1": ("1", "eta1 = h1 / lambda, nondimensional launch altitu
 
 def _peak_block(u1, K_D, eta1, const):
     """The columns of Figs. 10-11 after the family column, from the corrected Eq. (61)."""
-    peak, lam = snd.peak_solution(u1, K_D, eta1), const["lambda_ft"]
+    peak, lam = snd.peak_solution(u1, K_D, eta1), const.lambda_ft
     return {"u1": u1, "eta2": peak["eta2"], "V1_ft_s": u1 * reference_speed_sec5(const),
             "h1_ft": eta1 * lam, "h2_ft": peak["eta2"] * lam, "pi2": peak["pi2"],
             "eta2_vacuum": snd.vacuum_peak(u1, eta1),
@@ -300,11 +338,11 @@ LAUNCH_NOTE = r"inset: $(\eta_2 - \eta_1)/(u_1^2/2)$, climb over vacuum climb"
 
 
 @figure(10, schema=Schema(family=("K_D", NumberList(DRAG)),
-                          grid=LAUNCH_GRID, params={"eta1": ALTITUDE}, check=_check_u1),
+                          grid=LaunchGrid, params=LaunchAltitude, check=_check_u1),
         columns=FIG10_COLUMNS, required=3)
 def fig10(fig, const):
     """Corrected Eq. (61): peak altitude against launch speed, one curve per K_D."""
-    u1, eta1 = grid(fig.grid["u1"]), fig.params["eta1"]
+    u1, eta1 = grid(fig.grid.u1), fig.params.eta1
     blocks, curves = [], []
     for k, K_D in enumerate(fig.family):
         block = _peak_block(u1, K_D, eta1, const)
@@ -322,14 +360,14 @@ def fig10(fig, const):
 
 
 @figure(11, schema=Schema(family=("eta1", NumberList(ALTITUDE)),
-                          grid=LAUNCH_GRID, params={"K_D": DRAG}, check=_check_u1),
+                          grid=LaunchGrid, params=LaunchDrag, check=_check_u1),
         columns=FIG11_COLUMNS, required=3)
 def fig11(fig, const):
     """Corrected Eq. (61): the absolute peak altitude against launch speed, one curve per
     launch altitude eta1; the second panel (inset) the climb as a fraction of the vacuum climb,
     where the curves separate (the vacuum peaks eta1 + u1^2/2 of the old dotted curves crowd
     the main panel into eta2 = 41-54; in the inset the vacuum is the dotted line 1)."""
-    u1, K_D = grid(fig.grid["u1"]), fig.params["K_D"]
+    u1, K_D = grid(fig.grid.u1), fig.params.K_D
     blocks, curves = [], []
     for k, eta1 in enumerate(fig.family):
         block = _peak_block(u1, K_D, eta1, const)

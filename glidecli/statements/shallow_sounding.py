@@ -73,7 +73,7 @@ def claim_sounding(K_D, target):
     """The peak as a fraction of the vacuum peak, for Fig. 10 (eta1 = 0, u1 up to its grid end)."""
     def evaluate(spec):
         fig = _fig_params(spec, 10)
-        u_top = fig.grid["u1"].stop
+        u_top = fig.grid.u1.stop
         lo, hi = fraction_band(K_D, target, 0.05, u_top)
         f_top = float(vacuum_fraction(u_top, K_D))
         f_2 = float(vacuum_fraction(2.0, K_D))
