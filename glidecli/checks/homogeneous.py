@@ -8,6 +8,8 @@ feet and seconds.  Every integration goes through :func:`glidecli.motion.integra
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from ..figures.homogeneous import fig01, fig02, fig03, fig04, fig05, fig06
@@ -17,7 +19,15 @@ from ..results import Check, overlay_curve
 from ..solver import homogeneous as hom
 from ..solver.numerics import bisect
 from ..units import DEG, max_relative_deviation
-from . import overlays, verifies
+from . import Checked, overlays, verifies
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from ..figures.homogeneous import Fig1, Fig2Grid, Fig3, Fig4, Fig5Grid, Fig6
+    from ..motion import Trajectory
+    from ..results import Curve, FigureResult
+    from ..spec import Constants, FigureSpec, NoParams
 
 OVERLAY_TEXT = "exponential atmosphere"   # the --overlay legend of Figs. 1, 3 and 4
 VALIDATION_KEY = "figures.{}.params.reference_speed_ft_s"   # named by a failed run
@@ -25,8 +35,9 @@ VERTICAL = -np.pi / 2 + 1e-12             # "the path has turned vertical" (Fig.
 
 
 # --------------------------------------------------------------------------- integrations
-def zero_lift_path(u0, gamma0, t_end, density_scale=0.0, u_stop=None, require_stop=False,
-                   what="", gamma_stop=None, **options):
+def zero_lift_path(u0: float, gamma0: float, t_end: float, density_scale: float = 0.0,
+                   u_stop: float | None = None, require_stop: bool = False, what: str = "",
+                   gamma_stop: float | None = None, **options: Any) -> Trajectory:
     """Eq. (31) with zero lift (:func:`glidecli.motion.zero_lift_rhs`) integrated from
     (xi, eta, u, gamma) = (0, 0, u0, gamma0) for a time ``t_end`` (negative: backwards), with
     dense output: a :class:`~glidecli.motion.Trajectory`.
@@ -46,7 +57,7 @@ def zero_lift_path(u0, gamma0, t_end, density_scale=0.0, u_stop=None, require_st
                      events=events, profile="tight", dense=True, what=what, **options)
 
 
-def states_at_inclinations(path, gammas):
+def states_at_inclinations(path: Trajectory, gammas: ArrayLike) -> np.ndarray:
     """The states of a zero-lift :class:`~glidecli.motion.Trajectory` where gamma equals each
     of ``gammas``.
 
@@ -64,7 +75,8 @@ def states_at_inclinations(path, gammas):
     return path(times)
 
 
-def runs_through(u0, g0, gammas, density_scale, what="", **options):
+def runs_through(u0: float, g0: float, gammas: ArrayLike, density_scale: float, what: str = "",
+                 **options: Any) -> np.ndarray:
     """States of Eq. (31), zero lift, started at (u0, g0), at each of ``gammas`` (both sides):
     forwards in time below g0, backwards (to u = 50) above it.  A column stays NaN where an
     inclination lies beyond the run (the backward stop u = 50 is not required)."""
@@ -88,19 +100,19 @@ def runs_through(u0, g0, gammas, density_scale, what="", **options):
     return out
 
 
-def _density_scale(fig, const):
+def _density_scale(fig: Fig1 | Fig3 | Fig4, const: Constants) -> float:
     """V_R^2 / (g lambda): the exponential atmosphere in the units of Sec. 4 (validation), at
     the figure's params.reference_speed_ft_s."""
     VR = fig.params.reference_speed_ft_s
     return VR**2 / (const.g_ft_s2 * const.lambda_ft)
 
 
-def _validation_note(fig):
+def _validation_note(fig: Fig1 | Fig3 | Fig4) -> str:
     return (f"validation: exponential atmosphere, V_R = "
             f"{fig.params.reference_speed_ft_s:g} ft/s")
 
 
-def _finite_max_rel(value, reference):
+def _finite_max_rel(value: np.ndarray, reference: np.ndarray) -> float:
     """:func:`~glidecli.units.max_relative_deviation` over the points where both are finite
     (NaN where none is)."""
     ok = np.isfinite(value) & np.isfinite(reference)
@@ -108,13 +120,13 @@ def _finite_max_rel(value, reference):
 
 
 # --------------------------------------------------------------------------- Fig. 1
-def _start_index(g):
+def _start_index(g: np.ndarray) -> int:
     """Where a Fig. 1 curve's check starts: near gamma = 0, below the curve's end by 5 deg
     and no lower than -60 deg (both directions are then integrated from there)."""
     return int(np.argmin(np.abs(g - max(min(0.0, g[-1] - 5 * DEG), -60 * DEG))))
 
 
-def _fig01_curve(res, C):
+def _fig01_curve(res: FigureResult, C: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """A Fig. 1 curve's inclinations [rad], speeds, the points checked (the vertical limit is
     approached only as t -> inf) and the index of the start point."""
     m = res.column("C") == C
@@ -123,7 +135,7 @@ def _fig01_curve(res, C):
 
 
 @verifies(1)
-def verify01(chk, const, **options):
+def verify01(chk: Checked[Fig1, NoParams], const: Constants, **options: Any) -> list[Check]:
     """Eq. (34) against Eq. (31), zero lift, integrated both ways from a point of each curve."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, checks = fig01(fig, const), []
@@ -142,7 +154,7 @@ def verify01(chk, const, **options):
 
 
 @overlays(1)
-def overlay01(chk, const):
+def overlay01(chk: Checked[Fig1, NoParams], const: Constants) -> list[Curve]:
     """Fig. 1 with the density varying (exponential atmosphere, validation speed)."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, curves = fig01(fig, const), []
@@ -158,7 +170,8 @@ def overlay01(chk, const):
 
 # --------------------------------------------------------------------------- Fig. 2
 @verifies(2)
-def verify02(chk, const, **options):
+def verify02(chk: Checked[FigureSpec[Fig2Grid, NoParams], NoParams], const: Constants,
+             **options: Any) -> list[Check]:
     """gamma_a is where the backward motion goes as u -> infinity: integrate back to u = 1e6."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res = fig02(fig, const)
@@ -178,7 +191,7 @@ def verify02(chk, const, **options):
 
 # --------------------------------------------------------------------------- Fig. 3
 @verifies(3)
-def verify03(chk, const, **options):
+def verify03(chk: Checked[Fig3, NoParams], const: Constants, **options: Any) -> list[Check]:
     """Eqs. (34)-(35) against Eq. (31), zero lift, from the horizontal launch."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, checks = fig03(fig, const), []
@@ -193,7 +206,8 @@ def verify03(chk, const, **options):
                             what=f"{what} (validation, {VALIDATION_KEY.format(3)})", **options)
         scale = max(np.ptp(xi), np.ptp(eta))
 
-        def dev(st, xi=xi, eta=eta, scale=scale):
+        def dev(st: np.ndarray, xi: np.ndarray = xi, eta: np.ndarray = eta,
+                scale: float = scale) -> float:
             return float(np.nanmax(np.hypot(st[0] - xi[1:], st[1] - eta[1:])) / scale)
 
         checks.append(Check(3, f"u1 = {u1:g}", "(xi, eta)(gamma)", dev(exact), dev(full),
@@ -203,7 +217,7 @@ def verify03(chk, const, **options):
 
 
 @overlays(3)
-def overlay03(chk, const):
+def overlay03(chk: Checked[Fig3, NoParams], const: Constants) -> list[Curve]:
     """Fig. 3 with the density varying (exponential atmosphere, validation speed)."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, curves = fig03(fig, const), []
@@ -217,7 +231,8 @@ def overlay03(chk, const):
 
 
 # --------------------------------------------------------------------------- Fig. 4
-def _vertical_range(u1, density_scale, what, profile="tight", **options):
+def _vertical_range(u1: float, density_scale: float, what: str, profile: str = "tight",
+                    **options: Any) -> float:
     """xi where the path of a horizontal launch at ``u1`` has turned vertical (Eq. 31): the
     run stops at gamma = -pi/2 + 1e-12, a required event, by t ~ 30 at most within the
     spec's bounds (integrated on to t = 200, a validation path falls past the vertical into
@@ -231,7 +246,7 @@ def _vertical_range(u1, density_scale, what, profile="tight", **options):
 
 
 @verifies(4)
-def verify04(chk, const, **options):
+def verify04(chk: Checked[Fig4, NoParams], const: Constants, **options: Any) -> list[Check]:
     """xi_lim of Eq. (35-1) against the range of Eq. (31), zero lift, run to the vertical."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res = fig04(fig, const)
@@ -249,14 +264,14 @@ def verify04(chk, const, **options):
 OVERLAY_BUDGET = 100_000     # evaluations of one --overlay run of Fig. 4 (about 1,300 needed)
 
 
-def _vertical_range_overlay(u1, density_scale, what):
+def _vertical_range_overlay(u1: float, density_scale: float, what: str) -> float:
     """:func:`_vertical_range` for ``--overlay``: the overlay profile (rtol 1e-10, far below
     plot resolution) and its budget."""
     return _vertical_range(u1, density_scale, what, profile="overlay", budget=OVERLAY_BUDGET)
 
 
 @overlays(4)
-def overlay04(chk, const):
+def overlay04(chk: Checked[Fig4, NoParams], const: Constants) -> list[Curve]:
     """Fig. 4 with the density varying (exponential atmosphere, validation speed), 40 launches,
     each run only until the path has turned vertical."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
@@ -271,7 +286,8 @@ def overlay04(chk, const):
 
 # --------------------------------------------------------------------------- Fig. 5
 @verifies(5)
-def verify05(chk, const):
+def verify05(chk: Checked[FigureSpec[Fig5Grid, NoParams], NoParams], const: Constants
+             ) -> list[Check]:
     """A(u), B(u) of Eqs. (41)-(42) against quadrature of dxi/du and dtau/du (Sec. 4.4)."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     from scipy.integrate import quad
@@ -283,7 +299,7 @@ def verify05(chk, const):
     qb = np.array([quad(lambda v: 2 * v**2 / (1 + v**4), 0, u[k], epsabs=1e-15)[0] for k in idx])
     sel = list(idx)
 
-    def dev(q, f):
+    def dev(q: np.ndarray, f: np.ndarray) -> float:
         # relative to the quadrature, floored at 1e-12: A(0) = B(0) = 0 are exact zeros, where
         # units.max_relative_deviation would divide 0 by 0
         return float(np.max(np.abs(q - f[sel]) / np.maximum(np.abs(q), 1e-12)))
@@ -295,7 +311,7 @@ def verify05(chk, const):
 
 # --------------------------------------------------------------------------- Fig. 6
 @verifies(6)
-def verify06(chk, const, **options):
+def verify06(chk: Checked[Fig6, NoParams], const: Constants, **options: Any) -> list[Check]:
     """Eqs. (43)-(44) against the level-flight deceleration integrated in time, 9 altitudes."""
     fig = chk.entry                # its check reads the figure's params, no inputs of its own
     res, p, g = fig06(fig, const), fig.params, const.g_ft_s2

@@ -12,7 +12,9 @@ which set the run's length (an IntegrationError then says which key to change).
 """
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Union
 
 import numpy as np
 
@@ -22,6 +24,11 @@ from ..figures.shallow_sounding import (
     LIFT_DRAG,
     U_LOW,
     U_MAX,
+    Fig7,
+    Fig10,
+    Fig11,
+    SpeedFromZeroGrid,
+    SpeedGrid,
     fig07_start,
     fig10,
     fig11,
@@ -31,9 +38,15 @@ from ..motion import event, integrate
 from ..motion.equations import exponential_timed_rhs, shallow_dae_rhs, vertical_rhs
 from ..results import OVERLAY_LABEL, Check, grid, overlay_curve
 from ..solver import shallow as sh
-from ..spec import Number, declared
+from ..spec import Constants, FigureSpec, NoParams, Number, declared
 from ..units import DEG, max_relative_deviation
-from . import Budget, overlays, verifies
+from . import Budget, Checked, overlays, verifies
+
+if TYPE_CHECKING:
+    from ..figures.shallow_sounding import Fig10, Fig11
+    from ..motion import Trajectory
+    from ..results import Curve, FigureResult
+    from ..spec import Constants
 
 SAMPLES = 3000          # dense-output samples of a run, from its start to its end
 FULL_T_MAX = 1e5        # time limit of an Eqs. (45) run from the shallow path
@@ -94,19 +107,25 @@ RUN_COST = 10.0
 MAX_VALIDATION_EVALUATIONS = 3_000_000
 
 
-def _runs_cost(runs):
+Fig7Check = Checked[Fig7, ShallowFamilyInputs]
+Fig8Check = Checked[FigureSpec[SpeedFromZeroGrid, NoParams], GroundInputs]
+Fig9Check = Checked[FigureSpec[SpeedGrid, NoParams], ShallowInputs]
+PeakCheck = Union[Checked[Fig10, PeakInputs], Checked[Fig11, PeakInputs]]
+
+
+def _runs_cost(runs: Sequence[tuple[float, float]]) -> float:
     """The evaluations of validation runs ``runs`` ((E, u_low) each) together."""
     return sum(RUN_COST * E / u_low ** 2 for E, u_low in runs)
 
 
-def _shallow_budget(runs, *key):
+def _shallow_budget(runs: Callable[[Any], Sequence[tuple[float, float]]], *key: str) -> Budget:
     """The :class:`~glidecli.checks.Budget` of the validation runs ``runs(fig)`` of Figs. 7-9,
     refused at ``key``."""
     return Budget(lambda fig: _runs_cost(runs(fig)), MAX_VALIDATION_EVALUATIONS, key,
                   "Eqs. (45)", "fewer values, a smaller E or a higher grid start")
 
 
-def validation_low(chk):
+def validation_low(chk: Fig8Check | Fig9Check) -> float:
     """Figs. 8-9: the speed where the validation runs end, the grid start or the ground
     (Eq. 49 at eta = 0), whichever is higher."""
     fig, v = chk.entry, chk.inputs
@@ -114,26 +133,26 @@ def validation_low(chk):
     return max(fig.grid.u.start, ground)
 
 
-def _runs_fig07(chk):
+def _runs_fig07(chk: Fig7Check) -> list[tuple[float, float]]:
     """Fig. 7: one validation run per K_L, from u_start down to the curve's first speed."""
     fig, v = chk.entry, chk.inputs
     return [(v.E, max(floor_speed(fig, K_L), fig.grid.u.start))
             for K_L in fig.family]
 
 
-def _runs_fig08(chk):
+def _runs_fig08(chk: Fig8Check) -> list[tuple[float, float]]:
     """Fig. 8: one validation run per E of the family, down to :func:`validation_low`."""
     fig = chk.entry
     return [(E, validation_low(chk)) for E in fig.family]
 
 
-def _runs_fig09(chk):
+def _runs_fig09(chk: Fig9Check) -> list[tuple[float, float]]:
     """Fig. 9: one validation run at validation.E, down to :func:`validation_low`."""
     v = chk.inputs
     return [(v.E, validation_low(chk))]
 
 
-def _check_start_fig07(chk):
+def _check_start_fig07(chk: Fig7Check) -> None:
     """Fig. 7: the validation runs start above the first speed of every curve."""
     fig, v = chk.entry, chk.inputs
     for K_L in fig.family:
@@ -143,7 +162,7 @@ def _check_start_fig07(chk):
                      f" for K_L = {K_L:g})", "validation", "u_start")
 
 
-def _check_low_end(chk):
+def _check_low_end(chk: Fig8Check | Fig9Check) -> None:
     """Figs. 8-9: the validation run starts above the grid start and above the ground."""
     fig, v = chk.entry, chk.inputs
     low = validation_low(chk)
@@ -152,26 +171,28 @@ def _check_low_end(chk):
                  "validation", "u_start")
 
 
-def _check_points_fig10_11(chk):
+def _check_points_fig10_11(chk: PeakCheck) -> None:
     """Figs. 10-11: the check points are grid points."""
     fig, v = chk.entry, chk.inputs
     if v.n_points > fig.grid.u1.n:
         fig.fail("cannot exceed the grid's n", "validation", "n_points")
 
 
-def keys(number, *names):
+def keys(number: int, *names: str) -> str:
     """The suffix of an integration's ``what`` naming the spec keys that set its length."""
     return " (keys: " + ", ".join(f"figures.{number}.{name}" for name in names) + ")"
 
 
 # --------------------------------------------------------------------------- integrations
-def _samples(traj, n=SAMPLES):
+def _samples(traj: Trajectory, n: int = SAMPLES) -> np.ndarray:
     """The dense output of a run at n times from its start to its end."""
     return traj(np.linspace(traj.t[0], traj.t[-1], n))
 
 
-def _full_path(state, K_L, K_D, what, u_end=None, t_max=FULL_T_MAX, eta_floor=None,
-               apex_required=False, **limits):
+def _full_path(state: Sequence[float], K_L: float, K_D: float, what: str,
+               u_end: float | None = None, t_max: float = FULL_T_MAX,
+               eta_floor: float | None = None, apex_required: bool = False,
+               **limits: Any) -> Trajectory:
     """Integrate Eqs. (45) from ``state`` = (xi, eta, u, gamma) until u falls to ``u_end``, eta
     falls to ``eta_floor`` (the ground), or u reaches 0 (the apex of a vertical climb),
     whichever comes first; the run must end on one of them.  ``limits`` (``budget``,
@@ -189,19 +210,21 @@ def _full_path(state, K_L, K_D, what, u_end=None, t_max=FULL_T_MAX, eta_floor=No
                      profile="tight", dense=True, what=what, require_terminal=True, **limits)
 
 
-def shallow_start(u0, K_L, E):
+def shallow_start(u0: float, K_L: float, E: float) -> tuple[float, float, float, float]:
     """A state (xi, eta, u, gamma) on the shallow path at speed u0: Eqs. (49), (50)."""
     return (0.0, float(sh.shallow_altitude(u0, K_L)), u0, float(sh.shallow_inclination(u0, E)))
 
 
-def full_run(u0, u_end, K_L, E, eta_floor, what, **limits):
+def full_run(u0: float, u_end: float, K_L: float, E: float, eta_floor: float | None, what: str,
+             **limits: Any) -> np.ndarray:
     """Eqs. (45) from the shallow-path state at u0 down to u_end (or the ground), sampled:
     rows (xi, eta, u, gamma, tau)."""
     return _samples(_full_path(shallow_start(u0, K_L, E), K_L, K_L / E, what, u_end=u_end,
                                eta_floor=eta_floor, **limits))
 
 
-def dae_run(u0, u_end, K_L, E, what, t_max=DAE_T_MAX, **limits):
+def dae_run(u0: float, u_end: float, K_L: float, E: float, what: str, t_max: float = DAE_T_MAX,
+            **limits: Any) -> np.ndarray:
     """Eqs. (48) (:func:`glidecli.motion.equations.shallow_dae_rhs`) from a consistent state at
     speed u0 (xi = 0, sigma = 1/(K_L u0^2), tau = 0) until u falls to ``u_end`` (required),
     sampled: rows (xi, sigma, u, tau)."""
@@ -214,7 +237,7 @@ def dae_run(u0, u_end, K_L, E, what, t_max=DAE_T_MAX, **limits):
     return _samples(traj)
 
 
-def vertical_apex(u1, K_D, eta1, what, **limits):
+def vertical_apex(u1: float, K_D: float, eta1: float, what: str, **limits: Any) -> float:
     """Eqs. (57) (:func:`glidecli.motion.equations.vertical_rhs`) integrated in time from
     (eta1, u1) to the apex (event u = 0, required); eta there."""
     if u1 == 0:
@@ -226,7 +249,7 @@ def vertical_apex(u1, K_D, eta1, what, **limits):
     return float(traj.first("apex")[1][0])
 
 
-def full_apex(u1, K_D, eta1, what, **limits):
+def full_apex(u1: float, K_D: float, eta1: float, what: str, **limits: Any) -> float:
     """The apex of Eqs. (45) with gamma = 90 deg and K_L = 0 (event u = 0, required): eta
     there."""
     limits.setdefault("budget", APEX_BUDGET)
@@ -238,7 +261,7 @@ def full_apex(u1, K_D, eta1, what, **limits):
 # --------------------------------------------------------------------------- Figs. 7-9
 @verifies(7, validation=ShallowFamilyInputs, check=_check_start_fig07,
           budget=_shallow_budget(_runs_fig07, "validation", "E"))
-def verify07(chk, const):
+def verify07(chk: Fig7Check, const: Constants) -> list[Check]:
     """Eq. (49) against Eqs. (48) as a DAE and against Eqs. (45), one row per K_L."""
     fig, v = chk.entry, chk.inputs
     E, u0 = v.E, v.u_start
@@ -260,7 +283,7 @@ def verify07(chk, const):
 
 @verifies(8, validation=GroundInputs, check=_check_low_end,
           budget=_shallow_budget(_runs_fig08, "family", "E"))
-def verify08(chk, const):
+def verify08(chk: Fig8Check, const: Constants) -> list[Check]:
     """Eq. (50) against the algebraic gamma of Eqs. (48) as a DAE and against Eqs. (45), one
     row per E."""
     fig, v = chk.entry, chk.inputs
@@ -281,7 +304,7 @@ def verify08(chk, const):
 
 @verifies(9, validation=ShallowInputs,
           check=_check_low_end, budget=_shallow_budget(_runs_fig09, "validation", "E"))
-def verify09(chk, const):
+def verify09(chk: Fig9Check, const: Constants) -> list[Check]:
     """Eqs. (51)-(52): xi/E and tau/E along Eqs. (48) as a DAE and along Eqs. (45) against
     alpha(u) and beta(u), relative to the functions' range."""
     v = chk.inputs
@@ -293,7 +316,7 @@ def verify09(chk, const):
     # rows of xi and tau: (xi, sigma, u, tau) in the DAE run, (xi, eta, u, gamma, tau) in Eqs. (45)
     for name, func, dae_row, full_row in (("alpha", sh.alpha_function, 0, 0),
                                           ("beta", sh.beta_function, 3, 4)):
-        def dev(run, row, func=func):
+        def dev(run: np.ndarray, row: int, func: Callable[[Any], Any] = func) -> float:
             law = func(run[2]) - func(u0)
             return float(np.max(np.abs((run[row] - run[row][0]) / E - law)) / np.max(np.abs(law)))
         quantity = "xi/E - alpha(u)" if name == "alpha" else "tau/E - beta(u)"
@@ -306,7 +329,7 @@ def verify09(chk, const):
 
 
 @overlays(7)
-def overlay07(chk, const):
+def overlay07(chk: Fig7Check, const: Constants) -> list[Curve]:
     """Eqs. (45) from the shallow path at u_start, eta against u, one curve per K_L."""
     fig, v = chk.entry, chk.inputs
     E, u0 = v.E, v.u_start
@@ -320,7 +343,7 @@ def overlay07(chk, const):
 
 
 @overlays(8)
-def overlay08(chk, const):
+def overlay08(chk: Fig8Check, const: Constants) -> list[Curve]:
     """Eqs. (45) from the shallow path at u_start, gamma (deg) against u, one curve per E."""
     fig, v = chk.entry, chk.inputs
     K_L, u0 = v.K_L, v.u_start
@@ -334,13 +357,13 @@ def overlay08(chk, const):
 
 
 @overlays(9)
-def overlay09(chk, const):
+def overlay09(chk: Fig9Check, const: Constants) -> list[Curve]:
     """Eqs. (45) from the shallow path at u_start: xi/E and tau/E shifted to alpha and beta at
     u_start."""
     v = chk.inputs
     u0 = v.u_start
     run = full_run(u0, validation_low(chk), v.K_L, v.E, 0.0,
-                   f"fig 9 overlay, K_L = {v['K_L']:g}, E = {v['E']:g}: Eqs. (45)"
+                   f"fig 9 overlay, K_L = {v.K_L:g}, E = {v.E:g}: Eqs. (45)"
                    + keys(9, "validation", "grid.u.start"))
     return [overlay_curve(run[2], (run[0] - run[0][0]) / v.E + sh.alpha_function(u0),
                           OVERLAY_LABEL, group=0),
@@ -349,7 +372,7 @@ def overlay09(chk, const):
 
 
 # --------------------------------------------------------------------------- Figs. 10-11
-def _check_points(chk):
+def _check_points(chk: PeakCheck) -> tuple[np.ndarray, np.ndarray]:
     """Grid indices (u1 > 0) at which the peak is integrated for verify and the overlay."""
     fig, v = chk.entry, chk.inputs
     u1 = grid(fig.grid.u1)
@@ -357,12 +380,13 @@ def _check_points(chk):
     return u1, idx[u1[idx] > 0]
 
 
-def _peak_keys(number, family_col):
+def _peak_keys(number: int, family_col: str) -> str:
     drag = "family.K_D" if family_col == "K_D" else "params.K_D"
     return keys(number, "grid.u1", drag)
 
 
-def _verify_peaks(number, chk, res, family_col, cases):
+def _verify_peaks(number: int, chk: PeakCheck, res: FigureResult, family_col: str,
+                  cases: Sequence[tuple[float, float, float]]) -> list[Check]:
     u1, idx = _check_points(chk)
     checks, why = [], _peak_keys(number, family_col)
     for fam, K_D, eta1 in cases:
@@ -386,7 +410,7 @@ def _verify_peaks(number, chk, res, family_col, cases):
 
 
 @verifies(10, validation=PeakInputs, check=_check_points_fig10_11)
-def verify10(chk, const):
+def verify10(chk: Checked[Fig10, PeakInputs], const: Constants) -> list[Check]:
     """The peak of Fig. 10 against Eqs. (57) and Eqs. (45) integrated to the apex, per K_D."""
     fig = chk.entry
     eta1 = fig.params.eta1
@@ -394,14 +418,15 @@ def verify10(chk, const):
 
 
 @verifies(11, validation=PeakInputs, check=_check_points_fig10_11)
-def verify11(chk, const):
+def verify11(chk: Checked[Fig11, PeakInputs], const: Constants) -> list[Check]:
     """The peak of Fig. 11 against Eqs. (57) and Eqs. (45) integrated to the apex, per eta1."""
     fig = chk.entry
     K_D = fig.params.K_D
     return _verify_peaks(11, chk, fig11(fig, const), "eta1", [(e, K_D, e) for e in fig.family])
 
 
-def _overlay_peaks(number, chk, family_col, cases):
+def _overlay_peaks(number: int, chk: PeakCheck, family_col: str,
+                   cases: Sequence[tuple[float, float, float]]) -> list[Curve]:
     u1, idx = _check_points(chk)
     return [overlay_curve(u1[idx], [full_apex(u1[j], K_D, eta1,
                                               f"fig {number} overlay, {family_col} = {fam:g}, "
@@ -413,7 +438,7 @@ def _overlay_peaks(number, chk, family_col, cases):
 
 
 @overlays(10)
-def overlay10(chk, const):
+def overlay10(chk: Checked[Fig10, PeakInputs], const: Constants) -> list[Curve]:
     """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per K_D."""
     fig = chk.entry
     eta1 = fig.params.eta1
@@ -421,7 +446,7 @@ def overlay10(chk, const):
 
 
 @overlays(11)
-def overlay11(chk, const):
+def overlay11(chk: Checked[Fig11, PeakInputs], const: Constants) -> list[Curve]:
     """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per eta1."""
     fig = chk.entry
     K_D = fig.params.K_D

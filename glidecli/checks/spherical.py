@@ -22,12 +22,14 @@ Every integration goes through :func:`glidecli.motion.integrate`.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, replace
 from functools import lru_cache
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..figures.skip import ROW_KEYS
+from ..figures.skip import ROW_KEYS, Fig22Params
 from ..motion import IntegrationError, event, integrate
 from ..motion.planet import (
     deceleration_rate,
@@ -41,30 +43,44 @@ from ..solver import reentry as rs
 from ..solver import skip as sk
 from ..units import DEG, EARTH_RADIUS_FT, max_relative_deviation, reference_speed_sec5
 
+if TYPE_CHECKING:
+    from ..motion import Trajectory
+    from ..results import Check
+    from ..spec import Constants
+
+# {(family value, Check.key): deviation}: the spherical numbers of one figure
+Table = dict[tuple[float, str], float]
+# What a figure's check receives (a glidecli.checks.Checked of its section's entry and inputs),
+# named, not imported: glidecli.checks imports this module
+Subject = Any
+Array = np.ndarray
+
 PROFILE = "full"          # rtol 1e-11, atol 1e-12: as the flat validation of Sec. 5.3
 SKIP_PROFILE = "tight_small"     # as checks.skip.skip_path runs the flat validation
 
 
-def radius_ratio(const):
+def radius_ratio(const: Mapping[str, float]) -> float:
     """R/lambda [1]: the Earth radius :data:`glidecli.units.EARTH_RADIUS_FT` over the spec's
     lambda."""
     return EARTH_RADIUS_FT / const["lambda_ft"]
 
 
 # --------------------------------------------------------------------------- Sec. 5.3 runs
-def _state(eta, z):
+def _state(eta: float, z: Array) -> tuple[float, float, float, float]:
     return (z[0], eta, z[2], z[3])
 
 
-def _speed_rate(eta, z, p):            # du/dtau = 0: a velocity extremum
+# du/dtau = 0: a velocity extremum
+def _speed_rate(eta: float, z: Array, p: Any) -> float:
     return spherical_rhs(0.0, _state(eta, z), p)[2]
 
 
-def _deceleration_rate(eta, z, p):     # d(du/dtau)/dtau = 0: an extremum of the deceleration
+# d(du/dtau)/dtau = 0: an extremum of the deceleration
+def _deceleration_rate(eta: float, z: Array, p: Any) -> float:
     return speed_acceleration("spherical", _state(eta, z), p)
 
 
-def deceleration(eta, z, p):
+def deceleration(eta: Any, z: Any, p: Any) -> Any:
     """-du/dtau on the spherical Earth: the deceleration in g0 (gravity component included),
     the quantity whose value per |sin gamma1| is the report's alpha (Eq. 72)."""
     z = np.asarray(z, dtype=float)
@@ -75,7 +91,8 @@ def deceleration(eta, z, p):
 
 
 @lru_cache(maxsize=256)
-def reentry_run(u1, gamma1, eta1, K_D, radius):
+def reentry_run(u1: float, gamma1: float, eta1: float, K_D: float, radius: float
+                ) -> tuple[Trajectory, Any]:
     """The zero-lift spherical path from (eta1, u1, gamma1) down to sea level, in altitude:
     the :class:`~glidecli.motion.Trajectory` (dense) with the events "velocity maximum" and
     "deceleration maximum", and its Params.  Cached per entry state and R/lambda."""
@@ -89,24 +106,24 @@ def reentry_run(u1, gamma1, eta1, K_D, radius):
     return run, p
 
 
-def _entry(C, K_B, eta1, gamma1_deg):
+def _entry(C: float, K_B: float, eta1: float, gamma1_deg: float) -> tuple[float, float]:
     """(u1, K_D) of the heavy body with constant C entering at eta1 (Eq. 66 at pi1)."""
     pi1 = K_B * math.exp(-eta1)
     return math.sqrt(2.0 * float(rs.entry_energy(C, pi1))), -0.5 * K_B * math.sin(gamma1_deg * DEG)
 
 
-def _reentry_from(C, K_B, v, radius):
+def _reentry_from(C: float, K_B: float, v: Any, radius: float) -> tuple[Trajectory, Any]:
     """The spherical run of the heavy body with constant C from the entry ``v`` (a re-entry
     check's inputs: eta1, gamma1_deg)."""
     u1, K_D = _entry(C, K_B, v.eta1, v.gamma1_deg)
     return reentry_run(u1, v.gamma1_deg * DEG, v.eta1, K_D, radius)
 
 
-def _maxabs(a, b):
+def _maxabs(a: Any, b: Any) -> float:
     return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
 
 
-def _distribution(chk, const):
+def _distribution(chk: Subject, const: Constants) -> Table:
     """Figs. 12, 13, 16: u/sqrt(2C) and alpha/C along the path at the grid pi."""
     fig, v, radius = chk.entry, chk.inputs, radius_ratio(const)
     K_B, s1 = v.K_B, abs(math.sin(v.gamma1_deg * DEG))
@@ -130,7 +147,8 @@ def _distribution(chk, const):
     return out
 
 
-def _best(run, name, value):
+def _best(run: Trajectory, name: str, value: Callable[[float, Array], float]
+          ) -> tuple[float, Array]:
     """The occurrence of event ``name`` where ``value(eta, z)`` is largest (eta, z)."""
     etas, states = run.events[name]
     if not len(etas):
@@ -142,7 +160,7 @@ def _best(run, name, value):
 _MAXIMA = {14: "pi_umax", 15: "u_max", 17: "pi_alphamax", 18: "alpha_max"}
 
 
-def _maxima(chk, const):
+def _maxima(chk: Subject, const: Constants) -> Table:
     """Figs. 14, 15, 17, 18: the maxima of the spherical path against Eqs. (70)-(75)."""
     v, radius = chk.inputs, radius_ratio(const)
     K_B, s1 = v.K_B, abs(math.sin(v.gamma1_deg * DEG))
@@ -151,7 +169,8 @@ def _maxima(chk, const):
     for C in grid(v.C):
         run, p = _reentry_from(C, K_B, v, radius)
         e_u, z_u = _best(run, "velocity maximum", lambda e, z: z[2])
-        e_a, z_a = _best(run, "deceleration maximum", lambda e, z, p=p: deceleration(e, z, p))
+        e_a, z_a = _best(run, "deceleration maximum",           # (called at once: this p)
+                         lambda e, z: deceleration(e, z, p))  # noqa: B023
         pi_u = float(rs.velocity_max_point(C))
         excess = float(rs.deceleration_max_excess(C))
         closed = {"pi_umax": pi_u, "u_max": math.sqrt(2.0 / pi_u), "pi_alphamax": 1.0 + excess,
@@ -163,7 +182,7 @@ def _maxima(chk, const):
     return out
 
 
-def _envelope(chk, const):
+def _envelope(chk: Subject, const: Constants) -> Table:
     """Fig. 19: the brute-force largest alpha of each spherical path (deceleration-maximum
     events and end points) against Eqs. (74)-(77) and (84)-(85)."""
     v, radius = chk.inputs, radius_ratio(const)
@@ -184,7 +203,7 @@ def _envelope(chk, const):
     return out
 
 
-def _light(chk, const):
+def _light(chk: Subject, const: Constants) -> Table:
     """Figs. 20, 21: u/sqrt(2C) and alpha/C of the spherical path at the grid eta (the entry
     speed u1 the figure's params)."""
     fig, v, radius = chk.entry, chk.inputs, radius_ratio(const)
@@ -217,26 +236,28 @@ class SkipEnd:
     ended_by: str | None         # the terminal event (the run requires one)
 
 
-def _lowest(t, y, p):
+def _lowest(t: float, y: Array, p: Any) -> float:
     return y[3]
 
 
-def _ground(t, y, p):
+def _ground(t: float, y: Array, p: Any) -> float:
     return y[1]
 
 
-def _load_rate(t, y, p):               # d ln(sigma u^2)/dtau falls through 0 at the peak load
+# d ln(sigma u^2)/dtau falls through 0 at the peak load
+def _load_rate(t: float, y: Array, p: Any) -> float:
     return deceleration_rate("spherical", y, p)
 
 
 @lru_cache(maxsize=512)
-def skip_run(u1, gamma1, K_L, K_D, eta1, radius):
+def skip_run(u1: float, gamma1: float, K_L: float, K_D: float, eta1: float, radius: float
+             ) -> SkipEnd:
     """The lifting spherical path from (0, eta1, u1, gamma1) in time tau, ended by the exit
     (eta = eta1 climbing), an apex below eta1 (gamma back to 0 from above: no exit) or the
     ground, as :func:`glidecli.checks.skip.skip_path` runs the flat one.  Cached."""
     p = report_units_params(K_D, K_L / K_D, radius)
 
-    def leave(t, y, p):
+    def leave(t: float, y: Array, p: Any) -> float:
         return y[1] - eta1
 
     t_end = 50.0 * (eta1 / (u1 * max(abs(math.sin(gamma1)), 1e-3)) + 10.0 / u1) / min(
@@ -254,30 +275,31 @@ def skip_run(u1, gamma1, K_L, K_D, eta1, radius):
     if len(peaks):
         peak = tuple(peaks[int(np.argmax(np.exp(-peaks[:, 1]) * peaks[:, 2] ** 2))])
 
-    def first(name):
+    def first(name: str) -> tuple[float, ...] | None:
         states = run.events[name][1]
         return tuple(states[0]) if len(states) else None
 
     return SkipEnd(first("exit"), first("low"), peak, run.terminated_by)
 
 
-def _skip_entry(V1_ft_s, const, K_L, E, gamma1_deg, eta1):
+def _skip_entry(V1_ft_s: float, const: Constants, K_L: float, E: float, gamma1_deg: float,
+                eta1: float) -> SkipEnd:
     u1 = float(V1_ft_s / reference_speed_sec5(const))
     return skip_run(u1, gamma1_deg * DEG, K_L, K_L / E, eta1, radius_ratio(const))
 
 
-def _rel(a, b):
+def _rel(a: Any, b: Any) -> float:
     return abs(float(a) / float(b) - 1.0)
 
 
-def _paths(chk, const):
+def _paths(chk: Subject, const: Constants) -> Table:
     """Figs. 22, 23: lowest altitude, total range (Eqs. 93, 94) and exit angle."""
     fig = chk.entry
     eta1, E = fig.params.eta1, chk.inputs.E
     out = {}
     for value in fig.family:
-        g1_deg, K_L = ((value, fig.params.K_L) if fig.number == 22
-                       else (fig.params.gamma1_deg, value))
+        p = fig.params                       # Fig. 22: a K_L for every angle; Fig. 23: v.v.
+        g1_deg, K_L = ((value, p.K_L) if isinstance(p, Fig22Params) else (p.gamma1_deg, value))
         g1 = g1_deg * DEG
         end = _skip_entry(chk.inputs.V1_ft_s, const, K_L, E, g1_deg, eta1)
         if end.low is not None:
@@ -289,7 +311,7 @@ def _paths(chk, const):
     return out
 
 
-def _total_range(chk, const):
+def _total_range(chk: Subject, const: Constants) -> Table:
     """Fig. 24: total range at the validation entrance angles (Eqs. 93, 95)."""
     from ..figures.skip import curve_end_fig24
 
@@ -311,7 +333,7 @@ def _total_range(chk, const):
     return out
 
 
-def _accelerations(chk, const):
+def _accelerations(chk: Subject, const: Constants) -> Table:
     """Figs. 25-31: the plotted quantity (K_L sigma1 dropped) against its value measured on
     the spherical path (aerodynamic loads, Eq. 97, per u1^2; gamma at the peak load)."""
     from ..figures.skip import KIND, QUANTITY
@@ -360,12 +382,13 @@ COLUMN_KEYS = {12: ("u_over_sqrt2C", "u_over_sqrt2C_light"),
                **{number: keys[:1] for number, keys in ROW_KEYS.items()}}
 
 
+_COMPUTE: dict[int, Callable[[Any, Constants], Table]]
 _COMPUTE = {**dict.fromkeys((12, 13, 16), _distribution), **dict.fromkeys(_MAXIMA, _maxima),
             19: _envelope, 20: _light, 21: _light, 22: _paths, 23: _paths, 24: _total_range,
             **dict.fromkeys(range(25, 32), _accelerations)}
 
 
-def spherical_table(number, fig, constants):
+def spherical_table(number: int, fig: Any, constants: Constants) -> Table:
     """{(family value, key): relative deviation} of figure ``number``, keyed as its verify
     rows are (:attr:`Check.family_value`, :attr:`Check.key`); an empty dict for a figure
     without the column."""
@@ -373,7 +396,8 @@ def spherical_table(number, fig, constants):
     return {} if compute is None else compute(fig, constants)
 
 
-def add_spherical(number, fig, constants, checks):
+def add_spherical(number: int, fig: Any, constants: Constants, checks: Iterable[Check]
+                  ) -> list[Check]:
     """``checks`` with ``Check.spherical`` filled where it applies (the rows of
     :data:`COLUMN_KEYS`, Figs. 12-31; None elsewhere).  A spherical integration that fails gives
     NaN on those rows and names the error in their notes; a figure whose checks already failed
@@ -396,6 +420,7 @@ def add_spherical(number, fig, constants, checks):
                            "(Check.family_value, Check.key)")
     out = []
     for c in checks:
-        dev = table.get((c.family_value, c.key)) if c.key in keys else None
+        dev = (table.get((c.family_value, c.key))
+               if c.key in keys and c.family_value is not None else None)   # (no None key)
         out.append(replace(c, spherical=None if dev is None else float(dev)))
     return out

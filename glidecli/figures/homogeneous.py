@@ -7,7 +7,9 @@ numerical integrations in :mod:`glidecli.checks.homogeneous`.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -17,6 +19,7 @@ from ..results import (
     DOTTED,
     Annotation,
     Curve,
+    FigureResult,
     Mark,
     Span,
     display_number,
@@ -27,7 +30,17 @@ from ..results import (
 from ..solver import homogeneous as hom
 from ..solver.atmosphere import density_slug_ft3
 from ..solver.numerics import bisect
-from ..spec import Bounded, Grid, GridSpec, NoParams, NumberList, Schema, declared
+from ..spec import (
+    Bounded,
+    Constants,
+    FigureSpec,
+    Grid,
+    GridSpec,
+    NoParams,
+    NumberList,
+    Schema,
+    declared,
+)
 from ..units import DEG, FT_PER_MILE
 from . import figure
 
@@ -36,9 +49,9 @@ from . import figure
 # spec.NumberList)
 
 
-def _checks(*more):
+def _checks(*more: Callable[[Any], object]) -> Callable[[Any], None]:
     """A schema ``check`` that runs each of ``more`` (``check(fig)``) in turn."""
-    def check(fig):
+    def check(fig: Any) -> None:
         for extra in more:
             extra(fig)
     return check
@@ -144,7 +157,7 @@ class Fig6Params:
                                      "1.5 clean, 2.5-3 with flaps)", gt=0, le=5))
 
 
-def reference_speed_note(fig, const, length=True):
+def reference_speed_note(fig: Fig1 | Fig3 | Fig4, const: Constants, length: bool = True) -> str:
     """The note of Figs. 1-4: the reference speed, the terminal speed of Eq. (29), and what
     the nondimensional scales are for a body of the figure's params.reference_speed_ft_s (the
     one their checks integrate): the unit of length V_R^2/g of xi and eta (``length``), else
@@ -158,8 +171,14 @@ def reference_speed_note(fig, const, length=True):
             f"{example}")
 
 
+Fig1 = FigureSpec[Fig1Grid, Fig1Params]
+Fig3 = FigureSpec[Fig3Grid, Fig3Params]
+Fig4 = FigureSpec[Fig4Grid, Fig4Params]
+Fig6 = FigureSpec[Fig6Grid, Fig6Params]
+
+
 # --------------------------------------------------------------------------- Fig. 1
-def clip_inclination(C, u_clip, samples=4001):
+def clip_inclination(C: float, u_clip: float, samples: int = 4001) -> float:
     """The inclination where u(gamma) of Eq. (34) first exceeds ``u_clip`` going up from
     -pi/2 (the curve is then cut there); gamma_a(C) itself if it never does."""
     gamma_a = float(hom.asymptotic_inclination(C))
@@ -171,7 +190,7 @@ def clip_inclination(C, u_clip, samples=4001):
     return float(bisect(lambda g: hom.velocity_zero_lift(g, C) - u_clip, dense[i - 1], dense[i]))
 
 
-def fig01_ends(fig):
+def fig01_ends(fig: Fig1) -> list[float]:
     """The last inclination [deg] of each Fig. 1 curve: where u reaches u_clip, or the grid's
     stop when the spec gives one below that.  A curve that would end at or below the grid's
     start is a SpecError at the start."""
@@ -197,7 +216,7 @@ def fig01_ends(fig):
             "u": ("1", "u = V/V_R, the velocity over the reference speed of Eq. (29), from "
                        "Eq. (34)"),
         }, required=3)
-def fig01(fig, const):
+def fig01(fig: Fig1, const: Constants) -> FigureResult:
     """Fig. 1: u(gamma) of Eq. (34) for each C, from the vertical dive up to u = u_clip; the
     asymptote gamma_a(C) of each curve as a thin vertical line in its colour."""
     u_clip = fig.params.u_clip
@@ -232,7 +251,7 @@ def fig01(fig, const):
             "gamma_a_deg": ("deg", "gamma_a, the asymptotic path inclination: the root of "
                                    "C = sin g/cos^2 g + ln tan(pi/4 + g/2) (Sec. 4.2)"),
         }, required=2)
-def fig02(fig, const):
+def fig02(fig: FigureSpec[Fig2Grid, NoParams], const: Constants) -> FigureResult:
     """Fig. 2: the asymptotic inclination gamma_a(C) (Sec. 4.2); exactly 0 at C = 0."""
     C = grid(fig.grid.C)
     gamma_a = hom.asymptotic_inclination(C) / DEG
@@ -244,7 +263,7 @@ def fig02(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 3
-def _check_fig03(fig):
+def _check_fig03(fig: Fig3) -> None:
     if fig.grid.gamma_deg.start != 0:
         fig.fail("must be 0: the launch is horizontal (gamma1 = 0)", "grid", "gamma_deg", "start")
     if fig.grid.gamma_deg.n < 20:
@@ -252,7 +271,7 @@ def _check_fig03(fig):
                  f"{fig.grid.gamma_deg.n}", "grid", "gamma_deg", "n")
 
 
-def fig03_ends(fig):
+def fig03_ends(fig: Fig3) -> list[float]:
     """The last inclination [deg] of each Fig. 3 path: where eta reaches eta_cut, or the
     grid's stop when the spec gives one above that.  A root that cannot be bracketed is a
     SpecError at eta_cut."""
@@ -277,7 +296,7 @@ def fig03_ends(fig):
             "eta": ("1", "eta = h g/V_R^2, the nondimensional altitude from the launch point "
                          "(negative: the body falls), Eq. (35-2)"),
         }, required=4)
-def fig03(fig, const):
+def fig03(fig: Fig3, const: Constants) -> FigureResult:
     """Fig. 3: the path (xi, eta) of Eqs. (34)-(35) after a horizontal launch, cut at eta_cut;
     drawn with equal scales (xi and eta are the same length unit V_R^2/g)."""
     blocks, curves = [], []
@@ -299,7 +318,7 @@ def fig03(fig, const):
             "xi_lim": ("1", "xi_lim, the limiting horizontal distance as the path turns "
                             "vertical: the integral of u^2 dgamma from -pi/2 to 0, Eq. (35-1)"),
         }, required=2)
-def fig04(fig, const):
+def fig04(fig: Fig4, const: Constants) -> FigureResult:
     """Fig. 4: the limiting distance xi_lim(u1) of a horizontal launch (Eq. (35-1))."""
     u1 = grid(fig.grid.u1)
     xi_lim = hom.limiting_distance(u1)
@@ -317,7 +336,7 @@ def fig04(fig, const):
             "A": ("1", "A(u) = 1/2 ln(1 + u^4), Eq. (41)"),
             "B": ("1", "B(u), Eq. (42) with the continuous arctangent branch"),
         }, required=3)
-def fig05(fig, const):
+def fig05(fig: FigureSpec[Fig5Grid, NoParams], const: Constants) -> FigureResult:
     """Fig. 5: the functions A(u) and B(u), Eqs. (41)-(42)."""
     u = grid(fig.grid.u)
     A, B = hom.A_function(u), hom.B_function(u)
@@ -330,11 +349,11 @@ def fig05(fig, const):
 
 
 # --------------------------------------------------------------------------- Fig. 6
-def _check_fig06(fig):
+def _check_fig06(fig: Fig6) -> None:
     if fig.params.V2_ft_s >= fig.params.V1_ft_s:
         fig.fail("V2_ft_s must be below V1_ft_s (the glider decelerates)", "params", "V2_ft_s")
     g = fig.grid.h_ft
-    if max(g.start, g.stop) > 65616:
+    if max(g.start, g.end) > 65616:
         fig.fail("the standard atmosphere here ends at 65,616 ft (20 km geopotential)",
                  "grid", "h_ft")
 
@@ -354,7 +373,7 @@ def _check_fig06(fig):
             "CL2": ("1", "C_L at the final speed V2, 2 (W/S)/(rho V2^2) (Eq. (38), lift equal to "
                          "the weight); above C_L,max the aircraft cannot fly level at V2"),
         }, required=3)
-def fig06(fig, const):
+def fig06(fig: Fig6, const: Constants) -> FigureResult:
     """Fig. 6: distance and time of a level-flight deceleration against altitude,
     Eqs. (43)-(44) with the standard-atmosphere density; the maxima of both marked
     (:func:`~glidecli.solver.homogeneous.deceleration_maxima`) and the altitudes where the

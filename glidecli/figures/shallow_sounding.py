@@ -24,7 +24,9 @@ conditions and the budget of the validation runs are declared by the checks
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -32,6 +34,7 @@ from ..results import (
     DOTTED,
     Annotation,
     Curve,
+    FigureResult,
     Inset,
     Mark,
     SecondaryAxis,
@@ -42,7 +45,17 @@ from ..results import (
 )
 from ..solver import shallow as sh
 from ..solver import sounding as snd
-from ..spec import Grid, GridSpec, NoParams, Number, NumberList, Schema, declared
+from ..spec import (
+    Constants,
+    FigureSpec,
+    Grid,
+    GridSpec,
+    NoParams,
+    Number,
+    NumberList,
+    Schema,
+    declared,
+)
 from ..units import DEG, reference_speed_sec5
 from . import figure
 
@@ -111,12 +124,16 @@ class LaunchDrag:
 
 
 
+Fig7 = FigureSpec[SpeedGrid, FloorParams]
+Fig10 = FigureSpec[LaunchGrid, LaunchAltitude]
+Fig11 = FigureSpec[LaunchGrid, LaunchDrag]
+
 SPEED = ("1", "u = V / sqrt(lambda g), nondimensional velocity (Sec. 5)")
 V_FT_S = ("ft/s", "V = u sqrt(lambda g), the velocity")
 
 
 # --------------------------------------------------------------------------- presentation
-def speed_note(const):
+def speed_note(const: Constants) -> str:
     """The note under the axes: the reference speed and the scale height of Sec. 5, from the
     constants."""
     return (r"$u = V/\sqrt{\lambda g}$, $\sqrt{\lambda g}$ = "
@@ -124,39 +141,39 @@ def speed_note(const):
             rf"$\eta = h/\lambda$, $\lambda$ = {const.lambda_ft:,.0f} ft")
 
 
-def speed_axis(const, symbol="V"):
+def speed_axis(const: Constants, symbol: str = "V") -> SecondaryAxis:
     """Top axis: V = u sqrt(lambda g) in ft/s."""
     return SecondaryAxis("x", reference_speed_sec5(const), f"velocity ${symbol}$ (ft/s)")
 
 
-def altitude_axis(const, label="altitude $h$ (1,000 ft)"):
+def altitude_axis(const: Constants, label: str = "altitude $h$ (1,000 ft)") -> SecondaryAxis:
     """Right axis: h = eta lambda in thousands of ft."""
     return SecondaryAxis("y", const.lambda_ft / 1000.0, label)
 
 
 # --------------------------------------------------------------------------- checks of the spec
-def _check_increasing(fig, g, name):
+def _check_increasing(fig: FigureSpec, g: GridSpec, name: str) -> None:
     """The grid ``g`` (key ``name``) must run upwards."""
-    if g.stop <= g.start:
+    if g.end <= g.start:
         fig.fail("stop must be above start", "grid", name, "stop")
 
 
-def _check_u(fig):
+def _check_u(fig: FigureSpec[SpeedGrid | SpeedFromZeroGrid, Any]) -> None:
     _check_increasing(fig, fig.grid.u, "u")
 
 
-def _check_u1(fig):
+def _check_u1(fig: FigureSpec[LaunchGrid, Any]) -> None:
     _check_increasing(fig, fig.grid.u1, "u1")
 
 
-def floor_speed(fig, K_L):
+def floor_speed(fig: Fig7, K_L: float) -> float:
     """Fig. 7: the speed where the shallow path of ``K_L`` is at eta_min, Eq. (49) inverted."""
     return float(sh.shallow_speed_at_altitude(fig.params.eta_min, K_L))
 
 
-def _check_fig07(fig):
+def _check_fig07(fig: Fig7) -> None:
     _check_increasing(fig, fig.grid.u, "u")
-    stop = fig.grid.u.stop
+    stop = fig.grid.u.end
     for i, K_L in enumerate(fig.family):
         u0 = floor_speed(fig, K_L)
         if u0 >= stop:
@@ -165,14 +182,14 @@ def _check_fig07(fig):
 
 
 # --------------------------------------------------------------------------- Fig. 7
-def fig07_start(fig, K_L):
+def fig07_start(fig: Fig7, K_L: float) -> float:
     """The first speed of the K_L curve of Fig. 7: the grid start, or the speed where the
     shallow path is at eta_min (Eq. (49) inverted: the ground for eta_min = 0) if that is
     higher."""
     return max(fig.grid.u.start, floor_speed(fig, K_L))
 
 
-def fig07_floor_marks(fig):
+def fig07_floor_marks(fig: Fig7) -> dict[int, Mark]:
     """Fig. 7: the points (u, eta_min) where a curve starts on the floor, Eq. (49) inverted
     (not where the grid start cuts it): {family index: Mark}."""
     eta_min = fig.params.eta_min
@@ -193,7 +210,7 @@ FIG07_COLUMNS = {
 @figure(7, schema=Schema(family=("K_L", NumberList(LIFT)), grid=SpeedGrid, params=FloorParams,
                          check=_check_fig07),
         columns=FIG07_COLUMNS, required=3)
-def fig07(fig, const):
+def fig07(fig: Fig7, const: Constants) -> FigureResult:
     """Eq. (49), eta(u) of the shallow path, one curve per K_L, only where eta >= eta_min; a
     curve that starts on the floor starts at exactly eta = eta_min
     (:func:`glidecli.solver.shallow.shallow_altitude_above`)."""
@@ -242,7 +259,7 @@ FIG08_COLUMNS = {
 @figure(8, schema=Schema(family=("E", NumberList(LIFT_DRAG)), grid=SpeedFromZeroGrid,
                          params=NoParams, check=_check_u),
         columns=FIG08_COLUMNS, required=3)
-def fig08(fig, const):
+def fig08(fig: FigureSpec[SpeedFromZeroGrid, NoParams], const: Constants) -> FigureResult:
     """Eq. (50), gamma(u) of the shallow path in degrees, one curve per E."""
     u, VR = grid(fig.grid.u), reference_speed_sec5(const)
     blocks, curves = [], []
@@ -265,7 +282,7 @@ FIG09_COLUMNS = {
 }
 
 
-def fig09_marks():
+def fig09_marks() -> list[Mark]:
     """Fig. 9: the zeros of alpha (u = sqrt(2 W(1/2))) and beta (u = sqrt 2), from the
     solver."""
     ua, ub = sh.alpha_zero(), sh.beta_zero()
@@ -276,7 +293,7 @@ def fig09_marks():
 
 @figure(9, schema=Schema(grid=SpeedGrid, params=NoParams, check=_check_u),
         columns=FIG09_COLUMNS, required=3)
-def fig09(fig, const):
+def fig09(fig: FigureSpec[SpeedGrid, NoParams], const: Constants) -> FigureResult:
     """Eqs. (51)-(52), the range and time functions alpha(u) and beta(u)."""
     u = grid(fig.grid.u)
     alpha, beta = sh.alpha_function(u), sh.beta_function(u)
@@ -311,7 +328,8 @@ FIG11_COLUMNS = {"eta1": ("1", "eta1 = h1 / lambda, nondimensional launch altitu
                                "each"), **PEAK_COLUMNS}
 
 
-def _peak_block(u1, K_D, eta1, const):
+def _peak_block(u1: np.ndarray, K_D: float, eta1: float, const: Constants
+                ) -> dict[str, Any]:
     """The columns of Figs. 10-11 after the family column, from the corrected Eq. (61)."""
     peak, lam = snd.peak_solution(u1, K_D, eta1), const.lambda_ft
     return {"u1": u1, "eta2": peak["eta2"], "V1_ft_s": u1 * reference_speed_sec5(const),
@@ -323,7 +341,8 @@ def _peak_block(u1, K_D, eta1, const):
 INSET_BOUNDS = (0.09, 0.5, 0.38, 0.42)   # upper left: every curve is below 40% of its top there
 
 
-def fraction_inset(u1, fractions, vacuum_guide):
+def fraction_inset(u1: np.ndarray, fractions: Sequence[tuple[int, np.ndarray]],
+                   vacuum_guide: bool) -> Inset:
     """Figs. 10-11, the second panel: the climb as a fraction of the climb in a vacuum against
     u1 (the report's "about 80%" and "about 15%" of Sec. 5.2), one curve per family member
     (``fractions``: (group, values)); ``vacuum_guide`` adds the vacuum, fraction 1, dotted."""
@@ -340,7 +359,7 @@ LAUNCH_NOTE = r"inset: $(\eta_2 - \eta_1)/(u_1^2/2)$, climb over vacuum climb"
 @figure(10, schema=Schema(family=("K_D", NumberList(DRAG)),
                           grid=LaunchGrid, params=LaunchAltitude, check=_check_u1),
         columns=FIG10_COLUMNS, required=3)
-def fig10(fig, const):
+def fig10(fig: Fig10, const: Constants) -> FigureResult:
     """Corrected Eq. (61): peak altitude against launch speed, one curve per K_D."""
     u1, eta1 = grid(fig.grid.u1), fig.params.eta1
     blocks, curves = [], []
@@ -362,7 +381,7 @@ def fig10(fig, const):
 @figure(11, schema=Schema(family=("eta1", NumberList(ALTITUDE)),
                           grid=LaunchGrid, params=LaunchDrag, check=_check_u1),
         columns=FIG11_COLUMNS, required=3)
-def fig11(fig, const):
+def fig11(fig: Fig11, const: Constants) -> FigureResult:
     """Corrected Eq. (61): the absolute peak altitude against launch speed, one curve per
     launch altitude eta1; the second panel (inset) the climb as a fraction of the vacuum climb,
     where the curves separate (the vacuum peaks eta1 + u1^2/2 of the old dotted curves crowd

@@ -2,13 +2,20 @@
 verdict together."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..units import FT_PER_MILE
 from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
 from . import fig_params as _fig_params
 
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..spec import Spec
+
 
 # --------------------------------------------------------------------------- Sec. 4.4
-def jet_transport_distances(spec):
+def jet_transport_distances(spec: Spec) -> np.ndarray:
     """The distance of the Fig. 6 deceleration (Eq. 43) at sea level and at 30,000 ft
     (statute miles)."""
     import numpy as np
@@ -23,14 +30,14 @@ def jet_transport_distances(spec):
     return X / FT_PER_MILE
 
 
-def claim_jet_15_24(spec):
+def claim_jet_15_24(spec: Spec) -> Finding:
     X0, X30 = jet_transport_distances(spec)
     ok = abs(X0 / 15 - 1) < 0.05 and abs(X30 / 24 - 1) < 0.05
     return Finding(f"{X0:.2f} mi at sea level, {X30:.2f} mi at 30,000 ft",
                    HOLDS if ok else FAILS, "within 5% of the quoted values" if ok else "")
 
 
-def jet_transport_turnover(spec):
+def jet_transport_turnover(spec: Spec) -> tuple[float, float]:
     """Altitudes (ft) at which the Fig. 6 distance and time (Eqs. 43-44) stop increasing
     (dense scan; E28)."""
     import numpy as np
@@ -45,7 +52,7 @@ def jet_transport_turnover(spec):
     return float(h[np.argmax(X)]), float(h[np.argmax(t)])
 
 
-def claim_jet_increase(spec):
+def claim_jet_increase(spec: Spec) -> Finding:
     hX, ht = jet_transport_turnover(spec)
     return Finding(f"distance peaks at {hX:,.0f} ft, time at {ht:,.0f} ft",
                    CONDITIONAL, f"both increase only below {min(hX, ht):,.0f} ft; Fig. 6 runs to "

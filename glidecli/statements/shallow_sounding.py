@@ -3,15 +3,22 @@ and verdict together."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import CONDITIONAL, FAILS, HOLDS, Claim, Finding
 from . import fig_params as _fig_params
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from ..spec import Spec
+
 
 # --------------------------------------------------------------------------- Sec. 5.1.2
-def flattest_and_slowest_descent(CD0, K):
+def flattest_and_slowest_descent(CD0: float, K: float) -> dict[str, float]:
     """Sec. 5.1.2 with a parabolic polar C_D = C_D0 + K C_L^2: the range of a quasi-steady
     descent is proportional to E and its time to E sqrt(C_L).  Returns the lift coefficients
     of the flattest descent (max E: C_L = sqrt(C_D0/K)) and of the slowest descent (max
@@ -24,7 +31,7 @@ def flattest_and_slowest_descent(CD0, K):
             "speed_ratio": np.sqrt(cl_slow / cl_flat)}
 
 
-def claim_flattest_descent(spec):
+def claim_flattest_descent(spec: Spec) -> Finding:
     p = _fig_params(spec, 6).params
     d = flattest_and_slowest_descent(p.CD0, p.K)
     return Finding(f"C_L = {d['CL_flattest']:.3f} (flattest) vs {d['CL_slowest']:.3f} (slowest); "
@@ -33,7 +40,7 @@ def claim_flattest_descent(spec):
 
 
 # --------------------------------------------------------------------------- Sec. 5.2
-def vacuum_fraction(u1, K_D, eta1=0.0):
+def vacuum_fraction(u1: ArrayLike, K_D: float, eta1: float = 0.0) -> Any:
     """(eta2 - eta1) / (u1^2 / 2) from the corrected Eq. (61) (E12): the climb as a fraction of
     the climb in a vacuum (for eta1 = 0 the report's "peak altitude ... of that which would be
     obtained in a vacuum", E29).  Its limit 1 is returned at u1 = 0; it falls monotonically to
@@ -43,7 +50,8 @@ def vacuum_fraction(u1, K_D, eta1=0.0):
     return peak_solution(u1, K_D, eta1)["climb_over_vacuum"]
 
 
-def fraction_band(K_D, target, half_width, u1_max, eta1=0.0, samples=4001):
+def fraction_band(K_D: float, target: float, half_width: float, u1_max: float,
+                  eta1: float = 0.0, samples: int = 4001) -> tuple[float, float]:
     """The range of u1 in (0, u1_max] where the vacuum fraction lies within target +- half_width.
 
     The fraction decreases monotonically in u1, so the band is one interval; its ends are
@@ -60,7 +68,7 @@ def fraction_band(K_D, target, half_width, u1_max, eta1=0.0, samples=4001):
         return (np.nan, np.nan)
     i, j = np.nonzero(inside)[0][[0, -1]]
 
-    def edge(k_out, k_in, level):
+    def edge(k_out: int, k_in: int, level: float) -> float:
         return float(bisect(lambda x: vacuum_fraction(x, K_D, eta1) - level, u[k_out], u[k_in],
                             iterations=100))
 
@@ -69,9 +77,9 @@ def fraction_band(K_D, target, half_width, u1_max, eta1=0.0, samples=4001):
     return (float(u_low), float(u_high))
 
 
-def claim_sounding(K_D, target):
+def claim_sounding(K_D: float, target: float) -> Callable[[Spec], Finding]:
     """The peak as a fraction of the vacuum peak, for Fig. 10 (eta1 = 0, u1 up to its grid end)."""
-    def evaluate(spec):
+    def evaluate(spec: Spec) -> Finding:
         fig = _fig_params(spec, 10)
         u_top = fig.grid.u1.stop
         lo, hi = fraction_band(K_D, target, 0.05, u_top)
