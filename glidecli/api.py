@@ -39,7 +39,8 @@ from . import REPORT_FIGURES
 from .inputs import CaseFileError, InputError, SpecError
 from .motion.integrate import IntegrationError
 
-__all__ = ["figure", "verify", "claims", "simulate", "FigureData", "Simulation", "Table",
+__all__ = ["figure", "verify", "claims", "simulate", "montecarlo", "FigureData", "Simulation",
+           "MonteCarlo", "Table",
            "InputError", "SpecError", "CaseFileError", "IntegrationError"]
 
 
@@ -388,7 +389,7 @@ def claims(spec=None) -> Table:
 class Simulation:
     """A simulated entry: the validated ``case`` (SI inside), the ``runs`` by model ("flat",
     "spherical"), the closed form's ``prediction``, and as tables in the case file's units:
-    ``summary`` (quantity, unit, closed_form, flat, spherical: the rows of ``glidecli
+    ``summary`` (quantity, unit, closed_form, flat, spherical, second_order: the rows of ``glidecli
     simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
     model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
     block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
@@ -514,8 +515,13 @@ def _plain(node, argument):
     plain types (dicts, lists, numbers).  A tree that contains itself, nests deeper than
     :data:`MAX_DEPTH` or holds more than :data:`MAX_NODES` values (a shared-structure bomb:
     a few lists referring to each other expand to billions) is refused with a ValueError
-    naming ``argument`` and where, after at most MAX_NODES steps."""
+    naming ``argument`` and where, after at most MAX_NODES steps; so is more text in all
+    than a spec file may hold (:data:`~glidecli.spec.MAX_SPEC_BYTES` characters: a 10 MB
+    note is no figure's)."""
+    from .spec import MAX_SPEC_BYTES
+
     budget = [MAX_NODES]
+    text = [MAX_SPEC_BYTES]
     active: set[int] = set()
 
     def walk(node, where):
@@ -527,6 +533,12 @@ def _plain(node, argument):
             node = node.tolist()
         elif isinstance(node, np.generic):
             return node.item()
+        if isinstance(node, str):
+            text[0] -= len(node)
+            if text[0] < 0:
+                raise ValueError(f"{argument}{where[:200]}: more than {MAX_SPEC_BYTES:,} "
+                                 "characters of text in all (what a spec file may hold); "
+                                 "refused")
         if not isinstance(node, (Mapping, list, tuple)):
             return node
         if id(node) in active:
@@ -599,7 +611,7 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     import io
 
     from .simulation.batch import _prediction
-    from .simulation.output import history_csv, notes_for, summary_rows
+    from .simulation.output import SUMMARY_HEADER, history_csv, notes_for, summary_rows
     from .simulation.run import simulate_case
 
     if isinstance(max_load, np.generic):
@@ -615,9 +627,8 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     runs = simulate_case(loaded)
     pred = _prediction(loaded)
     rows = summary_rows(loaded, runs, pred)
-    summary = Table(("quantity", "unit", "closed_form", "flat", "spherical"),
-                    {k: [r[i] for r in rows] for i, k in enumerate(
-                        ("quantity", "unit", "closed_form", "flat", "spherical"))})
+    summary = Table(SUMMARY_HEADER, {k: [r[i] for r in rows]
+                                     for i, k in enumerate(SUMMARY_HEADER)})
     reader = list(csv.reader(io.StringIO(history_csv(loaded, runs))))
     head, body = reader[0], reader[1:]
     history = Table(head, {h: [row[j] if j == 0 else float(row[j]) if row[j] else math.nan
@@ -629,3 +640,104 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
 
         result.corridor = corridor(loaded, float(limit))
     return result
+
+
+# --------------------------------------------------------------------------- montecarlo
+class MonteCarlo:
+    """A Monte Carlo run of a case under its dispersions, as ``glidecli montecarlo`` makes it:
+    ``table`` (the per-sample table, ``CASE-mc.csv``'s columns: one row per sample and
+    model), ``summary`` (``CASE-mc-summary.csv``: per quantity and model n, mean, std, min,
+    the 0.135/2.275/50/97.725/99.865 percentiles, max), ``probabilities``
+    (``CASE-mc-probabilities.csv``: captured, within the limits, all, with 95% Wilson
+    intervals), ``digest`` (a SHA-256 of the per-sample CSV: equal digests, equal results)
+    and :meth:`plot` (``CASE-mc.png``'s figure).
+
+    Units: the case file's, as ``glidecli simulate`` writes them (each column's name carries
+    its unit: ``range_km``, ``peak_heat_flux_W_cm2``; load factors in g); the dispersed
+    inputs in the case file's units."""
+
+    def __init__(self, outcome):
+        from .simulation import montecarlo as mc
+
+        self.outcome = outcome
+        self.case = outcome.case
+        self.samples, self.seed = outcome.samples, outcome.seed
+        self.table = Table(mc.per_sample_header(outcome), mc.table_columns(outcome))
+        stats = mc.statistics(outcome)
+        self.summary = Table(mc.STAT_HEADER, {k: [r[i] for r in stats]
+                                              for i, k in enumerate(mc.STAT_HEADER)})
+        probs = mc.probabilities(outcome)
+        self.probabilities = Table(mc.PROB_HEADER, {k: [r[i] for r in probs]
+                                                    for i, k in enumerate(mc.PROB_HEADER)})
+        self.digest = mc.digest(outcome)
+
+    def __repr__(self):
+        return (f"<MonteCarlo {self.case.name}: {self.samples} samples, seed {self.seed}, "
+                f"{len(self.outcome.plan.dispersions)} dispersed keys>")
+
+    def summary_text(self, format="text") -> str:
+        """The summary as the command prints it (text, markdown, csv, json)."""
+        from .simulation.montecarlo import summary_text
+
+        return summary_text(self.outcome, format)
+
+    def plot(self, dpi=100):
+        """The Monte Carlo figure (a matplotlib Figure on its own Agg canvas)."""
+        from .simulation.mc_plot import figure
+
+        return figure(self.outcome, dpi)
+
+
+def montecarlo(case, *, samples=None, seed=None, scheduler=None, scheduler_file=None,
+               jobs=1, batch=None, name="case") -> MonteCarlo:
+    """Run a case under the dispersions of its ``dispersions:`` block, as ``glidecli
+    montecarlo`` does.
+
+    Parameters
+    ----------
+    case : str, os.PathLike or mapping
+        A case file, or a mapping in the case-file schema (with ``dispersions`` and
+        optionally ``montecarlo``).
+    samples, seed : int, optional
+        Samples 0 (the nominal case) to N-1, and the seed of the draws (defaults: the
+        ``montecarlo`` block's, else 200 and 0).
+    scheduler : str, optional
+        None: this process (``jobs`` forked workers); ``"dask-local"``: a Dask LocalCluster
+        of ``jobs`` workers; ``"tcp://HOST:PORT"``: a running Dask scheduler.
+    scheduler_file : str, optional
+        The scheduler file of a running Dask scheduler.
+    jobs, batch : int
+        Worker processes, and samples per task (the results depend on neither).
+
+    Returns
+    -------
+    MonteCarlo
+
+    Raises
+    ------
+    CaseFileError
+        The case or its dispersions are invalid, or a draw makes an invalid case.
+
+    Notes
+    -----
+    Units: the dispersions and the results in the case file's units (see
+    :class:`MonteCarlo`).
+    """
+    from .simulation.dispersions import MAX_SAMPLES, MAX_SEED, load_plan, read_plan
+    from .simulation.engines import execute
+
+    for what, value, top in (("samples", samples, MAX_SAMPLES), ("seed", seed, MAX_SEED),
+                             ("jobs", jobs, 64), ("batch", batch, 100_000)):
+        low = 0 if what == "seed" else 1
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int)
+                                  or not low <= value <= top):
+            raise ValueError(f"{what}: an integer from {low} to {top:,}, got {value!r}")
+    if isinstance(case, (str, os.PathLike)):
+        plan = load_plan(os.fspath(case))
+    else:
+        nominal = _case(case, name)
+        tree = _plain(case, "case")
+        if "name" not in tree:
+            tree["name"] = name
+        plan = read_plan(tree, nominal, "<case>", line=None)
+    return MonteCarlo(execute(plan, samples, seed, batch, jobs, scheduler, scheduler_file))

@@ -1,0 +1,44 @@
+"""Chapman's second-order equation (NASA TR R-11, 1959) as a right-hand side for
+:func:`.integrate.integrate`, with the independent variable u (Chapman's speed ratio, falling
+along an entry) and the state y = (Z, Z', tau, theta, w): Z and dZ/du (Eq. C8 of
+:mod:`glidecli.solver.chapman`), the time tau in sqrt(H/g) (Eq. C6), the central angle theta
+and the heat-load integral w (:func:`~glidecli.solver.chapman.heat_load_rate`), all by the
+same integration.  The theory's derivation and its variables are in
+:mod:`glidecli.solver.chapman`; here the same formulas in Python's math on the state's floats
+(the integrator calls them once per stage: numpy's scalar functions cost several times more),
+held to the solver's numpy forms by tests/test_chapman.py.
+"""
+from __future__ import annotations
+
+import math
+
+
+def _sine_cosine(u, Z, dZ, k):
+    """(sin gamma, cos gamma) of Eq. (C7), cos gamma = 0 past the vertical."""
+    s = (dZ - Z / u) / k
+    if s <= -1.0 or s >= 1.0:
+        return s, 0.0
+    return s, math.sqrt((1.0 - s) * (1.0 + s))
+
+
+def _second(u, Z, dZ, k, E, gravity, c):
+    """Z'' of Eq. (C8) at cos gamma = c."""
+    c2 = c * c
+    weight = (1.0 - u * u) * c2 * c2 / (u * Z) if gravity else 0.0
+    return ((dZ - Z / u) + weight - k * E * c2 * c) / u
+
+
+def chapman_rhs(u, y, k, E, gravity=True):
+    """d/du of (Z, Z', tau, theta, w) along Eq. (C8); ``k`` = sqrt(r/H), ``E`` = L/D,
+    ``gravity`` False for the Allen-Eggers limit (no gravity or centrifugal term)."""
+    Z, dZ = float(y[0]), float(y[1])
+    _, c = _sine_cosine(u, Z, dZ, k)
+    return [dZ, _second(u, Z, dZ, k, E, gravity, c), -c / (u * Z), -c / (k * Z),
+            -u * math.sqrt(u / Z) / (c * c) if c else -math.inf]
+
+
+def chapman_state(u, y, k, E, gravity=True):
+    """(Z, Z', Z'', sin gamma, cos gamma) at one point of a solution of Eq. (C8)."""
+    Z, dZ = float(y[0]), float(y[1])
+    s, c = _sine_cosine(u, Z, dZ, k)
+    return Z, dZ, _second(u, Z, dZ, k, E, gravity, c), s, c
