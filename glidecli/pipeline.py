@@ -58,18 +58,11 @@ class Outcome:
 
 
 def prepared(spec: Spec, number: int) -> tuple[FigureSpec, Definition]:
-    """The validated FigureSpec and the FigureDef of figure ``number``.  A typed figure is
-    validated by its own schema alone (:func:`glidecli.figures.figure_entry`: no check is
-    imported); the others with their check's validation inputs
-    (:func:`glidecli.checks.validated_figure`)."""
+    """The validated FigureSpec and the FigureDef of figure ``number``: the figure validated
+    by its own schema alone (:func:`glidecli.figures.figure_entry`: no check is imported)."""
     from .figures import figure_def, figure_entry
 
-    definition = figure_def(number)
-    if definition.schema.typed:
-        return figure_entry(spec, number), definition
-    from .checks import validated_figure
-
-    return validated_figure(spec, number), definition
+    return figure_entry(spec, number), figure_def(number)
 
 
 def validate_all(spec: Spec, numbers: Iterable[int],
@@ -79,8 +72,8 @@ def validate_all(spec: Spec, numbers: Iterable[int],
     ``on_each()`` after each figure (a progress heartbeat: the first figures import the
     numerical and plotting libraries)."""
     for number in numbers:
-        fig, definition = prepared(spec, number)
-        if checks and definition.schema.typed:
+        fig, _ = prepared(spec, number)
+        if checks:
             from .checks import checked
 
             checked(fig)

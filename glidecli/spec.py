@@ -112,31 +112,20 @@ CONSTANT_KEYS = {f.name: f.metadata["what"] for f in fields(Constants)}
 @dataclass(frozen=True)
 class Schema:
     """What one figure's spec entry holds: the family (one name -> NumberList), the grid
-    variables and scalar parameters, and the figure's own conditions between them (``check``,
-    run after the fields; it gets the FigureSpec).
-
-    A *typed* schema (re-entry, Sec. 5.3) gives ``grid`` and ``params`` as frozen parameter
-    classes whose fields are declared by their validators
-    (:func:`glidecli.inputs.validators.declared`): the entry's ``grid`` and ``params`` are
-    then values of those classes (``entry.params.u1``), its validation inputs are its check's
-    own (:func:`glidecli.checks.verifies`) and the figure is validated without them.  A
-    schema of dicts ({name: validator}) gives dicts and is validated together with its check's
-    inputs (the sections not yet typed)."""
+    variables and the scalar parameters, each a frozen parameter class whose fields are
+    declared by their validators (:func:`glidecli.inputs.validators.declared`: the entry's
+    ``grid`` and ``params`` are then values of them, ``entry.params.u1``), and the figure's
+    own conditions between them (``check``, run after the fields; it gets the FigureSpec).
+    The validation inputs are its check's own (:func:`glidecli.checks.verifies`)."""
+    grid: type[Any]
+    params: type[Any] = NoParams
     family: tuple[str, Validator] | None = None          # (name, validator)
-    grid: dict[str, Grid] | type[Any] = field(default_factory=dict)
-    params: dict[str, Validator] | type[Any] = field(default_factory=dict)
-    validation: dict[str, Validator] = field(default_factory=dict)
     check: Callable[[Any], None] | None = None
 
-    @property
-    def typed(self) -> bool:
-        """Whether grid and params are parameter classes (the figure validates its own part)."""
-        return isinstance(self.params, type)
 
-
-def rules_of(declaration: Mapping[str, Validator] | type[Any]) -> Mapping[str, Validator]:
-    """{key: validator} of a schema's section: a dict as it is, a parameter class's fields."""
-    return fields_of(declaration) if isinstance(declaration, type) else declaration
+def rules_of(declaration: type[Any]) -> Mapping[str, Validator]:
+    """{key: validator} of a parameter class's fields (:func:`fields_of`)."""
+    return fields_of(declaration)
 
 
 GridT = TypeVar("GridT")
@@ -146,9 +135,8 @@ ParamsT = TypeVar("ParamsT")
 @dataclass
 class FigureSpec(Generic[GridT, ParamsT]):
     """One figure's entry: the keys every entry has, checked at loading, and (after
-    :func:`apply_schema`) its family, grid, params and, for a schema of dicts, validation
-    inputs.  Generic in the grid and params values (the classes of a typed :class:`Schema`;
-    dicts otherwise)."""
+    :func:`apply_schema`) its family, grid and params.  Generic in the grid and params values
+    (the classes of its :class:`Schema`)."""
     number: int
     caption: str
     section: str
@@ -158,7 +146,6 @@ class FigureSpec(Generic[GridT, ParamsT]):
     grid: GridT = field(default_factory=dict)  # type: ignore[assignment]
     params: ParamsT = field(default_factory=dict)  # type: ignore[assignment]
     plot: dict[str, Any] = field(default_factory=dict)
-    validation: dict[str, Any] = field(default_factory=dict)
     notes: str = ""
     where: _Where | None = None
     raw: dict[Any, Any] | None = None
@@ -325,27 +312,19 @@ def check_plot_limits(plot: Mapping[str, Any], fail: Callable[[str, str], Any]) 
 
 
 def apply_schema(fig: FigureSpec, schema: Schema) -> FigureSpec:
-    """A new FigureSpec: ``fig`` with its family, grid, params and validation entries checked
-    against its schema (``fig`` itself is not changed); a typed schema's grid and params are
-    values of its classes, and its entry's ``validation`` mapping is left to its check."""
-    where, raw = fig.located()
+    """A new FigureSpec: ``fig`` with its family, grid and params checked against its schema
+    (values of its classes; ``fig`` itself is not changed).  The entry's ``validation``
+    mapping is its check's to read (:func:`glidecli.checks.checked`)."""
     family_rules = {schema.family[0]: schema.family[1]} if schema.family else {}
     sections: dict[str, Mapping[str, Validator]] = {
         "family": family_rules, "grid": rules_of(schema.grid),
         "params": rules_of(schema.params)}
-    if not schema.typed:
-        sections["validation"] = schema.validation
     checked = {section: read_section(fig, section, rules) for section, rules in sections.items()}
     family: dict[str, Any] = {}
     if schema.family:
         family = {"family_name": schema.family[0], "family": checked["family"][schema.family[0]]}
-    grid, params = checked["grid"], checked["params"]
-    if isinstance(schema.grid, type):
-        grid = typed_value(schema.grid, grid)
-    if isinstance(schema.params, type):
-        params = typed_value(schema.params, params)
-    out = replace(fig, grid=grid, params=params, validation=checked.get("validation", {}),
-                  **family)
+    out = replace(fig, grid=typed_value(schema.grid, checked["grid"]),
+                  params=typed_value(schema.params, checked["params"]), **family)
     if schema.check is not None:
         schema.check(out)
     return out

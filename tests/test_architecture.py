@@ -372,28 +372,32 @@ def test_the_contract_columns_are_declared_once_at_the_figure():
 
 
 def test_the_validation_inputs_are_declared_by_the_checks_and_applied_at_one_door():
-    """A figure's schema declares family, grid, params and its own conditions; the validation
-    inputs (with their conditions and budget) are declared by its check (@verifies), and
-    checks.validated_figure is the one place that applies the two together."""
+    """A figure's schema declares family, grid, params and its own conditions, applied by
+    figures.figure_entry (no check imported); the validation inputs (with their conditions
+    and budget) are declared by its check (@verifies) and read by checks.checked alone."""
+    import dataclasses
+
     from glidecli.checks import check_def
     from glidecli.figures import registry
 
     for number, definition in registry().items():
-        assert not definition.schema.validation, f"fig {number}: validation in the figure"
+        assert "validation" not in {f.name for f in dataclasses.fields(definition.schema)}
         assert check_def(number).function is not None, f"fig {number} has no check"
     callers = sorted(p.relative_to(PACKAGE).as_posix() for p in _sources()
                      if "apply_schema(" in p.read_text(encoding="utf-8"))
-    assert callers == ["checks/__init__.py", "figures/__init__.py", "spec.py"]
+    assert callers == ["figures/__init__.py", "spec.py"]
+    readers = sorted(p.relative_to(PACKAGE).as_posix() for p in _sources()
+                     if 'read_section(entry, "validation"' in p.read_text(encoding="utf-8"))
+    assert readers == ["checks/__init__.py"]
 
 
-# issue 33: the sections whose figure entries are typed
-TYPED_SECTIONS = ("homogeneous", "reentry", "shallow_sounding", "skip")
+SECTIONS = ("homogeneous", "reentry", "shallow_sounding", "skip")
 
 
-def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
-    """A typed section's schemas give frozen values (grid, params) declared once by their
-    validators, its checks a frozen value of validation inputs; no string lookup of a figure
-    parameter is left in its figure, check and claims modules."""
+def test_figure_entries_are_typed_values_declared_once_by_their_validators():
+    """Every schema gives frozen values (grid, params) declared once by their validators,
+    every check a frozen value of validation inputs (or none); no string lookup of a figure
+    parameter is left in the figure, check and claims modules (issue 33)."""
     import dataclasses
     import re
 
@@ -402,20 +406,18 @@ def test_a_typed_figure_reads_its_params_and_its_check_its_inputs_as_values():
     from glidecli.spec import rules_of as fields_of
 
     for number, definition in registry().items():
-        if definition.schema.typed:
-            inputs = check_def(number).validation      # {}: a check without inputs
-            for kind in (definition.schema.grid, definition.schema.params) + (
-                    (inputs,) if inputs else ()):
-                assert isinstance(kind, type) and kind.__dataclass_params__.frozen, number
-                names = [f.name for f in dataclasses.fields(kind)]
-                assert list(fields_of(kind)) == names and all(map(callable,
-                                                                  fields_of(kind).values()))
+        inputs = check_def(number).validation      # None: a check without inputs
+        for kind in (definition.schema.grid, definition.schema.params) + (
+                (inputs,) if inputs is not None else ()):
+            assert isinstance(kind, type) and kind.__dataclass_params__.frozen, number
+            names = [f.name for f in dataclasses.fields(kind)]
+            assert list(fields_of(kind)) == names and all(map(callable,
+                                                              fields_of(kind).values()))
     lookup = re.compile(r"""(params|validation|grid|const|constants)\[["']""")
-    for section in TYPED_SECTIONS:
+    for section in SECTIONS:
         for layer in ("figures", "checks", "statements"):
             text = (PACKAGE / layer / f"{section}.py").read_text(encoding="utf-8")
             assert not lookup.search(text), (layer, section, lookup.search(text))
-    assert {definition.schema.typed for definition in registry().values()} == {True}
 
 
 @pytest.mark.slow

@@ -88,7 +88,7 @@ def _p(n, key):
     """A parameter of figure ``n`` as the figures write it (validated: defaults filled in)."""
     from glidecli.pipeline import prepared
 
-    return display_number(prepared(SPEC, n)[0].params[key])
+    return display_number(getattr(prepared(SPEC, n)[0].params, key))
 
 
 def _stated():

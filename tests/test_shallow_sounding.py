@@ -96,7 +96,7 @@ def test_fig07_curves_only_above_the_ground(figure):
     K_L = 200's 0.0707) to u = 1, >= 200 points."""
     fig, res = figure(7)
     assert sorted(curves_of(res, "K_L")) == [5, 10, 20, 50, 100, 200]
-    assert fig.grid["u"].start < 1 / np.sqrt(200)
+    assert fig.grid.u.start < 1 / np.sqrt(200)
     for K_L, m in curves_of(res, "K_L").items():
         u, eta = res.column("u")[m], res.column("eta")[m]
         assert m.sum() >= 200 and np.all(eta >= 0) and np.all(np.diff(u) > 0)

@@ -39,7 +39,7 @@ def error_of(tmp_path, text, figure=None):
 def test_good_spec_and_exponent_without_dot(tmp_path):
     spec, path = load_text(tmp_path, GOOD)
     fig, _ = prepared(spec, 2)
-    assert fig.grid["C"].stop == 10.0 and isinstance(fig.grid["C"].stop, float)
+    assert fig.grid.C.stop == 10.0 and isinstance(fig.grid.C.stop, float)
     assert spec.constants["lambda_ft"] == 23200
 
 

@@ -8,47 +8,38 @@ approximation costs).  Every integration goes through :func:`glidecli.motion.int
 that fails becomes a failed check, never a number.
 
 Register with ``@verifies(N, ..., validation=..., check=..., budget=...)``
-(``(fig, constants) -> list[Check]``) and ``@overlays(N, ...)`` (``(fig, constants) ->
+(``(chk, constants) -> list[Check]``) and ``@overlays(N, ...)`` (``(chk, constants) ->
 list[Curve]``).  A check declares what it needs and what it spends beside itself: the
-``validation`` inputs of the figure's spec entry (name -> validator), the conditions on them
-(``check``) and the evaluations its integrations may take together (``budget``).  The figure
-modules declare only family, grid, params and their own conditions; :func:`validated_figure`
-applies both, once, for every command.
-
-A check of a typed figure (re-entry, Sec. 5.3) declares its validation inputs as a frozen
-parameter class (``validation=EntryState``, fields :func:`glidecli.inputs.validators.declared`);
-it then receives, as do its conditions and its overlay, a :class:`Checked`: the figure's
-validated entry and that second typed value, which only the check sees (the figure's builder
-gets the entry alone, validated without the check: :func:`glidecli.figures.figure_entry`).
+``validation`` inputs of the figure's spec entry, as a frozen parameter class
+(``validation=EntryState``, fields :func:`glidecli.inputs.validators.declared`), the
+conditions on them (``check``) and the evaluations its integrations may take together
+(``budget``).  The figure modules declare only family, grid, params and their own conditions,
+validated without the checks (:func:`glidecli.figures.figure_entry`); :func:`checked` then
+reads the check's inputs.  The check, its conditions, budget and overlay receive a
+:class:`Checked`: the figure's validated entry and that second typed value, which only the
+check sees.
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
 from importlib import import_module
-from typing import TYPE_CHECKING, Any, Callable, Generic, NoReturn, TypeVar, Union
+from typing import TYPE_CHECKING, Any, Callable, Generic, NoReturn, TypeVar
 
 from .. import SECTION_MODULES
 from ..options import debugging
 from ..results import Check, Curve
 
 if TYPE_CHECKING:
-    from ..spec import Constants, FigureSpec, Schema, Spec, Validator
+    from ..spec import Constants, FigureSpec, Spec
 
 VERIFICATION_LIMIT = 1e-7   # above this the closed form and its own model disagree: a bug
 EVALUATIONS_PER_SECOND = 1e5   # right-hand-side evaluations an integration makes a second
-# In a check's ``check`` sequence: where the figure's own conditions (its schema's ``check``)
-# run; without it they run first.
-FIGURE_CONDITIONS = "the figure's own conditions"
-
-# (fig, constants) -> the rows of ``glidecli verify``; (fig, constants) -> the --overlay curves
-# (a typed figure's check: (Checked, constants))
+# (Checked, constants) -> the rows of ``glidecli verify``; -> the --overlay curves
 VerifyFunction = Callable[[Any, "Constants"], Iterable[Check]]
 OverlayFunction = Callable[[Any, "Constants"], Sequence[Curve]]
-# A condition on a validated entry or a Checked (raises its SpecError), or where the figure's
-# own run
+# A condition on a Checked (raises its SpecError)
 Condition = Callable[[Any], None]
-Step = Union[Condition, str, None]
 F = TypeVar("F", bound=Callable[..., Any])
 EntryT = TypeVar("EntryT", bound="FigureSpec")
 InputsT = TypeVar("InputsT")
@@ -56,7 +47,7 @@ InputsT = TypeVar("InputsT")
 
 @dataclass(frozen=True)
 class Checked(Generic[EntryT, InputsT]):
-    """What the check of a typed figure receives: the figure's validated entry (``entry``,
+    """What a figure's check receives: the figure's validated entry (``entry``,
     the builder's) and the check's own validation inputs (``inputs``, a value of the class
     its :func:`verifies` declares)."""
     entry: EntryT
@@ -74,7 +65,7 @@ class Checked(Generic[EntryT, InputsT]):
 @dataclass(frozen=True)
 class Budget:
     """What the validation runs of one figure may spend together: ``cost(fig)`` estimates
-    their right-hand-side evaluations from the validated entry (a typed figure's
+    their right-hand-side evaluations from the validated entry (its
     :class:`Checked`); above ``limit`` the spec is
     refused (SpecError at ``key``, under ``figures.N``) before any work, naming the
     ``equations`` integrated and a ``remedy``."""
@@ -94,14 +85,14 @@ class Budget:
 
 @dataclass(frozen=True)
 class CheckDef:
-    """A figure's check: its verify function, the ``validation`` inputs it reads from the spec
-    entry (name -> validator, in the order they are checked and listed), its conditions on
-    them (``check``: callables ``(fig)`` run in order, :data:`FIGURE_CONDITIONS` marking where
-    the figure's own conditions run) and its :class:`Budget` (None: bounded by the
-    validators)."""
+    """A figure's check: its verify function, the class of the ``validation`` inputs it reads
+    from the spec entry (its fields in the order they are checked and listed;
+    :class:`~glidecli.spec.NoParams`: none), its conditions on them (``check``: callables
+    ``(chk)`` run in order, after the figure's own) and its :class:`Budget` (None: bounded by
+    the validators)."""
     function: VerifyFunction | None = None
-    validation: dict[str, Validator] | type[Any] = field(default_factory=dict)
-    check: tuple[Step, ...] = ()
+    validation: type[Any] | None = None
+    check: tuple[Condition, ...] = ()
     budget: Budget | None = None
 
 
@@ -121,21 +112,19 @@ def _register(table: dict[int, Any], kind: str, numbers: tuple[int, ...],
     return register
 
 
-def verifies(*numbers: int, validation: Mapping[str, Validator] | type[Any] | None = None,
-             check: Step | Sequence[Step] = (),
+def verifies(*numbers: int, validation: type[Any] | None = None,
+             check: Condition | Sequence[Condition] = (),
              budget: Budget | None = None) -> Callable[[F], F]:
-    """Decorator: ``function(fig, constants) -> list[Check]`` checks figures ``numbers``.
+    """Decorator: ``function(chk, constants) -> list[Check]`` checks figures ``numbers``.
 
-    ``validation``: {name: validator} of the inputs the check reads from the spec entry's
-    ``validation`` mapping (the figure's schema declares none); ``check``: a condition
-    ``(fig)`` on them, or a sequence of conditions with :data:`FIGURE_CONDITIONS` where the
-    figure's own conditions run (first, without it); ``budget``: the :class:`Budget` of its
-    integrations together.  All are applied by :func:`validated_figure` after the figure's
-    fields and before any work."""
+    ``validation``: the frozen class of the inputs the check reads from the spec entry's
+    ``validation`` mapping (the figure's schema declares none; None: no inputs); ``check``: a
+    condition ``(chk)`` on them, or a sequence of conditions, run after the figure's own;
+    ``budget``: the :class:`Budget` of its integrations together.  All are applied by
+    :func:`checked` after the figure's own part and before any work."""
     steps = tuple(check) if isinstance(check, (tuple, list)) else (check,)
-    inputs = validation if isinstance(validation, type) else dict(validation or {})
     return _register(_VERIFY, "verify", numbers,
-                     CheckDef(validation=inputs, check=steps, budget=budget))
+                     CheckDef(validation=validation, check=steps, budget=budget))
 
 
 def overlays(*numbers: int) -> Callable[[F], F]:
@@ -176,78 +165,36 @@ def failures(checks: Iterable[Check], limit: float = VERIFICATION_LIMIT) -> list
     return [c for c in checks if is_failure(c, limit)]
 
 
-def validated_schema(schema: Schema, declared: CheckDef) -> Schema:
-    """The figure's :class:`~glidecli.spec.Schema` (family, grid, params, its conditions) with
-    the validation inputs, conditions and budget its check declares (a :class:`CheckDef`):
-    the fields in the order family, grid, params, validation, then the conditions in the
-    order the check gives (the figure's own first unless it places them), then the budget."""
-    if schema.validation:
-        raise RuntimeError("a figure's schema declares no validation inputs: its check does")
-    if isinstance(declared.validation, type):
-        raise RuntimeError("typed validation inputs are read by checked(), not in the schema")
-    steps = declared.check
-    if FIGURE_CONDITIONS not in steps:
-        steps = (FIGURE_CONDITIONS, *steps)
-
-    def conditions(fig: FigureSpec) -> None:
-        for step in steps:
-            if step is FIGURE_CONDITIONS:
-                if schema.check is not None:
-                    schema.check(fig)
-            elif callable(step):         # None: no condition
-                step(fig)
-        if declared.budget is not None:
-            declared.budget.enforce(fig)
-
-    return replace(schema, validation=declared.validation, check=conditions)
-
-
 def validated_figure(spec: Spec, number: int) -> FigureSpec:
-    """The validated FigureSpec of figure ``number``: its spec entry checked, once, against
-    the figure's schema together with what its check declares (:func:`validated_schema`; for
-    a typed figure, its own schema and then its check's inputs, :func:`checked`).  The one
-    door of every command that checks (verify, overlays, claims, the report); a
-    :class:`~glidecli.spec.SpecError` at the key otherwise."""
-    from ..figures import figure_def, figure_entry
-    from ..spec import apply_schema
-
-    fig = spec.figure(number)        # the loader admits only the report's figures
-    definition = figure_def(number)
-    if definition.schema.typed:
-        entry = figure_entry(spec, number)
-        checked(entry)
-        return entry
-    return apply_schema(fig, validated_schema(definition.schema, check_def(number)))
+    """The validated FigureSpec of figure ``number``: its own part (family, grid, params, its
+    conditions: :func:`glidecli.figures.figure_entry`) and then its check's inputs
+    (:func:`checked`).  The door of every command that checks (verify, overlays, claims, the
+    report); a :class:`~glidecli.spec.SpecError` at the key otherwise."""
+    return check_subject(spec, number).entry
 
 
 def checked(entry: FigureSpec) -> Checked[FigureSpec, Any]:
-    """A typed figure's validated ``entry`` with its check's validation inputs read from the
-    entry's ``validation`` mapping (by the class its check declares) and its check's
-    conditions and budget applied, in the order declared; a SpecError at the key otherwise."""
+    """The validated ``entry`` with its check's validation inputs read from the entry's
+    ``validation`` mapping (by the class its check declares) and its check's conditions and
+    budget applied, in the order declared; a SpecError at the key otherwise."""
     from ..spec import NoParams, read_section, rules_of, typed_value
 
     declared = check_def(entry.number)
-    kind = declared.validation if isinstance(declared.validation, type) else NoParams
-    if declared.validation and not isinstance(declared.validation, type):
-        raise RuntimeError(f"figure {entry.number}: a typed figure's check declares its "
-                           "validation inputs as a parameter class")
+    kind = declared.validation or NoParams
     inputs = typed_value(kind, read_section(entry, "validation", rules_of(kind)))
     subject: Checked[FigureSpec, Any] = Checked(entry, inputs)
     for step in declared.check:
-        if callable(step):
-            step(subject)
+        step(subject)
     if declared.budget is not None:
         declared.budget.enforce(subject)
     return subject
 
 
-def check_subject(spec: Spec, number: int) -> FigureSpec | Checked[FigureSpec, Any]:
-    """What the check and the overlay of figure ``number`` receive: a :class:`Checked` for a
-    typed figure, the validated FigureSpec otherwise."""
-    fig = validated_figure(spec, number)
-    from ..figures import figure_def
+def check_subject(spec: Spec, number: int) -> Checked[FigureSpec, Any]:
+    """What the check and the overlay of figure ``number`` receive (:class:`Checked`)."""
+    from ..figures import figure_entry
 
-    return checked(fig) if figure_def(number).schema.typed else fig
+    return checked(figure_entry(spec, number))
 
 
 def overlay_curves(spec: Spec, number: int) -> list[Curve] | None:

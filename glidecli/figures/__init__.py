@@ -3,8 +3,8 @@
 Each figure is declared beside its builder with :func:`figure` (``@figure(19, schema=...,
 columns=..., required=...)``), which registers it here; the schema holds family, grid, params
 and the figure's own conditions, the validation inputs are declared by its check
-(:func:`glidecli.checks.verifies`).  A typed schema's figure is validated here by its own part
-alone (:func:`figure_entry`), so building it imports no check.  The section modules are
+(:func:`glidecli.checks.verifies`).  A figure is validated here by its own part alone
+(:func:`figure_entry`), so building it imports no check.  The section modules are
 imported only when a figure is asked for, so listing figures stays instant.  Adding a figure
 to a section touches only that section's modules (builder, checks, solver;
 motion/equations.py for new equations of motion), the spec, its golden CSV and its test.
@@ -63,13 +63,10 @@ def figure_def(number: int) -> Definition:
 
 
 def figure_entry(spec: Spec, number: int) -> FigureSpec:
-    """The entry of figure ``number`` validated by its own typed schema alone (family, grid,
-    params, its conditions; the validation inputs are its check's to validate); a
-    :class:`~glidecli.spec.SpecError` at the key otherwise.  A schema of dicts is validated
-    with its check's inputs (:func:`glidecli.checks.validated_figure`)."""
+    """The entry of figure ``number`` validated by its own schema alone (family, grid,
+    params, its conditions; the validation inputs are its check's to validate:
+    :func:`glidecli.checks.checked`); a :class:`~glidecli.spec.SpecError` at the key
+    otherwise."""
     from ..spec import apply_schema
 
-    definition = figure_def(number)
-    if not definition.schema.typed:
-        raise RuntimeError(f"figure {number}: its schema is validated with its check's inputs")
-    return apply_schema(spec.figure(number), definition.schema)
+    return apply_schema(spec.figure(number), figure_def(number).schema)

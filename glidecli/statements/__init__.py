@@ -43,7 +43,7 @@ def fig_params(spec: Spec, number: int) -> FigureSpec:
 
 
 def check_inputs(spec: Spec, number: int) -> Any:
-    """The validation inputs of figure ``number``'s check (a typed figure's: the frozen value
+    """The validation inputs of figure ``number``'s check (the frozen value
     its check declares, :func:`glidecli.checks.checked`), validated as verify validates them."""
     from ..checks import checked
 
