@@ -4,12 +4,14 @@
 #   caption, section, equations   what `glidecli list` shows, and the plot title
 #   family    the parameter that labels each curve, with its values
 #   grid      the variable along the curve: {start, stop, n, spacing: linear|log}
-#   params    fixed parameters of the figure
+#   params    fixed parameters of the figure (everything its picture and table are drawn from,
+#             e.g. the entry speed a scale in g or a note states)
 #   plot      xlabel, ylabel, y2label, xscale, yscale, y2scale, xlim, ylim, y2lim, legend_title,
 #             legend_loc (inside the axes; default: the legend sits outside, on the right),
 #             invert_x, note (one line under the axes: normalisation, reference speed);
 #             texts may use matplotlib mathtext ($K_B$, $\gamma_1$)
-#   validation  inputs for `glidecli verify` (the full equations of motion need them)
+#   validation  inputs of `glidecli verify` and --overlay alone (the full equations of motion
+#             need them; `glidecli fig` neither reads nor checks them)
 #   notes     free text shown in the report
 constants:
   g_ft_s2: 32.174        # acceleration of gravity
