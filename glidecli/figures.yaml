@@ -4,12 +4,14 @@
 #   caption, section, equations   what `glidecli list` shows, and the plot title
 #   family    the parameter that labels each curve, with its values
 #   grid      the variable along the curve: {start, stop, n, spacing: linear|log}
-#   params    fixed parameters of the figure
+#   params    fixed parameters of the figure (everything its picture and table are drawn from,
+#             e.g. the entry speed a scale in g or a note states)
 #   plot      xlabel, ylabel, y2label, xscale, yscale, y2scale, xlim, ylim, y2lim, legend_title,
 #             legend_loc (inside the axes; default: the legend sits outside, on the right),
 #             invert_x, note (one line under the axes: normalisation, reference speed);
 #             texts may use matplotlib mathtext ($K_B$, $\gamma_1$)
-#   validation  inputs for `glidecli verify` (the full equations of motion need them)
+#   validation  inputs of `glidecli verify` and --overlay alone (the full equations of motion
+#             need them; `glidecli fig` neither reads nor checks them)
 #   notes     free text shown in the report
 constants:
   g_ft_s2: 32.174        # acceleration of gravity
@@ -23,8 +25,7 @@ figures:
     family: {C: [-2, -1, 0, 0.25, 1, 4]}
     grid:
       gamma_deg: {start: -90, n: 400}     # stop: where u reaches u_clip (before the asymptote)
-    params: {u_clip: 3}
-    validation: {reference_speed_ft_s: 300}   # V_R of Eq. (29): the density then varies over eta
+    params: {u_clip: 3, reference_speed_ft_s: 300}   # V_R of Eq. (29): the density then varies over eta
     plot: {xlabel: 'path inclination $\gamma$ (deg)', ylabel: 'velocity $u = V/V_R$', xlim: [-90, 90], ylim: [0, 3]}
     notes: Each curve runs from the vertical dive (u -> 1) up to its asymptote gamma_a(C), cut at u = 3.
 
@@ -43,8 +44,7 @@ figures:
     family: {u1: [0.5, 1, 2]}
     grid:
       gamma_deg: {start: 0, n: 400}       # stop: where eta reaches eta_cut
-    params: {eta_cut: -3}
-    validation: {reference_speed_ft_s: 300}
+    params: {eta_cut: -3, reference_speed_ft_s: 300}
     # drawn with equal scales (xi and eta share the unit V_R^2/g): the x limits follow the axes' shape
     plot: {xlabel: 'horizontal distance $\xi = Xg/V_R^2$', ylabel: 'altitude $\eta = hg/V_R^2$', ylim: [-3.1, 0.1]}
 
@@ -54,7 +54,7 @@ figures:
     equations: "ξlim = ∫ u² dγ from -π/2 to 0, Eqs. (34)-(35)"
     grid:
       u1: {start: 0.01, stop: 5, n: 400}
-    validation: {reference_speed_ft_s: 300}
+    params: {reference_speed_ft_s: 300}
     plot: {xlabel: 'initial velocity $u_1 = V_1/V_R$', ylabel: 'limiting distance $\xi_\mathrm{lim}$', xlim: [0, 5]}
 
   5:
@@ -240,7 +240,8 @@ figures:
     family: {K_B: [0.01, 0.1, 1, 10, 100]}
     grid:
       eta: {start: 0, stop: 10, n: 401}
-    validation: {u1: 22, eta1: 12, gamma1_deg: -30}   # V1 = 19,000 ft/s
+    params: {u1: 22}                    # entry speed u1 = V1/sqrt(lambda g): V1 = 19,000 ft/s
+    validation: {eta1: 12, gamma1_deg: -30}
     plot: {xlabel: "$u/\\sqrt{2C}$, Eq. (81)", ylabel: "altitude $\\eta = h/\\lambda$", xlim: [-0.02, 1.05], ylim: [0, 10]}
     notes: The report - K_B < 0.1 loses less than 5% of the velocity.
 
@@ -251,7 +252,8 @@ figures:
     family: {K_B: [0.01, 0.1, 1, 10, 100]}
     grid:
       eta: {start: 0, stop: 10, n: 401}
-    validation: {u1: 22, eta1: 12, gamma1_deg: -30}
+    params: {u1: 22}
+    validation: {eta1: 12, gamma1_deg: -30}
     plot: {xlabel: "$\\alpha/C$, Eq. (83)", ylabel: "altitude $\\eta = h/\\lambda$", xscale: log, xlim: [1.0e-7, 1], ylim: [0, 10]}
 
   22:
@@ -309,8 +311,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}          # only for the *_exact columns (K_L sigma1 kept)
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}   # eta1, K_L: only for the *_exact columns (K_L sigma1 kept); V1: the scale in g
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: 'inclination of the maximum load $|\gamma^*|$ (deg)', xlim: [0, 40], ylim: [0, 40]}
     notes: >-
       The report's normalisation (K_L sigma1 dropped, Eq. (99) as printed): gamma* depends on gamma1
@@ -324,8 +326,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{n,\max}/u_1^2$', xlim: [0, 40]}
     notes: &accnotes >-
       Divided by u1^2 (the report's Eqs. (98) and (100) with u1^2 for u1, see the errata) and with
@@ -341,8 +343,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{t,\max}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
@@ -353,9 +355,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1, inset_gamma1_deg: -20}   # inset: alpha_max/u1^2 against E at this angle
+    params: {eta1: 10, K_L: 1, inset_gamma1_deg: -20, V1_ft_s: 26000}   # inset: alpha_max/u1^2 against E at this angle
     validation:
-      V1_ft_s: 26000
       gamma1_deg: [-40, -30, -20, -10, -5]
       eta1_far: 40
       overlay_n: 30
@@ -370,8 +371,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{n,\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
@@ -382,8 +383,8 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{t,\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: *accnotes
 
@@ -394,7 +395,7 @@ figures:
     family: {E: [0.5, 1, 2, 4]}
     grid:
       gamma1_deg: {start: -40, stop: -0.1, n: 400}
-    params: {eta1: 10, K_L: 1}
-    validation: {V1_ft_s: 26000, gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
+    params: {eta1: 10, K_L: 1, V1_ft_s: 26000}
+    validation: {gamma1_deg: [-40, -30, -20, -10, -5], eta1_far: 40, overlay_n: 30}
     plot: {xlabel: 'entrance angle $|\gamma_1|$ (deg)', ylabel: '$\alpha_{\mathrm{low}}/u_1^2$', xlim: [0, 40]}
     notes: "The caption of Fig. 31 is not legible in the report; the one here says what is plotted. Divided by u1^2 with K_L sigma1 dropped, as Figs. 26-30; the data's exact columns keep K_L sigma1, its columns in g are those times u1^2 for V1 = 26,000 ft/s."

@@ -8,55 +8,74 @@ approximation costs).  Every integration goes through :func:`glidecli.motion.int
 that fails becomes a failed check, never a number.
 
 Register with ``@verifies(N, ..., validation=..., check=..., budget=...)``
-(``(fig, constants) -> list[Check]``) and ``@overlays(N, ...)`` (``(fig, constants) ->
+(``(chk, constants) -> list[Check]``) and ``@overlays(N, ...)`` (``(chk, constants) ->
 list[Curve]``).  A check declares what it needs and what it spends beside itself: the
-``validation`` inputs of the figure's spec entry (name -> validator), the conditions on them
-(``check``) and the evaluations its integrations may take together (``budget``).  The figure
-modules declare only family, grid, params and their own conditions; :func:`validated_figure`
-applies both, once, for every command.
+``validation`` inputs of the figure's spec entry, as a frozen parameter class
+(``validation=EntryState``, fields :func:`glidecli.inputs.validators.declared`), the
+conditions on them (``check``) and the evaluations its integrations may take together
+(``budget``).  The figure modules declare only family, grid, params and their own conditions,
+validated without the checks (:func:`glidecli.figures.figure_entry`); :func:`checked` then
+reads the check's inputs.  The check, its conditions, budget and overlay receive a
+:class:`Checked`: the figure's validated entry and that second typed value, which only the
+check sees.
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
 from importlib import import_module
-from typing import TYPE_CHECKING, Any, Callable, TypeVar, Union
+from typing import TYPE_CHECKING, Any, Callable, Generic, NoReturn, TypeVar
 
 from .. import SECTION_MODULES
 from ..options import debugging
 from ..results import Check, Curve
 
 if TYPE_CHECKING:
-    from ..spec import FigureSpec, Schema, Spec, Validator
+    from ..spec import Constants, FigureSpec, Spec
 
 VERIFICATION_LIMIT = 1e-7   # above this the closed form and its own model disagree: a bug
 EVALUATIONS_PER_SECOND = 1e5   # right-hand-side evaluations an integration makes a second
-# In a check's ``check`` sequence: where the figure's own conditions (its schema's ``check``)
-# run; without it they run first.
-FIGURE_CONDITIONS = "the figure's own conditions"
-
-# (fig, constants) -> the rows of ``glidecli verify``; (fig, constants) -> the --overlay curves
-VerifyFunction = Callable[["FigureSpec", Mapping[str, float]], Iterable[Check]]
-OverlayFunction = Callable[["FigureSpec", Mapping[str, float]], Sequence[Curve]]
-# A condition on a validated entry (raises its SpecError), or where the figure's own run
-Condition = Callable[["FigureSpec"], None]
-Step = Union[Condition, str, None]
+# (Checked, constants) -> the rows of ``glidecli verify``; -> the --overlay curves
+VerifyFunction = Callable[[Any, "Constants"], Iterable[Check]]
+OverlayFunction = Callable[[Any, "Constants"], Sequence[Curve]]
+# A condition on a Checked (raises its SpecError)
+Condition = Callable[[Any], None]
 F = TypeVar("F", bound=Callable[..., Any])
+EntryT = TypeVar("EntryT", bound="FigureSpec")
+InputsT = TypeVar("InputsT")
+
+
+@dataclass(frozen=True)
+class Checked(Generic[EntryT, InputsT]):
+    """What a figure's check receives: the figure's validated entry (``entry``,
+    the builder's) and the check's own validation inputs (``inputs``, a value of the class
+    its :func:`verifies` declares)."""
+    entry: EntryT
+    inputs: InputsT
+
+    @property
+    def number(self) -> int:
+        return self.entry.number
+
+    def fail(self, message: str, *path: Any) -> NoReturn:
+        """Raise a SpecError located at ``figures.N.path...`` (:meth:`FigureSpec.fail`)."""
+        self.entry.fail(message, *path)
 
 
 @dataclass(frozen=True)
 class Budget:
     """What the validation runs of one figure may spend together: ``cost(fig)`` estimates
-    their right-hand-side evaluations from the validated entry; above ``limit`` the spec is
+    their right-hand-side evaluations from the validated entry (its
+    :class:`Checked`); above ``limit`` the spec is
     refused (SpecError at ``key``, under ``figures.N``) before any work, naming the
     ``equations`` integrated and a ``remedy``."""
-    cost: Callable[[FigureSpec], float]
+    cost: Callable[[Any], float]
     limit: int
     key: tuple[Any, ...]
     equations: str
     remedy: str
 
-    def enforce(self, fig: FigureSpec) -> None:
+    def enforce(self, fig: FigureSpec | Checked[Any, Any]) -> None:
         cost = self.cost(fig)
         if cost > self.limit:
             fig.fail(f"the validation runs of {self.equations} would take about {cost:,.0f} "
@@ -66,14 +85,14 @@ class Budget:
 
 @dataclass(frozen=True)
 class CheckDef:
-    """A figure's check: its verify function, the ``validation`` inputs it reads from the spec
-    entry (name -> validator, in the order they are checked and listed), its conditions on
-    them (``check``: callables ``(fig)`` run in order, :data:`FIGURE_CONDITIONS` marking where
-    the figure's own conditions run) and its :class:`Budget` (None: bounded by the
-    validators)."""
+    """A figure's check: its verify function, the class of the ``validation`` inputs it reads
+    from the spec entry (its fields in the order they are checked and listed;
+    :class:`~glidecli.spec.NoParams`: none), its conditions on them (``check``: callables
+    ``(chk)`` run in order, after the figure's own) and its :class:`Budget` (None: bounded by
+    the validators)."""
     function: VerifyFunction | None = None
-    validation: dict[str, Validator] = field(default_factory=dict)
-    check: tuple[Step, ...] = ()
+    validation: type[Any] | None = None
+    check: tuple[Condition, ...] = ()
     budget: Budget | None = None
 
 
@@ -93,20 +112,19 @@ def _register(table: dict[int, Any], kind: str, numbers: tuple[int, ...],
     return register
 
 
-def verifies(*numbers: int, validation: Mapping[str, Validator] | None = None,
-             check: Step | Sequence[Step] = (),
+def verifies(*numbers: int, validation: type[Any] | None = None,
+             check: Condition | Sequence[Condition] = (),
              budget: Budget | None = None) -> Callable[[F], F]:
-    """Decorator: ``function(fig, constants) -> list[Check]`` checks figures ``numbers``.
+    """Decorator: ``function(chk, constants) -> list[Check]`` checks figures ``numbers``.
 
-    ``validation``: {name: validator} of the inputs the check reads from the spec entry's
-    ``validation`` mapping (the figure's schema declares none); ``check``: a condition
-    ``(fig)`` on them, or a sequence of conditions with :data:`FIGURE_CONDITIONS` where the
-    figure's own conditions run (first, without it); ``budget``: the :class:`Budget` of its
-    integrations together.  All are applied by :func:`validated_figure` after the figure's
-    fields and before any work."""
+    ``validation``: the frozen class of the inputs the check reads from the spec entry's
+    ``validation`` mapping (the figure's schema declares none; None: no inputs); ``check``: a
+    condition ``(chk)`` on them, or a sequence of conditions, run after the figure's own;
+    ``budget``: the :class:`Budget` of its integrations together.  All are applied by
+    :func:`checked` after the figure's own part and before any work."""
     steps = tuple(check) if isinstance(check, (tuple, list)) else (check,)
     return _register(_VERIFY, "verify", numbers,
-                     CheckDef(validation=dict(validation or {}), check=steps, budget=budget))
+                     CheckDef(validation=validation, check=steps, budget=budget))
 
 
 def overlays(*numbers: int) -> Callable[[F], F]:
@@ -147,41 +165,43 @@ def failures(checks: Iterable[Check], limit: float = VERIFICATION_LIMIT) -> list
     return [c for c in checks if is_failure(c, limit)]
 
 
-def validated_schema(schema: Schema, declared: CheckDef) -> Schema:
-    """The figure's :class:`~glidecli.spec.Schema` (family, grid, params, its conditions) with
-    the validation inputs, conditions and budget its check declares (a :class:`CheckDef`):
-    the fields in the order family, grid, params, validation, then the conditions in the
-    order the check gives (the figure's own first unless it places them), then the budget."""
-    if schema.validation:
-        raise RuntimeError("a figure's schema declares no validation inputs: its check does")
-    steps = declared.check
-    if FIGURE_CONDITIONS not in steps:
-        steps = (FIGURE_CONDITIONS, *steps)
-
-    def conditions(fig: FigureSpec) -> None:
-        for step in steps:
-            if step is FIGURE_CONDITIONS:
-                if schema.check is not None:
-                    schema.check(fig)
-            elif callable(step):         # None: no condition
-                step(fig)
-        if declared.budget is not None:
-            declared.budget.enforce(fig)
-
-    return replace(schema, validation=declared.validation, check=conditions)
-
-
 def validated_figure(spec: Spec, number: int) -> FigureSpec:
-    """The validated FigureSpec of figure ``number``: its spec entry checked, once, against
-    the figure's schema together with what its check declares (:func:`validated_schema`).
-    The one door of every command (pipeline, verify, overlays, claims, the report); a
-    :class:`~glidecli.spec.SpecError` at the key otherwise."""
-    from ..figures import figure_def
-    from ..spec import apply_schema
+    """The validated FigureSpec of figure ``number``: its own part (family, grid, params, its
+    conditions: :func:`glidecli.figures.figure_entry`) and then its check's inputs
+    (:func:`checked`).  The door of every command that checks (verify, overlays, claims, the
+    report); a :class:`~glidecli.spec.SpecError` at the key otherwise."""
+    return check_subject(spec, number).entry
 
-    fig = spec.figure(number)        # the loader admits only the report's figures
-    definition = figure_def(number)
-    return apply_schema(fig, validated_schema(definition.schema, check_def(number)))
+
+def checked(entry: FigureSpec) -> Checked[FigureSpec, Any]:
+    """The validated ``entry`` with its check's validation inputs read from the entry's
+    ``validation`` mapping (by the class its check declares) and its check's conditions and
+    budget applied, in the order declared; a SpecError at the key otherwise."""
+    from ..spec import NoParams, read_section, rules_of, typed_value
+
+    declared = check_def(entry.number)
+    kind = declared.validation or NoParams
+    inputs = typed_value(kind, read_section(entry, "validation", rules_of(kind)))
+    subject: Checked[FigureSpec, Any] = Checked(entry, inputs)
+    for step in declared.check:
+        step(subject)
+    if declared.budget is not None:
+        declared.budget.enforce(subject)
+    return subject
+
+
+def check_subject(spec: Spec, number: int) -> Checked[FigureSpec, Any]:
+    """What the check and the overlay of figure ``number`` receive (:class:`Checked`)."""
+    from ..figures import figure_entry
+
+    return checked(figure_entry(spec, number))
+
+
+def overlay_curves(spec: Spec, number: int) -> list[Curve] | None:
+    """The ``--overlay`` curves of figure ``number`` (its check's inputs validated first), or
+    None where it has no overlay."""
+    draw = overlay_function(number)
+    return None if draw is None else list(draw(check_subject(spec, number), spec.constants))
 
 
 def verify_figure(spec: Spec, number: int) -> list[Check]:
@@ -189,18 +209,18 @@ def verify_figure(spec: Spec, number: int) -> list[Check]:
     An :class:`~glidecli.motion.IntegrationError` becomes one failed row that names it."""
     from ..motion import IntegrationError
 
-    fig = validated_figure(spec, number)
+    subject = check_subject(spec, number)
     function = verify_function(number)
     if function is None:
         return [Check(number, "all", "-", None, None, note="no numerical check implemented")]
     try:
-        checks = list(function(fig, spec.constants))
+        checks = list(function(subject, spec.constants))
     except IntegrationError as err:
         return [Check(number, "all", "-", float("nan"), None, measure="error",
                       note=f"integration failed: {err}")]
     from .spherical import add_spherical
 
-    return add_spherical(number, fig, spec.constants, checks)
+    return add_spherical(number, subject, spec.constants, checks)
 
 
 def guarded_verify(spec: Spec, number: int) -> list[Check]:

@@ -12,6 +12,10 @@ which set the run's length (an IntegrationError then says which key to change).
 """
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Union
+
 import numpy as np
 
 from ..figures.shallow_sounding import (
@@ -20,6 +24,11 @@ from ..figures.shallow_sounding import (
     LIFT_DRAG,
     U_LOW,
     U_MAX,
+    Fig7,
+    Fig10,
+    Fig11,
+    SpeedFromZeroGrid,
+    SpeedGrid,
     fig07_start,
     fig10,
     fig11,
@@ -29,9 +38,15 @@ from ..motion import event, integrate
 from ..motion.equations import exponential_timed_rhs, shallow_dae_rhs, vertical_rhs
 from ..results import OVERLAY_LABEL, Check, grid, overlay_curve
 from ..solver import shallow as sh
-from ..spec import Number
+from ..spec import Constants, FigureSpec, NoParams, Number, declared
 from ..units import DEG, max_relative_deviation
-from . import Budget, overlays, verifies
+from . import Budget, Checked, overlays, verifies
+
+if TYPE_CHECKING:
+    from ..figures.shallow_sounding import Fig10, Fig11
+    from ..motion import Trajectory
+    from ..results import Curve, FigureResult
+    from ..spec import Constants
 
 SAMPLES = 3000          # dense-output samples of a run, from its start to its end
 FULL_T_MAX = 1e5        # time limit of an Eqs. (45) run from the shallow path
@@ -53,9 +68,37 @@ LIFT_GROUND = Number(gt=0, le=K_L_GROUND_MAX,
                      why=f"K_L of Eq. (47) up to {K_L_GROUND_MAX}: the validation run ends on the "
                      f"ground at u = 1/sqrt(K_L), which must stay >= {U_LOW} (below, the runs "
                      "take minutes)")
-PEAK_CHECKS = {"n_points": Number(ge=2, le=MAX_CHECK_POINTS, integer=True,
-                                  why=f"u1 values per curve at which two paths are integrated to "
-                                  f"the apex: 2 to {MAX_CHECK_POINTS}")}
+
+
+@dataclass(frozen=True)
+class ShallowFamilyInputs:
+    """Fig. 7: the lift-to-drag ratio of the validation runs and the speed they start at."""
+    E: float = declared(LIFT_DRAG)
+    u_start: float = declared(START_SPEED)
+
+
+@dataclass(frozen=True)
+class GroundInputs:
+    """Fig. 8: the lift factor of the validation runs (they end on the ground) and their
+    start."""
+    K_L: float = declared(LIFT_GROUND)
+    u_start: float = declared(START_SPEED)
+
+
+@dataclass(frozen=True)
+class ShallowInputs:
+    """Fig. 9: the lift factor and lift-to-drag ratio of the validation run and its start."""
+    K_L: float = declared(LIFT)
+    E: float = declared(LIFT_DRAG)
+    u_start: float = declared(START_SPEED)
+
+
+@dataclass(frozen=True)
+class PeakInputs:
+    """Figs. 10-11: the u1 values per curve at which two paths are integrated to the apex."""
+    n_points: int = declared(Number(ge=2, le=MAX_CHECK_POINTS, integer=True,
+                                    why=f"u1 values per curve at which two paths are integrated "
+                                    f"to the apex: 2 to {MAX_CHECK_POINTS}"))
 
 # A validation run of Eqs. (45) from the shallow path down to speed u_low costs about
 # RUN_COST * E / u_low^2 evaluations (measured: 390,000 at E = 100, u_low = 0.05, ~4 s); the
@@ -64,77 +107,92 @@ RUN_COST = 10.0
 MAX_VALIDATION_EVALUATIONS = 3_000_000
 
 
-def _runs_cost(runs):
+Fig7Check = Checked[Fig7, ShallowFamilyInputs]
+Fig8Check = Checked[FigureSpec[SpeedFromZeroGrid, NoParams], GroundInputs]
+Fig9Check = Checked[FigureSpec[SpeedGrid, NoParams], ShallowInputs]
+PeakCheck = Union[Checked[Fig10, PeakInputs], Checked[Fig11, PeakInputs]]
+
+
+def _runs_cost(runs: Sequence[tuple[float, float]]) -> float:
     """The evaluations of validation runs ``runs`` ((E, u_low) each) together."""
     return sum(RUN_COST * E / u_low ** 2 for E, u_low in runs)
 
 
-def _shallow_budget(runs, *key):
+def _shallow_budget(runs: Callable[[Any], Sequence[tuple[float, float]]], *key: str) -> Budget:
     """The :class:`~glidecli.checks.Budget` of the validation runs ``runs(fig)`` of Figs. 7-9,
     refused at ``key``."""
     return Budget(lambda fig: _runs_cost(runs(fig)), MAX_VALIDATION_EVALUATIONS, key,
                   "Eqs. (45)", "fewer values, a smaller E or a higher grid start")
 
 
-def validation_low(fig):
+def validation_low(chk: Fig8Check | Fig9Check) -> float:
     """Figs. 8-9: the speed where the validation runs end, the grid start or the ground
     (Eq. 49 at eta = 0), whichever is higher."""
-    ground = float(sh.shallow_speed_at_altitude(0.0, fig.validation["K_L"]))
-    return max(fig.grid["u"].start, ground)
+    fig, v = chk.entry, chk.inputs
+    ground = float(sh.shallow_speed_at_altitude(0.0, v.K_L))
+    return max(fig.grid.u.start, ground)
 
 
-def _runs_fig07(fig):
+def _runs_fig07(chk: Fig7Check) -> list[tuple[float, float]]:
     """Fig. 7: one validation run per K_L, from u_start down to the curve's first speed."""
-    return [(fig.validation["E"], max(floor_speed(fig, K_L), fig.grid["u"].start))
+    fig, v = chk.entry, chk.inputs
+    return [(v.E, max(floor_speed(fig, K_L), fig.grid.u.start))
             for K_L in fig.family]
 
 
-def _runs_fig08(fig):
+def _runs_fig08(chk: Fig8Check) -> list[tuple[float, float]]:
     """Fig. 8: one validation run per E of the family, down to :func:`validation_low`."""
-    return [(E, validation_low(fig)) for E in fig.family]
+    fig = chk.entry
+    return [(E, validation_low(chk)) for E in fig.family]
 
 
-def _runs_fig09(fig):
+def _runs_fig09(chk: Fig9Check) -> list[tuple[float, float]]:
     """Fig. 9: one validation run at validation.E, down to :func:`validation_low`."""
-    return [(fig.validation["E"], validation_low(fig))]
+    v = chk.inputs
+    return [(v.E, validation_low(chk))]
 
 
-def _check_start_fig07(fig):
+def _check_start_fig07(chk: Fig7Check) -> None:
     """Fig. 7: the validation runs start above the first speed of every curve."""
+    fig, v = chk.entry, chk.inputs
     for K_L in fig.family:
-        first = max(floor_speed(fig, K_L), fig.grid["u"].start)
-        if fig.validation["u_start"] <= first:
+        first = max(floor_speed(fig, K_L), fig.grid.u.start)
+        if v.u_start <= first:
             fig.fail(f"must be above the first speed of every curve ({first:.4g}"
                      f" for K_L = {K_L:g})", "validation", "u_start")
 
 
-def _check_low_end(fig):
+def _check_low_end(chk: Fig8Check | Fig9Check) -> None:
     """Figs. 8-9: the validation run starts above the grid start and above the ground."""
-    low = validation_low(fig)
-    if fig.validation["u_start"] <= low:
+    fig, v = chk.entry, chk.inputs
+    low = validation_low(chk)
+    if v.u_start <= low:
         fig.fail(f"must be above {low:.4g} (the grid start and the ground speed 1/sqrt(K_L))",
                  "validation", "u_start")
 
 
-def _check_points_fig10_11(fig):
+def _check_points_fig10_11(chk: PeakCheck) -> None:
     """Figs. 10-11: the check points are grid points."""
-    if fig.validation["n_points"] > fig.grid["u1"].n:
+    fig, v = chk.entry, chk.inputs
+    if v.n_points > fig.grid.u1.n:
         fig.fail("cannot exceed the grid's n", "validation", "n_points")
 
 
-def keys(number, *names):
+def keys(number: int, *names: str) -> str:
     """The suffix of an integration's ``what`` naming the spec keys that set its length."""
     return " (keys: " + ", ".join(f"figures.{number}.{name}" for name in names) + ")"
 
 
 # --------------------------------------------------------------------------- integrations
-def _samples(traj, n=SAMPLES):
+def _samples(traj: Trajectory, n: int = SAMPLES) -> np.ndarray:
     """The dense output of a run at n times from its start to its end."""
     return traj(np.linspace(traj.t[0], traj.t[-1], n))
 
 
-def _full_path(state, K_L, K_D, what, u_end=None, t_max=FULL_T_MAX, eta_floor=None,
-               apex_required=False, **limits):
+def _full_path(state: Sequence[float], K_L: float, K_D: float, what: str,
+               u_end: float | None = None, t_max: float = FULL_T_MAX,
+               eta_floor: float | None = None, apex_required: bool = False,
+               **limits: Any) -> Trajectory:
     """Integrate Eqs. (45) from ``state`` = (xi, eta, u, gamma) until u falls to ``u_end``, eta
     falls to ``eta_floor`` (the ground), or u reaches 0 (the apex of a vertical climb),
     whichever comes first; the run must end on one of them.  ``limits`` (``budget``,
@@ -152,19 +210,21 @@ def _full_path(state, K_L, K_D, what, u_end=None, t_max=FULL_T_MAX, eta_floor=No
                      profile="tight", dense=True, what=what, require_terminal=True, **limits)
 
 
-def shallow_start(u0, K_L, E):
+def shallow_start(u0: float, K_L: float, E: float) -> tuple[float, float, float, float]:
     """A state (xi, eta, u, gamma) on the shallow path at speed u0: Eqs. (49), (50)."""
     return (0.0, float(sh.shallow_altitude(u0, K_L)), u0, float(sh.shallow_inclination(u0, E)))
 
 
-def full_run(u0, u_end, K_L, E, eta_floor, what, **limits):
+def full_run(u0: float, u_end: float, K_L: float, E: float, eta_floor: float | None, what: str,
+             **limits: Any) -> np.ndarray:
     """Eqs. (45) from the shallow-path state at u0 down to u_end (or the ground), sampled:
     rows (xi, eta, u, gamma, tau)."""
     return _samples(_full_path(shallow_start(u0, K_L, E), K_L, K_L / E, what, u_end=u_end,
                                eta_floor=eta_floor, **limits))
 
 
-def dae_run(u0, u_end, K_L, E, what, t_max=DAE_T_MAX, **limits):
+def dae_run(u0: float, u_end: float, K_L: float, E: float, what: str, t_max: float = DAE_T_MAX,
+            **limits: Any) -> np.ndarray:
     """Eqs. (48) (:func:`glidecli.motion.equations.shallow_dae_rhs`) from a consistent state at
     speed u0 (xi = 0, sigma = 1/(K_L u0^2), tau = 0) until u falls to ``u_end`` (required),
     sampled: rows (xi, sigma, u, tau)."""
@@ -177,7 +237,7 @@ def dae_run(u0, u_end, K_L, E, what, t_max=DAE_T_MAX, **limits):
     return _samples(traj)
 
 
-def vertical_apex(u1, K_D, eta1, what, **limits):
+def vertical_apex(u1: float, K_D: float, eta1: float, what: str, **limits: Any) -> float:
     """Eqs. (57) (:func:`glidecli.motion.equations.vertical_rhs`) integrated in time from
     (eta1, u1) to the apex (event u = 0, required); eta there."""
     if u1 == 0:
@@ -189,7 +249,7 @@ def vertical_apex(u1, K_D, eta1, what, **limits):
     return float(traj.first("apex")[1][0])
 
 
-def full_apex(u1, K_D, eta1, what, **limits):
+def full_apex(u1: float, K_D: float, eta1: float, what: str, **limits: Any) -> float:
     """The apex of Eqs. (45) with gamma = 90 deg and K_L = 0 (event u = 0, required): eta
     there."""
     limits.setdefault("budget", APEX_BUDGET)
@@ -199,14 +259,15 @@ def full_apex(u1, K_D, eta1, what, **limits):
 
 
 # --------------------------------------------------------------------------- Figs. 7-9
-@verifies(7, validation={"E": LIFT_DRAG, "u_start": START_SPEED}, check=_check_start_fig07,
+@verifies(7, validation=ShallowFamilyInputs, check=_check_start_fig07,
           budget=_shallow_budget(_runs_fig07, "validation", "E"))
-def verify07(fig, const):
+def verify07(chk: Fig7Check, const: Constants) -> list[Check]:
     """Eq. (49) against Eqs. (48) as a DAE and against Eqs. (45), one row per K_L."""
-    E, u0 = fig.validation["E"], fig.validation["u_start"]
+    fig, v = chk.entry, chk.inputs
+    E, u0 = v.E, v.u_start
     checks, why = [], keys(7, "validation", "grid.u.start")
     for K_L in fig.family:
-        low, eta_min = fig07_start(fig, K_L), fig.params["eta_min"]
+        low, eta_min = fig07_start(fig, K_L), fig.params.eta_min
         xi, sigma, u, tau = dae_run(u0, low, K_L, E,
                                     f"fig 7, K_L = {K_L:g}: Eqs. (48) as a DAE{why}")
         ver = np.max(np.abs(-np.log(sigma) - sh.shallow_altitude(u, K_L)))
@@ -220,13 +281,14 @@ def verify07(fig, const):
     return checks
 
 
-@verifies(8, validation={"K_L": LIFT_GROUND, "u_start": START_SPEED}, check=_check_low_end,
+@verifies(8, validation=GroundInputs, check=_check_low_end,
           budget=_shallow_budget(_runs_fig08, "family", "E"))
-def verify08(fig, const):
+def verify08(chk: Fig8Check, const: Constants) -> list[Check]:
     """Eq. (50) against the algebraic gamma of Eqs. (48) as a DAE and against Eqs. (45), one
     row per E."""
-    K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
-    low, checks, why = validation_low(fig), [], keys(8, "family.E", "validation")
+    fig, v = chk.entry, chk.inputs
+    K_L, u0 = v.K_L, v.u_start
+    low, checks, why = validation_low(chk), [], keys(8, "family.E", "validation")
     for E in fig.family:
         xi, sigma, u, tau = dae_run(u0, low, K_L, E, f"fig 8, E = {E:g}: Eqs. (48) as a DAE{why}")
         gamma_dae = sh.dae_inclination(u, sigma, K_L / E)
@@ -240,21 +302,21 @@ def verify08(fig, const):
     return checks
 
 
-@verifies(9, validation={"K_L": LIFT, "E": LIFT_DRAG, "u_start": START_SPEED},
+@verifies(9, validation=ShallowInputs,
           check=_check_low_end, budget=_shallow_budget(_runs_fig09, "validation", "E"))
-def verify09(fig, const):
+def verify09(chk: Fig9Check, const: Constants) -> list[Check]:
     """Eqs. (51)-(52): xi/E and tau/E along Eqs. (48) as a DAE and along Eqs. (45) against
     alpha(u) and beta(u), relative to the functions' range."""
-    v = fig.validation
-    K_L, E, u0 = v["K_L"], v["E"], v["u_start"]
-    low, why = validation_low(fig), keys(9, "validation", "grid.u.start")
+    v = chk.inputs
+    K_L, E, u0 = v.K_L, v.E, v.u_start
+    low, why = validation_low(chk), keys(9, "validation", "grid.u.start")
     dae = dae_run(u0, low, K_L, E, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (48) as a DAE{why}")
     full = full_run(u0, low, K_L, E, 0.0, f"fig 9, K_L = {K_L:g}, E = {E:g}: Eqs. (45){why}")
     checks = []
     # rows of xi and tau: (xi, sigma, u, tau) in the DAE run, (xi, eta, u, gamma, tau) in Eqs. (45)
     for name, func, dae_row, full_row in (("alpha", sh.alpha_function, 0, 0),
                                           ("beta", sh.beta_function, 3, 4)):
-        def dev(run, row, func=func):
+        def dev(run: np.ndarray, row: int, func: Callable[[Any], Any] = func) -> float:
             law = func(run[2]) - func(u0)
             return float(np.max(np.abs((run[row] - run[row][0]) / E - law)) / np.max(np.abs(law)))
         quantity = "xi/E - alpha(u)" if name == "alpha" else "tau/E - beta(u)"
@@ -267,12 +329,13 @@ def verify09(fig, const):
 
 
 @overlays(7)
-def overlay07(fig, const):
+def overlay07(chk: Fig7Check, const: Constants) -> list[Curve]:
     """Eqs. (45) from the shallow path at u_start, eta against u, one curve per K_L."""
-    E, u0 = fig.validation["E"], fig.validation["u_start"]
+    fig, v = chk.entry, chk.inputs
+    E, u0 = v.E, v.u_start
     curves = []
     for k, K_L in enumerate(fig.family):
-        run = full_run(u0, fig07_start(fig, K_L), K_L, E, fig.params["eta_min"],
+        run = full_run(u0, fig07_start(fig, K_L), K_L, E, fig.params.eta_min,
                        f"fig 7 overlay, K_L = {K_L:g}: Eqs. (45)"
                        + keys(7, "validation", "grid.u.start"))
         curves.append(overlay_curve(run[2], run[1], OVERLAY_LABEL if k == 0 else None, group=k))
@@ -280,12 +343,13 @@ def overlay07(fig, const):
 
 
 @overlays(8)
-def overlay08(fig, const):
+def overlay08(chk: Fig8Check, const: Constants) -> list[Curve]:
     """Eqs. (45) from the shallow path at u_start, gamma (deg) against u, one curve per E."""
-    K_L, u0 = fig.validation["K_L"], fig.validation["u_start"]
+    fig, v = chk.entry, chk.inputs
+    K_L, u0 = v.K_L, v.u_start
     curves = []
     for k, E in enumerate(fig.family):
-        run = full_run(u0, validation_low(fig), K_L, E, 0.0,
+        run = full_run(u0, validation_low(chk), K_L, E, 0.0,
                        f"fig 8 overlay, E = {E:g}: Eqs. (45)" + keys(8, "family.E", "validation"))
         curves.append(overlay_curve(run[2], run[3] / DEG, OVERLAY_LABEL if k == 0 else None,
                                     group=k))
@@ -293,35 +357,37 @@ def overlay08(fig, const):
 
 
 @overlays(9)
-def overlay09(fig, const):
+def overlay09(chk: Fig9Check, const: Constants) -> list[Curve]:
     """Eqs. (45) from the shallow path at u_start: xi/E and tau/E shifted to alpha and beta at
     u_start."""
-    v = fig.validation
-    u0 = v["u_start"]
-    run = full_run(u0, validation_low(fig), v["K_L"], v["E"], 0.0,
-                   f"fig 9 overlay, K_L = {v['K_L']:g}, E = {v['E']:g}: Eqs. (45)"
+    v = chk.inputs
+    u0 = v.u_start
+    run = full_run(u0, validation_low(chk), v.K_L, v.E, 0.0,
+                   f"fig 9 overlay, K_L = {v.K_L:g}, E = {v.E:g}: Eqs. (45)"
                    + keys(9, "validation", "grid.u.start"))
-    return [overlay_curve(run[2], (run[0] - run[0][0]) / v["E"] + sh.alpha_function(u0),
+    return [overlay_curve(run[2], (run[0] - run[0][0]) / v.E + sh.alpha_function(u0),
                           OVERLAY_LABEL, group=0),
-            overlay_curve(run[2], (run[4] - run[4][0]) / v["E"] + sh.beta_function(u0),
+            overlay_curve(run[2], (run[4] - run[4][0]) / v.E + sh.beta_function(u0),
                           None, group=1)]
 
 
 # --------------------------------------------------------------------------- Figs. 10-11
-def _check_points(fig):
+def _check_points(chk: PeakCheck) -> tuple[np.ndarray, np.ndarray]:
     """Grid indices (u1 > 0) at which the peak is integrated for verify and the overlay."""
-    u1 = grid(fig.grid["u1"])
-    idx = np.unique(np.linspace(0, len(u1) - 1, fig.validation["n_points"]).round().astype(int))
+    fig, v = chk.entry, chk.inputs
+    u1 = grid(fig.grid.u1)
+    idx = np.unique(np.linspace(0, len(u1) - 1, v.n_points).round().astype(int))
     return u1, idx[u1[idx] > 0]
 
 
-def _peak_keys(number, family_col):
+def _peak_keys(number: int, family_col: str) -> str:
     drag = "family.K_D" if family_col == "K_D" else "params.K_D"
     return keys(number, "grid.u1", drag)
 
 
-def _verify_peaks(number, fig, res, family_col, cases):
-    u1, idx = _check_points(fig)
+def _verify_peaks(number: int, chk: PeakCheck, res: FigureResult, family_col: str,
+                  cases: Sequence[tuple[float, float, float]]) -> list[Check]:
+    u1, idx = _check_points(chk)
     checks, why = [], _peak_keys(number, family_col)
     for fam, K_D, eta1 in cases:
         m = res.column(family_col) == fam
@@ -343,22 +409,25 @@ def _verify_peaks(number, fig, res, family_col, cases):
     return checks
 
 
-@verifies(10, validation=PEAK_CHECKS, check=_check_points_fig10_11)
-def verify10(fig, const):
+@verifies(10, validation=PeakInputs, check=_check_points_fig10_11)
+def verify10(chk: Checked[Fig10, PeakInputs], const: Constants) -> list[Check]:
     """The peak of Fig. 10 against Eqs. (57) and Eqs. (45) integrated to the apex, per K_D."""
-    eta1 = fig.params["eta1"]
-    return _verify_peaks(10, fig, fig10(fig, const), "K_D", [(K, K, eta1) for K in fig.family])
+    fig = chk.entry
+    eta1 = fig.params.eta1
+    return _verify_peaks(10, chk, fig10(fig, const), "K_D", [(K, K, eta1) for K in fig.family])
 
 
-@verifies(11, validation=PEAK_CHECKS, check=_check_points_fig10_11)
-def verify11(fig, const):
+@verifies(11, validation=PeakInputs, check=_check_points_fig10_11)
+def verify11(chk: Checked[Fig11, PeakInputs], const: Constants) -> list[Check]:
     """The peak of Fig. 11 against Eqs. (57) and Eqs. (45) integrated to the apex, per eta1."""
-    K_D = fig.params["K_D"]
-    return _verify_peaks(11, fig, fig11(fig, const), "eta1", [(e, K_D, e) for e in fig.family])
+    fig = chk.entry
+    K_D = fig.params.K_D
+    return _verify_peaks(11, chk, fig11(fig, const), "eta1", [(e, K_D, e) for e in fig.family])
 
 
-def _overlay_peaks(number, fig, family_col, cases):
-    u1, idx = _check_points(fig)
+def _overlay_peaks(number: int, chk: PeakCheck, family_col: str,
+                   cases: Sequence[tuple[float, float, float]]) -> list[Curve]:
+    u1, idx = _check_points(chk)
     return [overlay_curve(u1[idx], [full_apex(u1[j], K_D, eta1,
                                               f"fig {number} overlay, {family_col} = {fam:g}, "
                                               f"u1 = {u1[j]:g}: Eqs. (45) to the apex"
@@ -369,14 +438,16 @@ def _overlay_peaks(number, fig, family_col, cases):
 
 
 @overlays(10)
-def overlay10(fig, const):
+def overlay10(chk: Checked[Fig10, PeakInputs], const: Constants) -> list[Curve]:
     """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per K_D."""
-    eta1 = fig.params["eta1"]
-    return _overlay_peaks(10, fig, "K_D", [(K, K, eta1) for K in fig.family])
+    fig = chk.entry
+    eta1 = fig.params.eta1
+    return _overlay_peaks(10, chk, "K_D", [(K, K, eta1) for K in fig.family])
 
 
 @overlays(11)
-def overlay11(fig, const):
+def overlay11(chk: Checked[Fig11, PeakInputs], const: Constants) -> list[Curve]:
     """Eqs. (45) with gamma = 90 deg, K_L = 0 to the apex at the check points, per eta1."""
-    K_D = fig.params["K_D"]
-    return _overlay_peaks(11, fig, "eta1", [(e, K_D, e) for e in fig.family])
+    fig = chk.entry
+    K_D = fig.params.K_D
+    return _overlay_peaks(11, chk, "eta1", [(e, K_D, e) for e in fig.family])

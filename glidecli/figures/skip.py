@@ -5,11 +5,13 @@ Figs. 22-24: the geometry of the path, Eqs. (91), (93)-(95).  Figs. 25-31: the a
 divided by u1^2 (Eqs. (98)–(100) corrected per E25), which then depend on gamma1 and E alone.  The
 science is in :mod:`glidecli.solver.skip`; the checks against numerical integrations are in
 :mod:`glidecli.checks.skip`, which also declares the ``validation`` inputs of these figures
-(entry speed, E, the checked entrance angles, overlay_n, ...) and their conditions.
+(E, the checked entrance angles, overlay_n, ...) and their conditions; the schemas are typed
+(``entry.params.K_L``), the entry speed V1 of Figs. 25-31's scale in g a figure parameter.
 """
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Union
 
 import numpy as np
 
@@ -17,6 +19,7 @@ from ..results import (
     DASHDOT,
     DOTTED,
     Curve,
+    FigureResult,
     Inset,
     Mark,
     SecondaryAxis,
@@ -26,7 +29,7 @@ from ..results import (
     long_table,
 )
 from ..solver import skip as sk
-from ..spec import Bounded, Grid, NumberList, Schema
+from ..spec import Bounded, Constants, FigureSpec, Grid, GridSpec, NumberList, Schema, declared
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
 from . import figure
 
@@ -44,12 +47,82 @@ ETA1 = Bounded("eta1 = h1/lambda in (0, 100]: an entry above the sensible atmosp
 LIFT = Bounded("K_L in (0, 1000]: beyond it the entry lies in dense air", gt=0, le=1000)
 RATIO = Bounded("E = K_L/K_D in [0.1, 100]: below 0.1 the integrations get stiff (their "
                 "time grows as 1/E)", ge=0.1, le=100)
-PATH_GRID = {"gamma_over_gamma1": Grid(Bounded("gamma/gamma1 runs from 1 (entry) to -1 (exit)",
-                                               ge=-1, le=1))}
+SPEED = Bounded("an entry speed in [2000, 40000] ft/s: a skip needs u1 >> 1, and beyond "
+                "escape speed (36,700 ft/s) a flat Earth means nothing", ge=2000, le=40000)
+INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1] deg",
+                      ge=-60, le=-1)
+
+
+# --------------------------------------------------------------------------- typed entries
+@dataclass(frozen=True)
+class PathGrid:
+    """The grid of Figs. 22-23: gamma/gamma1 along the path, 1 (entry) to -1 (exit)."""
+    gamma_over_gamma1: GridSpec = declared(Grid(Bounded(
+        "gamma/gamma1 runs from 1 (entry) to -1 (exit)", ge=-1, le=1)))
+
+
+@dataclass(frozen=True)
+class AngleGrid:
+    """The grid of Fig. 24: the entrance angle gamma1 (log spacing in |gamma1|)."""
+    gamma1_deg: GridSpec = declared(Grid(ANGLE, magnitude_log=True))
+
+
+@dataclass(frozen=True)
+class AccelerationGrid:
+    """The grid of Figs. 25-31: the entrance angle gamma1 (log spacing in |gamma1|)."""
+    gamma1_deg: GridSpec = declared(Grid(ACC_ANGLE, magnitude_log=True))
+
+
+@dataclass(frozen=True)
+class Fig22Params:
+    """Fig. 22: the entry altitude and the lift factor of every path."""
+    eta1: float = declared(ETA1)
+    K_L: float = declared(LIFT)
+
+
+@dataclass(frozen=True)
+class Fig23Params:
+    """Fig. 23: the entry altitude and the entrance angle of every path."""
+    eta1: float = declared(ETA1)
+    gamma1_deg: float = declared(ANGLE)
+
+
+@dataclass(frozen=True)
+class Fig24Params:
+    """Fig. 24: the entry altitude."""
+    eta1: float = declared(ETA1)
+
+
+@dataclass(frozen=True)
+class AccelerationParams:
+    """Figs. 25-31: the entry altitude and lift factor (the *_exact columns keep K_L sigma1)
+    and the entry speed V1 of the scale in g (u1 = V1/sqrt(lambda g))."""
+    eta1: float = declared(ETA1)
+    K_L: float = declared(LIFT)
+    V1_ft_s: float = declared(SPEED)
+
+
+@dataclass(frozen=True)
+class Fig28Params:
+    """Fig. 28: those of Figs. 25-31 and the entrance angle of the inset's optimum E."""
+    eta1: float = declared(ETA1)
+    K_L: float = declared(LIFT)
+    inset_gamma1_deg: float = declared(INSET_ANGLE)
+    V1_ft_s: float = declared(SPEED)
+
+
+Paths22 = FigureSpec[PathGrid, Fig22Params]
+Paths23 = FigureSpec[PathGrid, Fig23Params]
+Ranges = FigureSpec[AngleGrid, Fig24Params]
+Acceleration = FigureSpec[AccelerationGrid, AccelerationParams]
+Fig28 = FigureSpec[AccelerationGrid, Fig28Params]
+AnyAcceleration = Union[Acceleration, Fig28]
+Array = np.ndarray
 
 
 # --------------------------------------------------------------------------- schemas
-def check_entry(fig, gamma1_deg, K_L, eta1, *path):
+def check_entry(fig: FigureSpec, gamma1_deg: float, K_L: float, eta1: float,
+                *path: str) -> None:
     """Ground clearance K_L > 1 + C (Sec. 5.4, E21) and C < 1 (entry in the outer atmosphere)."""
     g1 = gamma1_deg * DEG
     if sk.ground_clearance_margin(g1, K_L, eta1) <= 0:
@@ -62,7 +135,8 @@ def check_entry(fig, gamma1_deg, K_L, eta1, *path):
                  "in the thin outer atmosphere (K_L sigma1 < 1 + cos gamma1)", *path)
 
 
-def _check_phi(fig, gamma1_deg, K_L, eta1, *path):
+def _check_phi(fig: FigureSpec, gamma1_deg: float, K_L: float, eta1: float,
+               *path: str) -> None:
     """phi = K_L sigma1 / sin^2 gamma1 <= 1: Eqs. (94)-(95) are expansions in phi (E22)."""
     phi = float(sk.phi_parameter(gamma1_deg * DEG, K_L, eta1))
     if phi > MAX_PHI:
@@ -71,55 +145,53 @@ def _check_phi(fig, gamma1_deg, K_L, eta1, *path):
                  "(a steeper entry, a smaller K_L or a higher eta1)", *path)
 
 
-def _check_fig22(fig):
+def _check_fig22(fig: Paths22) -> None:
     for g1 in fig.family:
-        check_entry(fig, g1, fig.params["K_L"], fig.params["eta1"], "family", "gamma1_deg")
-        _check_phi(fig, g1, fig.params["K_L"], fig.params["eta1"], "family", "gamma1_deg")
+        check_entry(fig, g1, fig.params.K_L, fig.params.eta1, "family", "gamma1_deg")
+        _check_phi(fig, g1, fig.params.K_L, fig.params.eta1, "family", "gamma1_deg")
 
 
-def _check_fig23(fig):
+def _check_fig23(fig: Paths23) -> None:
     for K_L in fig.family:
-        check_entry(fig, fig.params["gamma1_deg"], K_L, fig.params["eta1"], "family", "K_L")
-        _check_phi(fig, fig.params["gamma1_deg"], K_L, fig.params["eta1"], "family", "K_L")
+        check_entry(fig, fig.params.gamma1_deg, K_L, fig.params.eta1, "family", "K_L")
+        _check_phi(fig, fig.params.gamma1_deg, K_L, fig.params.eta1, "family", "K_L")
 
 
-def _check_fig24(fig):
-    g = fig.grid["gamma1_deg"]
-    if abs(g.start) >= abs(g.stop):
+def _check_fig24(fig: Ranges) -> None:
+    g = fig.grid.gamma1_deg
+    if abs(g.start) >= abs(g.end):
         fig.fail("start must be the shallower end (|start| < |stop|): a curve runs from start "
                  "until stop or until its path would reach the ground", "grid", "gamma1_deg",
                  "start")
     for K_L in fig.family:
-        check_entry(fig, g.start, K_L, fig.params["eta1"], "family", "K_L")
-        _check_phi(fig, g.start, K_L, fig.params["eta1"], "grid", "gamma1_deg", "start")
-        end = curve_end_fig24(g, K_L, fig.params["eta1"])
-        check_entry(fig, end * (1 - 1e-12), K_L, fig.params["eta1"], "family", "K_L")
+        check_entry(fig, g.start, K_L, fig.params.eta1, "family", "K_L")
+        _check_phi(fig, g.start, K_L, fig.params.eta1, "grid", "gamma1_deg", "start")
+        end = curve_end_fig24(g, K_L, fig.params.eta1)
+        check_entry(fig, end * (1 - 1e-12), K_L, fig.params.eta1, "family", "K_L")
 
 
-def _check_acceleration(fig):
+def _check_acceleration(fig: AnyAcceleration) -> None:
     """Figs. 25-31: both ends of the grid enter the outer atmosphere and clear the ground."""
-    g = fig.grid["gamma1_deg"]
+    g = fig.grid.gamma1_deg
     p = fig.params
-    for g1 in (g.start, g.stop):
-        check_entry(fig, g1, p["K_L"], p["eta1"], "params", "K_L")
+    for g1 in (g.start, g.end):
+        check_entry(fig, g1, p.K_L, p.eta1, "params", "K_L")
 
 
-def _acceleration_schema(params=None):
+def _acceleration_schema(params: type[Any] = AccelerationParams) -> Schema:
     """The schema of Figs. 25-31 (Fig. 28 adds the entrance angle of its optimum E)."""
-    return Schema(family=("E", NumberList(RATIO)),
-                  grid={"gamma1_deg": Grid(ACC_ANGLE, magnitude_log=True)},
-                  params={"eta1": ETA1, "K_L": LIFT, **(params or {})},
+    return Schema(family=("E", NumberList(RATIO)), grid=AccelerationGrid, params=params,
                   check=_check_acceleration)
 
 
 # --------------------------------------------------------------------------- presentation
-def _lam_text(const):
-    return f"$\\lambda$ = {display_number(const['lambda_ft'])} ft"
+def _lam_text(const: Constants) -> str:
+    return f"$\\lambda$ = {display_number(const.lambda_ft)} ft"
 
 
-def _path_scales(const):
+def _path_scales(const: Constants) -> list[SecondaryAxis]:
     """Figs. 22-23: range X in miles on top, altitude h in thousands of ft on the right."""
-    lam = const["lambda_ft"]
+    lam = const.lambda_ft
     return [SecondaryAxis("x", lam / FT_PER_MILE, "range $X = \\xi\\lambda$ (mi)"),
             SecondaryAxis("y", lam / 1000.0, "altitude $h = \\eta\\lambda$ (1,000 ft)")]
 
@@ -129,7 +201,7 @@ def _path_scales(const):
 EXAGGERATION = {22: 10.0, 23: 5.0}
 
 
-def _path_note(number, const, fixed):
+def _path_note(number: int, const: Constants, fixed: str) -> str:
     return (f"Gravity neglected, Eqs. (87)–(88), {fixed}; independent of the speed; "
             f"{_lam_text(const)}; vertical exaggeration "
             f"{display_number(EXAGGERATION[number])}\u00d7.")
@@ -148,73 +220,73 @@ PATH_COLUMNS = {
 }
 
 
-def _path_block(gamma1_deg, K_L, eta1, ratio, const):
+def _path_block(gamma1_deg: float, K_L: float, eta1: float, ratio: Array, const: Constants
+                ) -> dict[str, Array]:
     """One skipping path from gamma1 to -gamma1: Eq. (91) altitude, Eq. (94) and Eq. (93) range."""
     g1 = gamma1_deg * DEG
     gamma_deg = gamma1_deg * ratio
     g = gamma_deg * DEG
     xi, xi_exact = sk.range_report(g, g1, K_L, eta1), sk.range_exact(g, g1, K_L, eta1)
     eta = sk.altitude(g, g1, K_L, eta1)
-    lam = const["lambda_ft"]
+    lam = const.lambda_ft
     return {"gamma_deg": gamma_deg, "xi": xi, "eta": eta, "xi_exact": xi_exact,
             "h_ft": eta * lam, "X_mi": xi * lam / FT_PER_MILE,
             "X_exact_mi": xi_exact * lam / FT_PER_MILE}
 
 
-@figure(22, schema=Schema(family=("gamma1_deg", NumberList(ANGLE)), grid=PATH_GRID,
-                          params={"eta1": ETA1, "K_L": LIFT}, check=_check_fig22),
+@figure(22, schema=Schema(family=("gamma1_deg", NumberList(ANGLE)), grid=PathGrid,
+                          params=Fig22Params, check=_check_fig22),
         columns={"gamma1_deg": ("deg", "gamma1, entrance angle of the path (the family)"),
                  **PATH_COLUMNS}, required=4)
-def fig22(fig, const):
-    p, ratio = fig.params, grid(fig.grid["gamma_over_gamma1"])
+def fig22(fig: Paths22, const: Constants) -> FigureResult:
+    p, ratio = fig.params, grid(fig.grid.gamma_over_gamma1)
     blocks, curves = [], []
     for k, g1 in enumerate(fig.family):
-        block = {"gamma1_deg": g1, **_path_block(g1, p["K_L"], p["eta1"], ratio, const)}
+        block: dict[str, Any] = {"gamma1_deg": g1, **_path_block(g1, p.K_L, p.eta1, ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, g1), group=k))
     result = long_table(22, ("gamma1_deg",) + tuple(PATH_COLUMNS), blocks, curves)
     result.secondary = _path_scales(const)
     result.aspect = EXAGGERATION[22]
-    result.note = _path_note(22, const, f"$K_L$ = {display_number(p['K_L'])}, "
-                                    f"$\\eta_1$ = {display_number(p['eta1'])}")
+    result.note = _path_note(22, const, f"$K_L$ = {display_number(p.K_L)}, "
+                                    f"$\\eta_1$ = {display_number(p.eta1)}")
     return result
 
 
-@figure(23, schema=Schema(family=("K_L", NumberList(LIFT)), grid=PATH_GRID,
-                          params={"eta1": ETA1, "gamma1_deg": ANGLE}, check=_check_fig23),
+@figure(23, schema=Schema(family=("K_L", NumberList(LIFT)), grid=PathGrid,
+                          params=Fig23Params, check=_check_fig23),
         columns={"K_L": ("1", "K_L, lift factor of Eq. (47) (the family)"), **PATH_COLUMNS},
         required=4)
-def fig23(fig, const):
-    p, ratio = fig.params, grid(fig.grid["gamma_over_gamma1"])
+def fig23(fig: Paths23, const: Constants) -> FigureResult:
+    p, ratio = fig.params, grid(fig.grid.gamma_over_gamma1)
     blocks, curves = [], []
     for k, K_L in enumerate(fig.family):
-        block = {"K_L": K_L, **_path_block(p["gamma1_deg"], K_L, p["eta1"], ratio, const)}
+        block: dict[str, Any] = {"K_L": K_L, **_path_block(p.gamma1_deg, K_L, p.eta1, ratio, const)}
         blocks.append(block)
         curves.append(Curve(block["xi"], block["eta"], family_label(fig, K_L), group=k))
     result = long_table(23, ("K_L",) + tuple(PATH_COLUMNS), blocks, curves)
     result.secondary = _path_scales(const)
     result.aspect = EXAGGERATION[23]
-    result.note = _path_note(23, const, f"$\\gamma_1$ = {display_number(p['gamma1_deg'])}\u00b0, "
-                                    f"$\\eta_1$ = {display_number(p['eta1'])}")
+    result.note = _path_note(23, const, f"$\\gamma_1$ = {display_number(p.gamma1_deg)}\u00b0, "
+                                    f"$\\eta_1$ = {display_number(p.eta1)}")
     return result
 
 
 # --------------------------------------------------------------------------- Fig. 24
-def curve_end_fig24(spec_grid, K_L, eta1):
+def curve_end_fig24(spec_grid: GridSpec, K_L: float, eta1: float) -> float:
     """Where the Fig. 24 curve of ``K_L`` ends (deg): the grid's stop, or the entrance angle at
     which the path grazes the ground (K_L = 1 + C, E21) if that comes first."""
     graze = float(sk.grazing_entrance_angle(K_L, eta1)) / DEG
-    if np.isnan(graze) or abs(graze) >= abs(spec_grid.stop):
-        return spec_grid.stop
+    if np.isnan(graze) or abs(graze) >= abs(spec_grid.end):
+        return spec_grid.end
     return graze
 
 
 GRAZE_TEXT = "grazes the ground"
 
 
-@figure(24, schema=Schema(family=("K_L", NumberList(LIFT)),
-                          grid={"gamma1_deg": Grid(ANGLE, magnitude_log=True)},
-                          params={"eta1": ETA1}, check=_check_fig24),
+@figure(24, schema=Schema(family=("K_L", NumberList(LIFT)), grid=AngleGrid,
+                          params=Fig24Params, check=_check_fig24),
         columns={
             "K_L": ("1", "K_L, lift factor of Eq. (47) (the family)"),
             "gamma1_deg": ("deg", "gamma1, entrance angle"),
@@ -229,18 +301,18 @@ GRAZE_TEXT = "grazes the ground"
             "X_total_exact_mi": ("mi", "X2 = xi2 lambda, total range by the exact Eq. (93), "
                                        "statute miles"),
         }, required=3)
-def fig24(fig, const):
-    eta1, lam = fig.params["eta1"], const["lambda_ft"]
+def fig24(fig: Ranges, const: Constants) -> FigureResult:
+    eta1, lam = fig.params.eta1, const.lambda_ft
     blocks, curves, exact, notes, marks = [], [], [], [], []
     # (Eq. (95) / Eq. (93 - 1), gamma1_deg, K_L); the angle and K_L are None until a curve is larger
     worst: tuple[float, Any, Any] = (-np.inf, None, None)
     for k, K_L in enumerate(fig.family):
-        end = curve_end_fig24(fig.grid["gamma1_deg"], K_L, eta1)
-        grazes = end != fig.grid["gamma1_deg"].stop
+        end = curve_end_fig24(fig.grid.gamma1_deg, K_L, eta1)
+        grazes = end != fig.grid.gamma1_deg.stop
         if grazes:
             notes.append(f"K_L = {K_L:g}: the curve ends at gamma1 = {end:.6g} deg, where the "
                          "path grazes the ground (K_L = 1 + C); steeper entries hit it")
-        g1_deg = grid(fig.grid["gamma1_deg"], stop=end)
+        g1_deg = grid(fig.grid.gamma1_deg, stop=end)
         g1 = g1_deg * DEG
         xi = sk.total_range_report(g1, K_L, eta1)
         xi_exact = sk.total_range_exact(g1, K_L, eta1)
@@ -289,19 +361,19 @@ TEX = {26: r"\alpha_{n,\max}", 27: r"\alpha_{t,\max}", 28: r"\alpha_{\max}",
        29: r"\alpha_{n,\mathrm{low}}", 30: r"\alpha_{t,\mathrm{low}}", 31: r"\alpha_{\mathrm{low}}"}
 
 
-def _max_values(g1, E, s):
+def _max_values(g1: Array, E: float, s: float) -> tuple[Array, Array, Array, Array]:
     """(gamma*, alpha_n,max/u1^2) for the report's normalisation (s dropped) and exactly."""
     return (sk.max_acceleration_inclination(g1, E), sk.max_normal_acceleration(g1, E),
             sk.max_acceleration_inclination(g1, E, s), sk.max_normal_acceleration(g1, E, s))
 
 
-def entry_speed_factor(fig, const):
-    """u1^2 = (V1 / sqrt(lambda g))^2 at the validation entry speed V1: alpha [g] =
+def entry_speed_factor(fig: AnyAcceleration, const: Constants) -> float:
+    """u1^2 = (V1 / sqrt(lambda g))^2 at the entry speed V1 of the params: alpha [g] =
     (alpha/u1^2) u1^2 (Eq. (96), alpha in g)."""
-    return float(fig.validation["V1_ft_s"] / reference_speed_sec5(const)) ** 2
+    return float(fig.params.V1_ft_s / reference_speed_sec5(const)) ** 2
 
 
-def _acceleration_note(number, const):
+def _acceleration_note(number: int, const: Constants) -> str:
     ref = display_number(round(reference_speed_sec5(const)))
     if number == 25:      # angles only: no speed belongs to any curve here
         return ("The report's Eq. (99), $K_L\\sigma_1$ dropped: $\\gamma^*$ depends on "
@@ -313,13 +385,13 @@ def _acceleration_note(number, const):
             f"{ref} ft/s.")
 
 
-def _acceleration_figure(number, fig, const):
+def _acceleration_figure(number: int, fig: AnyAcceleration, const: Constants) -> FigureResult:
     """Figs. 25-31 against gamma1 for each E (the quantity is :data:`QUANTITY` [number])."""
     quantity = QUANTITY[number]
     p = fig.params
-    s = float(sk.entry_lift(p["K_L"], p["eta1"]))
+    s = float(sk.entry_lift(p.K_L, p.eta1))
     u1sq = entry_speed_factor(fig, const)
-    g1_deg = grid(fig.grid["gamma1_deg"])
+    g1_deg = grid(fig.grid.gamma1_deg)
     g1 = g1_deg * DEG
     blocks, curves = [], []
     for k, E in enumerate(fig.family):
@@ -351,7 +423,7 @@ def _acceleration_figure(number, fig, const):
     result = long_table(number, tuple(blocks[0]), blocks, curves)
     result.note = _acceleration_note(number, const)
     if number in TEX:
-        V1 = display_number(fig.validation["V1_ft_s"])
+        V1 = display_number(fig.params.V1_ft_s)
         result.secondary = [SecondaryAxis(
             "y", u1sq, f"${TEX[number]}$ (g) at $V_1$ = {V1} ft/s")]
     return result
@@ -364,7 +436,8 @@ _GAMMA_STAR = ("gamma*, inclination of the maximum acceleration, root of Eq. (99
 GAMMA_STAR = {"gamma_star_deg": ("deg", _GAMMA_STAR)}
 
 
-def _acceleration_columns(name, symbol, meaning, equation):
+def _acceleration_columns(name: str, symbol: str, meaning: str, equation: str
+                          ) -> dict[str, tuple[str, str]]:
     """The columns of Figs. 26-31: ``symbol`` over u1^2 as plotted (K_L sigma1 dropped, as in
     the report), exactly (K_L sigma1 kept), and in g at the spec's entry speed V1."""
     return {f"{name}_over_u1sq": ("1", f"{symbol}/u1^2, {meaning} over u1^2, {equation}; "
@@ -384,7 +457,7 @@ _AT_MAX = "Eq. (98) at gamma* of Eq. (99)"
                  "alpha_n_max_over_u1sq": ("1", "alpha_n,max/u1^2, maximum normal acceleration "
                                                 f"over u1^2, {_AT_MAX}; K_L sigma1 dropped")},
         required=3)
-def fig25(fig, const):
+def fig25(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(25, fig, const)
 
 
@@ -392,7 +465,7 @@ def fig25(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_n_max", "alpha_n,max", "maximum normal acceleration", _AT_MAX), **GAMMA_STAR},
         required=3)
-def fig26(fig, const):
+def fig26(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(26, fig, const)
 
 
@@ -400,15 +473,15 @@ def fig26(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_t_max", "alpha_t,max", "maximum tangential deceleration",
             "alpha_n,max/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
-def fig27(fig, const):
+def fig27(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(27, fig, const)
 
 
-def optimum_inset(fig, optimum):
+def optimum_inset(fig: Fig28, optimum: tuple[float, float]) -> Inset:
     """Fig. 28's inset: alpha_max/u1^2 against E at the entrance angle params.inset_gamma1_deg
     (the report: at 20 deg the minimum lies near E = 1, E34), its minimum ``optimum`` (E, alpha:
     :func:`glidecli.solver.skip.optimal_lift_to_drag`) marked.  Upper left, above the curves."""
-    g1_deg = fig.params["inset_gamma1_deg"]
+    g1_deg = fig.params.inset_gamma1_deg
     g1 = g1_deg * DEG
     E_opt, a_opt = optimum
     lo, hi = min(min(fig.family), E_opt / 2.0), max(max(fig.family), 2.0 * E_opt)
@@ -421,37 +494,33 @@ def optimum_inset(fig, optimum):
                  marks=[Mark(E_opt, a_opt, group=None)])
 
 
-INSET_ANGLE = Bounded("the entrance angle of the inset's optimum E, in [-60, -1] deg",
-                      ge=-60, le=-1)
-
-
-@figure(28, schema=_acceleration_schema(params={"inset_gamma1_deg": INSET_ANGLE}),
+@figure(28, schema=_acceleration_schema(Fig28Params),
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_max", "alpha_max", "maximum total acceleration",
             "alpha_n,max sqrt(1 + E^2)/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
-def fig28(fig, const):
+def fig28(fig: Fig28, const: Constants) -> FigureResult:
     result = _acceleration_figure(28, fig, const)
-    optimum = sk.optimal_lift_to_drag(fig.params["inset_gamma1_deg"] * DEG)    # a search: once
+    optimum = sk.optimal_lift_to_drag(fig.params.inset_gamma1_deg * DEG)    # a search: once
     result.insets = [optimum_inset(fig, optimum)]
     result.curves.append(inset_entry_line(fig))
     result.marks.append(inset_entry_mark(fig, optimum))
     return result
 
 
-def inset_entry_line(fig):
+def inset_entry_line(fig: Fig28) -> Curve:
     """Fig. 28: the inset's entrance angle on the main plot, a thin vertical line from 0 to the
     largest alpha_max/u1^2 (Eq. (98) at gamma*, total) of the family there."""
-    g1 = fig.params["inset_gamma1_deg"] * DEG
+    g1 = fig.params.inset_gamma1_deg * DEG
     top = max(float(sk.total_acceleration_max(g1, E)) for E in fig.family)
-    x = abs(fig.params["inset_gamma1_deg"])
+    x = abs(fig.params.inset_gamma1_deg)
     return Curve(np.array([x, x]), np.array([0.0, top]), style=DOTTED, group=None, width=0.8)
 
 
-def inset_entry_mark(fig, optimum):
+def inset_entry_mark(fig: Fig28, optimum: tuple[float, float]) -> Mark:
     """Fig. 28: the inset's minimum over E, ``optimum`` (E, alpha:
     :func:`glidecli.solver.skip.optimal_lift_to_drag`) at its entrance angle, on the main
     plot."""
-    g1_deg = fig.params["inset_gamma1_deg"]
+    g1_deg = fig.params.inset_gamma1_deg
     E_opt, a_opt = optimum
     return Mark(abs(g1_deg), float(a_opt),
                 f"inset: {display_number(abs(g1_deg))}\u00b0, least over $E$ ($E$ = {E_opt:.2f})",
@@ -462,7 +531,7 @@ def inset_entry_mark(fig, optimum):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_n_low", "alpha_n,low", "normal acceleration at the lowest point (gamma = 0)",
             "Eq. (100)")}, required=3)
-def fig29(fig, const):
+def fig29(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(29, fig, const)
 
 
@@ -470,7 +539,7 @@ def fig29(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_t_low", "alpha_t,low", "tangential deceleration at the lowest point",
             "alpha_n,low/E (after Eq. (97))")}, required=3)
-def fig30(fig, const):
+def fig30(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(30, fig, const)
 
 
@@ -478,7 +547,7 @@ def fig30(fig, const):
         columns={**ACC_FAMILY, **_acceleration_columns(
             "alpha_low", "alpha_low", "total acceleration at the lowest point",
             "alpha_n,low sqrt(1 + E^2)/E (after Eq. (97))")}, required=3)
-def fig31(fig, const):
+def fig31(fig: Acceleration, const: Constants) -> FigureResult:
     return _acceleration_figure(31, fig, const)
 
 
