@@ -246,7 +246,7 @@ def _with_overrides(spec, number, overrides):
     merged into the entry, anything else replacing its value), checked as the spec is."""
     import copy
 
-    from .spec import Spec, _figure
+    from .spec import Spec, figure_spec
 
     if not isinstance(overrides, Mapping):
         raise TypeError(f"overrides: expected a mapping (e.g. {{'family': {{'C': [30, 100]}}}}),"
@@ -263,7 +263,7 @@ def _with_overrides(spec, number, overrides):
 
     merge(entry, changes)
     figures = dict(spec.figures)
-    figures[number] = _figure(number, entry, spec.figures[number].where)
+    figures[number] = figure_spec(number, entry, spec.figures[number].where)
     return Spec(file=spec.file, constants=spec.constants, figures=figures)
 
 
@@ -610,7 +610,7 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     import csv
     import io
 
-    from .simulation.batch import _prediction
+    from .simulation.batch import prediction_of
     from .simulation.output import SUMMARY_HEADER, history_csv, notes_for, summary_rows
     from .simulation.run import simulate_case
 
@@ -625,7 +625,7 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     _name(name)
     loaded = _case(case, name)
     runs = simulate_case(loaded)
-    pred = _prediction(loaded)
+    pred = prediction_of(loaded)
     rows = summary_rows(loaded, runs, pred)
     summary = Table(SUMMARY_HEADER, {k: [r[i] for r in rows]
                                      for i, k in enumerate(SUMMARY_HEADER)})

@@ -236,7 +236,7 @@ def load_spec(path: InputPath | None = None) -> Spec:
                 number not in REPORT_FIGURES):
             where.fail(f"a figure number must be an integer {FIRST_FIGURE}-{LAST_FIGURE}, got "
                        f"{describe(number)}")
-        figures[number] = _figure(number, entry, where)
+        figures[number] = figure_spec(number, entry, where)
     return Spec(file=file, constants=constants, figures=dict(sorted(figures.items())))
 
 
@@ -254,7 +254,7 @@ def _constants(node: Any, where: _Where) -> Constants:
     return typed_value(Constants, out)
 
 
-def _figure(number: int, entry: Any, where: _Where) -> FigureSpec:
+def figure_spec(number: int, entry: Any, where: _Where) -> FigureSpec:
     if not isinstance(entry, dict):
         where.fail("expected a mapping")
     for key in entry:

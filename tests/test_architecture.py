@@ -719,3 +719,20 @@ def test_the_command_line_is_a_package_of_small_typed_modules():
         for path in folder.glob("*.py"):
             if path.name != "options.py":
                 assert f"def {name}(" not in path.read_text(encoding="utf-8"), (path, name)
+
+
+def test_no_private_name_is_imported_across_modules():
+    """A name one module imports from another of glidecli is that module's public door, never
+    its private ``_name`` (14 such imports once grew, each a promise nobody had made)."""
+    import ast
+
+    found = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and (
+                    node.level or (node.module or "").split(".")[0] == "glidecli"):
+                found += [f"{path.relative_to(PACKAGE)}: {node.module}.{a.name}"
+                          for a in node.names
+                          if a.name.startswith("_") and not a.name.startswith("__")]
+    assert not found, found

@@ -22,14 +22,14 @@ def drawn(path):
     if path not in _DRAWN:
         import matplotlib
 
-        from glidecli.simulation.batch import _prediction
+        from glidecli.simulation.batch import prediction_of
         from glidecli.simulation.case import load_case
         from glidecli.simulation.output import SIMULATE_RC, simulation_figure
         from glidecli.simulation.run import simulate_case
 
         case = load_case(str(path))
         runs = simulate_case(case)
-        pred = _prediction(case)
+        pred = prediction_of(case)
         with matplotlib.rc_context(SIMULATE_RC):
             figure = simulation_figure(case, runs, pred, DPI)
         _DRAWN[path] = case, runs, pred, figure

@@ -61,7 +61,7 @@ def _case_outputs(case, runs, pred, base, formats, dpi, summary, width=None):
     return outputs, summary_text(case, runs, pred, rows, summary, width)
 
 
-def _prediction(case):
+def prediction_of(case):
     from .closed_form import Prediction, groups_for, predict
     from .second_order import attach
 
@@ -121,7 +121,7 @@ def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SI
     for path, case in zip(case_files, cases):
         runs = simulate_case(case)
         stem = os.path.splitext(os.path.basename(os.fspath(path)))[0]
-        files, text = _case_outputs(case, runs, _prediction(case), stem, formats, dpi,
+        files, text = _case_outputs(case, runs, prediction_of(case), stem, formats, dpi,
                                     summary, width)
         limit = max_load if max_load is not None else case.corridor_max_load
         if limit is not None:

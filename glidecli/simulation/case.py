@@ -250,7 +250,7 @@ TOP: dict[str, Field[Validator]] = {
 TOP_KEYS = tuple(TOP)
 
 
-def _fields(table: Mapping[str, Field[Union[Validator, Quantity]]],
+def fields_in_units(table: Mapping[str, Field[Union[Validator, Quantity]]],
             units: Units) -> dict[str, Field[Validator]]:
     """A block's table with its quantities bound to the file's units (the validators)."""
     return {key: Field(f.check.in_units(units) if isinstance(f.check, Quantity) else f.check,
@@ -260,7 +260,7 @@ def _fields(table: Mapping[str, Field[Union[Validator, Quantity]]],
 def read_block(tree, key, top, table, units):
     """The checked values of block ``key`` of the file (SI), and where it is."""
     where = top.key(tree, key)
-    return read_fields(tree.get(key, {}), where, _fields(table, units)), where
+    return read_fields(tree.get(key, {}), where, fields_in_units(table, units)), where
 
 
 # --------------------------------------------------------------------------- rules between fields
@@ -270,7 +270,7 @@ def _atmosphere(tree, top, units):
     mapping(node, where, ("model", "rho0", "scale_height", "rho"))
     model = Choice(ATMOSPHERE_MODELS)(node.get("model", "exponential"), where.key(node, "model"))
     fields: Table = {"model": Field(Choice(ATMOSPHERE_MODELS), model), **ATMOSPHERES[model]}
-    values = read_fields(node, where, _fields(fields, units))
+    values = read_fields(node, where, fields_in_units(fields, units))
     if model == "exponential":
         return Atmosphere("exponential", values["rho0"], values["scale_height"])
     if model == "homogeneous":

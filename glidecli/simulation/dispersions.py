@@ -46,8 +46,8 @@ from .case import (
     STOP,
     VEHICLE,
     Case,
-    _fields,
     case_from_tree,
+    fields_in_units,
 )
 
 MAX_SAMPLES = 1_000_000       # samples of one run (a cap stated in the docs)
@@ -308,7 +308,7 @@ def _key_table(block: str, key: str, case: Case) -> Validator | None:
         table = BLOCKS[block]
     if key not in table:
         return None
-    return _fields({key: table[key]}, units)[key].check
+    return fields_in_units({key: table[key]}, units)[key].check
 
 
 def dispersible(case: Case) -> list[str]:

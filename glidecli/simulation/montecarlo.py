@@ -1,6 +1,6 @@
 """``glidecli montecarlo``: a case run under dispersions (:mod:`.dispersions`), sample by
 sample, through the code of ``glidecli simulate`` (:func:`.run.run_model` for each model,
-:func:`.batch._prediction` for the closed form, :func:`.output.summary_rows` for the
+:func:`.batch.prediction_of` for the closed form, :func:`.output.summary_rows` for the
 numbers), in batches on the project's process pool (:func:`glidecli.processes.parallel_map`)
 or on a Dask cluster (:mod:`.engines`).
 
@@ -65,7 +65,7 @@ def run_sample(sample: int, case, drawn: dict[str, Any]) -> list[dict[str, Any]]
     """The rows of one sample (one per model of the case, then the closed form's), computed
     by the code of ``glidecli simulate``; a failed run is a row with its ``error``."""
     from ..motion.integrate import IntegrationError
-    from .batch import _prediction
+    from .batch import prediction_of
     from .output import summary_rows
     from .run import run_model
 
@@ -77,7 +77,7 @@ def run_sample(sample: int, case, drawn: dict[str, Any]) -> list[dict[str, Any]]
             runs[model] = run_model(case, model, samples=2)
         except (IntegrationError, ArithmeticError, ValueError) as err:
             errors[model] = _one_line(err)
-    pred = _prediction(case)
+    pred = prediction_of(case)
     by_name = {r[0]: r for r in summary_rows(case, runs, pred)}
     columns = quantities(case)
     out = []

@@ -536,7 +536,7 @@ def _label_panels(axes, case, alt_unit, heating):
     """Axis labels and panel titles (the symbols and the units with a power typeset, as the
     title's), a grid, and the tick labels' thousands grouped as on the report's figures."""
     from ..results import display_number
-    from ..writers.plot import _group_thousands
+    from ..writers.plot import group_thousands
 
     u = case.units
     st = u.speed_unit
@@ -554,4 +554,4 @@ def _label_panels(axes, case, alt_unit, heating):
         ax.set_xlabel(x)
         ax.set_ylabel(y)
         ax.grid(True, lw=0.4, alpha=0.5)
-        _group_thousands(ax.xaxis, ax.yaxis)
+        group_thousands(ax.xaxis, ax.yaxis)

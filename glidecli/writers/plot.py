@@ -217,7 +217,7 @@ def _grouped_formatter():
     return Grouped()
 
 
-def _group_thousands(*axes):
+def group_thousands(*axes):
     """Grouped thousands on each of ``axes`` (matplotlib Axis objects) that is linear."""
     for axis in axes:
         if axis.get_scale() in ("linear", "function"):     # "function": a secondary axis
@@ -454,7 +454,7 @@ def _paint_scales(ax, plot, aspect):
         ax.invert_xaxis()
     if aspect:
         ax.set_aspect(_aspect_ratio(aspect), adjustable="box")   # shrink the box, keep limits
-    _group_thousands(ax.xaxis, ax.yaxis)
+    group_thousands(ax.xaxis, ax.yaxis)
     _spread_long_labels(ax)
 
 
@@ -465,7 +465,7 @@ def _paint_twin_scale(axes, plot):
         axes[1].set_yscale(plot.get("y2scale", "linear"))
         if "y2lim" in plot:
             axes[1].set_ylim(*plot["y2lim"])
-        _group_thousands(axes[1].yaxis)
+        group_thousands(axes[1].yaxis)
         # one spine on each side: the twin draws the right one, the main axes the others
         axes[0].spines["right"].set_visible(False)
         for side in ("left", "top", "bottom"):
@@ -488,7 +488,7 @@ def _paint_secondary(ax, plot, secondary):
                 if lo > 0 and hi > 0:
                     _plain_log_labels(sec.xaxis, abs(math.log10(hi / lo)))
             else:
-                _group_thousands(sec.xaxis)
+                group_thousands(sec.xaxis)
                 if max(abs(float(extra.forward(v))) for v in ax.get_xlim()) >= 1000:
                     _few_ticks(sec.xaxis)       # "1,000" labels side by side would touch
         else:
@@ -496,7 +496,7 @@ def _paint_secondary(ax, plot, secondary):
             sec.set_ylabel(extra.label)
             ax.spines["right"].set_visible(False)
             if plot.get("yscale") != "log":
-                _group_thousands(sec.yaxis)
+                group_thousands(sec.yaxis)
 
 
 def _paint_insets(ax, insets, colour_of):
