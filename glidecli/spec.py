@@ -338,11 +338,31 @@ def read_section(fig: FigureSpec, section: str,
     where, raw = fig.located()
     node = raw.get(section, {})
     w = where.key(raw, section)
+    moved = _moved_to_params(raw, section, rules)
     if rules and section not in raw:
-        where.fail(f"missing key {section!r}")
+        where.fail(f"missing key {section!r}" + _moved_hint(moved))
     for key in node:
         if key not in rules:
             allowed = ", ".join(rules) or "nothing"
             w.key(node, key).fail(f"unknown key (allowed: {allowed})")
     return {key: rule(node[key], w.key(node, key)) if key in node else w.fail(
-        f"missing key {key!r}") for key, rule in rules.items()}
+        f"missing key {key!r}" + _moved_hint([key] if key in moved else []))
+        for key, rule in rules.items()}
+
+
+def _moved_to_params(raw: Mapping[str, Any], section: str,
+                     rules: Mapping[str, Validator]) -> list[str]:
+    """The keys a spec of glidecli 0.2 wrote under ``validation`` that ``params`` holds now
+    (the figure draws from them: Figs. 1, 3, 4's reference_speed_ft_s, 20-21's u1, 25-31's
+    V1_ft_s), where the entry still has them there."""
+    validation = raw.get("validation")
+    if section != "params" or not isinstance(validation, Mapping):
+        return []
+    return [key for key in rules if key in validation]
+
+
+def _moved_hint(keys: list[str]) -> str:
+    if not keys:
+        return ""
+    return (f" ({', '.join(keys)} is under 'validation', where glidecli 0.2 read it: it "
+            "belongs under 'params' now, with the figure's own values)")

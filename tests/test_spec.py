@@ -296,3 +296,27 @@ def test_a_file_named_dash_is_read_as_a_file(tmp_path, monkeypatch):
 def test_quoted_figure_key_with_leading_zero_stays_text(tmp_path):
     err = error_of(tmp_path, FIFTH.replace("  5:", "  '010':"))
     assert err.key == "figures.010" and "integer 1-31, got text '010'" in err.message
+
+
+@pytest.mark.parametrize("number, key", [(25, "V1_ft_s"), (20, "u1"), (1, "reference_speed_ft_s")])
+def test_a_key_left_under_validation_by_a_spec_of_0_2_says_where_it_belongs(tmp_path, number,
+                                                                           key):
+    """Figs. 1, 3, 4, 20, 21, 25-31 draw from values that glidecli 0.2's spec kept under
+    ``validation``; such a spec is refused at the figure with the key and where it goes."""
+    import yaml
+
+    from glidecli.spec import default_spec_text
+
+    tree = yaml.safe_load(default_spec_text())
+    entry = tree["figures"][number]
+    entry.setdefault("validation", {})[key] = entry["params"].pop(key)
+    if not entry["params"]:
+        del entry["params"]
+    path = tmp_path / "old.yaml"
+    path.write_text(yaml.safe_dump(tree, allow_unicode=True), encoding="utf-8")
+    spec = load_spec(path)
+    with pytest.raises(SpecError) as caught:
+        prepared(spec, number)            # the figure checked against its schema
+    message = str(caught.value)
+    assert f"figures.{number}" in message and "missing key" in message
+    assert f"{key} is under 'validation'" in message and "belongs under 'params'" in message
