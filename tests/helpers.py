@@ -612,3 +612,18 @@ def report_layout(shipped, tmp_path):
     page.write_text(probed, encoding="utf-8")
     result, console = probe_in_chromium(page, tmp_path)
     return {**result, "console": console}
+
+
+def leftover_processes(marker):
+    """Processes (other than this one) whose command line mentions ``marker``."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as handle:
+                if marker.encode() in handle.read():
+                    found.append(int(pid))
+        except OSError:
+            pass
+    return found

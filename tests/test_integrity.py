@@ -29,6 +29,7 @@ from helpers import (
     SUBSET,
     child_env,
     glidecli_argv,
+    leftover_processes,
     subset_spec,
 )
 
@@ -196,21 +197,6 @@ def inodes(folder):
             except OSError:
                 pass
     return out
-
-
-def leftover_processes(marker):
-    """Processes (other than this one) whose command line mentions ``marker``."""
-    found = []
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit() or int(pid) == os.getpid():
-            continue
-        try:
-            with open(f"/proc/{pid}/cmdline", "rb") as handle:
-                if marker.encode() in handle.read():
-                    found.append(int(pid))
-        except OSError:
-            pass
-    return found
 
 
 def wait_for_no_process(folder, seconds=60):

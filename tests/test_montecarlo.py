@@ -17,7 +17,7 @@ import zlib
 import numpy as np
 import pytest
 import yaml
-from helpers import PROCESS_TIMEOUT, child_env, glidecli_argv, run_cli
+from helpers import PROCESS_TIMEOUT, child_env, glidecli_argv, leftover_processes, run_cli
 from scipy import stats
 from scipy.special import ndtri
 
@@ -508,20 +508,6 @@ def test_the_corridor_under_dispersions(tmp_path):
     assert [r[2] + r[3] for r in grid] == [r[2] + r[col["peak_load_factor_g"]] for r in by_angle]
 
 
-def _processes_mentioning(marker):
-    found = []
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit() or int(pid) == os.getpid():
-            continue
-        try:
-            with open(f"/proc/{pid}/cmdline", "rb") as handle:
-                if marker.encode() in handle.read():
-                    found.append(int(pid))
-        except OSError:
-            pass
-    return found
-
-
 @pytest.mark.slow
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
 def test_ctrl_c_stops_the_pool_and_writes_nothing(tmp_path):
@@ -535,7 +521,7 @@ def test_ctrl_c_stops_the_pool_and_writes_nothing(tmp_path):
                                           "2", "--out", folder), stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, text=True, env=child_env())
     deadline = time.monotonic() + PROCESS_TIMEOUT
-    while (len(_processes_mentioning(str(folder))) < 3 and proc.poll() is None
+    while (len(leftover_processes(str(folder))) < 3 and proc.poll() is None
            and time.monotonic() < deadline):
         time.sleep(0.02)
     assert proc.poll() is None, "the run ended before it could be interrupted"
@@ -545,9 +531,9 @@ def test_ctrl_c_stops_the_pool_and_writes_nothing(tmp_path):
     lines = [line for line in rest.splitlines() if not line.startswith("montecarlo ")]
     assert lines == ["glidecli: interrupted"], rest
     deadline = time.monotonic() + 60
-    while _processes_mentioning(str(folder)) and time.monotonic() < deadline:
+    while leftover_processes(str(folder)) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not _processes_mentioning(str(folder)), "worker processes outlived the run"
+    assert not leftover_processes(str(folder)), "worker processes outlived the run"
     assert not folder.exists()
 
 
