@@ -1,7 +1,9 @@
 """``glidecli report``: one self-contained HTML page and one PDF with every figure of the spec,
 its caption, equations and data, the errata, the verify table, the claims table and, beyond the
 report, "Where the flat Earth holds" (the flat-Earth validity map of ``glidecli simulate --map``
-on its default grid, with its 1% / 10% statements computed from the map's table).
+on its default grid, with its 1% / 10% statements computed from the map's table) and "Where
+the second-order theory holds" (Chapman's theory against the spherical integration, the map
+and statements of ``simulate --map`` computed from its 210 cells).
 
 Everything is computed in memory first (figures in worker processes, the checks through
 :func:`glidecli.pipeline.run_verify`, the claims through :func:`glidecli.statements.evaluate_all`);
@@ -41,6 +43,8 @@ from .content import (
     DEVELOPER_TITLE,
     MAP_CSV,
     OUTLINE_TABLES,
+    SECOND_ORDER_CSV,
+    SECOND_ORDER_TITLE,
     TITLE,
     VALIDITY_TITLE,
     VERIFY_HEAD,
@@ -57,6 +61,7 @@ from .content import (
     outline_tables,
     png_size,
     provenance,
+    second_order_intro,
     spec_label,
     summary_lines,
     validity_intro,
@@ -79,10 +84,10 @@ from .pdf.plan import (
 __all__ = [
     # content
     "TITLE", "AUTHOR", "VERIFY_HEAD", "CLAIMS_HEAD", "OUTLINE_TABLES", "VALIDITY_TITLE",
-    "MAP_CSV", "DEVELOPER_TITLE", "draw_untitled", "FigureEntry", "ReportData", "build",
-    "compute_figures", "figure_entry",
+    "SECOND_ORDER_TITLE", "SECOND_ORDER_CSV", "MAP_CSV", "DEVELOPER_TITLE", "draw_untitled",
+    "FigureEntry", "ReportData", "build", "compute_figures", "figure_entry",
     "errata_text", "outline_tables", "provenance", "git_commit", "spec_label", "summary_lines",
-    "verify_rows", "claims_rows", "validity_intro", "png_size", "csv_shape",
+    "verify_rows", "claims_rows", "validity_intro", "second_order_intro", "png_size", "csv_shape",
     "notation",
     # markdown
     "markdown_blocks", "inline_markdown", "plain_markdown", "markdown_html",

@@ -20,6 +20,7 @@ from ..units import EARTH_RADIUS_FT
 
 if TYPE_CHECKING:
     from ..pipeline import Check, FigureResult, FigureSpec, Spec
+    from ..simulation.second_order import SecondOrderMap
     from ..simulation.validity import ValidityMap
     from ..statements import Claim, Finding
 
@@ -36,6 +37,8 @@ VALIDITY_TITLE = "Where the flat Earth holds"     # the last outline entry, when
 VALIDITY_FIGURES = range(12, 32)     # a report with one of these gets the validity map
 VALIDITY_DPI = 120
 MAP_CSV = "flat-earth-validity.csv"
+SECOND_ORDER_TITLE = "Where the second-order theory holds"    # after the flat-Earth map
+SECOND_ORDER_CSV = "second-order-validity.csv"
 
 
 # --------------------------------------------------------------------------- the data
@@ -64,12 +67,15 @@ class ReportData:
     # [(label, value)]; empty: made when shown
     provenance: list[tuple[str, str]] = field(default_factory=list)
     validity: ValidityMap | None = None     # the flat-Earth validity map; None: not shown
+    # Chapman's second-order theory's validity map (computed with the flat-Earth one)
+    second_order: SecondOrderMap | None = None
 
 
 def outline_tables(data: ReportData) -> list[str]:
-    """The titles of the report's parts after the figures: the tables, then the validity map
-    when it was computed."""
-    return list(OUTLINE_TABLES) + ([VALIDITY_TITLE] if data.validity is not None else [])
+    """The titles of the report's parts after the figures: the tables, then the validity maps
+    that were computed (the flat Earth's, the second-order theory's)."""
+    return (list(OUTLINE_TABLES) + ([VALIDITY_TITLE] if data.validity is not None else [])
+            + ([SECOND_ORDER_TITLE] if data.second_order is not None else []))
 
 
 def errata_text() -> str:
@@ -127,9 +133,10 @@ def compute_figures(spec: Spec, numbers: Sequence[int], jobs: int = 1, dpi: int 
 def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
           validity: bool | None = None, progress: Progress = SILENT) -> ReportData:
     """Everything the report shows, computed in memory: figures, checks, claims, errata, the
-    flat-Earth validity map (its default, coarse grid) and the provenance.  ``validity``: None
-    computes the map when the report has a figure of Secs. 5.3-5.4 (Figs. 12-31, whose closed
-    forms it judges), True always, False never.  ``progress`` hears of each phase."""
+    flat-Earth validity map (its default, coarse grid), the second-order theory's (the 210
+    cells of ``simulate --map``) and the provenance.  ``validity``: None computes the maps when
+    the report has a figure of Secs. 5.3-5.4 (Figs. 12-31, whose closed forms the first
+    judges), True always, False never.  ``progress`` hears of each phase."""
     from ..pipeline import run_verify
     from ..statements import all_claims, evaluate_all
 
@@ -142,7 +149,7 @@ def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
                         on_wait=progress.beat)
     progress.phase("report: claims", len(all_claims()))
     claims = evaluate_all(spec, on_done=progress.step)
-    where = None
+    where = second = None
     if validity or (validity is None and any(n in VALIDITY_FIGURES for n in numbers)):
         from ..pipeline import parallel_map
         from ..simulation.validity import validity_report
@@ -154,8 +161,18 @@ def build(spec: Spec, numbers: Iterable[int] | None = None, jobs: int = 1,
                                 on_wait=progress.beat)
 
         where = validity_report(jobs=jobs, dpi=VALIDITY_DPI, mapper=mapper)
+        from ..simulation.second_order import second_order_map
+
+        def cell_mapper(function, cells):      # each cell: the arguments of map_cell
+            cells = list(cells)
+            progress.phase("report: second-order map", len(cells))
+            return parallel_map(function, cells, jobs, on_done=progress.step,
+                                on_wait=progress.beat)
+
+        second = second_order_map(dpi=VALIDITY_DPI, mapper=cell_mapper)
     return ReportData(spec_file=str(spec.file), figures=figures, checks=checks, claims=claims,
-                      errata=errata, provenance=provenance(str(spec.file)), validity=where)
+                      errata=errata, provenance=provenance(str(spec.file)), validity=where,
+                      second_order=second)
 
 
 # --------------------------------------------------------------------------- provenance
@@ -422,6 +439,46 @@ def validity_intro() -> str:
             "the spherical vehicle flown until it climbs back through the entry altitude.")
 
 
+SECOND_ORDER_WHAT = "Chapman's second-order entry theory against a spherical Earth"
+
+
+def _listed(values: Sequence[float]) -> str:
+    """0, 0.3 and 1."""
+    words = [f"{v:g}" for v in values]
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
+def second_order_intro(cells: Sequence[dict[str, Any]]) -> str:
+    """What the second-order validity map is, in one paragraph (HTML and PDF): its grid and
+    vehicle as its cells and :func:`~glidecli.simulation.second_order.map_case` have them, what
+    a cell's colour is, the contours, the dots."""
+    from ..simulation import second_order as so
+
+    ratios = sorted({c["speed_ratio"] for c in cells})
+    angles = sorted({c["gamma1_deg"] for c in cells}, reverse=True)
+    lifts = sorted({c["E"] for c in cells})
+    betas = sorted({c["beta"] for c in cells})
+    case = so.map_case(ratios[0], angles[0], lifts[0], betas[0])
+    atm = case.atmosphere
+    one, seven = so.contour_labels()
+    rows = " and ".join(f"{what} ({'top' if k == 0 else 'bottom'} row)"
+                        for k, (_, what) in enumerate(so.MAP_QUANTITIES))
+    return ("Beyond the report: how far D. R. Chapman's second-order entry theory (the "
+            "second_order column of glidecli simulate) is from the unsimplified equations of "
+            "motion integrated over a spherical, non-rotating Earth "
+            f"(R = {case.radius / 1000:g} km, g0 = {case.g0:g} m/s^2, exponential atmosphere "
+            f"rho0 = {atm.rho0:g} kg/m^3, H = {atm.H:g} m), entering at {case.h1 / 1000:g} km "
+            f"with {len(ratios)} speeds ({ratios[0]:g} to {ratios[-1]:g} of the circular speed) "
+            f"and {len(angles)} angles ({angles[0]:g} to {angles[-1]:g} deg), "
+            f"m/(C_D S) = {_listed(betas)} kg/m^2 and a {case.nose_radius:g} m nose radius, "
+            f"at L/D = {_listed(lifts)} (a column of panels each).  A cell's colour is the "
+            "log10 of |second order / spherical \u2212 1|, the relative error of the theory's "
+            + rows
+            + f" against the integration's; the contours mark {one} (black) and {seven} (red, "
+            "dashed); a dot marks a cell that the verdict second_order_in_domain puts outside "
+            "the theory's domain; a blank cell has no value.")
+
+
 def unit_text(unit: str) -> str:
     """A CSV column's unit as the report prints it: "dimensionless" for "1", else the unit."""
     return "dimensionless" if str(unit).strip() in ("1", "[1]", "") else str(unit)
@@ -446,7 +503,8 @@ def code_mathtext(text: str) -> str:
 DEVELOPER_TITLE = "For developers"
 DEVELOPER_NOTES = (
     "The verification table is glidecli verify; the claims table is glidecli claims; the "
-    "flat-Earth validity map is glidecli simulate --map (its CSV: flat-earth-validity.csv).",
+    "flat-Earth and second-order validity maps are glidecli simulate --map (their CSVs: "
+    "flat-earth-validity.csv and second-order-validity.csv).",
     "Each figure's CSV is figNN.csv (embedded in report.html); glidecli columns N and "
     "docs/CSV.md give the meaning and unit of every column.",
     "The errata's source is glidecli/data/ERRATA.md (glidecli docs errata prints it); the tests "

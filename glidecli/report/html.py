@@ -18,6 +18,9 @@ from .content import (
     DEVELOPER_TITLE,
     MAP_CSV,
     PROOFS_INTRO,
+    SECOND_ORDER_CSV,
+    SECOND_ORDER_TITLE,
+    SECOND_ORDER_WHAT,
     TITLE,
     VALIDITY_TITLE,
     VALIDITY_WHAT,
@@ -30,6 +33,7 @@ from .content import (
     data_provenance,
     png_size,
     preview_intro,
+    second_order_intro,
     shown_as_failure,
     summary_lines,
     unit_text,
@@ -180,6 +184,8 @@ def _contents_html(data):
         ("claims", "Claims", f"{len(data.claims)} statements of the report"))
     if data.validity is not None:
         parts += (("validity", "Flat Earth", VALIDITY_WHAT),)
+    if data.second_order is not None:
+        parts += (("second-order", "Second order", SECOND_ORDER_WHAT),)
     parts += (("developers", "Appendix", f"{DEVELOPER_TITLE}: commands and tests"),)
     tables = [f'<li><a href="#{anchor}"><span class="toc-num">{escaped(name)}</span> '
               f'<span class="toc-title">{escaped(what)}</span></a></li>'
@@ -222,6 +228,34 @@ def _validity_html(validity):
         "</section>"])
 
 
+def _second_order_html(second):
+    """The section "Where the second-order theory holds": what the map is (the paragraph
+    before it), the map (PNG: the picture of ``simulate --map``), its statements (computed
+    from its cells) and its CSV, embedded."""
+    if second is None:
+        return ""
+    width, height = png_size(second.png)
+    png64 = base64.b64encode(second.png).decode("ascii")
+    csv = second.csv.encode("utf-8")
+    csv64 = base64.b64encode(csv).decode("ascii")
+    columns, nrows = csv_shape(csv)
+    return "\n".join([
+        f'<section id="second-order"><h2>{escaped(SECOND_ORDER_TITLE)}</h2>',
+        f"<p>{typeset(second_order_intro(second.cells))}</p>",
+        f'<figure><img src="data:image/png;base64,{png64}" alt="{escaped(SECOND_ORDER_TITLE)}: '
+        f'the second-order validity map" width="{width}" height="{height}">',
+        "<figcaption>" + typeset("The relative error of Chapman's second-order theory against "
+                                 "the spherical integration, in peak load and peak heat flux, "
+                                 "over entry speed and angle, for each lift-to-drag ratio.")
+        + "</figcaption></figure>",
+        '<ul class="validity">' + "".join(f"<li>{typeset(t)}</li>" for t in second.statements)
+        + "</ul>",
+        f'<p>Data: <a download="{SECOND_ORDER_CSV}" href="data:text/csv;base64,{csv64}">'
+        f"{SECOND_ORDER_CSV}</a> ({nrows} rows, {len(columns)} columns)</p>",
+        BACK_LINK,
+        "</section>"])
+
+
 def html_text(data):
     """The report as one self-contained HTML5 page."""
     body = [
@@ -237,6 +271,7 @@ def html_text(data):
         _verify_html(data),
         _claims_html(data.claims),
         _validity_html(data.validity),
+        _second_order_html(data.second_order),
         _developer_html(data),
         _footer_html(data),
         "</body>",

@@ -152,15 +152,19 @@ def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, 
     if not grid:                # the default map: Chapman's second-order map beside it
         from . import second_order as so
 
-        cells = so.coarse_cells()
-        progress.phase("second-order map", len(cells))
-        found = parallel_map(so.map_cell, cells, jobs, on_done=progress.step,
-                             on_wait=progress.beat)
-        outputs["second-order-validity.csv"] = so.map_csv(found)
+        def cell_mapper(function, cells):
+            cells = list(cells)
+            progress.phase("second-order map", len(cells))
+            return parallel_map(function, cells, jobs, on_done=progress.step,
+                                on_wait=progress.beat)
+
+        found = so.second_order_map(dpi=dpi, mapper=cell_mapper)
+        outputs["second-order-validity.csv"] = found.csv
         for fmt in formats:
-            outputs[f"second-order-validity.{fmt}"] = so.render_map(found, fmt, dpi)
+            outputs[f"second-order-validity.{fmt}"] = (
+                found.png if fmt == "png" else so.render_map(found.cells, fmt, dpi))
         if summary == "text":
-            text += "\n" + so.map_text(found)
+            text += "\n" + so.map_text(found.cells)
     return {name: data if isinstance(data, bytes) else data.encode("utf-8")
             for name, data in outputs.items()}, text
 

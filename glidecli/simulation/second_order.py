@@ -492,56 +492,111 @@ def map_csv(cells: list[dict[str, Any]]) -> str:
     return tables.csv_text(MAP_HEADER, rows)
 
 
-def render_map(cells: list[dict[str, Any]], fmt: str = "png", dpi: int = 120) -> bytes:
-    """One panel per L/D: log10 |second order / spherical - 1| of the peak load over the
-    speed ratio and |gamma1|, contours at 2% (white) and 7% (red), a dot on every cell outside
-    the verdict's domain (deterministic bytes)."""
-    import io
+# The map's picture: the relative error of each quantity (a row of panels), a column per L/D
+MAP_QUANTITIES = (("rel_load", "peak load"), ("rel_heat", "peak heat flux"))
+MAP_CONTOURS = (0.01, 0.07)     # 1%, and the verdict's measured accuracy (ACCURACY: 7%)
+CONTOUR_COLOURS = ("k", "r")
+CONTOUR_STYLES = ("solid", "dashed")
+COLOUR_LABEL = r"$\log_{10}\,|\mathrm{second\ order}/\mathrm{spherical} - 1|$"
+ANGLE_TICKS = (0.5, 1, 2, 5, 10, 20, 45)      # degrees, on the log axis of |entry angle|
+OUTSIDE_LABEL = "outside its domain"
 
-    import matplotlib
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+
+def contour_labels() -> list[str]:
+    """What the contours are, in :data:`MAP_CONTOURS` order ("1%", "7%")."""
+    return [f"{100 * level:g}%" for level in MAP_CONTOURS]
+
+
+def map_grid(cells: list[dict[str, Any]], E: float,
+             key: str) -> tuple[list[float], list[float], np.ndarray]:
+    """(speed ratios, |gamma1| [deg], log10 |``key``| on them: rows angles, NaN where no
+    value) of the cells at L/D = ``E``: what a panel of :func:`draw_map` colours."""
+    mine = [c for c in cells if c["E"] == E]
+    ratios = sorted({c["speed_ratio"] for c in mine})
+    angles = sorted({-c["gamma1_deg"] for c in mine})
+    Z = np.full((len(angles), len(ratios)), np.nan)
+    for c in mine:
+        if c[key] == c[key]:
+            Z[angles.index(-c["gamma1_deg"]), ratios.index(c["speed_ratio"])] = \
+                math.log10(max(abs(c[key]), 1e-6))
+    return ratios, angles, Z
+
+
+def draw_map(figure: Any, cells: list[dict[str, Any]]) -> np.ndarray:
+    """Draw the map into a matplotlib Figure or SubFigure: a row per quantity
+    (:data:`MAP_QUANTITIES`: the peak load, the peak heat flux), a column per L/D, each cell
+    coloured by log10 |second order / spherical - 1| (one colour bar), the
+    :data:`MAP_CONTOURS` (1% black, 7% red dashed), a dot on every cell outside the verdict's
+    domain, and a legend of the contours above.  Returns the panels (rows, columns)."""
+    from matplotlib import patheffects
+    from matplotlib.lines import Line2D
     from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
-    from ..writers.plot import METADATA
-
     lifts = sorted({c["E"] for c in cells})
-    with matplotlib.rc_context({"svg.hashsalt": "glidecli-second-order", "font.size": 8}):
-        fig = Figure(figsize=(4.6 * len(lifts), 4.2), dpi=dpi)
-        FigureCanvasAgg(fig)
-        axes = fig.subplots(1, len(lifts), squeeze=False)[0]
-        for ax, E in zip(axes, lifts):
-            mine = [c for c in cells if c["E"] == E]
-            ratios = sorted({c["speed_ratio"] for c in mine})
-            angles = sorted({-c["gamma1_deg"] for c in mine})
-            Z = np.full((len(angles), len(ratios)), np.nan)
-            for c in mine:
-                if c["rel_load"] == c["rel_load"]:
-                    Z[angles.index(-c["gamma1_deg"]), ratios.index(c["speed_ratio"])] = \
-                        math.log10(max(abs(c["rel_load"]), 1e-6))
+    grid = figure.add_gridspec(len(MAP_QUANTITIES), len(lifts) + 1,
+                               width_ratios=[1.0] * len(lifts) + [0.045],
+                               left=0.06, right=0.95, bottom=0.1, top=0.88, wspace=0.12,
+                               hspace=0.32)
+    axes = np.empty((len(MAP_QUANTITIES), len(lifts)), dtype=object)
+    halo = [patheffects.withStroke(linewidth=3.0, foreground="w")]
+    mesh = None
+    for row, (key, what) in enumerate(MAP_QUANTITIES):
+        for col, E in enumerate(lifts):
+            ax = figure.add_subplot(grid[row, col], sharex=axes[0, 0] if row or col else None,
+                                    sharey=axes[0, 0] if row or col else None)
+            axes[row, col] = ax
+            ratios, angles, Z = map_grid(cells, E, key)
             mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
                                  vmin=-4, vmax=1, cmap="viridis")
             if len(ratios) > 1 and len(angles) > 1 and np.sum(np.isfinite(Z)) >= 4:
                 ax.contour(ratios, angles, np.ma.masked_invalid(Z),
-                           levels=[math.log10(0.02), math.log10(0.07)], colors=["w", "r"],
-                           linewidths=1.0)
-            out = [c for c in mine if c["inside"] is False]
+                           levels=[math.log10(v) for v in MAP_CONTOURS],
+                           colors=CONTOUR_COLOURS, linewidths=1.2, linestyles=CONTOUR_STYLES
+                           ).set(path_effects=halo)      # black and red on white: on any cell
+            out = [c for c in cells if c["E"] == E and c["inside"] is False]
             ax.plot([c["speed_ratio"] for c in out], [-c["gamma1_deg"] for c in out], "k.",
                     ms=3)
+            ax.grid(False)            # the cells' own edges, no grid across them
             ax.set_yscale("log")      # |gamma1| on a log axis, labelled in degrees
-            ax.yaxis.set_major_locator(FixedLocator([t for t in (0.5, 1, 2, 5, 10, 20, 45)
-                                                     if min(angles) <= t <= max(angles)]))
+            ax.yaxis.set_major_locator(FixedLocator(
+                [t for t in ANGLE_TICKS if min(angles) / 1.5 <= t <= max(angles) * 1.5]
+                or angles))
             ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
             ax.yaxis.set_minor_locator(NullLocator())
-            ax.set_xlabel("entry speed / circular speed")
-            ax.set_ylabel("|entry angle| [deg]")
-            ax.set_title(f"second order (Chapman), L/D = {E:g}\nlog10 |peak load / "
-                         "spherical - 1|")
-            fig.colorbar(mesh, ax=ax)
-        fig.suptitle("Chapman's second-order theory against the spherical integration: "
-                     "contours at 2% (white) and 7% (red); a dot on each cell outside its "
-                     "domain", y=0.985)
-        fig.subplots_adjust(left=0.05, right=0.98, bottom=0.12, top=0.82, wspace=0.3)
+            ax.set_title(f"{what}, L/D = {E:g}", fontsize="medium")
+            if row == len(MAP_QUANTITIES) - 1:
+                ax.set_xlabel("entry speed / circular speed")
+            else:
+                ax.tick_params(labelbottom=False)
+            if col == 0:
+                ax.set_ylabel("|entry angle| [deg]")
+            else:
+                ax.tick_params(labelleft=False)
+    bar = figure.colorbar(mesh, cax=figure.add_subplot(grid[:, -1]))
+    bar.set_label(COLOUR_LABEL)
+    handles = [Line2D([], [], color=c, linewidth=1.2, linestyle=s)      # type: ignore[arg-type]
+               for c, s in zip(CONTOUR_COLOURS, CONTOUR_STYLES)]
+    handles.append(Line2D([], [], color="k", marker=".", linestyle="", markersize=5))
+    figure.legend(handles, [f"contour {t}" for t in contour_labels()] + [OUTSIDE_LABEL],
+                  loc="upper center", bbox_to_anchor=(0.5, 1.0), ncol=len(handles),
+                  frameon=False, fontsize="medium")
+    return axes
+
+
+def render_map(cells: list[dict[str, Any]], fmt: str = "png", dpi: int = 120) -> bytes:
+    """The picture of :func:`draw_map` (deterministic bytes)."""
+    import io
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from ..writers.plot import METADATA, rc_style
+
+    lifts = len({c["E"] for c in cells})
+    with rc_style({"svg.hashsalt": "glidecli-second-order", "font.size": 8}):
+        fig = Figure(figsize=(1.2 + 3.7 * lifts, 6.2), dpi=dpi)
+        FigureCanvasAgg(fig)
+        draw_map(fig, cells)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
     return buf.getvalue()
@@ -564,3 +619,87 @@ def map_text(cells: list[dict[str, Any]]) -> str:
                 for r in ratios))
         lines.append("")
     return "\n".join(lines)
+
+
+def _percent(value: float) -> str:
+    """A relative error as the map's sentences print it: 100 |value| to one decimal, "%"."""
+    return f"{100 * abs(value):.1f}%"
+
+
+def _largest_error(cells: list[dict[str, Any]], key: str) -> float:
+    """max |``key``| over the cells that have a value (NaN if none has)."""
+    values = [abs(c[key]) for c in cells if c[key] == c[key]]
+    return max(values) if values else math.nan
+
+
+def verdict_rule() -> str:
+    """The three criteria of ``second_order_in_domain`` (:func:`judge`), in words."""
+    return (f"|(L/D) tan gamma| <= {LIFT_TANGENT_MAX:g} from the entry to the peak, the largest "
+            "deceleration an interior maximum, and at or below circular speed or "
+            f"|gamma1| >= {GRAZING_ANGLE_DEG:g} deg")
+
+
+def map_statements(cells: list[dict[str, Any]]) -> list[str]:
+    """The map in sentences, computed from its cells: for each L/D, how many cells have the
+    theory's peak load and peak heat flux within each of :data:`MAP_CONTOURS` of the spherical
+    integration's; then the verdict: its criteria, how many cells it puts inside, and how far
+    the theory is from the integration there (the accuracy it buys) and outside."""
+    out = []
+    for E in sorted({c["E"] for c in cells}):
+        mine = [c for c in cells if c["E"] == E]
+        parts = []
+        for key, what in MAP_QUANTITIES:
+            valued = [c for c in mine if c[key] == c[key]]
+            counts = [sum(abs(c[key]) <= level for c in valued) for level in MAP_CONTOURS]
+            parts.append(f"the {what} " + " and ".join(
+                f"within {t} in {n}" for t, n in zip(contour_labels(), counts))
+                + f" of its {len(valued)} cells")
+        out.append(f"L/D = {E:g}: " + "; ".join(parts) + ".")
+    inside = [c for c in cells if c["inside"]]
+    judged = [c for c in cells if c["inside"] is not None]
+    text = (f"The verdict second_order_in_domain ({verdict_rule()}) puts {len(inside)} of "
+            f"{len(judged)} cells inside the theory's domain")
+    if inside:
+        text += (": there the peak load is within "
+                 f"{_percent(_largest_error(inside, 'rel_load'))} and the peak heat flux within "
+                 f"{_percent(_largest_error(inside, 'rel_heat'))} of the spherical integration")
+        per = []
+        for E in sorted({c["E"] for c in inside}):
+            mine = [c for c in inside if c["E"] == E]
+            per.append(f"L/D = {E:g}: {_percent(_largest_error(mine, 'rel_load'))} and "
+                       f"{_percent(_largest_error(mine, 'rel_heat'))} in {len(mine)} cells")
+        text += " (" + "; ".join(per) + ")"
+    out.append(text + ".")
+    outside = [c for c in cells if c["inside"] is False]
+    if outside:
+        out.append(f"Outside it (the {len(outside)} cells with a dot) the errors reach "
+                   f"{_percent(_largest_error(outside, 'rel_load'))} in the peak load and "
+                   f"{_percent(_largest_error(outside, 'rel_heat'))} in the peak heat flux.")
+    empty = [c for c in cells if not c["rel_load"] == c["rel_load"]]
+    if empty:
+        out.append(f"{len(empty)} of {len(cells)} cells have no value (the spherical "
+                   "integration failed).")
+    return out
+
+
+@dataclass
+class SecondOrderMap:
+    """The second-order map as ``simulate --map`` writes it and the report shows it: its
+    cells (:func:`map_cell`), CSV text, PNG image and sentences."""
+    cells: list[dict[str, Any]]
+    csv: str
+    png: bytes
+    statements: list[str]
+
+
+def second_order_map(cells: list[tuple[float, float, float]] | None = None, dpi: int = 120,
+                     mapper: Any = None) -> SecondOrderMap:
+    """The :class:`SecondOrderMap` of ``cells`` (ratio, gamma1_deg, E; default
+    :func:`coarse_cells`, the 210 of ``simulate --map``).  ``mapper(function, cells)`` ->
+    ``[function(*cell) for cell in cells]`` (the report's and ``simulate``'s worker
+    processes); in this process without one."""
+    cells = coarse_cells() if cells is None else list(cells)
+    found = (list(mapper(map_cell, cells)) if mapper is not None
+             else [map_cell(*c) for c in cells])
+    return SecondOrderMap(found, map_csv(found), render_map(found, "png", dpi),
+                          map_statements(found))

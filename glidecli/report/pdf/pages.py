@@ -1,5 +1,5 @@
 """report.pdf drawn: matplotlib draws each page of the plan (the running header and footer, a
-figure's page, the validity map's page, the flowing pages), pypdf adds the outline and the
+figure's page, the validity maps' pages, the flowing pages), pypdf adds the outline and the
 links; :func:`pdf_bytes` is the whole PDF.
 """
 from __future__ import annotations
@@ -10,7 +10,15 @@ from ... import __version__
 from ...progress import SILENT
 from ...writers.mathtext import share_mathtext
 from ...writers.notation import mathtext
-from ..content import AUTHOR, MAP_CSV, TITLE, csv_shape, validity_intro
+from ..content import (
+    AUTHOR,
+    MAP_CSV,
+    SECOND_ORDER_CSV,
+    TITLE,
+    csv_shape,
+    second_order_intro,
+    validity_intro,
+)
 from .layout import (
     BODY_BOTTOM,
     BODY_TOP,
@@ -168,22 +176,44 @@ def notes_layout(metrics, blocks, room):
 
 
 def _validity_page(figure, validity, metrics):
-    """The validity map (vector graphics, across the page under the title), then what it is
-    and its statements (computed from its table)."""
+    """The flat-Earth validity map (vector graphics, across the page under the title), then
+    what it is and its statements (computed from its table)."""
     from ...simulation.validity import draw_map
+
+    _map_page(figure, metrics, lambda sub: draw_map(sub, validity.table), 4.0,
+              validity_intro(), validity.statements, MAP_CSV)
+
+
+def _second_order_page(figure, second, metrics):
+    """The second-order theory's validity map (the drawing of ``simulate --map``, as vector
+    graphics across the page under the title), then what it is and its statements (computed
+    from its cells)."""
+    from ...simulation.second_order import draw_map
+
+    _map_page(figure, metrics, lambda sub: draw_map(sub, second.cells), SECOND_ORDER_MAP_H,
+              second_order_intro(second.cells), second.statements, SECOND_ORDER_CSV)
+
+
+SECOND_ORDER_MAP_H = 4.75      # inches: two rows of panels
+
+
+def _map_page(figure, metrics, draw, map_h, intro, statements, csv_name):
+    """A validity map's page: ``draw(subfigure)`` across the page under the title,
+    ``map_h`` inches high, then the paragraph ``intro`` (what the map is), the
+    ``statements`` as bullets and the name of its CSV, at the largest size that fits."""
     from ...writers.plot import rc_style
 
     width, height = PAGE_SIZE
-    top, map_h = (PAGE_H - TITLE_Y + 10) / 72, 4.0
+    top = (PAGE_H - TITLE_Y + 10) / 72
     grid = figure.add_gridspec(3, 3, width_ratios=[LEFT / 72, BODY_W / 72, width - RIGHT / 72],
                                height_ratios=[top, map_h, height - top - map_h])
     with rc_style({"font.size": 7.5}):
-        draw_map(figure.add_subfigure(grid[1, 1]), validity.table)
+        draw(figure.add_subfigure(grid[1, 1]))
     y = (height - top - map_h) * 72 - 8
     for size in (8.5, 8.0, 7.4, 6.8):
-        laid = [metrics.wrap(mathtext(validity_intro()), BODY_W, size)]
-        laid += [metrics.wrap(mathtext(t), BODY_W - 12, size) for t in validity.statements]
-        laid += [[f"Data: {MAP_CSV} (embedded in report.html)."]]
+        laid = [metrics.wrap(mathtext(intro), BODY_W, size)]
+        laid += [metrics.wrap(mathtext(t), BODY_W - 12, size) for t in statements]
+        laid += [[f"Data: {csv_name} (embedded in report.html)."]]
         if sum(size * 1.3 + sum(line_room(line, size, size * 1.3)) for lines in laid
                for line in lines) + 4 * len(laid) <= y - BODY_BOTTOM:
             break
@@ -228,6 +258,9 @@ def _draw_page(plan, index, metrics):
     elif page.kind == "validity":
         draw_text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
         _validity_page(figure, page.entry, metrics)
+    elif page.kind == "second_order":
+        draw_text(figure, LEFT, TITLE_Y, page.title, 14, "bold")
+        _second_order_page(figure, page.entry, metrics)
     else:
         top = PAGE_H - 90 if not page.header else BODY_TOP
         if page.title:

@@ -17,6 +17,8 @@ from ..content import (
     DEVELOPER_TITLE,
     OUTLINE_TABLES,
     PROOFS_INTRO,
+    SECOND_ORDER_TITLE,
+    SECOND_ORDER_WHAT,
     TITLE,
     VALIDITY_TITLE,
     VALIDITY_WHAT,
@@ -195,7 +197,8 @@ def cover_items(metrics, data):
 @dataclass
 class PdfPage:
     """One page of report.pdf: its running header and what it holds."""
-    kind: str                # "flow", "figure" or "validity" (the flat-Earth map)
+    kind: str                # "flow", "figure", "validity" (the flat-Earth map) or
+    #                          "second_order" (the second-order theory's map)
     header: str
     title: str = ""          # printed above the body of a flowing page
     body: list[tuple[Item, float]] = field(default_factory=list)   # flow: [(Item, offset)]
@@ -255,6 +258,10 @@ def pdf_plan(data, metrics=None, progress=SILENT):
     if data.validity is not None:
         where[("table", VALIDITY_TITLE)] = len(pages)
         pages.append(PdfPage("validity", "Flat Earth", VALIDITY_TITLE, entry=data.validity))
+    if data.second_order is not None:
+        where[("table", SECOND_ORDER_TITLE)] = len(pages)
+        pages.append(PdfPage("second_order", "Second order", SECOND_ORDER_TITLE,
+                             entry=data.second_order))
     children.update(_add_flow_pages(pages, where, [(DEVELOPER_TITLE, "Appendix",
                                                     developer_items(metrics, data))]))
     _fill_contents(pages, first_contents, contents_pages,
@@ -265,11 +272,14 @@ def pdf_plan(data, metrics=None, progress=SILENT):
 def _contents_entries(data):
     """(label, title, link key) of each contents entry: the figures, then the report's parts."""
     entries = [(f"Fig. {f.number}", f.spec.caption, ("fig", f.number)) for f in data.figures]
-    entries += [(t.split(" (")[0] if t != VALIDITY_TITLE else "Flat Earth",
+    entries += [({VALIDITY_TITLE: "Flat Earth", SECOND_ORDER_TITLE: "Second order"}.get(
+                     t, t.split(" (")[0]),
                  {"Errata": "the printed equations glidecli corrects",
                   "Verification": f"{len(data.checks)} numerical checks",
                   "Claims": f"{len(data.claims)} statements of the report",
-                  VALIDITY_TITLE: f"{VALIDITY_TITLE}: {VALIDITY_WHAT}"}[t.split(" (")[0]],
+                  VALIDITY_TITLE: f"{VALIDITY_TITLE}: {VALIDITY_WHAT}",
+                  SECOND_ORDER_TITLE: f"{SECOND_ORDER_TITLE}: {SECOND_ORDER_WHAT}"
+                  }[t.split(" (")[0]],
                  ("table", t)) for t in outline_tables(data)]
     entries.append(("Appendix", f"{DEVELOPER_TITLE}: commands and tests",
                     ("table", DEVELOPER_TITLE)))
