@@ -185,8 +185,24 @@ def small_map():
     return validity_report(speed_ratios=(0.9, 1.0), angles_deg=(-12.0, -40.0, -60.0))
 
 
+# A 2 x 2 x 2 corner of the second-order map (V1/V_circ, gamma1 [deg], L/D): zero lift all
+# inside the verdict's domain, L/D = 1 inside at circular speed and -5 deg, outside elsewhere
+SECOND_ORDER_CORNER = ((0.5, 1.0), (-5.0, -27.0), (0.0, 1.0))
+
+
 @pytest.fixture(scope="session")
-def full(tmp_path_factory, spec, entries, claim_results, small_map):
+def small_second_order_map():
+    """The second-order map (glidecli.simulation.second_order.second_order_map) of
+    SECOND_ORDER_CORNER's 8 cells, computed once for the session (~1.5 CPU-s; the default
+    210 cells cost ~11): what test_second_order reads of `simulate --map`'s files and what the
+    full report shows (what either does with a map does not depend on its size)."""
+    from glidecli.simulation.second_order import coarse_cells, second_order_map
+
+    return second_order_map(coarse_cells(*SECOND_ORDER_CORNER), dpi=60)
+
+
+@pytest.fixture(scope="session")
+def full(tmp_path_factory, spec, entries, claim_results, small_map, small_second_order_map):
     """The whole report of the default spec: report.build (every declared figure) and
     report.write_report, as `glidecli report` runs them, with the costly parts taken from the
     session: the figures computed once (``entries``, in place of what compute_figures
@@ -203,6 +219,7 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
     from helpers import REFERENCED, Recorder
 
     import glidecli.pipeline
+    import glidecli.simulation.second_order
     import glidecli.simulation.validity
     import glidecli.statements
 
@@ -229,12 +246,19 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
         return validity_report(jobs=jobs, dpi=dpi, mapper=mapper, speed_ratios=(0.9, 1.0),
                                angles_deg=(-12.0, -40.0, -60.0))
 
+    def second_order(cells=None, dpi=120, mapper=None):
+        # the build's workers, with a cheap picklable function for map_cell
+        calls["second_order"] = (cells, dpi, mapper(divmod, [(7, 2), (9, 4)]))
+        return small_second_order_map
+
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(report_content, "compute_figures", figures)
         patch.setattr(glidecli.pipeline, "run_verify", stand_in_checks)
         patch.setattr(glidecli.statements, "evaluate_all", claims)
         patch.setattr(glidecli.simulation.validity, "validity_report", validity)
-        data = report.build(spec, jobs=2)
+        patch.setattr(glidecli.simulation.second_order, "second_order_map", second_order)
+        build_progress = Recorder()
+        data = report.build(spec, jobs=2, progress=build_progress)
     # The errata's first two sections and the table of their proofs: the whole document is
     # typeset in the small report (conftest small: test_report and test_report_typeset read
     # it there), and its ~6 pages of formulas were a fifth of this PDF's cost.
@@ -247,10 +271,14 @@ def full(tmp_path_factory, spec, entries, claim_results, small_map):
         patch.setattr(report_content, "draw_untitled", plot)
         out = tmp_path_factory.mktemp("report_full")
         report.write_report(out, data, recorder)
-    # build asked for every declared figure, the claims of this spec and the default map grid
+    # build asked for every declared figure, the claims of this spec and the default map
+    # grids, the second-order cells mapped by its workers in order, as a phase of its own
     assert calls == {"figures": (list(spec.figures), report_content.DPI), "claims": True,
-                     "validity": (report_content.VALIDITY_DPI, {})}
+                     "validity": (report_content.VALIDITY_DPI, {}),
+                     "second_order": (None, report_content.VALIDITY_DPI, [(3, 1), (2, 1)])}
     assert (data.validity.csv, data.validity.png) == (small_map.csv, small_map.png)
+    assert data.second_order is small_second_order_map
+    assert ["report: second-order map", 2, 2] in build_progress.phases
     build = Build((data, out))
     build.recorder = recorder
     return build

@@ -200,6 +200,35 @@ def test_the_code_fingerprint_covers_every_source_file(monkeypatch):
     assert buildcache.code_fingerprint() != first
 
 
+@pytest.mark.parametrize("module", ["simulation/second_order.py", "solver/chapman.py",
+                                    "motion/chapman.py"])
+def test_the_report_key_covers_the_second_order_map(module, monkeypatch):
+    """The report shows the second-order validity map, computed from nothing but the code
+    (its grid, Chapman's theory, the spherical integration): an edit of the theory's modules
+    is another report key (glidecli report rebuilds), as a spec's edit is."""
+    from glidecli.report.cache import report_key
+    from glidecli.spec import load_spec
+
+    spec = load_spec()
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    first = report_key(spec)
+    source = pathlib.Path(glidecli.__file__).parent / module
+    assert source.is_file()
+    real_open = open
+
+    def patched(path, *args, **kwargs):
+        handle = real_open(path, *args, **kwargs)
+        if os.fspath(path) == os.fspath(source):
+            import io
+
+            return io.BytesIO(handle.read() + b"# edited\n")
+        return handle
+
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    monkeypatch.setattr("builtins.open", patched)
+    assert report_key(spec) != first
+
+
 @pytest.mark.slow
 def test_force_and_options_rebuild(built_few):
     spec, out = built_few

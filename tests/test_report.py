@@ -244,7 +244,7 @@ def test_full_html_has_every_declared_figure_once(full_page, spec):
     for n, fig in spec.figures.items():
         assert html.escape(fig.caption, quote=False) in text, f"caption of Fig. {n}"
         assert report.notation.html(fig.equations) in text, f"equations of Fig. {n}"
-    for name in ("summary", "errata", "verify", "claims", "validity"):
+    for name in ("summary", "errata", "verify", "claims", "validity", "second-order"):
         assert name in page.sections
     # the default spec is named so, in the summary and the provenance footer
     assert "computed from the default spec" in text
@@ -257,23 +257,24 @@ def test_full_html_has_every_declared_figure_once(full_page, spec):
 def test_full_html_images_decode_and_csvs_are_embedded(full, full_page, spec):
     data, _ = full
     _, page = full_page
-    assert len(page.images) == len(spec.figures) + 1        # and the flat-Earth validity map
+    assert len(page.images) == len(spec.figures) + 2        # and the two validity maps
     for img in page.images:
         width, height = png_info(data_url(img["src"], "image/png"))
         assert width > 300 and height > 200, (img["alt"], width, height)
         assert (int(img["width"]), int(img["height"])) == (width, height)
         assert img.get("alt")
     csvs = {u[2] for u in page.urls if u[2].startswith("data:text/csv")}
-    assert len(csvs) == len(spec.figures) + 1               # and flat-earth-validity.csv
+    assert len(csvs) == len(spec.figures) + 2       # and flat-earth-, second-order-validity.csv
     for url in csvs:
         lines = data_url(url, "text/csv").decode("utf-8").split("\n")
         assert lines[-1] == "" and "," in lines[0]
-        assert len(lines) > 200 or lines[0].startswith("quantity,speed_ratio")
+        assert len(lines) > 200 or lines[0].startswith(("quantity,speed_ratio",
+                                                        "speed_ratio,gamma1_deg"))
     # each figure's picture and data are its entry's bytes, in order (conftest ``entries``:
     # the PNG of `glidecli fig N`, or a stand-in tagged with the figure's number)
     shown = [data_url(img["src"], "image/png") for img in page.images]
     assert shown[:len(data.figures)] == [entry.png for entry in data.figures]
-    assert shown[-1] == data.validity.png
+    assert shown[-2:] == [data.validity.png, data.second_order.png]
 
 
 @pytest.mark.slow
@@ -303,6 +304,91 @@ def test_full_tables_cover_every_figure_and_claim(full, full_page, spec, claim_r
     assert [r[0] for r in claims["rows"]] == [c.key for c, _ in claim_results]
 
 
+def _second_order_facts(cells):
+    """What the second-order map's page must say, recomputed here from the cells that
+    glidecli.simulation.second_order.map_cell computed (not from the report's sentences): the
+    grid, and per L/D the cells within 1% and 7% of the spherical integration's peak load and
+    peak heat flux; how many the verdict puts inside, and the largest errors inside (in all
+    and per L/D) and outside, to one decimal of a percent."""
+    def pct(found, key):
+        return f"{100 * max(abs(c[key]) for c in found):.1f}%"
+
+    ratios = sorted({c["speed_ratio"] for c in cells})
+    angles = sorted({c["gamma1_deg"] for c in cells}, reverse=True)
+    facts = [f"entering at 120 km with {len(ratios)} speeds ({ratios[0]:g} to {ratios[-1]:g} "
+             f"of the circular speed) and {len(angles)} angles"]
+    for E in sorted({c["E"] for c in cells}):
+        mine = [c for c in cells if c["E"] == E]
+        for key, what in (("rel_load", "peak load"), ("rel_heat", "peak heat flux")):
+            one = sum(abs(c[key]) <= 0.01 for c in mine)
+            seven = sum(abs(c[key]) <= 0.07 for c in mine)
+            facts.append(f"the {what} within 1% in {one} and within 7% in {seven} of its "
+                         f"{len(mine)} cells")
+    inside = [c for c in cells if c["inside"] is True]
+    outside = [c for c in cells if c["inside"] is False]
+    facts.append(f"puts {len(inside)} of {len(cells)} cells inside the theory")
+    facts.append(f"the peak load is within {pct(inside, 'rel_load')} and the peak heat flux "
+                 f"within {pct(inside, 'rel_heat')} of the spherical integration")
+    for E in sorted({c["E"] for c in inside}):
+        mine = [c for c in inside if c["E"] == E]
+        facts.append(f"{pct(mine, 'rel_load')} and {pct(mine, 'rel_heat')} in {len(mine)} cells")
+    facts.append(f"Outside it (the {len(outside)} cells with a dot) the errors reach "
+                 f"{pct(outside, 'rel_load')} in the peak load and {pct(outside, 'rel_heat')} "
+                 "in the peak heat flux")
+    return facts
+
+
+@pytest.mark.slow
+def test_full_report_shows_the_second_order_map(full, full_page, small_second_order_map):
+    """Issue 35: "Where the second-order theory holds" in both formats: in the contents, the
+    outline and a section (HTML) or page (PDF) of its own after the flat-Earth map; the
+    paragraph that says what the cells, colours, contours and dots are before the map; its
+    numbers the cells' (conftest ``small_second_order_map``: map_cell's), the verdict's
+    thresholds the code's; the PNG and CSV of ``simulate --map`` embedded in the HTML, the
+    same drawing as vector graphics on the PDF page."""
+    from glidecli.simulation.second_order import (
+        GRAZING_ANGLE_DEG,
+        LIFT_TANGENT_MAX,
+        map_csv,
+    )
+
+    data, out = full
+    text, page = full_page
+    cells = small_second_order_map.cells
+    assert data.second_order.cells == cells
+    assert {c["inside"] for c in cells} == {True, False}      # both sides shown
+    facts = _second_order_facts(cells)
+    # HTML: a section of its own, listed in the contents, after the flat-Earth map's
+    assert page.sections.index("second-order") == page.sections.index("validity") + 1
+    assert '<a href="#second-order">' in text[:text.index('<div id="figures">')]
+    section = text[text.index('<section id="second-order">'):]
+    section = section[:section.index("</section>")]
+    assert f"<h2>{report.SECOND_ORDER_TITLE}</h2>" in section
+    intro = report.notation.html(report.second_order_intro(cells))
+    assert section.index(f"<p>{intro}</p>") < section.index("<figure>")     # introduced
+    words = " ".join(html.unescape(re.sub(r"<[^>]+>", " ", section)).split())
+    for fact in facts:
+        assert fact in words, fact
+    assert f"≤ {LIFT_TANGENT_MAX:g}" in words and f"≥ {GRAZING_ANGLE_DEG:g} deg" in words
+    png = data_url(re.search(r'<img src="([^"]+)"', section).group(1), "image/png")
+    assert png == small_second_order_map.png
+    embedded = data_url(re.search(r'href="(data:text/csv[^"]+)"', section).group(1), "text/csv")
+    assert embedded.decode("utf-8") == map_csv(cells)
+    # PDF: a page of its own in the outline, right after the flat-Earth map's
+    reader = pdf_reader((out / "report.pdf").read_bytes())
+    outline = dict(top_outline(reader))
+    index = outline[report.SECOND_ORDER_TITLE]
+    assert index == outline[report.VALIDITY_TITLE] + 1
+    shown = " ".join(pdf_texts(out / "report.pdf")[index].split())
+    assert shown.startswith(report.SECOND_ORDER_TITLE) or report.SECOND_ORDER_TITLE in shown
+    for fact in facts:
+        assert fact in shown, (fact, shown)
+    assert "Beyond the report: how far D. R. Chapman’s second-order entry theory" in shown
+    for E in (0, 1):        # the panels, drawn on the page (the paragraph's place: typeset)
+        assert f"peak load, L/D = {E}" in shown and f"peak heat flux, L/D = {E}" in shown
+    assert "second-order-validity.csv" in shown
+
+
 @pytest.mark.slow
 def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
     _, out = full
@@ -318,7 +404,9 @@ def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
     outline = top_outline(reader)
     figures = [f"Fig. {n}. {fig.caption}" for n, fig in spec.figures.items()]
     assert [title for title, _ in outline] == (figures + list(report.OUTLINE_TABLES)
-                                               + [report.VALIDITY_TITLE, report.DEVELOPER_TITLE])
+                                               + [report.VALIDITY_TITLE,
+                                                  report.SECOND_ORDER_TITLE,
+                                                  report.DEVELOPER_TITLE])
     texts = pdf_texts(out / "report.pdf")
     for k, text in enumerate(texts):
         assert f"Page {k + 1} of {total}" in text, k
@@ -336,7 +424,7 @@ def test_full_pdf_outline_page_numbers_captions_fonts(full, spec):
                for m in re.findall(r"(\d+)\s*$", line)]
     assert [str(i + 1) for i in starts] == numbers
     assert [t for k in listing for t in link_targets(reader, k)] == starts
-    assert len(listing) == 1                 # 31 figures and 3 tables fit one contents page
+    assert len(listing) == 1      # 31 figures, 3 tables and 2 maps fit one contents page
     print(f"report.pdf: {total} pages, {len(outline)} outline entries, {len(raw)} bytes")
 
 
@@ -524,7 +612,7 @@ def test_page_loads_in_headless_chromium(full, report_layout, spec):
     assert "<script" not in shipped
     result = report_layout["load"]
     assert result["errors"] == []
-    assert len(result["images"]) == len(spec.figures) + 1     # and the validity map
+    assert len(result["images"]) == len(spec.figures) + 2     # and the two validity maps
     for img in result["images"]:
         assert img["complete"] and img["w"] > 300 and img["h"] > 200, img
     assert result["sections"] >= len(spec.figures) + 4

@@ -545,3 +545,58 @@ def test_commands_are_monospace_in_both_formats():
                  for w in re.findall(r"\$\\mathtt\{(.*?)\}\$", code_mathtext(note))]
     assert html_words == pdf_words and "glidecli simulate --map" in pdf_words
     assert {"glidecli verify", "docs/CSV.md", "report.html"} <= set(pdf_words)
+
+
+def _map_page_boxes(plan, index):
+    """(the map's box, [(text, box)] of the page's own texts) of PDF page ``index`` drawn as
+    report.pdf draws it, in points from the page's lower left: the map's box the union of its
+    panels, colour bar and legend with their labels."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.transforms import Bbox
+
+    from glidecli.report.pdf import pages
+    from glidecli.report.pdf.layout import Metrics
+
+    figure, _ = pages._draw_page(plan, index, Metrics())
+    FigureCanvasAgg(figure)
+    renderer = figure.canvas.get_renderer()
+    (sub,) = figure.subfigs
+    parts = [a.get_tightbbox(renderer) for a in sub.axes] + [
+        legend.get_window_extent(renderer) for legend in sub.legends]
+    return Bbox.union(parts), [(t.get_text(), t.get_window_extent(renderer))
+                               for t in figure.texts if t.get_text().strip()]
+
+
+@pytest.mark.slow
+def test_each_map_is_introduced_by_what_its_cells_are(full):
+    """Both validity maps (issue 31's rule for the figures beyond the report): in the HTML the
+    paragraph that says what the map is stands right after the section's heading, before its
+    figure; on the PDF page it stands under the title, above the map (the statements below
+    it), and no text of the page overlaps the map's panels, colour bar or legend.  The
+    second-order map's paragraph says what a cell's colour is (typeset: log10 as a formula),
+    its contours and its dots."""
+    from glidecli.simulation.second_order import contour_labels
+
+    data, out = full
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    plan = report.pdf_plan(data)
+    maps = ((report.VALIDITY_TITLE, "validity", report.validity_intro()),
+            (report.SECOND_ORDER_TITLE, "second-order",
+             report.second_order_intro(data.second_order.cells)))
+    for title, anchor, intro in maps:
+        section = shipped[shipped.index(f'<section id="{anchor}">'):]
+        assert section.startswith(f'<section id="{anchor}"><h2>{html.escape(title)}</h2>\n'
+                                  f"<p>{report.notation.html(intro)}</p>\n<figure>"), title
+        box, texts = _map_page_boxes(plan, plan.targets[("table", title)])
+        for text, where in texts:
+            assert where.y0 >= box.y1 or where.y1 <= box.y0, (title, text)    # no overlap
+        above = [t for t, where in texts if where.y0 >= box.y1]
+        below = [t for t, where in texts if where.y1 <= box.y0]
+        assert title in above and any(t.startswith("Beyond the report: how far") for t in above)
+        assert "•" in below and not any(t.startswith("Beyond the report") for t in below)
+        assert any(t.startswith("Data: ") for t in below)
+    words = report.notation.plain(report.second_order_intro(data.second_order.cells))
+    assert "A cell’s colour is the log10 of |second order / spherical − 1|" in words
+    assert all(f"{t} (" in words for t in contour_labels()) and "a dot marks a cell" in words
+    assert "<msub><mi>log</mi><mn>10</mn></msub>" in report.notation.html(
+        report.second_order_intro(data.second_order.cells))

@@ -17,6 +17,7 @@ from glidecli.simulation.run import run_model, simulate_case
 from glidecli.simulation.second_order import (
     ACCURACY,
     circular_ratio,
+    map_case,
     predict_second_order,
 )
 
@@ -174,22 +175,20 @@ def test_the_figure_draws_the_second_order_solution(capsule):
     assert max(load.get_ydata()) <= so.values["peak_load"] * (1 + 1e-9)
 
 
-def test_the_map_of_simulate_map_in_csv_text_and_image():
-    """A corner of the map ``simulate --map`` writes: its CSV, text and image agree with the
-    cells (the verdict column too)."""
-    from glidecli.simulation.second_order import (
-        MAP_HEADER,
-        coarse_cells,
-        map_cell,
-        map_csv,
-        map_text,
-        render_map,
-    )
+def test_the_map_of_simulate_map_in_csv_text_and_image(small_second_order_map):
+    """A corner of the map ``simulate --map`` writes (conftest ``small_second_order_map``,
+    through second_order_map: the code of ``simulate --map`` and the report): its cells are
+    map_cell's of the corner, in order; its CSV, text and image agree with the cells (the
+    verdict column too)."""
+    from conftest import SECOND_ORDER_CORNER
+
+    from glidecli.simulation.second_order import MAP_HEADER, coarse_cells, map_text
 
     assert len(coarse_cells()) == 210
-    cells = [map_cell(r, g, E) for r, g, E in coarse_cells((0.5, 1.0), (-5.0, -27.0),
-                                                           (0.0, 1.0))]
-    table = list(csv.reader(io.StringIO(map_csv(cells))))
+    cells = small_second_order_map.cells
+    assert [(c["speed_ratio"], c["gamma1_deg"], c["E"]) for c in cells] == \
+        coarse_cells(*SECOND_ORDER_CORNER)
+    table = list(csv.reader(io.StringIO(small_second_order_map.csv)))
     assert tuple(table[0]) == MAP_HEADER and len(table) == 9
     for row, cell in zip(table[1:], cells):
         assert float(row[6]) == pytest.approx(cell["rel_load"], rel=1e-9)
@@ -197,9 +196,55 @@ def test_the_map_of_simulate_map_in_csv_text_and_image():
     steep = next(c for c in cells if c["E"] == 1.0 and c["gamma1_deg"] == -27.0
                  and c["speed_ratio"] == 1.0)
     assert steep["inside"] is False and steep["rel_load"] == pytest.approx(-0.121, abs=6e-4)
+    # the spherical integration's peak load, recomputed here at tight tolerances
+    case = map_case(1.0, -27.0, 1.0)
+    tight = run_model(case, "spherical", samples=2, profile="tight").peak["load"]
+    assert steep["spherical"] == pytest.approx(tight, rel=1e-6)
     text = map_text(cells)
     assert "L/D = 1: peak load" in text and f"{100 * steep['rel_load']:.2f}*" in text
-    assert render_map(cells)[:4] == b"\x89PNG"
+    assert small_second_order_map.png[:4] == b"\x89PNG"
+
+
+def test_the_map_is_drawn_as_the_report_needs_it(small_second_order_map):
+    """The one drawing of the map (simulate --map's image, the report's page): a row per
+    quantity (peak load, peak heat flux), a column per L/D, each panel's colours the cells'
+    log10 |relative error|, titles at the body's size, |entry angle| in degrees on a log axis,
+    one typeset colour bar, the 1% and 7% contours' legend, a dot on each cell outside the
+    domain."""
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from glidecli.simulation.second_order import COLOUR_LABEL, MAP_CONTOURS, draw_map
+
+    cells = small_second_order_map.cells
+    figure = Figure(figsize=(10, 6))
+    FigureCanvasAgg(figure)
+    axes = draw_map(figure, cells)
+    figure.canvas.draw()
+    assert axes.shape == (2, 2) and MAP_CONTOURS == (0.01, 0.07)
+    for row, (key, what) in enumerate((("rel_load", "peak load"),
+                                       ("rel_heat", "peak heat flux"))):
+        for col, E in enumerate((0.0, 1.0)):
+            ax = axes[row, col]
+            assert ax.get_title() == f"{what}, L/D = {E:g}"
+            assert ax.title.get_fontsize() == pytest.approx(ax.yaxis.label.get_fontsize())
+            assert ax.get_yscale() == "log"
+            labels = [t.get_text() for t in ax.get_yticklabels() if t.get_text()]
+            assert (labels == ["5", "10", "20"]) == (col == 0), labels     # left column only
+            mesh = ax.collections[0]
+            shown = sorted(np.asarray(mesh.get_array()).ravel().tolist())
+            mine = sorted(math.log10(abs(c[key])) for c in cells if c["E"] == E)
+            assert shown == pytest.approx(mine, rel=1e-12)
+            dots = [line for line in ax.get_lines() if line.get_marker() == "."]
+            outside = sorted((c["speed_ratio"], -c["gamma1_deg"]) for c in cells
+                             if c["E"] == E and c["inside"] is False)
+            assert sorted(zip(dots[0].get_xdata(), dots[0].get_ydata())) == outside
+    bars = [a for a in figure.axes if a not in axes.ravel().tolist()]
+    assert len(bars) == 1 and bars[0].get_ylabel() == COLOUR_LABEL
+    assert COLOUR_LABEL.startswith("$") and "log_{10}" in COLOUR_LABEL      # mathtext
+    legend = [t.get_text() for t in figure.legends[0].get_texts()]
+    assert legend == ["contour 1%", "contour 7%", "outside its domain"]
 
 
 US1976_CASES = [(7400, -3, 0.3, 85000), (7400, -3, 0.0, 85000), (7800, -1.5, 0.0, 86000),

@@ -546,8 +546,10 @@ def draw_map(figure: Any, cells: list[dict[str, Any]]) -> np.ndarray:
                                     sharey=axes[0, 0] if row or col else None)
             axes[row, col] = ax
             ratios, angles, Z = map_grid(cells, E, key)
+            # (each cell's edge in its own colour: no seam between two cells in a PDF viewer)
             mesh = ax.pcolormesh(ratios, angles, np.ma.masked_invalid(Z), shading="nearest",
-                                 vmin=-4, vmax=1, cmap="viridis")
+                                 vmin=-4, vmax=1, cmap="viridis", edgecolors="face",
+                                 linewidth=0.3)
             if len(ratios) > 1 and len(angles) > 1 and np.sum(np.isfinite(Z)) >= 4:
                 ax.contour(ratios, angles, np.ma.masked_invalid(Z),
                            levels=[math.log10(v) for v in MAP_CONTOURS],

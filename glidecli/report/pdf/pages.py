@@ -176,57 +176,77 @@ def notes_layout(metrics, blocks, room):
 
 
 def _validity_page(figure, validity, metrics):
-    """The flat-Earth validity map (vector graphics, across the page under the title), then
-    what it is and its statements (computed from its table)."""
+    """The flat-Earth validity map's page: what it is, the map (vector graphics, across the
+    page), its statements (computed from its table)."""
     from ...simulation.validity import draw_map
 
-    _map_page(figure, metrics, lambda sub: draw_map(sub, validity.table), 4.0,
+    _map_page(figure, metrics, lambda sub: draw_map(sub, validity.table), VALIDITY_MAP_H,
               validity_intro(), validity.statements, MAP_CSV)
 
 
 def _second_order_page(figure, second, metrics):
-    """The second-order theory's validity map (the drawing of ``simulate --map``, as vector
-    graphics across the page under the title), then what it is and its statements (computed
-    from its cells)."""
+    """The second-order theory's validity map's page: what it is, the map (the drawing of
+    ``simulate --map``, as vector graphics across the page), its statements (computed from
+    its cells)."""
     from ...simulation.second_order import draw_map
 
     _map_page(figure, metrics, lambda sub: draw_map(sub, second.cells), SECOND_ORDER_MAP_H,
               second_order_intro(second.cells), second.statements, SECOND_ORDER_CSV)
 
 
-SECOND_ORDER_MAP_H = 4.75      # inches: two rows of panels
+VALIDITY_MAP_H = 3.9           # inches: the flat-Earth map's row of panels
+SECOND_ORDER_MAP_H = 4.5       # inches: the second-order map's two rows
+MAP_TEXT_SIZES = (8.5, 8.0, 7.4, 6.8)
+
+
+def map_page_layout(metrics, intro, statements, csv_name, map_h):
+    """(size, the intro's lines, [the lines of each statement, then of the data line]) of a
+    map's page: the largest of :data:`MAP_TEXT_SIZES` at which the paragraph ``intro`` above
+    the map and the rest below it fit the page with the map ``map_h`` inches high."""
+    def height(blocks, size):
+        return sum(size * 1.3 + sum(line_room(line, size, size * 1.3)) for lines in blocks
+                   for line in lines) + 4 * len(blocks)
+
+    room = TITLE_Y - 10 - BODY_BOTTOM - map_h * 72 - 8
+    for size in MAP_TEXT_SIZES:
+        above = metrics.wrap(mathtext(intro), BODY_W, size)
+        below = [metrics.wrap(mathtext(t), BODY_W - 12, size) for t in statements]
+        below.append([f"Data: {csv_name} (embedded in report.html)."])
+        if height([above], size) + height(below, size) <= room:
+            break
+    return size, above, below
+
+
+def _text_block(figure, y, lines, size, bullet=False):
+    """``lines`` drawn from ``y`` down (a bullet before the first when ``bullet``); returns
+    the baseline of the last, less its room below."""
+    for n, line in enumerate(lines):
+        above, below = line_room(line, size, size * 1.3)
+        y -= size * 1.3 + above
+        if bullet and n == 0:
+            draw_text(figure, LEFT, y, "•", size)
+        draw_text(figure, LEFT + (12 if bullet else 0), y, line, size)
+        y -= below
+    return y - 4
 
 
 def _map_page(figure, metrics, draw, map_h, intro, statements, csv_name):
-    """A validity map's page: ``draw(subfigure)`` across the page under the title,
-    ``map_h`` inches high, then the paragraph ``intro`` (what the map is), the
-    ``statements`` as bullets and the name of its CSV, at the largest size that fits."""
+    """A validity map's page under its title: the paragraph ``intro`` (what the map's cells
+    and colours are), then ``draw(subfigure)`` across the page, ``map_h`` inches high, then
+    the ``statements`` as bullets and the name of its CSV, at the largest size that fits."""
     from ...writers.plot import rc_style
 
     width, height = PAGE_SIZE
-    top = (PAGE_H - TITLE_Y + 10) / 72
+    size, above, below = map_page_layout(metrics, intro, statements, csv_name, map_h)
+    y = _text_block(figure, TITLE_Y - 10, above, size)
+    top = (PAGE_H - y + 2) / 72
     grid = figure.add_gridspec(3, 3, width_ratios=[LEFT / 72, BODY_W / 72, width - RIGHT / 72],
                                height_ratios=[top, map_h, height - top - map_h])
     with rc_style({"font.size": 7.5}):
         draw(figure.add_subfigure(grid[1, 1]))
     y = (height - top - map_h) * 72 - 8
-    for size in (8.5, 8.0, 7.4, 6.8):
-        laid = [metrics.wrap(mathtext(intro), BODY_W, size)]
-        laid += [metrics.wrap(mathtext(t), BODY_W - 12, size) for t in statements]
-        laid += [[f"Data: {csv_name} (embedded in report.html)."]]
-        if sum(size * 1.3 + sum(line_room(line, size, size * 1.3)) for lines in laid
-               for line in lines) + 4 * len(laid) <= y - BODY_BOTTOM:
-            break
-    for k, lines in enumerate(laid):
-        bullet = 0 < k < len(laid) - 1
-        for n, line in enumerate(lines):
-            above, below = line_room(line, size, size * 1.3)
-            y -= size * 1.3 + above
-            if bullet and n == 0:
-                draw_text(figure, LEFT, y, "•", size)
-            draw_text(figure, LEFT + (12 if bullet else 0), y, line, size)
-            y -= below
-        y -= 4
+    for k, lines in enumerate(below):
+        y = _text_block(figure, y, lines, size, bullet=k < len(below) - 1)
 
 
 def _page_frame(figure, page, number, total, metrics):
