@@ -269,3 +269,31 @@ def test_us1976_is_taken_as_exponential_with_its_scale_height_at_the_peak():
         assert any("scale height at the theory's peak" in n for n in so.notes)
         worst_load, worst_heat = max(worst_load, abs(load)), max(worst_heat, abs(heat))
     assert 0.05 < worst_load <= 0.06 and 0.065 < worst_heat <= 0.075
+
+
+def test_simulate_map_writes_the_second_order_map_through_its_workers(monkeypatch):
+    """``simulate --map`` (batch.run_map, the default grid): the second-order map's cells
+    computed in two worker processes as a phase of its own, in order, its CSV, image and text
+    (here 2 cells, the flat-Earth map left out)."""
+    from helpers import Recorder
+
+    import glidecli.simulation.validity
+    from glidecli.simulation import second_order as so
+    from glidecli.simulation.batch import run_map
+
+    corner = [(0.5, -5.0, 0.0), (1.0, -27.0, 1.0)]
+    monkeypatch.setattr(glidecli.simulation.validity, "map_outputs",
+                        lambda *args, **kwargs: ({}, "(flat-Earth map)\n"))
+    monkeypatch.setattr(so, "coarse_cells", lambda: list(corner))
+    recorder = Recorder()
+    files, text = run_map(formats=("png",), dpi=30, jobs=2, progress=recorder)
+    assert recorder.phases == [["second-order map", 2, 2]]
+    assert sorted(files) == ["second-order-validity.csv", "second-order-validity.png"]
+    rows = list(csv.reader(io.StringIO(files["second-order-validity.csv"].decode("utf-8"))))
+    assert [tuple(map(float, r[:3])) for r in rows[1:]] == corner
+    assert rows[1][8] == "1" and rows[2][8] == "0"        # inside, outside (see the map test)
+    cells = [dict(speed_ratio=float(r[0]), gamma1_deg=float(r[1]), E=float(r[2]),
+                  beta=float(r[3]), second_order=float(r[4]), spherical=float(r[5]),
+                  rel_load=float(r[6]), rel_heat=float(r[7]), inside=r[8] == "1") for r in rows[1:]]
+    assert files["second-order-validity.png"][:4] == b"\x89PNG"
+    assert text.startswith("(flat-Earth map)\n") and so.map_text(cells).splitlines()[0] in text
