@@ -187,8 +187,9 @@ def claims_cmd(console: Console, spec: str | None, format: str) -> None:
 def report_cmd(console: Console, out: str, spec: str | None, jobs: int | None,
                force: bool) -> None:
     """Write DIR/report.html (one self-contained page: every figure with its caption,
-    equations and CSV, the errata, the verify and claims tables, the flat-Earth validity map)
-    and DIR/report.pdf.  Verification failures do not stop the report: it shows them."""
+    equations and CSV, the errata, the verify and claims tables, the flat-Earth and
+    second-order validity maps) and DIR/report.pdf.  Verification failures do not stop the
+    report: it shows them."""
     loaded = load(spec)
     from ..report import report_cached
 

@@ -30,7 +30,8 @@ from .options import (
               show_default=True, help="Format of the summary table on standard output.")
 @click.option("--map", "validity", is_flag=True,
               help="Instead of case files: the flat-Earth validity map "
-                   "(DIR/flat-earth-validity.csv and an image).")
+                   "(DIR/flat-earth-validity.csv and an image) and the second-order "
+                   "theory's (DIR/second-order-validity.csv and an image).")
 @click.option("--corridor", is_flag=True,
               help="Also search each case's entry corridor (DIR/CASE-corridor.csv and an "
                    "image): the entry angles between skipping out and exceeding --max-load.")
@@ -46,8 +47,8 @@ def simulate_cmd(console: Console, case_files: tuple[str, ...], out: str,
                  corridor: bool, max_load: float | None, jobs: int | None) -> None:
     """Simulate your own vehicle (each CASE.yaml; several at once: glidecli simulate
     examples/*.yaml) over a flat and a spherical Earth, beside the report's closed forms; or,
-    with --map, the flat-Earth validity map.  Every case is checked and run before any file
-    is written."""
+    with --map, the flat-Earth validity map and the second-order theory's.  Every case is
+    checked and run before any file is written."""
     from ..pipeline import write_files
     from ..simulation.batch import run_cases, run_map
 
