@@ -374,11 +374,12 @@ def test_full_report_shows_the_second_order_map(full, full_page, small_second_or
     assert png == small_second_order_map.png
     embedded = data_url(re.search(r'href="(data:text/csv[^"]+)"', section).group(1), "text/csv")
     assert embedded.decode("utf-8") == map_csv(cells)
-    # PDF: a page of its own in the outline, right after the flat-Earth map's
-    reader = pdf_reader((out / "report.pdf").read_bytes())
-    outline = dict(top_outline(reader))
-    index = outline[report.SECOND_ORDER_TITLE]
-    assert index == outline[report.VALIDITY_TITLE] + 1
+    # PDF: a page of its own right after the flat-Earth map's (the outline and the contents
+    # point at it: test_full_pdf_outline_page_numbers_captions_fonts)
+    plan = report.pdf_plan(data)
+    index = plan.targets[("table", report.SECOND_ORDER_TITLE)]
+    assert index == plan.targets[("table", report.VALIDITY_TITLE)] + 1
+    assert plan.pages[index].kind == "second_order"
     shown = " ".join(pdf_texts(out / "report.pdf")[index].split())
     assert shown.startswith(report.SECOND_ORDER_TITLE) or report.SECOND_ORDER_TITLE in shown
     for fact in facts:

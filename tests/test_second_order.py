@@ -182,7 +182,7 @@ def test_the_map_of_simulate_map_in_csv_text_and_image(small_second_order_map):
     verdict column too)."""
     from conftest import SECOND_ORDER_CORNER
 
-    from glidecli.simulation.second_order import MAP_HEADER, coarse_cells, map_text
+    from glidecli.simulation.second_order import MAP_CONTOURS, MAP_HEADER, coarse_cells, map_text
 
     assert len(coarse_cells()) == 210
     cells = small_second_order_map.cells
@@ -203,6 +203,10 @@ def test_the_map_of_simulate_map_in_csv_text_and_image(small_second_order_map):
     text = map_text(cells)
     assert "L/D = 1: peak load" in text and f"{100 * steep['rel_load']:.2f}*" in text
     assert small_second_order_map.png[:4] == b"\x89PNG"
+    # inside the verdict's domain every cell is within the map's 7% contour (its accuracy)
+    inside = [c for c in cells if c["inside"]]
+    assert len(inside) == 5
+    assert max(max(abs(c["rel_load"]), abs(c["rel_heat"])) for c in inside) <= MAP_CONTOURS[1]
 
 
 def test_the_map_is_drawn_as_the_report_needs_it(small_second_order_map):
@@ -271,10 +275,11 @@ def test_us1976_is_taken_as_exponential_with_its_scale_height_at_the_peak():
     assert 0.05 < worst_load <= 0.06 and 0.065 < worst_heat <= 0.075
 
 
-def test_simulate_map_writes_the_second_order_map_through_its_workers(monkeypatch):
+def test_simulate_map_writes_the_second_order_map_through_its_mapper(monkeypatch):
     """``simulate --map`` (batch.run_map, the default grid): the second-order map's cells
-    computed in two worker processes as a phase of its own, in order, its CSV, image and text
-    (here 2 cells, the flat-Earth map left out)."""
+    computed through parallel_map as a phase of its own, in order, its CSV, image and text
+    (here 2 cells, the flat-Earth map left out; one job: parallel_map's worker processes are
+    tested in test_progress, the report's build maps through them in conftest ``full``)."""
     from helpers import Recorder
 
     import glidecli.simulation.validity
@@ -286,7 +291,7 @@ def test_simulate_map_writes_the_second_order_map_through_its_workers(monkeypatc
                         lambda *args, **kwargs: ({}, "(flat-Earth map)\n"))
     monkeypatch.setattr(so, "coarse_cells", lambda: list(corner))
     recorder = Recorder()
-    files, text = run_map(formats=("png",), dpi=30, jobs=2, progress=recorder)
+    files, text = run_map(formats=("png",), dpi=30, jobs=1, progress=recorder)
     assert recorder.phases == [["second-order map", 2, 2]]
     assert sorted(files) == ["second-order-validity.csv", "second-order-validity.png"]
     rows = list(csv.reader(io.StringIO(files["second-order-validity.csv"].decode("utf-8"))))
