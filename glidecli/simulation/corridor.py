@@ -30,6 +30,16 @@ an entry whose skip path clears the ground skips out; every entry without lift i
 searched on the same grid; where Sec. 5.4 calls every entry a skip, the angle where its peak
 load is N is still given (``load_limit``), the report's estimate of the undershoot boundary.
 
+The second-order theory (model ``second_order``: Chapman's Eq. C8 over the spherical planet,
+:mod:`.second_order`), searched on the same grid with the same root-finders: at each angle
+its peak load factor, and its skip-out (its solution stopped by ``ceiling``: the density back
+at the ceiling's, Chapman's "Z returns to Z1", before any other stop: one pulse only).  Every
+edge and search limit of it carries the theory's domain verdict at its angle
+(:func:`.second_order.judge`: ``inside`` True, False or None, and the sentence in its note),
+so that a boundary outside the theory's measured domain is seen as such.  Where the theory
+cannot be evaluated (no atmosphere, a homogeneous one) its corridor is "not determined", the
+reason said.
+
 Every search is bounded: at most :data:`MAX_RUNS` integrations and :data:`MAX_SECONDS` of work
 per model; a search that ends early is a note, and an empty corridor is a result, not an
 error.
@@ -39,7 +49,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 if TYPE_CHECKING:
     from .case import Case, Units
@@ -62,11 +72,15 @@ EDGE_KINDS = {(SKIP, WITHIN): "overshoot", (WITHIN, OVER): "undershoot",
 EDGE_NAMES = {"overshoot": "overshoot", "undershoot": "undershoot",
               "skip_band_start": "skip band start", "skip_band_end": "skip band end",
               "load_band_end": "load band end", "search_limit": "search limit",
-              "load_limit": "load limit", "closed_form_edge": "closed-form edge"}
-MODEL_NAMES = {"flat": "flat", "spherical": "spherical", "closed_form": "closed form"}
+              "load_limit": "load limit", "closed_form_edge": "closed-form edge",
+              "no_solution_edge": "no-solution edge"}
+MODEL_NAMES = {"flat": "flat", "spherical": "spherical", "closed_form": "closed form",
+               "second_order": "second order"}
 HEADER = ("boundary", "model", "gamma_deg", "peak_load_factor_g", "skipped_out", "shallower",
           "steeper", "bracket_deg", "interval", "from_deg", "from_edge", "to_deg", "to_edge",
-          "width_deg", "width_at_least_deg", "note")
+          "width_deg", "width_at_least_deg", "second_order_in_domain", "note")
+DOMAIN_WORDS = {True: "inside its domain", False: "outside its domain",
+                None: "domain not judged"}
 
 
 class SearchExhausted(Exception):
@@ -78,7 +92,9 @@ class Boundary:
     """One edge of the corridor's classes: its kind (see the module docstring), its model,
     the angle [deg] (the captured side of a skip flip), the peak load factor there [g],
     whether that entry skips out, the classes on its shallower and steeper sides, and
-    ``bracket``: the other side of the final bracket (a skip flip: within ANGLE_TOL_DEG)."""
+    ``bracket``: the other side of the final bracket (a skip flip: within ANGLE_TOL_DEG);
+    ``inside``: the second-order theory's domain verdict at the angle (its model only: True,
+    False, or None where not judged; its sentence is in ``note``)."""
     kind: str
     model: str
     gamma_deg: float = math.nan
@@ -88,6 +104,7 @@ class Boundary:
     bracket: float = math.nan
     shallower: str = ""
     steeper: str = ""
+    inside: bool | None = None
 
 
 @dataclass
@@ -203,6 +220,27 @@ class _ClosedFormProbe(_Probe):
         return (load if math.isfinite(load) else math.nan), skipped
 
 
+class _SecondOrderProbe(_Probe):
+    """Chapman's second-order solution at chosen angles (:func:`.second_order.
+    predict_second_order`, the ``second_order`` column's own): its peak load factor, and a
+    skip-out where its solution stops at ``ceiling`` (one pulse only); the domain verdict at
+    each angle kept for the edges (``verdicts``: angle -> (inside, sentence))."""
+
+    def __init__(self, case, max_load):
+        super().__init__(case, "second_order", max_load)
+        self.verdicts: dict[float, tuple[bool | None, str]] = {}
+
+    def evaluate(self, gamma_deg):
+        from .second_order import predict_second_order, sentence
+
+        so = predict_second_order(at_angle(self.case, gamma_deg))
+        if not so.evaluated:            # no solution at this angle: its notes say why
+            self.verdicts[gamma_deg] = (None, "; ".join(so.notes))
+            return math.nan, False
+        self.verdicts[gamma_deg] = (so.inside, sentence(so))
+        return float(so.values["peak_load"]), so.stop == "ceiling"
+
+
 def at_angle(case: Case, gamma_deg: float) -> Case:
     """``case`` entered at ``gamma_deg`` (descending): its default ceiling is the entry
     altitude, as for any descending entry."""
@@ -285,7 +323,8 @@ def _load_edges(probe, a, b):
 
 
 def _class_edges(probe, a, b):
-    """An edge where the closed form stops (or starts) giving a value: bisection."""
+    """An edge where the closed form (or the second-order theory) stops (or starts) giving a
+    value: bisection."""
     while abs(a.gamma - b.gamma) > ANGLE_TOL_DEG:
         m = probe(0.5 * (a.gamma + b.gamma))
         if m.cls == a.cls:
@@ -295,8 +334,10 @@ def _class_edges(probe, a, b):
         else:
             return _edges(probe, a, m) + _edges(probe, m, b)
     defined = a if a.cls != NONE else b
-    return [Boundary("closed_form_edge", probe.model, defined.gamma, defined.load,
-                     defined.skipped, note="the closed form gives no peak load beyond",
+    kind, what = (("closed_form_edge", "the closed form") if probe.model == "closed_form"
+                  else ("no_solution_edge", "the second-order theory"))
+    return [Boundary(kind, probe.model, defined.gamma, defined.load,
+                     defined.skipped, note=f"{what} gives no peak load beyond",
                      bracket=(b if defined is a else a).gamma, shallower=a.cls,
                      steeper=b.cls)]
 
@@ -360,7 +401,7 @@ def _empty_reason(classes, result):
     if classes <= {OVER}:
         return f"every entry searched ({span}) exceeds {max_load:g} g"
     if classes <= {NONE}:
-        return f"the closed form gives no peak load on the angles searched ({span})"
+        return f"no peak load on the angles searched ({span})"
     return (f"every entry searched ({span}) either skips out or exceeds {max_load:g} g "
             "(no captured entry within the load)")
 
@@ -413,12 +454,49 @@ def _closed_form(case, max_load, result):
                     shallower=a.cls, steeper=b.cls))
 
 
-def corridor(case: Case, max_load: float) -> Corridor:
-    """The :class:`Corridor` of ``case`` for a peak load factor of at most ``max_load`` g."""
-    result = Corridor(max_load, models=[*case.models, "closed_form"], grid=tuple(GRID_DEG))
+def _second_order(case, max_load, result):
+    """The second-order theory's corridor (:class:`_SecondOrderProbe`), each of its edges and
+    interval ends with the theory's domain verdict at its angle; "not determined" where the
+    theory cannot be evaluated for the case."""
+    from .second_order import not_evaluated
+
+    why = not_evaluated(at_angle(case, GRID_DEG[0]))
+    if why is not None:
+        result.undetermined["second_order"] = (
+            f"not determined: the second-order theory (Chapman) is not evaluated: {why}")
+        result.samples["second_order"] = []
+        return
+    probe = _SecondOrderProbe(case, max_load)
+    _, edges = _search(probe, result)
+    ends = [end for i in result.of("second_order") for end in (i.shallow, i.steep)]
+    for b in {id(b): b for b in [*edges, *ends]}.values():
+        inside, words = probe.verdicts.get(b.gamma_deg, (None, ""))
+        b.inside = inside
+        b.note = "; ".join(n for n in (b.note, words) if n)
+    if case.atmosphere.kind == "us1976":
+        result.notes.append("second order (Chapman): us1976 taken as exponential with its "
+                            "scale height at the theory's peak, at each angle")
+
+
+def corridor(case: Case, max_load: float, models: Sequence[str] | None = None) -> Corridor:
+    """The :class:`Corridor` of ``case`` for a peak load factor of at most ``max_load`` g:
+    on ``models`` (None: the case's own models, the closed form and the second-order theory;
+    else a subset of those, in their order)."""
+    every = [*case.models, "closed_form", "second_order"]
+    if models is not None:
+        unknown = sorted(set(models) - set(every))
+        if unknown:
+            raise ValueError(f"corridor models: {', '.join(unknown)} not among this case's "
+                             f"{', '.join(every)}")
+        every = [m for m in every if m in models]
+    result = Corridor(max_load, models=every, grid=tuple(GRID_DEG))
     for model in case.models:
-        _search(_Probe(case, model, max_load), result)
-    _closed_form(case, max_load, result)
+        if model in every:
+            _search(_Probe(case, model, max_load), result)
+    if "closed_form" in every:
+        _closed_form(case, max_load, result)
+    if "second_order" in every:
+        _second_order(case, max_load, result)
     order = {m: k for k, m in enumerate(result.models)}
     result.boundaries.sort(key=lambda b: (order[b.model], abs(b.gamma_deg)))
     return result
@@ -441,7 +519,12 @@ def _boundary_row(b):
     skipped = "" if b.skipped is None else str(bool(b.skipped)).lower()
     return [b.kind, b.model, format_number(b.gamma_deg), format_number(b.peak_load), skipped,
             b.shallower, b.steeper, format_number(b.bracket), "", "", "", "", "", "", "",
-            b.note]
+            _in_domain(b), b.note]
+
+
+def _in_domain(b):
+    """The CSV's second_order_in_domain: 1 or 0, empty where not judged (or another model)."""
+    return "" if b.inside is None else str(int(b.inside))
 
 
 def _interval_row(i):
@@ -449,7 +532,7 @@ def _interval_row(i):
 
     return ["corridor", i.model, "", "", "", "", "", "", str(i.index),
             format_number(i.shallow.gamma_deg), i.shallow.kind, format_number(i.steep.gamma_deg),
-            i.steep.kind, format_number(i.width), format_number(i.at_least), i.note]
+            i.steep.kind, format_number(i.width), format_number(i.at_least), "", i.note]
 
 
 def corridor_csv(result: Corridor) -> str:
@@ -462,9 +545,9 @@ def corridor_csv(result: Corridor) -> str:
         rows += [_boundary_row(b) for b in result.boundaries if b.model == model]
         rows += [_interval_row(i) for i in result.of(model)]
         if model in result.empty:
-            rows.append(["corridor", model] + [""] * 13 + [f"no corridor: {result.empty[model]}"])
+            rows.append(["corridor", model] + [""] * 14 + [f"no corridor: {result.empty[model]}"])
         if model in result.undetermined:
-            rows.append(["corridor", model] + [""] * 13
+            rows.append(["corridor", model] + [""] * 14
                         + [f"corridor {result.undetermined[model]}"])
     return tables.csv_text(HEADER, rows)
 
@@ -480,7 +563,8 @@ def _interval_text(i):
 
 
 def _edges_text(result, model):
-    return ", ".join(f"{EDGE_NAMES[b.kind]} {_deg(b.gamma_deg)} ({b.peak_load:.4g} g)"
+    return ", ".join(f"{EDGE_NAMES[b.kind]} {_deg(b.gamma_deg)} ({b.peak_load:.4g} g"
+                     + (f", {DOMAIN_WORDS[b.inside]})" if b.model == "second_order" else ")")
                      for b in result.boundaries if b.model == model) or "none"
 
 
@@ -542,7 +626,8 @@ def corridor_data(result: Corridor) -> dict[str, Any]:
         return {"boundary": b.kind, "gamma_deg": _number(b.gamma_deg),
                 "peak_load_factor_g": _number(b.peak_load), "skipped_out": b.skipped,
                 "shallower": b.shallower, "steeper": b.steeper,
-                "bracket_deg": _number(b.bracket), "note": b.note}
+                "bracket_deg": _number(b.bracket), "second_order_in_domain": b.inside,
+                "note": b.note}
 
     models = {}
     for model in result.models:
@@ -561,7 +646,10 @@ def corridor_data(result: Corridor) -> dict[str, Any]:
 # --------------------------------------------------------------------------- the plot
 STYLES: dict[str, dict[str, Any]] = {"flat": dict(color="C0", ls="-", marker="o"),
                                      "spherical": dict(color="C3", ls="--", marker="s"),
-                                     "closed_form": dict(color="k", ls=":", marker="x")}
+                                     "closed_form": dict(color="k", ls=":", marker="x"),
+                                     "second_order": dict(color="C2", ls="-.", marker="^")}
+HATCHES = ("//", "\\\\", "..", "xx")
+EDGE_STYLES = ("-", "--", "-.", (0, (6, 2, 1, 2, 1, 2)))
 ANGLE_TICKS = (0.3, 0.5, 1, 2, 3, 5, 10, 20, 30, 50, 90)
 
 
@@ -583,7 +671,7 @@ def draw_corridor(fig, case: Case, result: Corridor):
 
     ax = fig.add_axes((0.08, 0.11, 0.50, 0.78))
     names = {"closed_form": closed_form_name(result), "flat": "flat Earth",
-             "spherical": "spherical Earth"}
+             "spherical": "spherical Earth", "second_order": "second order (Chapman)"}
     lanes = {m: k for k, m in enumerate(result.models)}
     for model in result.models:
         st = STYLES[model]
@@ -615,7 +703,7 @@ def draw_corridor(fig, case: Case, result: Corridor):
         color, lane = STYLES[model]["color"], lanes[model]
         for i in result.of(model):
             ax.axvspan(abs(i.shallow.gamma_deg), abs(i.steep.gamma_deg), facecolor=color,
-                       alpha=0.12, lw=0, hatch=("//", "\\\\", "..")[lane % 3],
+                       alpha=0.12, lw=0, hatch=HATCHES[lane % len(HATCHES)],
                        edgecolor=color,
                        label=f"{names[model]} corridor {i.index}: "
                              f"{i.shallow.gamma_deg:.2f} to {i.steep.gamma_deg:.2f} deg")
@@ -626,9 +714,11 @@ def draw_corridor(fig, case: Case, result: Corridor):
                                      "(not a boundary)")
         for b in result.boundaries:
             if b.model == model:
+                verdict = f" ({DOMAIN_WORDS[b.inside]})" if model == "second_order" else ""
                 ax.axvline(abs(b.gamma_deg), color=color, lw=1.0, alpha=0.8,
-                           ls=("-", "--", "-.")[lane % 3],
-                           label=f"{names[model]} {EDGE_NAMES[b.kind]} {b.gamma_deg:.2f} deg")
+                           ls=EDGE_STYLES[lane % len(EDGE_STYLES)],
+                           label=f"{names[model]} {EDGE_NAMES[b.kind]} {b.gamma_deg:.2f} deg"
+                                 + verdict)
         for why, what in ((result.empty, "no corridor"),
                           (result.undetermined, "corridor not determined")):
             if model in why:
