@@ -392,7 +392,9 @@ class Simulation:
     ``summary`` (quantity, unit, closed_form, flat, spherical, second_order: the rows of ``glidecli
     simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
     model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
-    block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
+    block or ``max_load``): a ``glidecli.simulation.corridor.Corridor`` of the case's models,
+    the closed form and the second-order theory (``second_order``, each of its edges with the
+    theory's domain verdict ``inside``), its captured
     ``intervals`` (each with a ``width`` only between two boundaries found, NaN with
     ``at_least`` where an end is the search's limit), its ``boundaries`` and, per model
     without one, why there is no corridor (``empty``); ``notes``: how each run ended, which

@@ -92,6 +92,9 @@ def _bisect_skip(args, skip_deg, capture_deg, tol=1e-9, **kw):
 
 
 LUNAR = (5500.0 / (12.0 * 1.3), 0.3, 122000.0, 11000.0)      # beta, L/D, h1, V1
+# the models these tests hold to the reference (the second order's corridor is held to its own
+# in tests/test_corridor_second_order.py)
+NUMERICAL = ("flat", "spherical", "closed_form")
 SKIP_VEHICLE = (400.0, 1.5, 100000.0, 7000.0)
 
 
@@ -146,7 +149,7 @@ def test_a_skip_under_a_metre_above_the_ceiling_is_a_skip(lunar_overshoot):
 
 @pytest.mark.slow        # a corridor search (~8 CPU-s) and the reference's bisection
 def test_the_lunar_return_overshoot_is_the_reference_s(lunar_overshoot):
-    result = corridor(load_case(EXAMPLES / "lunar_return.yaml"), 12.0)
+    result = corridor(load_case(EXAMPLES / "lunar_return.yaml"), 12.0, models=NUMERICAL)
     (interval,) = result.of("spherical")
     over = interval.shallow
     assert over.kind == "overshoot" and over.shallower == "skip" and over.steeper == "within"
@@ -179,7 +182,7 @@ def _figure(case, result):
 @pytest.fixture(scope="module")
 def skip_vehicle():
     case = load_case(EXAMPLES / "skip_vehicle.yaml")
-    return case, corridor(case, 10.0)
+    return case, corridor(case, 10.0, models=NUMERICAL)
 
 
 @pytest.mark.slow        # a corridor search of two models (~13 CPU-s), the reference's

@@ -156,8 +156,8 @@ def test_the_corridor_boundaries_hold_when_re_run():
     from glidecli.simulation.corridor import ANGLE_TOL_DEG, at_angle, corridor
 
     case = load_case(ROOT / "examples" / "entry_corridor.yaml")
-    result = corridor(case, 12.0)
-    (interval,) = result.of("spherical")
+    result = corridor(case, 12.0, models=("flat", "spherical", "closed_form"))   # the second
+    (interval,) = result.of("spherical")        # order's: tests/test_corridor_second_order.py
     over, under = interval.shallow, interval.steep
     assert (over.kind, under.kind) == ("overshoot", "undershoot")
     run = run_model(at_angle(case, under.gamma_deg), "spherical", samples=2)
@@ -187,7 +187,7 @@ def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
     assert "no corridor" in out and (tmp_path / "o" / "c-corridor.csv").is_file()
     rows = list(csv.DictReader(open(tmp_path / "o" / "c-corridor.csv")))
     empty = [r for r in rows if r["boundary"] == "corridor"]
-    assert {r["model"] for r in empty} == {"flat", "spherical", "closed_form"}
+    assert {r["model"] for r in empty} == {"flat", "spherical", "closed_form", "second_order"}
     assert all(r["note"].startswith("no corridor: ") and not r["width_deg"] for r in empty)
 
 

@@ -672,7 +672,7 @@ def draw_corridor(fig, case: Case, result: Corridor):
     ax = fig.add_axes((0.08, 0.11, 0.50, 0.78))
     names = {"closed_form": closed_form_name(result), "flat": "flat Earth",
              "spherical": "spherical Earth", "second_order": "second order (Chapman)"}
-    lanes = {m: k for k, m in enumerate(result.models)}
+    lanes = {m: k for k, m in enumerate(MODEL_NAMES)}     # a model looks the same in any plot
     for model in result.models:
         st = STYLES[model]
         pts = [(abs(g), v, s) for g, v, s in result.samples.get(model, ())
