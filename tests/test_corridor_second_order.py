@@ -284,6 +284,35 @@ def test_an_unknown_model_is_refused():
         corridor(case, 10.0, models=("warp",))
 
 
+def test_a_jump_of_the_peak_load_across_the_limit_is_named_not_called_a_root(monkeypatch):
+    """The second-order theory in the us1976 atmosphere takes the scale height at its own peak:
+    where the peak crosses a layer boundary of the standard its peak load jumps (the capsule
+    in us1976 at 10 g: from 9.51 to 10.20 g at -6.4885 deg).  Brent's method converges to the
+    jump; the edge says so, with the values on both sides, instead of a peak load of N.  Here
+    a stand-in theory jumps from 9.5 to 10.5 g at -6.3 deg."""
+    import glidecli.simulation.second_order as so
+
+    def stand_in(case):
+        g = math.degrees(case.gamma1)
+        out = so.SecondOrder(evaluated=True, stop=None, inside=None,
+                             reasons=["outside the measured map: a stand-in"])
+        out.values["peak_load"] = (9.0 if g > -6.3 else 10.5) + 1e-3 * (g + 6.3)
+        return out
+
+    monkeypatch.setattr(so, "predict_second_order", stand_in)
+    case = load_case(EXAMPLES / "capsule.yaml")
+    with pytest.MonkeyPatch.context() as mp:
+        import glidecli.simulation.corridor as module
+
+        mp.setattr(module, "GRID_DEG", (-6.0, -7.0))
+        result = corridor(case, 10.0, models=("second_order",))
+    (edge,) = _edges(result, "second_order")
+    assert edge.kind == "undershoot" and abs(edge.gamma_deg + 6.3) < 1e-9
+    assert edge.note.startswith("not a root: the peak load jumps across 10 g here, from 9 to "
+                                "10.5 g")
+    assert "not a root" in corridor_text(result)
+
+
 # --------------------------------------------------------------------------- the plot
 def test_the_plot_draws_the_second_order_boundaries_with_their_verdicts(capsule):
     from matplotlib.backends.backend_agg import FigureCanvasAgg

@@ -62,6 +62,8 @@ GRID_DEG = tuple(-SHALLOWEST_DEG * (STEEPEST_DEG / SHALLOWEST_DEG) ** (k / (GRID
 GRID_STEP_PCT = 100.0 * ((STEEPEST_DEG / SHALLOWEST_DEG) ** (1.0 / (GRID_POINTS - 1)) - 1.0)
 ANGLE_TOL_DEG = 1e-7
 LOAD_TOL_DEG = 1e-12
+JUMP_TOL = 1e-6         # a load edge whose peak load is further from N is a jump, said so
+JUMP_STEP_DEG = 1e-9
 MAX_RUNS = 600
 MAX_SECONDS = 120.0
 
@@ -319,7 +321,20 @@ def _load_edges(probe, a, b):
         return _edges(probe, a, hit.sample) + _edges(probe, hit.sample, b)
     at = probe(root)
     return [Boundary(EDGE_KINDS[(a.cls, b.cls)], probe.model, root, at.load, at.skipped,
-                     shallower=a.cls, steeper=b.cls)]
+                     shallower=a.cls, steeper=b.cls, note=_jump(probe, root, at))]
+
+
+def _jump(probe, root, at):
+    """"" where the peak load is N at the edge (to :data:`JUMP_TOL`), else a note naming the
+    jump across N that Brent's method converged to (the second-order theory in the us1976
+    atmosphere: its scale height taken at the peak changes where the peak crosses a layer
+    boundary of the standard)."""
+    if abs(at.load / probe.max_load - 1.0) <= JUMP_TOL:
+        return ""
+    sides = [probe(root + step).load for step in (JUMP_STEP_DEG, -JUMP_STEP_DEG)]
+    return (f"not a root: the peak load jumps across {probe.max_load:g} g here, from "
+            f"{sides[0]:.6g} to {sides[1]:.6g} g (shallower, steeper by {JUMP_STEP_DEG:g} "
+            "deg): no angle nearby has it exactly")
 
 
 def _class_edges(probe, a, b):
