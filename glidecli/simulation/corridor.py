@@ -325,10 +325,10 @@ def _load_edges(probe, a, b):
 
 
 def _jump(probe, root, at):
-    """"" where the peak load is N at the edge (to :data:`JUMP_TOL`), else a note naming the
-    jump across N that Brent's method converged to (the second-order theory in the us1976
-    atmosphere: its scale height taken at the peak changes where the peak crosses a layer
-    boundary of the standard)."""
+    """The note of a load edge: empty where its peak load is N (to :data:`JUMP_TOL`), else
+    one naming the jump across N that Brent's method converged to (the second-order theory in
+    the us1976 atmosphere: its scale height taken at the peak changes where the peak crosses a
+    layer boundary of the standard)."""
     if abs(at.load / probe.max_load - 1.0) <= JUMP_TOL:
         return ""
     sides = [probe(root + step).load for step in (JUMP_STEP_DEG, -JUMP_STEP_DEG)]
@@ -402,21 +402,22 @@ def _intervals(model, grid, edges, result):
     if not count:
         classes = {s.cls for s in grid} | {e.shallower for e in edges} | {
             e.steeper for e in edges}
-        result.empty[model] = _empty_reason(classes, result)
+        result.empty[model] = _empty_reason(classes, result, model)
 
 
 def _span(result):
     return f"{abs(result.grid[0]):g} to {abs(result.grid[-1]):g} deg"
 
 
-def _empty_reason(classes, result):
+def _empty_reason(classes, result, model):
     span, max_load = _span(result), result.max_load
     if classes <= {SKIP}:
         return f"every entry searched ({span}) skips out"
     if classes <= {OVER}:
         return f"every entry searched ({span}) exceeds {max_load:g} g"
     if classes <= {NONE}:
-        return f"no peak load on the angles searched ({span})"
+        what = "the closed form" if model == "closed_form" else "the second-order theory"
+        return f"{what} gives no peak load on the angles searched ({span})"
     return (f"every entry searched ({span}) either skips out or exceeds {max_load:g} g "
             "(no captured entry within the load)")
 
