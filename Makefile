@@ -7,7 +7,7 @@ OUT    ?= out
 
 MC_SAMPLES ?= 2000
 
-.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden bench report verify claims gallery clean
+.PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden snapshot bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
@@ -85,6 +85,9 @@ gallery: $(STAMP)              ## README thumbnails in docs/gallery
 
 golden: $(STAMP)               ## regenerate tests/golden (deliberately!)
 	$(BIN)/python scripts/make_golden.py
+
+snapshot: $(STAMP)             ## regenerate tests/snapshot, the outputs beside the CSVs (deliberately!)
+	GLIDECLI_SNAPSHOT=write $(BIN)/python -m pytest -q -p no:cacheprovider tests/test_snapshot.py
 
 bench: $(STAMP)                ## performance table (whole processes); montecarlo samples/s
 	$(BIN)/python scripts/bench.py
