@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 
 import glidecli.checks.spherical as sp
 from glidecli import report
-from glidecli.checks import check_subject, validated_figure, verify_function
+from glidecli.checks import check_def, check_subject, validated_figure, verify_function
 from glidecli.results import Check, grid
 from glidecli.solver import reentry as rs
 from glidecli.solver import skip as sk
@@ -36,7 +36,7 @@ def fresh_cache():
 def _rows(spec, number):
     fig = check_subject(spec, number)      # a re-entry figure's check gets a Checked
     checks = verify_function(number)(fig, spec.constants)
-    return fig, sp.add_spherical(number, fig, spec.constants, checks)
+    return fig, sp.add_spherical(check_def(number).spherical, fig, spec.constants, checks)
 
 
 def _row(rows, curve_value, word):
@@ -132,9 +132,9 @@ def test_column_tends_to_the_flat_validation_as_the_radius_grows(spec, number, m
     radius: computed once), at the Earth's radius and at 10^4 times it."""
     fig = check_subject(spec, number)
     flat = verify_function(number)(fig, spec.constants)
-    near = sp.add_spherical(number, fig, spec.constants, flat)
+    near = sp.add_spherical(check_def(number).spherical, fig, spec.constants, flat)
     monkeypatch.setattr(sp, "EARTH_RADIUS_FT", 1e4 * EARTH_RADIUS_FT)
-    far = sp.add_spherical(number, fig, spec.constants, flat)
+    far = sp.add_spherical(check_def(number).spherical, fig, spec.constants, flat)
     pairs = [(a.spherical, b.spherical, b.validation) for a, b in zip(near, far)
              if b.validation is not None]
     assert pairs and all(s is not None for _, s, _ in pairs)
@@ -151,7 +151,8 @@ def test_rows_without_a_flat_counterpart_get_none(spec):
     assert all((c.spherical is not None) == ("plotted" in c.quantity) for c in rows)
     fig = validated_figure(spec, 8)
     checks = [Check(8, "E = 5", "gamma(u)", 1e-12, 0.1)]
-    assert sp.add_spherical(8, fig, spec.constants, checks)[0].spherical is None
+    assert check_def(8).spherical is None
+    assert sp.add_spherical(None, fig, spec.constants, checks)[0].spherical is None
 
 
 def test_a_failed_spherical_run_is_nan_and_named(spec, monkeypatch):
@@ -175,7 +176,7 @@ def test_rows_are_found_by_their_keys_not_their_labels(spec):
     fig = chk.entry
     assert all(c.family_value in fig.family and c.key for c in rows)
     reworded = [replace(c, curve="reworded", quantity="reworded", spherical=None) for c in rows]
-    again = sp.add_spherical(22, chk, spec.constants, reworded)
+    again = sp.add_spherical(check_def(22).spherical, chk, spec.constants, reworded)
     assert [c.spherical for c in again] == [c.spherical for c in rows]
     assert sum(c.spherical is not None for c in again) >= 3 * len(fig.family)
 
@@ -244,3 +245,25 @@ def test_report_pdf_has_the_map_page_and_outline_entry(small_map):
     none = report.ReportData("x.yaml", [], [], [], "# Errata\n")
     assert report.outline_tables(none) == list(report.OUTLINE_TABLES)
     assert 'id="validity"' not in report.html_text(none)
+
+
+def test_each_check_declares_its_spherical_column():
+    """Figs. 12-31's checks declare their column (the rows' keys and the function), the others
+    none; Figs. 25-31's keys are the CSV columns of what the figure declares it plots
+    (figures.skip.Plotted), and a column for one figure of a shared check is refused."""
+    from glidecli.checks import SphericalColumn, verifies
+    from glidecli.checks.skip import ROW_KEYS
+    from glidecli.figures import figure_def
+    from glidecli.figures.skip import acceleration_figures, plotted
+
+    declared = {n: check_def(n).spherical for n in range(1, 32)}
+    assert {n for n, c in declared.items() if c is not None} == set(range(12, 32))
+    assert acceleration_figures() == tuple(range(25, 32)) == tuple(sorted(ROW_KEYS))
+    for n in acceleration_figures():
+        q = plotted(n)
+        assert ROW_KEYS[n] == (q.column, q.exact_column)
+        assert set(ROW_KEYS[n]) <= set(figure_def(n).columns)
+        assert declared[n].keys == (q.column,) and declared[n].compute is sp.accelerations
+    assert declared[20].keys != declared[21].keys and declared[22].keys == sp.PATH_KEYS
+    with pytest.raises(RuntimeError, match="spherical columns for"):
+        verifies(98, 99, spherical={98: SphericalColumn(sp.paths, ("eta",))})

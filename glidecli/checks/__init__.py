@@ -7,21 +7,22 @@ closed form against the unsimplified equations of motion from the same state: wh
 approximation costs).  Every integration goes through :func:`glidecli.motion.integrate`; one
 that fails becomes a failed check, never a number.
 
-Register with ``@verifies(N, ..., validation=..., check=..., budget=...)``
+Register with ``@verifies(N, ..., validation=..., check=..., budget=..., spherical=...)``
 (``(chk, constants) -> list[Check]``) and ``@overlays(N, ...)`` (``(chk, constants) ->
 list[Curve]``).  A check declares what it needs and what it spends beside itself: the
 ``validation`` inputs of the figure's spec entry, as a frozen parameter class
 (``validation=EntryState``, fields :func:`glidecli.inputs.validators.declared`), the
-conditions on them (``check``) and the evaluations its integrations may take together
-(``budget``).  The figure modules declare only family, grid, params and their own conditions,
-validated without the checks (:func:`glidecli.figures.figure_entry`); :func:`checked` then
-reads the check's inputs.  The check, its conditions, budget and overlay receive a
-:class:`Checked`: the figure's validated entry and that second typed value, which only the
-check sees.
+conditions on them (``check``), the evaluations its integrations may take together
+(``budget``) and its rows' spherical-Earth column (``spherical``: a :class:`SphericalColumn`,
+:mod:`glidecli.checks.spherical`).  The figure modules declare only family, grid, params and
+their own conditions, validated without the checks (:func:`glidecli.figures.figure_entry`);
+:func:`checked` then reads the check's inputs.  The check, its conditions, budget and
+overlay receive a :class:`Checked`: the figure's validated entry and that second typed
+value, which only the check sees.
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from importlib import import_module
 from typing import TYPE_CHECKING, Any, Callable, Generic, NoReturn, TypeVar
@@ -40,6 +41,8 @@ VerifyFunction = Callable[[Any, "Constants"], Iterable[Check]]
 OverlayFunction = Callable[[Any, "Constants"], Sequence[Curve]]
 # A condition on a Checked (raises its SpecError)
 Condition = Callable[[Any], None]
+# (Checked, constants, the column's keys) -> {(Check.family_value, Check.key): deviation}
+SphericalFunction = Callable[[Any, "Constants", tuple[str, ...]], dict[tuple[float, str], float]]
 F = TypeVar("F", bound=Callable[..., Any])
 EntryT = TypeVar("EntryT", bound="FigureSpec")
 InputsT = TypeVar("InputsT")
@@ -84,16 +87,27 @@ class Budget:
 
 
 @dataclass(frozen=True)
+class SphericalColumn:
+    """The spherical-Earth column of a figure's verify rows (``Check.spherical``,
+    :func:`glidecli.checks.spherical.add_spherical`): the rows that get a number, by their
+    ``Check.key`` (with ``Check.family_value``), and ``compute(chk, constants, keys)``, their
+    numbers measured on the spherical path."""
+    compute: SphericalFunction
+    keys: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class CheckDef:
     """A figure's check: its verify function, the class of the ``validation`` inputs it reads
     from the spec entry (its fields in the order they are checked and listed;
     :class:`~glidecli.spec.NoParams`: none), its conditions on them (``check``: callables
-    ``(chk)`` run in order, after the figure's own) and its :class:`Budget` (None: bounded by
-    the validators)."""
+    ``(chk)`` run in order, after the figure's own), its :class:`Budget` (None: bounded by
+    the validators) and its rows' :class:`SphericalColumn` (None: no such column)."""
     function: VerifyFunction | None = None
     validation: type[Any] | None = None
     check: tuple[Condition, ...] = ()
     budget: Budget | None = None
+    spherical: SphericalColumn | None = None
 
 
 NO_CHECK = CheckDef()
@@ -102,29 +116,39 @@ _OVERLAY: dict[int, OverlayFunction] = {}
 
 
 def _register(table: dict[int, Any], kind: str, numbers: tuple[int, ...],
-              entry: CheckDef | None = None) -> Callable[[F], F]:
+              entries: Mapping[int, CheckDef] | None = None) -> Callable[[F], F]:
     def register(function: F) -> F:
         for number in numbers:
             if number in table:
                 raise RuntimeError(f"figure {number}: two {kind} functions")
-            table[number] = function if entry is None else replace(entry, function=function)
+            table[number] = (function if entries is None
+                             else replace(entries[number], function=function))
         return function
     return register
 
 
 def verifies(*numbers: int, validation: type[Any] | None = None,
              check: Condition | Sequence[Condition] = (),
-             budget: Budget | None = None) -> Callable[[F], F]:
+             budget: Budget | None = None,
+             spherical: SphericalColumn | Mapping[int, SphericalColumn] | None = None
+             ) -> Callable[[F], F]:
     """Decorator: ``function(chk, constants) -> list[Check]`` checks figures ``numbers``.
 
     ``validation``: the frozen class of the inputs the check reads from the spec entry's
     ``validation`` mapping (the figure's schema declares none; None: no inputs); ``check``: a
     condition ``(chk)`` on them, or a sequence of conditions, run after the figure's own;
     ``budget``: the :class:`Budget` of its integrations together.  All are applied by
-    :func:`checked` after the figure's own part and before any work."""
+    :func:`checked` after the figure's own part and before any work.  ``spherical``: the
+    :class:`SphericalColumn` of its rows, or {number: SphericalColumn} for every one of
+    ``numbers`` where their keys differ (None: no spherical column)."""
     steps = tuple(check) if isinstance(check, (tuple, list)) else (check,)
+    if isinstance(spherical, Mapping) and set(spherical) != set(numbers):
+        raise RuntimeError(f"figures {numbers}: spherical columns for {sorted(spherical)}")
+    columns = {n: spherical.get(n) if isinstance(spherical, Mapping) else spherical
+               for n in numbers}
     return _register(_VERIFY, "verify", numbers,
-                     CheckDef(validation=validation, check=steps, budget=budget))
+                     {n: CheckDef(validation=validation, check=steps, budget=budget,
+                                  spherical=columns[n]) for n in numbers})
 
 
 def overlays(*numbers: int) -> Callable[[F], F]:
@@ -220,7 +244,7 @@ def verify_figure(spec: Spec, number: int) -> list[Check]:
                       note=f"integration failed: {err}")]
     from .spherical import add_spherical
 
-    return add_spherical(number, subject, spec.constants, checks)
+    return add_spherical(check_def(number).spherical, subject, spec.constants, checks)
 
 
 def guarded_verify(spec: Spec, number: int) -> list[Check]:

@@ -47,7 +47,8 @@ from ..results import OVERLAY_LABEL, Check, Curve, grid, overlay_curve
 from ..solver import reentry as rs
 from ..spec import MAX_GRID_POINTS, Constants, Grid, GridSpec, Number, declared
 from ..units import DEG, max_relative_deviation, relative_deviation
-from . import Checked, overlays, verifies
+from . import Checked, SphericalColumn, overlays, verifies
+from . import spherical as sp
 
 VELOCITY_MAX, DECELERATION_MAX = "velocity maximum", "deceleration maximum"
 BOTH_MAXIMA = (VELOCITY_MAX, DECELERATION_MAX)
@@ -280,7 +281,8 @@ def _distribution_runs(chk: DistributionCheck, C: float, **options: Options
     return pi, heavy, light, state, K_D, g1 * DEG
 
 
-@verifies(12, 13, validation=EntryState, check=DISTRIBUTION_CHECKS)
+@verifies(12, 13, validation=EntryState, check=DISTRIBUTION_CHECKS,
+          spherical=SphericalColumn(sp.velocities, ("u_over_sqrt2C", "u_over_sqrt2C_light")))
 def verify_velocity(chk: DistributionCheck, const: Constants) -> list[Check]:
     """Figs. 12-13: Eqs. (69) and (80) against Eq. (65) and the full Eqs. (45)."""
     fig, checks = chk.entry, []
@@ -317,7 +319,8 @@ def overlay_velocity(chk: DistributionCheck, const: Constants) -> list[Curve]:
     return curves
 
 
-@verifies(16, validation=EntryState, check=DISTRIBUTION_CHECKS)
+@verifies(16, validation=EntryState, check=DISTRIBUTION_CHECKS,
+          spherical=SphericalColumn(sp.decelerations, ("alpha_over_C", "alpha_over_C_light")))
 def verify_deceleration(chk: DistributionCheck, const: Constants) -> list[Check]:
     """Fig. 16: Eqs. (73) and (82) against Eq. (65) and the full Eqs. (45)."""
     checks = []
@@ -411,7 +414,8 @@ _MAXIMA = {14: ("pi_umax", "pi at the velocity maximum (Eq. 70)"),
            18: ("alpha_max", "alpha_max (Eq. 75)")}
 
 
-@verifies(14, 15, 17, 18, validation=MaximaEntry, check=_check_maxima)
+@verifies(14, 15, 17, 18, validation=MaximaEntry, check=_check_maxima,
+          spherical={n: SphericalColumn(sp.maxima, (key,)) for n, (key, _) in _MAXIMA.items()})
 def verify_maxima(chk: MaximaCheck, const: Constants) -> list[Check]:
     """Figs. 14-15, 17-18: the roots of Eqs. (70), (74) and Eqs. (71), (75) against events."""
     key, what = _MAXIMA[chk.number]
@@ -466,7 +470,8 @@ def _envelope_runs(chk: EnvelopeCheck, C: float, **options: Options
     return K_B, np.array(simp), np.array(light), np.array(full)
 
 
-@verifies(19, validation=EnvelopeEntry, check=_check_envelope)
+@verifies(19, validation=EnvelopeEntry, check=_check_envelope,
+          spherical=SphericalColumn(sp.envelope, ("alpha_env", "alpha_env_light")))
 def verify_envelope(chk: EnvelopeCheck, const: Constants) -> list[Check]:
     """Fig. 19: Eqs. (74)-(77) and (84)-(85) against brute-force maxima of integrated paths."""
     checks = []
@@ -518,7 +523,9 @@ def _light_runs(chk: LightCheck, K_B: float, **options: Options
     return C, eta, light, full(eta), K_D, g1 * DEG
 
 
-@verifies(20, 21, validation=LightEntry, check=_check_light)
+@verifies(20, 21, validation=LightEntry, check=_check_light,
+          spherical={20: SphericalColumn(sp.light_body, ("u_over_sqrt2C",)),
+                     21: SphericalColumn(sp.light_body, ("alpha_over_C",))})
 def verify_light(chk: LightCheck, const: Constants) -> list[Check]:
     """Figs. 20-21: Eqs. (81), (83) against the light-body model and the full Eqs. (45)."""
     checks = []

@@ -16,25 +16,26 @@ import numpy as np
 from ..figures.skip import (
     ACC_ANGLE,
     ANGLE,
-    KIND,
-    QUANTITY,
     RATIO,
-    ROW_KEYS,
     SPEED,
     Acceleration,
     Fig28,
     Paths22,
     Paths23,
+    Plotted,
     Ranges,
+    acceleration_figures,
     check_entry,
     curve_end_fig24,
+    plotted,
 )
 from ..motion import Trajectory, event, exponential_rhs, integrate
 from ..results import OVERLAY_LABEL, Check, Curve, family_text, number_list, overlay_curve
 from ..solver import skip as sk
 from ..spec import Bounded, Constants, NumberList, declared
 from ..units import DEG, reference_speed_sec5, relative_deviation
-from . import Checked, overlays, verifies
+from . import Checked, SphericalColumn, overlays, verifies
+from . import spherical as sp
 
 MAX_SAMPLES = 20              # entrance angles (or speeds) of verify: 3 integrations each
 MAX_OVERLAY_RUNS = 2_000      # integrations of the full Eqs. (45) for --overlay (~10 ms each)
@@ -87,7 +88,6 @@ PathCheck = Union[Checked[Paths22, PathInputs], Checked[Paths23, PathInputs]]
 RangeCheck = Checked[Ranges, RangeInputs]
 AccelerationCheck = Union[Checked[Acceleration, AccelerationInputs], Checked[Fig28, Fig28Inputs]]
 AnyCheck = Union[RangeCheck, AccelerationCheck]
-Quantity = Any                  # an entry of figures.skip.QUANTITY: "gamma_star" or (kind, where)
 Array = np.ndarray
 
 
@@ -301,7 +301,7 @@ def _verify_path(number: int, chk: PathCheck, const: Constants, label: str, valu
     ]
 
 
-@verifies(22, validation=PathInputs)
+@verifies(22, validation=PathInputs, spherical=SphericalColumn(sp.paths, sp.PATH_KEYS))
 def verify22(chk: Checked[Paths22, PathInputs], const: Constants) -> list[Check]:
     fig = chk.entry
     return [c for g1 in fig.family
@@ -309,7 +309,7 @@ def verify22(chk: Checked[Paths22, PathInputs], const: Constants) -> list[Check]
                                   fig.params.K_L)]
 
 
-@verifies(23, validation=PathInputs)
+@verifies(23, validation=PathInputs, spherical=SphericalColumn(sp.paths, sp.PATH_KEYS))
 def verify23(chk: Checked[Paths23, PathInputs], const: Constants) -> list[Check]:
     fig = chk.entry
     return [c for K_L in fig.family
@@ -346,7 +346,8 @@ def overlay23(chk: Checked[Paths23, PathInputs], const: Constants) -> list[Curve
 
 
 # --------------------------------------------------------------------------- Fig. 24
-@verifies(24, validation=RangeInputs, check=WORK_FIRST)
+@verifies(24, validation=RangeInputs, check=WORK_FIRST,
+          spherical=SphericalColumn(sp.total_range, ("xi_total_exact", "xi_total")))
 def verify24(chk: RangeCheck, const: Constants) -> list[Check]:
     fig = chk.entry
     eta1, E, V1 = fig.params.eta1, chk.inputs.E, chk.inputs.V1_ft_s
@@ -411,30 +412,40 @@ def overlay24(chk: RangeCheck, const: Constants) -> list[Curve]:
 
 
 # --------------------------------------------------------------------------- Figs. 25-31
-def _needed(q: Quantity) -> tuple[str, ...]:
+def _needed(q: Plotted) -> tuple[str, ...]:
     """The event a figure's quantity is measured at."""
-    return ("low",) if q != "gamma_star" and q[1] == "low" else ("peak",)
+    return ("low",) if q.point == "low" else ("peak",)
 
 
-def _measured(run: SkipRun, K_L: float, K_D: float, kind: Quantity) -> float | None:
+def _measured(run: SkipRun, K_L: float, K_D: float, q: Plotted) -> float | None:
     """What a figure plots, measured on an integrated path (aerodynamic loads, Eq. 97, per u1^2)."""
     u1 = run.path.y[2, 0]
-    if kind == "gamma_star":
+    if q.is_angle:
         return None if run.peak is None else run.peak[3]
-    state = run.low if kind[1] == "low" else run.peak
+    state = run.low if q.point == "low" else run.peak
     if state is None:
         return None
-    factor = {"n": K_L, "t": K_D, "": np.hypot(K_L, K_D)}[kind[0]]
+    factor = {"normal": K_L, "tangential": K_D, "total": np.hypot(K_L, K_D)}[str(q.component)]
     return factor * np.exp(-state[1]) * state[2] ** 2 / u1**2
 
 
-def _closed(number: int, g1: float, E: float, s: float) -> float:
-    q = QUANTITY[number]
-    if q == "gamma_star":
+def _closed(q: Plotted, g1: float, E: float, s: float) -> float:
+    if q.is_angle:
         return float(sk.max_acceleration_inclination(g1, E, s))
-    an = (sk.max_normal_acceleration(g1, E, s) if q[1] == "max"
+    an = (sk.max_normal_acceleration(g1, E, s) if q.point == "max"
           else sk.lowest_point_normal_acceleration(g1, E, s))
-    return float(KIND[q[0]](an, E))
+    return float(q.from_normal(an, E))
+
+
+# The row keys of Figs. 25-31 (Check.key): the CSV columns of the plotted quantity (K_L sigma1
+# dropped) and of its exact form (figures.skip.Plotted.column, .exact_column)
+ROW_KEYS = {25: ("gamma_star_deg", "gamma_star_exact_deg"),
+            26: ("alpha_n_max_over_u1sq", "alpha_n_max_over_u1sq_exact"),
+            27: ("alpha_t_max_over_u1sq", "alpha_t_max_over_u1sq_exact"),
+            28: ("alpha_max_over_u1sq", "alpha_max_over_u1sq_exact"),
+            29: ("alpha_n_low_over_u1sq", "alpha_n_low_over_u1sq_exact"),
+            30: ("alpha_t_low_over_u1sq", "alpha_t_low_over_u1sq_exact"),
+            31: ("alpha_low_over_u1sq", "alpha_low_over_u1sq_exact")}
 
 
 _WHAT = {25: "gamma*, Eq. (99)", 26: "alpha_n,max/u1^2", 27: "alpha_t,max/u1^2",
@@ -442,9 +453,11 @@ _WHAT = {25: "gamma*, Eq. (99)", 26: "alpha_n,max/u1^2", 27: "alpha_t,max/u1^2",
          31: "alpha_low/u1^2"}
 
 
-@verifies(25, 26, 27, 29, 30, 31, validation=AccelerationInputs, check=ACC_CHECKS)
-@verifies(28, validation=Fig28Inputs,
-          check=ACC_CHECKS)           # the entry speeds of the 20-30 g claim (claims.skip)
+@verifies(25, 26, 27, 29, 30, 31, validation=AccelerationInputs, check=ACC_CHECKS,
+          spherical={n: SphericalColumn(sp.accelerations, ROW_KEYS[n][:1])
+                     for n in (25, 26, 27, 29, 30, 31)})
+@verifies(28, validation=Fig28Inputs,  # the entry speeds of the 20-30 g claim (claims.skip)
+          check=ACC_CHECKS, spherical=SphericalColumn(sp.accelerations, ROW_KEYS[28][:1]))
 def verify_acceleration(chk: AccelerationCheck, const: Constants) -> list[Check]:
     """Figs. 25-31: the plotted value (K_L sigma1 dropped) against Eqs. (87)-(88) integrated
     from far outside (eta1_far, sigma1 -> 0), the exact column from the spec's eta1, and the
@@ -453,7 +466,7 @@ def verify_acceleration(chk: AccelerationCheck, const: Constants) -> list[Check]
     number = fig.number
     p, val = fig.params, chk.inputs
     s = float(sk.entry_lift(p.K_L, p.eta1))
-    q = QUANTITY[number]
+    q = plotted(number)
     what = _WHAT[number]
     far = val.eta1_far
     checks = []
@@ -474,12 +487,12 @@ def verify_acceleration(chk: AccelerationCheck, const: Constants) -> list[Check]
                                           need=_needed(q), what=_model(number, curve)),
                                 K_L, K_D, q)
             assert m_far is not None and m_exact is not None   # their events were needed
-            d_rep.append(_rel(_closed(number, g1, E, 0.0), m_far))
-            d_exact.append(_rel(_closed(number, g1, E, s), m_exact))
+            d_rep.append(_rel(_closed(q, g1, E, 0.0), m_far))
+            d_exact.append(_rel(_closed(q, g1, E, s), m_exact))
             m_full = _measured(skip_path(u1, g1, K_L, K_D, p.eta1, gravity=True,
                                          what=_full(number, curve, p.V1_ft_s)), K_L, K_D, q)
             if m_full is not None:
-                v = _rel(_closed(number, g1, E, 0.0), m_full)
+                v = _rel(_closed(q, g1, E, 0.0), m_full)
                 v_rep.append(v)
                 per.append(f"{g1_deg:g}: {v:.3g}")
         where = (f"gamma1 = {number_list(val.gamma1_deg)} deg, K_L = {K_L:g}; validation: full "
@@ -496,7 +509,7 @@ def verify_acceleration(chk: AccelerationCheck, const: Constants) -> list[Check]
     return checks
 
 
-@overlays(*QUANTITY)
+@overlays(*acceleration_figures())
 def overlay_acceleration(chk: AccelerationCheck, const: Constants) -> list[Curve]:
     """Figs. 25-31: the plotted quantity measured on the full Eqs. (45), at overlay_n entrance
     angles across the grid."""
@@ -505,7 +518,7 @@ def overlay_acceleration(chk: AccelerationCheck, const: Constants) -> list[Curve
     p, val = fig.params, chk.inputs
     g = fig.grid.gamma1_deg
     g1_deg = np.linspace(g.start, g.end, val.overlay_n)
-    q = QUANTITY[number]
+    q = plotted(number)
     curves = []
     for k, E in enumerate(fig.family):
         K_L = p.K_L
@@ -516,7 +529,7 @@ def overlay_acceleration(chk: AccelerationCheck, const: Constants) -> list[Curve
             run = skip_path(u1, gd * DEG, K_L, K_D, p.eta1, gravity=True, profile="validation",
                             what=_full(number, f"{label}, gamma1 = {gd:g} deg", p.V1_ft_s))
             m = _measured(run, K_L, K_D, q)
-            y.append(np.nan if m is None else (-m / DEG if q == "gamma_star" else m))
+            y.append(np.nan if m is None else (-m / DEG if q.is_angle else m))
         curves.append(overlay_curve(-g1_deg, np.array(y), OVERLAY_LABEL if k == 0 else None,
                                     group=k))
     return curves

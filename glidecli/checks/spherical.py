@@ -13,8 +13,10 @@ spherical path exactly as the validation row measures it on the flat one, with t
 measure; as R -> infinity the column tends to the validation column.
 
 :func:`add_spherical` is the hook of :func:`glidecli.checks.verify_figure`: it fills
-``Check.spherical`` on the rows of :data:`COLUMN_KEYS`, found by figure, ``Check.family_value``
-and ``Check.key`` (never by their display text), and leaves None elsewhere.  A spherical run is
+``Check.spherical`` on the rows that each check declares with its function here
+(``@verifies(..., spherical=SphericalColumn(function, keys))``), found by figure,
+``Check.family_value`` and ``Check.key`` (never by their display text), and leaves None
+elsewhere.  A spherical run is
 cached per (entry state, R/lambda) within a process, so that figures sharing entries
 (14, 15, 17, 18; 20, 21; 22, 23; 25-31) integrate each path once.
 Every integration goes through :func:`glidecli.motion.integrate`.
@@ -29,7 +31,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..figures.skip import ROW_KEYS, Fig22Params
+from ..figures.skip import Fig22Params, plotted
 from ..motion import IntegrationError, event, integrate
 from ..motion.planet import (
     deceleration_rate,
@@ -50,9 +52,11 @@ if TYPE_CHECKING:
 
 # {(family value, Check.key): deviation}: the spherical numbers of one figure
 Table = dict[tuple[float, str], float]
-# What a figure's check receives (a glidecli.checks.Checked of its section's entry and inputs),
-# named, not imported: glidecli.checks imports this module
+# What a figure's check receives (a glidecli.checks.Checked of its section's entry and inputs)
+# and a check's declared column (a glidecli.checks.SphericalColumn), named, not imported:
+# glidecli.checks imports this module
 Subject = Any
+Column = Any
 Array = np.ndarray
 
 PROFILE = "full"          # rtol 1e-11, atol 1e-12: as the flat validation of Sec. 5.3
@@ -123,11 +127,14 @@ def _maxabs(a: Any, b: Any) -> float:
     return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
 
 
-def _distribution(chk: Subject, const: Constants) -> Table:
-    """Figs. 12, 13, 16: u/sqrt(2C) and alpha/C along the path at the grid pi."""
+def _distribution(chk: Subject, const: Constants, keys: tuple[str, ...], velocity: bool
+                  ) -> Table:
+    """Figs. 12, 13, 16: u/sqrt(2C) (``velocity``) or alpha/C along the path at the grid pi,
+    the heavy and the light body's closed forms under ``keys``."""
     fig, v, radius = chk.entry, chk.inputs, radius_ratio(const)
     K_B, s1 = v.K_B, abs(math.sin(v.gamma1_deg * DEG))
     out = {}
+    heavy, light = keys
     for C in fig.family:
         run, p = _reentry_from(C, K_B, v, radius)
         pi1 = K_B * math.exp(-v.eta1)
@@ -135,8 +142,7 @@ def _distribution(chk: Subject, const: Constants) -> Table:
         pi = pi[(pi >= pi1) & (pi <= K_B)]
         eta = np.log(K_B / pi)
         state = run(eta)
-        heavy, light = COLUMN_KEYS[fig.number]
-        if fig.number in (12, 13):
+        if velocity:
             u = state[2] / math.sqrt(2.0 * C)
             out[(C, heavy)] = max_relative_deviation(rs.velocity_ratio(pi, C), u)
             out[(C, light)] = max_relative_deviation(rs.light_velocity_ratio(pi), u)
@@ -145,6 +151,16 @@ def _distribution(chk: Subject, const: Constants) -> Table:
             out[(C, heavy)] = _maxabs(rs.deceleration(pi, C) / C, alpha)
             out[(C, light)] = _maxabs(rs.light_deceleration_ratio(pi), alpha)
     return out
+
+
+def velocities(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
+    """Figs. 12, 13: u/sqrt(2C) along the path at the grid pi (Eqs. (69), (80))."""
+    return _distribution(chk, const, keys, velocity=True)
+
+
+def decelerations(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
+    """Fig. 16: alpha/C along the path at the grid pi (Eqs. (73), (82))."""
+    return _distribution(chk, const, keys, velocity=False)
 
 
 def _best(run: Trajectory, name: str, value: Callable[[float, Array], float]
@@ -157,14 +173,12 @@ def _best(run: Trajectory, name: str, value: Callable[[float, Array], float]
     return etas[k], states[k]
 
 
-_MAXIMA = {14: "pi_umax", 15: "u_max", 17: "pi_alphamax", 18: "alpha_max"}
-
-
-def _maxima(chk: Subject, const: Constants) -> Table:
-    """Figs. 14, 15, 17, 18: the maxima of the spherical path against Eqs. (70)-(75)."""
+def maxima(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
+    """Figs. 14, 15, 17, 18: the maxima of the spherical path against Eqs. (70)-(75), the one
+    of ``keys``: pi_umax, u_max, pi_alphamax or alpha_max."""
     v, radius = chk.inputs, radius_ratio(const)
     K_B, s1 = v.K_B, abs(math.sin(v.gamma1_deg * DEG))
-    key = _MAXIMA[chk.number]
+    (key,) = keys
     out = {}
     for C in grid(v.C):
         run, p = _reentry_from(C, K_B, v, radius)
@@ -182,7 +196,7 @@ def _maxima(chk: Subject, const: Constants) -> Table:
     return out
 
 
-def _envelope(chk: Subject, const: Constants) -> Table:
+def envelope(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
     """Fig. 19: the brute-force largest alpha of each spherical path (deceleration-maximum
     events and end points) against Eqs. (74)-(77) and (84)-(85)."""
     v, radius = chk.inputs, radius_ratio(const)
@@ -196,26 +210,26 @@ def _envelope(chk: Subject, const: Constants) -> Table:
             e = np.concatenate([run.events["deceleration maximum"][0], run.t[[0, -1]]])
             maxima.append(np.max(deceleration(e, run(e), p)) / s1)
         largest = np.array(maxima)
-        heavy, light = COLUMN_KEYS[19]
+        heavy, light = keys
         out[(C, heavy)] = max_relative_deviation(rs.largest_deceleration(C, K_B)[0], largest)
         out[(C, light)] = max_relative_deviation(C * rs.light_largest_deceleration_ratio(K_B),
                                                  largest)
     return out
 
 
-def _light(chk: Subject, const: Constants) -> Table:
-    """Figs. 20, 21: u/sqrt(2C) and alpha/C of the spherical path at the grid eta (the entry
-    speed u1 the figure's params)."""
+def light_body(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
+    """Figs. 20, 21: u/sqrt(2C) (key u_over_sqrt2C) or alpha/C (alpha_over_C) of the spherical
+    path at the grid eta (the entry speed u1 the figure's params)."""
     fig, v, radius = chk.entry, chk.inputs, radius_ratio(const)
     u1, eta1, g1 = fig.params.u1, v.eta1, v.gamma1_deg * DEG
-    out, (key,) = {}, COLUMN_KEYS[fig.number]
+    out, (key,) = {}, keys
     for K_B in fig.family:
         eta = grid(fig.grid.eta)
         eta = eta[eta <= eta1]
         C = float(rs.light_integration_constant(0.5 * u1 * u1, K_B * math.exp(-eta1)))
         run, p = reentry_run(u1, g1, eta1, -0.5 * K_B * math.sin(g1), radius)
         state = run(eta)
-        if fig.number == 20:
+        if key == "u_over_sqrt2C":
             out[(K_B, key)] = max_relative_deviation(
                 rs.light_velocity_ratio_altitude(eta, K_B), state[2] / math.sqrt(2.0 * C))
         else:
@@ -292,8 +306,9 @@ def _rel(a: Any, b: Any) -> float:
     return abs(float(a) / float(b) - 1.0)
 
 
-def _paths(chk: Subject, const: Constants) -> Table:
-    """Figs. 22, 23: lowest altitude, total range (Eqs. 93, 94) and exit angle."""
+def paths(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
+    """Figs. 22, 23: lowest altitude, total range (Eqs. 93, 94) and exit angle (the rows of
+    :data:`PATH_KEYS`)."""
     fig = chk.entry
     eta1, E = fig.params.eta1, chk.inputs.E
     out = {}
@@ -311,7 +326,7 @@ def _paths(chk: Subject, const: Constants) -> Table:
     return out
 
 
-def _total_range(chk: Subject, const: Constants) -> Table:
+def total_range(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
     """Fig. 24: total range at the validation entrance angles (Eqs. 93, 95)."""
     from ..figures.skip import curve_end_fig24
 
@@ -333,13 +348,13 @@ def _total_range(chk: Subject, const: Constants) -> Table:
     return out
 
 
-def _accelerations(chk: Subject, const: Constants) -> Table:
-    """Figs. 25-31: the plotted quantity (K_L sigma1 dropped) against its value measured on
-    the spherical path (aerodynamic loads, Eq. 97, per u1^2; gamma at the peak load)."""
-    from ..figures.skip import KIND, QUANTITY
-
+def accelerations(chk: Subject, const: Constants, keys: tuple[str, ...]) -> Table:
+    """Figs. 25-31: the plotted quantity (K_L sigma1 dropped; the row of ``keys``) against
+    its value measured on the spherical path (aerodynamic loads, Eq. 97, per u1^2; gamma at
+    the peak load)."""
     fig = chk.entry
-    q = QUANTITY[fig.number]
+    q = plotted(fig.number)
+    (key,) = keys
     p, val = fig.params, chk.inputs
     out = {}
     for E in fig.family:
@@ -350,65 +365,46 @@ def _accelerations(chk: Subject, const: Constants) -> Table:
             g1 = g1_deg * DEG
             end = _skip_entry(p.V1_ft_s, const, K_L, E, g1_deg, p.eta1)
             u1 = float(p.V1_ft_s / reference_speed_sec5(const))
-            if q == "gamma_star":
+            if q.is_angle:
                 closed = float(sk.max_acceleration_inclination(g1, E, 0.0))
                 found = None if end.peak is None else end.peak[3]
             else:
-                an = (sk.max_normal_acceleration(g1, E, 0.0) if q[1] == "max"
+                an = (sk.max_normal_acceleration(g1, E, 0.0) if q.point == "max"
                       else sk.lowest_point_normal_acceleration(g1, E, 0.0))
-                closed = float(KIND[q[0]](an, E))
-                state = end.low if q[1] == "low" else end.peak
-                factor = {"n": K_L, "t": K_D, "": math.hypot(K_L, K_D)}[q[0]]
+                closed = float(q.from_normal(an, E))
+                state = end.low if q.point == "low" else end.peak
+                factor = {"normal": K_L, "tangential": K_D,
+                          "total": math.hypot(K_L, K_D)}[str(q.component)]
                 found = (None if state is None
                          else factor * math.exp(-state[1]) * state[2] ** 2 / u1 ** 2)
             if found is not None:
                 devs.append(_rel(closed, found))
         if devs:
-            out[(E, ROW_KEYS[fig.number][0])] = max(devs)
+            out[(E, key)] = max(devs)
     return out
 
 
 # --------------------------------------------------------------------------- the rows
-# The verify rows that get a spherical number: figure -> their keys (Check.key), the rows
-# measured on the flat path by the validation; a row is found by (Check.family_value, Check.key)
-PATH_KEYS = ("eta", "xi_exact", "xi", "gamma2")        # Eqs. (91), (93), (94), the exit angle
-COLUMN_KEYS = {12: ("u_over_sqrt2C", "u_over_sqrt2C_light"),
-               13: ("u_over_sqrt2C", "u_over_sqrt2C_light"),
-               16: ("alpha_over_C", "alpha_over_C_light"),
-               **{number: (key,) for number, key in _MAXIMA.items()},
-               19: ("alpha_env", "alpha_env_light"), 20: ("u_over_sqrt2C",),
-               21: ("alpha_over_C",), 22: PATH_KEYS, 23: PATH_KEYS,
-               24: ("xi_total_exact", "xi_total"),
-               **{number: keys[:1] for number, keys in ROW_KEYS.items()}}
+# The keys of Figs. 22-23's spherical rows: Eqs. (91), (93), (94), the exit angle
+PATH_KEYS = ("eta", "xi_exact", "xi", "gamma2")
 
 
-_COMPUTE: dict[int, Callable[[Any, Constants], Table]]
-_COMPUTE = {**dict.fromkeys((12, 13, 16), _distribution), **dict.fromkeys(_MAXIMA, _maxima),
-            19: _envelope, 20: _light, 21: _light, 22: _paths, 23: _paths, 24: _total_range,
-            **dict.fromkeys(range(25, 32), _accelerations)}
-
-
-def spherical_table(number: int, fig: Any, constants: Constants) -> Table:
-    """{(family value, key): relative deviation} of figure ``number``, keyed as its verify
-    rows are (:attr:`Check.family_value`, :attr:`Check.key`); an empty dict for a figure
-    without the column."""
-    compute = _COMPUTE.get(number)
-    return {} if compute is None else compute(fig, constants)
-
-
-def add_spherical(number: int, fig: Any, constants: Constants, checks: Iterable[Check]
-                  ) -> list[Check]:
-    """``checks`` with ``Check.spherical`` filled where it applies (the rows of
-    :data:`COLUMN_KEYS`, Figs. 12-31; None elsewhere).  A spherical integration that fails gives
-    NaN on those rows and names the error in their notes; a figure whose checks already failed
-    is left as it is.  A spherical number that matches no row is a bug (RuntimeError), never
-    silently dropped."""
+def add_spherical(column: Column | None, fig: Subject, constants: Constants,
+                  checks: Iterable[Check]) -> list[Check]:
+    """``checks`` with ``Check.spherical`` filled where ``column`` (the figure's check's
+    :class:`~glidecli.checks.SphericalColumn`: Figs. 12-31; None: no column) applies: the rows
+    of its keys get ``column.compute(fig, constants, keys)``, found by
+    (:attr:`Check.family_value`, :attr:`Check.key`); None elsewhere.  A spherical integration
+    that fails gives NaN on those rows and names the error in their notes; a figure whose
+    checks already failed is left as it is.  A spherical number that matches no row is a bug
+    (RuntimeError), never silently dropped."""
     checks = list(checks)
-    keys = COLUMN_KEYS.get(number, ())
-    if any(c.measure == "error" for c in checks) or not any(c.key in keys for c in checks):
+    keys = () if column is None else column.keys
+    if (column is None or any(c.measure == "error" for c in checks)
+            or not any(c.key in keys for c in checks)):
         return checks
     try:
-        table = spherical_table(number, fig, constants)
+        table = column.compute(fig, constants, keys)
     except IntegrationError as err:
         return [replace(c, spherical=math.nan, note=f"{c.note}; spherical Earth: integration "
                         f"failed: {err}".lstrip("; "))
@@ -416,8 +412,8 @@ def add_spherical(number: int, fig: Any, constants: Constants, checks: Iterable[
     rows = {(c.family_value, c.key) for c in checks if c.key in keys}
     orphans = [row for row in table if row not in rows]
     if orphans:
-        raise RuntimeError(f"figure {number}: spherical numbers {orphans} match no verify row "
-                           "(Check.family_value, Check.key)")
+        raise RuntimeError(f"figure {fig.number}: spherical numbers {orphans} match no verify "
+                           "row (Check.family_value, Check.key)")
     out = []
     for c in checks:
         dev = (table.get((c.family_value, c.key))

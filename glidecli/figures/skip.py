@@ -11,7 +11,7 @@ science is in :mod:`glidecli.solver.skip`; the checks against numerical integrat
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Union
+from typing import Any, Callable, Literal, Union
 
 import numpy as np
 
@@ -31,7 +31,7 @@ from ..results import (
 from ..solver import skip as sk
 from ..spec import Bounded, Constants, FigureSpec, Grid, GridSpec, NumberList, Schema, declared
 from ..units import DEG, FT_PER_MILE, reference_speed_sec5
-from . import figure
+from . import Builder, figure
 
 # --------------------------------------------------------------------------- bounds
 MAX_PHI = 1.0                 # Eqs. (94)-(95) expand in phi = K_L sigma1 / sin^2 gamma1
@@ -350,15 +350,72 @@ def fig24(fig: Ranges, const: Constants) -> FigureResult:
 
 
 # --------------------------------------------------------------------------- Figs. 25-31
-# What each figure plots: 'gamma_star', or (kind, where) with kind 'n', 't', '' (normal,
-# tangential, total) and where 'max' (at gamma*, Eqs. (98)–(99)) or 'low' (at gamma = 0, Eq. (100)).
-QUANTITY = {25: "gamma_star", 26: ("n", "max"), 27: ("t", "max"), 28: ("", "max"),
-            29: ("n", "low"), 30: ("t", "low"), 31: ("", "low")}
-# alpha_n -> the plotted kind of acceleration (after Eq. (97), E24)
-KIND = {"n": lambda a, E: a, "t": sk.tangential_from_normal, "": sk.total_from_normal}
-# the plotted acceleration as mathtext (the right-hand scale in g)
-TEX = {26: r"\alpha_{n,\max}", 27: r"\alpha_{t,\max}", 28: r"\alpha_{\max}",
-       29: r"\alpha_{n,\mathrm{low}}", 30: r"\alpha_{t,\mathrm{low}}", 31: r"\alpha_{\mathrm{low}}"}
+@dataclass(frozen=True)
+class Plotted:
+    """What one of Figs. 25-31 plots, declared with the figure (:func:`acceleration_figure`):
+    the inclination gamma* of the largest acceleration (Eq. (99); ``component`` None), or an
+    aerodynamic acceleration over u1^2 (Eq. (97)): its ``component`` (after Eq. (97), E24) at
+    ``point``, the largest one ("max": at gamma*, Eqs. (98)-(99)) or the lowest point ("low":
+    gamma = 0, Eq. (100)).  ``name``: the stem of its CSV columns (NAME_over_u1sq,
+    NAME_over_u1sq_exact, NAME_g); ``tex``: the acceleration as mathtext, on the right-hand
+    scale in g."""
+    component: Literal["normal", "tangential", "total"] | None
+    point: Literal["max", "low"]
+    name: str = "gamma_star"
+    tex: str | None = None
+
+    @property
+    def is_angle(self) -> bool:
+        """gamma* (Fig. 25), not an acceleration."""
+        return self.component is None
+
+    @property
+    def column(self) -> str:
+        """The CSV column of the plotted value (K_L sigma1 dropped)."""
+        return "gamma_star_deg" if self.is_angle else f"{self.name}_over_u1sq"
+
+    @property
+    def exact_column(self) -> str:
+        """The CSV column of the value keeping K_L sigma1."""
+        return "gamma_star_exact_deg" if self.is_angle else f"{self.name}_over_u1sq_exact"
+
+    @property
+    def equation(self) -> str:
+        """The report's equation of the plotted acceleration: "(98)" or "(100)"."""
+        return "(98)" if self.point == "max" else "(100)"
+
+    def from_normal(self, alpha_n: Any, E: float) -> Any:
+        """The plotted component from the normal acceleration ``alpha_n`` (after Eq. (97),
+        E24): itself, alpha_n/E or alpha_n sqrt(1 + E^2)/E."""
+        convert: dict[str | None, Callable[[Any, float], Any]] = {
+            "normal": lambda a, E: a, "tangential": sk.tangential_from_normal,
+            "total": sk.total_from_normal}
+        if self.component not in convert:
+            raise ValueError("gamma* is an angle, not a component of the acceleration")
+        return convert[self.component](alpha_n, E)
+
+
+_PLOTTED: dict[int, Plotted] = {}
+
+
+def acceleration_figure(number: int, plotted: Plotted, columns: dict[str, tuple[str, str]],
+                        params: type[Any] = AccelerationParams
+                        ) -> Callable[[Builder], Builder]:
+    """Decorator: register one of Figs. 25-31 (:func:`glidecli.figures.figure`, the schema of
+    Figs. 25-31 with ``params``) with what it plots, ``plotted`` (:func:`plotted`)."""
+    _PLOTTED[number] = plotted
+    return figure(number, schema=_acceleration_schema(params), columns={**ACC_FAMILY, **columns},
+                  required=3)
+
+
+def plotted(number: int) -> Plotted:
+    """What figure ``number`` (25-31) plots, as its declaration says (KeyError otherwise)."""
+    return _PLOTTED[number]
+
+
+def acceleration_figures() -> tuple[int, ...]:
+    """The figures declared by :func:`acceleration_figure` (25-31), in order."""
+    return tuple(sorted(_PLOTTED))
 
 
 def _max_values(g1: Array, E: float, s: float) -> tuple[Array, Array, Array, Array]:
@@ -373,21 +430,22 @@ def entry_speed_factor(fig: AnyAcceleration, const: Constants) -> float:
     return float(fig.params.V1_ft_s / reference_speed_sec5(const)) ** 2
 
 
-def _acceleration_note(number: int, const: Constants) -> str:
+def _acceleration_note(quantity: Plotted, const: Constants) -> str:
     ref = display_number(round(reference_speed_sec5(const)))
-    if number == 25:      # angles only: no speed belongs to any curve here
+    if quantity.is_angle:      # angles only: no speed belongs to any curve here
         return ("The report's Eq. (99), $K_L\\sigma_1$ dropped: $\\gamma^*$ depends on "
                 "$\\gamma_1$ and $E$ alone and lies between $\\gamma_1$ and 0 (the descending "
                 "branch).")
-    equation = "(98)" if QUANTITY[number][1] == "max" else "(100)"
-    return (f"Divided by $u_1^2$, $K_L\\sigma_1$ dropped: the report's Eq. {equation} with "
-            f"$u_1^2$ for $u_1$; $u_1 = V_1/\\sqrt{{\\lambda g}}$, $\\sqrt{{\\lambda g}}$ = "
+    return (f"Divided by $u_1^2$, $K_L\\sigma_1$ dropped: the report's Eq. {quantity.equation} "
+            f"with $u_1^2$ for $u_1$; $u_1 = V_1/\\sqrt{{\\lambda g}}$, $\\sqrt{{\\lambda g}}$ = "
             f"{ref} ft/s.")
 
 
-def _acceleration_figure(number: int, fig: AnyAcceleration, const: Constants) -> FigureResult:
-    """Figs. 25-31 against gamma1 for each E (the quantity is :data:`QUANTITY` [number])."""
-    quantity = QUANTITY[number]
+def _acceleration_figure(fig: AnyAcceleration, const: Constants) -> FigureResult:
+    """Figs. 25-31 against gamma1 for each E (the quantity its declaration gives:
+    :func:`plotted`)."""
+    number = fig.number
+    quantity = plotted(number)
     p = fig.params
     s = float(sk.entry_lift(p.K_L, p.eta1))
     u1sq = entry_speed_factor(fig, const)
@@ -396,36 +454,33 @@ def _acceleration_figure(number: int, fig: AnyAcceleration, const: Constants) ->
     blocks, curves = [], []
     for k, E in enumerate(fig.family):
         gs, an_max, gs_exact, an_max_exact = _max_values(g1, E, s)
-        if quantity == "gamma_star":
-            name = "gamma_star_deg"
-            block = {name: gs / DEG, "gamma_star_exact_deg": gs_exact / DEG,
+        name = quantity.column
+        if quantity.is_angle:
+            block = {name: gs / DEG, quantity.exact_column: gs_exact / DEG,
                      "alpha_n_max_over_u1sq": an_max}
         else:
-            kind, where = quantity
-            name = f"alpha{'_' + kind if kind else ''}_{where}_over_u1sq"
-            if where == "max":
+            if quantity.point == "max":
                 an, an_exact = an_max, an_max_exact
             else:
                 an = sk.lowest_point_normal_acceleration(g1, E)
                 an_exact = sk.lowest_point_normal_acceleration(g1, E, s)
-            value, exact = KIND[kind](an, E), KIND[kind](an_exact, E)
-            block = {name: value, f"{name}_exact": exact,
-                     name.replace("_over_u1sq", "_g"): exact * u1sq}
-            if where == "max":
+            value, exact = quantity.from_normal(an, E), quantity.from_normal(an_exact, E)
+            block = {name: value, quantity.exact_column: exact, f"{quantity.name}_g": exact * u1sq}
+            if quantity.point == "max":
                 block["gamma_star_deg"] = gs / DEG
         blocks.append({"E": E, "gamma1_deg": g1_deg, **block})
-        curves.append(Curve(-g1_deg, -block[name] if quantity == "gamma_star" else block[name],
+        curves.append(Curve(-g1_deg, -block[name] if quantity.is_angle else block[name],
                             family_label(fig, E), group=k))
-    if quantity == "gamma_star":           # gamma* lies in (gamma1, 0): its bound
+    if quantity.is_angle:                  # gamma* lies in (gamma1, 0): its bound
         ends = np.array([0.0, float(np.max(np.abs(g1_deg)))])
         curves.append(Curve(ends, ends, r"bound $|\gamma^*| = |\gamma_1|$", style=DOTTED,
                             guide=True))
     result = long_table(number, tuple(blocks[0]), blocks, curves)
-    result.note = _acceleration_note(number, const)
-    if number in TEX:
+    result.note = _acceleration_note(quantity, const)
+    if quantity.tex is not None:
         V1 = display_number(fig.params.V1_ft_s)
         result.secondary = [SecondaryAxis(
-            "y", u1sq, f"${TEX[number]}$ (g) at $V_1$ = {V1} ft/s")]
+            "y", u1sq, f"${quantity.tex}$ (g) at $V_1$ = {V1} ft/s")]
     return result
 
 
@@ -450,31 +505,31 @@ def _acceleration_columns(name: str, symbol: str, meaning: str, equation: str
 _AT_MAX = "Eq. (98) at gamma* of Eq. (99)"
 
 
-@figure(25, schema=_acceleration_schema(),
-        columns={**ACC_FAMILY,
-                 "gamma_star_deg": ("deg", f"{_GAMMA_STAR} (plotted)"),
-                 "gamma_star_exact_deg": ("deg", "gamma*, root of Eq. (99) keeping K_L sigma1"),
-                 "alpha_n_max_over_u1sq": ("1", "alpha_n,max/u1^2, maximum normal acceleration "
-                                                f"over u1^2, {_AT_MAX}; K_L sigma1 dropped")},
-        required=3)
+@acceleration_figure(
+    25, Plotted(None, "max"),
+    columns={"gamma_star_deg": ("deg", f"{_GAMMA_STAR} (plotted)"),
+             "gamma_star_exact_deg": ("deg", "gamma*, root of Eq. (99) keeping K_L sigma1"),
+             "alpha_n_max_over_u1sq": ("1", "alpha_n,max/u1^2, maximum normal acceleration "
+                                            f"over u1^2, {_AT_MAX}; K_L sigma1 dropped")})
 def fig25(fig: Acceleration, const: Constants) -> FigureResult:
-    return _acceleration_figure(25, fig, const)
+    return _acceleration_figure(fig, const)
 
 
-@figure(26, schema=_acceleration_schema(),
-        columns={**ACC_FAMILY, **_acceleration_columns(
-            "alpha_n_max", "alpha_n,max", "maximum normal acceleration", _AT_MAX), **GAMMA_STAR},
-        required=3)
+@acceleration_figure(
+    26, Plotted("normal", "max", "alpha_n_max", r"\alpha_{n,\max}"),
+    columns={**_acceleration_columns("alpha_n_max", "alpha_n,max", "maximum normal acceleration",
+                                     _AT_MAX), **GAMMA_STAR})
 def fig26(fig: Acceleration, const: Constants) -> FigureResult:
-    return _acceleration_figure(26, fig, const)
+    return _acceleration_figure(fig, const)
 
 
-@figure(27, schema=_acceleration_schema(),
-        columns={**ACC_FAMILY, **_acceleration_columns(
-            "alpha_t_max", "alpha_t,max", "maximum tangential deceleration",
-            "alpha_n,max/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
+@acceleration_figure(
+    27, Plotted("tangential", "max", "alpha_t_max", r"\alpha_{t,\max}"),
+    columns={**_acceleration_columns("alpha_t_max", "alpha_t,max",
+                                     "maximum tangential deceleration",
+                                     "alpha_n,max/E (after Eq. (97))"), **GAMMA_STAR})
 def fig27(fig: Acceleration, const: Constants) -> FigureResult:
-    return _acceleration_figure(27, fig, const)
+    return _acceleration_figure(fig, const)
 
 
 def optimum_inset(fig: Fig28, optimum: tuple[float, float]) -> Inset:
@@ -494,12 +549,13 @@ def optimum_inset(fig: Fig28, optimum: tuple[float, float]) -> Inset:
                  marks=[Mark(E_opt, a_opt, group=None)])
 
 
-@figure(28, schema=_acceleration_schema(Fig28Params),
-        columns={**ACC_FAMILY, **_acceleration_columns(
-            "alpha_max", "alpha_max", "maximum total acceleration",
-            "alpha_n,max sqrt(1 + E^2)/E (after Eq. (97))"), **GAMMA_STAR}, required=3)
+@acceleration_figure(
+    28, Plotted("total", "max", "alpha_max", r"\alpha_{\max}"),
+    columns={**_acceleration_columns("alpha_max", "alpha_max", "maximum total acceleration",
+                                     "alpha_n,max sqrt(1 + E^2)/E (after Eq. (97))"),
+             **GAMMA_STAR}, params=Fig28Params)
 def fig28(fig: Fig28, const: Constants) -> FigureResult:
-    result = _acceleration_figure(28, fig, const)
+    result = _acceleration_figure(fig, const)
     optimum = sk.optimal_lift_to_drag(fig.params.inset_gamma1_deg * DEG)    # a search: once
     result.insets = [optimum_inset(fig, optimum)]
     result.curves.append(inset_entry_line(fig))
@@ -527,36 +583,29 @@ def inset_entry_mark(fig: Fig28, optimum: tuple[float, float]) -> Mark:
                 offset=(6.0, -12.0))
 
 
-@figure(29, schema=_acceleration_schema(),
-        columns={**ACC_FAMILY, **_acceleration_columns(
-            "alpha_n_low", "alpha_n,low", "normal acceleration at the lowest point (gamma = 0)",
-            "Eq. (100)")}, required=3)
+@acceleration_figure(
+    29, Plotted("normal", "low", "alpha_n_low", r"\alpha_{n,\mathrm{low}}"),
+    columns=_acceleration_columns("alpha_n_low", "alpha_n,low",
+                                  "normal acceleration at the lowest point (gamma = 0)",
+                                  "Eq. (100)"))
 def fig29(fig: Acceleration, const: Constants) -> FigureResult:
-    return _acceleration_figure(29, fig, const)
+    return _acceleration_figure(fig, const)
 
 
-@figure(30, schema=_acceleration_schema(),
-        columns={**ACC_FAMILY, **_acceleration_columns(
-            "alpha_t_low", "alpha_t,low", "tangential deceleration at the lowest point",
-            "alpha_n,low/E (after Eq. (97))")}, required=3)
+@acceleration_figure(
+    30, Plotted("tangential", "low", "alpha_t_low", r"\alpha_{t,\mathrm{low}}"),
+    columns=_acceleration_columns("alpha_t_low", "alpha_t,low",
+                                  "tangential deceleration at the lowest point",
+                                  "alpha_n,low/E (after Eq. (97))"))
 def fig30(fig: Acceleration, const: Constants) -> FigureResult:
-    return _acceleration_figure(30, fig, const)
+    return _acceleration_figure(fig, const)
 
 
-@figure(31, schema=_acceleration_schema(),
-        columns={**ACC_FAMILY, **_acceleration_columns(
-            "alpha_low", "alpha_low", "total acceleration at the lowest point",
-            "alpha_n,low sqrt(1 + E^2)/E (after Eq. (97))")}, required=3)
+@acceleration_figure(
+    31, Plotted("total", "low", "alpha_low", r"\alpha_{\mathrm{low}}"),
+    columns=_acceleration_columns("alpha_low", "alpha_low",
+                                  "total acceleration at the lowest point",
+                                  "alpha_n,low sqrt(1 + E^2)/E (after Eq. (97))"))
 def fig31(fig: Acceleration, const: Constants) -> FigureResult:
-    return _acceleration_figure(31, fig, const)
+    return _acceleration_figure(fig, const)
 
-
-# The row keys of Figs. 25-31 (Check.key): the CSV columns of the plotted quantity (K_L sigma1
-# dropped) and of its exact form
-ROW_KEYS = {25: ("gamma_star_deg", "gamma_star_exact_deg"),
-            26: ("alpha_n_max_over_u1sq", "alpha_n_max_over_u1sq_exact"),
-            27: ("alpha_t_max_over_u1sq", "alpha_t_max_over_u1sq_exact"),
-            28: ("alpha_max_over_u1sq", "alpha_max_over_u1sq_exact"),
-            29: ("alpha_n_low_over_u1sq", "alpha_n_low_over_u1sq_exact"),
-            30: ("alpha_t_low_over_u1sq", "alpha_t_low_over_u1sq_exact"),
-            31: ("alpha_low_over_u1sq", "alpha_low_over_u1sq_exact")}
