@@ -380,39 +380,16 @@ def _check_to_dict(check: Check) -> dict[str, Any]:
     return asdict(check)
 
 
-def _fits(value: Any, annotation: object) -> bool:
-    """Whether a JSON value fits a Check field's annotation ("int", "str", "float | None")."""
-    kinds = {k.strip() for k in str(annotation).split("|")}
-    if value is None:
-        return "None" in kinds
-    if isinstance(value, bool):
-        return "bool" in kinds
-    if isinstance(value, int) and "int" in kinds:
-        return True
-    if isinstance(value, (int, float)) and "float" in kinds:
-        return True
-    return isinstance(value, str) and "str" in kinds
-
-
 def checks_from_payload(payload: Any) -> list[Check] | None:
     """The Checks a verify entry of the manifest holds, or None when anything in it is not
-    what :func:`verify_cached` wrote (the figure is then verified again, never an error)."""
-    from dataclasses import fields
-
+    what :func:`verify_cached` wrote (:meth:`Check.from_dict`: the figure is then verified
+    again, never an error)."""
     from .results import Check
 
-    declared = {f.name: f.type for f in fields(Check)}
     if not isinstance(payload, list):
         return None
-    checks = []
-    for row in payload:
-        if not isinstance(row, dict) or set(row) != set(declared) or not all(
-                _fits(row[name], kind) for name, kind in declared.items()):
-            return None
-        values: dict[str, Any] = {k: float(v) if isinstance(v, int) and "float" in str(
-            declared[k]) else v for k, v in row.items()}
-        checks.append(Check(**values))
-    return checks
+    checks = [Check.from_dict(row) for row in payload]
+    return None if any(c is None for c in checks) else [c for c in checks if c is not None]
 
 
 def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,

@@ -216,6 +216,51 @@ class Check:
     family_value: float | None = None
     key: str = ""
 
+    @classmethod
+    def from_dict(cls, row: object) -> Check | None:
+        """The Check that ``row`` holds (a JSON object as ``dataclasses.asdict`` wrote it:
+        ``glidecli verify``'s cache), or None where it is not one: not a mapping, a key
+        missing or extra, a value not of its field's type (an int for a float is one)."""
+        if not isinstance(row, dict) or set(row) != CHECK_FIELDS:
+            return None
+        try:
+            return cls(figure=_json_int(row["figure"]), curve=_json_str(row["curve"]),
+                       quantity=_json_str(row["quantity"]),
+                       verification=_json_float(row["verification"]),
+                       validation=_json_float(row["validation"]),
+                       spherical=_json_float(row["spherical"]),
+                       measure=_json_str(row["measure"]), note=_json_str(row["note"]),
+                       family_value=_json_float(row["family_value"]),
+                       key=_json_str(row["key"]))
+        except TypeError:
+            return None
+
+
+# The fields of a Check, as Check.from_dict reads them
+CHECK_FIELDS = frozenset({"figure", "curve", "quantity", "verification", "validation",
+                          "spherical", "measure", "note", "family_value", "key"})
+
+
+def _json_int(value: object) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"not an integer: {value!r}")
+    return value
+
+
+def _json_str(value: object) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"not a string: {value!r}")
+    return value
+
+
+def _json_float(value: object) -> float | None:
+    """A number (an int is one) or None (JSON null)."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"not a number or null: {value!r}")
+    return float(value)
+
 
 @dataclass(frozen=True)
 class Column:

@@ -87,6 +87,27 @@ def test_a_corrupted_verify_entry_means_verify_again(tmp_path, payload):
     assert again == good
 
 
+def test_a_check_reads_back_from_its_dict_and_nothing_else():
+    """Check.from_dict: what asdict wrote comes back equal (an int where a float belongs is a
+    float); a wrong type, a missing or extra key, a non-mapping give None."""
+    from dataclasses import asdict, fields
+
+    from glidecli.results import CHECK_FIELDS, Check
+
+    assert CHECK_FIELDS == {f.name for f in fields(Check)}
+    full = Check(12, "C = 100", "u", 1e-11, None, spherical=0.352, measure="m", note="n",
+                 family_value=100.0, key="u_over_sqrt2C")
+    assert Check.from_dict(asdict(full)) == full
+    whole = Check.from_dict({**asdict(full), "validation": 2, "family_value": None})
+    assert whole is not None and whole.validation == 2.0 and type(whole.validation) is float
+    for change in ({"figure": True}, {"figure": 12.0}, {"figure": "12"}, {"curve": 3},
+                   {"verification": "1e-9"}, {"spherical": False}, {"key": None}):
+        assert Check.from_dict({**asdict(full), **change}) is None, change
+    assert Check.from_dict({k: v for k, v in asdict(full).items() if k != "key"}) is None
+    assert Check.from_dict({**asdict(full), "extra": 1}) is None
+    assert Check.from_dict([asdict(full)]) is None
+
+
 # --------------------------------------------------------------------------- 12: leftovers
 def test_a_failed_write_leaves_no_new_folder_and_no_temporary(tmp_path, monkeypatch):
     import glidecli.writers.atomic as atomic
