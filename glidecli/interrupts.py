@@ -69,7 +69,7 @@ def _unraisable(unraisable):
 
 def install():
     """Install the handlers of :data:`SIGNALS` and the quiet unraisable hook; forget any
-    earlier pending signal.  Returns the previous handlers (for :func:`restore`)."""
+    earlier pending signal.  Returns the previous handlers and hook."""
     global _pending
     _pending = None
     previous = ({signum: signal.getsignal(signum) for signum in SIGNALS}, sys.unraisablehook)
@@ -77,15 +77,6 @@ def install():
         signal.signal(signum, _handler)
     sys.unraisablehook = _unraisable
     return previous
-
-
-def restore(previous):
-    """Put back what :func:`install` replaced (for in-process callers such as the tests)."""
-    global _pending
-    for signum, handler in previous[0].items():
-        signal.signal(signum, handler)
-    sys.unraisablehook = previous[1]
-    _pending = None
 
 
 def pending() -> Optional[type]:

@@ -179,9 +179,6 @@ class Spec:
     constants: Constants
     figures: dict[int, FigureSpec]          # number -> FigureSpec (schema not yet applied)
 
-    def has(self, number: int) -> bool:
-        return number in self.figures
-
     def figure(self, number: int) -> FigureSpec:
         if number not in self.figures:
             known = ", ".join(str(n) for n in sorted(self.figures))

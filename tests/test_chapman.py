@@ -253,3 +253,62 @@ def test_the_integration_is_eq_c8_as_documented(E, gamma_deg, u1):
     u = np.linspace(u1, u_end, 40)
     assert np.allclose(traj(u)[0], ref.sol(u)[0], rtol=1e-8, atol=0)
     assert np.allclose(traj(u)[2], ref.sol(u)[2], rtol=1e-8, atol=1e-12)
+
+
+# --------------------------------------------------------------------------- the two forms
+@pytest.mark.parametrize("E, gravity", [(0.0, True), (0.5, True), (0.0, False)])
+def test_the_integrated_scalar_forms_are_the_solvers_numpy_forms(E, gravity):
+    """glidecli.motion.chapman evaluates Eqs. (C6)-(C8) in Python's math; glidecli.solver.chapman
+    derives them with numpy: the right-hand side (Z', Z'', dtau/du, dtheta/du, dw/du) and the
+    state's (sin gamma, cos gamma) agree to a few ulps along a solution."""
+    from glidecli.motion.chapman import chapman_rhs, chapman_state
+
+    u1, g1 = 0.95, math.radians(-4.0)
+    Z1 = float(ch.density_group(RHO0 * math.exp(-H1 / H), u1, 500.0, R1, H))
+    traj = solve(u1, Z1, g1, K, E, gravity=gravity, u_end=0.4)
+    for u in np.linspace(u1, 0.4, 9):
+        y = traj(float(u))
+        Z, dZ = float(y[0]), float(y[1])
+        c = float(ch.cosine(ch.flight_path_sine(u, Z, dZ, K)))
+        solver = [dZ, ch.second_derivative(u, Z, dZ, K, E, gravity), ch.time_rate(u, Z, c),
+                  ch.range_rate(Z, c, K), ch.heat_load_rate(u, Z, c)]
+        assert chapman_rhs(float(u), y, K, E, gravity) == pytest.approx(solver, rel=1e-13)
+        _, _, _, s, c_state = chapman_state(float(u), y, K, E, gravity)
+        assert (s, c_state) == pytest.approx((float(ch.flight_path_sine(u, Z, dZ, K)), c),
+                                             rel=1e-13)
+
+
+def test_the_log_slopes_are_the_derivatives_of_the_deceleration_and_the_heat_flux():
+    """log_deceleration_slope and log_heat_flux_slope (whose zeros are the peaks) against
+    central differences of ln(D/(m g)) and ln q along an integrated solution."""
+    u1, g1, E = 0.95, math.radians(-4.0), 0.3
+    Z1 = float(ch.density_group(RHO0 * math.exp(-H1 / H), u1, 500.0, R1, H))
+    traj = solve(u1, Z1, g1, K, E, u_end=0.3)
+
+    def logs(u):
+        Z, dZ = (float(v) for v in traj(u)[:2])
+        c = float(ch.cosine(ch.flight_path_sine(u, Z, dZ, K)))
+        return (math.log(float(ch.deceleration(u, Z, c, K))),
+                math.log(float(ch.heat_flux_group(u, Z, c))))
+
+    h = 1e-4
+    for u in (0.9, 0.7, 0.5, 0.35):
+        Z, dZ = (float(v) for v in traj(u)[:2])
+        d2Z = ch.second_derivative(u, Z, dZ, K, E)
+        (d_plus, q_plus), (d_minus, q_minus) = logs(u + h), logs(u - h)
+        assert ch.log_deceleration_slope(u, Z, dZ, d2Z, K) == pytest.approx(
+            (d_plus - d_minus) / (2 * h), rel=1e-5)
+        assert ch.log_heat_flux_slope(u, Z, dZ, d2Z, K) == pytest.approx(
+            (q_plus - q_minus) / (2 * h), rel=1e-5)
+
+
+def test_the_gravity_free_peak_is_the_largest_deceleration_of_its_solution():
+    """gravity_free_peak against the largest k u Z / cos^2 gamma1 of gravity_free_Z on a fine
+    grid (sin gamma = sin gamma1 along the gravity-free path)."""
+    for u1, Z1, g_deg in ((1.0, 1e-4, -5.0), (0.8, 1e-3, -30.0)):
+        g1 = math.radians(g_deg)
+        u = np.linspace(1e-3, u1, 400_001)
+        n = ch.deceleration(u, ch.gravity_free_Z(u, u1, Z1, g1, K), math.cos(g1), K)
+        u_star, n_max = ch.gravity_free_peak(u1, Z1, g1, K)
+        assert n_max == pytest.approx(float(np.max(n)), rel=1e-9)
+        assert u_star == pytest.approx(float(u[np.argmax(n)]), abs=2 * (u[1] - u[0]))

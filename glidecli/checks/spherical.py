@@ -247,7 +247,6 @@ class SkipEnd:
     exit: tuple[float, ...] | None
     low: tuple[float, ...] | None
     peak: tuple[float, ...] | None
-    ended_by: str | None         # the terminal event (the run requires one)
 
 
 def _lowest(t: float, y: Array, p: Any) -> float:
@@ -293,7 +292,7 @@ def skip_run(u1: float, gamma1: float, K_L: float, K_D: float, eta1: float, radi
         states = run.events[name][1]
         return tuple(states[0]) if len(states) else None
 
-    return SkipEnd(first("exit"), first("low"), peak, run.terminated_by)
+    return SkipEnd(first("exit"), first("low"), peak)
 
 
 def _skip_entry(V1_ft_s: float, const: Constants, K_L: float, E: float, gamma1_deg: float,

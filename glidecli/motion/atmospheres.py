@@ -102,12 +102,6 @@ class Atmosphere:
             return us1976_state(h)[3]
         return 0.0
 
-    def density_and_log_slope(self, h):
-        if self.kind == "us1976":
-            _, _, rho, dln = us1976_state(h)
-            return rho, dln
-        return self.density(h), self.dlog_density(h)
-
     @property
     def vacuum(self):
         return self.kind == "none" or self.rho0 == 0.0

@@ -77,11 +77,6 @@ def spherical_altitude_rhs(eta, z, p):
     return [f[0] * rate, rate, f[2] * rate, f[3] * rate]
 
 
-def deceleration_g(h, V, p):
-    """|aerodynamic force| / (m g_unit) = (rho V^2 / (2 beta)) sqrt(1 + E^2) / g_unit [g]."""
-    return drag_accel(h, V, p) * math.sqrt(1.0 + p.E * p.E) / p.g_unit
-
-
 def deceleration_rate(model, y, p):
     """d ln(decel)/dt = (d ln rho/dh) V sin gamma + 2 (dV/dt) / V, from the state derivatives:
     the event function whose falling zero is a maximum of the deceleration [1/s]."""

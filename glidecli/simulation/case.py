@@ -247,7 +247,6 @@ TOP: dict[str, Field[Validator]] = {
     "samples": Field(Number(ge=2, le=200000, integer=True), DEFAULT_SAMPLES),
     "notes": Field(Text(), ""),
 }
-TOP_KEYS = tuple(TOP)
 
 
 def fields_in_units(table: Mapping[str, Field[Union[Validator, Quantity]]],

@@ -72,7 +72,6 @@ PARAMETERS = {"normal": ("dist", "sigma", "sigma_rel"),
 BLOCKS: dict[str, Mapping[str, Any]] = {
     "planet": {k: f for k, f in PLANET.items() if k != "model"},
     "atmosphere": {}, "vehicle": VEHICLE, "entry": ENTRY, "stop": STOP}
-ATMOSPHERE_KEYS = ("model", "rho0", "scale_height", "rho")
 NONNEGATIVE = Number(ge=0)
 
 

@@ -30,7 +30,6 @@ from typing import Any
 from ..progress import SILENT, Progress
 from .dispersions import MAX_SAMPLES, Plan, Settings
 
-MODELS = ("flat", "spherical", "closed_form")
 PERCENTILES = (0.135, 2.275, 50.0, 97.725, 99.865)
 PERCENTILE_NAMES = ("p0_135", "p2_275", "p50", "p97_725", "p99_865")
 STAT_HEADER = ("quantity", "unit", "model", "n", "mean", "std", "min", *PERCENTILE_NAMES, "max")

@@ -18,7 +18,6 @@ if TYPE_CHECKING:
 Links = Union[list[tuple[tuple[float, float, float, float], Any]], None]
 
 PAGE_SIZE = (11.69, 8.27)             # A4 landscape, inches: every page of the PDF
-TABLE_PAGE_SIZE = PAGE_SIZE           # (the old name)
 
 
 # --------------------------------------------------------------------------- PDF: layout
