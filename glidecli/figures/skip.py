@@ -387,12 +387,15 @@ class Plotted:
     def from_normal(self, alpha_n: Any, E: float) -> Any:
         """The plotted component from the normal acceleration ``alpha_n`` (after Eq. (97),
         E24): itself, alpha_n/E or alpha_n sqrt(1 + E^2)/E."""
-        convert: dict[str | None, Callable[[Any, float], Any]] = {
-            "normal": lambda a, E: a, "tangential": sk.tangential_from_normal,
-            "total": sk.total_from_normal}
-        if self.component not in convert:
+        if self.component is None:
             raise ValueError("gamma* is an angle, not a component of the acceleration")
-        return convert[self.component](alpha_n, E)
+        return _FROM_NORMAL[self.component](alpha_n, E)
+
+
+# alpha_n -> the plotted component of the acceleration (after Eq. (97), E24)
+_FROM_NORMAL: dict[str, Callable[[Any, float], Any]] = {
+    "normal": lambda a, E: a, "tangential": sk.tangential_from_normal,
+    "total": sk.total_from_normal}
 
 
 _PLOTTED: dict[int, Plotted] = {}
