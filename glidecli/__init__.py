@@ -8,6 +8,15 @@ REPORT_FIGURES = range(FIRST_FIGURE, LAST_FIGURE + 1)
 # order (stated here only)
 SECTION_MODULES = ("homogeneous", "shallow_sounding", "reentry", "skip")
 
+# The resolutions (dots per inch) glidecli draws at by default (stated here only): a figure of
+# the report (glidecli fig/all --dpi, the report's figures, the build cache's key and the Python
+# API's FigureData.plot(), whose Figure is the one glidecli fig writes); the images of glidecli
+# simulate and montecarlo (their --dpi, the validity and corridor maps); and what a notebook
+# shows (the API's images and Figures as Jupyter displays them).
+FIGURE_DPI = 150
+SIMULATE_DPI = 120
+NOTEBOOK_DPI = 100
+
 # The Python API (glidecli.api), importable from here: loaded on first use, so that
 # ``import glidecli`` (and ``glidecli --help``) imports neither numpy nor matplotlib.
 _API = ("figure", "verify", "claims", "simulate", "montecarlo", "FigureData", "Simulation",

@@ -28,6 +28,8 @@ import json
 import os
 import stat
 
+from . import FIGURE_DPI
+
 MANIFEST_NAME = ".glidecli-manifest.json"
 FORMAT_VERSION = 2             # 2: files carry their size as well as their SHA-256
 MAX_MANIFEST_BYTES = 4 << 20   # 31 figures, their checks and the report: ~0.2 MB
@@ -96,7 +98,7 @@ def code_fingerprint():
     return _CODE["key"]
 
 
-def figure_key(spec, number, formats=("png",), dpi=150, overlay=False, kind="figure"):
+def figure_key(spec, number, formats=("png",), dpi=FIGURE_DPI, overlay=False, kind="figure"):
     """The key of figure ``number``'s outputs (``kind`` "figure" or "verify"); None when the
     entry is too large to key (it is then always rebuilt, i.e. validated)."""
     entry = spec.figures[number].raw

@@ -6,6 +6,8 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
+from . import FIGURE_DPI
+
 IMAGE_FORMATS = ("png", "svg", "pdf")
 DEBUG_VARIABLE = "GLIDECLI_DEBUG"
 # the words click reads as true for a boolean (click.BOOL; it reads the others as false)
@@ -24,7 +26,7 @@ class RunOptions:
     images; ``overlay``: draw and write the full equations' curves; ``jobs``: worker
     processes; ``force``: rebuild what is up to date."""
     formats: tuple[str, ...] = ("png",)
-    dpi: int = 150
+    dpi: int = FIGURE_DPI
     overlay: bool = False
     jobs: int = 1
     force: bool = False

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import click
 
+from .. import FIGURE_DPI
 from ..inputs import InputError
 from ..interrupts import Stop
 from ..options import RunOptions
@@ -107,7 +108,7 @@ def jobs_or_cores(jobs: int | None) -> int:
     return jobs or os.cpu_count() or 1
 
 
-def run_options(format: Iterable[str] = (), dpi: int = 150, overlay: bool = False,
+def run_options(format: Iterable[str] = (), dpi: int = FIGURE_DPI, overlay: bool = False,
                 jobs: int | None = None, force: bool = False) -> RunOptions:
     """The :class:`RunOptions` of a command's options (no --format: PNG; no --jobs: every
     core)."""

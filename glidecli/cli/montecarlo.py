@@ -7,6 +7,7 @@ import os
 
 import click
 
+from .. import SIMULATE_DPI
 from .common import guarded, jobs_or_cores, plural, working
 from .console import Console, Failure, flush_stdout, pass_console, say
 from .group import cli
@@ -34,7 +35,7 @@ from .options import image_options, jobs_option, out_option, verbosity_options
 @click.option("--scheduler-file", type=click.Path(dir_okay=False), default=None, metavar="F",
               help="Run on the Dask scheduler that wrote F (dask scheduler --scheduler-file F).")
 @out_option()
-@image_options(default_dpi=120)
+@image_options(default_dpi=SIMULATE_DPI)
 @click.option("--summary", type=click.Choice(("text", "markdown", "csv", "json")), default="text",
               show_default=True, help="Format of the summary on standard output.")
 @jobs_option

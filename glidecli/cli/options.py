@@ -10,7 +10,7 @@ from typing import Any, TypeVar
 
 import click
 
-from .. import LAST_FIGURE, REPORT_FIGURES
+from .. import FIGURE_DPI, LAST_FIGURE, REPORT_FIGURES
 from ..options import IMAGE_FORMATS
 from .console import Console, Failure
 
@@ -87,7 +87,7 @@ def jobs_option(f: F) -> F:
                         help="Worker processes (default: the number of cores).")(f)
 
 
-def image_options(default_dpi: int = 150) -> Callable[[F], F]:
+def image_options(default_dpi: int = FIGURE_DPI) -> Callable[[F], F]:
     def decorate(f: F) -> F:
         f = click.option("--dpi", type=click.IntRange(20, 1200), default=default_dpi,
                          show_default=True, help="Resolution of PNG images.")(f)

@@ -8,6 +8,7 @@ import sys
 
 import click
 
+from .. import SIMULATE_DPI
 from .common import guarded, jobs_or_cores, plural, working
 from .console import Console, Failure, fit, flush_stdout, pass_console, say
 from .console import terminal_width as width_of
@@ -25,7 +26,7 @@ from .options import (
 @cli.command("simulate", short_help="Fly your own vehicle; or the flat-Earth validity map.")
 @click.argument("case_files", nargs=-1, type=click.Path(dir_okay=True), metavar="[CASE.yaml]...")
 @out_option()
-@image_options(default_dpi=120)
+@image_options(default_dpi=SIMULATE_DPI)
 @click.option("--summary", type=click.Choice(("text", "markdown", "csv", "json")), default="text",
               show_default=True, help="Format of the summary table on standard output.")
 @click.option("--map", "validity", is_flag=True,

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 from typing import TYPE_CHECKING, Any
 
-from .. import REPORT_FIGURES, __version__
+from .. import FIGURE_DPI, REPORT_FIGURES, SIMULATE_DPI, __version__
 from ..progress import SILENT, Progress
 from ..units import EARTH_RADIUS_FT
 
@@ -26,7 +26,7 @@ if TYPE_CHECKING:
 TITLE = "Analytical Theory of the Flight Paths of a Glider over a Flat Earth"
 AUTHOR = "A. Miele (1960)"
 ERRATA_RESOURCE = ("data", "ERRATA.md")
-DPI = 150
+DPI = FIGURE_DPI      # the report's figures: glidecli fig's default resolution
 DEFAULT_SPEC_PREFIX = "<default>/"
 VERIFY_HEAD = ("fig", "curve", "quantity", "verification", "validation", "spherical", "measure",
                "note")
@@ -34,7 +34,7 @@ CLAIMS_HEAD = ("claim", "Sec.", "the report says", "computed", "verdict", "condi
 OUTLINE_TABLES = ("Errata", "Verification", "Claims")
 VALIDITY_TITLE = "Where the flat Earth holds"     # the last outline entry, when computed
 VALIDITY_FIGURES = range(12, 32)     # a report with one of these gets the validity map
-VALIDITY_DPI = 120
+VALIDITY_DPI = SIMULATE_DPI
 MAP_CSV = "flat-earth-validity.csv"
 
 

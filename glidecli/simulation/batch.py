@@ -12,6 +12,7 @@ import os
 import re
 from typing import Any
 
+from .. import SIMULATE_DPI
 from ..inputs import CaseFileError
 from ..progress import SILENT
 
@@ -105,7 +106,7 @@ def _corridor_outputs(case, stem, formats, dpi, max_load, summary, text):
     return files, text
 
 
-def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SILENT,
+def run_cases(case_files, formats=("png",), dpi=SIMULATE_DPI, summary="text", progress=SILENT,
               max_load=None, width=None):
     """Every case of ``case_files``: ({file name: bytes}, the summaries as text); the file
     names come from the case files' names.  ``max_load`` [g]: search each case's entry
@@ -137,7 +138,7 @@ def run_cases(case_files, formats=("png",), dpi=120, summary="text", progress=SI
     return outputs, "\n".join(texts)
 
 
-def run_map(formats=("png",), dpi=120, summary="text", jobs=1, progress=SILENT, **grid):
+def run_map(formats=("png",), dpi=SIMULATE_DPI, summary="text", jobs=1, progress=SILENT, **grid):
     """The flat-Earth validity map: ({file name: bytes}, its summary as text)."""
     from ..processes import parallel_map
     from .validity import map_outputs

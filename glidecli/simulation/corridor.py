@@ -41,6 +41,8 @@ import time
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any, Callable
 
+from .. import SIMULATE_DPI
+
 if TYPE_CHECKING:
     from .case import Case, Units
 
@@ -646,7 +648,8 @@ def draw_corridor(fig, case: Case, result: Corridor):
     return ax
 
 
-def render_corridor(case: Case, result: Corridor, fmt: str = "png", dpi: int = 120) -> bytes:
+def render_corridor(case: Case, result: Corridor, fmt: str = "png",
+                    dpi: int = SIMULATE_DPI) -> bytes:
     """The plot of :func:`draw_corridor` as bytes (Agg, no pyplot, no metadata)."""
     import io
 

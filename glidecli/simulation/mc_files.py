@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from .. import SIMULATE_DPI
 from .mc_plot import render
 from .montecarlo import Outcome, per_sample_csv, probabilities_csv, statistics_csv, sweep_csv
 
 
 def outputs(outcome: Outcome, stem: str, formats: Sequence[str] = ("png",),
-            dpi: int = 120) -> dict[str, bytes]:
+            dpi: int = SIMULATE_DPI) -> dict[str, bytes]:
     """{file name: bytes} of a run (written by the caller, all or nothing)."""
     files = {f"{stem}-mc.csv": per_sample_csv(outcome).encode("utf-8"),
              f"{stem}-mc-summary.csv": statistics_csv(outcome).encode("utf-8"),

@@ -10,6 +10,8 @@ import io
 import math
 from typing import Any
 
+from .. import NOTEBOOK_DPI, SIMULATE_DPI
+
 COLOURS = {"flat": "tab:blue", "spherical": "tab:red", "closed_form": "tab:green"}
 LABELS = {"flat": "flat Earth", "spherical": "spherical Earth", "closed_form": "closed form"}
 BINS = 30
@@ -133,7 +135,7 @@ def _sweep(ax, outcome):
     ax.legend(fontsize=6.5, loc="best")
 
 
-def figure(outcome: Any, dpi: int = 100):
+def figure(outcome: Any, dpi: int = NOTEBOOK_DPI):
     """The Monte Carlo figure (its own Agg canvas)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -161,7 +163,7 @@ def figure(outcome: Any, dpi: int = 100):
     return fig
 
 
-def render(outcome: Any, fmt: str = "png", dpi: int = 120) -> bytes:
+def render(outcome: Any, fmt: str = "png", dpi: int = SIMULATE_DPI) -> bytes:
     import matplotlib
 
     from ..writers.plot import METADATA

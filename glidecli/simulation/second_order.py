@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .. import SIMULATE_DPI
 from ..motion.chapman import chapman_rhs, chapman_state
 from ..motion.heating import stagnation_heat_flux
 from ..motion.integrate import Event, IntegrationError, Trajectory, event, integrate
@@ -492,7 +493,8 @@ def map_csv(cells: list[dict[str, Any]]) -> str:
     return tables.csv_text(MAP_HEADER, rows)
 
 
-def render_map(cells: list[dict[str, Any]], fmt: str = "png", dpi: int = 120) -> bytes:
+def render_map(cells: list[dict[str, Any]], fmt: str = "png",
+               dpi: int = SIMULATE_DPI) -> bytes:
     """One panel per L/D: log10 |second order / spherical - 1| of the peak load over the
     speed ratio and |gamma1|, contours at 2% (white) and 7% (red), a dot on every cell outside
     the verdict's domain (deterministic bytes)."""

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import SIMULATE_DPI
 from ..writers import tables
 from ..writers.csvfile import format_number
 
@@ -214,7 +215,7 @@ def draw_map(figure, table):
     return axes
 
 
-def render_map(table, fmt="png", dpi=120):
+def render_map(table, fmt="png", dpi=SIMULATE_DPI):
     """Two panels of log10 |relative error| with the 1% and 10% contours (deterministic bytes)."""
     import io
 
@@ -278,13 +279,13 @@ class ValidityMap:
     statements: list[str]
 
 
-def validity_report(jobs=1, dpi=120, mapper=None, **grid):
+def validity_report(jobs=1, dpi=SIMULATE_DPI, mapper=None, **grid):
     """The :class:`ValidityMap` of the default (coarse) grid, or of ``grid``."""
     table = validity_map(jobs=jobs, mapper=mapper, **grid)
     return ValidityMap(table, table_csv(table), render_map(table, "png", dpi), statements(table))
 
 
-def map_outputs(out_dir, formats=("png",), jobs=1, summary="text", dpi=120, mapper=None,
+def map_outputs(out_dir, formats=("png",), jobs=1, summary="text", dpi=SIMULATE_DPI, mapper=None,
                 **grid):
     """({path: data}, stdout text) of the validity map: its CSV and one image per format."""
     import json
