@@ -29,19 +29,55 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypedDict
 
 import numpy as np
 
-from . import REPORT_FIGURES
+from . import FIGURE_DPI, NOTEBOOK_DPI, REPORT_FIGURES
 from .inputs import CaseFileError, InputError, SpecError
 from .motion.integrate import IntegrationError
+
+if TYPE_CHECKING:
+    from typing import TypeAlias
+
+    import pandas
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from numpy.typing import ArrayLike, NDArray
+
+    from .pipeline import FigureResult
+    from .simulation.case import Case
+    from .simulation.closed_form import Prediction
+    from .simulation.corridor import Corridor
+    from .simulation.montecarlo import Outcome
+    from .simulation.run import ModelRun
+    from .spec import FigureSpec, Spec
+
+    # The API's array types (stated here only).  A table's column: float64 for numbers, text
+    # (numpy str_) for names, so its dtype is the column's, not the type's; a figure's column
+    # is always float64 (NaN where a value does not exist).
+    Column: TypeAlias = NDArray[Any]
+    FloatColumn: TypeAlias = NDArray[np.float64]
+    # What names a spec: None (the shipped one), a path to a spec file, or a loaded Spec
+    SpecLike: TypeAlias = "str | os.PathLike[str] | Spec | None"
+    # A case: a case file's path, or a mapping in the case-file schema
+    CaseLike: TypeAlias = "str | os.PathLike[str] | Mapping[str, Any]"
 
 __all__ = ["figure", "verify", "claims", "simulate", "montecarlo", "FigureData", "Simulation",
            "MonteCarlo", "Table",
            "InputError", "SpecError", "CaseFileError", "IntegrationError"]
+
+
+class Mark(TypedDict):
+    """A computed key point of a figure (``FigureData.marks``): where it is drawn, in the
+    plotted columns' units, its text (None: a bare marker) and its y axis (0 the left, 1 the
+    right)."""
+    x: float
+    y: float
+    text: str | None
+    axis: int
 
 
 class Table:
@@ -56,45 +92,47 @@ class Table:
     history's column names).
     """
 
-    def __init__(self, columns, data, units=None):
-        self.columns = tuple(columns)
-        self._data = {name: np.asarray(data[name]) for name in self.columns}
+    def __init__(self, columns: Iterable[str], data: Mapping[str, ArrayLike | Sequence[Any]],
+                 units: Mapping[str, object] | None = None) -> None:
+        self.columns: tuple[str, ...] = tuple(columns)
+        self._data: dict[str, Column] = {name: np.asarray(data[name]) for name in self.columns}
         # {column: unit} where known (a figure's table), else empty
-        self.units = {c: str(u) for c, u in (units or {}).items() if c in self._data}
+        self.units: dict[str, str] = {c: str(u) for c, u in (units or {}).items()
+                                      if c in self._data}
         lengths = {len(v) for v in self._data.values()}
         if len(lengths) > 1:
             raise ValueError(f"columns of unequal length: {sorted(lengths)}")
 
-    def __getitem__(self, name) -> np.ndarray:
+    def __getitem__(self, name: str) -> Column:
         return self._data[name]
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(next(iter(self._data.values()))) if self._data else 0
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         from .writers.notebook import fit, listing
 
         size = f"<Table {len(self)} rows x {len(self.columns)} columns"
         return fit(f"{size}: {listing(self.columns, 290 - len(size))}>")
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         from .writers.notebook import columns_table
 
         return columns_table(self.columns, self._data, self.units,
                              f"Table: {len(self)} rows × {len(self.columns)} columns")
 
-    def to_numpy(self) -> np.ndarray:
+    def to_numpy(self) -> Column:
         """The table as one 2-D array (columns in order; object dtype if any is text)."""
         return np.column_stack([self._data[c] for c in self.columns]) if self.columns else \
             np.empty((0, 0))
 
-    def to_pandas(self):
+    def to_pandas(self) -> pandas.DataFrame:
         """A ``pandas.DataFrame`` with the same columns (pandas is an optional extra:
         ``pip install 'glidecli[pandas]'``)."""
         return _pandas().DataFrame({c: self._data[c] for c in self.columns})
 
 
-def _pandas():
+def _pandas() -> Any:       # the pandas module
     try:
         import pandas
     except ImportError:
@@ -104,7 +142,7 @@ def _pandas():
     return pandas
 
 
-def _number(n):
+def _number(n: object) -> int:
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise TypeError(f"n: expected a figure number (an int {REPORT_FIGURES[0]}-"
                         f"{REPORT_FIGURES[-1]}), got {type(n).__name__} {n!r}"[:200])
@@ -115,7 +153,7 @@ def _number(n):
     return n
 
 
-def _spec(spec):
+def _spec(spec: SpecLike) -> Spec:
     """A loaded spec from None (the default), a path, or a loaded Spec."""
     from .spec import Spec, load_spec
 
@@ -149,18 +187,25 @@ class FigureData:
     section: str
     equations: str
     table: Table
-    units: dict
-    meanings: dict
-    marks: list = field(default_factory=list)
-    _spec: Any = field(default=None, repr=False)
-    _result: Any = field(default=None, repr=False)
-    _png: Any = field(default=None, init=False, repr=False, compare=False)
+    units: dict[str, str]
+    meanings: dict[str, str]
+    marks: list[Mark] = field(default_factory=list)
+    _spec: FigureSpec | None = field(default=None, repr=False)
+    _result: FigureResult | None = field(default=None, repr=False)
+    _png: bytes | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
-    def columns(self) -> tuple:
+    def columns(self) -> tuple[str, ...]:
         return self.table.columns
 
-    def __repr__(self):
+    def _computed(self) -> tuple[FigureSpec, FigureResult]:
+        """The figure's spec entry and result (what :func:`figure` computed)."""
+        if self._spec is None or self._result is None:
+            raise ValueError(f"Fig. {self.number}: no computed figure behind this FigureData "
+                             "(make it with glidecli.figure(n))")
+        return self._spec, self._result
+
+    def __repr__(self) -> str:
         from .writers.notebook import fit, listing, number, plain, shorten
 
         caption = shorten(self.caption.rstrip("."), 80)
@@ -177,15 +222,16 @@ class FigureData:
             text += f"; {what}({number(m['x'])}, {number(m['y'])})"
         return fit(text + ">")
 
-    def _repr_png_(self):
-        """The image as ``glidecli fig N`` writes it, at 100 dpi (made once)."""
+    def _repr_png_(self) -> bytes:
+        """The image as ``glidecli fig N`` writes it, at a notebook's resolution
+        (:data:`~glidecli.NOTEBOOK_DPI`; made once)."""
         if self._png is None:
             from .writers.plot import Renderer
 
-            self._png = Renderer().render(self._spec, self._result, "png", dpi=100)
+            self._png = Renderer().render(*self._computed(), "png", dpi=NOTEBOOK_DPI)
         return self._png
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         from .writers.notebook import figure_html
 
         columns = [(c, self.units.get(c, ""), self.meanings.get(c, "")) for c in self.columns]
@@ -194,11 +240,11 @@ class FigureData:
                            columns, self.marks,
                            f"{len(self.table)} rows × {len(self.columns)} columns")
 
-    def __getitem__(self, name) -> np.ndarray:
+    def __getitem__(self, name: str) -> FloatColumn:
         """A column as an array (NaN where the value does not exist at a point)."""
         return self.table[name]
 
-    def to_pandas(self):
+    def to_pandas(self) -> pandas.DataFrame:
         """The long table as a ``pandas.DataFrame`` (as ``glidecli fig N`` writes the CSV)."""
         return self.table.to_pandas()
 
@@ -206,9 +252,9 @@ class FigureData:
         """The CSV exactly as ``glidecli fig N`` writes it."""
         from .writers.csvfile import csv_text
 
-        return csv_text(self._result)
+        return csv_text(self._computed()[1])
 
-    def to_csv(self, path) -> str:
+    def to_csv(self, path: str | os.PathLike[str]) -> str:
         """Write :meth:`csv_text` to ``path`` (atomically); returns the path."""
         from .writers.atomic import atomic_write_text
 
@@ -216,20 +262,30 @@ class FigureData:
         atomic_write_text(path, self.csv_text())
         return path
 
-    def plot(self, ax=None):
+    def plot(self, ax: Axes | None = None) -> Axes:
         """Draw the figure (its curves, marks, scales, secondary axes, insets and legend) on
-        the matplotlib Axes ``ax``, or on a new Figure's when None (no pyplot; the Axes
-        returned then shows its figure at the end of a notebook cell); returns the Axes."""
-        from .writers.plot import draw_on_axes, new_shown_axes
-
+        the matplotlib Axes ``ax`` (the caption as its title; your figure keeps its size and
+        layout), or, when None, on a new Figure that is the one ``glidecli fig N`` writes:
+        drawn by the same figure factory, its size, resolution (:data:`~glidecli.FIGURE_DPI`,
+        what ``savefig`` uses), style, title, margins and legend.  No pyplot; the Axes
+        returned then shows its figure at the end of a notebook cell (at
+        :data:`~glidecli.NOTEBOOK_DPI`).  Returns the Axes drawn on (the main one)."""
+        fig_spec, result = self._computed()
         if ax is None:
-            ax = new_shown_axes()
-        elif not hasattr(ax, "plot") or not hasattr(ax, "figure"):
+            from .writers.plot import draw, new_figure
+
+            own = draw(fig_spec, result, FIGURE_DPI, new_figure(FIGURE_DPI, shown=True))
+            main: Axes = own.axes[0]
+            return main
+        if not hasattr(ax, "plot") or not hasattr(ax, "figure"):
             raise TypeError(f"ax: expected a matplotlib Axes or None, got {type(ax).__name__}")
-        return draw_on_axes(self._spec, self._result, ax)
+        from .writers.plot import draw_on_axes
+
+        drawn: Axes = draw_on_axes(fig_spec, result, ax)
+        return drawn
 
 
-def _target(path):
+def _target(path: object) -> str:
     """The path of a file to write, checked: text or path-like, not a folder."""
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path: expected a str or os.PathLike, got {type(path).__name__}")
@@ -241,7 +297,7 @@ def _target(path):
     return path
 
 
-def _with_overrides(spec, number, overrides):
+def _with_overrides(spec: Spec, number: int, overrides: object) -> Spec:
     """``spec`` with figure ``number``'s entry changed by ``overrides`` (nested mappings
     merged into the entry, anything else replacing its value), checked as the spec is."""
     import copy
@@ -252,9 +308,10 @@ def _with_overrides(spec, number, overrides):
         raise TypeError(f"overrides: expected a mapping (e.g. {{'family': {{'C': [30, 100]}}}}),"
                         f" got {type(overrides).__name__}")
     changes = _plain(overrides, "overrides")      # cycles and bombs refused before any merge
-    entry = copy.deepcopy(spec.figure(number).raw)
+    where, raw = spec.figure(number).located()
+    entry = copy.deepcopy(raw)
 
-    def merge(into, changes):
+    def merge(into: dict[str, Any], changes: Mapping[str, Any]) -> None:
         for key, value in changes.items():
             if isinstance(value, dict) and isinstance(into.get(key), dict):
                 merge(into[key], value)
@@ -263,11 +320,12 @@ def _with_overrides(spec, number, overrides):
 
     merge(entry, changes)
     figures = dict(spec.figures)
-    figures[number] = figure_spec(number, entry, spec.figures[number].where)
+    figures[number] = figure_spec(number, entry, where)
     return Spec(file=spec.file, constants=spec.constants, figures=figures)
 
 
-def figure(n, spec=None, overrides=None) -> FigureData:
+def figure(n: int, spec: SpecLike = None, overrides: Mapping[str, Any] | None = None
+           ) -> FigureData:
     """Figure ``n`` of the report (1-31), computed from the default spec or from ``spec`` (a
     path to a spec file, or a loaded spec), with ``overrides`` of its entry.
 
@@ -313,14 +371,14 @@ def figure(n, spec=None, overrides=None) -> FigureData:
     described = columns_of(number)
     units = {c: described[c].unit for c in result.columns if c in described}
     table = Table(result.columns, {c: result.column(c) for c in result.columns}, units)
-    marks = [{"x": m.x, "y": m.y, "text": m.text, "axis": m.axis} for m in result.marks]
+    marks = [Mark(x=m.x, y=m.y, text=m.text, axis=m.axis) for m in result.marks]
     return FigureData(number, fig.caption, fig.section, fig.equations, table, units,
                       {c: described[c].description for c in result.columns if c in described},
                       marks, fig, result)
 
 
 # --------------------------------------------------------------------------- checks, claims
-def verify(n=None, spec=None, jobs: int = 1) -> Table:
+def verify(n: int | None = None, spec: SpecLike = None, jobs: int = 1) -> Table:
     """The numerical checks of figure ``n`` (every declared figure when None), as
     ``glidecli verify`` computes them, one row per check: ``figure``, ``curve`` (its label),
     ``family_value`` and ``key`` (the curve and the CSV column checked, as data),
@@ -350,7 +408,7 @@ def verify(n=None, spec=None, jobs: int = 1) -> Table:
 MAX_JOBS = 64           # as `glidecli --jobs`
 
 
-def _jobs(jobs):
+def _jobs(jobs: object) -> int:
     """``jobs`` checked as ``--jobs`` is: an int from 1 to :data:`MAX_JOBS`."""
     if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)):
         raise TypeError(f"jobs: expected an int (worker processes, 1-{MAX_JOBS}), got "
@@ -360,11 +418,11 @@ def _jobs(jobs):
     return int(jobs)
 
 
-def _nan(value):
+def _nan(value: object) -> object:
     return math.nan if value is None else value
 
 
-def claims(spec=None) -> Table:
+def claims(spec: SpecLike = None) -> Table:
     """Every quantitative statement of the report (those whose figures the spec declares),
     with the number computed behind it: ``key``, ``section``, ``statement`` (the report's
     words), ``computed``, ``verdict`` (holds / holds with a condition / does not hold),
@@ -407,16 +465,16 @@ class Simulation:
     column per row, the history's in its column names (``altitude_m``, ``q_Pa``,
     ``heat_flux_W_cm2``, ...); ``case`` and ``runs`` hold SI.
     """
-    case: Any
-    runs: dict
-    prediction: Any
+    case: Case
+    runs: dict[str, ModelRun]
+    prediction: Prediction
     summary: Table
     history: Table
-    notes: list
-    corridor: Any = None
-    _png: Any = field(default=None, init=False, repr=False, compare=False)
+    notes: list[str]
+    corridor: Corridor | None = None
+    _png: bytes | None = field(default=None, init=False, repr=False, compare=False)
 
-    def _row(self, quantity):
+    def _row(self, quantity: str) -> dict[str, Any] | None:
         """The summary row whose quantity is ``quantity`` (or starts with it and "_"), or
         None."""
         names = [str(q) for q in self.summary["quantity"]]
@@ -425,7 +483,7 @@ class Simulation:
                 return {c: self.summary[c][k] for c in self.summary.columns}
         return None
 
-    def _headline(self, quantity, label):
+    def _headline(self, quantity: str, label: str) -> str:
         """``label 25.46 g flat, 9.96 g spherical, 5.39 g closed form``: a summary row."""
         from .writers.notebook import number
 
@@ -438,7 +496,7 @@ class Simulation:
             parts.append(f"{number(row['closed_form'])}{unit} closed form")
         return f"; {label} " + ", ".join(parts)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         from .writers.notebook import fit, shorten
 
         case = self.case
@@ -452,15 +510,17 @@ class Simulation:
                 + ">")
         return fit(text)
 
-    def _repr_png_(self):
-        """The image as ``glidecli simulate`` writes it, at 100 dpi (made once)."""
+    def _repr_png_(self) -> bytes:
+        """The image as ``glidecli simulate`` writes it, at a notebook's resolution
+        (:data:`~glidecli.NOTEBOOK_DPI`; made once)."""
         if self._png is None:
             from .simulation.output import render_image
 
-            self._png = render_image(self.case, self.runs, self.prediction, "png", dpi=100)
+            self._png = render_image(self.case, self.runs, self.prediction, "png",
+                                     dpi=NOTEBOOK_DPI)
         return self._png
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         from .simulation.corridor import corridor_text
         from .writers.notebook import columns_table, simulation_html
 
@@ -474,7 +534,7 @@ class Simulation:
                                                                     self.case.units)
         return simulation_html(heading, self._repr_png_(), summary, self.notes, corridor)
 
-    def plot(self, figure=None):
+    def plot(self, figure: Figure | None = None) -> Figure:
         """The simulate figure (altitude against downrange and speed, load factor against
         time, heat flux with a nose radius) drawn into ``figure`` (a matplotlib Figure; a new
         one, without pyplot, when None, that shows itself at the end of a notebook cell);
@@ -489,12 +549,12 @@ class Simulation:
                             f"{type(figure).__name__}")
 
         with rc_style(SIMULATE_RC):       # one thread at a time: rcParams left as found
-            figure = new_simulation_figure(self.case) if figure is None else figure
-            draw_simulation(figure, self.case, self.runs, self.prediction)
-        return figure
+            drawn: Figure = new_simulation_figure(self.case) if figure is None else figure
+            draw_simulation(drawn, self.case, self.runs, self.prediction)
+        return drawn
 
 
-def _case(case, name):
+def _case(case: object, name: str) -> Case:
     """A validated Case from a path or a mapping in the case-file schema."""
     from .simulation.case import case_from_tree, load_case
 
@@ -510,7 +570,7 @@ MAX_NODES = 100_000     # values in an argument's tree: a spec entry or a case h
 MAX_DEPTH = 64          # nesting: the schemas are at most four deep
 
 
-def _plain(node, argument):
+def _plain(node: object, argument: str) -> Any:
     """Nested mappings and sequences (numpy arrays and scalars too) as the YAML loader's
     plain types (dicts, lists, numbers).  A tree that contains itself, nests deeper than
     :data:`MAX_DEPTH` or holds more than :data:`MAX_NODES` values (a shared-structure bomb:
@@ -524,7 +584,7 @@ def _plain(node, argument):
     text = [MAX_SPEC_BYTES]
     active: set[int] = set()
 
-    def walk(node, where):
+    def walk(node: object, where: str) -> Any:
         budget[0] -= 1
         if budget[0] < 0:
             raise ValueError(f"{argument}: more than {MAX_NODES:,} values (lists or mappings "
@@ -557,7 +617,7 @@ def _plain(node, argument):
     return walk(node, "")
 
 
-def _name(name):
+def _name(name: object) -> str:
     """``name`` checked as a case file's ``name`` key is: text, not blank, at most
     MAX_NAME_CHARS characters."""
     from .simulation.case import MAX_NAME_CHARS
@@ -576,7 +636,8 @@ def _name(name):
     return name
 
 
-def simulate(case, *, max_load=None, name="case") -> Simulation:
+def simulate(case: CaseLike, *, max_load: float | None = None, name: str = "case"
+             ) -> Simulation:
     """Simulate a case over a flat and a spherical Earth beside the report's closed forms,
     as ``glidecli simulate`` does.
 
@@ -607,11 +668,8 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     Units: the summary and the history are in the case file's units (see
     :class:`Simulation`); ``max_load`` is in g (multiples of the planet's g0).
     """
-    import csv
-    import io
-
     from .simulation.batch import prediction_of
-    from .simulation.output import SUMMARY_HEADER, history_csv, notes_for, summary_rows
+    from .simulation.output import SUMMARY_HEADER, history_columns, notes_for, summary_rows
     from .simulation.run import simulate_case
 
     if isinstance(max_load, np.generic):
@@ -629,10 +687,8 @@ def simulate(case, *, max_load=None, name="case") -> Simulation:
     rows = summary_rows(loaded, runs, pred)
     summary = Table(SUMMARY_HEADER, {k: [r[i] for r in rows]
                                      for i, k in enumerate(SUMMARY_HEADER)})
-    reader = list(csv.reader(io.StringIO(history_csv(loaded, runs))))
-    head, body = reader[0], reader[1:]
-    history = Table(head, {h: [row[j] if j == 0 else float(row[j]) if row[j] else math.nan
-                               for row in body] for j, h in enumerate(head)})
+    columns = history_columns(loaded, runs)       # the time-history CSV's, unrounded
+    history = Table(columns, columns)
     result = Simulation(loaded, runs, pred, summary, history, notes_for(loaded, runs, pred))
     limit = max_load if max_load is not None else loaded.corridor_max_load
     if limit is not None:
@@ -656,12 +712,13 @@ class MonteCarlo:
     its unit: ``range_km``, ``peak_heat_flux_W_cm2``; load factors in g); the dispersed
     inputs in the case file's units."""
 
-    def __init__(self, outcome):
+    def __init__(self, outcome: Outcome) -> None:
         from .simulation import montecarlo as mc
 
         self.outcome = outcome
-        self.case = outcome.case
-        self.samples, self.seed = outcome.samples, outcome.seed
+        self.case: Case = outcome.case
+        self.samples: int = outcome.samples
+        self.seed: int = outcome.seed
         self.table = Table(mc.per_sample_header(outcome), mc.table_columns(outcome))
         stats = mc.statistics(outcome)
         self.summary = Table(mc.STAT_HEADER, {k: [r[i] for r in stats]
@@ -671,25 +728,27 @@ class MonteCarlo:
                                                     for i, k in enumerate(mc.PROB_HEADER)})
         self.digest = mc.digest(outcome)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (f"<MonteCarlo {self.case.name}: {self.samples} samples, seed {self.seed}, "
                 f"{len(self.outcome.plan.dispersions)} dispersed keys>")
 
-    def summary_text(self, format="text") -> str:
+    def summary_text(self, format: str = "text") -> str:
         """The summary as the command prints it (text, markdown, csv, json)."""
         from .simulation.montecarlo import summary_text
 
         return summary_text(self.outcome, format)
 
-    def plot(self, dpi=100):
-        """The Monte Carlo figure (a matplotlib Figure on its own Agg canvas)."""
+    def plot(self, dpi: int = NOTEBOOK_DPI) -> Figure:
+        """The Monte Carlo figure (a matplotlib Figure on its own Agg canvas), at ``dpi``
+        (default: a notebook's, :data:`~glidecli.NOTEBOOK_DPI`)."""
         from .simulation.mc_plot import figure
 
         return figure(self.outcome, dpi)
 
 
-def montecarlo(case, *, samples=None, seed=None, scheduler=None, scheduler_file=None,
-               jobs=1, batch=None, name="case") -> MonteCarlo:
+def montecarlo(case: CaseLike, *, samples: int | None = None, seed: int | None = None,
+               scheduler: str | None = None, scheduler_file: str | None = None,
+               jobs: int = 1, batch: int | None = None, name: str = "case") -> MonteCarlo:
     """Run a case under the dispersions of its ``dispersions:`` block, as ``glidecli
     montecarlo`` does.
 

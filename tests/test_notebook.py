@@ -258,7 +258,8 @@ def test_what_plot_returns_shows_itself_as_an_image(fig19, capsule):
 
     ax = fig19.plot()
     assert isinstance(ax, matplotlib.axes.Axes) and len(ax.get_lines()) >= 4
-    assert "Fig. 19" in ax.get_title()
+    # the figure glidecli fig writes (test_api: the same image): its title above the axes
+    assert "Fig. 19" in " ".join(t.get_text() for t in ax.figure.texts)
     plausible(png_image(ax._repr_png_()), 700, 500)
     figure = capsule.plot()
     assert isinstance(figure, matplotlib.figure.Figure) and len(figure.axes) == 3

@@ -7,14 +7,17 @@ from __future__ import annotations
 import io
 import json
 import math
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
+from .. import NOTEBOOK_DPI, SIMULATE_DPI
 from ..inputs import escape_control
 from ..units import DEG
 from ..writers import tables
 from ..writers.csvfile import format_number
 
 if TYPE_CHECKING:
+    import numpy as np
     from matplotlib.typing import RcKeyType
 
 MODEL_ORDER = ("flat", "spherical")
@@ -37,21 +40,46 @@ def history_header(units, heating=False):
     return head + ((f"heat_flux_{heat_units(units)[0]}",) if heating else ())
 
 
-def history_csv(case, runs):
-    """The long-format time histories (rows by model, then t) as CSV text."""
+def history_columns(case: Any, runs: Mapping[str, Any]) -> dict[str, np.ndarray]:
+    """The long-format time histories as columns, in the case file's units (rows by model,
+    then t; the columns of :func:`history_header`): ``model`` an array of text, the others
+    float arrays, NaN where a value does not exist.  The one source of the time-history CSV
+    (:func:`history_csv`) and of the Python API's ``Simulation.history``.  An infinite value
+    is a bug upstream and raises (the CSV cannot hold it)."""
+    import numpy as np
+
     u = case.units
     heating = case.nose_radius is not None
-    lines = [",".join(history_header(u, heating))]
-    for model in MODEL_ORDER:
-        if model not in runs:
-            continue
+    head = history_header(u, heating)
+    models = [m for m in MODEL_ORDER if m in runs]
+    parts: list[list[np.ndarray]] = []
+    for model in models:
         r = runs[model]
         cols = [r.t, r.x / u.length, r.h / u.length, r.V / u.length, r.gamma / DEG, r.load,
                 r.decel, r.q / u.pressure]
         if heating:
             cols.append(r.heat_flux / heat_units(u)[2])
-        for row in zip(*(c.tolist() for c in cols)):
-            lines.append(model + "," + ",".join(format_number(v) for v in row))
+        parts.append([np.asarray(c, dtype=float) for c in cols])
+    columns = {head[0]: np.array([m for m, p in zip(models, parts) for _ in p[0]], dtype=str)}
+    for j, name in enumerate(head[1:]):
+        values = np.concatenate([p[j] for p in parts]) if parts else np.empty(0)
+        if np.isinf(values).any():
+            raise ValueError(f"an infinite value in the time history's {name}: refusing to "
+                             "write it to a CSV")
+        columns[name] = values
+    return columns
+
+
+def history_csv(case: Any, runs: Mapping[str, Any]) -> str:
+    """The long-format time histories (rows by model, then t) as CSV text: the columns of
+    :func:`history_columns`, each number as :func:`~glidecli.writers.csvfile.format_number`
+    prints it (an empty field for NaN)."""
+    columns = history_columns(case, runs)
+    names = list(columns)
+    lines = [",".join(names)]
+    numbers = [columns[c].tolist() for c in names[1:]]
+    for model, *row in zip(columns[names[0]].tolist(), *numbers):
+        lines.append(model + "," + ",".join(format_number(v) for v in row))
     return "\n".join(lines) + "\n"
 
 
@@ -361,7 +389,7 @@ def _title(case):
             f"{_math('h1')} = {h1}")
 
 
-def render_image(case, runs, pred, fmt="png", dpi=120):
+def render_image(case, runs, pred, fmt="png", dpi=SIMULATE_DPI):
     """The figure of :func:`draw_simulation` as bytes (Agg, matplotlib.figure.Figure, no
     pyplot state; no timestamps or version metadata: the same case gives the same bytes)."""
     from ..writers.plot import METADATA, rc_style
@@ -377,7 +405,7 @@ SIMULATE_RC: dict[RcKeyType, Any] = {"svg.hashsalt": "glidecli-simulate", "font.
                                      "path.simplify": False}
 
 
-def simulation_figure(case, runs, pred, dpi=100):
+def simulation_figure(case, runs, pred, dpi=NOTEBOOK_DPI):
     """The simulate figure drawn (:func:`new_simulation_figure`, :func:`draw_simulation`):
     the Figure that :func:`render_image` saves (call it inside ``SIMULATE_RC``)."""
     fig = new_simulation_figure(case, dpi)
@@ -385,20 +413,16 @@ def simulation_figure(case, runs, pred, dpi=100):
     return fig
 
 
-def new_simulation_figure(case, dpi=100):
+def new_simulation_figure(case, dpi=NOTEBOOK_DPI):
     """A Figure (on its own Agg canvas, no pyplot) of the simulate figure's size: one panel
     more with a nose radius, and room under the panels for the legend's rows.  A notebook
     shows it (a ShownFigure: ``_repr_png_``)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    from ..writers.plot import ShownFigure
+    from ..writers.plot import new_figure
 
     heating = case.nose_radius is not None
     panels = 4 if heating else 3
     legend = LEGEND_ROW * _legend_rows(heating) + LEGEND_PAD
-    fig = ShownFigure(figsize=(PANEL_WIDTH * panels, PANEL_HEIGHT + legend), dpi=dpi)
-    FigureCanvasAgg(fig)
-    return fig
+    return new_figure(dpi, (PANEL_WIDTH * panels, PANEL_HEIGHT + legend), shown=True)
 
 
 def draw_simulation(fig, case, runs, pred):

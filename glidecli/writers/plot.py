@@ -21,6 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from .. import FIGURE_DPI, NOTEBOOK_DPI
 from .mathtext import share_mathtext
 from .svgtext import label_texts, readable_svg
 
@@ -65,9 +66,13 @@ def style():
     return rc_style(RC)
 
 
-def new_figure(dpi=100):
-    """A Figure of glidecli's size on its own Agg canvas (no pyplot)."""
-    figure = Figure(figsize=FIGSIZE, dpi=dpi)
+def new_figure(dpi: float = NOTEBOOK_DPI, figsize: tuple[float, float] = FIGSIZE,
+               shown: bool = False) -> Figure:
+    """A Figure of glidecli's size (or ``figsize``, inches) on its own Agg canvas (no
+    pyplot): the one figure factory of the figures glidecli draws, for files and for the
+    Python API alike.  ``shown``: a :class:`ShownFigure`, whose main Axes (:func:`draw`'s)
+    are :class:`ShownAxes`, for a notebook to display."""
+    figure = (ShownFigure if shown else Figure)(figsize=figsize, dpi=dpi)
     FigureCanvasAgg(figure)
     return figure
 
@@ -86,7 +91,7 @@ class ShownFigure(Figure):
     figures display without pyplot and without an inline backend."""
 
     def _repr_png_(self):
-        return png_bytes(self, tight=True)
+        return png_bytes(self, dpi=NOTEBOOK_DPI, tight=True)
 
 
 class ShownAxes(Axes):
@@ -94,17 +99,10 @@ class ShownAxes(Axes):
     return value of ``FigureData.plot()`` at the end of a cell is the figure."""
 
     def _repr_png_(self):
-        return png_bytes(self.figure, tight=True)
+        return png_bytes(self.figure, dpi=NOTEBOOK_DPI, tight=True)
 
 
-def new_shown_axes(figsize=FIGSIZE, dpi=100):
-    """A :class:`ShownAxes` filling a new :class:`ShownFigure` (on its own Agg canvas)."""
-    figure = ShownFigure(figsize=figsize, dpi=dpi)
-    FigureCanvasAgg(figure)
-    return figure.add_subplot(111, axes_class=ShownAxes)
-
-
-def draw(fig_spec, result, dpi=100, figure=None, title=True):
+def draw(fig_spec, result, dpi=NOTEBOOK_DPI, figure=None, title=True):
     """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec.
     ``dpi`` should be the output's: the layout pass then shares the text caches of savefig.
     ``figure``: a Figure (or a SubFigure, of a report page) to clear and draw into, instead
@@ -355,7 +353,8 @@ def _data_limits(ax, plot):
 def _paint_axes(figure, result):
     """The main axes, and a twin y axis on the right when a curve is on axis 1: the list of
     y axes a curve's ``axis`` indexes."""
-    ax = figure.add_subplot(111)
+    ax = figure.add_subplot(111, axes_class=ShownAxes if isinstance(figure, ShownFigure)
+                            else None)      # a notebook's figure shows itself from its Axes
     axes = [ax]
     if any(c.axis == 1 for c in result.curves):
         axes.append(ax.twinx())
@@ -669,7 +668,7 @@ class Renderer:
     def __init__(self):
         self._figures = {}
 
-    def render(self, fig_spec, result, fmt="png", dpi=150):
+    def render(self, fig_spec, result, fmt="png", dpi=FIGURE_DPI):
         """The image bytes of a figure in ``fmt`` (png, svg or pdf)."""
         buffer = io.BytesIO()
         if dpi not in self._figures:
