@@ -75,6 +75,116 @@ def test_plot_draws_on_the_given_axes_without_touching_pyplot():
         api.figure(5).plot("axes")
 
 
+def test_plot_without_axes_is_the_figure_glidecli_fig_writes(tmp_path):
+    """FigureData.plot() draws through the writers' one figure factory: its Figure has the
+    size and resolution of `glidecli fig 5`'s, and saved by matplotlib's own savefig (no
+    glidecli style around it, savefig's default dpi: the figure's) it gives the very pixels
+    of the PNG the command writes.  A notebook still shows it at NOTEBOOK_DPI."""
+    import io
+
+    import matplotlib.image
+
+    status, _, err = run_cli("fig", "5", "--out", tmp_path, "-q")
+    assert status == 0, err
+    ax = api.figure(5).plot()
+    assert ax.figure.dpi == glidecli.FIGURE_DPI and ax is ax.figure.axes[0]
+    buffer = io.BytesIO()
+    ax.figure.savefig(buffer, format="png")
+    mine = matplotlib.image.imread(io.BytesIO(buffer.getvalue()), format="png")
+    written = matplotlib.image.imread(tmp_path / "fig05.png")
+    assert mine.shape == written.shape == (750, 1050, 4)      # 7 x 5 in at 150 dpi
+    assert np.array_equal(mine, written)
+    shown = matplotlib.image.imread(io.BytesIO(ax._repr_png_()), format="png")
+    assert shown.shape[1] <= 700 < mine.shape[1]          # tight-cropped 7 in at 100 dpi
+
+
+def test_the_dpi_defaults_are_the_packages_constants():
+    """One source for each default resolution: `glidecli fig/all --help` shows FIGURE_DPI,
+    `simulate/montecarlo --help` SIMULATE_DPI; the API's (FigureData.plot's Figure, above;
+    MonteCarlo.plot's) and the run options' are the same constants."""
+    import inspect
+    import re
+
+    from glidecli.options import RunOptions
+
+    for command, dpi in (("fig", glidecli.FIGURE_DPI), ("all", glidecli.FIGURE_DPI),
+                         ("simulate", glidecli.SIMULATE_DPI),
+                         ("montecarlo", glidecli.SIMULATE_DPI)):
+        status, out, err = run_cli(command, "--help")
+        assert status == 0, err
+        shown = re.search(r"--dpi\b.*?\[default:\s*(\d+)", out, re.S)
+        assert shown and int(shown.group(1)) == dpi, (command, out)
+    assert (glidecli.FIGURE_DPI, glidecli.SIMULATE_DPI, glidecli.NOTEBOOK_DPI) == (150, 120, 100)
+    assert RunOptions().dpi == glidecli.FIGURE_DPI
+    default = inspect.signature(api.MonteCarlo.plot).parameters["dpi"].default
+    assert default == glidecli.NOTEBOOK_DPI
+
+
+def test_simulate_history_is_the_time_history_csv_unrounded():
+    """Simulation.history is built from the runs' arrays (no CSV written and parsed back):
+    for the capsule (no lift), the lunar return (L/D 0.3, a heat-flux column) and the jet
+    transport (a lifting glide, english units) every cell is the one of the time-history CSV
+    `glidecli simulate` writes for these runs (history_csv; the files the command writes for
+    every example: test_simulate_of_a_mapping_equals_glidecli_simulate_of_the_file), and each
+    model's first row is the case file's entry, computed here from the file alone."""
+    import io
+
+    from glidecli.simulation.output import history_csv
+
+    for name in ("capsule", "lunar_return", "jet_transport"):
+        run = api.simulate(EXAMPLES / f"{name}.yaml")
+        history_is_the_csv(run.history, list(csv.reader(io.StringIO(
+            history_csv(run.case, run.runs)))), name)
+        first_rows_are_the_entry(name, run.history)
+
+
+def history_is_the_csv(history, rows, name):
+    """A Simulation's history against its time-history CSV's ``rows``: the same columns in
+    order, the model column's text, every number to the CSV's 12 printed digits (an empty
+    field: NaN), both models there."""
+    from glidecli.writers.csvfile import format_number
+
+    assert list(history.columns) == rows[0] and len(history) == len(rows) - 1 > 100, name
+    assert history["model"].tolist() == [r[0] for r in rows[1:]]
+    assert {str(m) for m in history["model"]} == {"flat", "spherical"}
+    for j, column in enumerate(rows[0][1:], start=1):
+        values = history[column]
+        assert values.dtype == np.float64, (name, column)
+        cells = [r[j] for r in rows[1:]]
+        assert [format_number(v) for v in values.tolist()] == cells, (name, column)
+        printed = np.array([float(c) if c else np.nan for c in cells])
+        assert np.allclose(values, printed, rtol=5e-12, atol=0, equal_nan=True), column
+
+
+def first_rows_are_the_entry(name, history):
+    """Each model's first row of a history, computed here from the case file alone (the
+    units of the file, independently of glidecli): the entry state, q = rho V^2 / 2 of the
+    exponential atmosphere, the deceleration D/W = q C_D S / W, the load factor
+    sqrt(1 + E^2) D/W and the Sutton-Graves heat flux (k = 1.7415e-4 kg^0.5/m, W/cm^2)."""
+    tree = yaml.safe_load((EXAMPLES / f"{name}.yaml").read_text())
+    entry, vehicle, air = tree["entry"], tree["vehicle"], tree["atmosphere"]
+    length, speed, pressure = {"SI": ("m", "m_s", "Pa"),
+                               "english": ("ft", "ft_s", "lbf_ft2")}[tree["units"]]
+    rho = air["rho0"] * np.exp(-entry["altitude"] / air["scale_height"])
+    q = 0.5 * rho * entry["speed"] ** 2
+    weight_per_area = vehicle.get("wing_loading") or (
+        vehicle["mass"] * tree["planet"]["g0"] / vehicle["area"])
+    decel = q * vehicle["cd"] / weight_per_area
+    lift = vehicle.get("lift_to_drag", vehicle.get("cl", 0) / vehicle["cd"])
+    expected = {"t_s": 0.0, f"downrange_{length}": 0.0, f"altitude_{length}": entry["altitude"],
+                f"speed_{speed}": entry["speed"], "gamma_deg": entry["flight_path_angle_deg"],
+                f"q_{pressure}": q, "decel_g": decel, "load_factor_g": decel * np.hypot(1, lift)}
+    if "nose_radius" in vehicle:
+        expected["heat_flux_W_cm2"] = (1.7415e-4 * np.sqrt(rho / vehicle["nose_radius"])
+                                       * entry["speed"] ** 3 / 1e4)
+    assert set(expected) == set(history.columns) - {"model"}, name
+    for model in ("flat", "spherical"):
+        first = history["model"].tolist().index(model)
+        for column, value in expected.items():
+            assert history[column][first] == pytest.approx(value, rel=1e-12, abs=1e-12), \
+                (name, model, column)
+
+
 def test_overrides_are_checked_as_the_spec_is():
     extra = api.figure(19, overrides={"family": {"C": [30, 3000]}})
     assert sorted(set(extra["C"])) == [30.0, 3000.0]
@@ -135,7 +245,8 @@ def test_to_pandas_without_pandas_says_how_to_get_it(monkeypatch):
 def test_simulate_of_a_mapping_equals_glidecli_simulate_of_the_file(examples_at_once):
     """Every shipped example, as a dict and as a file through the command line (all of them in
     one `glidecli simulate` for the session: conftest ``examples_at_once``): the same summary
-    rows (the exact numbers of the summary CSV)."""
+    rows (the exact numbers of the summary CSV), and the history every cell of the
+    time-history CSV the command wrote."""
     result, out = examples_at_once
     assert result.exit_code == 0, result.output
     from glidecli.writers.csvfile import format_number
@@ -151,7 +262,8 @@ def test_simulate_of_a_mapping_equals_glidecli_simulate_of_the_file(examples_at_
                for q, u, *values in zip(*(run.summary[k] for k in run.summary.columns))]
         assert written[0] == list(run.summary.columns)
         assert got == written[1:], path.stem
-        assert len(run.history) == len(open(out / f"{path.stem}.csv").readlines()) - 1
+        history_is_the_csv(run.history, list(csv.reader(open(out / f"{path.stem}.csv"))),
+                           path.stem)
 
 
 def test_verify_and_claims_are_tables_with_structured_keys(spec, claim_results, monkeypatch):

@@ -150,6 +150,41 @@ def test_the_pipeline_never_imports_the_report_or_the_command_line():
     assert not {"report", "cli"} & ALLOWED["pipeline"]
 
 
+def test_every_dpi_default_is_one_of_the_packages_constants():
+    """A default resolution is FIGURE_DPI, SIMULATE_DPI or NOTEBOOK_DPI (glidecli/__init__),
+    never a number written where it is used: no parameter or field named ``dpi`` (or
+    ``default_dpi``) defaults to a literal, and no module but the package's own states a
+    ``DPI`` number, so the CLI's --dpi, the API and the writers cannot drift apart.  (None is
+    "the figure's own"; writers/mathtext.py overrides matplotlib's MathTextParser.parse,
+    whose dpi=72 is its signature's: points, not an image's resolution.)"""
+    literal = []
+    for path in _sources():
+        where = path.relative_to(PACKAGE).as_posix()
+        if where == "writers/mathtext.py":
+            continue
+        for node in ast.walk(_parsed(path)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                args = node.args
+                named = args.posonlyargs + args.args
+                pairs = list(zip(named[len(named) - len(args.defaults):], args.defaults))
+                pairs += [(a, d) for a, d in zip(args.kwonlyargs, args.kw_defaults) if d]
+                literal += [f"{where}:{d.lineno} {node.name}({a.arg}={d.value})"
+                            for a, d in pairs if a.arg in ("dpi", "default_dpi")
+                            and isinstance(d, ast.Constant) and d.value is not None]
+            elif isinstance(node, ast.Call):           # image_options(default_dpi=120)
+                literal += [f"{where}:{k.value.lineno} {k.arg}={k.value.value}"
+                            for k in node.keywords if k.arg == "default_dpi"
+                            and isinstance(k.value, ast.Constant)]
+            elif isinstance(node, (ast.Assign, ast.AnnAssign)) and path != PACKAGE / "__init__.py":
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                literal += [f"{where}:{node.lineno} {t.id} = {node.value.value}"
+                            for t in targets if isinstance(t, ast.Name)
+                            and (t.id == "dpi" or t.id.endswith("DPI"))
+                            and isinstance(node.value, ast.Constant)]
+    assert not literal, literal
+    assert (glidecli.FIGURE_DPI, glidecli.SIMULATE_DPI, glidecli.NOTEBOOK_DPI) == (150, 120, 100)
+
+
 # --------------------------------------------------------------------------- import cycles
 def _module_name(path):
     """glidecli.x.y of a source file (a package's __init__.py is the package)."""
