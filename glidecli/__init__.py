@@ -1,5 +1,7 @@
 """glidecli: regenerate and check the figures of A. Miele's 1960 report *Analytical Theory of
 the Flight Paths of a Glider over a Flat Earth*."""
+from typing import TYPE_CHECKING
+
 __version__ = "0.2.0"
 
 FIRST_FIGURE, LAST_FIGURE = 1, 31          # the report's Figs. 1-31 (stated here only)
@@ -23,6 +25,21 @@ _API = ("figure", "verify", "claims", "simulate", "montecarlo", "FigureData", "S
         "MonteCarlo", "Table",
         "InputError", "SpecError", "CaseFileError", "IntegrationError")
 __all__ = ["__version__", "REPORT_FIGURES", *_API]
+
+if TYPE_CHECKING:     # what a user's type checker and IDE see: the API's own typed names
+    from .api import CaseFileError as CaseFileError
+    from .api import FigureData as FigureData
+    from .api import InputError as InputError
+    from .api import IntegrationError as IntegrationError
+    from .api import MonteCarlo as MonteCarlo
+    from .api import Simulation as Simulation
+    from .api import SpecError as SpecError
+    from .api import Table as Table
+    from .api import claims as claims
+    from .api import figure as figure
+    from .api import montecarlo as montecarlo
+    from .api import simulate as simulate
+    from .api import verify as verify
 
 
 def __getattr__(name):

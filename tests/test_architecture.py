@@ -193,16 +193,20 @@ def _module_name(path):
 
 
 def _import_nodes(path):
-    """Every node of ``path``, but the body of the root __init__'s ``__getattr__``: the facade
-    that loads glidecli.api on first use of ``glidecli.figure`` and the like, when glidecli
-    has long finished importing, so that arrow cannot close an import-order cycle
-    (test_api holds that ``import glidecli`` loads no API)."""
+    """Every node of ``path``, but the body of the root __init__'s ``__getattr__`` and of its
+    ``if TYPE_CHECKING:``: the facade that loads glidecli.api on first use of
+    ``glidecli.figure`` and the like, when glidecli has long finished importing, and the same
+    names for a type checker only (never run), so neither arrow can close an import-order
+    cycle (test_api holds that ``import glidecli`` loads no API)."""
     tree = _parsed(path)
     skipped = set()
     if path == PACKAGE / "__init__.py":
         for node in tree.body:
-            if isinstance(node, ast.FunctionDef) and node.name == "__getattr__":
-                skipped = {id(n) for n in ast.walk(node)}
+            facade = isinstance(node, ast.FunctionDef) and node.name == "__getattr__"
+            typing_only = (isinstance(node, ast.If) and isinstance(node.test, ast.Name)
+                           and node.test.id == "TYPE_CHECKING")
+            if facade or typing_only:
+                skipped |= {id(n) for n in ast.walk(node)}
     return [n for n in ast.walk(tree) if id(n) not in skipped]
 
 
