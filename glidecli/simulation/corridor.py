@@ -653,15 +653,11 @@ def render_corridor(case: Case, result: Corridor, fmt: str = "png",
     """The plot of :func:`draw_corridor` as bytes (Agg, no pyplot, no metadata)."""
     import io
 
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from ..writers.plot import METADATA, rc_style
+    from ..writers.plot import METADATA, new_figure, rc_style
 
     with rc_style({"svg.hashsalt": "glidecli-corridor", "font.size": 8,
                    "path.simplify": False}):
-        fig = Figure(figsize=(10.0, 5.0), dpi=dpi)
-        FigureCanvasAgg(fig)
+        fig = new_figure(dpi, (10.0, 5.0))
         draw_corridor(fig, case, result)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])

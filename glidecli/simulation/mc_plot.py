@@ -137,13 +137,10 @@ def _sweep(ax, outcome):
 
 def figure(outcome: Any, dpi: int = NOTEBOOK_DPI):
     """The Monte Carlo figure (its own Agg canvas)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
+    from ..writers.plot import new_figure
     from .montecarlo import quantities
 
-    fig = Figure(figsize=(13.0, 8.0), dpi=dpi)
-    FigureCanvasAgg(fig)
+    fig = new_figure(dpi, (13.0, 8.0))
     axes = fig.subplots(2, 3)
     cols = quantities(outcome.case)
     _histogram(axes[0][0], outcome, cols[0][0], "peak load factor", "[g]")

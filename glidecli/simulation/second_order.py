@@ -501,16 +501,13 @@ def render_map(cells: list[dict[str, Any]], fmt: str = "png",
     import io
 
     import matplotlib
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
     from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
-    from ..writers.plot import METADATA
+    from ..writers.plot import METADATA, new_figure
 
     lifts = sorted({c["E"] for c in cells})
     with matplotlib.rc_context({"svg.hashsalt": "glidecli-second-order", "font.size": 8}):
-        fig = Figure(figsize=(4.6 * len(lifts), 4.2), dpi=dpi)
-        FigureCanvasAgg(fig)
+        fig = new_figure(dpi, (4.6 * len(lifts), 4.2))
         axes = fig.subplots(1, len(lifts), squeeze=False)[0]
         for ax, E in zip(axes, lifts):
             mine = [c for c in cells if c["E"] == E]

@@ -219,14 +219,10 @@ def render_map(table, fmt="png", dpi=SIMULATE_DPI):
     """Two panels of log10 |relative error| with the 1% and 10% contours (deterministic bytes)."""
     import io
 
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from ..writers.plot import METADATA, rc_style
+    from ..writers.plot import METADATA, new_figure, rc_style
 
     with rc_style({"svg.hashsalt": "glidecli-validity", "font.size": 8}):
-        fig = Figure(figsize=(10.0, 4.2), dpi=dpi)
-        FigureCanvasAgg(fig)
+        fig = new_figure(dpi, (10.0, 4.2))
         draw_map(fig, table)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
