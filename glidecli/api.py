@@ -31,6 +31,7 @@ import math
 import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
+from types import ModuleType
 from typing import TYPE_CHECKING, Any, TypedDict
 
 import numpy as np
@@ -132,7 +133,7 @@ class Table:
         return _pandas().DataFrame({c: self._data[c] for c in self.columns})
 
 
-def _pandas() -> Any:       # the pandas module
+def _pandas() -> ModuleType:
     try:
         import pandas
     except ImportError:
@@ -447,14 +448,14 @@ def claims(spec: SpecLike = None) -> Table:
 class Simulation:
     """A simulated entry: the validated ``case`` (SI inside), the ``runs`` by model ("flat",
     "spherical"), the closed form's ``prediction``, and as tables in the case file's units:
-    ``summary`` (quantity, unit, closed_form, flat, spherical, second_order: the rows of ``glidecli
-    simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long format by
-    model).  ``corridor``: the entry corridor when the case asks for one (its ``corridor``
-    block or ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured
-    ``intervals`` (each with a ``width`` only between two boundaries found, NaN with
-    ``at_least`` where an end is the search's limit), its ``boundaries`` and, per model
-    without one, why there is no corridor (``empty``); ``notes``: how each run ended, which
-    closed form, its domain.
+    ``summary`` (quantity, unit, closed_form, flat, spherical, second_order: the rows of
+    ``glidecli simulate``'s summary CSV) and ``history`` (the time-history CSV's columns, long
+    format by model: the runs' values unrounded, the CSV prints them to 12 digits).
+    ``corridor``: the entry corridor when the case asks for one (its ``corridor`` block or
+    ``max_load``): a ``glidecli.simulation.corridor.Corridor``, its captured ``intervals`` (each
+    with a ``width`` only between two boundaries found, NaN with ``at_least`` where an end is
+    the search's limit), its ``boundaries`` and, per model without one, why there is no corridor
+    (``empty``); ``notes``: how each run ended, which closed form, its domain.
     A notebook shows it (the image ``glidecli simulate`` writes, the summary table, the
     corridor, the notes); ``repr()`` is one line: the case, its runs, the peak load factor and
     the range by model.
