@@ -51,6 +51,8 @@ import time
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
+from .. import SIMULATE_DPI
+
 if TYPE_CHECKING:
     from .case import Case, Units
 
@@ -752,19 +754,16 @@ def draw_corridor(fig, case: Case, result: Corridor):
     return ax
 
 
-def render_corridor(case: Case, result: Corridor, fmt: str = "png", dpi: int = 120) -> bytes:
+def render_corridor(case: Case, result: Corridor, fmt: str = "png",
+                    dpi: int = SIMULATE_DPI) -> bytes:
     """The plot of :func:`draw_corridor` as bytes (Agg, no pyplot, no metadata)."""
     import io
 
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from ..writers.plot import METADATA, rc_style
+    from ..writers.plot import METADATA, new_figure, rc_style
 
     with rc_style({"svg.hashsalt": "glidecli-corridor", "font.size": 8,
                    "path.simplify": False}):
-        fig = Figure(figsize=(10.0, 5.0), dpi=dpi)
-        FigureCanvasAgg(fig)
+        fig = new_figure(dpi, (10.0, 5.0))
         draw_corridor(fig, case, result)
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])

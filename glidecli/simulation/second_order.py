@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .. import SIMULATE_DPI
 from ..motion.chapman import chapman_rhs, chapman_state
 from ..motion.heating import stagnation_heat_flux
 from ..motion.integrate import Event, IntegrationError, Trajectory, event, integrate
@@ -492,23 +493,21 @@ def map_csv(cells: list[dict[str, Any]]) -> str:
     return tables.csv_text(MAP_HEADER, rows)
 
 
-def render_map(cells: list[dict[str, Any]], fmt: str = "png", dpi: int = 120) -> bytes:
+def render_map(cells: list[dict[str, Any]], fmt: str = "png",
+               dpi: int = SIMULATE_DPI) -> bytes:
     """One panel per L/D: log10 |second order / spherical - 1| of the peak load over the
     speed ratio and |gamma1|, contours at 2% (white) and 7% (red), a dot on every cell outside
     the verdict's domain (deterministic bytes)."""
     import io
 
     import matplotlib
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
     from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
-    from ..writers.plot import METADATA
+    from ..writers.plot import METADATA, new_figure
 
     lifts = sorted({c["E"] for c in cells})
     with matplotlib.rc_context({"svg.hashsalt": "glidecli-second-order", "font.size": 8}):
-        fig = Figure(figsize=(4.6 * len(lifts), 4.2), dpi=dpi)
-        FigureCanvasAgg(fig)
+        fig = new_figure(dpi, (4.6 * len(lifts), 4.2))
         axes = fig.subplots(1, len(lifts), squeeze=False)[0]
         for ax, E in zip(axes, lifts):
             mine = [c for c in cells if c["E"] == E]
