@@ -341,8 +341,8 @@ def fig24(fig: Ranges, const: Constants) -> FigureResult:
               Curve(np.empty(0), np.empty(0), "exact, Eq. (93)", style=DASHDOT, guide=True)]
     result = long_table(24, tuple(blocks[0]), blocks, curves + exact + styles, notes)
     result.marks = marks
-    dev, at, K_L = worst
-    result.note = (f"Eq. (95) is {100 * dev:.1f}% above Eq. (93) at "
+    largest, at, K_L = worst
+    result.note = (f"Eq. (95) is {100 * largest:.1f}% above Eq. (93) at "
                    f"$|\\gamma_1|$ = {display_number(abs(at))}\u00b0, $K_L$ = "
                    f"{display_number(K_L)}. $\\eta_1$ = {display_number(eta1)}; $\\xi_2$ = 1 is "
                    f"{lam / FT_PER_MILE:.3g} mi; gravity neglected.")

@@ -3,7 +3,12 @@
 an isothermal layer to 20 km.  Used for the density of Fig. 6."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray
 
 FT = 0.3048                      # m per ft
 SLUG_PER_FT3 = 0.0019403203      # slug/ft^3 per kg/m^3
@@ -16,7 +21,7 @@ H_TOP = 20000.0                  # m geopotential: the isothermal layer ends her
 RHO0 = P0 / (R_AIR * T0)         # 1.2250 kg/m^3
 
 
-def density_ratio(h_ft):
+def density_ratio(h_ft: ArrayLike) -> FloatArray:
     """sigma = rho / rho0 of the standard atmosphere (the density of Fig. 6, Sec. 4.4):
     sigma = (T/T0)^(g0/(R L) - 1) in the troposphere (T = T0 - L H, L = 6.5 K/km), times
     exp(-g0 (H - 11 km) / (R T11)) in the isothermal layer above it (H geopotential).
@@ -46,7 +51,7 @@ def density_ratio(h_ft):
     return trop * strat
 
 
-def density_slug_ft3(h_ft):
+def density_slug_ft3(h_ft: ArrayLike) -> FloatArray:
     """The density of the standard atmosphere, rho = rho0 sigma (:func:`density_ratio`).
 
     Parameters

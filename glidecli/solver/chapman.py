@@ -64,11 +64,15 @@ Z = 0 (an entry from vacuum): it starts from the entry density, Z1 > 0.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray
 
-def speed_ratio(V, gamma, g, r):
+
+def speed_ratio(V: ArrayLike, gamma: ArrayLike, g: float, r: float) -> FloatArray:
     """Eq. (C4): u = V cos gamma / sqrt(g r).
 
     Parameters
@@ -88,7 +92,7 @@ def speed_ratio(V, gamma, g, r):
     return np.asarray(V, dtype=float) * np.cos(gamma) / math.sqrt(g * r)
 
 
-def density_group(rho, u, beta, r, H):
+def density_group(rho: ArrayLike, u: ArrayLike, beta: float, r: float, H: float) -> FloatArray:
     """Eq. (C5): Z = (rho / (2 beta)) sqrt(r H) u.
 
     Parameters
@@ -110,12 +114,12 @@ def density_group(rho, u, beta, r, H):
     return np.asarray(rho, dtype=float) / (2.0 * beta) * math.sqrt(r * H) * np.asarray(u)
 
 
-def density(Z, u, beta, r, H):
+def density(Z: ArrayLike, u: ArrayLike, beta: float, r: float, H: float) -> FloatArray:
     """Eq. (C5) inverted: rho = 2 beta Z / (sqrt(r H) u) [kg/m^3]."""
     return 2.0 * beta * np.asarray(Z, dtype=float) / (math.sqrt(r * H) * np.asarray(u))
 
 
-def flight_path_sine(u, Z, dZ, k):
+def flight_path_sine(u: ArrayLike, Z: ArrayLike, dZ: ArrayLike, k: float) -> FloatArray:
     """Eq. (C7): sin gamma = (Z' - Z/u) / k, k = sqrt(r/H).
 
     Parameters
@@ -133,13 +137,14 @@ def flight_path_sine(u, Z, dZ, k):
     return (np.asarray(dZ, dtype=float) - np.asarray(Z) / np.asarray(u)) / k
 
 
-def cosine(sine):
+def cosine(sine: ArrayLike) -> FloatArray:
     """cos gamma = sqrt((1 - s)(1 + s)) for |gamma| <= pi/2 (0 past the vertical)."""
     s = np.clip(np.asarray(sine, dtype=float), -1.0, 1.0)
     return np.sqrt((1.0 - s) * (1.0 + s))
 
 
-def second_derivative(u, Z, dZ, k, E, gravity=True):
+def second_derivative(u: float, Z: float, dZ: float, k: float, E: float,
+                      gravity: bool = True) -> float:
     """Eq. (C8) solved for Z'': Z'' = [(Z' - Z/u) + (1 - u^2) cos^4 gamma / (u Z)
     - k E cos^3 gamma] / u, cos gamma from Eq. (C7).
 
@@ -165,12 +170,12 @@ def second_derivative(u, Z, dZ, k, E, gravity=True):
     return ((dZ - Z / u) + weight - k * E * c2 * c) / u
 
 
-def path_curvature(u, Z, dZ, d2Z):
+def path_curvature(u: float, Z: float, dZ: float, d2Z: float) -> float:
     """The derivative of Eq. (C7) times k: k cos gamma dgamma/du = Z'' - Z'/u + Z/u^2."""
     return d2Z - dZ / u + Z / (u * u)
 
 
-def deceleration(u, Z, cos_gamma, k):
+def deceleration(u: ArrayLike, Z: ArrayLike, cos_gamma: ArrayLike, k: float) -> FloatArray:
     """D / (m g) = k u Z / cos^2 gamma (from Eqs. C4-C5 with D/m = rho V^2 / (2 beta)).
 
     Parameters
@@ -188,7 +193,7 @@ def deceleration(u, Z, cos_gamma, k):
     return k * np.asarray(u) * np.asarray(Z) / np.asarray(cos_gamma) ** 2
 
 
-def log_deceleration_slope(u, Z, dZ, d2Z, k):
+def log_deceleration_slope(u: float, Z: float, dZ: float, d2Z: float, k: float) -> float:
     """d ln(D/(m g))/du = Z'/Z + 1/u + 2 tan gamma dgamma/du (differentiating the
     deceleration above, dgamma/du from :func:`path_curvature`): its zero, rising as u falls
     past the pulse, is the peak of the deceleration (and of the load factor)."""
@@ -197,14 +202,14 @@ def log_deceleration_slope(u, Z, dZ, d2Z, k):
     return dZ / Z + 1.0 / u + 2.0 * s * path_curvature(u, Z, dZ, d2Z) / (k * c * c)
 
 
-def heat_flux_group(u, Z, cos_gamma):
+def heat_flux_group(u: ArrayLike, Z: ArrayLike, cos_gamma: ArrayLike) -> FloatArray:
     """The Sutton-Graves heat flux k_sg sqrt(rho/R_n) V^3 over its constant
     k_sg sqrt(2 beta / (R_n sqrt(r H))) (g r)^(3/2): sqrt(Z/u) u^3 / cos^3 gamma."""
     return np.sqrt(np.asarray(Z) / np.asarray(u)) * np.asarray(u) ** 3 / np.asarray(
         cos_gamma) ** 3
 
 
-def log_heat_flux_slope(u, Z, dZ, d2Z, k):
+def log_heat_flux_slope(u: float, Z: float, dZ: float, d2Z: float, k: float) -> float:
     """d ln q/du = Z'/(2 Z) + 5/(2 u) + 3 tan gamma dgamma/du (:func:`heat_flux_group`):
     its zero is the peak of the heat flux."""
     s = float(flight_path_sine(u, Z, dZ, k))
@@ -212,24 +217,24 @@ def log_heat_flux_slope(u, Z, dZ, d2Z, k):
     return 0.5 * dZ / Z + 2.5 / u + 3.0 * s * path_curvature(u, Z, dZ, d2Z) / (k * c * c)
 
 
-def time_rate(u, Z, cos_gamma):
+def time_rate(u: float, Z: float, cos_gamma: float) -> float:
     """Eq. (C6): dt/du in units of sqrt(H/g): -cos gamma / (u Z)."""
     return -cos_gamma / (u * Z)
 
 
-def range_rate(Z, cos_gamma, k):
+def range_rate(Z: float, cos_gamma: float, k: float) -> float:
     """d theta/du = (V cos gamma / r) dt/du = -cos gamma / (k Z): the central angle
     (downrange over the reference radius)."""
     return -cos_gamma / (k * Z)
 
 
-def heat_load_rate(u, Z, cos_gamma):
+def heat_load_rate(u: float, Z: float, cos_gamma: float) -> float:
     """dQ/du over the constant of :func:`heat_flux_group` times sqrt(H/g):
     the heat flux times Eq. (C6), -u^(3/2) / (sqrt(Z) cos^2 gamma)."""
     return -u * math.sqrt(u / Z) / (cos_gamma * cos_gamma)
 
 
-def initial_state(u1, Z1, gamma1, k):
+def initial_state(u1: float, Z1: float, gamma1: float, k: float) -> tuple[float, float]:
     """The entry state (Z1, Z1') of Eq. (C8): Z1' = Z1/u1 + k sin gamma1 (Eq. C7).
 
     Parameters
@@ -251,14 +256,14 @@ def initial_state(u1, Z1, gamma1, k):
     return Z1, Z1 / u1 + k * math.sin(gamma1)
 
 
-def gravity_free_Z(u, u1, Z1, gamma1, k):
+def gravity_free_Z(u: ArrayLike, u1: float, Z1: float, gamma1: float, k: float) -> FloatArray:
     """Eq. (C8) without gravity and centrifugal term at zero lift, integrated in closed form:
     sin gamma = sin gamma1 and Z = u (Z1/u1 + k sin gamma1 ln(u/u1)) (Allen and Eggers)."""
     u = np.asarray(u, dtype=float)
     return u * (Z1 / u1 + k * math.sin(gamma1) * np.log(u / u1))
 
 
-def gravity_free_peak(u1, Z1, gamma1, k):
+def gravity_free_peak(u1: float, Z1: float, gamma1: float, k: float) -> tuple[float, float]:
     """The deceleration peak of :func:`gravity_free_Z`: (u*, (D/(m g))_max) with
     u* = u1 exp(-1/2 - a/b), a = Z1/u1, b = k sin gamma1, and
     D/(m g) = k^2 |sin gamma1| u*^2 / (2 cos^2 gamma1): V1^2 |sin gamma1| exp(-2 a / b) /
@@ -268,18 +273,18 @@ def gravity_free_peak(u1, Z1, gamma1, k):
     return u_star, -0.5 * k * b * u_star ** 2 / math.cos(gamma1) ** 2
 
 
-def equilibrium_glide_Z(u, k, E):
+def equilibrium_glide_Z(u: ArrayLike, k: float, E: float) -> FloatArray:
     """Chapman's equilibrium glide (Z'' and Z' - Z/u neglected, cos gamma = 1 in Eq. C8):
     Z_II = (1 - u^2) / (u k E)."""
     u = np.asarray(u, dtype=float)
     return (1.0 - u * u) / (u * k * E)
 
 
-def altitude_exponential(rho, rho0, H):
+def altitude_exponential(rho: ArrayLike, rho0: float, H: float) -> FloatArray:
     """The exponential atmosphere inverted: h = H ln(rho0 / rho) [m]."""
     return H * np.log(rho0 / np.asarray(rho, dtype=float))
 
 
-def speed(u, cos_gamma, g, r):
+def speed(u: ArrayLike, cos_gamma: ArrayLike, g: float, r: float) -> FloatArray:
     """Eq. (C4) inverted: V = u sqrt(g r) / cos gamma [m/s]."""
     return np.asarray(u) * math.sqrt(g * r) / np.asarray(cos_gamma)

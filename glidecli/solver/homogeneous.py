@@ -7,18 +7,24 @@ closed forms and quadratures; the numerical integrations that check them are in
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .atmosphere import FT as M_PER_FT
 from .atmosphere import H_TOP, density_slug_ft3
 from .numerics import bisect, cumulative_integral, integrate_panels
 
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray, FloatOrArray
+
 HALF_PI = 0.5 * np.pi
 H_TOP_FT = H_TOP / M_PER_FT       # 65,616.8 ft: the top of the standard atmosphere of Fig. 6
 
 
 # --------------------------------------------------------------------------- Sec. 4.2
-def log_tan_half(gamma):
+def log_tan_half(gamma: ArrayLike) -> FloatArray:
     """ln|tan(pi/4 + gamma/2)|, the logarithm in Eq. (34), read with the modulus (per E6).
 
     Computed as asinh(tan gamma), the same function, which stays accurate near gamma = 0.
@@ -36,7 +42,7 @@ def log_tan_half(gamma):
     return np.arcsinh(np.tan(gamma))
 
 
-def asymptote_function(gamma):
+def asymptote_function(gamma: ArrayLike) -> FloatArray:
     """sin(g)/cos^2(g) + ln tan(pi/4 + g/2): the right side of the asymptote equation (Sec. 4.2,
     after Eq. 34; logarithm per E6).  Strictly increasing from -inf to +inf on (-pi/2, pi/2).
 
@@ -54,7 +60,7 @@ def asymptote_function(gamma):
     return np.sin(gamma) / c**2 + log_tan_half(gamma)
 
 
-def velocity_zero_lift(gamma, C):
+def velocity_zero_lift(gamma: ArrayLike, C: ArrayLike) -> FloatArray:
     """Eq. (34): u(gamma) = 1 / sqrt([C - ln tan(pi/4 + gamma/2)] cos^2 gamma - sin gamma),
     with the logarithm of the modulus (corrected per E6).
 
@@ -82,7 +88,7 @@ def velocity_zero_lift(gamma, C):
     return np.where(vertical, 1.0, u)
 
 
-def asymptotic_inclination(C):
+def asymptotic_inclination(C: ArrayLike) -> FloatArray:
     """gamma_a(C): the root of C = sin g / cos^2 g + ln tan(pi/4 + g/2) (Sec. 4.2, Fig. 2).
 
     The right side is strictly increasing on (-pi/2, pi/2), so the root is unique; it is found
@@ -100,7 +106,7 @@ def asymptotic_inclination(C):
     """
     C = np.asarray(C, dtype=float)
 
-    def f(t):   # asymptote_function written in t = tan(gamma)
+    def f(t: FloatArray) -> FloatArray:   # asymptote_function written in t = tan(gamma)
         return t * np.sqrt(1.0 + t * t) + np.arcsinh(t) - C
 
     bound = np.sqrt(np.abs(C)) + 1.0 + np.abs(C)   # |f(t) + C| > |C| at |t| = bound
@@ -110,7 +116,7 @@ def asymptotic_inclination(C):
     return np.arctan(np.where(C == 0, 0.0, root))
 
 
-def path_horizontal_launch(gamma, u1):
+def path_horizontal_launch(gamma: ArrayLike, u1: float) -> tuple[FloatArray, FloatArray]:
     """Eq. (35) integrated from a horizontal launch (xi1 = eta1 = 0, gamma1 = 0) down to each
     of ``gamma``: xi = int_gamma^0 u^2 dg, eta = int_gamma^0 u^2 tan g dg (negative), with u
     from Eq. (34) and C = 1/u1^2.
@@ -136,7 +142,7 @@ def path_horizontal_launch(gamma, u1):
     return xi, eta
 
 
-def drop_inclination(u1, eta_cut):
+def drop_inclination(u1: ArrayLike, eta_cut: float) -> FloatArray:
     """The inclination at which a horizontally launched body has fallen to ``eta_cut`` < 0
     (Eq. 35-2 integrated on 64 Gauss-Legendre panels, solved for gamma by bisection; the fall
     is monotonic in gamma).
@@ -155,7 +161,7 @@ def drop_inclination(u1, eta_cut):
     """
     C = 1.0 / np.asarray(u1, dtype=float) ** 2
 
-    def eta_at(g):
+    def eta_at(g: FloatArray) -> FloatArray:
         # eta(g) - eta_cut from 0 down to g, on 64 Gauss-Legendre panels
         edges = np.linspace(0.0, 1.0, 65) * g[..., None]
         vals = integrate_panels(
@@ -168,7 +174,7 @@ def drop_inclination(u1, eta_cut):
     return bisect(eta_at, lo, hi, iterations=80)
 
 
-def limiting_distance(u1, panels=40, order=16):
+def limiting_distance(u1: ArrayLike, panels: int = 40, order: int = 16) -> FloatArray:
     """Fig. 4: xi_lim = int_{-pi/2}^0 u^2 dgamma for a horizontal launch (Eq. 35-1 in the limit
     gamma -> -pi/2, where the path turns vertical; per E6), with C = 1/u1^2.
 
@@ -201,7 +207,7 @@ def limiting_distance(u1, panels=40, order=16):
 
 
 # --------------------------------------------------------------------------- Sec. 4.4
-def A_function(u):
+def A_function(u: ArrayLike) -> FloatArray:
     """Eq. (41): A(u) = 1/2 ln(1 + u^4), the integral of 2u^3/(1 + u^4) from 0 (Eq. 39).
 
     Parameters
@@ -218,7 +224,7 @@ def A_function(u):
     return 0.5 * np.log1p(u**4)
 
 
-def B_function(u):
+def B_function(u: ArrayLike) -> FloatArray:
     """Eq. (42) with the continuous arctangent branch (corrected per E7):
     B(u) = (1/sqrt2) [atan2(sqrt2 u, 1 - u^2) - 1/2 ln((1 + u^2 + sqrt2 u)/(1 + u^2 - sqrt2 u))].
 
@@ -240,14 +246,14 @@ def B_function(u):
             - 0.5 * np.log((1.0 + u**2 + r2 * u) / (1.0 + u**2 - r2 * u))) / r2
 
 
-def max_lift_to_drag(CD0, K):
+def max_lift_to_drag(CD0: FloatOrArray, K: FloatOrArray) -> FloatArray:
     """E_max = 1 / (2 sqrt(K C_D0)) (Sec. 4.4, after Eq. 38).
 
     Parameters
     ----------
-    CD0 : array_like
+    CD0 : float or ndarray
         [1] zero-lift drag coefficient of the parabolic polar, Eq. (20).
-    K : array_like
+    K : float or ndarray
         [1] induced-drag factor of the parabolic polar, Eq. (20).
 
     Returns
@@ -258,16 +264,17 @@ def max_lift_to_drag(CD0, K):
     return 1.0 / (2.0 * np.sqrt(K * CD0))
 
 
-def reference_speed_level(wing_loading, rho, CD0, K):
+def reference_speed_level(wing_loading: FloatOrArray, rho: ArrayLike, CD0: FloatOrArray,
+                          K: FloatOrArray) -> FloatArray:
     """V_R = sqrt(2 W / (rho S)) (K / C_D0)^(1/4), the reference speed of Sec. 4.4.
 
     Parameters
     ----------
-    wing_loading : array_like
+    wing_loading : float or ndarray
         [lb/ft^2] W / S (any consistent force per area).
     rho : array_like
         [slug/ft^3] air density (consistent with ``wing_loading``).
-    CD0, K : array_like
+    CD0, K : float or ndarray
         [1] coefficients of the parabolic polar, Eq. (20).
 
     Returns
@@ -278,7 +285,8 @@ def reference_speed_level(wing_loading, rho, CD0, K):
     return np.sqrt(2.0 * wing_loading / np.asarray(rho, dtype=float)) * (K / CD0) ** 0.25
 
 
-def level_deceleration(V1, V2, rho, wing_loading, CD0, K, g):
+def level_deceleration(V1: float, V2: float, rho: ArrayLike, wing_loading: float, CD0: float,
+                       K: float, g: float) -> tuple[FloatArray, FloatArray]:
     """Eqs. (43)-(44): distance and time to decelerate at constant altitude from V1 to V2,
     X2 - X1 = V_R^2 E_max / g [A(u1) - A(u2)],  t2 - t1 = V_R E_max / g [B(u1) - B(u2)],
     with u = V / V_R (B per E7).  Units follow the inputs.
@@ -312,13 +320,14 @@ def level_deceleration(V1, V2, rho, wing_loading, CD0, K, g):
 
 
 
-def lift_coefficient_level(wing_loading, rho, V):
+def lift_coefficient_level(wing_loading: FloatOrArray, rho: ArrayLike,
+                           V: ArrayLike) -> FloatArray:
     """Eq. (38): the lift coefficient of level flight, C_L u^2 sqrt(K/C_D0) = 1, that is
     C_L = 2 (W/S) / (rho V^2) (lift equal to the weight).
 
     Parameters
     ----------
-    wing_loading : array_like
+    wing_loading : float or ndarray
         [lb/ft^2] W / S.
     rho : array_like
         [slug/ft^3] air density.
@@ -333,7 +342,7 @@ def lift_coefficient_level(wing_loading, rho, V):
     return 2.0 * wing_loading / (np.asarray(rho, dtype=float) * np.asarray(V, dtype=float) ** 2)
 
 
-def altitude_of_density(rho):
+def altitude_of_density(rho: ArrayLike) -> FloatArray:
     """The geopotential altitude [ft] at which the standard atmosphere of Fig. 6 has the
     density ``rho`` [slug/ft^3] (bisection on :func:`.atmosphere.density_slug_ft3`, which
     decreases with the altitude); NaN outside 0-65,616 ft.
@@ -358,21 +367,21 @@ def altitude_of_density(rho):
     return np.where(inside, h, np.nan)
 
 
-def _slope_A(u):
+def _slope_A(u: ArrayLike) -> FloatArray:
     """d/dV_R [V_R^2 A(V/V_R)] / V_R = 2 A(u) - u A'(u) = ln(1 + u^4) - 2 u^4/(1 + u^4)
     (Eq. 41); it falls on (0, 1) and rises beyond, its minimum ln 2 - 1 at u = 1."""
     u4 = np.asarray(u, dtype=float) ** 4
     return np.log1p(u4) - 2.0 * u4 / (1.0 + u4)
 
 
-def _slope_B(u):
+def _slope_B(u: ArrayLike) -> FloatArray:
     """d/dV_R [V_R B(V/V_R)] = B(u) - u B'(u) = B(u) - 2 u^3/(1 + u^4) (Eq. 42, per E7); it
     falls on (0, 1) and rises beyond, its minimum at u = 1."""
     u = np.asarray(u, dtype=float)
     return B_function(u) - 2.0 * u**3 / (1.0 + u**4)
 
 
-def optimal_final_speed_ratio(V1, V2):
+def optimal_final_speed_ratio(V1: float, V2: float) -> tuple[float, float]:
     """The u2 = V2/V_R at which the deceleration distance (Eq. 43) and time (Eq. 44) from V1
     to V2 are largest over V_R, i.e. over the altitude (V_R of Sec. 4.4 grows as the density
     falls).
@@ -395,13 +404,15 @@ def optimal_final_speed_ratio(V1, V2):
         [1] V2/V_R at the largest time, Eq. (44).
     """
     r = float(V1) / float(V2)
-    out = []
-    for slope in (_slope_A, _slope_B):
-        out.append(float(bisect(lambda u2, s=slope: s(r * u2) - s(u2), 1.0 / r, 1.0)))
-    return tuple(out)
+
+    def root(slope: Callable[[ArrayLike], FloatArray]) -> float:
+        return float(bisect(lambda u2: slope(r * u2) - slope(u2), 1.0 / r, 1.0))
+
+    return root(_slope_A), root(_slope_B)
 
 
-def deceleration_maxima(V1, V2, wing_loading, CD0, K):
+def deceleration_maxima(V1: float, V2: float, wing_loading: float, CD0: float,
+                        K: float) -> tuple[float, float]:
     """The altitudes [ft] of the standard atmosphere at which the level-flight deceleration
     distance (Eq. 43) and time (Eq. 44) from V1 to V2 are largest (:func:
     `optimal_final_speed_ratio`, then V_R = V2/u2 and the density of that V_R).
@@ -429,7 +440,7 @@ def deceleration_maxima(V1, V2, wing_loading, CD0, K):
     return float(h[0]), float(h[1])
 
 
-def stall_altitude(V2, wing_loading, CL_max):
+def stall_altitude(V2: float, wing_loading: float, CL_max: float) -> float:
     """The altitude [ft] above which level flight at V2 needs C_L > ``CL_max`` (Eq. 38: C_L
     grows as the density falls): where rho = 2 (W/S) / (C_L,max V2^2).
 

@@ -5,10 +5,17 @@ whole arrays at once.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 import numpy as np
 
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray
 
-def bisect(fun, lo, hi, iterations=200, xtol=0.0):
+
+def bisect(fun: Callable[[FloatArray], FloatArray], lo: ArrayLike, hi: ArrayLike,
+           iterations: int = 200, xtol: float = 0.0) -> FloatArray:
     """Roots of ``fun`` in the brackets ``[lo, hi]`` (arrays), by vectorised bisection.
 
     ``fun(lo)`` and ``fun(hi)`` must differ in sign element-wise; a bracket where they do not is
@@ -33,17 +40,18 @@ def bisect(fun, lo, hi, iterations=200, xtol=0.0):
     return 0.5 * (lo + hi)
 
 
-_GL_CACHE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+_GL_CACHE: dict[int, tuple[FloatArray, FloatArray]] = {}
 
 
-def gauss_legendre(n):
+def gauss_legendre(n: int) -> tuple[FloatArray, FloatArray]:
     """Nodes and weights of the n-point Gauss-Legendre rule on [-1, 1] (cached)."""
     if n not in _GL_CACHE:
         _GL_CACHE[n] = np.polynomial.legendre.leggauss(n)
     return _GL_CACHE[n]
 
 
-def integrate_panels(fun, edges, order=12):
+def integrate_panels(fun: Callable[[FloatArray], FloatArray], edges: ArrayLike,
+                     order: int = 12) -> FloatArray:
     """Integral of ``fun`` over each panel ``[edges[..., i], edges[..., i+1]]``.
 
     ``edges`` has shape (..., m+1); the result has shape (..., m).  ``fun`` receives an array
@@ -58,7 +66,8 @@ def integrate_panels(fun, edges, order=12):
     return np.sum(fun(nodes) * w * half, axis=-1)
 
 
-def cumulative_integral(fun, points, order=12, subdivide=4):
+def cumulative_integral(fun: Callable[[FloatArray], FloatArray], points: ArrayLike,
+                        order: int = 12, subdivide: int = 4) -> FloatArray:
     """Running integral of ``fun`` from ``points[..., 0]`` to each of ``points`` (vectorised).
 
     Each interval between neighbouring points is split into ``subdivide`` panels integrated by

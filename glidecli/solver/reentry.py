@@ -22,11 +22,15 @@ in altitude) are in :mod:`glidecli.motion.equations`.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.special import expi
 
 from .numerics import bisect
+
+if TYPE_CHECKING:
+    from .types import ArrayLike, BoolArray, FloatArray
 
 EULER_GAMMA = float(np.euler_gamma)
 _ASYMPTOTIC_FROM = 50.0          # exp(-x) Ei(x) by its asymptotic series beyond this
@@ -34,7 +38,7 @@ _ASYMPTOTIC_TERMS = 60
 
 
 # --------------------------------------------------------------------------- Ei, scaled
-def _asymptotic_sum(x, start):
+def _asymptotic_sum(x: ArrayLike, start: int) -> FloatArray:
     """sum_{k >= start} k! / x^k (divergent asymptotic series, summed while its terms fall;
     for x >= 50 the smallest term is below 1e-20 of the first)."""
     x = np.asarray(x, dtype=float)
@@ -52,7 +56,7 @@ def _asymptotic_sum(x, start):
     return total
 
 
-def expi_scaled(x):
+def expi_scaled(x: ArrayLike) -> FloatArray:
     """exp(-x) Ei(x) for x > 0, without overflow (Ei of Eq. 67, convention E16).
 
     Direct product up to x = 50; beyond, the asymptotic series exp(-x) Ei(x) = sum k!/x^(k+1).
@@ -77,7 +81,7 @@ def expi_scaled(x):
     return np.where(big, _asymptotic_sum(xb, 0) / xb, direct)
 
 
-def expi_scaled_excess(x):
+def expi_scaled_excess(x: ArrayLike) -> FloatArray:
     """x exp(-x) Ei(x) - 1 for x > 0: the gravity part of Eq. (73) (it tends to 1/x + 2/x^2
     + ... as x -> infinity, where the direct difference would cancel).
 
@@ -102,7 +106,7 @@ def expi_scaled_excess(x):
 
 
 # --------------------------------------------------------------------------- Eqs. (63)-(68)
-def integration_constant(eps1, pi1):
+def integration_constant(eps1: ArrayLike, pi1: ArrayLike) -> FloatArray:
     """C of Eq. (66) from the entry state: C = eps1 exp(pi1) - Ei(pi1), exact (corrected per
     E17: Eq. 68 is only its small eps1 pi1 form).
 
@@ -122,7 +126,7 @@ def integration_constant(eps1, pi1):
     return eps1 * np.exp(pi1) - expi(pi1)
 
 
-def integration_constant_approx(u1, eta1, K_B):
+def integration_constant_approx(u1: ArrayLike, eta1: float, K_B: float) -> FloatArray:
     """Eq. (68), corrected per E17: C = u1^2/2 + eta1 - gamma_E - ln K_B, the small-pi1 form
     of :func:`integration_constant` (what must be small is eps1 pi1).
 
@@ -143,7 +147,7 @@ def integration_constant_approx(u1, eta1, K_B):
     return 0.5 * np.asarray(u1, dtype=float) ** 2 + eta1 - EULER_GAMMA - np.log(K_B)
 
 
-def entry_energy(C, pi1):
+def entry_energy(C: ArrayLike, pi1: ArrayLike) -> FloatArray:
     """eps1 = u1^2/2 at the entry point pi1 for the constant C: Eq. (66) at pi1.
 
     Parameters
@@ -162,7 +166,7 @@ def entry_energy(C, pi1):
 
 
 # --------------------------------------------------------------------------- heavy body
-def energy(pi, C):
+def energy(pi: ArrayLike, C: ArrayLike) -> FloatArray:
     """Eq. (66): eps = [C + Ei(pi)] exp(-pi) = C exp(-pi) + exp(-pi) Ei(pi) (scaled form).
 
     Parameters
@@ -187,7 +191,7 @@ def energy(pi, C):
     return np.where(big, C * np.exp(-pi) + expi_scaled(pi), direct)
 
 
-def velocity(pi, C):
+def velocity(pi: ArrayLike, C: ArrayLike) -> FloatArray:
     """Eq. (69): u = sqrt(2 [C + Ei(pi)] exp(-pi)).
 
     Parameters
@@ -206,7 +210,7 @@ def velocity(pi, C):
     return np.where(eps > 0, np.sqrt(2.0 * np.where(eps > 0, eps, 1.0)), np.nan)
 
 
-def velocity_ratio(pi, C):
+def velocity_ratio(pi: ArrayLike, C: ArrayLike) -> FloatArray:
     """u / sqrt(2C) of Eq. (69), the ordinate of Figs. 12-13: sqrt(eps / C).
 
     Parameters
@@ -227,7 +231,7 @@ def velocity_ratio(pi, C):
     return np.where(ok, np.sqrt(np.where(ok, eps, 1.0) / C), np.nan)
 
 
-def deceleration(pi, C):
+def deceleration(pi: ArrayLike, C: ArrayLike) -> FloatArray:
     """Eqs. (72)-(73): alpha = eps pi - 1 = pi [C + Ei(pi)] exp(-pi) - 1, written as
     C pi exp(-pi) + [pi exp(-pi) Ei(pi) - 1] (no cancellation at large pi).
 
@@ -250,7 +254,7 @@ def deceleration(pi, C):
     return np.where(eps > 0, alpha, np.nan)
 
 
-def velocity_max_residual(pi, C):
+def velocity_max_residual(pi: ArrayLike, C: ArrayLike) -> FloatArray:
     """Eq. (70) times exp(-pi): 1/pi - exp(-pi) Ei(pi) - C exp(-pi).
 
     Parameters
@@ -270,7 +274,7 @@ def velocity_max_residual(pi, C):
     return 1.0 / pi - expi_scaled(pi) - C * np.exp(-pi)
 
 
-def velocity_max_point(C):
+def velocity_max_point(C: ArrayLike) -> FloatArray:
     """pi at the velocity maximum: the root of Eq. (70), C = exp(pi)/pi - Ei(pi) (Fig. 14).
 
     The right side falls monotonically from +inf to -inf (its derivative is -exp(pi)/pi^2),
@@ -295,7 +299,7 @@ def velocity_max_point(C):
     return np.exp(s)
 
 
-def velocity_max(C):
+def velocity_max(C: ArrayLike) -> FloatArray:
     """Eq. (71): u_max = sqrt(2 / pi) at the root of Eq. (70) (Fig. 15).
 
     Parameters
@@ -311,7 +315,7 @@ def velocity_max(C):
     return np.sqrt(2.0 / velocity_max_point(C))
 
 
-def deceleration_max_residual(d, C):
+def deceleration_max_residual(d: ArrayLike, C: ArrayLike) -> FloatArray:
     """Eq. (74) at pi = 1 + d, times exp(-pi): 1/d - exp(-pi) Ei(pi) - C exp(-pi).
 
     Parameters
@@ -331,7 +335,7 @@ def deceleration_max_residual(d, C):
     return 1.0 / d - expi_scaled(p) - C * np.exp(-p)
 
 
-def deceleration_max_excess(C):
+def deceleration_max_excess(C: ArrayLike) -> FloatArray:
     """pi - 1 at the deceleration maximum: Eq. (74), C = exp(pi)/(pi - 1) - Ei(pi), root
     pi > 1 (d alpha/d pi = eps (1 - pi) + 1 > 0 for pi <= 1, so there is none below).
 
@@ -362,7 +366,7 @@ def deceleration_max_excess(C):
     return np.exp(s)
 
 
-def deceleration_max_point(C):
+def deceleration_max_point(C: ArrayLike) -> FloatArray:
     """pi at the deceleration maximum, the root pi > 1 of Eq. (74) (Fig. 17).
 
     Parameters
@@ -378,7 +382,7 @@ def deceleration_max_point(C):
     return 1.0 + deceleration_max_excess(C)
 
 
-def deceleration_max(C):
+def deceleration_max(C: ArrayLike) -> FloatArray:
     """Eq. (75): alpha_max = 1/(pi - 1) at the root of Eq. (74) (Fig. 18).
 
     Parameters
@@ -395,7 +399,7 @@ def deceleration_max(C):
 
 
 # --------------------------------------------------------------------------- Fig. 19
-def maximum_above_sea_level(C, K_B):
+def maximum_above_sea_level(C: ArrayLike, K_B: ArrayLike) -> BoolArray:
     """Whether the deceleration maximum lies above sea level (sigma = 1, pi = K_B): K_B > 1
     and inequality (76), C - exp(K_B)/(K_B - 1) + Ei(K_B) > 0 (corrected per E18: the
     inequality alone also holds for K_B < 1, where there is no interior maximum).  Evaluated
@@ -417,7 +421,7 @@ def maximum_above_sea_level(C, K_B):
     return (K_B > 1.0) & (deceleration_max_point(C) < K_B)
 
 
-def inequality_76(C, K_B):
+def inequality_76(C: ArrayLike, K_B: ArrayLike) -> FloatArray:
     """The left side of inequality (76) as printed, times exp(-K_B) (scaled, same sign):
     C exp(-K_B) - 1/(K_B - 1) + exp(-K_B) Ei(K_B) (not the whole test, see E18).
 
@@ -439,7 +443,7 @@ def inequality_76(C, K_B):
     return np.where(one, np.nan, C * np.exp(-k) - 1.0 / (k - 1.0) + expi_scaled(k))
 
 
-def sea_level_deceleration(C, K_B):
+def sea_level_deceleration(C: ArrayLike, K_B: ArrayLike) -> FloatArray:
     """Eq. (77): alpha at sea level, K_B [C + Ei(K_B)] exp(-K_B) - 1 (Eq. 73 at pi = K_B).
 
     Parameters
@@ -457,7 +461,7 @@ def sea_level_deceleration(C, K_B):
     return deceleration(K_B, C)
 
 
-def largest_deceleration(C, K_B):
+def largest_deceleration(C: ArrayLike, K_B: ArrayLike) -> tuple[FloatArray, BoolArray, FloatArray]:
     """The envelope of Fig. 19: the largest deceleration along a path from high altitude
     (pi -> 0) to sea level (pi = K_B).  alpha increases with pi up to the root pi* of Eq. (74)
     and falls after it, so it is Eq. (75) where pi* < K_B (maximum above sea level, E18) and
@@ -486,7 +490,7 @@ def largest_deceleration(C, K_B):
     return alpha, ~above, np.where(above, 1.0 + d, K_B)
 
 
-def boundary_deceleration(K_B):
+def boundary_deceleration(K_B: ArrayLike) -> FloatArray:
     """The dot-dash line of Fig. 19, Eqs. (74) and (75) with pi = K_B, C eliminated:
     alpha = 1/(K_B - 1) for K_B > 1 (per E18).
 
@@ -505,7 +509,8 @@ def boundary_deceleration(K_B):
     return np.where(ok, 1.0 / np.where(ok, K_B - 1.0, 1.0), np.nan)
 
 
-def largest_deceleration_on_path(C, pi1, pi2):
+def largest_deceleration_on_path(C: ArrayLike, pi1: ArrayLike,
+                                 pi2: ArrayLike) -> tuple[FloatArray, FloatArray]:
     """The largest alpha (Eq. 73) over a path segment pi1 <= pi <= pi2: at the root of
     Eq. (74) if it lies inside (Eq. 75), else at the nearer end (alpha rises before the root
     and falls after it).
@@ -534,7 +539,7 @@ def largest_deceleration_on_path(C, pi1, pi2):
 
 
 # --------------------------------------------------------------------------- light body
-def light_velocity_ratio(pi):
+def light_velocity_ratio(pi: ArrayLike) -> FloatArray:
     """Eq. (80): u/sqrt(2C) = exp(-pi/2) (light body, gravity neglected).
 
     Parameters
@@ -550,7 +555,7 @@ def light_velocity_ratio(pi):
     return np.exp(-0.5 * np.asarray(pi, dtype=float))
 
 
-def light_velocity_ratio_altitude(eta, K_B):
+def light_velocity_ratio_altitude(eta: ArrayLike, K_B: ArrayLike) -> FloatArray:
     """Eq. (81): u/sqrt(2C) = exp[-(K_B/2) exp(-eta)] (Fig. 20).
 
     Parameters
@@ -569,7 +574,7 @@ def light_velocity_ratio_altitude(eta, K_B):
     return light_velocity_ratio(pi)
 
 
-def light_velocity_loss_altitude(eta, K_B):
+def light_velocity_loss_altitude(eta: ArrayLike, K_B: ArrayLike) -> FloatArray:
     """Eq. (81) as a loss: 1 - u/sqrt(2C) = -expm1[-(K_B/2) exp(-eta)] (Fig. 20's inset).
 
     Written with expm1 so that a loss far below 1 (the inset reaches 1e-7) keeps its digits,
@@ -591,7 +596,7 @@ def light_velocity_loss_altitude(eta, K_B):
     return -np.expm1(-0.5 * pi)
 
 
-def light_deceleration_ratio(pi):
+def light_deceleration_ratio(pi: ArrayLike) -> FloatArray:
     """Eq. (82), corrected per E19: alpha/C = pi exp(-pi) (light body; alpha, not a, and the
     gravity term -1 of Eq. 72 dropped with gravity).
 
@@ -609,7 +614,7 @@ def light_deceleration_ratio(pi):
     return pi * np.exp(-pi)
 
 
-def light_deceleration_ratio_altitude(eta, K_B):
+def light_deceleration_ratio_altitude(eta: ArrayLike, K_B: ArrayLike) -> FloatArray:
     """Eq. (83): alpha/C = K_B exp(-eta) exp[-K_B exp(-eta)] (Fig. 21; alpha per E19).
 
     Parameters
@@ -628,7 +633,7 @@ def light_deceleration_ratio_altitude(eta, K_B):
     return light_deceleration_ratio(pi)
 
 
-def light_largest_deceleration_ratio(K_B):
+def light_largest_deceleration_ratio(K_B: ArrayLike) -> FloatArray:
     """Eqs. (84)-(85): the largest alpha/C of a light body, 1/e at pi = 1 if K_B >= 1 (above
     sea level), else K_B exp(-K_B) at sea level.
 
@@ -646,7 +651,7 @@ def light_largest_deceleration_ratio(K_B):
     return np.where(K_B >= 1.0, np.exp(-1.0), light_deceleration_ratio(np.minimum(K_B, 1.0)))
 
 
-def light_deceleration_max_altitude(K_B):
+def light_deceleration_max_altitude(K_B: float) -> float:
     """Eq. (84): the altitude of the light body's deceleration maximum, pi = K_B sigma = 1,
     i.e. eta = ln K_B for K_B >= 1 (exactly 0 for K_B = 1: the maximum reaches sea level);
     NaN for K_B < 1, where the largest deceleration is the sea-level value (Eq. 85).
@@ -665,7 +670,7 @@ def light_deceleration_max_altitude(K_B):
     return math.log(K_B) if K_B >= 1.0 else math.nan
 
 
-def altitude_of(pi, K_B):
+def altitude_of(pi: ArrayLike, K_B: ArrayLike) -> FloatArray:
     """Eq. (63) solved for the altitude: eta = ln(K_B / pi), with eta = 0 exactly where
     pi = K_B (sea level; not rounded through the logarithm of a quotient).
 
@@ -686,7 +691,7 @@ def altitude_of(pi, K_B):
     return np.where(sea, 0.0, np.log(K_B / np.where(sea, 1.0, pi)))
 
 
-def light_integration_constant(eps1, pi1):
+def light_integration_constant(eps1: ArrayLike, pi1: ArrayLike) -> FloatArray:
     """The light-body constant of Eq. (78) from the entry state: C = eps1 exp(pi1); Eq. (79)
     C ~ u1^2/2 is its limit pi1 -> 0 (per E19).
 
@@ -706,7 +711,8 @@ def light_integration_constant(eps1, pi1):
 
 
 # --------------------------------------------------------------------------- Sec. 5.3.2
-def variable_geometry_coordinates(sigma, u, K_B1, x):
+def variable_geometry_coordinates(sigma: ArrayLike, u: ArrayLike, K_B1: float,
+                                  x: float) -> tuple[FloatArray, FloatArray]:
     """Sec. 5.3.2 transformation (the first r is pi, E2; E20) for K_B = K_B1 / sigma^x,
     0 <= x < 1: pi = K_B1 sigma^(1-x) / (1-x), eps = (1-x) u^2/2.  With them Eqs. (62-3) and
     (72) become d eps/d pi + eps - 1/pi = 0 and alpha = eps pi - 1 exactly (Eqs. 65, 72).
@@ -733,7 +739,8 @@ def variable_geometry_coordinates(sigma, u, K_B1, x):
     return K_B1 * sigma ** (1.0 - x) / (1.0 - x), (1.0 - x) * 0.5 * u**2
 
 
-def variable_geometry_constant(u1, eta1, K_B1, x):
+def variable_geometry_constant(u1: ArrayLike, eta1: ArrayLike, K_B1: float,
+                               x: float) -> FloatArray:
     """The exact constant C of the variable-geometry missile from its entry state:
     C = eps1 exp(pi1) - Ei(pi1) (Eq. 66 with the coordinates of
     :func:`variable_geometry_coordinates`; exact form of Eq. 86, E20).
@@ -760,7 +767,8 @@ def variable_geometry_constant(u1, eta1, K_B1, x):
     return integration_constant(eps1, pi1)
 
 
-def variable_geometry_constant_approx(u1, eta1, K_B1, x):
+def variable_geometry_constant_approx(u1: ArrayLike, eta1: float, K_B1: float,
+                                      x: float) -> FloatArray:
     """Eq. (86), corrected per E20: C = (1-x)(u1^2/2 + eta1) - gamma_E - ln(K_B1/(1-x)),
     valid for pi1 << 1 (which fails sooner as x grows).
 
@@ -784,7 +792,8 @@ def variable_geometry_constant_approx(u1, eta1, K_B1, x):
             - np.log(K_B1 / (1.0 - x)))
 
 
-def variable_geometry_largest_deceleration(x, K_B1, u1, eta1):
+def variable_geometry_largest_deceleration(x: float, K_B1: float, u1: float,
+                                           eta1: float) -> tuple[float, float, float]:
     """The largest alpha (Eq. 72) between the entry point and sea level of a missile with
     K_B = K_B1 / sigma^x (x = 0: constant geometry K_B1), from the transformed Eqs. (65),
     (73)-(75) (E20).
@@ -825,7 +834,7 @@ def variable_geometry_largest_deceleration(x, K_B1, u1, eta1):
     return float(alpha), float(at), C
 
 
-def deceleration_ratio(x, K_B1, u1, eta1):
+def deceleration_ratio(x: float, K_B1: float, u1: float, eta1: float) -> float:
     """Sec. 5.3.2: the exact ratio r of the largest deceleration (Eqs. 73-75 in the transformed
     coordinates) of the variable-geometry missile (K_B = K_B1/sigma^x) to that of the
     constant-geometry one (K_B = K_B1), same entry state and inclination; the report's rule of

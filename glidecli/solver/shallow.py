@@ -12,11 +12,16 @@ closed forms are in :mod:`glidecli.checks.shallow_sounding`, Eqs. (48) as a DAE 
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray, FloatOrArray
 
 
 # --------------------------------------------------------------------------- Eqs. (48)-(54)
-def shallow_altitude(u, K_L):
+def shallow_altitude(u: ArrayLike, K_L: float) -> FloatArray:
     """Eq. (49): the altitude of the shallow path at a given speed (Fig. 7).
 
     eta = ln K_L + 2 ln u, i.e. sigma = 1 / (K_L u^2) (lift equals weight, Eq. 48-4).
@@ -37,7 +42,7 @@ def shallow_altitude(u, K_L):
     return np.log(K_L) + 2.0 * np.log(u)
 
 
-def shallow_speed_at_altitude(eta, K_L):
+def shallow_speed_at_altitude(eta: ArrayLike, K_L: float) -> FloatArray:
     """Eq. (49) solved for the velocity: u = exp(eta / 2) / sqrt(K_L).
 
     At eta = 0 (sea level) this is u = 1 / sqrt(K_L), the lowest speed of a shallow path above
@@ -58,7 +63,7 @@ def shallow_speed_at_altitude(eta, K_L):
     return np.exp(0.5 * np.asarray(eta, dtype=float)) / np.sqrt(K_L)
 
 
-def shallow_altitude_above(u, K_L, eta_floor):
+def shallow_altitude_above(u: ArrayLike, K_L: float, eta_floor: float) -> FloatArray:
     """Eq. (49) along a curve that starts where the shallow path meets a floor (Fig. 7).
 
     At the floor speed u_f = exp(eta_floor / 2) / sqrt(K_L) (Eq. 49 inverted) the altitude is
@@ -86,7 +91,7 @@ def shallow_altitude_above(u, K_L, eta_floor):
     return np.where(u <= floor_speed, float(eta_floor), eta)
 
 
-def shallow_inclination(u, E):
+def shallow_inclination(u: ArrayLike, E: float) -> FloatArray:
     """Eq. (50): the inclination of the shallow path, gamma = -(1/E) 2 / (2 + u^2) (Fig. 8).
 
     Negative: the path descends.
@@ -107,7 +112,7 @@ def shallow_inclination(u, E):
     return -2.0 / (E * (2.0 + u * u))
 
 
-def alpha_function(u):
+def alpha_function(u: ArrayLike) -> FloatArray:
     """alpha(u) = -(2 ln u + u^2 / 2) of Eq. (51): xi / E = alpha(u) + const (Fig. 9; the
     caption's "e(u)").
 
@@ -125,7 +130,7 @@ def alpha_function(u):
     return -(2.0 * np.log(u) + 0.5 * u * u)
 
 
-def beta_function(u):
+def beta_function(u: ArrayLike) -> FloatArray:
     """beta(u) = 2 / u - u of Eq. (52): tau / E = beta(u) + const (Fig. 9).
 
     Parameters
@@ -142,7 +147,7 @@ def beta_function(u):
     return 2.0 / u - u
 
 
-def alpha_zero():
+def alpha_zero() -> float:
     """The speed where alpha(u) of Eq. (51) vanishes: 2 ln u + u^2/2 = 0, i.e. w e^(w/2) = 1
     with w = u^2, so u = sqrt(2 W(1/2)) = 0.83873 (W the Lambert function, principal branch).
 
@@ -156,7 +161,7 @@ def alpha_zero():
     return float(np.sqrt(2.0 * lambertw(0.5).real))
 
 
-def beta_zero():
+def beta_zero() -> float:
     """The speed where beta(u) = 2/u - u of Eq. (52) vanishes: u = sqrt(2).
 
     Returns
@@ -167,7 +172,7 @@ def beta_zero():
     return float(np.sqrt(2.0))
 
 
-def energy_invariant(xi, eta, u, E):
+def energy_invariant(xi: ArrayLike, eta: ArrayLike, u: ArrayLike, E: float) -> FloatArray:
     """The left side of Eq. (53), xi / E + eta + u^2 / 2: constant along a shallow path (the
     dimensionless form of Eq. 11).
 
@@ -190,7 +195,8 @@ def energy_invariant(xi, eta, u, E):
     return np.asarray(xi, dtype=float) / E + np.asarray(eta, dtype=float) + 0.5 * np.asarray(u) ** 2
 
 
-def time_invariant(tau, sigma, u, E, K_L):
+def time_invariant(tau: ArrayLike, sigma: ArrayLike, u: ArrayLike, E: float,
+                   K_L: float) -> FloatArray:
     """The left side of Eq. (54), tau / E - 2 sqrt(K_L sigma) + u: constant along a shallow
     path.
 
@@ -217,13 +223,14 @@ def time_invariant(tau, sigma, u, E, K_L):
 
 
 # --------------------------------------------------------------------------- Sec. 5.1.1-5.1.3
-def range_between(eta_i, eta_f, u_i, u_f, E):
+def range_between(eta_i: FloatOrArray, eta_f: FloatOrArray, u_i: ArrayLike, u_f: ArrayLike,
+                  E: float) -> FloatArray:
     """Eq. (55), corrected per E8 (the printed form has the wrong overall sign):
     xi_f - xi_i = E (eta_i - eta_f + (u_i^2 - u_f^2) / 2).
 
     Parameters
     ----------
-    eta_i, eta_f : array_like
+    eta_i, eta_f : float or ndarray
         [1] initial and final altitude over lambda.
     u_i, u_f : array_like
         [1] initial and final speed over sqrt(lambda g).
@@ -238,7 +245,8 @@ def range_between(eta_i, eta_f, u_i, u_f, E):
     return E * (eta_i - eta_f + 0.5 * (np.square(u_i) - np.square(u_f)))
 
 
-def time_between(sigma_i, sigma_f, u_i, u_f, E, K_L):
+def time_between(sigma_i: ArrayLike, sigma_f: ArrayLike, u_i: ArrayLike, u_f: ArrayLike, E: float,
+                 K_L: float) -> FloatArray:
     """Eq. (56), corrected per E9 (the second term is -E (u_f - u_i)):
     tau_f - tau_i = 2 E sqrt(K_L) (sqrt(sigma_f) - sqrt(sigma_i)) - E (u_f - u_i).
 
@@ -262,7 +270,7 @@ def time_between(sigma_i, sigma_f, u_i, u_f, E, K_L):
             - E * (np.asarray(u_f, dtype=float) - u_i))
 
 
-def range_quasi_steady(eta_1, eta_2, E):
+def range_quasi_steady(eta_1: ArrayLike, eta_2: ArrayLike, E: float) -> FloatArray:
     """Sec. 5.1.2, corrected per E10: xi_2 - xi_1 = E (eta_1 - eta_2) (kinetic-energy change
     neglected, i.e. the term (W/g) dV/dt of Eq. 3 dropped).
 
@@ -281,7 +289,7 @@ def range_quasi_steady(eta_1, eta_2, E):
     return E * (np.asarray(eta_1, dtype=float) - eta_2)
 
 
-def time_quasi_steady(sigma_1, sigma_2, E, K_L):
+def time_quasi_steady(sigma_1: ArrayLike, sigma_2: ArrayLike, E: float, K_L: float) -> FloatArray:
     """Sec. 5.1.2 (right as printed, E10):
     tau_2 - tau_1 = 2 E sqrt(K_L) (sqrt(sigma_2) - sqrt(sigma_1)).
 
@@ -302,7 +310,7 @@ def time_quasi_steady(sigma_1, sigma_2, E, K_L):
     return 2.0 * E * np.sqrt(K_L) * (np.sqrt(sigma_2) - np.sqrt(sigma_1))
 
 
-def range_hypervelocity(u_1, u_2, E):
+def range_hypervelocity(u_1: ArrayLike, u_2: ArrayLike, E: float) -> FloatArray:
     """Sec. 5.1.3, corrected per E10: xi_2 - xi_1 = (E / 2) (u_1^2 - u_2^2) (potential-energy
     change neglected, i.e. the term W sin(gamma) of Eq. 3 dropped).
 
@@ -321,7 +329,7 @@ def range_hypervelocity(u_1, u_2, E):
     return 0.5 * E * (np.square(u_1) - np.square(u_2))
 
 
-def time_hypervelocity(u_1, u_2, E):
+def time_hypervelocity(u_1: ArrayLike, u_2: ArrayLike, E: float) -> FloatArray:
     """Sec. 5.1.3, corrected per E10: tau_2 - tau_1 = E (u_1 - u_2).
 
     Parameters
@@ -340,16 +348,16 @@ def time_hypervelocity(u_1, u_2, E):
 
 
 # --------------------------------------------------------------------------- Eqs. (48) as a DAE
-def dae_inclination(u, sigma, K_D):
+def dae_inclination(u: FloatOrArray, sigma: FloatOrArray, K_D: float) -> FloatOrArray:
     """The algebraic inclination of Eqs. (48) as a DAE: gamma = -2 K_D u^2 sigma / (2 + u^2),
     from Eq. (48-3) and the time derivative of Eq. (48-4) (with sigma = 1 / (K_L u^2) it is
     Eq. 50).
 
     Parameters
     ----------
-    u : array_like
+    u : float or ndarray
         [1] speed over sqrt(lambda g).
-    sigma : array_like
+    sigma : float or ndarray
         [1] relative density exp(-eta), as integrated.
     K_D : float
         [1] drag factor, Eq. (46).

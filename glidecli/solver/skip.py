@@ -26,11 +26,16 @@ The equations of motion themselves (Eqs. 87-88, and the full Eqs. 45 they simpli
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray, FloatOrArray
 
 
 # --------------------------------------------------------------------------- helpers
-def entry_lift(K_L, eta1):
+def entry_lift(K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """s = K_L sigma1 = K_L exp(-eta1), the lift factor times the entry density (Eq. 90).
 
     Parameters
@@ -48,7 +53,7 @@ def entry_lift(K_L, eta1):
     return np.asarray(K_L, dtype=float) * np.exp(-np.asarray(eta1, dtype=float))
 
 
-def integration_constant(gamma1, K_L, eta1):
+def integration_constant(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """Eq. (90): C = K_L sigma1 - cos gamma1 (Sec. 5.4; not the C of Sec. 5.3, per E21).
 
     Parameters
@@ -68,7 +73,7 @@ def integration_constant(gamma1, K_L, eta1):
     return entry_lift(K_L, eta1) - np.cos(gamma1)
 
 
-def cos_difference(gamma, gamma1):
+def cos_difference(gamma: ArrayLike, gamma1: ArrayLike) -> FloatArray:
     """cos(gamma) - cos(gamma1) = -2 sin((gamma+gamma1)/2) sin((gamma-gamma1)/2), without the
     cancellation of the plain difference for nearby angles (the term of Eqs. 90-91).
 
@@ -86,14 +91,14 @@ def cos_difference(gamma, gamma1):
     return -2.0 * np.sin(0.5 * (gamma + gamma1)) * np.sin(0.5 * (gamma - gamma1))
 
 
-def lift_density(gamma, gamma1, s):
+def lift_density(gamma: ArrayLike, gamma1: ArrayLike, s: FloatOrArray) -> FloatArray:
     """K_L sigma = C + cos gamma = s + cos gamma - cos gamma1, Eq. (90), computed stably.
 
     Parameters
     ----------
     gamma, gamma1 : array_like
         [rad] path inclination and entrance angle.
-    s : array_like
+    s : float or ndarray
         [1] K_L sigma1 (:func:`entry_lift`).
 
     Returns
@@ -105,7 +110,7 @@ def lift_density(gamma, gamma1, s):
 
 
 # --------------------------------------------------------------------------- geometry
-def altitude(gamma, gamma1, K_L, eta1):
+def altitude(gamma: ArrayLike, gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """Eq. (91): eta = ln(K_L / (C + cos gamma)), written as
     eta = eta1 - ln(1 + (cos gamma - cos gamma1) / (K_L sigma1)), exact at entry and exit.
 
@@ -129,7 +134,7 @@ def altitude(gamma, gamma1, K_L, eta1):
     return np.asarray(eta1, dtype=float) - np.log1p(cos_difference(gamma, gamma1) / s)
 
 
-def lowest_altitude(gamma1, K_L, eta1):
+def lowest_altitude(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """Eq. (91) at gamma = 0 (the minimum altitude of the path, Sec. 5.4):
     eta_low = ln(K_L / (1 + C)), with 1 + C = K_L sigma1 + 2 sin^2(gamma1/2).
 
@@ -158,7 +163,7 @@ def lowest_altitude(gamma1, K_L, eta1):
     return np.log1p(ground_clearance_margin(gamma1, K_L, eta1) / one_plus_C)
 
 
-def ground_clearance_margin(gamma1, K_L, eta1):
+def ground_clearance_margin(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """K_L - (1 + C) = K_L (1 - sigma1) - (1 - cos gamma1) (Eqs. 90-91 at gamma = 0): positive
     when the path clears the ground (the condition K_L > 1 + C, corrected per E21); zero for a
     path grazing eta = 0.
@@ -182,7 +187,7 @@ def ground_clearance_margin(gamma1, K_L, eta1):
             - 2.0 * np.sin(0.5 * np.asarray(gamma1)) ** 2)
 
 
-def grazing_entrance_angle(K_L, eta1):
+def grazing_entrance_angle(K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """The entrance angle (< 0) whose path just touches the ground, from K_L = 1 + C (Sec. 5.4,
     after Eq. 91; corrected per E21):
     cos gamma1 = 1 - K_L (1 - sigma1), i.e. gamma1 = -2 arcsin(sqrt(K_L (1 - sigma1) / 2)).
@@ -206,7 +211,7 @@ def grazing_entrance_angle(K_L, eta1):
     return g
 
 
-def _log_ratio(gamma, gamma1, s):
+def _log_ratio(gamma: ArrayLike, gamma1: FloatOrArray, s: FloatOrArray) -> FloatArray:
     """L(gamma) = ln((k + t) / (k - t)) with t = tan(gamma/2), k = sqrt((1+C)/(1-C)): the
     logarithm of Eq. (93) (|t| < k on the path).  The small one of k -+ t is obtained from
     k^2 - t^2 = (1 + t^2)(C + cos gamma)/(1 - C), which Eq. (90) gives without cancellation."""
@@ -222,14 +227,15 @@ def _log_ratio(gamma, gamma1, s):
     return np.where(t <= 0, np.log(small) - np.log(big), np.log(big) - np.log(small))
 
 
-def _cot_factor(gamma1, s):
+def _cot_factor(gamma1: FloatOrArray, s: FloatOrArray) -> FloatArray:
     """C / sqrt(1 - C^2) with 1 - C^2 = (1 + C)(1 - C) (Eq. 93)."""
     one_plus_C = s + 2.0 * np.sin(0.5 * gamma1) ** 2
     C = one_plus_C - 1.0
     return C / np.sqrt(one_plus_C * (2.0 - one_plus_C))
 
 
-def range_exact(gamma, gamma1, K_L, eta1):
+def range_exact(gamma: ArrayLike, gamma1: FloatOrArray, K_L: ArrayLike,
+                eta1: ArrayLike) -> FloatArray:
     """Eq. (93) with xi1 = 0: xi = (gamma - gamma1) - C/sqrt(1 - C^2) [L(gamma) - L(gamma1)],
     L = ln|(tan(g/2) + k)/(tan(g/2) - k)|, k = sqrt((1+C)/(1-C)); exact within Eqs. (87)-(88)
     (dxi/dgamma = cos g / (cos g + C)).  Valid for |C| < 1.
@@ -238,7 +244,7 @@ def range_exact(gamma, gamma1, K_L, eta1):
     ----------
     gamma : array_like
         [rad] path inclination, from gamma1 to -gamma1.
-    gamma1 : array_like
+    gamma1 : float or ndarray
         [rad] entrance angle (< 0).
     K_L : array_like
         [1] lift factor, Eq. (47).
@@ -256,7 +262,7 @@ def range_exact(gamma, gamma1, K_L, eta1):
                                                          - _log_ratio(gamma1, gamma1, s))
 
 
-def phi_parameter(gamma1, K_L, eta1):
+def phi_parameter(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """phi = K_L sigma1 / sin^2 gamma1, the small parameter of Eq. (94) (per E22).
 
     Parameters
@@ -276,7 +282,8 @@ def phi_parameter(gamma1, K_L, eta1):
     return entry_lift(K_L, eta1) / np.sin(gamma1) ** 2
 
 
-def range_report(gamma, gamma1, K_L, eta1):
+def range_report(gamma: ArrayLike, gamma1: FloatOrArray, K_L: ArrayLike,
+                 eta1: ArrayLike) -> FloatArray:
     """Eq. (94), the report's approximation of Eq. (93) for phi << 1 (xi1 = 0; per E22):
     xi = gamma - gamma1 - cot(gamma1) ln abs((2+phi)/phi * ((1+phi) T1 - T)/((1+phi) T1 + T)),
     T = tan(gamma/2), T1 = tan(gamma1/2).  The sums are formed as phi T1 + (T1 -+ T) with
@@ -289,7 +296,7 @@ def range_report(gamma, gamma1, K_L, eta1):
     ----------
     gamma : array_like
         [rad] path inclination, from gamma1 to -gamma1.
-    gamma1 : array_like
+    gamma1 : float or ndarray
         [rad] entrance angle (< 0).
     K_L : array_like
         [1] lift factor, Eq. (47).
@@ -311,7 +318,7 @@ def range_report(gamma, gamma1, K_L, eta1):
     return (gamma - gamma1) - log_ratio / np.tan(gamma1)
 
 
-def total_range_report(gamma1, K_L, eta1):
+def total_range_report(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """Eq. (95) (corrected per E23: the left side is the total range xi2, xi1 = 0):
     xi2 = -2 [gamma1 + cot(gamma1) (eta1 + ln(2 sin^2 gamma1 / K_L))].
 
@@ -334,7 +341,7 @@ def total_range_report(gamma1, K_L, eta1):
                                                        / np.asarray(K_L))) / np.tan(gamma1))
 
 
-def total_range_eq94(gamma1, K_L, eta1):
+def total_range_eq94(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """Eq. (94) at the exit gamma = -gamma1: xi2 = -2 [gamma1 + cot(gamma1) ln((2+phi)/phi)]
     (Eq. 95 replaces ln((2+phi)/phi) by ln(2/phi), see E31).
 
@@ -356,7 +363,7 @@ def total_range_eq94(gamma1, K_L, eta1):
     return -2.0 * (np.asarray(gamma1) + np.log1p(2.0 / phi) / np.tan(gamma1))
 
 
-def total_range_exact(gamma1, K_L, eta1):
+def total_range_exact(gamma1: ArrayLike, K_L: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """Eq. (93) at the exit gamma = -gamma1 (L is odd in gamma):
     xi2 = -2 gamma1 + 2 C/sqrt(1 - C^2) L(gamma1).
 
@@ -380,7 +387,7 @@ def total_range_exact(gamma1, K_L, eta1):
 
 
 # --------------------------------------------------------------------------- accelerations
-def tangential_from_normal(alpha_n, E):
+def tangential_from_normal(alpha_n: ArrayLike, E: ArrayLike) -> FloatArray:
     """alpha_t = alpha_n / E (after Eq. 97, corrected per E24).
 
     Parameters
@@ -398,7 +405,7 @@ def tangential_from_normal(alpha_n, E):
     return np.asarray(alpha_n, dtype=float) / np.asarray(E)
 
 
-def total_from_normal(alpha_n, E):
+def total_from_normal(alpha_n: ArrayLike, E: ArrayLike) -> FloatArray:
     """alpha = alpha_n sqrt(1 + E^2) / E (after Eq. 97, corrected per E24).
 
     Parameters
@@ -417,7 +424,8 @@ def total_from_normal(alpha_n, E):
     return np.asarray(alpha_n, dtype=float) * np.sqrt(1.0 + E * E) / E
 
 
-def max_acceleration_inclination(gamma1, E, s=0.0):
+def max_acceleration_inclination(gamma1: ArrayLike, E: ArrayLike,
+                                 s: ArrayLike = 0.0) -> FloatArray:
     """gamma*, the root in (gamma1, 0) of Eq. (99): sin g + (2/E)(cos g - cos gamma1 + s) = 0
     (s = K_L sigma1; the report's Eq. 99 has s = 0, see E25).  Closed form (E26): with
     t = tan(g/2) the equation is a(1-C) t^2 - 2t - a(1+C) = 0, a = 2/E, C = s - cos gamma1,
@@ -447,7 +455,7 @@ def max_acceleration_inclination(gamma1, E, s=0.0):
     return 2.0 * np.arctan(t)
 
 
-def max_normal_acceleration(gamma1, E, s=0.0):
+def max_normal_acceleration(gamma1: ArrayLike, E: ArrayLike, s: ArrayLike = 0.0) -> FloatArray:
     """alpha_n,max / u1^2 = alpha_n(gamma*) / u1^2 (Eq. 98, corrected per E25, at the root of
     Eq. 99).  With Eq. (99), C + cos gamma* = -(E/2) sin gamma*, so
     alpha_n,max / u1^2 = -(E/2) sin(gamma*) exp(2 (gamma1 - gamma*)/E), free of cancellation.
@@ -471,7 +479,8 @@ def max_normal_acceleration(gamma1, E, s=0.0):
     return -0.5 * E * np.sin(gs) * np.exp(2.0 * (np.asarray(gamma1) - gs) / E)
 
 
-def lowest_point_normal_acceleration(gamma1, E, s=0.0):
+def lowest_point_normal_acceleration(gamma1: ArrayLike, E: ArrayLike,
+                                     s: ArrayLike = 0.0) -> FloatArray:
     """Eq. (100), corrected per E25 (alpha_n / u1^2 on the left):
     alpha_n,low / u1^2 = (1 - cos gamma1 + s) exp(2 gamma1 / E), 1 - cos = 2 sin^2(gamma1/2).
 
@@ -493,7 +502,7 @@ def lowest_point_normal_acceleration(gamma1, E, s=0.0):
     return (s + 2.0 * np.sin(0.5 * gamma1) ** 2) * np.exp(2.0 * gamma1 / np.asarray(E))
 
 
-def total_acceleration_max(gamma1, E, s=0.0):
+def total_acceleration_max(gamma1: ArrayLike, E: ArrayLike, s: ArrayLike = 0.0) -> FloatArray:
     """alpha_max / u1^2 = alpha_n,max / u1^2 * sqrt(1 + E^2)/E (Eq. 98 with Eq. 99 and the
     relation after Eq. 97, corrected per E24 and E25; Fig. 28).
 
@@ -514,7 +523,8 @@ def total_acceleration_max(gamma1, E, s=0.0):
     return total_from_normal(max_normal_acceleration(gamma1, E, s), E)
 
 
-def optimal_lift_to_drag(gamma1, E_bounds=(0.02, 50.0)):
+def optimal_lift_to_drag(gamma1: float,
+                         E_bounds: tuple[float, float] = (0.02, 50.0)) -> tuple[float, float]:
     """The lift-to-drag ratio E that minimises alpha_max / u1^2 at the entrance angle
     ``gamma1`` (Eq. 98 at the root of Eq. 99 with the relation after Eq. 97, corrected per
     E24-E25; the report's "for an entrance angle of twenty degrees, this minimum occurs for a

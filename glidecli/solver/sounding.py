@@ -27,8 +27,13 @@ Pure numpy/scipy.special, nondimensional; no integration here (Eqs. 57, the righ
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from scipy.special import exp1
+
+if TYPE_CHECKING:
+    from .types import ArrayLike, FloatArray
 
 EULER_GAMMA = 0.57721566490153286061
 SERIES_PI_MAX = 2.5        # power series of E1 differences up to this pi1, exp1 above
@@ -36,7 +41,7 @@ SERIES_TERMS = 34          # 2.5^34 / (34 * 34!) ~ 1e-25
 NEWTON_ITERATIONS = 200
 
 
-def initial_pi(K_D, eta1):
+def initial_pi(K_D: ArrayLike, eta1: ArrayLike) -> FloatArray:
     """pi1 = 2 K_D sigma1 = 2 K_D exp(-eta1), the variable of Eq. (58) at the launch (Sec. 5.2).
 
     Parameters
@@ -54,7 +59,7 @@ def initial_pi(K_D, eta1):
     return 2.0 * np.asarray(K_D, dtype=float) * np.exp(-np.asarray(eta1, dtype=float))
 
 
-def _e1_difference(pi1, delta):
+def _e1_difference(pi1: ArrayLike, delta: ArrayLike) -> FloatArray:
     """E1(pi1 exp(-delta)) - E1(pi1) for delta >= 0 (elementwise), the two E1 terms of Eq. (61).
 
     For pi1 <= SERIES_PI_MAX from E1(x) = -gamma_E - ln x - sum (-x)^n / (n n!):
@@ -73,14 +78,15 @@ def _e1_difference(pi1, delta):
     return np.where(small, series, direct)
 
 
-def _log_climb_residual(pi1, delta, eps1):
+def _log_climb_residual(pi1: FloatArray, delta: FloatArray,
+                        eps1: FloatArray) -> tuple[FloatArray, FloatArray]:
     """ln G(delta) - ln eps1 and its derivative G'/G, G'(delta) = exp(pi1 (1 - exp(-delta)))
     (corrected Eq. 61 in the climb, see the module docstring); delta > 0."""
     g = np.exp(pi1) * _e1_difference(pi1, delta)
     return np.log(g) - np.log(eps1), np.exp(-pi1 * np.expm1(-delta)) / g
 
 
-def peak_climb(u1, K_D, eta1=0.0):
+def peak_climb(u1: ArrayLike, K_D: ArrayLike, eta1: ArrayLike = 0.0) -> FloatArray:
     """The climb eta2 - eta1 to the peak (u2 = 0, E11) from Eq. (61) corrected per E12, solved
     exactly (not the pi2 << 1 approximation, E14) in Delta = eta2 - eta1.
 
@@ -133,7 +139,7 @@ def peak_climb(u1, K_D, eta1=0.0):
     return np.where(pi1 > 0, x, eps1)
 
 
-def peak_solution(u1, K_D, eta1=0.0):
+def peak_solution(u1: ArrayLike, K_D: ArrayLike, eta1: ArrayLike = 0.0) -> dict[str, FloatArray]:
     """The peak of a vertical climb from (eta1, u1), Eq. (61) corrected per E12, solved once
     (Figs. 10 and 11).
 
@@ -163,7 +169,7 @@ def peak_solution(u1, K_D, eta1=0.0):
             "climb_over_vacuum": fraction}
 
 
-def vacuum_peak(u1, eta1=0.0):
+def vacuum_peak(u1: ArrayLike, eta1: ArrayLike = 0.0) -> FloatArray:
     """eta2 = eta1 + u1^2 / 2, the peak in a vacuum (Sec. 5.2, the K_D = 0 limit of Eq. 61).
 
     Parameters
@@ -181,7 +187,7 @@ def vacuum_peak(u1, eta1=0.0):
     return np.asarray(eta1, dtype=float) + 0.5 * np.square(u1)
 
 
-def peak_small_pi(u1, K_D, eta1=0.0):
+def peak_small_pi(u1: ArrayLike, K_D: ArrayLike, eta1: ArrayLike = 0.0) -> FloatArray:
     """The report's approximation of the peak for pi2 << 1 (Sec. 5.2, after Eq. 61; its gamma_2
     is Euler's constant, E4): eta2 = gamma_E + ln(2 K_D) - Ei(-pi1) + (u1^2/2) exp(-pi1), with
     -Ei(-pi1) = E1(pi1) (E13).  Its error is about pi2 (E14, E30).
@@ -205,7 +211,7 @@ def peak_small_pi(u1, K_D, eta1=0.0):
             + 0.5 * np.square(u1) * np.exp(-pi1))
 
 
-def printed_eq61_residual(pi2, pi1, u1):
+def printed_eq61_residual(pi2: ArrayLike, pi1: float, u1: float) -> FloatArray:
     """Eq. (61) as printed, Ei(-pi1) - Ei(-pi2) + (u1^2/2) exp(-pi1) (wrong sign on the last
     term, E12), with Ei(-x) = -E1(x) (E13): kept to show that it has no root once
     u1^2/2 > E1(pi1) exp(pi1).
@@ -227,7 +233,7 @@ def printed_eq61_residual(pi2, pi1, u1):
     return -exp1(pi1) + exp1(pi2) + 0.5 * np.square(u1) * np.exp(-pi1)
 
 
-def printed_eq61_max_speed(K_D, eta1=0.0):
+def printed_eq61_max_speed(K_D: ArrayLike, eta1: ArrayLike = 0.0) -> FloatArray:
     """The largest u1 for which Eq. (61) as printed (E12) has a root: E1(pi2) = E1(pi1)
     - (u1^2/2) exp(-pi1) needs a positive right side, so u1 < sqrt(2 E1(pi1) exp(pi1)).
 

@@ -176,18 +176,15 @@ def twenty_to_thirty_g_band(V1_ft_s: float, E: float, const: Mapping[str, float]
     constants (lambda_ft, g_ft_s2); ``s`` = K_L sigma1 (0: the report's normalisation)."""
     from ..solver.numerics import bisect
 
-    def alpha_g(abs_deg: float) -> np.ndarray:
+    def alpha_g(abs_deg: ArrayLike) -> np.ndarray:
         return acceleration_in_g(sk.total_acceleration_max(-np.radians(abs_deg), E, s),
                                  V1_ft_s, const)
 
+    def crossing(level: float) -> float:
+        return float(bisect(lambda d: alpha_g(d) - level, 1e-9, gamma1_max_deg))
+
     top = float(alpha_g(gamma1_max_deg))
-    ends = []
-    for level in band:
-        if top < level:
-            ends.append(np.nan)
-        else:
-            ends.append(float(bisect(lambda d, level=level: alpha_g(d) - level, 1e-9,
-                                     gamma1_max_deg)))
+    ends = [np.nan if top < level else crossing(level) for level in band]
     return {"abs_gamma1_deg_at_band": tuple(ends), "alpha_g_at_max_angle": top}
 
 
