@@ -390,7 +390,7 @@ def _maxima_runs(chk: MaximaCheck, **options: Options
         e_u, y_u = _best_event(sol, VELOCITY_MAX, lambda t, y: y[2])
         # (called at once: the lambda's K_D is this C's)
         e_a, y_a = _best_event(sol, DECELERATION_MAX,
-                               lambda t, y: full_equations_deceleration(t, y, K_D))  # noqa: B023
+                               lambda t, y: float(full_equations_deceleration(t, y, K_D)))  # noqa: B023
         full["pi_umax"].append(K_B * math.exp(-e_u))
         full["u_max"].append(y_u[2])
         full["pi_alphamax"].append(K_B * math.exp(-e_a))

@@ -32,14 +32,14 @@ US1976_LAYERS = ((0.0, -0.0065, 288.15), (11000.0, 0.0, 216.65), (20000.0, 0.001
 US1976_TOP_Z = 84852.0               # m geopotential = 86 km geometric
 
 
-def _layer_pressure(pb, tb, lapse, dz):
+def _layer_pressure(pb: float, tb: float, lapse: float, dz: float) -> float:
     """Pressure dz above the base of a layer (hydrostatic equation, ideal gas)."""
     if lapse == 0.0:
         return pb * math.exp(-G0_1976 * dz / (R_AIR_1976 * tb))
     return pb * (tb / (tb + lapse * dz)) ** (G0_1976 / (R_AIR_1976 * lapse))
 
 
-def _base_pressures():
+def _base_pressures() -> tuple[float, ...]:
     out = [P0_1976]
     for k in range(1, len(US1976_LAYERS)):
         zb, lapse, tb = US1976_LAYERS[k - 1]
@@ -54,7 +54,7 @@ _P_TOP = _layer_pressure(US1976_BASE_PRESSURES[-1], US1976_LAYERS[-1][2], US1976
                          US1976_TOP_Z - US1976_LAYERS[-1][0])
 
 
-def us1976_state(h):
+def us1976_state(h: float) -> tuple[float, float, float, float]:
     """(temperature [K], pressure [Pa], density [kg/m^3], d ln rho / dh [1/m]) at geometric
     altitude ``h`` [m] of the 1976 U.S. Standard Atmosphere (see the module docstring)."""
     z = R0_1976 * h / (R0_1976 + h)
@@ -81,7 +81,7 @@ class Atmosphere:
     rho0: float = 0.0
     H: float = math.nan
 
-    def density(self, h):
+    def density(self, h: float) -> float:
         """rho [kg/m^3] at geometric altitude h [m].  Far below the ground, where an
         integrator's trial step may land (the ground event ends every real path above it),
         the exponent is held at 700 (rho0 e^700): a huge but finite density, so the step is
@@ -94,7 +94,7 @@ class Atmosphere:
             return self.rho0
         return 0.0
 
-    def dlog_density(self, h):
+    def dlog_density(self, h: float) -> float:
         """d(ln rho)/dh [1/m] at h (0 for the homogeneous atmosphere and the vacuum)."""
         if self.kind == "exponential":
             return -1.0 / self.H
@@ -102,12 +102,12 @@ class Atmosphere:
             return us1976_state(h)[3]
         return 0.0
 
-    def density_and_log_slope(self, h):
+    def density_and_log_slope(self, h: float) -> tuple[float, float]:
         if self.kind == "us1976":
             _, _, rho, dln = us1976_state(h)
             return rho, dln
         return self.density(h), self.dlog_density(h)
 
     @property
-    def vacuum(self):
+    def vacuum(self) -> bool:
         return self.kind == "none" or self.rho0 == 0.0

@@ -11,9 +11,13 @@ held to the solver's numpy forms by tests/test_chapman.py.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ..solver.types import Vector
 
 
-def _sine_cosine(u, Z, dZ, k):
+def _sine_cosine(u: float, Z: float, dZ: float, k: float) -> tuple[float, float]:
     """(sin gamma, cos gamma) of Eq. (C7), cos gamma = 0 past the vertical."""
     s = (dZ - Z / u) / k
     if s <= -1.0 or s >= 1.0:
@@ -21,14 +25,15 @@ def _sine_cosine(u, Z, dZ, k):
     return s, math.sqrt((1.0 - s) * (1.0 + s))
 
 
-def _second(u, Z, dZ, k, E, gravity, c):
+def _second(u: float, Z: float, dZ: float, k: float, E: float, gravity: bool, c: float) -> float:
     """Z'' of Eq. (C8) at cos gamma = c."""
     c2 = c * c
     weight = (1.0 - u * u) * c2 * c2 / (u * Z) if gravity else 0.0
     return ((dZ - Z / u) + weight - k * E * c2 * c) / u
 
 
-def chapman_rhs(u, y, k, E, gravity=True):
+def chapman_rhs(u: float, y: Vector, k: float, E: float,
+                gravity: bool = True) -> list[float]:
     """d/du of (Z, Z', tau, theta, w) along Eq. (C8); ``k`` = sqrt(r/H), ``E`` = L/D,
     ``gravity`` False for the Allen-Eggers limit (no gravity or centrifugal term)."""
     Z, dZ = float(y[0]), float(y[1])
@@ -37,7 +42,8 @@ def chapman_rhs(u, y, k, E, gravity=True):
             -u * math.sqrt(u / Z) / (c * c) if c else -math.inf]
 
 
-def chapman_state(u, y, k, E, gravity=True):
+def chapman_state(u: float, y: Vector, k: float, E: float,
+                  gravity: bool = True) -> tuple[float, float, float, float, float]:
     """(Z, Z', Z'', sin gamma, cos gamma) at one point of a solution of Eq. (C8)."""
     Z, dZ = float(y[0]), float(y[1])
     s, c = _sine_cosine(u, Z, dZ, k)

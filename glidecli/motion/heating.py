@@ -15,31 +15,38 @@ heat load is the time integral of q, carried as a fifth state of the integration
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ..solver.types import Vector
+    from .planet import Params, PlanetRHS
 
 SUTTON_GRAVES_K_EARTH = 1.7415e-4     # kg^0.5 / m, Earth's air (Sutton and Graves 1971)
 
 
-def stagnation_heat_flux(rho, V, nose_radius, k=SUTTON_GRAVES_K_EARTH):
+def stagnation_heat_flux(rho: float, V: float, nose_radius: float,
+                         k: float = SUTTON_GRAVES_K_EARTH) -> float:
     """Sutton-Graves stagnation-point heat flux q = k sqrt(rho/R_n) |V|^3 [W/m^2]."""
     return k * math.sqrt(max(rho, 0.0) / nose_radius) * abs(V) ** 3
 
 
-def with_heat_load(rhs, nose_radius, k):
+def with_heat_load(rhs: PlanetRHS, nose_radius: float, k: float) -> PlanetRHS:
     """The right-hand side ``rhs`` (state x, h, V, gamma) with the heat load Q [J/m^2] as a
     fifth state: dQ/dt = q (:func:`stagnation_heat_flux`)."""
-    def heated(t, y, p):
+    def heated(t: float, y: Vector, p: Params) -> list[float]:
         f = rhs(t, y[:4], p)
         return [*f, stagnation_heat_flux(p.atmosphere.density(y[1]), y[2], nose_radius, k)]
     return heated
 
 
-def equations(rhs, nose_radius, k=SUTTON_GRAVES_K_EARTH):
+def equations(rhs: PlanetRHS, nose_radius: float | None,
+              k: float = SUTTON_GRAVES_K_EARTH) -> PlanetRHS:
     """The equations to integrate: ``rhs`` itself without a nose radius, else ``rhs`` with the
     heat load as a fifth state (:func:`with_heat_load`)."""
     return rhs if nose_radius is None else with_heat_load(rhs, nose_radius, k)
 
 
-def heat_flux_rate(dV, y, p):
+def heat_flux_rate(dV: float, y: Vector, p: Params) -> float:
     """d ln q / dt = (1/2) (d ln rho/dh) V sin gamma + 3 (dV/dt) / V [1/s], with ``dV`` the
     speed's rate from the equations of motion: the event function whose falling zero is a
     maximum of the heat flux."""

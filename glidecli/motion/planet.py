@@ -21,9 +21,14 @@ V^2/(g R) (centrifugal relief) and h/R (gravity, downrange), i.e. ~ 1/R.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, TypeAlias
 
 from .atmospheres import Atmosphere
+
+if TYPE_CHECKING:
+    from ..solver.types import Vector
 
 
 @dataclass(frozen=True)
@@ -39,12 +44,12 @@ class Params:
     atmosphere: Atmosphere
 
 
-def drag_accel(h, V, p):
+def drag_accel(h: float, V: float, p: Params) -> float:
     """D/m = rho V^2 / (2 beta) [m/s^2]."""
     return p.atmosphere.density(h) * V * V / (2.0 * p.beta)
 
 
-def flat_rhs(t, y, p):
+def flat_rhs(t: float, y: Vector, p: Params) -> list[float]:
     """The report's Eqs. (1)-(4) (flat Earth, constant gravity), dimensional."""
     _, h, V, gam = y
     d = drag_accel(h, V, p)
@@ -52,7 +57,7 @@ def flat_rhs(t, y, p):
     return [V * c, V * s, -d - p.gravity * s, (p.E * d - p.gravity * c) / V]
 
 
-def spherical_rhs(t, y, p):
+def spherical_rhs(t: float, y: Vector, p: Params) -> list[float]:
     """Non-rotating spherical Earth: inverse-square gravity and the centrifugal term V^2/r."""
     _, h, V, gam = y
     r = p.radius + h
@@ -62,10 +67,13 @@ def spherical_rhs(t, y, p):
     return [p.radius * V * c / r, V * s, -d - g * s, (p.E * d - (g - V * V / r) * c) / V]
 
 
-RHS = {"flat": flat_rhs, "spherical": spherical_rhs}
+PlanetRHS: TypeAlias = "Callable[[float, Vector, Params], list[float]]"
+"""A right-hand side of this module: (t, y, p) -> dy/dt."""
+
+RHS: dict[str, PlanetRHS] = {"flat": flat_rhs, "spherical": spherical_rhs}
 
 
-def spherical_altitude_rhs(eta, z, p):
+def spherical_altitude_rhs(eta: float, z: Vector, p: Params) -> list[float]:
     """The spherical equations (:func:`spherical_rhs`) with the altitude eta as the independent
     variable (eta' = u sin gamma < 0 on a re-entry), state z = (xi, tau, u, gamma), as Eqs. (45)
     are integrated for the flat validation of Sec. 5.3 (Eqs. 62 with the inclination free,
@@ -77,12 +85,12 @@ def spherical_altitude_rhs(eta, z, p):
     return [f[0] * rate, rate, f[2] * rate, f[3] * rate]
 
 
-def deceleration_g(h, V, p):
+def deceleration_g(h: float, V: float, p: Params) -> float:
     """|aerodynamic force| / (m g_unit) = (rho V^2 / (2 beta)) sqrt(1 + E^2) / g_unit [g]."""
     return drag_accel(h, V, p) * math.sqrt(1.0 + p.E * p.E) / p.g_unit
 
 
-def deceleration_rate(model, y, p):
+def deceleration_rate(model: str, y: Vector, p: Params) -> float:
     """d ln(decel)/dt = (d ln rho/dh) V sin gamma + 2 (dV/dt) / V, from the state derivatives:
     the event function whose falling zero is a maximum of the deceleration [1/s]."""
     _, h, V, gam = y
@@ -90,7 +98,7 @@ def deceleration_rate(model, y, p):
     return p.atmosphere.dlog_density(h) * V * math.sin(gam) + 2.0 * dV / V
 
 
-def specific_energy(model, y, p):
+def specific_energy(model: str, y: Vector, p: Params) -> float:
     """Mechanical energy per unit mass [J/kg]: V^2/2 + g0 h (flat), V^2/2 - g0 R^2 / r
     (spherical); constant when there is no drag."""
     _, h, V, _ = y
@@ -99,7 +107,7 @@ def specific_energy(model, y, p):
     return 0.5 * V * V - p.gravity * p.radius ** 2 / (p.radius + h)
 
 
-def speed_acceleration(model, y, p):
+def speed_acceleration(model: str, y: Vector, p: Params) -> float:
     """d^2V/dt^2 along the equations of ``model``, from the state: with dV/dt = -D/m - g sin g,
     d(D/m)/dt = (D/m) ((d ln rho/dh) V sin gamma + 2 (dV/dt)/V), dg/dt = -2 g V sin gamma / r
     (spherical; 0 flat) and dgamma/dt from the right-hand side.  Its zero is an extremum of the
@@ -118,7 +126,7 @@ def speed_acceleration(model, y, p):
     return -d_rate - g_rate * s - g * c * f[3]
 
 
-def report_units_params(K_D, E, radius):
+def report_units_params(K_D: float, E: float, radius: float) -> Params:
     """:class:`Params` in the units of the report's Sec. 5 (lengths over lambda, speeds over
     sqrt(lambda g), times over sqrt(lambda/g)): the exponential atmosphere sigma = exp(-eta)
     (rho0 = 1, H = 1), unit gravity, beta = 1/(2 K_D) so that D/m = K_D u^2 sigma (Eqs. 45-47),
@@ -128,7 +136,7 @@ def report_units_params(K_D, E, radius):
                   atmosphere=Atmosphere("exponential", 1.0, 1.0))
 
 
-def flat_vertical_rhs(t, y, p):
+def flat_vertical_rhs(t: float, y: Vector, p: Params) -> list[float]:
     """The report's Eqs. (1)-(4) on a vertical path without lift (gamma = +-pi/2 exactly, the
     up- and downward legs of a vertical climb, Sec. 4.3): dx/dt = 0, dh/dt = V sin gamma,
     dV/dt = -D/m - g0 sin gamma, dgamma/dt = 0.  Unlike :func:`flat_rhs` it holds at V = 0,
@@ -138,7 +146,7 @@ def flat_vertical_rhs(t, y, p):
     return [0.0, V * s, -drag_accel(h, V, p) - p.gravity * s, 0.0]
 
 
-def spherical_vertical_rhs(t, y, p):
+def spherical_vertical_rhs(t: float, y: Vector, p: Params) -> list[float]:
     """:func:`spherical_rhs` on a vertical path without lift (see :func:`flat_vertical_rhs`):
     inverse-square gravity along the radius, no downrange, no turning."""
     _, h, V, gam = y
@@ -147,15 +155,16 @@ def spherical_vertical_rhs(t, y, p):
     return [0.0, V * s, -drag_accel(h, V, p) - g * s, 0.0]
 
 
-VERTICAL_RHS = {"flat": flat_vertical_rhs, "spherical": spherical_vertical_rhs}
+VERTICAL_RHS: dict[str, PlanetRHS] = {"flat": flat_vertical_rhs,
+                                     "spherical": spherical_vertical_rhs}
 
 
-def drag_deceleration(h, V, p):
+def drag_deceleration(h: float, V: float, p: Params) -> float:
     """The drag deceleration D / (m g_unit) = rho V^2 / (2 beta g_unit) [g]."""
     return drag_accel(h, V, p) / p.g_unit
 
 
-def load_factor(h, V, p):
+def load_factor(h: float, V: float, p: Params) -> float:
     """The aerodynamic load factor |aerodynamic force| / (m g_unit) = D sqrt(1 + E^2) /
     (m g_unit) [g]: the report's "total acceleration" (Eq. 98), what entry codes call the
     aerodynamic load.  For a constant L/D it peaks where the drag deceleration does."""

@@ -236,10 +236,12 @@ def run_model(case: Case, model: str, p: Params | None = None, samples: int | No
                      "climb above the ceiling fell between two steps of the integrator)"]
     if traj.terminated_by == "ground":          # the root of h = stop altitude, to round-off
         y_end[1] = case.stop_altitude
-    heating = case.nose_radius is not None
+    nose_radius = case.nose_radius
+    heating = nose_radius is not None
 
     def heat(y):
-        return stagnation_heat_flux(p.atmosphere.density(y[1]), y[2], case.nose_radius,
+        assert nose_radius is not None      # called only when heating
+        return stagnation_heat_flux(p.atmosphere.density(y[1]), y[2], nose_radius,
                                     case.heat_k)
 
     best_t, best_y, kind = _largest(traj, "peak", lambda y: drag_deceleration(y[1], y[2], p),

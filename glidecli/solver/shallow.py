@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from .types import ArrayLike, FloatArray, FloatOrArray
+    from .types import ArrayLike, FloatArray, FloatOrArray, Real
 
 
 # --------------------------------------------------------------------------- Eqs. (48)-(54)
@@ -348,7 +348,7 @@ def time_hypervelocity(u_1: ArrayLike, u_2: ArrayLike, E: float) -> FloatArray:
 
 
 # --------------------------------------------------------------------------- Eqs. (48) as a DAE
-def dae_inclination(u: FloatOrArray, sigma: FloatOrArray, K_D: float) -> FloatOrArray:
+def dae_inclination(u: Real, sigma: Real, K_D: float) -> Real:
     """The algebraic inclination of Eqs. (48) as a DAE: gamma = -2 K_D u^2 sigma / (2 + u^2),
     from Eq. (48-3) and the time derivative of Eq. (48-4) (with sigma = 1 / (K_L u^2) it is
     Eq. 50).
@@ -364,7 +364,7 @@ def dae_inclination(u: FloatOrArray, sigma: FloatOrArray, K_D: float) -> FloatOr
 
     Returns
     -------
-    gamma : ndarray or float
-        [rad] path inclination.
+    gamma : float or ndarray
+        [rad] path inclination (a float for floats, an array for arrays).
     """
     return -2.0 * K_D * u * u * sigma / (2.0 + u * u)
