@@ -249,6 +249,71 @@ def test_the_solver_never_integrates():
         assert "solve_ivp" not in path.read_text(encoding="utf-8"), path
 
 
+# numpydoc's words for a type -> the annotation that says it (glidecli/solver/types.py)
+NUMPYDOC_TYPES = {
+    "array_like": {"ArrayLike"}, "ndarray": {"FloatArray"}, "ndarray of bool": {"BoolArray"},
+    "float or ndarray": {"FloatOrArray", "Real"}, "float": {"float"}, "int": {"int"},
+    "bool": {"bool"}, "dict of ndarray": {"dict[str, FloatArray]"},
+    "tuple of float": {"tuple[float, float]"}, "sequence of float": {"Vector"},
+    "sequence of float or ndarray": {"Vector"}, "list of float": {"list[float]"},
+    "list of float or list of ndarray": {"Rates"},
+}
+
+
+def _numpydoc_sections(doc):
+    """{"Parameters": [...], "Returns": [...]}: the unindented lines of each section."""
+    sections, current, lines = {}, None, doc.splitlines()
+    for line, underline in zip(lines, [*lines[1:], ""]):
+        if line.strip() and underline.strip() and set(underline.strip()) == {"-"}:
+            current = sections.setdefault(line.strip(), [])
+        elif current is not None and line.strip() and not line.startswith(" "):
+            if set(line.strip()) != {"-"}:
+                current.append(line.strip())
+    return sections
+
+
+def _numpydoc_type(text):
+    """The annotations a numpydoc type allows ("array_like [1]" -> {"ArrayLike"})."""
+    words = text.split("[")[0].strip().removesuffix(", optional").strip()
+    return NUMPYDOC_TYPES.get(words, {f"<no annotation for {words!r}>"})
+
+
+def test_the_solvers_docstrings_and_annotations_agree():
+    """Issue 33: the numpydoc of the solver (and of the equations of motion) states every type,
+    and each annotation says the same thing: a parameter documented ``array_like`` is annotated
+    ArrayLike (and converted), one used in arithmetic as it comes is ``float or ndarray``."""
+    paths = sorted((PACKAGE / "solver").glob("*.py")) + [PACKAGE / "motion" / "equations.py"]
+    bad, seen = [], 0
+    for path in paths:
+        for node in ast.walk(_parsed(path)):
+            doc = ast.get_docstring(node) if isinstance(node, ast.FunctionDef) else None
+            if not doc:
+                continue
+            sections = _numpydoc_sections(doc)
+            where = f"{path.name}: {node.name}"
+            annotated = {a.arg: ast.unparse(a.annotation) for a in node.args.args
+                         if a.annotation is not None}
+            for line in sections.get("Parameters", []):
+                names, _, words = line.partition(" : ")
+                for name in (n.strip() for n in names.split(",")):
+                    seen += 1
+                    if annotated.get(name) not in _numpydoc_type(words):
+                        bad.append(f"{where}({name}): {words!r} vs {annotated.get(name)}")
+            returned = []
+            for line in sections.get("Returns", []):
+                names, _, words = line.rpartition(" : ") if " : " in line else ("", "", line)
+                returned += [_numpydoc_type(words)] * len(names.split(",") if names else [1])
+            if returned and node.returns is not None:
+                seen += 1
+                got = ast.unparse(node.returns)
+                inner = got.removeprefix("tuple[").removesuffix("]").split(", ")
+                ok = (got in returned[0] if len(returned) == 1 else len(inner) == len(returned)
+                      and all(t in allowed for t, allowed in zip(inner, returned)))
+                if not ok:
+                    bad.append(f"{where} returns {[sorted(r) for r in returned]} vs {got}")
+    assert seen > 200 and not bad, (seen, bad)
+
+
 def test_every_integration_goes_through_the_one_door():
     users = [p.relative_to(PACKAGE).as_posix() for p in _sources()
              if "solve_ivp(" in p.read_text(encoding="utf-8")]

@@ -862,13 +862,25 @@ def _within_ulps(scalar, vector, terms):
         assert abs(a - float(b)) <= bound, (a, float(b), bound)
 
 
+def _magnitudes(y, K_L, K_D, s):
+    """The sums of each component's absolute terms of Eqs. (31), (45) and (57) at the state
+    ``y`` = (xi, eta, u, g): the scale of their ulp bounds."""
+    import math
+
+    xi, eta, u, g = (float(v) for v in y)
+    cg, sg = abs(math.cos(g)), abs(math.sin(g))
+    return ([u * cg, u * sg, sg + math.exp(-s * eta) * u * u, cg / u],
+            [u * cg, u * sg, sg + K_D * u * u * math.exp(-eta),
+             K_L * u * math.exp(-eta) + cg / u],
+            [u, 1.0 + K_D * u * u * math.exp(-eta)])
+
+
 def test_the_scalar_right_hand_sides_agree_with_numpys_within_ulps():
     """Eqs. (31), (45) and (57) as the integrator calls them (Python's math on the state's
     floats) agree with numpy's forms on random states within a few ulps of their terms (never
     bit for bit: numpy's SIMD kernels depend on the CPU), and where math would raise (an
     overflow, a zero speed) the numpy form answers inf as before: the integrator's door then
     reports a non-finite state, never a traceback."""
-    import math
 
     import numpy as np
 
@@ -885,21 +897,12 @@ def test_the_scalar_right_hand_sides_agree_with_numpys_within_ulps():
                  K_L * u * sigma - np.cos(g) / u],
                 [y[2], -1.0 - K_D * y[2] * y[2] * np.exp(-y[1])])
 
-    def magnitudes(y, K_L, K_D, s):
-        """The sums of each component's absolute terms: the scale of its bound."""
-        xi, eta, u, g = (float(v) for v in y)
-        cg, sg = abs(math.cos(g)), abs(math.sin(g))
-        return ([u * cg, u * sg, sg + math.exp(-s * eta) * u * u, cg / u],
-                [u * cg, u * sg, sg + K_D * u * u * math.exp(-eta),
-                 K_L * u * math.exp(-eta) + cg / u],
-                [u, 1.0 + K_D * u * u * math.exp(-eta)])
-
     for _ in range(2000):
         y = np.array([rng.uniform(-5, 5), rng.uniform(-30, 30), rng.uniform(0.01, 40),
                       rng.uniform(-3, 3)])
         K_L, K_D, s = rng.uniform(0, 5), rng.uniform(0, 5), rng.uniform(0, 2)
         zero, full, vertical = numpy_forms(y, K_L, K_D, s)
-        m_zero, m_full, m_vertical = magnitudes(y, K_L, K_D, s)
+        m_zero, m_full, m_vertical = _magnitudes(y, K_L, K_D, s)
         _within_ulps(eq.zero_lift_rhs(0.0, y, s), zero, m_zero)
         _within_ulps(eq.exponential_rhs(0.0, y, K_L, K_D), full, m_full)
         _within_ulps(eq.vertical_rhs(0.0, y[1:3], K_D), vertical, m_vertical)
@@ -923,4 +926,39 @@ def test_the_ulp_bound_of_the_right_hand_sides_catches_a_wrong_term():
     _within_ulps(right, right, [3.0, 1.0 + 18.0 * math.exp(-1.0)])
     with pytest.raises(AssertionError):
         _within_ulps(right, wrong, [3.0, 1.0 + 18.0 * math.exp(-1.0)])
+
+
+def test_each_equation_is_one_formula_for_one_state_and_for_a_trajectory():
+    """Eqs. (31), (45) and (57) and the zero-lift speed rate, each written once: the path the
+    integrator takes (one state, Python's math, Python floats out) and the vectorised path
+    (states along a trajectory as an array of shape (n, m), numpy's ufuncs, arrays out) agree
+    state by state on random states within the ulp bound above (they may differ only where
+    numpy's exp, sin or cos round otherwise than math's)."""
+    import numpy as np
+
+    from glidecli.motion import equations as eq
+
+    rng = np.random.default_rng(33)
+    m = 400
+    for K_L, K_D, s in rng.uniform(0, 5, size=(3, 3)).tolist():
+        Y = np.vstack([rng.uniform(-5, 5, m), rng.uniform(-30, 30, m), rng.uniform(0.01, 40, m),
+                       rng.uniform(-3, 3, m)])
+        many = (eq.zero_lift_rhs(0.0, Y, s), eq.exponential_rhs(0.0, Y, K_L, K_D),
+                eq.vertical_rhs(0.0, Y[1:3], K_D))
+        assert [[np.shape(c) for c in rates] for rates in many] == [[(m,)] * 4, [(m,)] * 4,
+                                                                     [(m,)] * 2]
+        decelerations = eq.full_equations_deceleration(Y[1], Y[[0, 0, 2, 3]], K_D)
+        assert decelerations.shape == (m,)
+        for j in range(m):
+            y = Y[:, j]
+            one = (eq.zero_lift_rhs(0.0, y, s), eq.exponential_rhs(0.0, y, K_L, K_D),
+                   eq.vertical_rhs(0.0, y[1:3], K_D))
+            assert all(type(v) is float for rates in one for v in rates)     # math's path
+            for single, rates, terms in zip(one, many, _magnitudes(y, K_L, K_D, s)):
+                _within_ulps(single, [c[j] for c in rates], terms)
+            # the speed rate (an event function, math) against the deceleration (numpy)
+            _, eta, u, g = y.tolist()
+            speed_rate = eq.full_equations_speed_rate(eta, [0.0, 0.0, u, g], K_D)
+            assert type(speed_rate) is float
+            _within_ulps([-speed_rate], [decelerations[j]], [_magnitudes(y, 0, K_D, s)[1][2]])
 
