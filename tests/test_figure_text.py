@@ -434,3 +434,84 @@ def test_an_inset_draws_a_curve_in_the_main_plots_colour(rendered):
               for ax in (main, *insets)}
     inset = next(ax for ax in insets if dotted[ax])
     assert dotted[main] and dotted[inset] == dotted[main], dotted
+
+
+# --------------------------------------------------------------------------- one "=", one footnote
+# The house style of the figures' drawn text (issue 31: most figures already wrote it so):
+# "=" is text between spaced words, "$K_L$ = 0.1", never inside a formula, where mathtext
+# spaces it tighter ("K_L=0.1" beside "K_L = 0.1"); the footnote under the axes is one list
+# of phrases separated by "; ", with no full stop at its end and no sentence inside it.
+UNSPACED_EQUALS = re.compile(r"(?<![ <>!=])=|=(?![ =])|  =|=  ")
+ABBREVIATIONS = ("Eq", "Eqs", "Sec", "Secs", "Fig", "Figs", "e.g", "i.e", "cf")
+
+
+def _svg_formulas(svg):
+    """The mathtext formulas ``$...$`` of an SVG: matplotlib writes the source of every
+    mathtext text it draws as a comment before its glyphs."""
+    sources = [html.unescape(c) for c in re.findall(r"<!-- (.*?) -->", svg, flags=re.S)]
+    return [p for s in sources for i, p in enumerate(re.split(r"(?<!\\)\$", s)) if i % 2]
+
+
+def _sentence_breaks(text):
+    """The full stops of ``text`` followed by a space that do not end an abbreviation."""
+    return [m.start() for m in re.finditer(r"\.(?= )", text)
+            if not text[:m.start()].endswith(ABBREVIATIONS)]
+
+
+def test_the_equals_pattern_catches_what_the_figures_used_to_say():
+    for old in ("K_L=0.1", "K_L =0.1", "K_L= 0.1", "K_L  = 0.1"):
+        assert UNSPACED_EQUALS.search(old), old
+    for new in ("K_L = 0.1", "α ≤ 1, x == y", "u = V/V_R, V_R = √(2W/(C_Dρ S))"):
+        assert not UNSPACED_EQUALS.search(new), new
+    svg = "<g><!-- velocity $u = V/V_R$ --><text>x</text><!-- $C$ = 100 --></g>"
+    assert _svg_formulas(svg) == ["u = V/V_R", "C"]
+    assert _sentence_breaks("Eq. (95) is 8.9% above Eq. (93) at K_L = 10. η_1 = 10") == [43]
+    assert _sentence_breaks("α, Eq. (72); Sec. 5.3; Figs. 26–30") == []
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_one_spacing_of_equals_in_the_svg(read_back, n):
+    """Every "=" of a figure's SVG text (each <text> and labelled group: labels, legend,
+    notes, marks, annotations) stands between one space on each side, and none is drawn
+    inside a formula (the SVG's comment of each mathtext text is its source)."""
+    seen, svg = read_back[n]
+    unspaced = [s for s in _readable_strings(svg) if UNSPACED_EQUALS.search(s)]
+    assert not unspaced, f"fig {n}: {unspaced}"
+    in_math = [f for f in _svg_formulas(svg) if "=" in f]
+    assert not in_math, f"fig {n}: '=' drawn inside formulas {in_math}"
+
+
+def _footnote(rendered, n):
+    """(the footnote's plain string as drawn, its paragraphs as the spec and the builder wrote
+    them) of figure ``n``, or None: the note under the axes."""
+    from glidecli.writers.svgtext import plain_text
+
+    drawing = rendered[n]
+    notes = [t for t in drawing.figure.texts if t.get_text().strip()
+             and t.get_position()[1] < 0.05]
+    if not notes:
+        return None
+    text = " ".join(t for t in (drawing.spec.plot.get("note", ""), drawing.result.note) if t)
+    paragraphs = [plain_text(p) for p in text.split("\n") if p.strip()]
+    return plain_text(notes[0].get_text()), paragraphs
+
+
+@slow
+@pytest.mark.parametrize("n", NUMBERS)
+def test_one_punctuation_of_the_footnote_in_the_svg(read_back, rendered, n):
+    """The footnote (found in the SVG's strings) is phrases separated by "; ": it ends with
+    no full stop (nor a separator), holds no sentence break ("10. η_1"; "Eq. (72)" is an
+    abbreviation), and each of its paragraphs (the spec's note, the builder's lines) is
+    joined to the next by "; ", never by a bare line break ("864 ft/s ballistic factor")."""
+    found = _footnote(rendered, n)
+    if found is None:
+        return
+    drawn, paragraphs = found
+    assert drawn in _readable_strings(read_back[n][1]), (n, drawn)
+    assert drawn[-1] not in ".;,:", f"fig {n}: the footnote ends with {drawn[-1]!r}: {drawn}"
+    breaks = _sentence_breaks(drawn)
+    assert not breaks, f"fig {n}: a sentence ends inside the footnote: {drawn}"
+    for before, after in zip(paragraphs, paragraphs[1:]):
+        joint = drawn[drawn.index(after[:12]) - 2:drawn.index(after[:12])]
+        assert joint == "; ", f"fig {n}: {before!r} runs into {after!r}: {drawn}"
