@@ -335,11 +335,11 @@ def test_a_note_drawn_on_an_axes_keeps_its_paragraphs(n):
     from matplotlib.figure import Figure
 
     from glidecli.pipeline import compute
-    from glidecli.writers.plot import draw_on_axes
+    from glidecli.writers.plot import draw_on_axes, text_equals
 
     fig, result = compute(SPEC, n)
     note = " ".join(t for t in (fig.plot.get("note", ""), result.note) if t)
-    paragraphs = [p.strip() for p in note.split("\n") if p.strip()]
+    paragraphs = [text_equals(p.strip()) for p in note.split("\n") if p.strip()]
     assert len(paragraphs) == 2
     ax = Figure().add_subplot()
     lines = draw_on_axes(fig, result, ax).get_title().split("\n")
@@ -476,7 +476,8 @@ def test_one_spacing_of_equals_in_the_svg(read_back, n):
     notes, marks, annotations) stands between one space on each side, and none is drawn
     inside a formula (the SVG's comment of each mathtext text is its source)."""
     seen, svg = read_back[n]
-    unspaced = [s for s in _readable_strings(svg) if UNSPACED_EQUALS.search(s)]
+    unspaced = [s for s in _readable_strings(svg)      # (not a formula's glyphs, one a line)
+                if "\n" not in s and UNSPACED_EQUALS.search(s)]
     assert not unspaced, f"fig {n}: {unspaced}"
     in_math = [f for f in _svg_formulas(svg) if "=" in f]
     assert not in_math, f"fig {n}: '=' drawn inside formulas {in_math}"
@@ -492,8 +493,8 @@ def _footnote(rendered, n):
              and t.get_position()[1] < 0.05]
     if not notes:
         return None
-    text = " ".join(t for t in (drawing.spec.plot.get("note", ""), drawing.result.note) if t)
-    paragraphs = [plain_text(p) for p in text.split("\n") if p.strip()]
+    paragraphs = [plain_text(p) for t in (drawing.spec.plot.get("note", ""), drawing.result.note)
+                  for p in (t or "").split("\n") if p.strip()]
     return plain_text(notes[0].get_text()), paragraphs
 
 

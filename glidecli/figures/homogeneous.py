@@ -258,7 +258,7 @@ def fig02(fig: FigureSpec[Fig2Grid, NoParams], const: Constants) -> FigureResult
     result = long_table(2, ("C", "gamma_a_deg"), [{"C": C, "gamma_a_deg": gamma_a}],
                         [Curve(C, gamma_a)])
     result.note = (r"$\gamma_a$: the inclination that a zero-lift path of Eq. (34) approaches "
-                   r"as $u \to \infty$ (backwards in time); $\gamma_a = 0$ at $C = 0$.")
+                   r"as $u \to \infty$ (backwards in time); $\gamma_a$ = 0 at $C$ = 0")
     return result
 
 
@@ -344,7 +344,7 @@ def fig05(fig: FigureSpec[Fig5Grid, NoParams], const: Constants) -> FigureResult
               Curve(u, B, "$B(u)$, Eq. (42)", group=1)]
     result = long_table(5, ("u", "A", "B"), [{"u": u, "A": A, "B": B}], curves)
     result.note = (r"$u = V/V_R$, $V_R = \sqrt{2W/(\rho S)}\,(K/C_{D0})^{1/4}$ of Sec. 4.4: "
-                   r"$u = 1$ is the speed of the largest $L/D$ in level flight.")
+                   r"$u$ = 1 is the speed of the largest $L/D$ in level flight")
     return result
 
 
@@ -412,8 +412,8 @@ def fig06(fig: Fig6, const: Constants) -> FigureResult:
                          f"{display_number(p.CL_max)}, Eq. (38)", align="right"))
     result.note = (f"Level flight from $V_1$ = {display_number(V1)} ft/s to $V_2$ = "
                    f"{display_number(V2)} ft/s; $W/S$ = {display_number(WS)} lb/ft$^2$, polar "
-                   f"$C_D = {display_number(CD0)} + {display_number(K)}\\,C_L^2$.\n"
+                   f"$C_D = {display_number(CD0)} + {display_number(K)}\\,C_L^2$\n"
                    f"$V_R = \\sqrt{{2W/(\\rho S)}}\\,(K/C_{{D0}})^{{1/4}}$ (Sec. 4.4): "
                    f"{VR[np.argmin(h)]:.0f} ft/s at {lo:,.0f} ft, {VR[np.argmax(h)]:.0f} ft/s at "
-                   f"{hi:,.0f} ft; $E_{{\\max}}$ = {float(hom.max_lift_to_drag(CD0, K)):.1f}.")
+                   f"{hi:,.0f} ft; $E_{{\\max}}$ = {float(hom.max_lift_to_drag(CD0, K)):.1f}")
     return result

@@ -151,7 +151,7 @@ def _speed_note(const: Constants) -> str:
 
 ALPHA_NOTE = r"$\alpha$ = deceleration/($g\,|\sin\gamma|$), Eq. (72)"
 # the two symbols of pi = K_B sigma (Eq. (63)), defined where a figure draws against them
-K_B_SIGMA = (r"ballistic factor $K_B = -2K_D/\sin\gamma$ (Sec. 5.3), relative density "
+K_B_SIGMA = (r"ballistic factor $K_B = -2K_D/\sin\gamma$ (Sec. 5.3); relative density "
              r"$\sigma = e^{-h/\lambda}$")
 LIGHT_CURVES = "light body (gravity neglected)"
 HEAVY_LIGHT = "solid: heavy body; dotted: light body"

@@ -204,7 +204,7 @@ EXAGGERATION = {22: 10.0, 23: 5.0}
 def _path_note(number: int, const: Constants, fixed: str) -> str:
     return (f"Gravity neglected, Eqs. (87)–(88), {fixed}; independent of the speed; "
             f"{_lam_text(const)}; vertical exaggeration "
-            f"{display_number(EXAGGERATION[number])}\u00d7.")
+            f"{display_number(EXAGGERATION[number])}\u00d7")
 
 
 # --------------------------------------------------------------------------- Figs. 22-23
@@ -344,8 +344,8 @@ def fig24(fig: Ranges, const: Constants) -> FigureResult:
     dev, at, K_L = worst
     result.note = (f"Eq. (95) is {100 * dev:.1f}% above Eq. (93) at "
                    f"$|\\gamma_1|$ = {display_number(abs(at))}\u00b0, $K_L$ = "
-                   f"{display_number(K_L)}. $\\eta_1$ = {display_number(eta1)}; $\\xi_2$ = 1 is "
-                   f"{lam / FT_PER_MILE:.3g} mi; gravity neglected.")
+                   f"{display_number(K_L)}; $\\eta_1$ = {display_number(eta1)}; $\\xi_2$ = 1 is "
+                   f"{lam / FT_PER_MILE:.3g} mi; gravity neglected")
     return result
 
 
@@ -378,11 +378,11 @@ def _acceleration_note(number: int, const: Constants) -> str:
     if number == 25:      # angles only: no speed belongs to any curve here
         return ("The report's Eq. (99), $K_L\\sigma_1$ dropped: $\\gamma^*$ depends on "
                 "$\\gamma_1$ and $E$ alone and lies between $\\gamma_1$ and 0 (the descending "
-                "branch).")
+                "branch)")
     equation = "(98)" if QUANTITY[number][1] == "max" else "(100)"
     return (f"Divided by $u_1^2$, $K_L\\sigma_1$ dropped: the report's Eq. {equation} with "
             f"$u_1^2$ for $u_1$; $u_1 = V_1/\\sqrt{{\\lambda g}}$, $\\sqrt{{\\lambda g}}$ = "
-            f"{ref} ft/s.")
+            f"{ref} ft/s")
 
 
 def _acceleration_figure(number: int, fig: AnyAcceleration, const: Constants) -> FigureResult:

@@ -160,6 +160,62 @@ def wrap_label(text, width=LEGEND_WRAP):
     return "\n".join(lines)
 
 
+def _split_at_equals(math):
+    """The parts of one formula's source between its "=" signs outside braces (none split
+    where the formula uses ``\\left``, whose pair must stay in one formula)."""
+    if r"\left" in math:
+        return [math]
+    parts, depth, start, k = [], 0, 0, 0
+    while k < len(math):
+        c = math[k]
+        if c == "\\":
+            k += 2
+            continue
+        depth += {"{": 1, "}": -1}.get(c, 0)
+        if c == "=" and depth == 0:
+            parts.append(math[start:k])
+            start = k + 1
+        k += 1
+    return parts + [math[start:]]
+
+
+def text_equals(text):
+    """``text`` (mathtext allowed) with every "=" drawn as text between one space on each
+    side: the figures' one spacing of "=" ("$K_L$ = 0.1", as the legends write it).  A "="
+    inside a formula is drawn tighter by mathtext ("$K_L = 0.1$" reads "K_L=0.1"), so the
+    formula is cut there: "$u = V/V_R$" -> "$u$ = $V/V_R$" (what a reader or grep finds is
+    the same, "u = V/V_R")."""
+    import re
+
+    parts = re.split(r"(?<!\\)\$", text)
+    if len(parts) % 2 == 0:             # an unpaired dollar: not mathtext, left as it is
+        return text
+    for k in range(1, len(parts), 2):
+        pieces = [p.strip() for p in _split_at_equals(parts[k])]
+        parts[k] = " = ".join(_formula_or_number(p) for p in pieces)
+    return re.sub(r"[ \t]*(?<![<>!=\\])=(?!=)[ \t]*", " = ", "".join(parts))
+
+
+def _formula_or_number(piece):
+    """A part of a cut formula: a plain number as text ("0", "\u22121.5"), else a formula."""
+    import re
+
+    if re.fullmatch(r"[-\u2212]?\d+(?:\.\d+)?", piece):
+        return piece.replace("-", "\u2212")
+    return f"${piece}$" if piece else ""
+
+
+def equals_as_text(figure):
+    """Every text drawn on ``figure`` (a Figure, a SubFigure or an Axes: labels, legend,
+    notes, marks, annotations, insets) through :func:`text_equals`."""
+    from matplotlib.text import Text
+
+    for artist in figure.findobj(Text):
+        text = artist.get_text()
+        if "=" in text:
+            artist.set_text(text_equals(text))
+
+
 def _label_short_log_axes(ax):
     """On a log axis spanning at most three decades, label the minor ticks too (2, 5 of each
     decade): with decade labels alone such an axis cannot be read."""
@@ -608,6 +664,7 @@ def _draw(fig_spec, result, dpi, figure, title=True):
     _paint_frame(axes, plot, result, colour_of)
     _paint_legend(ax, layout)
     _paint_note(figure, layout)
+    equals_as_text(figure)
     figure.subplots_adjust(left=layout.left, bottom=layout.bottom, right=layout.right,
                            top=layout.top)
     return figure
@@ -632,15 +689,27 @@ def draw_on_axes(fig_spec, result, ax):
         title = textwrap.wrap(fig_spec.caption, 60, break_on_hyphens=False)
         ax.set_title(f"Fig. {result.number}. " + "\n".join(title)
                      + (f"\n{note}" if note else ""), fontsize=8.5)
+        for each in axes:
+            equals_as_text(each)
     return ax
 
 
 def _note_lines(plot, result, chars):
-    """The lines of the note under a figure: the spec's note, then the result's, each of their
-    paragraphs (a "\\n" in either) wrapped to ``chars`` characters."""
-    text = " ".join(t for t in (plot.get("note", ""), result.note) if t)
+    """The lines of the note under a figure: the spec's note, then the result's, joined by
+    "; ", each of their paragraphs (a "\\n" in either) wrapped to ``chars`` characters."""
+    text = footnote("; ".join(t for t in (plot.get("note", ""), result.note) if t))
     return tuple(line for part in text.split("\n") if part.strip()
                  for line in wrap_label(part.strip(), chars).split("\n"))
+
+
+def footnote(text):
+    """The note under a figure punctuated as every figure's is: phrases separated by "; ",
+    so each paragraph but the last ends with ";" (a line break alone would run the two
+    together: "864 ft/s ballistic factor"); no full stop at the end (the builders write
+    none)."""
+    paragraphs = [p.strip() for p in text.split("\n") if p.strip()]
+    return "\n".join(p if k == len(paragraphs) - 1 or p.endswith(";") else p + ";"
+                     for k, p in enumerate(paragraphs))
 
 
 def _check_mathtext(fig_spec):
