@@ -261,11 +261,18 @@ SYMBOLS = {"C": ("$C$", ""), "K_L": ("$K_L$", ""), "K_D": ("$K_D$", ""), "K_B": 
 MINUS = "\u2212"
 
 
+def unsigned_zero(value: float) -> float:
+    """``value``, a signed zero (-0.0, which ``%g`` prints "-0") as 0.0: the one rule of every
+    number glidecli prints (figures, notes, tables, prose)."""
+    return 0.0 if value == 0 else value
+
+
 def display_number(value: float, digits: int = 6) -> str:
     """``value`` as ``%g`` text with a true minus sign (U+2212), as the tick labels have, and
-    its thousands grouped by commas (23,200; 0.5; 1e+20 stays as %g writes it): one number
-    format for every drawn text, the notes' ``{:,.0f}`` numbers included."""
-    return f"{value:,.{digits}g}".replace("-", MINUS)     # (Python groups the integer part)
+    its thousands grouped by commas (23,200; 0.5; 1e+20 stays as %g writes it), a signed zero
+    as 0: one number format for every drawn text, the notes' ``{:,.0f}`` numbers included."""
+    text = f"{unsigned_zero(value):,.{digits}g}"      # (Python groups the integer part)
+    return text.replace("-", MINUS)
 
 
 def family_label(fig: FamilyEntry, value: float) -> str:
@@ -289,13 +296,13 @@ def family_text(fig: FamilyEntry, value: float) -> str:
     form every check row uses; :func:`family_label` is the drawn legend's (mathtext)."""
     name = str(fig.family_name)
     symbol, unit = PLAIN_SYMBOLS.get(name, (name, ""))
-    return f"{symbol} = {value:g}{unit}"
+    return f"{symbol} = {unsigned_zero(value):g}{unit}"
 
 
 def number_list(values: Iterable[float]) -> str:
     """Numbers as the computed texts list them: ``-40, -30, -5`` (``%g``, comma and space),
     never a Python list (``[-40.0, -30.0]``)."""
-    return ", ".join(f"{float(v):g}" for v in values)
+    return ", ".join(f"{unsigned_zero(float(v)):g}" for v in values)
 
 
 def overlay_table(number: int, fig: FamilyEntry, curves: Sequence[Curve]) -> FigureResult:

@@ -328,6 +328,30 @@ def test_display_number_groups_what_it_prints():
         "inf", "\u2212inf", "nan"]
 
 
+def test_a_signed_zero_is_printed_0():
+    """-0.0 (an angle's sign of 0, a product with a negative) is printed 0, not "−0" or
+    "0.0", by every number renderer: the drawn texts', the computed texts' lists and family
+    values, the verification table's cells, and the report's notation (issue 31)."""
+    from glidecli.results import family_text, number_list
+    from glidecli.writers import notation
+    from glidecli.writers.verify_table import rows
+
+    assert display_number(-0.0) == "0" and display_number(-0.0, 3) == "0"
+    assert number_list([-0.0, -5.0]) == "0, -5"
+    from glidecli.pipeline import prepared
+
+    fig = prepared(SPEC, 22)[0]                  # the family gamma1_deg
+    assert family_text(fig, -0.0) == "gamma1 = 0 deg"
+    from glidecli.results import Check
+
+    cells = rows([Check(22, "c", "q", -0.0, -0.0)])[0]
+    assert cells[3:5] == ("0", "0"), cells
+    for source in ("x = -0.0", "x = −0.00", "-0.0"):
+        assert notation.plain(source).endswith(" 0") or notation.plain(source) == "0", source
+        assert "0.0" not in notation.mathtext(source) and "−0" not in notation.html(source)
+    assert notation.plain("x = -0.5, y = -2.5e-05") == "x = −0.5, y = −2.5 × 10⁻⁵"
+
+
 @pytest.mark.parametrize("n", [6, 16])
 def test_a_note_drawn_on_an_axes_keeps_its_paragraphs(n):
     """draw_on_axes (a notebook's subplot) puts the note under the title as draw does: each of

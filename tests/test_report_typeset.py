@@ -389,7 +389,9 @@ NOTATION = [      # (as the notes and errata write it, mathtext for the PDF, its
     ("by gamma1: -40: 0.03, -5: 0.5", r"by $\gamma_{1}$: −40: 0.03, −5: 0.5",
      "by γ₁: −40: 0.03, −5: 0.5"),
     ("within 80% +- 5, r <= 1", r"within 80% ± 5, $r\leq{}1$", "within 80% ± 5, r ≤ 1"),
-    ("x = -0.0 here", "$x=0.0$ here", "x = 0.0 here"),
+    ("x = -0.0 here", "$x=0$ here", "x = 0 here"),        # a signed zero is 0 (issue 31)
+    ("gamma1 = -0.0 deg, -0.00 in prose", r"$\gamma_{1}=0$ deg, 0 in prose",
+     "γ₁ = 0 deg, 0 in prose"),
     ("the report - K_B", "the report – $K_{B}$", "the report – KB"),
     ("on 1970-01-02", "on 1970-01-02", "on 1970-01-02"),
     ("the rule's r ~ 1 - x", "the rule’s $r\\sim{}1-x$", "the rule’s r ∼ 1 − x"),

@@ -212,13 +212,16 @@ def _is_negative_zero(out, k):
 def _dressed(atoms):
     """A formula's numbers dressed: a letter of :data:`SIMPLE_UNITS` after a number and a
     space as its unit (7200 m), the minus between two numbers written together (0.6-1) as the
-    en dash of a range, a negative zero's sign dropped."""
+    en dash of a range, a negative zero as 0 (its sign dropped, -0.0 written 0 as the prose
+    writes it)."""
     out = list(atoms)
     for k, a in enumerate(out):
         if _is_unit(out, k):
             out[k] = Atom("unit", a.text)
         elif _is_range(out, k):
             out[k] = Atom("op", "–")
+        elif _is_negative_zero(out, k):
+            out[k + 1] = Atom("num", "0")
     return tuple(a for k, a in enumerate(out) if not _is_negative_zero(out, k))
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 
+from ..results import unsigned_zero
 from . import tables
 
 COLUMNS = ("figure", "curve", "quantity", "verification", "validation", "spherical", "measure",
@@ -37,7 +38,7 @@ def _fmt(value):
         return ""
     if isinstance(value, float) and math.isnan(value):
         return "nan"
-    return f"{value:.3g}"
+    return f"{unsigned_zero(value):.3g}"
 
 
 def rows(checks):
