@@ -5,6 +5,7 @@ validity map's entry-angle axis labelled in degrees.
 
 The session's two report builds (conftest ``full`` and ``small``), no build of its own."""
 import html
+import pathlib
 import re
 
 import pytest
@@ -547,3 +548,73 @@ def test_commands_are_monospace_in_both_formats():
                  for w in re.findall(r"\$\\mathtt\{(.*?)\}\$", code_mathtext(note))]
     assert html_words == pdf_words and "glidecli simulate --map" in pdf_words
     assert {"glidecli verify", "docs/CSV.md", "report.html"} <= set(pdf_words)
+
+
+# --------------------------------------------------------------------------- column names
+COLUMN_PROSE = "the climb is climb_over_vacuum; eta_low, K_L and u_max stay symbols"
+
+
+def test_a_column_name_is_code_in_every_format_and_a_symbol_is_not():
+    """report.notation's column-name token (issue 31): a CSV column named in prose is
+    monospace mathtext in the PDF, <code> in the HTML (the report's and the docs site's),
+    itself in plain text; a symbol with a subscript stays notation."""
+    notation = report.notation
+    for name in ("gamma_star_deg", "u_over_sqrt2C", "climb_over_vacuum", "eta2_vacuum",
+                 "xi_exact", "xi_total_eq94", "h_ft", "alpha_n_max_over_u1sq"):
+        text = f"the column {name}, Eq. (99)"
+        assert notation.html(text) == f"the column <code>{name}</code>, Eq. (99)"
+        assert notation.mathtext(text) == (r"the column $\mathtt{" + name.replace("_", r"\_")
+                                           + "}$, Eq. (99)")
+        assert notation.plain(text) == text
+    for path in ("/tmp/run_1/small_spec0/small.yaml", "my_cases/dive_test.yaml"):
+        assert "<code>" not in notation.html(f"the spec {path}"), path   # a path is prose
+    for symbol in ("eta_low", "K_L", "u_max", "alpha_n", "V_circ", "C_D0", "t_s", "E_max"):
+        assert "<code>" not in notation.html(f"so {symbol} = 1"), symbol
+        assert "<math>" in notation.html(f"so {symbol} = 1"), symbol
+
+
+def _fonts_of_glyphs(pdf):
+    """[(text, font name)] of each piece of text pypdf extracts from the first page of
+    ``pdf`` (bytes), in drawing order."""
+    import io
+
+    from pypdf import PdfReader
+
+    pieces = []
+
+    def visit(text, cm, tm, font, size):
+        if text.strip() and font is not None:
+            pieces.append((text, str(font.get("/BaseFont", ""))))
+
+    PdfReader(io.BytesIO(pdf)).pages[0].extract_text(visitor_text=visit)
+    return pieces
+
+
+def test_a_column_name_is_drawn_in_a_monospace_font_on_a_pdf_page():
+    """The PDF page draws the column name's glyphs, and only them, in DejaVu Sans Mono (the
+    text a reader copies is the name)."""
+    pieces = _fonts_of_glyphs(_page_pdf(report.notation.mathtext(COLUMN_PROSE), shared=False))
+    mono = "".join(t for t, font in pieces if "Mono" in font)
+    other = "".join(t for t, font in pieces if "Mono" not in font)
+    assert mono.replace(" ", "") == "climb_over_vacuum", pieces
+    assert "climb is" in other and "stay symbols" in other and "_" not in other, pieces
+
+
+@pytest.mark.slow
+def test_the_reports_name_a_column_in_monospace(full):
+    """Fig. 11's notes name its CSV columns: <code> in report.html, the name whole in the
+    PDF's text; the docs site's page of Fig. 24 sets the columns its equations name as
+    <code> too."""
+    import sys
+
+    data, out = full[:2]
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    assert "<code>climb_over_vacuum</code>" in shipped and "<code>eta2_vacuum</code>" in shipped
+    assert any("climb_over_vacuum" in page for page in _pdf_pages(out))
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "scripts"))
+    try:
+        import make_site
+    finally:
+        sys.path.pop(0)
+    page = make_site.figure_page(24, load_spec().figures[24], "")
+    assert "<code>xi_total_eq94</code>" in page and "<code>xi_total_exact</code>" in page

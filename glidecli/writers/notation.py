@@ -154,9 +154,41 @@ def _strong(kind, value):
     return kind == "op" and value.text in STRONG_OPERATORS
 
 
+# A CSV column's name (or a spec key) named in prose: ASCII words joined by underscores, as
+# docs/CSV.md spells the report's symbols out (gamma_star_deg, u_over_sqrt2C, xi_exact,
+# h_ft), set in monospace by each format; a symbol with a subscript stays notation (K_L,
+# eta_low, u_max, alpha_n, V_circ, C_D0, t_s): two underscores or more, or a last word of
+# three lowercase letters or more that is not a subscript's, or a unit of length or angle
+# (never a part of a path or a file name: small_spec0/small.yaml).
+_NAME = re.compile(r"(?<![\w\\./-])[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+(?![\w(*/-]|\.\w)")
+SUBSCRIPT_WORDS = {"max", "min", "low", "lim", "circ", "crit", "ref"}
+NAME_UNITS = {"ft", "mi", "deg"}
+
+
+def is_column_name(name):
+    """Is ``name`` (one word with an underscore) a CSV column's name, not a symbol with a
+    subscript?"""
+    parts = name.split("_")
+    last = parts[-1]
+    return (len(parts) >= 3 or last in NAME_UNITS
+            or (len(last) >= 3 and last.isalnum() and last == last.lower()
+                and not last.isdigit() and last not in SUBSCRIPT_WORDS))
+
+
 def parse(text):
-    """``text`` as [("text", prose) | ("math", (Atom, ...))]."""
-    tokens = _tokens(str(text))
+    """``text`` as [("text", prose) | ("math", (Atom, ...)) | ("code", a column's name)]."""
+    out: list[tuple[str, object]] = []
+    text, start = str(text), 0
+    for m in _NAME.finditer(text):
+        if is_column_name(m.group()):
+            out += _parse_notation(text[start:m.start()]) + [("code", m.group())]
+            start = m.end()
+    return _merged(out + _parse_notation(text[start:]))
+
+
+def _parse_notation(text):
+    """``text`` (no column name in it) as [("text", prose) | ("math", (Atom, ...))]."""
+    tokens = _tokens(text)
     out: list[tuple[str, object]] = []
     k = 0
     while k < len(tokens):
@@ -373,6 +405,8 @@ def mathtext(text):
     for kind, value in parse(text):
         if kind == "math":
             out.append("$" + _tex(value) + "$")
+        elif kind == "code":         # monospace (mathtext's \mathtt), underscores escaped
+            out.append(r"$\mathtt{" + str(value).replace("_", r"\_") + "}$")
         else:
             out.append(prose(str(value)).replace("$", r"\$"))
     return "".join(out)
@@ -464,6 +498,8 @@ def html(text):
     for kind, value in parse(text):
         if kind == "math":
             out.append(f'<span class="formula"><math>{_mathml(value)}</math></span>')
+        elif kind == "code":
+            out.append(f"<code>{_html.escape(str(value))}</code>")
         else:
             out.append(_html.escape(prose(str(value)), quote=False))
     return "".join(out)
@@ -471,4 +507,5 @@ def html(text):
 
 def plain(text):
     """``text`` with its formulas in readable Unicode (no markup): an alt text's."""
-    return "".join(mathtext_plain(v) if k == "math" else prose(str(v)) for k, v in parse(text))
+    return "".join(mathtext_plain(v) if k == "math" else str(v) if k == "code" else prose(str(v))
+                   for k, v in parse(text))
