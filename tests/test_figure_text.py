@@ -463,9 +463,10 @@ def test_an_inset_draws_a_curve_in_the_main_plots_colour(rendered):
 # --------------------------------------------------------------------------- one "=", one footnote
 # The house style of the figures' drawn text (issue 31: most figures already wrote it so):
 # "=" is text between spaced words, "$K_L$ = 0.1", never inside a formula, where mathtext
-# spaces it tighter ("K_L=0.1" beside "K_L = 0.1"); the footnote under the axes is one list
-# of phrases separated by "; ", with no full stop at its end and no sentence inside it.
-UNSPACED_EQUALS = re.compile(r"(?<![ <>!=])=|=(?![ =])|  =|=  ")
+# spaces it tighter ("K_L=0.1" beside "K_L = 0.1"), and so is "≈"; the footnote under the
+# axes is one list of phrases separated by "; ", with no full stop at its end and no
+# sentence inside it.
+UNSPACED_EQUALS = re.compile(r"(?<![ <>!=])[=≈]|[=≈](?![ =])|  [=≈]|[=≈]  ")
 ABBREVIATIONS = ("Eq", "Eqs", "Sec", "Secs", "Fig", "Figs", "e.g", "i.e", "cf")
 
 
@@ -483,7 +484,7 @@ def _sentence_breaks(text):
 
 
 def test_the_equals_pattern_catches_what_the_figures_used_to_say():
-    for old in ("K_L=0.1", "K_L =0.1", "K_L= 0.1", "K_L  = 0.1"):
+    for old in ("K_L=0.1", "K_L =0.1", "K_L= 0.1", "K_L  = 0.1", "C≈u_1^2/2"):
         assert UNSPACED_EQUALS.search(old), old
     for new in ("K_L = 0.1", "α ≤ 1, x == y", "u = V/V_R, V_R = √(2W/(C_Dρ S))"):
         assert not UNSPACED_EQUALS.search(new), new
@@ -496,15 +497,15 @@ def test_the_equals_pattern_catches_what_the_figures_used_to_say():
 @slow
 @pytest.mark.parametrize("n", NUMBERS)
 def test_one_spacing_of_equals_in_the_svg(read_back, n):
-    """Every "=" of a figure's SVG text (each <text> and labelled group: labels, legend,
-    notes, marks, annotations) stands between one space on each side, and none is drawn
-    inside a formula (the SVG's comment of each mathtext text is its source)."""
+    """Every "=" and "≈" of a figure's SVG text (each <text> and labelled group: labels,
+    legend, notes, marks, annotations) stands between one space on each side, and none is
+    drawn inside a formula (the SVG's comment of each mathtext text is its source)."""
     seen, svg = read_back[n]
     unspaced = [s for s in _readable_strings(svg)      # (not a formula's glyphs, one a line)
                 if "\n" not in s and UNSPACED_EQUALS.search(s)]
     assert not unspaced, f"fig {n}: {unspaced}"
-    in_math = [f for f in _svg_formulas(svg) if "=" in f]
-    assert not in_math, f"fig {n}: '=' drawn inside formulas {in_math}"
+    in_math = [f for f in _svg_formulas(svg) if "=" in f or re.search(r"\\approx|≈", f)]
+    assert not in_math, f"fig {n}: '=' or '≈' drawn inside formulas {in_math}"
 
 
 def _footnote(rendered, n):

@@ -160,40 +160,48 @@ def wrap_label(text, width=LEGEND_WRAP):
     return "\n".join(lines)
 
 
-def _split_at_equals(math):
-    """The parts of one formula's source between its "=" signs outside braces (none split
-    where the formula uses ``\\left``, whose pair must stay in one formula)."""
+RELATIONS = {"=": "=", r"\approx": "\u2248"}     # cut out of a formula, drawn as text
+
+
+def _split_at_relations(math):
+    """The parts of one formula's source between its relations (:data:`RELATIONS`) outside
+    braces, and the relations, as text: [part, relation, part, ...] (none split where the
+    formula uses ``\\left``, whose pair must stay in one formula)."""
+    import re
+
     if r"\left" in math:
         return [math]
     parts, depth, start, k = [], 0, 0, 0
     while k < len(math):
         c = math[k]
-        if c == "\\":
-            k += 2
+        command = re.match(r"\\approx(?![A-Za-z])", math[k:]) if c == "\\" else None
+        if depth == 0 and (c == "=" or command):
+            parts += [math[start:k], RELATIONS[command.group() if command else "="]]
+            k += len(command.group()) if command else 1
+            start = k
             continue
         depth += {"{": 1, "}": -1}.get(c, 0)
-        if c == "=" and depth == 0:
-            parts.append(math[start:k])
-            start = k + 1
-        k += 1
+        k += 2 if c == "\\" else 1
     return parts + [math[start:]]
 
 
 def text_equals(text):
-    """``text`` (mathtext allowed) with every "=" drawn as text between one space on each
-    side: the figures' one spacing of "=" ("$K_L$ = 0.1", as the legends write it).  A "="
-    inside a formula is drawn tighter by mathtext ("$K_L = 0.1$" reads "K_L=0.1"), so the
-    formula is cut there: "$u = V/V_R$" -> "$u$ = $V/V_R$" (what a reader or grep finds is
-    the same, "u = V/V_R")."""
+    """``text`` (mathtext allowed) with every "=" (and "\u2248") drawn as text between one
+    space on each side: the figures' one spacing of "=" ("$K_L$ = 0.1", as the legends write
+    it).  A relation inside a formula is drawn tighter by mathtext ("$K_L = 0.1$" reads
+    "K_L=0.1"), so the formula is cut there: "$u = V/V_R$" -> "$u$ = $V/V_R$" (what a reader
+    or grep finds is the same, "u = V/V_R")."""
     import re
 
     parts = re.split(r"(?<!\\)\$", text)
     if len(parts) % 2 == 0:             # an unpaired dollar: not mathtext, left as it is
         return text
     for k in range(1, len(parts), 2):
-        pieces = [p.strip() for p in _split_at_equals(parts[k])]
-        parts[k] = " = ".join(_formula_or_number(p) for p in pieces)
-    return re.sub(r"[ \t]*(?<![<>!=\\])=(?!=)[ \t]*", " = ", "".join(parts))
+        pieces = _split_at_relations(parts[k])
+        parts[k] = "".join(f" {p} " if j % 2 else _formula_or_number(p.strip())
+                           for j, p in enumerate(pieces))
+    text = re.sub(r"[ \t]*(?<![<>!=\\])=(?!=)[ \t]*", " = ", "".join(parts))
+    return re.sub(r"[ \t]*\u2248[ \t]*", " \u2248 ", text)
 
 
 def _formula_or_number(piece):
@@ -212,7 +220,7 @@ def equals_as_text(figure):
 
     for artist in figure.findobj(Text):
         text = artist.get_text()
-        if "=" in text:
+        if "=" in text or "\\approx" in text or "\u2248" in text:
             artist.set_text(text_equals(text))
 
 
