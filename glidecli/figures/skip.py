@@ -204,7 +204,7 @@ EXAGGERATION = {22: 10.0, 23: 5.0}
 def _path_note(number: int, const: Constants, fixed: str) -> str:
     return (f"Gravity neglected, Eqs. (87)–(88), {fixed}; independent of the speed; "
             f"{_lam_text(const)}; vertical exaggeration "
-            f"{display_number(EXAGGERATION[number])}\u00d7.")
+            f"{display_number(EXAGGERATION[number])}\u00d7")
 
 
 # --------------------------------------------------------------------------- Figs. 22-23
@@ -344,8 +344,8 @@ def fig24(fig: Ranges, const: Constants) -> FigureResult:
     largest, at, K_L = worst
     result.note = (f"Eq. (95) is {100 * largest:.1f}% above Eq. (93) at "
                    f"$|\\gamma_1|$ = {display_number(abs(at))}\u00b0, $K_L$ = "
-                   f"{display_number(K_L)}. $\\eta_1$ = {display_number(eta1)}; $\\xi_2$ = 1 is "
-                   f"{lam / FT_PER_MILE:.3g} mi; gravity neglected.")
+                   f"{display_number(K_L)}; $\\eta_1$ = {display_number(eta1)}; $\\xi_2$ = 1 is "
+                   f"{lam / FT_PER_MILE:.3g} mi; gravity neglected")
     return result
 
 
@@ -438,10 +438,10 @@ def _acceleration_note(quantity: Plotted, const: Constants) -> str:
     if quantity.is_angle:      # angles only: no speed belongs to any curve here
         return ("The report's Eq. (99), $K_L\\sigma_1$ dropped: $\\gamma^*$ depends on "
                 "$\\gamma_1$ and $E$ alone and lies between $\\gamma_1$ and 0 (the descending "
-                "branch).")
+                "branch)")
     return (f"Divided by $u_1^2$, $K_L\\sigma_1$ dropped: the report's Eq. {quantity.equation} "
             f"with $u_1^2$ for $u_1$; $u_1 = V_1/\\sqrt{{\\lambda g}}$, $\\sqrt{{\\lambda g}}$ = "
-            f"{ref} ft/s.")
+            f"{ref} ft/s")
 
 
 def _acceleration_figure(fig: AnyAcceleration, const: Constants) -> FigureResult:
