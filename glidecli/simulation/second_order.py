@@ -15,8 +15,9 @@ measures the speed), and u = u1 / 1000 as the last resort.
 
 Not evaluated (a note says why, nothing else changes): no atmosphere, a homogeneous one (no
 scale height: Eq. C7 needs the exponential law), an entry with no horizontal speed
-(|gamma1| = 90 deg: u1 = 0).  The us1976 atmosphere is taken as exponential with its own scale
-height at the theory's peak (iterated), the altitudes from its density.
+(|gamma1| = 90 deg: u1 = 0).  The us1976 atmosphere is taken as exponential with its secant
+scale height over the theory's peak h, the fixed point of H = 2 H / ln(rho(h - H) / rho(h + H))
+(:func:`us1976_scale_height`), the altitudes from its density.
 """
 from __future__ import annotations
 
@@ -125,7 +126,35 @@ def scales(case: Case, H: float | None = None) -> Scales:
     return Scales(r, g, H, case.beta, case.g0, atm.density(0.0), atm)
 
 
-US1976_ITERATIONS = 4      # the scale height at the theory's own peak, found by iteration
+# us1976: the scale height of the standard over the theory's own pulse, found by iteration
+US1976_TOL = 1e-6          # relative change of H at which the iteration has converged
+US1976_MAX_ITERATIONS = 12  # it contracts by about 1/13 a step: 5 to 7 steps from the entry's
+
+
+def us1976_scale_height(atmosphere: Any, h: float, H: float) -> float:
+    """The secant scale height of the standard over h -+ H, 2 H / ln(rho(h - H) / rho(h + H)):
+    continuous in h (the local -1/(d ln rho/dh) jumps at every layer boundary, where dT/dh
+    does, and the theory's peak load with it), and the mean over the pulse's core (Allen and
+    Eggers' ballistic pulse is above half its peak from 1.0 H below to 1.5 H above it).  Equal
+    to H itself in an exponential atmosphere of scale height H."""
+    return 2.0 * H / math.log(atmosphere.density(h - H) / atmosphere.density(h + H))
+
+
+def us1976_fixed_point(case: Case) -> tuple[float, float, int]:
+    """(H, the last step |dH| [m], steps): the fixed point H = :func:`us1976_scale_height` at
+    the theory's own peak altitude for that H, by iteration from the entry's local scale
+    height; ArithmeticError if it has not converged to :data:`US1976_TOL` of H."""
+    atm = case.atmosphere
+    H = -1.0 / atm.dlog_density(case.h1)
+    for step in range(1, US1976_MAX_ITERATIONS + 1):
+        sc, traj = _solve_case(case, scales(case, H))
+        peak = _largest(case, sc, traj, "peak", "decel")
+        new = us1976_scale_height(atm, peak["h"], H)
+        residual, H = abs(new - H), new
+        if residual <= US1976_TOL * H:
+            return H, residual, step
+    raise ArithmeticError(f"the us1976 scale height did not converge in "
+                          f"{US1976_MAX_ITERATIONS} steps (last step {residual:.3g} m)")
 
 
 def solve(u1: float, Z1: float, gamma1: float, k: float, E: float, *, gravity: bool = True,
@@ -197,15 +226,12 @@ def predict_second_order(case: Case) -> SecondOrder:
         out.notes.append(f"second order (Chapman): not evaluated: {why}")
         return out
     H: float | None = None
+    residual, steps = math.nan, 0
     try:
         if case.atmosphere.kind == "us1976":
-            # Eq. (C8) needs one scale height: the standard's own -1/(d ln rho/dh) at the
-            # theory's peak, found by iterating from the entry's
-            H = -1.0 / case.atmosphere.dlog_density(case.h1)
-            for _ in range(US1976_ITERATIONS):
-                sc, traj = _solve_case(case, scales(case, H))
-                peak = _largest(case, sc, traj, "peak", "decel")
-                H = -1.0 / case.atmosphere.dlog_density(peak["h"])
+            # Eq. (C8) needs one scale height: the standard's secant one over the theory's
+            # own peak -+ H, found by iteration
+            H, residual, steps = us1976_fixed_point(case)
         sc, traj = _solve_case(case, scales(case, H))
     except (IntegrationError, ValueError, ArithmeticError) as err:
         out.notes.append(f"second order (Chapman): no solution: {err}")
@@ -215,9 +241,10 @@ def predict_second_order(case: Case) -> SecondOrder:
     Z1 = float(traj.y[0, 0])
     out.groups = {"u1_chapman": u1, "Z1": Z1, "sqrt_R_over_H": k}
     if case.atmosphere.kind == "us1976":
-        out.notes.append(f"second order (Chapman): us1976 taken as exponential with its scale "
-                         f"height at the theory's peak, H = {sc.H:.6g} m (the altitudes from "
-                         "the standard's density)")
+        out.notes.append(f"second order (Chapman): us1976 taken as exponential with its secant "
+                         f"scale height over the theory's peak -+ H, H = {sc.H:.6g} m "
+                         f"(converged in {steps} steps, last {residual:.1g} m; the altitudes "
+                         "from the standard's density)")
     out.evaluated = True
     out.stop = traj.terminated_by
     out.notes.append(f"second order (Chapman): u1 = {u1:.6g}, Z1 = {Z1:.6g}, "
