@@ -202,25 +202,4 @@ def test_the_map_of_simulate_map_in_csv_text_and_image():
     assert render_map(cells)[:4] == b"\x89PNG"
 
 
-US1976_CASES = [(7400, -3, 0.3, 85000), (7400, -3, 0.0, 85000), (7800, -1.5, 0.0, 86000),
-                (6000, -10, 0.0, 86000), (7000, -20, 0.3, 86000), (7800, -5, 0.3, 86000),
-                (4000, -30, 0.0, 80000)]
-
-
-def test_us1976_is_taken_as_exponential_with_its_scale_height_at_the_peak():
-    """The us1976 atmosphere: H is the standard's -1/(d ln rho/dh) at the theory's own peak
-    (iterated), the altitudes from its density.  Seven entries from 80-86 km against the
-    spherical integration in the standard: peak load within 6%, peak heat flux within 7.5%
-    (docs/SIMULATE.md); the verdict is not judged (the map is exponential)."""
-    worst_load = worst_heat = 0.0
-    for V, g, E, h in US1976_CASES:
-        case = parse_case(
-            f"atmosphere: {{model: us1976}}\nvehicle: {{ballistic_coefficient: 300, "
-            f"lift_to_drag: {E}, nose_radius: 1}}\nentry: {{altitude: {h}, speed: {V}, "
-            f"flight_path_angle_deg: {g}}}\nstop: {{altitude: 0}}\n", "<us1976>")
-        so, load, heat = _against_spherical(case)
-        assert so.evaluated and so.inside is None
-        assert "measured in the exponential atmosphere" in so.reasons[0]
-        assert any("scale height at the theory's peak" in n for n in so.notes)
-        worst_load, worst_heat = max(worst_load, abs(load)), max(worst_heat, abs(heat))
-    assert 0.05 < worst_load <= 0.06 and 0.065 < worst_heat <= 0.075
+# The us1976 atmosphere: tests/test_second_order_us1976.py.
