@@ -285,10 +285,10 @@ def test_an_unknown_model_is_refused():
 
 
 def test_a_jump_of_the_peak_load_across_the_limit_is_named_not_called_a_root(monkeypatch):
-    """The second-order theory in the us1976 atmosphere takes the scale height at its own peak:
-    where the peak crosses a layer boundary of the standard its peak load jumps (the capsule
-    in us1976 at 10 g: from 9.51 to 10.20 g at -6.4885 deg).  Brent's method converges to the
-    jump; the edge says so, with the values on both sides, instead of a peak load of N.  Here
+    """A model whose peak load jumps across N (the second-order theory over us1976 did, from
+    9.51 to 10.20 g at -6.4885 deg for the capsule, while it took the local scale height at its
+    peak; tests/test_second_order_us1976.py holds it continuous now): Brent's method converges
+    to the jump; the edge says so, with the values on both sides, instead of a peak load of N.  Here
     a stand-in theory jumps from 9.5 to 10.5 g at -6.3 deg."""
     import glidecli.simulation.second_order as so
 

@@ -328,9 +328,9 @@ def _load_edges(probe, a, b):
 
 def _jump(probe, root, at):
     """The note of a load edge: empty where its peak load is N (to :data:`JUMP_TOL`), else
-    one naming the jump across N that Brent's method converged to (the second-order theory in
-    the us1976 atmosphere: its scale height taken at the peak changes where the peak crosses a
-    layer boundary of the standard)."""
+    one naming the jump across N that Brent's method converged to (a guard: a model whose peak
+    load is discontinuous in the entry angle, as the second-order theory's over us1976 was with
+    the local scale height at its peak, must not give a root that is none)."""
     if abs(at.load / probe.max_load - 1.0) <= JUMP_TOL:
         return ""
     sides = [probe(root + step).load for step in (JUMP_STEP_DEG, -JUMP_STEP_DEG)]
@@ -493,7 +493,8 @@ def _second_order(case, max_load, result):
         b.note = "; ".join(n for n in (b.note, words) if n)
     if case.atmosphere.kind == "us1976":
         result.notes.append("second order (Chapman): us1976 taken as exponential with its "
-                            "scale height at the theory's peak, at each angle")
+                            "secant scale height over one scale height either side of the theory's "
+                            "peak, at each angle")
 
 
 def corridor(case: Case, max_load: float, models: Sequence[str] | None = None) -> Corridor:
