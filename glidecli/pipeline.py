@@ -34,6 +34,8 @@ if TYPE_CHECKING:
 
 # An output folder, as the command line or a caller of the Python API names it
 OutPath = Union[str, "os.PathLike[str]"]
+# Told the paths a write will change, before the first of them changes (-v lists them)
+Announce = Callable[[list[str]], object]
 
 
 class OutputError(Exception):
@@ -302,16 +304,19 @@ def check_output_dir(out: OutPath) -> None:
     check_output_path(out)
 
 
-def write_files(out: OutPath, files: Mapping[str, bytes]) -> tuple[list[str], list[str]]:
+def write_files(out: OutPath, files: Mapping[str, bytes],
+                announce: Announce | None = None) -> tuple[list[str], list[str]]:
     """Write ``{name: bytes}`` into folder ``out`` in two phases (all temporaries, then all
     renames), skipping files whose bytes are already there; returns (written, unchanged)
-    paths.  On any failure the folder is left as it was."""
+    paths.  ``announce`` is given the paths that will change before anything in the folder
+    does (the command line's ``-v`` prints them then: a standard output that cannot take
+    them fails the run with the folder as it was).  On any failure the folder is left as it
+    was."""
     from .buildcache import same_bytes
     from .writers.atomic import sweep_stale, write_all
 
     out = os.fspath(out)
     check_output_dir(out)
-    sweep_stale(out)                  # what a killed run left, even when nothing changes
     changed, unchanged = {}, []
     for name, data in files.items():
         path = os.path.join(out, name)
@@ -319,6 +324,9 @@ def write_files(out: OutPath, files: Mapping[str, bytes]) -> tuple[list[str], li
             unchanged.append(path)
         else:
             changed[path] = data
+    if announce is not None:
+        announce(list(changed))
+    sweep_stale(out)                  # what a killed run left, even when nothing changes
     existed = os.path.isdir(out)
     try:
         write_all(changed)
@@ -334,9 +342,10 @@ def write_files(out: OutPath, files: Mapping[str, bytes]) -> tuple[list[str], li
 
 # --------------------------------------------------------------------------- produce
 def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOptions = DEFAULTS,
-            progress: Progress = SILENT) -> Outcome:
+            progress: Progress = SILENT, announce: Announce | None = None) -> Outcome:
     """Build figures ``numbers`` into ``out``, incrementally: the one path of ``fig`` and
-    ``all`` (and of the report's figures).  Returns an :class:`Outcome`.
+    ``all`` (and of the report's figures).  ``announce``: :func:`write_files`'.  Returns an
+    :class:`Outcome`.
 
     A figure whose key (spec entry, constants, options, code, library versions) and output
     files match the manifest is up to date and not computed; the others are validated,
@@ -363,7 +372,7 @@ def produce(spec: Spec, numbers: Sequence[int], out: OutPath, options: RunOption
         rendered = parallel_map(render_figure, [(spec, n, options) for n in todo], options.jobs,
                                 on_done=progress.step, on_wait=progress.beat)
         files = {name: data for item in rendered for name, data in item.files.items()}
-        written, unchanged = write_files(out, files)
+        written, unchanged = write_files(out, files, announce)
         outcome.written, outcome.unchanged = written, unchanged
         outcome.rebuilt = todo
         for item in rendered:
@@ -418,11 +427,12 @@ def checks_from_payload(payload: Any) -> list[Check] | None:
 def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
                   options: RunOptions = DEFAULTS, progress: Progress = SILENT,
                   before_write: Callable[[list[Check]], object] | None = None,
-                  ) -> tuple[list[Check], Outcome]:
+                  announce: Announce | None = None) -> tuple[list[Check], Outcome]:
     """The checks of ``numbers`` (cached in the manifest per figure, like the figures), and
     DIR/verify.csv written (not rewritten when its bytes are unchanged).  ``before_write``
     is given the checks before anything is written (the command line prints them then, so a
-    standard output that fails leaves the folder as it was).  Returns (checks, Outcome)."""
+    standard output that fails leaves the folder as it was), then ``announce`` the paths
+    that will change (:func:`write_files`).  Returns (checks, Outcome)."""
     from .buildcache import Manifest, figure_key
     from .checks import guarded_verify
     from .writers.verify_table import csv_text
@@ -453,7 +463,8 @@ def verify_cached(spec: Spec, numbers: Sequence[int], out: OutPath,
     checks = [c for n in numbers for c in cached[n]]
     if before_write is not None:
         before_write(checks)
-    written, unchanged = write_files(out, {"verify.csv": csv_text(checks).encode("utf-8")})
+    written, unchanged = write_files(out, {"verify.csv": csv_text(checks).encode("utf-8")},
+                                     announce)
     outcome.written, outcome.unchanged = written, unchanged
     manifest.save(out)
     return checks, outcome

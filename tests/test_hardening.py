@@ -882,11 +882,11 @@ def test_a_sighup_during_the_work_is_handled_as_sigterm(tmp_path, monkeypatch):
 
     real = pipeline.write_files
 
-    def write_files(out, files):
+    def write_files(out, files, announce=None):
         handled = signal.getsignal(signal.SIGHUP) is interrupts._handler
         os.kill(os.getpid(), signal.SIGHUP if handled else signal.SIGTERM)   # (SIGHUP unhandled
         #                                                    would end the test run itself)
-        return real(out, files)
+        return real(out, files, announce)
 
     monkeypatch.setattr(pipeline, "write_files", write_files)
     status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")

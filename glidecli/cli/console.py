@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 import sys
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any, TextIO
 
@@ -155,10 +155,23 @@ class Console:
         if not self.quiet:
             say(fit(text, terminal_width(sys.stderr), "    "), err=True)
 
-    def written(self, paths: Iterable[str]) -> None:
-        if self.verbose and not self.quiet:
+    def written(self, paths: Iterable[str], progress: Progress | None = None) -> None:
+        """With ``-v``, the files a write will change, one a line on standard output, flushed:
+        the writers' ``announce`` hook (:func:`glidecli.pipeline.write_files`), called before
+        the first file changes, so that a standard output that cannot take the list (a full
+        disk) fails the run with the folder as it was.  ``progress`` (a bar on stderr) is
+        closed first."""
+        paths = list(paths)
+        if self.verbose and not self.quiet and paths:
+            if progress is not None:
+                progress.close()
             for path in paths:
                 say(path)
+            flush_stdout()
+
+    def announcer(self, progress: Progress | None = None) -> Callable[[list[str]], None]:
+        """:meth:`written` as a writer's ``announce`` hook."""
+        return lambda paths: self.written(paths, progress)
 
     def elapsed(self) -> float:
         return time.perf_counter() - self.start

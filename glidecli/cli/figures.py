@@ -65,8 +65,8 @@ def produce_figures(console: Console, spec: Spec, numbers: list[int], out: str,
     from ..pipeline import produce
 
     with working(console, out) as progress:
-        outcome = produce(spec, numbers, out, options, progress=progress)
-    console.written(outcome.written)
+        outcome = produce(spec, numbers, out, options, progress=progress,
+                          announce=console.announcer(progress))
     for note in outcome.notes:
         console.note(note)
     n = len(outcome.rebuilt) + len(outcome.up_to_date)
@@ -143,8 +143,8 @@ def verify_cmd(console: Console, numbers: tuple[int, ...], out: str, spec: str |
             flush_stdout()                       # the run first
 
         checks, outcome = verify_cached(loaded, chosen, out, run_options(jobs=jobs, force=force),
-                                        progress=progress, before_write=show)
-    console.written(outcome.written)
+                                        progress=progress, before_write=show,
+                                        announce=console.announcer(progress))
     console.summary(f"{plural(len(checks), 'check')} of {plural(len(chosen), 'figure')}: "
                     f"{len(outcome.rebuilt)} computed, {len(outcome.up_to_date)} up to date "
                     f"-> {os.path.join(out, 'verify.csv')} in {console.elapsed():.1f} s")
@@ -193,9 +193,8 @@ def report_cmd(console: Console, out: str, spec: str | None, jobs: int | None,
     from ..report import report_cached
 
     with working(console, out) as progress:
-        written, rebuilt = report_cached(loaded, out, run_options(jobs=jobs, force=force),
-                                         progress=progress)
-    console.written(written)
+        _, rebuilt = report_cached(loaded, out, run_options(jobs=jobs, force=force),
+                                   progress=progress, announce=console.announcer(progress))
     state = "rebuilt" if rebuilt else "up to date"
     console.summary(f"report: {state} -> {os.path.join(out, 'report.html')} and report.pdf "
                     f"in {console.elapsed():.1f} s")

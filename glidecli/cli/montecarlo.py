@@ -83,8 +83,7 @@ def montecarlo_cmd(console: Console, case_file: str, samples: int | None, seed: 
     files = outputs(outcome, stem, format or ("png",), dpi)
     say(summary_text(outcome, summary), nl=False)    # printed (and flushed) first, as
     flush_stdout()                                   # simulate's: before any file changes
-    written, unchanged = write_files(out, files)
-    console.written(written)
+    written, unchanged = write_files(out, files, console.announcer())
     console.summary(f"{plural(outcome.samples, 'sample')} ({outcome.engine}), "
                     f"{plural(failures(outcome), 'failed run')}: {len(written)} written, "
                     f"{len(unchanged)} unchanged -> {out}{os.sep} in {console.elapsed():.1f} s")

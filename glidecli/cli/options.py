@@ -126,7 +126,8 @@ def verbosity_options(verbose: bool = True) -> Callable[[F], F]:
     def decorate(f: F) -> F:
         if verbose:
             f = click.option("-v", "--verbose", is_flag=True, expose_value=False,
-                             callback=_set_verbose, help="List every file written.")(f)
+                             callback=_set_verbose,
+                             help="List every file the run writes (before writing it).")(f)
         return click.option("-q", "--quiet", is_flag=True, expose_value=False,
                             callback=_set_quiet,
                             help="Print nothing on stderr but errors.")(f)

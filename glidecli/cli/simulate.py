@@ -68,8 +68,7 @@ def simulate_cmd(console: Console, case_files: tuple[str, ...], out: str,
                                     max_load=max_load, width=width_of(sys.stdout))
     say(text, nl=False)       # printed (and flushed) first: a standard output that cannot
     flush_stdout()            # be written fails the run before any file changes
-    written, unchanged = write_files(out, files)
-    console.written(written)
+    written, unchanged = write_files(out, files, console.announcer())
     what = "flat-Earth validity map" if validity else plural(len(case_files), "case")
     console.summary(f"{what}: {len(written)} written, {len(unchanged)} unchanged -> "
                     f"{out}{os.sep} in {console.elapsed():.1f} s")
@@ -98,8 +97,7 @@ def examples_cmd(console: Console, out: str, force: bool) -> None:
             if edited:
                 raise Failure(f"{out}: {', '.join(edited)} would be overwritten (they differ "
                               "from the shipped examples); --force overwrites them", 1)
-        written, unchanged = write_files(out, files)
-    console.written(written)
+        written, unchanged = write_files(out, files, console.announcer())
     console.summary(f"{plural(len(files), 'example')}: {len(written)} written, "
                     f"{len(unchanged)} unchanged -> {out}{os.sep}; run them with: "
                     f"glidecli simulate {os.path.join(out, '*.yaml')}")

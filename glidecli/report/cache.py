@@ -15,15 +15,15 @@ from .pdf.pages import pdf_bytes
 REPORT_FILES = ("report.html", "report.pdf")    # what write_report writes, in that order
 
 
-def write_report(out, data, progress=SILENT):
-    """Render both files in memory, then write DIR/report.html and DIR/report.pdf atomically.
-    Returns the two paths."""
+def write_report(out, data, progress=SILENT, announce=None):
+    """Render both files in memory, then write DIR/report.html and DIR/report.pdf atomically
+    (``announce``: :func:`glidecli.pipeline.write_files`').  Returns the two paths."""
     from ..pipeline import write_files
 
     html = html_text(data).encode("utf-8")
     progress.beat()
     files = dict(zip(REPORT_FILES, (html, pdf_bytes(data, progress))))
-    write_files(out, files)      # (its return value differs between versions of the pipeline)
+    write_files(out, files, announce)
     return [os.path.join(os.fspath(out), name) for name in files]
 
 
@@ -47,10 +47,11 @@ def report_key(spec):
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
+def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT, announce=None):
     """DIR/report.html and DIR/report.pdf, rebuilt only when the spec or the code changed or a
     file is missing or edited (or ``options.force``), computed in ``options.jobs`` workers.
-    Returns (paths written, rebuilt?)."""
+    ``announce`` is given the paths that will change before any does
+    (:func:`glidecli.pipeline.write_files`).  Returns (paths written, rebuilt?)."""
     from ..buildcache import Manifest
     from ..pipeline import check_output_dir, validate_all
 
@@ -63,7 +64,7 @@ def report_cached(spec, out, options: RunOptions = DEFAULTS, progress=SILENT):
     validate_all(spec, numbers, progress.step)
     data = build(spec, numbers, options.jobs, progress=progress)
     check_output_dir(out)
-    written = write_report(out, data, progress=progress)
+    written = write_report(out, data, progress=progress, announce=announce)
     files = {}
     for path in written:
         with open(path, "rb") as handle:
