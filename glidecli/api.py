@@ -28,6 +28,7 @@ follow the versioning rules of CHANGELOG.md.
 from __future__ import annotations
 
 import math
+import numbers
 import os
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
@@ -726,12 +727,20 @@ def montecarlo(case, *, samples=None, seed=None, scheduler=None, scheduler_file=
     from .simulation.dispersions import MAX_SAMPLES, MAX_SEED, load_plan, read_plan
     from .simulation.engines import execute
 
+    checked: dict[str, int | None] = {}
     for what, value, top in (("samples", samples, MAX_SAMPLES), ("seed", seed, MAX_SEED),
                              ("jobs", jobs, 64), ("batch", batch, 100_000)):
         low = 0 if what == "seed" else 1
-        if value is not None and (isinstance(value, bool) or not isinstance(value, int)
-                                  or not low <= value <= top):
+        # any integer (numpy's too), not a bool; jobs has no default to fall back on
+        if value is None and what != "jobs":
+            checked[what] = None
+            continue
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
+                or not low <= int(value) <= top:
             raise ValueError(f"{what}: an integer from {low} to {top:,}, got {value!r}")
+        checked[what] = int(value)
+    samples, seed, batch = checked["samples"], checked["seed"], checked["batch"]
+    jobs = checked["jobs"] or 1
     if isinstance(case, (str, os.PathLike)):
         plan = load_plan(os.fspath(case))
     else:

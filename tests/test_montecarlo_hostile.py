@@ -99,6 +99,21 @@ BAD = [
      "must be > 0"),
     ("heat-limit-without-nose", "montecarlo: {limits: {max_heat_flux: 100}}\n",
      "montecarlo.limits.max_heat_flux", "needs the vehicle's nose_radius"),
+    # a reach beyond every float: was an internal error (the CSV's rounding of an infinity)
+    ("sigma-overflows", "dispersions:\n  entry.speed: {dist: normal, sigma: 1.0e+308}\n",
+     "dispersions.entry.speed", "the normal draw reaches -inf, outside the key's bounds"),
+    ("sigma-rel-overflows", "dispersions:\n  entry.speed: {dist: normal, sigma_rel: 1.0e+308}\n",
+     "dispersions.entry.speed", "the normal draw reaches -inf, outside the key's bounds"),
+    ("lognormal-overflows", "dispersions:\n  entry.speed: {dist: lognormal, sigma: 700}\n",
+     "dispersions.entry.speed", "the lognormal draw reaches 0.0, outside the key's bounds"),
+    # the same value twice (1 is 1.0): was two choices of one value
+    ("choice-repeats-numerically", "dispersions:\n  vehicle.cd: {dist: choice, values: [1, "
+     "1.0]}\n", "dispersions.vehicle.cd.values", "values repeat"),
+    # sample 0, the nominal, outside what the distribution draws: was accepted
+    ("uniform-excludes-nominal", "dispersions:\n  entry.speed: {dist: uniform, low: 6000, "
+     "high: 6500}\n", "dispersions.entry.speed", "nominal value 7000 lies outside"),
+    ("choice-excludes-nominal", "dispersions:\n  vehicle.cd: {dist: choice, values: [1.3, "
+     "1.4]}\n", "dispersions.vehicle.cd.values", "value 1.2 is not among them"),
 ]
 
 
@@ -133,6 +148,11 @@ def test_a_bad_block_is_one_line_at_its_key_and_nothing_is_written(tmp_path, blo
     (["--batch", "0"], "'--batch'"),
     (["--scheduler", "localhost:8786"], "--scheduler: 'localhost:8786' is not a scheduler"),
     (["--scheduler", "tcp://host:99999"], "is not a scheduler"),
+    # a host that no machine can have: was a connection attempt (exit 1, after the case)
+    (["--scheduler", "tcp://" + "a" * 10_000 + ":8786"], "aaa... is not a scheduler"),
+    (["--scheduler", "tcp://" + "a" * 64 + ".example:8786"], "is not a scheduler"),
+    (["--scheduler", "tcp://[:::::]:8786"], "is not a scheduler"),
+    (["--scheduler", "tcp://a..b:8786"], "is not a scheduler"),
     (["--scheduler", "tcp://h:1", "--scheduler-file", "f.json"], "not both"),
 ])
 def test_bad_options_are_usage_errors(tmp_path, args, words):
@@ -162,6 +182,9 @@ def test_simulate_ignores_the_blocks_it_does_not_run(tmp_path):
     ("atmosphere.model=1:2:1", "not a numeric key"),
     ("entry.flight_path_angle_deg=-100:-5:1", "the grid reaches -100.0, outside the key's "
      "bounds (must be >= -90"),
+    # stop - start overflows: was an internal error (an infinity has no integer)
+    ("entry.speed=1e308:-1e308:-1e307", "(stop - start)/step = inf: more than 100,000"),
+    ("entry.speed=7000:7001:1e-300", "(stop - start)/step = 1e+300: more than 100,000"),
 ])
 def test_a_bad_sweep_is_a_usage_error(tmp_path, sweep, words):
     path = tmp_path / "ok.yaml"
@@ -178,3 +201,102 @@ def test_a_sweep_of_too_many_samples_is_refused(tmp_path):
                              "--samples", "100000", "--out", tmp_path / "out")
     assert status == 2 and "101 grid points of 100,000 samples: more than 1,000,000" in err
     assert not (tmp_path / "out").exists()
+
+
+def test_a_point_truncnormal_draws_the_nominal(tmp_path):
+    """low == high == the nominal: every draw is the nominal (was an internal error: the
+    inverse CDF of a zero-width truncation is NaN)."""
+    from glidecli.simulation.dispersions import load_plan
+
+    path = tmp_path / "point.yaml"
+    path.write_text(CASE + "dispersions:\n  entry.flight_path_angle_deg: {dist: truncnormal, "
+                    "sigma: 1, low: -30, high: -30}\n")
+    plan = load_plan(path)
+    assert {plan.dispersions[0].draw(7, i) for i in range(50)} == {-30}
+
+
+def test_choice_weights_near_the_largest_float_are_their_ratios(tmp_path):
+    """Weights of 1e308 (their sum overflows: was an internal error) draw as 1:1, as 1:3 as
+    1:3 does."""
+    from glidecli.simulation.dispersions import load_plan
+
+    for weights, edges in (("[1.0e+308, 1.0e+308]", (0.5, 1.0)),
+                           ("[4.0e+307, 1.2e+308]", (0.25, 1.0)),
+                           ("[1.0e-320, 3.0e-320]", (0.25, 1.0))):
+        path = tmp_path / "w.yaml"
+        path.write_text(CASE + "dispersions:\n  vehicle.cd: {dist: choice, values: [1.2, 1.3],"
+                        f" weights: {weights}}}\n")
+        d = load_plan(path).dispersions[0]
+        assert d.cumulative == pytest.approx(edges, rel=1e-15), weights
+        drawn = [d.draw(3, i) for i in range(1, 400)]
+        assert set(drawn) == {1.2, 1.3}, weights
+
+
+@pytest.fixture
+def scheduler_files(tmp_path):
+    """Files that are no scheduler file: (name, path, words of the message)."""
+    import json
+    import os
+
+    fifo = tmp_path / "fifo.json"
+    os.mkfifo(fifo)
+    files = {"junk.json": b"{not json", "noaddress.json": json.dumps({"id": "x"}).encode(),
+             "list.json": b"[1, 2]", "badaddress.json": b'{"address": "tcp://[::1:5"}',
+             "latin1.json": b'{"address": "tcp://h\xff:1"}', "huge.json": b" " * (2 << 20)}
+    for name, data in files.items():
+        (tmp_path / name).write_bytes(data)
+    words = {"junk.json": "not a scheduler file (not JSON", "list.json": 'no "address"',
+             "noaddress.json": 'no "address" string in it', "fifo.json": "a named pipe, not a "
+             "scheduler file", "badaddress.json": "its address: 'tcp://[::1:5' is not a "
+             "scheduler", "latin1.json": "not JSON: 'utf-8' codec", "huge.json":
+             "larger than 1 MB"}
+    return [(name, tmp_path / name, words[name]) for name in words]
+
+
+def test_a_scheduler_file_that_is_not_one_is_one_line(tmp_path, scheduler_files):
+    """Read by glidecli itself, never opened when it is no regular file (a named pipe would
+    block): was an internal error (AssertionError) for a file that is not JSON, 'no such
+    scheduler file' for a named pipe."""
+    pytest.importorskip("distributed")
+    path = tmp_path / "ok.yaml"
+    path.write_text(CASE + "dispersions:\n  entry.speed: {dist: normal, sigma: 10}\n")
+    for name, file, words in scheduler_files:
+        status, _, err = run_cli("montecarlo", path, "--out", tmp_path / "out", "--samples",
+                                 "2", "--scheduler-file", file)
+        lines = err.strip().splitlines()
+        assert status == 1 and len(lines) == 1, (name, err)
+        assert lines[0].startswith(f"glidecli: error: {file}: ") and words in lines[0], lines
+        assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("kwargs,words", [
+    ({"jobs": None}, "jobs: an integer from 1 to 64, got None"),      # was a TypeError
+    ({"samples": True}, "samples: an integer"),
+    ({"scheduler": 5}, "expected a string (dask-local or tcp://HOST:PORT), got int"),
+    ({"scheduler_file": 5}, "scheduler_file: expected a path, got int"),
+    ({"scheduler": "tcp://" + "h" * 300 + ":1"}, "is not a scheduler"),
+])
+def test_the_api_refuses_what_the_options_refuse(kwargs, words):
+    import glidecli
+
+    with pytest.raises(ValueError, match=re.escape(words)):
+        glidecli.montecarlo(CASE_TREE, **kwargs)
+
+
+CASE_TREE = {"units": "SI", "planet": {"model": "flat"},
+             "atmosphere": {"model": "exponential", "rho0": 1.225, "scale_height": 7200},
+             "vehicle": {"mass": 2000, "area": 2, "cd": 1.2, "lift_to_drag": 0.2},
+             "entry": {"altitude": 120000, "speed": 7000, "flight_path_angle_deg": -30},
+             "stop": {"altitude": 0, "speed": 300},
+             "dispersions": {"entry.speed": {"dist": "normal", "sigma": 10}}}
+
+
+def test_the_api_takes_numpys_integers():
+    """np.int64 samples (what arithmetic on an array gives): was refused as no integer,
+    while the same number in the montecarlo block was taken."""
+    import numpy as np
+
+    import glidecli
+
+    result = glidecli.montecarlo(CASE_TREE, samples=np.int64(2), seed=np.uint8(3), jobs=1)
+    assert result.table["sample"].tolist() == [0, 0, 1, 1]

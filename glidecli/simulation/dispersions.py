@@ -103,10 +103,10 @@ class Dispersion:
                     return value
             return self.values[-1]
         if self.dist == "uniform":
-            x = self.low + (self.high - self.low) * u
+            x = self.low + (self.high - self.low) * u if self.low < self.high else self.low
         elif self.dist == "lognormal":
             x = self.nominal * math.exp(self.sigma * normal_z(m))
-        elif self.sigma == 0.0:
+        elif self.sigma == 0.0 or self.low == self.high:      # a point: the nominal
             x = self.nominal
         elif self.dist == "normal":
             x = self.nominal + self.sigma * normal_z(m)
@@ -125,13 +125,24 @@ class Dispersion:
         if self.dist in ("uniform", "truncnormal"):
             return [rounded(self.low), rounded(self.high)]
         if self.dist == "lognormal":
-            return [rounded(self.nominal * math.exp(s * self.sigma * Z_MAX)) for s in (-1, 1)]
+            return [rounded(self.nominal * _exp(s * self.sigma * Z_MAX)) for s in (-1, 1)]
         return [rounded(self.nominal + s * self.sigma * Z_MAX) for s in (-1, 1)]
 
 
+def _exp(x: float) -> float:
+    """exp(x), an infinity where it overflows (a reach beyond every float, which the key's
+    bounds then refuse)."""
+    try:
+        return math.exp(x)
+    except OverflowError:
+        return math.inf
+
+
 def rounded(x: float) -> float:
-    """``x`` as the CSV writes it (12 significant digits): the value a sample runs with."""
-    return float(format_number(float(x)))
+    """``x`` as the CSV writes it (12 significant digits): the value a sample runs with.  An
+    infinity stays one (a reach that a key's bounds refuse, never a value drawn)."""
+    x = float(x)
+    return float(format_number(x)) if math.isfinite(x) else x
 
 
 def draw_index(seed: int, sample: int, key: str) -> int:
@@ -381,11 +392,11 @@ def _numeric(key: str, dist: str, spec: Any, where: Where, nominal: float) -> Di
     high = Number()(spec["high"], where.key(spec, "high"))
     if low > high:
         where.key(spec, "high").fail(f"the bounds cross: low {low:g} is above high {high:g}")
-    if dist == "uniform":
-        return Dispersion(key, dist, nominal, low=low, high=high)
-    if not low <= nominal <= high:
+    if not low <= nominal <= high:      # sample 0, the nominal, must be a value it can draw
         where.fail(f"the nominal value {nominal:g} lies outside [low, high] = [{low:g}, "
                    f"{high:g}]")
+    if dist == "uniform":
+        return Dispersion(key, dist, nominal, low=low, high=high)
     return Dispersion(key, dist, nominal, sigma=_sigma(spec, where, nominal), low=low,
                       high=high)
 
@@ -395,10 +406,13 @@ def _choice(key: str, spec: Any, where: Where, nominal: Any, check: Validator) -
     values = spec.get("values")
     if not isinstance(values, list) or not 1 <= len(values) <= MAX_CHOICES:
         at.fail(f"expected a list of 1 to {MAX_CHOICES} values")
-    if len({repr(v) for v in values}) != len(values):
+    if len({_same(v) for v in values}) != len(values):
         at.fail("values repeat")
     for i, v in enumerate(values):
         check(v, at.item(values, i))
+    if nominal is not None and _same(nominal) not in {_same(v) for v in values}:
+        at.fail(f"the case file's value {nominal!r} is not among them (sample 0, the nominal "
+                "case, must be a value the choice can draw)")
     weights = spec.get("weights")
     if weights is None:
         weights = [1.0] * len(values)
@@ -407,12 +421,22 @@ def _choice(key: str, spec: Any, where: Where, nominal: Any, check: Validator) -
         if not isinstance(weights, list) or len(weights) != len(values):
             ww.fail(f"expected a list of {len(values)} weights, one per value")
         weights = [Number(gt=0)(w, ww.item(weights, i)) for i, w in enumerate(weights)]
+    top = max(weights)                  # weights near the largest float must not overflow
+    weights = [w / top for w in weights]
     total, acc, cumulative = math.fsum(weights), 0.0, []
     for w in weights:
         acc += w
         cumulative.append(acc / total)
     return Dispersion(key, "choice", nominal, values=tuple(plain(values)),
                       cumulative=tuple(cumulative))
+
+
+def _same(value: Any) -> Any:
+    """What makes two values of a choice the same: a number's value (1 is 1.0), else its
+    representation."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return ("number", float(value))
+    return ("other", repr(value))
 
 
 MAX_SWEEP_POINTS = 100_000
@@ -446,7 +470,11 @@ def sweep_plan(plan: Plan, text: str, per_point: int = 1) -> Plan:
     per_point - 1 of the other dispersed keys (1: the nominal case at every point).
     ValueError or CaseFileError (the key, a grid point outside its bounds) before any work."""
     key, start, stop, step = parse_sweep(text)
-    n = math.floor((stop - start) / step + 1e-9) + 1
+    span = (stop - start) / step            # >= 0; an infinity where stop - start overflows
+    if not span < MAX_SWEEP_POINTS:
+        raise ValueError(f"(stop - start)/step = {span:.6g}: more than {MAX_SWEEP_POINTS:,} "
+                         "grid points")
+    n = math.floor(span + 1e-9) + 1
     if n > MAX_SWEEP_POINTS:
         raise ValueError(f"{n:,} grid points, more than {MAX_SWEEP_POINTS:,}")
     if n * per_point > MAX_SAMPLES:

@@ -35,16 +35,87 @@ class SchedulerError(RuntimeError):
     other versions); the command line exits 1 with the message."""
 
 
-def check_scheduler(value: str | None) -> str | None:
-    """``value`` if it names an engine (``dask-local``, ``tcp://HOST:PORT``, ``tls://...``);
-    else a ValueError that says what is expected."""
+MAX_SCHEDULER_FILE = 1 << 20    # bytes: dask's scheduler file is a few hundred
+
+
+def check_scheduler(value: object) -> str | None:
+    """``value`` if it names an engine (``dask-local``, ``tcp://HOST:PORT``, ``tls://...``,
+    HOST a name of the DNS's lengths, labels of 1 to 63 characters and 253 in all, or a
+    bracketed IPv6 address); else a ValueError that says what is expected."""
     if value is None or value == "dask-local":
-        return value
+        return None if value is None else "dask-local"
+    if not isinstance(value, str):
+        raise ValueError(f"expected a string (dask-local or tcp://HOST:PORT), got "
+                         f"{type(value).__name__}")
     match = ADDRESS.fullmatch(value)
-    if not match or not 0 < int(match.group(3)) < 65536:
-        raise ValueError(f"{value!r} is not a scheduler: dask-local, or tcp://HOST:PORT with a "
-                         "port from 1 to 65535")
+    if not match or not 0 < int(match.group(3)) < 65536 or not _host(match.group(2)):
+        raise ValueError(f"{_quoted(value)} is not a scheduler: dask-local, or tcp://HOST:PORT "
+                         "with a host name or address and a port from 1 to 65535")
     return value
+
+
+def _host(host: str) -> bool:
+    """Whether ``host`` can name a machine: a bracketed IPv6 address, or a name whose labels
+    are 1 to 63 characters and which is at most 253 in all (an IPv4 address is one)."""
+    import ipaddress
+
+    if host.startswith("["):
+        try:
+            return ipaddress.ip_address(host[1:-1]).version == 6
+        except ValueError:
+            return False
+    return len(host) <= 253 and all(0 < len(label) <= 63 for label in host.split("."))
+
+
+def _quoted(value: str) -> str:
+    """``value`` as a message quotes it: at most 60 characters."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def scheduler_address(path: str) -> str:
+    """The address in the scheduler file ``path`` (the JSON that ``dask scheduler
+    --scheduler-file`` writes), checked as :func:`check_scheduler` checks an address; a
+    :class:`SchedulerError` naming the file when it is missing, not a regular file (a named
+    pipe is never opened: it could block), larger than :data:`MAX_SCHEDULER_FILE`, not JSON
+    or without an address."""
+    import json
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise SchedulerError(f"{path}: no such scheduler file (dask scheduler "
+                             "--scheduler-file F writes it)") from None
+    except (OSError, ValueError) as err:
+        raise SchedulerError(f"{path}: cannot read the scheduler file: "
+                             f"{getattr(err, 'strerror', None) or err}") from None
+    if not stat.S_ISREG(mode):
+        kind = ("a folder" if stat.S_ISDIR(mode) else "a named pipe" if stat.S_ISFIFO(mode)
+                else "not a regular file")
+        raise SchedulerError(f"{path}: {kind}, not a scheduler file (dask scheduler "
+                             "--scheduler-file F writes it)")
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(MAX_SCHEDULER_FILE + 1)
+    except OSError as err:
+        raise SchedulerError(f"{path}: cannot read the scheduler file: "
+                             f"{err.strerror or err}") from None
+    if len(data) > MAX_SCHEDULER_FILE:
+        raise SchedulerError(f"{path}: larger than {MAX_SCHEDULER_FILE >> 20} MB: not a "
+                             "scheduler file")
+    try:
+        info = json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError, RecursionError) as err:
+        reason = " ".join(str(err).split())[:80]
+        raise SchedulerError(f"{path}: not a scheduler file (not JSON: {reason})") from None
+    address = info.get("address") if isinstance(info, dict) else None
+    if not isinstance(address, str):
+        raise SchedulerError(f"{path}: not a scheduler file (no \"address\" string in it)")
+    try:
+        return check_scheduler(address) or address
+    except ValueError as err:
+        raise SchedulerError(f"{path}: its address: {err}") from None
 
 
 def _dask() -> Any:
@@ -116,15 +187,12 @@ def _connect(distributed: Any, scheduler: str | None, scheduler_file: str | None
     what = scheduler
     try:
         if scheduler_file is not None:
-            what = f"the scheduler of {scheduler_file}"
-            if not os.path.isfile(scheduler_file):
-                raise SchedulerError(f"{scheduler_file}: no such scheduler file (dask "
-                                     "scheduler --scheduler-file F writes it)")
-            return distributed.Client(scheduler_file=scheduler_file, timeout=CONNECT_TIMEOUT)
+            scheduler = scheduler_address(scheduler_file)
+            what = f"{scheduler} (from {scheduler_file})"
         return distributed.Client(scheduler, timeout=CONNECT_TIMEOUT)
     except SchedulerError:
         raise
-    except (OSError, TimeoutError, ValueError) as err:
+    except (OSError, TimeoutError, ValueError) as err:      # (a UnicodeError is one)
         raise SchedulerError(f"cannot reach the Dask scheduler at {what} within "
                              f"{CONNECT_TIMEOUT:g} s ({type(err).__name__}: "
                              f"{' '.join(str(err).split())[:120]})") from None
@@ -172,6 +240,11 @@ def execute(plan: Any, samples: int | None = None, seed: int | None = None,
     from .montecarlo import run_plan
 
     check_scheduler(scheduler)
+    if scheduler_file is not None:
+        if not isinstance(scheduler_file, (str, os.PathLike)):
+            raise ValueError(f"scheduler_file: expected a path, got "
+                             f"{type(scheduler_file).__name__}")
+        scheduler_file = os.fspath(scheduler_file)
     if scheduler is None and scheduler_file is None:
         return run_plan(plan, samples, seed, batch, jobs, progress)
     if scheduler is not None and scheduler_file is not None:
