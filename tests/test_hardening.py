@@ -1008,13 +1008,15 @@ def test_a_case_file_whose_name_is_not_utf8_runs_with_the_name_escaped(tmp_path)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("command", ["simulate", "verify"])
+@pytest.mark.parametrize("command", ["simulate", "verify", "fig -v"])
 def test_a_full_standard_output_leaves_the_folder_as_it_was(tmp_path, command):
-    """The summary (the table) is printed and flushed before the files are written: a
-    standard output that cannot take it (exit 1, one line) leaves no folder behind."""
+    """The summary (the table), or -v's list of files, is printed and flushed before the
+    files are written: a standard output that cannot take it (exit 1, one line) leaves no
+    folder behind (issue 32: ``glidecli fig 5 -v --out D >/dev/full``)."""
     what = str(case_file(tmp_path, CASE)) if command == "simulate" else "5"
+    command, *flags = command.split()
     with open("/dev/full", "w") as full:
-        proc = subprocess.run([str(EXE), command, what, "--out", str(tmp_path / "o")],
+        proc = subprocess.run([str(EXE), command, what, *flags, "--out", str(tmp_path / "o")],
                               stdout=full, stderr=subprocess.PIPE, text=True, timeout=HANG)
     assert proc.returncode == 1
     assert "cannot write to standard output: No space left on device" in one_line(proc.stderr)
