@@ -300,3 +300,61 @@ def test_the_api_takes_numpys_integers():
 
     result = glidecli.montecarlo(CASE_TREE, samples=np.int64(2), seed=np.uint8(3), jobs=1)
     assert result.table["sample"].tolist() == [0, 0, 1, 1]
+
+
+def test_a_run_holds_no_case_per_sample(tmp_path):
+    """The memory a run holds when its batches go out does not grow with the samples' cases
+    (~1 KB each: --samples 1000000, the cap, held 1 GB of cases before the first run).
+    Measured with tracemalloc at the engine's map, whose rows are stood in for."""
+    import tracemalloc
+
+    from glidecli.simulation.dispersions import load_plan
+    from glidecli.simulation.montecarlo import run_plan
+
+    path = tmp_path / "many.yaml"
+    path.write_text(CASE + "dispersions:\n  entry.speed: {dist: normal, sigma: 10}\n"
+                    "  vehicle.mass: {dist: uniform, rel: 0.01}\n")
+    plan = load_plan(path)
+    plan.sample_case(0, 1)                        # the modules a draw imports, before
+    samples, held = 1000, []
+    per_sample = len(plan.case.models) + 1
+
+    def mapper(function, batches):
+        held.append(tracemalloc.get_traced_memory()[0] - base)
+        return [[{"sample": i, "order": k} for i in range(samples) for k in range(per_sample)]]
+
+    tracemalloc.start()
+    try:
+        base = tracemalloc.get_traced_memory()[0]
+        run_plan(plan, samples, 0, mapper=mapper, engine="stub")
+    finally:
+        tracemalloc.stop()
+    assert held and held[0] < 100_000, held           # was 963 KB (1000 cases); now 5 KB
+
+
+def test_a_long_check_of_the_draws_is_a_phase_of_its_own(tmp_path, monkeypatch):
+    """From SHOWN_DRAWS samples on, the check of every draw (a third of a millisecond each:
+    minutes for a million) shows as a phase before the runs', not as silence."""
+    from glidecli.progress import Progress
+    from glidecli.simulation import montecarlo
+    from glidecli.simulation.dispersions import load_plan
+
+    class Recorded(Progress):
+        def __init__(self):
+            self.seen = []
+
+        def phase(self, label, total):
+            self.seen.append((label, total, 0))
+
+        def advance(self, steps=1):
+            label, total, done = self.seen[-1]
+            self.seen[-1] = (label, total, done + steps)
+
+    path = tmp_path / "c.yaml"
+    path.write_text(CASE + "dispersions:\n  entry.speed: {dist: normal, sigma: 10}\n")
+    plan = load_plan(path)
+    monkeypatch.setattr(montecarlo, "SHOWN_DRAWS", 2000)
+    for samples, phases in ((1999, []), (2500, [("montecarlo draws", 2500, 2000)])):
+        progress = Recorded()
+        montecarlo.check_all(plan, samples, 0, progress)
+        assert progress.seen == phases, samples

@@ -5,8 +5,11 @@ numbers), in batches on the project's process pool (:func:`glidecli.processes.pa
 or on a Dask cluster (:mod:`.engines`).
 
 Every sample's case is drawn and validated in the parent before any run (a draw that makes
-an invalid case is an input error, nothing run); the rows come back sorted by sample and
-model whatever the engine, the workers or the batches.  A run that fails (an integration that
+an invalid case is an input error, nothing run), and drawn again where it runs: a batch is a
+range of samples (:class:`Batch`), not their cases, so that the memory of a run does not grow
+with the cases of its samples (a validated case is ~1 KB: a million were 1 GB before the first
+run).  The rows come back sorted by sample and model whatever the engine, the workers or the
+batches.  A run that fails (an integration that
 does not reach its end) is a row with its ``error``, never a dropped sample.
 
 Statistics (:func:`statistics`): per quantity and model, over the samples where the value
@@ -102,10 +105,25 @@ def run_sample(sample: int, case, drawn: dict[str, Any]) -> list[dict[str, Any]]
     return out
 
 
-def run_batch(items: Sequence[tuple[int, Any, dict[str, Any]]]) -> list[dict[str, Any]]:
-    """The rows of a batch of (sample, case, drawn values): the unit of work of every engine."""
+@dataclass(frozen=True)
+class Batch:
+    """Samples ``start`` to ``stop`` - 1 of ``plan`` under ``seed``: the unit of work of every
+    engine (a draw is a function of (seed, sample, key) alone, so a worker draws the same
+    case as the parent checked)."""
+    plan: Plan
+    seed: int
+    start: int
+    stop: int
+
+    def __len__(self) -> int:
+        return self.stop - self.start
+
+
+def run_batch(batch: Batch) -> list[dict[str, Any]]:
+    """The rows of the samples of ``batch``."""
     rows: list[dict[str, Any]] = []
-    for sample, case, drawn in items:
+    for sample in range(batch.start, batch.stop):
+        case, drawn = batch.plan.sample_case(batch.seed, sample)
         rows.extend(run_sample(sample, case, drawn))
     return rows
 
@@ -147,18 +165,30 @@ def default_batch(samples: int, workers: int) -> int:
                       math.ceil(samples / (TARGET_TASKS_PER_WORKER * max(1, workers)))))
 
 
-def draw_all(plan: Plan, samples: int, seed: int) -> list[tuple[int, Any, dict[str, Any]]]:
-    """Every sample's (index, validated case, drawn values), before any run."""
+SHOWN_DRAWS = 10_000     # samples from which the checking of the draws is a phase shown
+
+
+def check_all(plan: Plan, samples: int, seed: int, progress: Progress = SILENT) -> None:
+    """Draw and validate every sample's case before any run (an invalid one is a
+    CaseFileError naming it); nothing is kept.  From :data:`SHOWN_DRAWS` samples on (a
+    third of a millisecond each: a million take minutes) a phase of ``progress``."""
     if not 1 <= samples <= MAX_SAMPLES:
         plan.where.fail(f"samples: 1 to {MAX_SAMPLES:,}, got {samples:,}")
-    items = []
+    shown = samples >= SHOWN_DRAWS
+    if shown:
+        progress.phase("montecarlo draws", samples)
     for i in range(samples):
-        case, drawn = plan.sample_case(seed, i)
-        items.append((i, case, drawn))
-    return items
+        plan.sample_case(seed, i)
+        if shown and i % 1000 == 999:
+            progress.advance(1000)
 
 
-Mapper = Callable[[Callable[..., Any], list[tuple[Any, ...]]], list[Any]]
+def batches_of(plan: Plan, samples: int, seed: int, size: int) -> list[Batch]:
+    """Samples 0 to ``samples`` - 1 in batches of ``size``."""
+    return [Batch(plan, seed, k, min(k + size, samples)) for k in range(0, samples, size)]
+
+
+Mapper = Callable[[Callable[..., Any], list[Batch]], list[Any]]
 
 
 def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
@@ -171,9 +201,9 @@ def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
     s: Settings = plan.settings
     samples = s.samples if samples is None else samples
     seed = s.seed if seed is None else seed
-    items = draw_all(plan, samples, seed)
+    check_all(plan, samples, seed, progress)
     size = batch or s.batch or default_batch(samples, jobs)
-    batches = [items[k:k + size] for k in range(0, len(items), size)]
+    batches = batches_of(plan, samples, seed, size)
     progress.phase("montecarlo", samples)
     if mapper is None:
         from ..processes import parallel_map
@@ -182,7 +212,7 @@ def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
                                on_done=lambda item: progress.advance(len(item[0])),
                                on_wait=progress.beat)
     else:
-        results = mapper(run_batch, [tuple(b) for b in batches])
+        results = mapper(run_batch, batches)
     rows = sorted((row for rs in results for row in rs),
                   key=lambda r: (r["sample"], r["order"]))
     expected = samples * (len(plan.case.models) + 1)
