@@ -153,6 +153,9 @@ def test_a_bad_block_is_one_line_at_its_key_and_nothing_is_written(tmp_path, blo
     (["--scheduler", "tcp://" + "a" * 64 + ".example:8786"], "is not a scheduler"),
     (["--scheduler", "tcp://[:::::]:8786"], "is not a scheduler"),
     (["--scheduler", "tcp://a..b:8786"], "is not a scheduler"),
+    (["--scheduler", "tcp://999.1.1.1:8786"], "is not a scheduler"),
+    (["--scheduler", "tcp://1.2.3:8786"], "is not a scheduler"),
+    (["--scheduler", "tcp://-x:8786"], "is not a scheduler"),
     (["--scheduler", "tcp://h:1", "--scheduler-file", "f.json"], "not both"),
 ])
 def test_bad_options_are_usage_errors(tmp_path, args, words):
@@ -358,3 +361,16 @@ def test_a_long_check_of_the_draws_is_a_phase_of_its_own(tmp_path, monkeypatch):
         progress = Recorded()
         montecarlo.check_all(plan, samples, 0, progress)
         assert progress.seen == phases, samples
+
+
+def test_a_tls_scheduler_without_dasks_tls_configuration_is_one_line(tmp_path):
+    """tls:// without certificates in the Dask config: was an internal error (distributed's
+    TypeError for a missing ssl_context)."""
+    pytest.importorskip("distributed")
+    path = tmp_path / "ok.yaml"
+    path.write_text(CASE + "dispersions:\n  entry.speed: {dist: normal, sigma: 10}\n")
+    status, _, err = run_cli("montecarlo", path, "--out", tmp_path / "out", "--samples", "2",
+                             "--scheduler", "tls://127.0.0.1:1")
+    assert status == 1 and len(err.strip().splitlines()) == 1, err
+    assert "tls://127.0.0.1:1: a tls:// scheduler needs Dask's TLS configuration" in err, err
+    assert not (tmp_path / "out").exists()

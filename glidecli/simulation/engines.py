@@ -55,8 +55,9 @@ def check_scheduler(value: object) -> str | None:
 
 
 def _host(host: str) -> bool:
-    """Whether ``host`` can name a machine: a bracketed IPv6 address, or a name whose labels
-    are 1 to 63 characters and which is at most 253 in all (an IPv4 address is one)."""
+    """Whether ``host`` can name a machine: a bracketed IPv6 address, an IPv4 address (every
+    label a number: each at most 255), or a name whose labels are 1 to 63 characters, none
+    starting or ending with a hyphen, and which is at most 253 in all."""
     import ipaddress
 
     if host.startswith("["):
@@ -64,7 +65,14 @@ def _host(host: str) -> bool:
             return ipaddress.ip_address(host[1:-1]).version == 6
         except ValueError:
             return False
-    return len(host) <= 253 and all(0 < len(label) <= 63 for label in host.split("."))
+    labels = host.split(".")
+    if all(label.isdigit() for label in labels):           # a dotted quad, or no name
+        try:
+            return ipaddress.ip_address(host).version == 4
+        except ValueError:
+            return False
+    return len(host) <= 253 and all(0 < len(label) <= 63 and label[0] != "-" != label[-1]
+                                    for label in labels)
 
 
 def _quoted(value: str) -> str:
@@ -189,7 +197,15 @@ def _connect(distributed: Any, scheduler: str | None, scheduler_file: str | None
         if scheduler_file is not None:
             scheduler = scheduler_address(scheduler_file)
             what = f"{scheduler} (from {scheduler_file})"
-        return distributed.Client(scheduler, timeout=CONNECT_TIMEOUT)
+        try:
+            return distributed.Client(scheduler, timeout=CONNECT_TIMEOUT)
+        except TypeError:
+            if not str(scheduler).startswith("tls://"):
+                raise
+            # Dask's TLS needs its certificates configured (a TypeError without them)
+            raise SchedulerError(f"{what}: a tls:// scheduler needs Dask's TLS configuration "
+                                 "(distributed.comm.tls.ca-file and client's cert and key in "
+                                 "the Dask config), which is not set") from None
     except SchedulerError:
         raise
     except (OSError, TimeoutError, ValueError) as err:      # (a UnicodeError is one)
