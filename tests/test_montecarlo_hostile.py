@@ -188,6 +188,9 @@ def test_simulate_ignores_the_blocks_it_does_not_run(tmp_path):
     # stop - start overflows: was an internal error (an infinity has no integer)
     ("entry.speed=1e308:-1e308:-1e307", "(stop - start)/step = inf: more than 100,000"),
     ("entry.speed=7000:7001:1e-300", "(stop - start)/step = 1e+300: more than 100,000"),
+    # points closer than the 12 digits they are written (and run) with: were repeated points
+    ("entry.speed=7000:7000.000000005:1e-9", "a step of 1e-09 is below the 12 significant "
+     "digits a grid point is written with near 7000: points would repeat"),
 ])
 def test_a_bad_sweep_is_a_usage_error(tmp_path, sweep, words):
     path = tmp_path / "ok.yaml"

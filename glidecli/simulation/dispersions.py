@@ -481,6 +481,9 @@ def sweep_plan(plan: Plan, text: str, per_point: int = 1) -> Plan:
         raise ValueError(f"{n:,} grid points of {per_point:,} samples: more than "
                          f"{MAX_SAMPLES:,} samples")
     values = [rounded(start + i * step) for i in range(n)]
+    if len(set(values)) != n:
+        raise ValueError(f"a step of {step:g} is below the 12 significant digits a grid point "
+                         f"is written with near {start:g}: points would repeat")
     where = Where("--sweep", None, key, CaseFileError)
     parts = key.split(".")
     check = (_key_table(parts[0], parts[1], plan.case) if len(parts) == 2 and parts[0] in BLOCKS
