@@ -150,6 +150,41 @@ def test_the_pipeline_never_imports_the_report_or_the_command_line():
     assert not {"report", "cli"} & ALLOWED["pipeline"]
 
 
+def test_every_dpi_default_is_one_of_the_packages_constants():
+    """A default resolution is FIGURE_DPI, SIMULATE_DPI or NOTEBOOK_DPI (glidecli/__init__),
+    never a number written where it is used: no parameter or field named ``dpi`` (or
+    ``default_dpi``) defaults to a literal, and no module but the package's own states a
+    ``DPI`` number, so the CLI's --dpi, the API and the writers cannot drift apart.  (None is
+    "the figure's own"; writers/mathtext.py overrides matplotlib's MathTextParser.parse,
+    whose dpi=72 is its signature's: points, not an image's resolution.)"""
+    literal = []
+    for path in _sources():
+        where = path.relative_to(PACKAGE).as_posix()
+        if where == "writers/mathtext.py":
+            continue
+        for node in ast.walk(_parsed(path)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                args = node.args
+                named = args.posonlyargs + args.args
+                pairs = list(zip(named[len(named) - len(args.defaults):], args.defaults))
+                pairs += [(a, d) for a, d in zip(args.kwonlyargs, args.kw_defaults) if d]
+                literal += [f"{where}:{d.lineno} {node.name}({a.arg}={d.value})"
+                            for a, d in pairs if a.arg in ("dpi", "default_dpi")
+                            and isinstance(d, ast.Constant) and d.value is not None]
+            elif isinstance(node, ast.Call):           # image_options(default_dpi=120)
+                literal += [f"{where}:{k.value.lineno} {k.arg}={k.value.value}"
+                            for k in node.keywords if k.arg == "default_dpi"
+                            and isinstance(k.value, ast.Constant)]
+            elif isinstance(node, (ast.Assign, ast.AnnAssign)) and path != PACKAGE / "__init__.py":
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                literal += [f"{where}:{node.lineno} {t.id} = {node.value.value}"
+                            for t in targets if isinstance(t, ast.Name)
+                            and (t.id == "dpi" or t.id.endswith("DPI"))
+                            and isinstance(node.value, ast.Constant)]
+    assert not literal, literal
+    assert (glidecli.FIGURE_DPI, glidecli.SIMULATE_DPI, glidecli.NOTEBOOK_DPI) == (150, 120, 100)
+
+
 # --------------------------------------------------------------------------- import cycles
 def _module_name(path):
     """glidecli.x.y of a source file (a package's __init__.py is the package)."""
@@ -158,16 +193,20 @@ def _module_name(path):
 
 
 def _import_nodes(path):
-    """Every node of ``path``, but the body of the root __init__'s ``__getattr__``: the facade
-    that loads glidecli.api on first use of ``glidecli.figure`` and the like, when glidecli
-    has long finished importing, so that arrow cannot close an import-order cycle
-    (test_api holds that ``import glidecli`` loads no API)."""
+    """Every node of ``path``, but the body of the root __init__'s ``__getattr__`` and of its
+    ``if TYPE_CHECKING:``: the facade that loads glidecli.api on first use of
+    ``glidecli.figure`` and the like, when glidecli has long finished importing, and the same
+    names for a type checker only (never run), so neither arrow can close an import-order
+    cycle (test_api holds that ``import glidecli`` loads no API)."""
     tree = _parsed(path)
     skipped = set()
     if path == PACKAGE / "__init__.py":
         for node in tree.body:
-            if isinstance(node, ast.FunctionDef) and node.name == "__getattr__":
-                skipped = {id(n) for n in ast.walk(node)}
+            facade = isinstance(node, ast.FunctionDef) and node.name == "__getattr__"
+            typing_only = (isinstance(node, ast.If) and isinstance(node.test, ast.Name)
+                           and node.test.id == "TYPE_CHECKING")
+            if facade or typing_only:
+                skipped |= {id(n) for n in ast.walk(node)}
     return [n for n in ast.walk(tree) if id(n) not in skipped]
 
 
@@ -247,6 +286,71 @@ def test_no_import_cycle_between_glidecli_modules():
 def test_the_solver_never_integrates():
     for path in (PACKAGE / "solver").rglob("*.py"):
         assert "solve_ivp" not in path.read_text(encoding="utf-8"), path
+
+
+# numpydoc's words for a type -> the annotation that says it (glidecli/solver/types.py)
+NUMPYDOC_TYPES = {
+    "array_like": {"ArrayLike"}, "ndarray": {"FloatArray"}, "ndarray of bool": {"BoolArray"},
+    "float or ndarray": {"FloatOrArray", "Real"}, "float": {"float"}, "int": {"int"},
+    "bool": {"bool"}, "dict of ndarray": {"dict[str, FloatArray]"},
+    "tuple of float": {"tuple[float, float]"}, "sequence of float": {"Vector"},
+    "sequence of float or ndarray": {"Vector"}, "list of float": {"list[float]"},
+    "list of float or list of ndarray": {"Rates"},
+}
+
+
+def _numpydoc_sections(doc):
+    """{"Parameters": [...], "Returns": [...]}: the unindented lines of each section."""
+    sections, current, lines = {}, None, doc.splitlines()
+    for line, underline in zip(lines, [*lines[1:], ""]):
+        if line.strip() and underline.strip() and set(underline.strip()) == {"-"}:
+            current = sections.setdefault(line.strip(), [])
+        elif current is not None and line.strip() and not line.startswith(" "):
+            if set(line.strip()) != {"-"}:
+                current.append(line.strip())
+    return sections
+
+
+def _numpydoc_type(text):
+    """The annotations a numpydoc type allows ("array_like [1]" -> {"ArrayLike"})."""
+    words = text.split("[")[0].strip().removesuffix(", optional").strip()
+    return NUMPYDOC_TYPES.get(words, {f"<no annotation for {words!r}>"})
+
+
+def test_the_solvers_docstrings_and_annotations_agree():
+    """Issue 33: the numpydoc of the solver (and of the equations of motion) states every type,
+    and each annotation says the same thing: a parameter documented ``array_like`` is annotated
+    ArrayLike (and converted), one used in arithmetic as it comes is ``float or ndarray``."""
+    paths = sorted((PACKAGE / "solver").glob("*.py")) + [PACKAGE / "motion" / "equations.py"]
+    bad, seen = [], 0
+    for path in paths:
+        for node in ast.walk(_parsed(path)):
+            doc = ast.get_docstring(node) if isinstance(node, ast.FunctionDef) else None
+            if not doc:
+                continue
+            sections = _numpydoc_sections(doc)
+            where = f"{path.name}: {node.name}"
+            annotated = {a.arg: ast.unparse(a.annotation) for a in node.args.args
+                         if a.annotation is not None}
+            for line in sections.get("Parameters", []):
+                names, _, words = line.partition(" : ")
+                for name in (n.strip() for n in names.split(",")):
+                    seen += 1
+                    if annotated.get(name) not in _numpydoc_type(words):
+                        bad.append(f"{where}({name}): {words!r} vs {annotated.get(name)}")
+            returned = []
+            for line in sections.get("Returns", []):
+                names, _, words = line.rpartition(" : ") if " : " in line else ("", "", line)
+                returned += [_numpydoc_type(words)] * len(names.split(",") if names else [1])
+            if returned and node.returns is not None:
+                seen += 1
+                got = ast.unparse(node.returns)
+                inner = got.removeprefix("tuple[").removesuffix("]").split(", ")
+                ok = (got in returned[0] if len(returned) == 1 else len(inner) == len(returned)
+                      and all(t in allowed for t, allowed in zip(inner, returned)))
+                if not ok:
+                    bad.append(f"{where} returns {[sorted(r) for r in returned]} vs {got}")
+    assert seen > 200 and not bad, (seen, bad)
 
 
 def test_every_integration_goes_through_the_one_door():

@@ -87,6 +87,27 @@ def test_a_corrupted_verify_entry_means_verify_again(tmp_path, payload):
     assert again == good
 
 
+def test_a_check_reads_back_from_its_dict_and_nothing_else():
+    """Check.from_dict: what asdict wrote comes back equal (an int where a float belongs is a
+    float); a wrong type, a missing or extra key, a non-mapping give None."""
+    from dataclasses import asdict, fields
+
+    from glidecli.results import CHECK_FIELDS, Check
+
+    assert CHECK_FIELDS == {f.name for f in fields(Check)}
+    full = Check(12, "C = 100", "u", 1e-11, None, spherical=0.352, measure="m", note="n",
+                 family_value=100.0, key="u_over_sqrt2C")
+    assert Check.from_dict(asdict(full)) == full
+    whole = Check.from_dict({**asdict(full), "validation": 2, "family_value": None})
+    assert whole is not None and whole.validation == 2.0 and type(whole.validation) is float
+    for change in ({"figure": True}, {"figure": 12.0}, {"figure": "12"}, {"curve": 3},
+                   {"verification": "1e-9"}, {"spherical": False}, {"key": None}):
+        assert Check.from_dict({**asdict(full), **change}) is None, change
+    assert Check.from_dict({k: v for k, v in asdict(full).items() if k != "key"}) is None
+    assert Check.from_dict({**asdict(full), "extra": 1}) is None
+    assert Check.from_dict([asdict(full)]) is None
+
+
 # --------------------------------------------------------------------------- 12: leftovers
 def test_a_failed_write_leaves_no_new_folder_and_no_temporary(tmp_path, monkeypatch):
     import glidecli.writers.atomic as atomic
@@ -882,11 +903,11 @@ def test_a_sighup_during_the_work_is_handled_as_sigterm(tmp_path, monkeypatch):
 
     real = pipeline.write_files
 
-    def write_files(out, files):
+    def write_files(out, files, announce=None):
         handled = signal.getsignal(signal.SIGHUP) is interrupts._handler
         os.kill(os.getpid(), signal.SIGHUP if handled else signal.SIGTERM)   # (SIGHUP unhandled
         #                                                    would end the test run itself)
-        return real(out, files)
+        return real(out, files, announce)
 
     monkeypatch.setattr(pipeline, "write_files", write_files)
     status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")
@@ -1008,13 +1029,15 @@ def test_a_case_file_whose_name_is_not_utf8_runs_with_the_name_escaped(tmp_path)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("command", ["simulate", "verify"])
+@pytest.mark.parametrize("command", ["simulate", "verify", "fig -v"])
 def test_a_full_standard_output_leaves_the_folder_as_it_was(tmp_path, command):
-    """The summary (the table) is printed and flushed before the files are written: a
-    standard output that cannot take it (exit 1, one line) leaves no folder behind."""
+    """The summary (the table), or -v's list of files, is printed and flushed before the
+    files are written: a standard output that cannot take it (exit 1, one line) leaves no
+    folder behind (issue 32: ``glidecli fig 5 -v --out D >/dev/full``)."""
     what = str(case_file(tmp_path, CASE)) if command == "simulate" else "5"
+    command, *flags = command.split()
     with open("/dev/full", "w") as full:
-        proc = subprocess.run([str(EXE), command, what, "--out", str(tmp_path / "o")],
+        proc = subprocess.run([str(EXE), command, what, *flags, "--out", str(tmp_path / "o")],
                               stdout=full, stderr=subprocess.PIPE, text=True, timeout=HANG)
     assert proc.returncode == 1
     assert "cannot write to standard output: No space left on device" in one_line(proc.stderr)

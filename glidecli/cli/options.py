@@ -10,7 +10,7 @@ from typing import Any, TypeVar
 
 import click
 
-from .. import LAST_FIGURE, REPORT_FIGURES
+from .. import FIGURE_DPI, LAST_FIGURE, REPORT_FIGURES
 from ..options import IMAGE_FORMATS
 from .console import Console, Failure
 
@@ -87,7 +87,7 @@ def jobs_option(f: F) -> F:
                         help="Worker processes (default: the number of cores).")(f)
 
 
-def image_options(default_dpi: int = 150) -> Callable[[F], F]:
+def image_options(default_dpi: int = FIGURE_DPI) -> Callable[[F], F]:
     def decorate(f: F) -> F:
         f = click.option("--dpi", type=click.IntRange(20, 1200), default=default_dpi,
                          show_default=True, help="Resolution of PNG images.")(f)
@@ -126,7 +126,8 @@ def verbosity_options(verbose: bool = True) -> Callable[[F], F]:
     def decorate(f: F) -> F:
         if verbose:
             f = click.option("-v", "--verbose", is_flag=True, expose_value=False,
-                             callback=_set_verbose, help="List every file written.")(f)
+                             callback=_set_verbose,
+                             help="List every file the run writes (before writing it).")(f)
         return click.option("-q", "--quiet", is_flag=True, expose_value=False,
                             callback=_set_quiet,
                             help="Print nothing on stderr but errors.")(f)

@@ -8,6 +8,7 @@ import sys
 
 import click
 
+from .. import SIMULATE_DPI
 from .common import guarded, jobs_or_cores, plural, working
 from .console import Console, Failure, fit, flush_stdout, pass_console, say
 from .console import terminal_width as width_of
@@ -25,7 +26,7 @@ from .options import (
 @cli.command("simulate", short_help="Fly your own vehicle; or the flat-Earth validity map.")
 @click.argument("case_files", nargs=-1, type=click.Path(dir_okay=True), metavar="[CASE.yaml]...")
 @out_option()
-@image_options(default_dpi=120)
+@image_options(default_dpi=SIMULATE_DPI)
 @click.option("--summary", type=click.Choice(("text", "markdown", "csv", "json")), default="text",
               show_default=True, help="Format of the summary table on standard output.")
 @click.option("--map", "validity", is_flag=True,
@@ -69,8 +70,7 @@ def simulate_cmd(console: Console, case_files: tuple[str, ...], out: str,
                                     max_load=max_load, width=width_of(sys.stdout))
     say(text, nl=False)       # printed (and flushed) first: a standard output that cannot
     flush_stdout()            # be written fails the run before any file changes
-    written, unchanged = write_files(out, files)
-    console.written(written)
+    written, unchanged = write_files(out, files, console.announcer())
     what = "flat-Earth validity map" if validity else plural(len(case_files), "case")
     console.summary(f"{what}: {len(written)} written, {len(unchanged)} unchanged -> "
                     f"{out}{os.sep} in {console.elapsed():.1f} s")
@@ -99,8 +99,7 @@ def examples_cmd(console: Console, out: str, force: bool) -> None:
             if edited:
                 raise Failure(f"{out}: {', '.join(edited)} would be overwritten (they differ "
                               "from the shipped examples); --force overwrites them", 1)
-        written, unchanged = write_files(out, files)
-    console.written(written)
+        written, unchanged = write_files(out, files, console.announcer())
     console.summary(f"{plural(len(files), 'example')}: {len(written)} written, "
                     f"{len(unchanged)} unchanged -> {out}{os.sep}; run them with: "
                     f"glidecli simulate {os.path.join(out, '*.yaml')}")

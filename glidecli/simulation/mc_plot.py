@@ -10,6 +10,8 @@ import io
 import math
 from typing import Any
 
+from .. import NOTEBOOK_DPI, SIMULATE_DPI
+
 COLOURS = {"flat": "tab:blue", "spherical": "tab:red", "closed_form": "tab:green"}
 LABELS = {"flat": "flat Earth", "spherical": "spherical Earth", "closed_form": "closed form"}
 BINS = 30
@@ -133,15 +135,12 @@ def _sweep(ax, outcome):
     ax.legend(fontsize=6.5, loc="best")
 
 
-def figure(outcome: Any, dpi: int = 100):
+def figure(outcome: Any, dpi: int = NOTEBOOK_DPI):
     """The Monte Carlo figure (its own Agg canvas)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
+    from ..writers.plot import new_figure
     from .montecarlo import quantities
 
-    fig = Figure(figsize=(13.0, 8.0), dpi=dpi)
-    FigureCanvasAgg(fig)
+    fig = new_figure(dpi, (13.0, 8.0))
     axes = fig.subplots(2, 3)
     cols = quantities(outcome.case)
     _histogram(axes[0][0], outcome, cols[0][0], "peak load factor", "[g]")
@@ -161,7 +160,7 @@ def figure(outcome: Any, dpi: int = 100):
     return fig
 
 
-def render(outcome: Any, fmt: str = "png", dpi: int = 120) -> bytes:
+def render(outcome: Any, fmt: str = "png", dpi: int = SIMULATE_DPI) -> bytes:
     import matplotlib
 
     from ..writers.plot import METADATA

@@ -21,6 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from .. import FIGURE_DPI, NOTEBOOK_DPI
 from .mathtext import share_mathtext
 from .svgtext import label_texts, readable_svg
 
@@ -65,9 +66,13 @@ def style():
     return rc_style(RC)
 
 
-def new_figure(dpi=100):
-    """A Figure of glidecli's size on its own Agg canvas (no pyplot)."""
-    figure = Figure(figsize=FIGSIZE, dpi=dpi)
+def new_figure(dpi: float = NOTEBOOK_DPI, figsize: tuple[float, float] = FIGSIZE,
+               shown: bool = False) -> Figure:
+    """A Figure of glidecli's size (or ``figsize``, inches) on its own Agg canvas (no
+    pyplot): the one figure factory of the figures glidecli draws, for files and for the
+    Python API alike.  ``shown``: a :class:`ShownFigure`, whose main Axes (:func:`draw`'s)
+    are :class:`ShownAxes`, for a notebook to display."""
+    figure = (ShownFigure if shown else Figure)(figsize=figsize, dpi=dpi)
     FigureCanvasAgg(figure)
     return figure
 
@@ -86,7 +91,7 @@ class ShownFigure(Figure):
     figures display without pyplot and without an inline backend."""
 
     def _repr_png_(self):
-        return png_bytes(self, tight=True)
+        return png_bytes(self, dpi=NOTEBOOK_DPI, tight=True)
 
 
 class ShownAxes(Axes):
@@ -94,17 +99,10 @@ class ShownAxes(Axes):
     return value of ``FigureData.plot()`` at the end of a cell is the figure."""
 
     def _repr_png_(self):
-        return png_bytes(self.figure, tight=True)
+        return png_bytes(self.figure, dpi=NOTEBOOK_DPI, tight=True)
 
 
-def new_shown_axes(figsize=FIGSIZE, dpi=100):
-    """A :class:`ShownAxes` filling a new :class:`ShownFigure` (on its own Agg canvas)."""
-    figure = ShownFigure(figsize=figsize, dpi=dpi)
-    FigureCanvasAgg(figure)
-    return figure.add_subplot(111, axes_class=ShownAxes)
-
-
-def draw(fig_spec, result, dpi=100, figure=None, title=True):
+def draw(fig_spec, result, dpi=NOTEBOOK_DPI, figure=None, title=True):
     """A matplotlib Figure for a FigureResult; titles, labels and scales from the spec.
     ``dpi`` should be the output's: the layout pass then shares the text caches of savefig.
     ``figure``: a Figure (or a SubFigure, of a report page) to clear and draw into, instead
@@ -158,6 +156,70 @@ def wrap_label(text, width=LEGEND_WRAP):
             line = trial
     lines.append(line)
     return "\n".join(lines)
+
+
+RELATIONS = {"=": "=", r"\approx": "\u2248"}     # cut out of a formula, drawn as text
+
+
+def _split_at_relations(math):
+    """The parts of one formula's source between its relations (:data:`RELATIONS`) outside
+    braces, and the relations, as text: [part, relation, part, ...] (none split where the
+    formula uses ``\\left``, whose pair must stay in one formula)."""
+    import re
+
+    if r"\left" in math:
+        return [math]
+    parts, depth, start, k = [], 0, 0, 0
+    while k < len(math):
+        c = math[k]
+        command = re.match(r"\\approx(?![A-Za-z])", math[k:]) if c == "\\" else None
+        if depth == 0 and (c == "=" or command):
+            parts += [math[start:k], RELATIONS[command.group() if command else "="]]
+            k += len(command.group()) if command else 1
+            start = k
+            continue
+        depth += {"{": 1, "}": -1}.get(c, 0)
+        k += 2 if c == "\\" else 1
+    return parts + [math[start:]]
+
+
+def text_equals(text):
+    """``text`` (mathtext allowed) with every "=" (and "\u2248") drawn as text between one
+    space on each side: the figures' one spacing of "=" ("$K_L$ = 0.1", as the legends write
+    it).  A relation inside a formula is drawn tighter by mathtext ("$K_L = 0.1$" reads
+    "K_L=0.1"), so the formula is cut there: "$u = V/V_R$" -> "$u$ = $V/V_R$" (what a reader
+    or grep finds is the same, "u = V/V_R")."""
+    import re
+
+    parts = re.split(r"(?<!\\)\$", text)
+    if len(parts) % 2 == 0:             # an unpaired dollar: not mathtext, left as it is
+        return text
+    for k in range(1, len(parts), 2):
+        pieces = _split_at_relations(parts[k])
+        parts[k] = "".join(f" {p} " if j % 2 else _formula_or_number(p.strip())
+                           for j, p in enumerate(pieces))
+    text = re.sub(r"[ \t]*(?<![<>!=\\])=(?!=)[ \t]*", " = ", "".join(parts))
+    return re.sub(r"[ \t]*\u2248[ \t]*", " \u2248 ", text)
+
+
+def _formula_or_number(piece):
+    """A part of a cut formula: a plain number as text ("0", "\u22121.5"), else a formula."""
+    import re
+
+    if re.fullmatch(r"[-\u2212]?\d+(?:\.\d+)?", piece):
+        return piece.replace("-", "\u2212")
+    return f"${piece}$" if piece else ""
+
+
+def equals_as_text(figure):
+    """Every text drawn on ``figure`` (a Figure, a SubFigure or an Axes: labels, legend,
+    notes, marks, annotations, insets) through :func:`text_equals`."""
+    from matplotlib.text import Text
+
+    for artist in figure.findobj(Text):
+        text = artist.get_text()
+        if "=" in text or "\\approx" in text or "\u2248" in text:
+            artist.set_text(text_equals(text))
 
 
 def _label_short_log_axes(ax):
@@ -355,7 +417,8 @@ def _data_limits(ax, plot):
 def _paint_axes(figure, result):
     """The main axes, and a twin y axis on the right when a curve is on axis 1: the list of
     y axes a curve's ``axis`` indexes."""
-    ax = figure.add_subplot(111)
+    ax = figure.add_subplot(111, axes_class=ShownAxes if isinstance(figure, ShownFigure)
+                            else None)      # a notebook's figure shows itself from its Axes
     axes = [ax]
     if any(c.axis == 1 for c in result.curves):
         axes.append(ax.twinx())
@@ -608,6 +671,7 @@ def _draw(fig_spec, result, dpi, figure, title=True):
     _paint_frame(axes, plot, result, colour_of)
     _paint_legend(ax, layout)
     _paint_note(figure, layout)
+    equals_as_text(figure)
     figure.subplots_adjust(left=layout.left, bottom=layout.bottom, right=layout.right,
                            top=layout.top)
     return figure
@@ -632,15 +696,27 @@ def draw_on_axes(fig_spec, result, ax):
         title = textwrap.wrap(fig_spec.caption, 60, break_on_hyphens=False)
         ax.set_title(f"Fig. {result.number}. " + "\n".join(title)
                      + (f"\n{note}" if note else ""), fontsize=8.5)
+        for each in axes:
+            equals_as_text(each)
     return ax
 
 
 def _note_lines(plot, result, chars):
-    """The lines of the note under a figure: the spec's note, then the result's, each of their
-    paragraphs (a "\\n" in either) wrapped to ``chars`` characters."""
-    text = " ".join(t for t in (plot.get("note", ""), result.note) if t)
+    """The lines of the note under a figure: the spec's note, then the result's, joined by
+    "; ", each of their paragraphs (a "\\n" in either) wrapped to ``chars`` characters."""
+    text = footnote("; ".join(t for t in (plot.get("note", ""), result.note) if t))
     return tuple(line for part in text.split("\n") if part.strip()
                  for line in wrap_label(part.strip(), chars).split("\n"))
+
+
+def footnote(text):
+    """The note under a figure punctuated as every figure's is: phrases separated by "; ",
+    so each paragraph but the last ends with ";" (a line break alone would run the two
+    together: "864 ft/s ballistic factor"); no full stop at the end (the builders write
+    none)."""
+    paragraphs = [p.strip() for p in text.split("\n") if p.strip()]
+    return "\n".join(p if k == len(paragraphs) - 1 or p.endswith(";") else p + ";"
+                     for k, p in enumerate(paragraphs))
 
 
 def _check_mathtext(fig_spec):
@@ -669,7 +745,7 @@ class Renderer:
     def __init__(self):
         self._figures = {}
 
-    def render(self, fig_spec, result, fmt="png", dpi=150):
+    def render(self, fig_spec, result, fmt="png", dpi=FIGURE_DPI):
         """The image bytes of a figure in ``fmt`` (png, svg or pdf)."""
         buffer = io.BytesIO()
         if dpi not in self._figures:
