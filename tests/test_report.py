@@ -376,11 +376,12 @@ def test_full_report_shows_the_second_order_map(full, full_page, small_second_or
     assert embedded.decode("utf-8") == map_csv(cells)
     # PDF: a page of its own right after the flat-Earth map's (the outline and the contents
     # point at it: test_full_pdf_outline_page_numbers_captions_fonts)
-    plan = report.pdf_plan(data)
-    index = plan.targets[("table", report.SECOND_ORDER_TITLE)]
-    assert index == plan.targets[("table", report.VALIDITY_TITLE)] + 1
-    assert plan.pages[index].kind == "second_order"
-    shown = " ".join(pdf_texts(out / "report.pdf")[index].split())
+    texts = pdf_texts(out / "report.pdf")
+    contents = contents_page(texts)
+    index, = [k for k, t in enumerate(texts) if report.SECOND_ORDER_TITLE in t and k != contents]
+    flat, = [k for k, t in enumerate(texts) if report.VALIDITY_TITLE in t and k != contents]
+    assert index == flat + 1
+    shown = " ".join(texts[index].split())
     assert shown.startswith(report.SECOND_ORDER_TITLE) or report.SECOND_ORDER_TITLE in shown
     for fact in facts:
         assert fact in shown, (fact, shown)
