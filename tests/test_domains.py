@@ -54,11 +54,12 @@ def glide(planet, ratio, beta, E, off, dg):
     return parse_case(_text(planet, h1, V1, min(gamma, 0.0), beta, E, stop_time=30000))
 
 
-def measured(case, profile="validation"):
+def measured(case, profile="validation", pred=None):
     """{closed form: (inside, error, skipped out)}: error = spherical / closed - 1 of the
     number each verdict is about (the peak load factor; Allen-Eggers' peak deceleration;
-    Sec. 5.1's worst of range, flight time and load factor)."""
-    pred = predict(case)
+    Sec. 5.1's worst of range, flight time and load factor); ``pred``: the case's
+    prediction, when the caller has it already."""
+    pred = pred or predict(case)
     sph = run_model(case, "spherical", samples=2, profile=profile)
     v, out = pred.values, {}
     for d in pred.domains:
@@ -76,13 +77,22 @@ def measured(case, profile="validation"):
 def _hold(cases, least):
     """Every verdict of "inside" on ``cases`` within ACCURACY (and Sec. 5.4's a skip-out);
     at least ``least[name]`` cases inside and some outside for each closed form: the grid
-    tests the verdict both ways."""
+    tests the verdict both ways.  Only the cases with a verdict of "inside" are integrated:
+    an "outside" promises nothing (the grid counts it from the prediction alone), and the
+    outside cases that must be off are the issue's, integrated below.  (On these grids: 172
+    of the 360 zero-lift entries, 28 of the 270 skips, 20 of the 132 glides; the same
+    assertions as when every case was integrated, at a third of the cost.)"""
     inside, outside, broken = {}, {}, []
     for point, case in cases:
         if case is None:
             continue
-        for name, (ok, err, skipped, d) in measured(case).items():
-            (inside if ok else outside)[name] = (inside if ok else outside).get(name, 0) + 1
+        pred = predict(case)
+        for d in pred.domains:
+            (inside if d.inside else outside)[d.name] = \
+                (inside if d.inside else outside).get(d.name, 0) + 1
+        if not any(d.inside for d in pred.domains):
+            continue
+        for name, (ok, err, skipped, d) in measured(case, pred=pred).items():
             if ok and (abs(err) > ACCURACY or (name == "Sec. 5.4" and not skipped)):
                 broken.append((point, name, f"{100 * err:+.1f}%", skipped, d.sentence()))
     assert not broken, broken[:5]
@@ -90,21 +100,21 @@ def _hold(cases, least):
         assert inside.get(name, 0) >= n and outside.get(name, 0) > 0, (name, inside, outside)
 
 
-@pytest.mark.slow        # 360 entries, ~35 s
+@pytest.mark.slow        # 360 entries, 172 integrated
 def test_zero_lift_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars", "venus"), (0.4, 0.8, 0.95, 1.1, 1.35),
                              (-4, -6.5, -10, -15, -22, -33, -50, -72), (120, 800, 5000))
     _hold(((p, entry(*p, 0.0)) for p in grid), {"Sec. 5.3": 40, "Allen-Eggers": 15})
 
 
-@pytest.mark.slow        # 270 lifting entries, ~18 s
+@pytest.mark.slow        # 270 lifting entries, 28 integrated
 def test_skip_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars", "venus"), (0.6, 0.8, 0.95, 1.1, 1.3),
                              (-3, -5, -8, -12, -20, -32), (250,), (0.5, 1.0, 2.0))
     _hold(((p, entry(*p)) for p in grid), {"Sec. 5.4": 5})
 
 
-@pytest.mark.slow        # 144 glides (126 above ground), ~4 s
+@pytest.mark.slow        # 144 glides (132 above ground), 20 integrated
 def test_glide_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars"), (0.07, 0.15, 0.25, 0.35), (1000,),
                              (3.0, 6.0, 15.0), (0.96, 1.0, 1.06), (0.0, -0.5))

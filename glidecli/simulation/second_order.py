@@ -433,14 +433,15 @@ def map_case(ratio: float, gamma_deg: float, E: float, beta: float = MAP_BETA) -
         "stop: {altitude: 0, time: 10800}\n", "<second-order map>")
 
 
-def map_cell(ratio: float, gamma_deg: float, E: float,
-             beta: float = MAP_BETA) -> dict[str, Any]:
+def map_cell(ratio: float, gamma_deg: float, E: float, beta: float = MAP_BETA,
+             prediction: SecondOrder | None = None) -> dict[str, Any]:
     """One cell: the theory's peak load and heat flux against the spherical integration's
-    (:func:`.run.run_model`, validation tolerances), and the verdict."""
+    (:func:`.run.run_model`, validation tolerances), and the verdict; ``prediction``: the
+    cell's :func:`predict_second_order`, when the caller has it already."""
     from .run import run_model
 
     case = map_case(ratio, gamma_deg, E, beta)
-    so = predict_second_order(case)
+    so = predict_second_order(case) if prediction is None else prediction
     load, flux = math.nan, math.nan
     try:
         sph = run_model(case, "spherical", samples=2, profile="validation")
