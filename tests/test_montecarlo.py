@@ -376,11 +376,17 @@ def _dask_bin():
 
 @pytest.mark.slow
 def test_a_real_dask_cluster_gives_the_local_results(tmp_path):
-    """`dask scheduler` and `dask worker` started as processes on 127.0.0.1; the digest of
-    the per-sample table through them, through a LocalCluster, and locally with --jobs 1,
-    --jobs 2 and other batches: one digest."""
+    """`dask scheduler` and `dask worker` started as processes on 127.0.0.1; the per-sample
+    table through them, through a LocalCluster of two workers and locally (--jobs 1): the
+    same bytes.  Five samples in batches of two (three batches, the last one short, spread
+    over the LocalCluster's two workers) are the fewest that part the work as a bigger run
+    does; the worker without a nanny (one process fewer: what runs the samples is the same
+    worker).  Jobs and batches in this process: test_identical_results_whatever_the_jobs_and_
+    the_batches."""
     pytest.importorskip("distributed")
-    case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS.replace("samples: 6", "samples: 20"))
+    samples = 5
+    case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS.replace("samples: 6",
+                                                             f"samples: {samples}"))
     scheduler_file = tmp_path / "scheduler.json"
     scheduler_cmd, worker_cmd = _dask_bin()
     env = {**os.environ, "DASK_DISTRIBUTED__WORKER__DAEMON": "False"}
@@ -395,18 +401,18 @@ def test_a_real_dask_cluster_gives_the_local_results(tmp_path):
             time.sleep(0.2)
         assert scheduler_file.exists(), (tmp_path / "dask.log").read_text()
         procs.append(subprocess.Popen([*worker_cmd, "--scheduler-file", scheduler_file,
-                                       "--nworkers", "1", "--nthreads", "1", "--no-dashboard"],
-                                      stdout=log, stderr=log, env=env))
+                                       "--nworkers", "1", "--nthreads", "1", "--no-nanny",
+                                       "--no-dashboard"], stdout=log, stderr=log, env=env))
         digests = {}
-        for name, args in (("cluster", ["--scheduler-file", scheduler_file, "--batch", "6"]),
-                           ("local-cluster", ["--scheduler", "dask-local", "--jobs", "2"]),
-                           ("jobs1", ["--jobs", "1"]),
-                           ("jobs2", ["--jobs", "2", "--batch", "3"])):
+        for name, args in (("cluster", ["--scheduler-file", scheduler_file, "--batch", "2"]),
+                           ("local-cluster", ["--scheduler", "dask-local", "--jobs", "2",
+                                              "--batch", "2"]),
+                           ("jobs1", ["--jobs", "1"])):
             status, _, err = run_cli("montecarlo", case, "--out", tmp_path / name, "-q",
                                      "--format", "svg", *args)
             assert status == 0, (name, err)
             data = (tmp_path / name / "cheap-mc.csv").read_bytes()
-            assert data.count(b"\n") == 1 + 20 * 3
+            assert data.count(b"\n") == 1 + samples * 3
             digests[name] = data
         assert len(set(digests.values())) == 1
     finally:
