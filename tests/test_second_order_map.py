@@ -23,7 +23,7 @@ def test_the_measured_map_bounds_the_verdict():
     """The verdict of every cell (the theory alone), and the spherical integration of the
     cells an assertion reads: those inside (the 7% promise and its zero-lift bounds) and the
     circular-speed rows SIMULATE.md quotes.  A cell outside the domain promises nothing, so
-    its integration (map_cell's) is not run: 247 of the 600 cells are integrated, with the
+    its integration (map_cell's) is not run: 227 of the 600 cells are integrated, with the
     same assertions as when all were."""
     cells = map_cells()
     assert len(cells) == 600
