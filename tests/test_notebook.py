@@ -267,7 +267,8 @@ def test_what_plot_returns_shows_itself_as_an_image(fig19, capsule):
 
 # --------------------------------------------------------------------------- a real kernel
 @pytest.mark.slow
-def test_a_jupyter_kernel_shows_figures_and_simulations_without_pyplot(tmp_path, monkeypatch):
+def test_a_jupyter_kernel_shows_figures_and_simulations_without_pyplot(tmp_path, monkeypatch,
+                                                                      capsule):
     """An nbclient-executed notebook, its kernel this Python (a kernel spec of our own, so a
     system-wide "python3" cannot stand in): the last value of each cell is displayed as
     Jupyter displays it, and nothing imports pyplot."""
@@ -300,7 +301,7 @@ def test_a_jupyter_kernel_shows_figures_and_simulations_without_pyplot(tmp_path,
         assert not errors, errors
         shown.append(results[0]["data"] if results else {})
     figure, plotted, simulation, simulation_plot, summary, pyplot = shown[1:]
-    sim = simulation_size(glidecli.simulate(str(CAPSULE)))
+    sim = simulation_size(capsule)              # the module's run of the same case
     for data, size in ((figure, (700, 500)), (plotted, (700, 500)), (simulation, sim),
                        (simulation_plot, sim)):
         plausible(png_image(base64.b64decode(data["image/png"])), *size)
