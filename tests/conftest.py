@@ -165,15 +165,29 @@ def small_claims(small_spec_file):
 def examples_at_once(tmp_path_factory):
     """`glidecli simulate examples/*.yaml` in one call, in this process (the text summary):
     (click result, folder).  Each shipped example is simulated once (~12 CPU-s, most of it
-    entry_corridor's corridor search) for test_simulate's and test_api's tests."""
+    entry_corridor's corridor search) for test_simulate's, test_api's and test_entry's tests;
+    ``.corridors``: {case name: (max_load, the CorridorResult)} of each corridor that run
+    searched (glidecli.simulation.corridor.corridor's own result, recorded as it returns)."""
     from click.testing import CliRunner
     from helpers import EXAMPLES
 
+    import glidecli.simulation.corridor
     from glidecli.cli import cli
 
+    corridors = {}
+    search = glidecli.simulation.corridor.corridor
+
+    def recorded(case, max_load, *args, **kwargs):
+        corridors[case.name] = (max_load, search(case, max_load, *args, **kwargs))
+        return corridors[case.name][1]
+
     out = tmp_path_factory.mktemp("examples") / "out"
-    result = CliRunner().invoke(cli, ["simulate", *map(str, EXAMPLES), "--out", str(out)])
-    return result, out
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(glidecli.simulation.corridor, "corridor", recorded)
+        result = CliRunner().invoke(cli, ["simulate", *map(str, EXAMPLES), "--out", str(out)])
+    run = Build((result, out))
+    run.corridors = corridors
+    return run
 
 
 @pytest.fixture(scope="session")
@@ -314,6 +328,7 @@ class Build(tuple):
     recorder: Any
     stamps: Any
     seconds: float
+    corridors: dict
 
 
 # `make test-fast` runs `pytest -m "not slow"`: a test that costs seconds of CPU (a real

@@ -151,12 +151,15 @@ def test_allen_eggers_heating_peak():
 
 # --------------------------------------------------------------------------- the corridor
 @pytest.mark.slow
-def test_the_corridor_boundaries_hold_when_re_run():
+def test_the_corridor_boundaries_hold_when_re_run(examples_at_once):
+    """The corridor that `glidecli simulate examples/*.yaml` searched for entry_corridor.yaml
+    at its 12 g (the session's run: conftest ``examples_at_once``), its boundaries re-run."""
     from glidecli.simulation.case import load_case
-    from glidecli.simulation.corridor import ANGLE_TOL_DEG, at_angle, corridor
+    from glidecli.simulation.corridor import ANGLE_TOL_DEG, at_angle
 
     case = load_case(ROOT / "examples" / "entry_corridor.yaml")
-    result = corridor(case, 12.0)
+    max_load, result = examples_at_once.corridors[case.name]
+    assert max_load == 12.0 == case.corridor_max_load
     (interval,) = result.of("spherical")
     over, under = interval.shallow, interval.steep
     assert (over.kind, under.kind) == ("overshoot", "undershoot")

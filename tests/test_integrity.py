@@ -332,7 +332,10 @@ def test_an_interrupted_run_stops_its_workers_and_leaves_nothing(tmp_path, signu
     proc.send_signal(signum)
     rest = proc.stderr.read()
     assert proc.wait(timeout=PROCESS_TIMEOUT) == status
-    message = rest.splitlines()
+    # (a run slower than progress.LOG_INTERVAL, on a busy machine, has logged its progress,
+    # "figures 0/31 (5 s)", before the signal: the log's lines, not the message)
+    message = [line for line in rest.splitlines()
+               if not re.fullmatch(r"figures \d+/\d+ \(\d+ s\)", line)]
     assert len(message) == 1 and message[0].startswith("glidecli: "), rest
     wait_for_no_process(folder)
     assert not leftover_processes(str(folder)), "worker processes outlived the run"
