@@ -338,8 +338,9 @@ class Build(tuple):
 
 
 # --------------------------------------------------------------------------- CPU per test
-# GLIDECLI_TEST_CPU=N pytest ...: print the N tests that cost the most CPU seconds (user + sys,
-# this process and the child processes it waited for), setup and teardown included: the
+# GLIDECLI_TEST_CPU=N pytest ...: print the N tests, and the N test files, that cost the most
+# CPU seconds (user + sys, this process and the child processes it waited for), setup and
+# teardown included: the
 # budget of `make test` is CPU time, which a loaded machine does not inflate as it does wall
 # time.  (A session fixture's cost lands on the first test that uses it.)
 _CPU_REPORT = int(os.environ.get("GLIDECLI_TEST_CPU", "0") or 0)
@@ -366,6 +367,15 @@ if _CPU_REPORT:
                                  "in all, in child processes)")
         for nodeid, (own, kids) in ranked[:_CPU_REPORT]:
             terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  {nodeid}")
+        files = {}
+        for nodeid, (own, kids) in _CPU_SPENT.items():
+            name = nodeid.split("::")[0]
+            files[name] = tuple(a + b for a, b in zip(files.get(name, (0.0, 0.0)),
+                                                       (own, kids)))
+        terminalreporter.section(f"CPU seconds per test file (the {_CPU_REPORT} costliest)")
+        for name, (own, kids) in sorted(files.items(), key=lambda kv: -sum(kv[1]))[
+                :_CPU_REPORT]:
+            terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  {name}")
         own, kids = (sum(v[k] for v in _CPU_SPENT.values()) for k in (0, 1))
         terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  in {len(ranked)} tests; "
                                     f"{sum(_cpu_seconds()):.2f} in the whole run so far")
