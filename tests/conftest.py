@@ -165,15 +165,29 @@ def small_claims(small_spec_file):
 def examples_at_once(tmp_path_factory):
     """`glidecli simulate examples/*.yaml` in one call, in this process (the text summary):
     (click result, folder).  Each shipped example is simulated once (~12 CPU-s, most of it
-    entry_corridor's corridor search) for test_simulate's and test_api's tests."""
+    entry_corridor's corridor search) for test_simulate's, test_api's and test_entry's tests;
+    ``.corridors``: {case name: (max_load, the CorridorResult)} of each corridor that run
+    searched (glidecli.simulation.corridor.corridor's own result, recorded as it returns)."""
     from click.testing import CliRunner
     from helpers import EXAMPLES
 
+    import glidecli.simulation.corridor
     from glidecli.cli import cli
 
+    corridors = {}
+    search = glidecli.simulation.corridor.corridor
+
+    def recorded(case, max_load, *args, **kwargs):
+        corridors[case.name] = (max_load, search(case, max_load, *args, **kwargs))
+        return corridors[case.name][1]
+
     out = tmp_path_factory.mktemp("examples") / "out"
-    result = CliRunner().invoke(cli, ["simulate", *map(str, EXAMPLES), "--out", str(out)])
-    return result, out
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(glidecli.simulation.corridor, "corridor", recorded)
+        result = CliRunner().invoke(cli, ["simulate", *map(str, EXAMPLES), "--out", str(out)])
+    run = Build((result, out))
+    run.corridors = corridors
+    return run
 
 
 @pytest.fixture(scope="session")
@@ -342,6 +356,7 @@ class Build(tuple):
     recorder: Any
     stamps: Any
     seconds: float
+    corridors: dict
 
 
 # `make test-fast` runs `pytest -m "not slow"`: a test that costs seconds of CPU (a real
@@ -351,8 +366,9 @@ class Build(tuple):
 
 
 # --------------------------------------------------------------------------- CPU per test
-# GLIDECLI_TEST_CPU=N pytest ...: print the N tests that cost the most CPU seconds (user + sys,
-# this process and the child processes it waited for), setup and teardown included: the
+# GLIDECLI_TEST_CPU=N pytest ...: print the N tests, and the N test files, that cost the most
+# CPU seconds (user + sys, this process and the child processes it waited for), setup and
+# teardown included: the
 # budget of `make test` is CPU time, which a loaded machine does not inflate as it does wall
 # time.  (A session fixture's cost lands on the first test that uses it.)
 _CPU_REPORT = int(os.environ.get("GLIDECLI_TEST_CPU", "0") or 0)
@@ -379,6 +395,15 @@ if _CPU_REPORT:
                                  "in all, in child processes)")
         for nodeid, (own, kids) in ranked[:_CPU_REPORT]:
             terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  {nodeid}")
+        files = {}
+        for nodeid, (own, kids) in _CPU_SPENT.items():
+            name = nodeid.split("::")[0]
+            files[name] = tuple(a + b for a, b in zip(files.get(name, (0.0, 0.0)),
+                                                       (own, kids)))
+        terminalreporter.section(f"CPU seconds per test file (the {_CPU_REPORT} costliest)")
+        for name, (own, kids) in sorted(files.items(), key=lambda kv: -sum(kv[1]))[
+                :_CPU_REPORT]:
+            terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  {name}")
         own, kids = (sum(v[k] for v in _CPU_SPENT.values()) for k in (0, 1))
         terminalreporter.write_line(f"{own + kids:8.2f} {kids:8.2f}  in {len(ranked)} tests; "
                                     f"{sum(_cpu_seconds()):.2f} in the whole run so far")
