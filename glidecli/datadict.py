@@ -133,6 +133,26 @@ def contract_problems(number, text):
     return problems
 
 
+def check_folder(out: str, numbers: list[int]) -> dict[int, list[str]]:
+    """{figure: problems} for the CSVs of ``numbers`` in folder ``out`` (missing files too):
+    what CI (.ci/run) holds `make all-figures`' folder to."""
+    import os
+
+    found = {}
+    for number in numbers:
+        path = os.path.join(out, f"fig{number:02d}.csv")
+        try:
+            with open(path, encoding="utf-8", newline="") as handle:
+                text = handle.read()
+        except OSError as err:
+            found[number] = [f"{path}: {err.strerror}"]
+            continue
+        problems = contract_problems(number, text)
+        if problems:
+            found[number] = problems
+    return found
+
+
 def columns_of(number):
     """{column name: Column} of figure ``number`` (from the registry)."""
     from .figures import figure_def

@@ -157,6 +157,7 @@ def test_at_the_steep_boundary_the_peak_load_is_the_limit(which, request):
         assert not skipped and (load > result.max_load) is over, (step, load)
 
 
+@pytest.mark.slow        # conftest ``examples_at_once``: every example simulated (shared)
 def test_the_lifting_example_s_boundaries_hold_in_eq_c8(examples_at_once):
     """examples/entry_corridor.yaml (12 g): the second-order overshoot is a skip flip of
     Eq. (C8) integrated here (0.01 deg shallower it skips out, 0.01 deg steeper it is captured),

@@ -52,6 +52,21 @@ def test_the_contract_check_catches_a_broken_file(figure):
     assert contract_problems(1, "C,u,gamma_deg\n" + "\n".join(lines[1:]))  # wrong columns
 
 
+def test_ci_checks_a_folder_of_csvs_against_the_contract(figure, tmp_path):
+    """datadict.check_folder, what .ci/run holds `make all-figures`' out/ to: a good file
+    passes, a broken one and a missing one are named (CI fails on either)."""
+    from glidecli.datadict import check_folder
+
+    good = _csv(figure, 1)
+    (tmp_path / "fig01.csv").write_text(good, encoding="utf-8", newline="")
+    (tmp_path / "fig02.csv").write_text(_csv(figure, 2).replace("\n", "\nnan,", 1),
+                                        encoding="utf-8", newline="")
+    found = check_folder(str(tmp_path), [1, 2, 3])
+    assert sorted(found) == [2, 3] and found[2]
+    assert found[3] == [f"{tmp_path / 'fig03.csv'}: No such file or directory"]
+    assert check_folder(str(tmp_path), [1]) == {}
+
+
 def test_columns_command_prints_the_dictionary():
     from helpers import run_cli
 

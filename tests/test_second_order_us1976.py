@@ -128,6 +128,7 @@ def us1976_sweep():
     return out
 
 
+@pytest.mark.slow        # 17 spherical integrations (the sweep, shared with the next test)
 def test_us1976_against_the_spherical_integration(us1976_sweep):
     """The 17 entries: peak load within 6% (worst 5.95%, the capsule at -12 deg; the local
     scale height's was 7.37% at -8 deg), peak heat flux within 7.5% (worst 7.22%), the peak's
@@ -142,6 +143,7 @@ def test_us1976_against_the_spherical_integration(us1976_sweep):
     assert 0.05 < worst_load <= 0.06 and 0.065 < worst_heat <= 0.075 and worst_h <= 1500.0
 
 
+@pytest.mark.slow        # the sweep above
 def test_the_docs_quote_the_measured_us1976_numbers(us1976_sweep):
     text = (ROOT / "glidecli" / "data" / "SIMULATE.md").read_text(encoding="utf-8")
     start = text.index("The us1976 atmosphere is taken as exponential with the standard's")
