@@ -179,12 +179,9 @@ def test_a_change_of_the_code_means_a_full_rebuild(built_few, monkeypatch):
     assert summary.startswith(f"{len(FEW)} figures: {len(FEW)} rebuilt, 0 up to date")
 
 
-def test_the_code_fingerprint_covers_every_source_file(monkeypatch):
-    monkeypatch.setattr(buildcache, "_CODE", {})
-    first = buildcache.code_fingerprint()
-    monkeypatch.setattr(buildcache, "_CODE", {})
-    assert buildcache.code_fingerprint() == first          # deterministic
-    source = pathlib.Path(glidecli.__file__).with_name("units.py")
+def _edit(monkeypatch, source):
+    """From here on, glidecli's code fingerprint reads ``source`` with a line appended (as if
+    it were edited), computed afresh."""
     real_open = open
 
     def patched(path, *args, **kwargs):
@@ -197,6 +194,15 @@ def test_the_code_fingerprint_covers_every_source_file(monkeypatch):
 
     monkeypatch.setattr(buildcache, "_CODE", {})
     monkeypatch.setattr("builtins.open", patched)
+
+
+def test_the_code_fingerprint_covers_every_source_file(monkeypatch):
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    first = buildcache.code_fingerprint()
+    monkeypatch.setattr(buildcache, "_CODE", {})
+    assert buildcache.code_fingerprint() == first          # deterministic
+    source = pathlib.Path(glidecli.__file__).with_name("units.py")
+    _edit(monkeypatch, source)
     assert buildcache.code_fingerprint() != first
 
 
@@ -214,18 +220,7 @@ def test_the_report_key_covers_the_second_order_map(module, monkeypatch):
     first = report_key(spec)
     source = pathlib.Path(glidecli.__file__).parent / module
     assert source.is_file()
-    real_open = open
-
-    def patched(path, *args, **kwargs):
-        handle = real_open(path, *args, **kwargs)
-        if os.fspath(path) == os.fspath(source):
-            import io
-
-            return io.BytesIO(handle.read() + b"# edited\n")
-        return handle
-
-    monkeypatch.setattr(buildcache, "_CODE", {})
-    monkeypatch.setattr("builtins.open", patched)
+    _edit(monkeypatch, source)
     assert report_key(spec) != first
 
 

@@ -202,58 +202,49 @@ def _footer_html(data):
 
 
 
-def _validity_html(validity):
-    """The section "Where the flat Earth holds": the map (PNG), its statements (computed from
-    its table) and its CSV, embedded."""
-    if validity is None:
-        return ""
-    width, height = png_size(validity.png)
-    png64 = base64.b64encode(validity.png).decode("ascii")
-    csv = validity.csv.encode("utf-8")
+def _map_html(anchor, title, intro, alt, caption, picture, csv_name):
+    """A validity map's section: its heading, what the map is (the paragraph before it), the
+    map (PNG), its statements (computed from its table), its CSV embedded; ``picture`` has
+    ``png``, ``csv`` and ``statements``."""
+    width, height = png_size(picture.png)
+    png64 = base64.b64encode(picture.png).decode("ascii")
+    csv = picture.csv.encode("utf-8")
     csv64 = base64.b64encode(csv).decode("ascii")
     columns, nrows = csv_shape(csv)
     return "\n".join([
-        f'<section id="validity"><h2>{escaped(VALIDITY_TITLE)}</h2>',
-        f"<p>{typeset(validity_intro())}</p>",
-        f'<figure><img src="data:image/png;base64,{png64}" alt="{escaped(VALIDITY_TITLE)}: the '
-        f'flat-Earth validity map" width="{width}" height="{height}">',
-        "<figcaption>The relative error of the closed forms against the spherical Earth, "
-        + typeset("log10 |closed/spherical - 1|")
-        + ", over entry speed and angle.</figcaption></figure>",
-        '<ul class="validity">' + "".join(f"<li>{typeset(t)}</li>" for t in validity.statements)
+        f'<section id="{anchor}"><h2>{escaped(title)}</h2>',
+        f"<p>{typeset(intro)}</p>",
+        f'<figure><img src="data:image/png;base64,{png64}" alt="{escaped(title)}: {alt}" '
+        f'width="{width}" height="{height}">',
+        f"<figcaption>{caption}</figcaption></figure>",
+        '<ul class="validity">' + "".join(f"<li>{typeset(t)}</li>" for t in picture.statements)
         + "</ul>",
-        f'<p>Data: <a download="{MAP_CSV}" href="data:text/csv;base64,{csv64}">{MAP_CSV}</a> '
+        f'<p>Data: <a download="{csv_name}" href="data:text/csv;base64,{csv64}">{csv_name}</a> '
         f"({nrows} rows, {len(columns)} columns)</p>",
         BACK_LINK,
         "</section>"])
 
 
+def _validity_html(validity):
+    """The section "Where the flat Earth holds" (:func:`_map_html`)."""
+    if validity is None:
+        return ""
+    caption = ("The relative error of the closed forms against the spherical Earth, "
+               + typeset("log10 |closed/spherical - 1|") + ", over entry speed and angle.")
+    return _map_html("validity", VALIDITY_TITLE, validity_intro(), "the flat-Earth validity map",
+                     caption, validity, MAP_CSV)
+
+
 def _second_order_html(second):
-    """The section "Where the second-order theory holds": what the map is (the paragraph
-    before it), the map (PNG: the picture of ``simulate --map``), its statements (computed
-    from its cells) and its CSV, embedded."""
+    """The section "Where the second-order theory holds" (:func:`_map_html`; the picture of
+    ``simulate --map``)."""
     if second is None:
         return ""
-    width, height = png_size(second.png)
-    png64 = base64.b64encode(second.png).decode("ascii")
-    csv = second.csv.encode("utf-8")
-    csv64 = base64.b64encode(csv).decode("ascii")
-    columns, nrows = csv_shape(csv)
-    return "\n".join([
-        f'<section id="second-order"><h2>{escaped(SECOND_ORDER_TITLE)}</h2>',
-        f"<p>{typeset(second_order_intro(second.cells))}</p>",
-        f'<figure><img src="data:image/png;base64,{png64}" alt="{escaped(SECOND_ORDER_TITLE)}: '
-        f'the second-order validity map" width="{width}" height="{height}">',
-        "<figcaption>" + typeset("The relative error of Chapman's second-order theory against "
-                                 "the spherical integration, in peak load and peak heat flux, "
-                                 "over entry speed and angle, for each lift-to-drag ratio.")
-        + "</figcaption></figure>",
-        '<ul class="validity">' + "".join(f"<li>{typeset(t)}</li>" for t in second.statements)
-        + "</ul>",
-        f'<p>Data: <a download="{SECOND_ORDER_CSV}" href="data:text/csv;base64,{csv64}">'
-        f"{SECOND_ORDER_CSV}</a> ({nrows} rows, {len(columns)} columns)</p>",
-        BACK_LINK,
-        "</section>"])
+    caption = typeset("The relative error of Chapman's second-order theory against the "
+                      "spherical integration, in peak load and peak heat flux, over entry "
+                      "speed and angle, for each lift-to-drag ratio.")
+    return _map_html("second-order", SECOND_ORDER_TITLE, second_order_intro(second.cells),
+                     "the second-order validity map", caption, second, SECOND_ORDER_CSV)
 
 
 def html_text(data):
