@@ -13,13 +13,15 @@ $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
 	@echo "glidecli: [1/3] creating the virtual environment $(VENV)"
 	$(PYTHON) -m venv $(VENV)
-	@echo "glidecli: [2/3] upgrading pip"
-	$(BIN)/python -m pip install --quiet --upgrade pip
+	@echo "glidecli: [2/3] checking pip (upgraded only when older than 21.3: editable installs from pyproject.toml need 21.3)"
+	@# (the upgrade cost 2-3 CPU-s of every fresh set-up; Python 3.11 and newer bundle a newer pip)
+	$(BIN)/python -c "import sys, pip; sys.exit(tuple(int(p) for p in pip.__version__.split('.')[:2]) < (21, 3))" \
+	  || $(BIN)/python -m pip install --quiet --disable-pip-version-check --upgrade pip
 	@echo "glidecli: [3/3] installing glidecli with numpy, scipy, matplotlib, click, PyYAML, pypdf and the test tools (pip's progress follows)"
 	@# (the linters are make lint's own: $(LINT_STAMP))
 	@# --no-compile: Python compiles a module when it is first imported, not every file of ~40 packages
 	@# up front (that was two thirds of the install's CPU time)
-	$(BIN)/python -m pip install --progress-bar on --no-compile -e '.[test]'
+	$(BIN)/python -m pip install --progress-bar on --disable-pip-version-check --no-compile -e '.[test]'
 	@touch $(STAMP)
 	@echo "glidecli: installed; run it as $(BIN)/glidecli (or 'source $(BIN)/activate', then glidecli)"
 
