@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     from .spec import Constants
     from .spec import FigureSpec as FigureSpec
     from .spec import Spec as Spec
+    from .writers.atomic import StagedFile
     from .writers.plot import Renderer
 
 # An output folder, as the command line or a caller of the Python API names it
@@ -305,19 +306,35 @@ def check_output_dir(out: OutPath) -> None:
 
 
 def write_files(out: OutPath, files: Mapping[str, bytes],
-                announce: Announce | None = None) -> tuple[list[str], list[str]]:
+                announce: Announce | None = None,
+                staged: Sequence[StagedFile] = ()) -> tuple[list[str], list[str]]:
     """Write ``{name: bytes}`` into folder ``out`` in two phases (all temporaries, then all
     renames), skipping files whose bytes are already there; returns (written, unchanged)
     paths.  ``announce`` is given the paths that will change before anything in the folder
     does (the command line's ``-v`` prints them then: a standard output that cannot take
     them fails the run with the folder as it was).  On any failure the folder is left as it
-    was."""
+    was.  ``staged``: files of ``out`` already written to their temporaries as the work went
+    (:class:`~glidecli.writers.atomic.StagedFile`, too large to hold in memory), listed
+    first, renamed in with the others (an unchanged one is discarded)."""
     from .buildcache import same_bytes
     from .writers.atomic import sweep_stale, write_all
 
     out = os.fspath(out)
     check_output_dir(out)
     changed, unchanged = {}, []
+    moving, order = [], []
+    for item in staged:
+        try:
+            item.seal()
+        except OSError as err:
+            raise OutputError(f"{err.filename or item.path}: cannot write: "
+                              f"{err.strerror or err}") from None
+        if item.same_as_target():
+            item.discard()
+            unchanged.append(item.path)
+        else:
+            moving.append(item)
+            order.append(item.path)
     for name, data in files.items():
         path = os.path.join(out, name)
         if same_bytes(path, data):
@@ -325,11 +342,11 @@ def write_files(out: OutPath, files: Mapping[str, bytes],
         else:
             changed[path] = data
     if announce is not None:
-        announce(list(changed))
+        announce([*order, *changed])
     sweep_stale(out)                  # what a killed run left, even when nothing changes
     existed = os.path.isdir(out)
     try:
-        write_all(changed)
+        write_all(changed, moving)
     except OSError as err:
         # the folder itself could not be made (a failed file write names its file instead)
         if not existed and not os.path.isdir(out) and err.filename not in changed:
@@ -337,7 +354,7 @@ def write_files(out: OutPath, files: Mapping[str, bytes],
                               f"{err.strerror or err}") from None
         where = err.filename or out
         raise OutputError(f"{where}: cannot write: {err.strerror or err}") from None
-    return list(changed), unchanged
+    return [*order, *changed], unchanged
 
 
 # --------------------------------------------------------------------------- produce

@@ -128,6 +128,60 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
     return done
 
 
+def parallel_imap(function: Callable[..., T], items: Sequence[Sequence[Any]], jobs: int = 1,
+                  ahead: int | None = None, on_done: Callable[[Any], object] | None = None,
+                  on_wait: Callable[[], object] | None = None) -> Iterator[T]:
+    """:func:`parallel_map`, yielding each result in the order of ``items`` as soon as it and
+    those before it are done, with at most ``ahead`` items (default four per worker) handed
+    to the workers beyond the next one to yield: the results that wait for an earlier one
+    are never more than that, whatever the number of items (a caller that streams them holds
+    a bounded number).  ``on_done``, ``on_wait``, errors and interruptions as in
+    :func:`parallel_map`; closing the generator early kills the workers."""
+    if jobs <= 1 or len(items) <= 1:
+        for item in items:
+            result = function(*item)
+            checkpoint()
+            if on_done:
+                on_done(item)
+            yield result
+        return
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    import matplotlib.backends.backend_agg  # noqa: F401  (as parallel_map: once, before forking)
+    import matplotlib.figure  # noqa: F401
+
+    window = max(1, ahead if ahead is not None else 4 * jobs)
+    context = multiprocessing.get_context("fork")
+    pool = ProcessPoolExecutor(max_workers=min(jobs, len(items)), mp_context=context,
+                               initializer=worker_init, initargs=(os.getpid(),))
+    try:
+        futures: dict[Any, int] = {}
+        ready: dict[int, T] = {}
+        submitted = following = 0
+        while following < len(items):
+            while submitted < len(items) and submitted < following + window:
+                futures[pool.submit(function, *items[submitted])] = submitted
+                submitted += 1
+            finished, _ = wait(set(futures), timeout=WAIT, return_when=FIRST_COMPLETED)
+            checkpoint()
+            if on_wait and not finished:
+                on_wait()
+            for future in sorted(finished, key=futures.__getitem__):
+                k = futures.pop(future)
+                ready[k] = future.result()
+                checkpoint()
+                if on_done:
+                    on_done(items[k])
+            while following in ready:
+                yield ready.pop(following)
+                following += 1
+    except BaseException:
+        _kill_workers(pool)
+        raise
+    pool.shutdown(wait=True)
+
+
 def _kill_workers(pool: Any) -> None:
     processes = list(getattr(pool, "_processes", {}).values())
     for process in processes:

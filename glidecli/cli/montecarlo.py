@@ -54,7 +54,7 @@ def montecarlo_cmd(console: Console, case_file: str, samples: int | None, seed: 
     from ..pipeline import write_files
     from ..simulation.dispersions import load_plan, sweep_plan
     from ..simulation.engines import SchedulerError, check_scheduler, execute
-    from ..simulation.mc_files import outputs
+    from ..simulation.mc_files import outputs, staged_table
     from ..simulation.montecarlo import failures, summary_text
 
     try:
@@ -63,28 +63,31 @@ def montecarlo_cmd(console: Console, case_file: str, samples: int | None, seed: 
         raise Failure(f"--scheduler: {err}", 2) from None
     if scheduler is not None and scheduler_file is not None:
         raise Failure("give --scheduler or --scheduler-file, not both", 2)
-    with working(console, out) as progress:
-        plan = load_plan(case_file)
-        runs = samples
-        if sweep is not None:
-            try:
-                plan = sweep_plan(plan, sweep, samples or 1)
-            except ValueError as err:
-                raise Failure(f"--sweep: {err}", 2) from None
-            runs = None
-        if not plan.dispersions and (plan.sweep is None or plan.per_point > 1):
-            console.note(f"{case_file} has no dispersions: block: every sample is the nominal "
-                         "case")
-        try:
-            outcome = execute(plan, runs, seed, batch, jobs_or_cores(jobs), scheduler,
-                              scheduler_file, progress)
-        except SchedulerError as err:
-            raise Failure(str(err), 1) from None
     stem = os.path.splitext(os.path.basename(os.fspath(case_file)))[0]
-    files = outputs(outcome, stem, format or ("png",), dpi)
-    say(summary_text(outcome, summary), nl=False)    # printed (and flushed) first, as
-    flush_stdout()                                   # simulate's: before any file changes
-    written, unchanged = write_files(out, files, console.announcer())
+    # the per-sample table goes to its temporary in the folder as the batches come back
+    # (created with the first of them), renamed in with the other files or discarded
+    with staged_table(out, stem) as table:
+        with working(console, out) as progress:
+            plan = load_plan(case_file)
+            runs = samples
+            if sweep is not None:
+                try:
+                    plan = sweep_plan(plan, sweep, samples or 1)
+                except ValueError as err:
+                    raise Failure(f"--sweep: {err}", 2) from None
+                runs = None
+            if not plan.dispersions and (plan.sweep is None or plan.per_point > 1):
+                console.note(f"{case_file} has no dispersions: block: every sample is the nominal "
+                             "case")
+            try:
+                outcome = execute(plan, runs, seed, batch, jobs_or_cores(jobs), scheduler,
+                                  scheduler_file, progress, sink=table)
+            except SchedulerError as err:
+                raise Failure(str(err), 1) from None
+        files = outputs(outcome, stem, format or ("png",), dpi)
+        say(summary_text(outcome, summary), nl=False)    # printed (and flushed) first, as
+        flush_stdout()                                   # simulate's: before any file changes
+        written, unchanged = write_files(out, files, console.announcer(), staged=[table])
     console.summary(f"{plural(outcome.samples, 'sample')} ({outcome.engine}), "
                     f"{plural(failures(outcome), 'failed run')}: {len(written)} written, "
                     f"{len(unchanged)} unchanged -> {out}{os.sep} in {console.elapsed():.1f} s")

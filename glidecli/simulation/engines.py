@@ -214,20 +214,33 @@ def _connect(distributed: Any, scheduler: str | None, scheduler_file: str | None
                              f"{' '.join(str(err).split())[:120]})") from None
 
 
-def dask_mapper(client: Any, progress: Progress = SILENT) -> Callable[..., list[Any]]:
-    """A mapper for :func:`.montecarlo.run_plan`: one Dask task per batch, results in the
-    order of the batches, progress as they finish, Ctrl-C honoured every :data:`POLL` s."""
+AHEAD = 4    # batches in flight per worker, beyond the next one due (a bounded reorder buffer)
+
+
+def dask_mapper(client: Any, progress: Progress = SILENT,
+                workers: int = 1) -> Callable[..., Iterator[Any]]:
+    """A mapper for :func:`.montecarlo.run_plan`: one Dask task per batch, results yielded in
+    the order of the batches as soon as each and those before it are done, at most
+    :data:`AHEAD` tasks per worker submitted beyond the next one due (the results that wait
+    for an earlier one are never more, whatever the batches), progress as they finish,
+    Ctrl-C honoured every :data:`POLL` s."""
     from ..interrupts import checkpoint
 
     distributed = _dask()
+    window = AHEAD * max(1, workers)
 
-    def mapper(function: Callable[..., Any], batches: list[Any]) -> list[Any]:
-        futures = client.map(function, batches, pure=False)
-        index = {future.key: k for k, future in enumerate(futures)}
-        results: list[Any] = [None] * len(batches)
-        pending = set(futures)
+    def mapper(function: Callable[..., Any], batches: list[Any]) -> Iterator[Any]:
+        index: dict[Any, int] = {}
+        ready: dict[int, Any] = {}
+        pending: set[Any] = set()
+        submitted = following = 0
         try:
-            while pending:
+            while following < len(batches):
+                while submitted < len(batches) and submitted < following + window:
+                    future = client.submit(function, batches[submitted], pure=False)
+                    index[future.key] = submitted
+                    pending.add(future)
+                    submitted += 1
                 try:
                     done, pending = distributed.wait(pending, timeout=POLL,
                                                      return_when="FIRST_COMPLETED")
@@ -237,22 +250,26 @@ def dask_mapper(client: Any, progress: Progress = SILENT) -> Callable[..., list[
                 if not done:
                     progress.beat()
                 for future in done:
-                    k = index[future.key]
-                    results[k] = future.result()
+                    k = index.pop(future.key)
+                    ready[k] = future.result()
                     progress.advance(len(batches[k]))
+                while following in ready:
+                    yield ready.pop(following)
+                    following += 1
         except BaseException:
-            client.cancel(futures)
+            client.cancel(list(pending))
             raise
-        return results
     return mapper
 
 
 def execute(plan: Any, samples: int | None = None, seed: int | None = None,
             batch: int | None = None, jobs: int = 1, scheduler: str | None = None,
-            scheduler_file: str | None = None, progress: Progress = SILENT) -> Any:
+            scheduler_file: str | None = None, progress: Progress = SILENT,
+            sink: Any = None) -> Any:
     """Run ``plan`` (:func:`.montecarlo.run_plan`) on the engine named: the process pool
     (``scheduler`` None), a LocalCluster (``dask-local``) or a running cluster (an address or
-    ``scheduler_file``); an :class:`.montecarlo.Outcome`."""
+    ``scheduler_file``); an :class:`.montecarlo.Outcome`, its per-sample table written to
+    ``sink`` as the batches came back (default: an anonymous temporary file)."""
     from .montecarlo import run_plan
 
     check_scheduler(scheduler)
@@ -262,11 +279,12 @@ def execute(plan: Any, samples: int | None = None, seed: int | None = None,
                              f"{type(scheduler_file).__name__}")
         scheduler_file = os.fspath(scheduler_file)
     if scheduler is None and scheduler_file is None:
-        return run_plan(plan, samples, seed, batch, jobs, progress)
+        return run_plan(plan, samples, seed, batch, jobs, progress, sink=sink)
     if scheduler is not None and scheduler_file is not None:
         raise ValueError("give a scheduler or a scheduler file, not both")
     with dask_client(scheduler, scheduler_file, jobs) as client:
         workers = len(client.scheduler_info().get("workers", {})) or 1
         return run_plan(plan, samples, seed, batch, workers, progress,
-                        mapper=dask_mapper(client, progress),
-                        engine="dask-local" if scheduler == "dask-local" else "dask")
+                        mapper=dask_mapper(client, progress, workers),
+                        engine="dask-local" if scheduler == "dask-local" else "dask",
+                        sink=sink)

@@ -48,13 +48,12 @@ def _histogram(ax, outcome, column, title, unit):
 def _scatter(ax, outcome):
     from .montecarlo import column_values
 
+    drawn = outcome.collected.angle
+    angles = (drawn.tolist() if drawn is not None
+              else [math.degrees(outcome.case.gamma1)] * outcome.samples)
     for model in outcome.models:
-        rows = [r for r in outcome.rows if r["model"] == model]
-        angles = ([float(r["drawn"]["entry.flight_path_angle_deg"]) for r in rows]
-                  if "entry.flight_path_angle_deg" in rows[0]["drawn"]
-                  else [math.degrees(outcome.case.gamma1)] * len(rows))
         loads = column_values(outcome, model, "peak_load_factor_g")
-        skipped = [r["skipped_out"] == 1.0 for r in rows]
+        skipped = [v == 1.0 for v in outcome.collected.skipped[model]]
         ax.scatter([a for a, s in zip(angles, skipped) if not s],
                    [v for v, s in zip(loads, skipped) if not s], s=6, color=COLOURS[model],
                    label=LABELS[model], alpha=0.6, linewidths=0)

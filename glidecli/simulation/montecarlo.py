@@ -26,7 +26,8 @@ from __future__ import annotations
 import io
 import json
 import math
-from collections.abc import Callable, Sequence
+from array import array
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -128,16 +129,115 @@ def run_batch(batch: Batch) -> list[dict[str, Any]]:
 
 
 # --------------------------------------------------------------------------- the run
+ANGLE = "entry.flight_path_angle_deg"      # the figure's scatter: its drawn value per sample
+
+
+class Collected:
+    """What the statistics, the probabilities and the figure take from the rows, and no more:
+    per model, each quantity of :func:`quantities` (NaN where the value does not exist), the
+    ``skipped_out`` flag and whether the run failed, and per sample the drawn entry angle
+    (when it varies), as arrays of 8-byte floats (1 byte a failure flag) in sample order."""
+
+    def __init__(self, models: Sequence[str], columns: Sequence[str], angle: bool) -> None:
+        self.values = {m: {c: array("d") for c in columns} for m in models}
+        self.skipped = {m: array("d") for m in models}
+        self.failed = {m: bytearray() for m in models}
+        self.angle: array[float] | None = array("d") if angle else None
+
+    def add(self, row: dict[str, Any]) -> None:
+        model = row["model"]
+        for column, values in self.values[model].items():
+            values.append(row["values"][column])
+        self.skipped[model].append(row["skipped_out"])
+        self.failed[model].append(1 if row["error"] else 0)
+        if self.angle is not None and row["order"] == 0:
+            self.angle.append(float(row["drawn"][ANGLE]))
+
+    def column(self, model: str, column: str) -> Any:
+        """The values of ``column`` of ``model``'s rows, a float array (a view, no copy)."""
+        import numpy as np
+
+        return np.frombuffer(self.values[model][column], dtype=float)
+
+    def skipped_out(self, model: str) -> Any:
+        """The ``skipped_out`` flag of ``model``'s rows (1, 0, NaN: no run), a float array."""
+        import numpy as np
+
+        return np.frombuffer(self.skipped[model], dtype=float)
+
+    def ok(self, model: str) -> Any:
+        """Whether each of ``model``'s runs succeeded, a bool array."""
+        import numpy as np
+
+        return np.frombuffer(self.failed[model], dtype=np.uint8) == 0
+
+
+class PerSampleTable:
+    """The per-sample table (``CASE-mc.csv``) written row by row as the batches come back, in
+    sample order, to ``sink`` (a binary file: the command line's staged output file, by
+    default an anonymous temporary file), hashed as it is written: the run never holds more
+    of it than one batch's rows."""
+
+    def __init__(self, sink: Any, header: Sequence[str], keys: Sequence[str],
+                 columns: Sequence[str], tail: Sequence[str]) -> None:
+        import hashlib
+
+        self.sink, self.keys, self.columns, self.tail = sink, list(keys), list(columns), tail
+        self.sha256 = hashlib.sha256()
+        self._write(_csv_lines([header]))
+
+    def _write(self, text: str) -> None:
+        data = text.encode("utf-8")
+        self.sha256.update(data)
+        self.sink.write(data)
+
+    def add(self, rows: Sequence[dict[str, Any]]) -> None:
+        keys, columns, tail = self.keys, self.columns, self.tail
+        self._write(_csv_lines([str(r["sample"]), r["model"],
+                                *(_cell(r["drawn"][k]) for k in keys),
+                                *(_cell(r["values"][c]) for c in columns),
+                                _cell(r["skipped_out"]), r["terminated_by"], r["error"], *tail]
+                               for r in rows))
+
+    @property
+    def digest(self) -> str:
+        return self.sha256.hexdigest()
+
+    def read(self) -> bytes:
+        """The table's bytes, read back from its sink (a run's outcome in a test or the API:
+        the size of the table, what the command line never does)."""
+        sink = self.sink
+        if hasattr(sink, "read_back"):
+            return bytes(sink.read_back())
+        sink.flush()
+        sink.seek(0)
+        data = sink.read()
+        sink.seek(0, 2)
+        return bytes(data)
+
+
+def _csv_lines(rows: Any) -> str:
+    """CSV text of ``rows`` as :func:`glidecli.writers.tables.csv_text` writes them (LF line
+    ends): a table written in pieces is the bytes of one written at once."""
+    import csv
+
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerows(rows)
+    return buffer.getvalue()
+
+
 @dataclass
 class Outcome:
-    """A Monte Carlo run: its plan, the options it ran with, the rows sorted by sample and
-    model, and the engine it ran on."""
+    """A Monte Carlo run: its plan, the options it ran with, what its summary needs of the
+    rows (:class:`Collected`), its per-sample table (:class:`PerSampleTable`, written as it
+    ran), and the engine it ran on."""
     plan: Plan
     samples: int
     seed: int
     max_load: float | None
     max_heat_flux: float | None
-    rows: list[dict[str, Any]]
+    collected: Collected
+    table: PerSampleTable
     engine: str = "local"
     versions: dict[str, str] = field(default_factory=dict)
 
@@ -148,6 +248,32 @@ class Outcome:
     @property
     def models(self) -> tuple[str, ...]:
         return (*self.case.models, "closed_form")
+
+    @property
+    def rows(self) -> list[dict[str, Any]]:
+        """The rows sorted by sample and model, read back from the per-sample table (its
+        drawn values and texts as written, its quantities unrounded): the size of the table
+        in memory, for looking at a small run."""
+        import csv
+
+        reader = csv.reader(io.StringIO(self.table.read().decode("utf-8")))
+        head = next(reader)
+        drawn_at = {k: head.index(k) for k in self.plan.keys}
+        at = {h: head.index(h) for h in ("sample", "model", "terminated_by", "error")}
+        text = _text_keys(self)
+        order = {m: k for k, m in enumerate(self.models)}
+        c = self.collected
+        out = []
+        for cells in reader:
+            sample, model = int(cells[at["sample"]]), cells[at["model"]]
+            out.append({"sample": sample, "model": model, "order": order[model],
+                        "drawn": {k: cells[j] if k in text else float(cells[j])
+                                  for k, j in drawn_at.items()},
+                        "values": {k: v[sample] for k, v in c.values[model].items()},
+                        "skipped_out": c.skipped[model][sample],
+                        "terminated_by": cells[at["terminated_by"]],
+                        "error": cells[at["error"]]})
+        return out
 
 
 def versions() -> dict[str, str]:
@@ -187,40 +313,72 @@ def batches_of(plan: Plan, samples: int, seed: int, size: int) -> list[Batch]:
     return [Batch(plan, seed, k, min(k + size, samples)) for k in range(0, samples, size)]
 
 
-Mapper = Callable[[Callable[..., Any], list[Batch]], list[Any]]
+# An engine's map of run_batch over the batches: their results in the order of the batches,
+# each as soon as it and those before it are done (a list will do; a generator that holds
+# only the batches that finished out of order keeps a run's memory bounded)
+Mapper = Callable[[Callable[..., Any], list[Batch]], Iterable[Any]]
 
 
 def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
              batch: int | None = None, jobs: int = 1, progress: Progress = SILENT,
              mapper: Mapper | None = None, engine: str = "local",
-             max_load: float | None = None, max_heat_flux: float | None = None) -> Outcome:
+             max_load: float | None = None, max_heat_flux: float | None = None,
+             sink: Any = None) -> Outcome:
     """Run ``plan``: every sample drawn and checked, then the batches mapped (``mapper``:
     an engine's map of :func:`run_batch` over the batches; default the process pool with
-    ``jobs`` workers), the rows sorted by (sample, model)."""
+    ``jobs`` workers, :func:`glidecli.processes.parallel_imap`), each batch's rows, sorted
+    by (sample, model), written to the per-sample table in ``sink`` (a binary file; default
+    an anonymous temporary file) and reduced to what the summary needs (:class:`Collected`)
+    as it comes back, in sample order: the memory of a run is its :class:`Collected`
+    arrays and the batches that finished before an earlier one, whatever the samples."""
+    import contextlib
+    import tempfile
+
     s: Settings = plan.settings
     samples = s.samples if samples is None else samples
     seed = s.seed if seed is None else seed
     check_all(plan, samples, seed, progress)
     size = batch or s.batch or default_batch(samples, jobs)
     batches = batches_of(plan, samples, seed, size)
+    found = versions()
+    models = (*plan.case.models, "closed_form")
+    columns = [c for c, _, _, _ in quantities(plan.case)]
+    collected = Collected(models, columns, ANGLE in plan.keys)
+    table = PerSampleTable(tempfile.TemporaryFile() if sink is None else sink,
+                           per_sample_header_of(plan), plan.keys, columns,
+                           [str(seed), str(samples), found["glidecli"], found["numpy"],
+                            found["scipy"]])
     progress.phase("montecarlo", samples)
     if mapper is None:
-        from ..processes import parallel_map
+        from ..processes import parallel_imap
 
-        results = parallel_map(run_batch, [(b,) for b in batches], jobs,
-                               on_done=lambda item: progress.advance(len(item[0])),
-                               on_wait=progress.beat)
+        results: Iterable[Any] = parallel_imap(
+            run_batch, [(b,) for b in batches], jobs,
+            on_done=lambda item: progress.advance(len(item[0])), on_wait=progress.beat)
     else:
         results = mapper(run_batch, batches)
-    rows = sorted((row for rs in results for row in rs),
-                  key=lambda r: (r["sample"], r["order"]))
-    expected = samples * (len(plan.case.models) + 1)
-    if len(rows) != expected or any(r["sample"] != i // (len(plan.case.models) + 1)
-                                    for i, r in enumerate(rows)):
-        raise RuntimeError(f"montecarlo: {len(rows)} rows came back for {expected}")
+    per_sample = len(models)
+    done = 0
+    with contextlib.ExitStack() as stack:
+        close = getattr(results, "close", None)
+        if close is not None:                   # a generator: its workers end with the run
+            stack.callback(close)
+        for b, rows in zip(batches, results):
+            rows = sorted(rows, key=lambda r: (r["sample"], r["order"]))
+            if len(rows) != len(b) * per_sample or any(
+                    r["sample"] != b.start + i // per_sample for i, r in enumerate(rows)):
+                raise RuntimeError(f"montecarlo: {len(rows)} rows came back for samples "
+                                   f"{b.start} to {b.stop - 1} ({len(b) * per_sample} "
+                                   "expected)")
+            table.add(rows)
+            for r in rows:
+                collected.add(r)
+            done += 1
+    if done != len(batches):
+        raise RuntimeError(f"montecarlo: {done} batches came back for {len(batches)}")
     return Outcome(plan, samples, seed, s.max_load if max_load is None else max_load,
-                   s.max_heat_flux if max_heat_flux is None else max_heat_flux, rows, engine,
-                   versions())
+                   s.max_heat_flux if max_heat_flux is None else max_heat_flux, collected,
+                   table, engine, found)
 
 
 # --------------------------------------------------------------------------- statistics
@@ -240,7 +398,7 @@ def wilson(k: int, n: int, z: float = Z_95) -> tuple[float, float]:
 
 
 def column_values(outcome: Outcome, model: str, column: str) -> list[float]:
-    return [r["values"][column] for r in outcome.rows if r["model"] == model]
+    return outcome.collected.values[model][column].tolist()
 
 
 def statistics(outcome: Outcome) -> list[tuple[Any, ...]]:
@@ -251,7 +409,8 @@ def statistics(outcome: Outcome) -> list[tuple[Any, ...]]:
     out = []
     for column, unit, _, _ in quantities(outcome.case):
         for model in outcome.models:
-            values = np.array([v for v in column_values(outcome, model, column) if v == v])
+            every = outcome.collected.column(model, column)
+            values = every[every == every]          # a new array of them, in sample order
             n = len(values)
             if n == 0:
                 out.append((column, unit, model, 0, *[math.nan] * 9))
@@ -262,23 +421,26 @@ def statistics(outcome: Outcome) -> list[tuple[Any, ...]]:
     return out
 
 
-def _events(outcome: Outcome, rows: list[dict[str, Any]]) -> list[tuple[str, Any, list[bool]]]:
-    """[(event, limit, hit of each row)]: captured, within each limit given, all of them; a
-    failed run hits none."""
+def _events(outcome: Outcome, model: str,
+            part: slice = slice(None)) -> list[tuple[str, Any, Any]]:
+    """[(event, limit, bool array: hit by each of ``model``'s runs in ``part``)]: captured,
+    within each limit given, all of them; a failed run hits none."""
+    c = outcome.collected
     flux_column = quantities(outcome.case)[2][0]
-    ok = [not r["error"] for r in rows]
-    events: list[tuple[str, Any, list[bool]]] = [
-        ("captured", "", [o and r["skipped_out"] == 0.0 for o, r in zip(ok, rows)])]
+    ok = c.ok(model)[part]
+    events: list[tuple[str, Any, Any]] = [
+        ("captured", "", ok & (c.skipped_out(model)[part] == 0.0))]
     if outcome.max_load is not None:
         events.append(("within_load_limit", outcome.max_load,
-                       [o and r["values"]["peak_load_factor_g"] <= outcome.max_load
-                        for o, r in zip(ok, rows)]))
+                       ok & (c.column(model, "peak_load_factor_g")[part] <= outcome.max_load)))
     if outcome.max_heat_flux is not None:
         events.append(("within_heat_limit", outcome.max_heat_flux,
-                       [o and r["values"][flux_column] <= outcome.max_heat_flux
-                        for o, r in zip(ok, rows)]))
+                       ok & (c.column(model, flux_column)[part] <= outcome.max_heat_flux)))
     if len(events) > 1:
-        events.append(("all", "", [all(e[2][i] for e in events) for i in range(len(rows))]))
+        every = events[0][2].copy()
+        for _, _, hits in events[1:]:
+            every &= hits
+        events.append(("all", "", every))
     return events
 
 
@@ -286,9 +448,8 @@ def probabilities(outcome: Outcome) -> list[tuple[Any, ...]]:
     """[(model, event, limit, k, n, p, wilson_low, wilson_high)] per integrated model."""
     out = []
     for model in outcome.case.models:
-        rows = [r for r in outcome.rows if r["model"] == model]
-        for name, limit, hits in _events(outcome, rows):
-            k, n = sum(hits), len(rows)
+        for name, limit, hits in _events(outcome, model):
+            k, n = int(hits.sum()), len(hits)
             low, high = wilson(k, n)
             out.append((model, name, limit, k, n, k / n, low, high))
     return out
@@ -306,12 +467,11 @@ def sweep_rows(outcome: Outcome) -> list[tuple[Any, ...]]:
     if plan.sweep is None:
         return []
     out = []
+    each = plan.per_point              # point g: samples g * per_point to the next point's
     for g, value in enumerate(plan.sweep.values):
         for model in outcome.case.models:
-            rows = [r for r in outcome.rows
-                    if r["model"] == model and plan.point(r["sample"])[0] == g]
-            for name, limit, hits in _events(outcome, rows):
-                k, n = sum(hits), len(rows)
+            for name, limit, hits in _events(outcome, model, slice(g * each, (g + 1) * each)):
+                k, n = int(hits.sum()), len(hits)
                 low, high = wilson(k, n)
                 out.append((value, model, name, limit, k, n, k / n, low, high))
     return out
@@ -325,15 +485,20 @@ def sweep_csv(outcome: Outcome) -> str:
 
 
 def failures(outcome: Outcome) -> int:
-    return sum(1 for r in outcome.rows if r["error"] and r["model"] != "closed_form")
+    """The integrated runs that failed (a closed form's absence is no failure)."""
+    c = outcome.collected
+    return sum(len(c.failed[m]) - int(c.ok(m).sum()) for m in outcome.case.models)
 
 
 # --------------------------------------------------------------------------- the outputs
-def per_sample_header(outcome: Outcome) -> list[str]:
-    keys = outcome.plan.keys
-    return (["sample", "model", *keys, *(c for c, _, _, _ in quantities(outcome.case)),
+def per_sample_header_of(plan: Plan) -> list[str]:
+    return (["sample", "model", *plan.keys, *(c for c, _, _, _ in quantities(plan.case)),
              "skipped_out", "terminated_by", "error", "seed", "samples", "glidecli_version",
              "numpy_version", "scipy_version"])
+
+
+def per_sample_header(outcome: Outcome) -> list[str]:
+    return per_sample_header_of(outcome.plan)
 
 
 def _cell(value: Any) -> str:
@@ -347,18 +512,9 @@ def _cell(value: Any) -> str:
 
 
 def per_sample_csv(outcome: Outcome) -> str:
-    """``CASE-mc.csv``: one row per sample and model (sorted by sample, then model)."""
-    from ..writers import tables
-
-    keys = outcome.plan.keys
-    columns = [c for c, _, _, _ in quantities(outcome.case)]
-    v = outcome.versions
-    tail = [str(outcome.seed), str(outcome.samples), v.get("glidecli", ""), v.get("numpy", ""),
-            v.get("scipy", "")]
-    body = [[str(r["sample"]), r["model"], *(_cell(r["drawn"][k]) for k in keys),
-             *(_cell(r["values"][c]) for c in columns), _cell(r["skipped_out"]),
-             r["terminated_by"], r["error"], *tail] for r in outcome.rows]
-    return tables.csv_text(per_sample_header(outcome), body)
+    """``CASE-mc.csv``: one row per sample and model (sorted by sample, then model), as the
+    run wrote it (:class:`PerSampleTable`), read back."""
+    return outcome.table.read().decode("utf-8")
 
 
 def statistics_csv(outcome: Outcome) -> str:
@@ -439,11 +595,15 @@ def output_names(stem: str, formats: Sequence[str]) -> list[str]:
 
 
 def digest(outcome: Outcome) -> str:
-    """A SHA-256 of the per-sample table without its engine-independent tail (the same
-    results give the same digest, whatever the engine, workers or batches)."""
-    import hashlib
+    """A SHA-256 of the per-sample table (the same results give the same digest, whatever
+    the engine, workers or batches), computed as the table was written."""
+    return outcome.table.digest
 
-    return hashlib.sha256(per_sample_csv(outcome).encode("utf-8")).hexdigest()
+
+def _text_keys(outcome: Outcome) -> set[str]:
+    """The drawn keys whose values are texts (a choice, but of the swept key)."""
+    choice = {d.key for d in outcome.plan.dispersions if d.dist == "choice"}
+    return choice - ({outcome.plan.sweep.key} if outcome.plan.sweep else set())
 
 
 def table_columns(outcome: Outcome) -> dict[str, list[Any]]:
@@ -454,7 +614,6 @@ def table_columns(outcome: Outcome) -> dict[str, list[Any]]:
     head, body = reader[0], reader[1:]
     text = {"model", "terminated_by", "error", "glidecli_version", "numpy_version",
             "scipy_version"}
-    choice = {d.key for d in outcome.plan.dispersions if d.dist == "choice"}
-    choice -= {outcome.plan.sweep.key} if outcome.plan.sweep else set()
+    choice = _text_keys(outcome)
     return {h: [row[j] if h in text or h in choice else (float(row[j]) if row[j] else math.nan)
                 for row in body] for j, h in enumerate(head)}

@@ -27,6 +27,7 @@ import re
 import stat
 import tempfile
 import time
+from typing import Any
 
 from ..interrupts import checkpoint
 
@@ -186,11 +187,113 @@ def _missing_folders(folder):
     return missing[::-1]
 
 
-def write_all(files):
+class StagedFile:
+    """The temporary of an output file too large to hold in memory (the per-sample table of
+    ``glidecli montecarlo``), written piece by piece as the work produces it and renamed in
+    by :func:`write_all` with the other files of its folder.  Nothing exists until the first
+    :meth:`write` (a failure before it leaves no folder); then its folders are made (those
+    it made are noted) and its temporary created, named as :func:`write_all`'s are (swept
+    the same way if the process is killed).  :meth:`discard` removes the temporary and the
+    folders it made, left empty: what a failed or interrupted run must leave (the folder
+    as it was); used as a context manager, any exit it has not been renamed in by
+    discards it."""
+
+    def __init__(self, path):
+        self.path: str = os.fspath(path)
+        self.tmp: Any = None              # the temporary's path, once created
+        self.size = 0
+        self._handle: Any = None
+        self._created: list[str] = []
+
+    def write(self, data: bytes) -> None:
+        if self._handle is None:
+            self._open()
+        try:
+            self._handle.write(data)
+        except OSError as err:
+            _name_the_target(err, self.tmp, self.path)
+            raise
+        self.size += len(data)
+
+    def _open(self):
+        folder = os.path.dirname(os.path.abspath(self.path))
+        missing = _missing_folders(folder)
+        try:
+            for made in missing:
+                os.mkdir(made)
+                self._created.append(made)
+            sweep_stale(folder)
+            fd, self.tmp = _temporary(self.path)
+        except BaseException:
+            self.discard()
+            raise
+        self._handle = os.fdopen(fd, "wb")
+
+    def seal(self) -> None:
+        """Flushed and synced, ready to be renamed in (an empty file if never written)."""
+        if self._handle is None:
+            self._open()
+        if self._handle.closed:
+            return
+        try:
+            self._handle.flush()
+            os.fsync(self._handle.fileno())
+            self._handle.close()
+            os.chmod(self.tmp, 0o644)
+        except OSError as err:
+            _name_the_target(err, self.tmp, self.path)
+            raise
+
+    def same_as_target(self) -> bool:
+        """Whether the target is a regular file holding exactly the (sealed) bytes."""
+        try:
+            if not stat.S_ISREG(os.lstat(self.path).st_mode) or \
+                    os.path.getsize(self.path) != self.size:
+                return False
+            with open(self.path, "rb") as old, open(self.tmp, "rb") as new:
+                while True:
+                    a, b = old.read(1 << 20), new.read(1 << 20)
+                    if a != b:
+                        return False
+                    if not a:
+                        return True
+        except OSError:
+            return False
+
+    def renamed(self) -> None:
+        """Renamed in: nothing left to discard."""
+        self.tmp, self._created = None, []
+
+    def discard(self) -> None:
+        """The temporary removed, and the folders it made if they are empty again."""
+        if self._handle is not None:
+            with contextlib.suppress(OSError):
+                self._handle.close()
+        if self.tmp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(self.tmp)
+            self.tmp = None
+        for folder in reversed(self._created):   # a folder it made, left empty again
+            with contextlib.suppress(OSError):
+                os.rmdir(folder)
+        self._created = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.discard()
+        return False
+
+
+def write_all(files, staged=()):
     """Write ``{path: bytes}`` in two phases: all temporaries (written, flushed, synced), then
-    all renames.  On failure before the renames (a signal included) nothing has changed."""
-    folders = sorted({os.path.dirname(os.path.abspath(p)) for p in files})
-    for path in files:
+    all renames.  On failure before the renames (a signal included) nothing has changed.
+    ``staged``: :class:`StagedFile` already written, sealed here and renamed in with the
+    others (on failure, discarded by their owner)."""
+    folders = sorted({os.path.dirname(os.path.abspath(p)) for p in files}
+                     | {os.path.dirname(os.path.abspath(s.path)) for s in staged})
+    for path in [*files, *(s.path for s in staged)]:
         if os.path.isdir(path) and not os.path.islink(path):   # a rename could not replace it
             raise IsADirectoryError(21, "a folder is in the way of an output file", path)
         refuse_special(path)                  # a FIFO or a device is never renamed over
@@ -200,6 +303,10 @@ def write_all(files):
     temps = []
     current = (None, None)
     try:
+        for item in staged:
+            current = (item.tmp, item.path)
+            item.seal()
+            temps.append((item.tmp, item.path))
         for folder in folders:
             os.makedirs(folder, exist_ok=True)
         for path, data in files.items():
@@ -216,6 +323,8 @@ def write_all(files):
         for tmp, path in temps:
             current = (tmp, path)
             os.replace(tmp, path)
+        for item in staged:
+            item.renamed()
     except BaseException as err:
         _remove_mine(folders)
         for folder in reversed(created):      # a folder this write made, left empty again
