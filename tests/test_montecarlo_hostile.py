@@ -315,7 +315,7 @@ def test_a_run_holds_no_case_per_sample(tmp_path):
     import tracemalloc
 
     from glidecli.simulation.dispersions import load_plan
-    from glidecli.simulation.montecarlo import run_plan
+    from glidecli.simulation.montecarlo import quantities, run_plan
 
     path = tmp_path / "many.yaml"
     path.write_text(CASE + "dispersions:\n  entry.speed: {dist: normal, sigma: 10}\n"
@@ -323,11 +323,16 @@ def test_a_run_holds_no_case_per_sample(tmp_path):
     plan = load_plan(path)
     plan.sample_case(0, 1)                        # the modules a draw imports, before
     samples, held = 1000, []
-    per_sample = len(plan.case.models) + 1
 
     def mapper(function, batches):
         held.append(tracemalloc.get_traced_memory()[0] - base)
-        return [[{"sample": i, "order": k} for i in range(samples) for k in range(per_sample)]]
+        columns = [c for c, _, _, _ in quantities(plan.case)]
+        models = (*plan.case.models, "closed_form")
+        for b in batches:
+            yield [{"sample": i, "model": m, "order": k, "drawn": dict.fromkeys(plan.keys, 1.0),
+                    "values": dict.fromkeys(columns, 1.0), "skipped_out": 0.0,
+                    "terminated_by": "altitude", "error": ""}
+                   for i in range(b.start, b.stop) for k, m in enumerate(models)]
 
     tracemalloc.start()
     try:

@@ -18,23 +18,26 @@ BINS = 30
 
 
 def _finite(values):
-    return [v for v in values if v == v and math.isfinite(v)]
+    """The finite values of a float array, in their order (a new array)."""
+    import numpy as np
+
+    return values[np.isfinite(values)]
 
 
+# The panels take the run's kept columns as float arrays (8 bytes a value: a figure of a
+# million samples holds no list of them)
 def _histogram(ax, outcome, column, title, unit):
-    from .montecarlo import column_values
-
-    data = {m: _finite(column_values(outcome, m, column)) for m in outcome.models}
-    everything = [v for vs in data.values() for v in vs]
-    if not everything:
+    data = {m: _finite(outcome.collected.column(m, column)) for m in outcome.models}
+    if not any(len(values) for values in data.values()):
         ax.text(0.5, 0.5, "no values (no heating: vehicle.nose_radius)" if "heat" in column
                 else "no values", ha="center", va="center", transform=ax.transAxes)
     else:
-        lo, hi = min(everything), max(everything)
+        lo = min(float(values.min()) for values in data.values() if len(values))
+        hi = max(float(values.max()) for values in data.values() if len(values))
         if hi == lo:
             lo, hi = lo - 0.5 * (abs(lo) or 1.0), hi + 0.5 * (abs(hi) or 1.0)
         for model, values in data.items():
-            if values:
+            if len(values):
                 ax.hist(values, bins=BINS, range=(lo, hi), histtype="step", linewidth=1.2,
                         color=COLOURS[model], label=f"{LABELS[model]} ({len(values)})")
         ax.legend(fontsize=6.5, loc="best")
@@ -46,20 +49,18 @@ def _histogram(ax, outcome, column, title, unit):
 
 
 def _scatter(ax, outcome):
-    from .montecarlo import column_values
+    import numpy as np
 
-    drawn = outcome.collected.angle
-    angles = (drawn.tolist() if drawn is not None
-              else [math.degrees(outcome.case.gamma1)] * outcome.samples)
+    c = outcome.collected
+    angles = (np.frombuffer(c.angle, dtype=float) if c.angle is not None
+              else np.full(outcome.samples, math.degrees(outcome.case.gamma1)))
     for model in outcome.models:
-        loads = column_values(outcome, model, "peak_load_factor_g")
-        skipped = [v == 1.0 for v in outcome.collected.skipped[model]]
-        ax.scatter([a for a, s in zip(angles, skipped) if not s],
-                   [v for v, s in zip(loads, skipped) if not s], s=6, color=COLOURS[model],
+        loads = c.column(model, "peak_load_factor_g")
+        skipped = c.skipped_out(model) == 1.0
+        ax.scatter(angles[~skipped], loads[~skipped], s=6, color=COLOURS[model],
                    label=LABELS[model], alpha=0.6, linewidths=0)
-        if any(skipped):
-            ax.scatter([a for a, s in zip(angles, skipped) if s],
-                       [v for v, s in zip(loads, skipped) if s], s=10, marker="x",
+        if skipped.any():
+            ax.scatter(angles[skipped], loads[skipped], s=10, marker="x",
                        color=COLOURS[model], label=f"{LABELS[model]}: skipped out",
                        linewidths=0.8)
     if outcome.max_load is not None:
@@ -74,17 +75,16 @@ def _scatter(ax, outcome):
 
 
 def _ratios(ax, outcome):
-    from .montecarlo import column_values
-
     range_column = outcome.case.units.range_name
     shown = False
     if "spherical" in outcome.case.models:
         for column, label, colour in (("peak_load_factor_g", "peak load factor", "tab:purple"),
                                       (range_column, "range", "tab:orange")):
-            closed = column_values(outcome, "closed_form", column)
-            sph = column_values(outcome, "spherical", column)
-            ratios = _finite([c / s for c, s in zip(closed, sph) if s == s and c == c and s])
-            if ratios:
+            closed = outcome.collected.column("closed_form", column)
+            sph = outcome.collected.column("spherical", column)
+            both = (sph == sph) & (closed == closed) & (sph != 0)
+            ratios = _finite(closed[both] / sph[both])
+            if len(ratios):
                 ax.hist(ratios, bins=BINS, histtype="step", linewidth=1.2, color=colour,
                         label=f"{label} ({len(ratios)})")
                 shown = True
