@@ -9,7 +9,12 @@ an invalid case is an input error, nothing run), and drawn again where it runs: 
 range of samples (:class:`Batch`), not their cases, so that the memory of a run does not grow
 with the cases of its samples (a validated case is ~1 KB: a million were 1 GB before the first
 run).  The rows come back sorted by sample and model whatever the engine, the workers or the
-batches.  A run that fails (an integration that
+batches, and are not kept either: each batch's rows go, in sample order, to the per-sample
+table's file as they come back (:class:`PerSampleTable`: the command line's staged output,
+renamed in at the end), and the run keeps only the columns its summary and figure use, as
+float arrays (:class:`Collected`: ~180 bytes a sample, where the rows were ~3.5 KB); the
+engines hand out a bounded number of batches beyond the next one due, so only those that
+finish out of order wait.  A run that fails (an integration that
 does not reach its end) is a row with its ``error``, never a dropped sample.
 
 Statistics (:func:`statistics`): per quantity and model, over the samples where the value
