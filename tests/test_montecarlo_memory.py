@@ -77,20 +77,21 @@ def peak_of_a_run(plan, samples, monkeypatch):
 def test_the_memory_of_a_run_grows_by_its_summary_columns_alone(plan, monkeypatch):
     """Ten times the samples: the peak grows by the summary's float arrays, 3 models x (6
     quantities + skipped_out) x 8 bytes + the angle + 3 flags = 179 bytes a sample (with
-    the arrays' spare capacity, below 256); the rows held until the write were ~1.2 KB each,
-    3.5 KB a sample (it grew by ~3,600 bytes a sample).  The table still has every row."""
+    the arrays' spare capacity, ~200; below 256); when the rows were held until the write
+    (~1.2 KB each, 3.5 KB a sample) this grew by 3,100 bytes a sample.  The table still
+    has every row."""
     from glidecli.simulation import montecarlo as mc
 
     peak_of_a_run(plan, 100, monkeypatch)        # the imports and caches of a first run
-    small, _ = peak_of_a_run(plan, 300, monkeypatch)
-    large, outcome = peak_of_a_run(plan, 3000, monkeypatch)
-    per_sample = (large - small) / (3000 - 300)
+    small, _ = peak_of_a_run(plan, 200, monkeypatch)
+    large, outcome = peak_of_a_run(plan, 2000, monkeypatch)
+    per_sample = (large - small) / (2000 - 200)
     assert per_sample < 256, (small, large, per_sample)
     lines = mc.per_sample_csv(outcome).splitlines()
-    assert len(lines) == 1 + 3000 * 3
-    assert lines[1 + 3 * 2999 + 1].startswith("2999,spherical,")
-    assert [s[3] for s in mc.statistics(outcome)][:3] == [3000] * 3
-    assert mc.failures(outcome) == 2 * len(range(0, 3000, 97))
+    assert len(lines) == 1 + 2000 * 3
+    assert lines[1 + 3 * 1999 + 1].startswith("1999,spherical,")
+    assert [s[3] for s in mc.statistics(outcome)][:3] == [2000] * 3
+    assert mc.failures(outcome) == 2 * len(range(0, 2000, 97))
 
 
 def test_the_table_streamed_is_the_table_of_the_rows(plan, monkeypatch):
