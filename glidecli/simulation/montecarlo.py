@@ -32,7 +32,7 @@ import io
 import json
 import math
 from array import array
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -208,12 +208,22 @@ class PerSampleTable:
     def digest(self) -> str:
         return self.sha256.hexdigest()
 
-    def read(self) -> bytes:
-        """The table's bytes, read back from its sink (a run's outcome in a test or the API:
-        the size of the table, what the command line never does)."""
+    def lines(self) -> Iterator[str]:
+        """The table's lines (with their line ends), read back from its sink one by one."""
         sink = self.sink
-        if hasattr(sink, "read_back"):
-            return bytes(sink.read_back())
+        sink.flush()
+        sink.seek(0)
+        try:
+            for line in iter(sink.readline, b""):
+                yield line.decode("utf-8")
+        finally:
+            sink.seek(0, 2)
+
+    def read(self) -> bytes:
+        """The table's bytes, read back from its sink (a readable one: the default temporary
+        file; a run's outcome in a test or the API: the size of the table, what the command
+        line, whose sink is its staged output file, never does)."""
+        sink = self.sink
         sink.flush()
         sink.seek(0)
         data = sink.read()
@@ -611,14 +621,23 @@ def _text_keys(outcome: Outcome) -> set[str]:
     return choice - ({outcome.plan.sweep.key} if outcome.plan.sweep else set())
 
 
-def table_columns(outcome: Outcome) -> dict[str, list[Any]]:
-    """The per-sample table as columns (numbers as floats, NaN where empty)."""
+def table_columns(outcome: Outcome) -> dict[str, Any]:
+    """The per-sample table as columns (numbers as float arrays, NaN where empty; texts as
+    lists), read back from its file line by line (never the whole text at once)."""
     import csv
 
-    reader = list(csv.reader(io.StringIO(per_sample_csv(outcome))))
-    head, body = reader[0], reader[1:]
     text = {"model", "terminated_by", "error", "glidecli_version", "numpy_version",
-            "scipy_version"}
-    choice = _text_keys(outcome)
-    return {h: [row[j] if h in text or h in choice else (float(row[j]) if row[j] else math.nan)
-                for row in body] for j, h in enumerate(head)}
+            "scipy_version"} | _text_keys(outcome)
+    reader = csv.reader(outcome.table.lines())
+    head = next(reader)
+    columns: list[Any] = [[] if h in text else array("d") for h in head]
+    numeric = [(j, columns[j]) for j, h in enumerate(head) if h not in text]
+    texts = [(j, columns[j]) for j, h in enumerate(head) if h in text]
+    shared: dict[str, str] = {}                 # one object per distinct text
+    nan = math.nan
+    for row in reader:
+        for j, values in numeric:
+            values.append(float(row[j]) if row[j] else nan)
+        for j, values in texts:
+            values.append(shared.setdefault(row[j], row[j]))
+    return dict(zip(head, columns))
