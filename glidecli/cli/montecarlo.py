@@ -65,7 +65,8 @@ def montecarlo_cmd(console: Console, case_file: str, samples: int | None, seed: 
         raise Failure("give --scheduler or --scheduler-file, not both", 2)
     stem = os.path.splitext(os.path.basename(os.fspath(case_file)))[0]
     # the per-sample table goes to its temporary in the folder as the batches come back
-    # (created with the first of them), renamed in with the other files or discarded
+    # (begun when the runs start, after every draw was checked), renamed in with the other
+    # files at the end or discarded (and a folder it made removed) on any failure
     with staged_table(out, stem) as table:
         with working(console, out) as progress:
             plan = load_plan(case_file)
