@@ -214,22 +214,20 @@ def _connect(distributed: Any, scheduler: str | None, scheduler_file: str | None
                              f"{' '.join(str(err).split())[:120]})") from None
 
 
-AHEAD = 4    # batches in flight per worker, beyond the next one due (a bounded reorder buffer)
-
-
 def dask_mapper(client: Any, progress: Progress = SILENT,
                 workers: int = 1) -> Callable[..., Iterator[Any]]:
     """A mapper for :func:`.montecarlo.run_plan`: one Dask task per batch, results yielded in
     the order of the batches as soon as each and those before it are done, at most
-    :data:`AHEAD` tasks per worker submitted beyond the next one due (the results that wait
-    for an earlier one are never more, whatever the batches), progress as they finish,
-    Ctrl-C honoured every :data:`POLL` s."""
+    :func:`.montecarlo.look_ahead` tasks submitted beyond the next one due (the results
+    that wait for an earlier one are never more, whatever the batches), progress as they
+    finish, Ctrl-C honoured every :data:`POLL` s."""
     from ..interrupts import checkpoint
+    from .montecarlo import look_ahead
 
     distributed = _dask()
-    window = AHEAD * max(1, workers)
 
     def mapper(function: Callable[..., Any], batches: list[Any]) -> Iterator[Any]:
+        window = look_ahead(workers, len(batches[0]) if batches else 1)
         index: dict[Any, int] = {}
         ready: dict[int, Any] = {}
         pending: set[Any] = set()

@@ -323,6 +323,19 @@ def check_all(plan: Plan, samples: int, seed: int, progress: Progress = SILENT) 
             progress.advance(1000)
 
 
+AHEAD_SAMPLES = TARGET_TASKS_PER_WORKER * MAX_DEFAULT_BATCH   # per worker, waiting at most
+
+
+def look_ahead(workers: int, size: int) -> int:
+    """The batches an engine hands out beyond the next one due: four per worker with the
+    default batches (at most 100 samples), fewer for larger ones, never fewer than one per
+    worker and one more (every worker busy): the rows that wait for an earlier batch are
+    at most 400 samples' a worker, or a batch a worker when ``--batch`` is larger."""
+    workers = max(1, workers)
+    return max(workers + 1, min(TARGET_TASKS_PER_WORKER * workers,
+                                math.ceil(AHEAD_SAMPLES * workers / max(1, size))))
+
+
 def batches_of(plan: Plan, samples: int, seed: int, size: int) -> list[Batch]:
     """Samples 0 to ``samples`` - 1 in batches of ``size``."""
     return [Batch(plan, seed, k, min(k + size, samples)) for k in range(0, samples, size)]
@@ -368,7 +381,7 @@ def run_plan(plan: Plan, samples: int | None = None, seed: int | None = None,
         from ..processes import parallel_imap
 
         results: Iterable[Any] = parallel_imap(
-            run_batch, [(b,) for b in batches], jobs,
+            run_batch, [(b,) for b in batches], jobs, ahead=look_ahead(jobs, size),
             on_done=lambda item: progress.advance(len(item[0])), on_wait=progress.beat)
     else:
         results = mapper(run_batch, batches)
