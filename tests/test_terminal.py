@@ -13,7 +13,7 @@ import termios
 import time
 
 import pytest
-from helpers import PROCESS_TIMEOUT, child_env, glidecli_argv, run_cli
+from helpers import CHEAP, PROCESS_TIMEOUT, child_env, glidecli_argv, run_cli, subset_spec
 
 from glidecli.statements import render
 
@@ -92,16 +92,21 @@ def test_the_emulated_terminal_shows_a_staircase_for_a_bar_too_wide():
 
 
 def test_all_on_a_60_column_terminal_fits_and_leaves_no_staircase(tmp_path):
-    """`glidecli all --force` (every figure: a bar redrawn at each of the 31 figures, then the
-    summary): no line wider than 59 characters, and on the screen one row for the bar and one
-    for the summary."""
-    status, text = in_terminal(glidecli_argv("all", "--force", "--out", "out"), tmp_path)
+    """`glidecli all --force` (a bar redrawn at each figure, then the summary): no line wider
+    than 59 characters, and on the screen one row for the bar and one for the summary.  On a
+    spec of two of the cheapest figures: the bar is as wide with two figures as with 31 (its
+    width is the terminal's less the label and the percentage, not the count), and its three
+    drawings (0%, 50%, 100%) leave three rows if it is too wide, as 32 would."""
+    spec = subset_spec(tmp_path / "two.yaml", CHEAP[:2])
+    status, text = in_terminal(glidecli_argv("all", "--force", "--out", "out", "--spec", spec,
+                                             "--jobs", "1"),
+                               tmp_path)
     assert status == 0, text
     lines = [line for line in displayed_lines(text) if line]
     assert max(len(line) for line in lines) <= COLUMNS - 1, lines
     rows = [row for row in screen_rows(text) if row]
     assert [row.split("  [")[0] for row in rows[:-1]] == ["figures"], rows
-    assert rows[-1].startswith("31 figures: 31 rebuilt, 0 up to date -> out/ in "), rows
+    assert rows[-1].startswith("2 figures: 2 rebuilt, 0 up to date -> out/ in "), rows
     assert "100%" in rows[0]
 
 
