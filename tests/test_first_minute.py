@@ -347,12 +347,18 @@ def test_the_declared_documentation_url_is_the_metadatas(monkeypatch):
 def test_an_installed_wheel_alone_runs_the_examples(tmp_path):
     """Build the wheel, install it into a folder of its own (no checkout on the path), then in
     an unrelated folder: `glidecli examples`, `glidecli simulate` on one of them, `docs`.  (The
-    build uses the test environment's setuptools, a test dependency: no isolated build
-    environment to create, no network.)"""
+    build is the one `pip wheel --no-build-isolation` runs: pyproject.toml's build backend,
+    the test environment's setuptools (a test dependency), called in a process of its own
+    from the checkout, without pip around it: no isolated build environment to create, no
+    network.)"""
     wheels = tmp_path / "wheels"
-    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps",
-                            "--no-build-isolation", "-q", "-w", str(wheels), str(ROOT)],
-                           capture_output=True, text=True, timeout=HANG * 3)
+    wheels.mkdir()
+    backend = re.search(r'(?m)^build-backend = "([\w.]+)"',
+                        (ROOT / "pyproject.toml").read_text()).group(1)
+    build = subprocess.run([sys.executable, "-c",
+                            f"import sys, {backend} as backend; backend.build_wheel(sys.argv[1])",
+                            str(wheels)], cwd=ROOT, capture_output=True, text=True,
+                           timeout=HANG * 3)
     assert build.returncode == 0, build.stderr
     (wheel,) = wheels.glob("glidecli-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
