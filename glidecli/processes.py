@@ -99,9 +99,12 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     # The plotting stack is imported once here, before forking: the workers share it instead
-    # of each importing matplotlib again (~0.3 s of CPU per worker).
+    # of each importing matplotlib again (~0.3 s of CPU per worker).  So is scipy.special,
+    # which the solver's special functions (E1, Ei) import on first use, so that a process
+    # that runs no worker and draws no figure of Secs. 5.2-5.3 never imports it.
     import matplotlib.backends.backend_agg  # noqa: F401
     import matplotlib.figure  # noqa: F401
+    import scipy.special  # noqa: F401
 
     context = multiprocessing.get_context("fork")
     pool = ProcessPoolExecutor(max_workers=min(jobs, len(work)), mp_context=context,

@@ -25,7 +25,6 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.special import expi
 
 from .numerics import bisect
 
@@ -54,6 +53,15 @@ def _asymptotic_sum(x: ArrayLike, start: int) -> FloatArray:
         term = np.where(keep, nxt, 0.0)
         total = total + term
     return total
+
+
+def expi(x: ArrayLike) -> FloatArray:
+    """Ei(x) = scipy.special.expi (convention E16): scipy.special imported on first use, so
+    that a process drawing no figure of Sec. 5.3 (``glidecli fig 5``, the workers' start-up)
+    does not pay for it."""
+    from scipy.special import expi as scipy_expi
+
+    return scipy_expi(x)
 
 
 def expi_scaled(x: ArrayLike) -> FloatArray:
