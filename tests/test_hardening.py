@@ -4,6 +4,7 @@ fix; no wall-clock asserts (hang guards and memory caps instead)."""
 import math
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -32,15 +33,26 @@ def case_file(tmp_path, text, name="case.yaml"):
 
 
 # --------------------------------------------------------------------------- 1: the output folder
-def _built(tmp_path):
-    out = tmp_path / "out"
+@pytest.fixture(scope="module")
+def fig5_build(tmp_path_factory):
+    """`glidecli fig 5` built once (in this process) for the tests that tamper with a build."""
+    out = tmp_path_factory.mktemp("fig5_build") / "out"
     assert run_cli("fig", "5", "--out", out, "-q")[0] == 0
     return out
 
 
+def _built(tmp_path, fig5_build):
+    """A copy of :func:`fig5_build` in ``tmp_path`` (its files and manifest byte for byte:
+    the manifest holds each file's size and SHA-256, not its folder) for a test to tamper
+    with; the rebuild each test then asks for is its own."""
+    out = tmp_path / "out"
+    shutil.copytree(fig5_build, out)
+    return out
+
+
 @pytest.mark.parametrize("target", ["manifest", "png"])
-def test_a_link_to_dev_zero_is_not_read(tmp_path, target):
-    out = _built(tmp_path)
+def test_a_link_to_dev_zero_is_not_read(tmp_path, fig5_build, target):
+    out = _built(tmp_path, fig5_build)
     name = MANIFEST_NAME if target == "manifest" else "fig05.png"
     (out / name).unlink()
     (out / name).symlink_to("/dev/zero")
@@ -50,8 +62,8 @@ def test_a_link_to_dev_zero_is_not_read(tmp_path, target):
     assert not (out / name).is_symlink() and (out / name).is_file()
 
 
-def test_a_huge_output_file_is_compared_by_size_not_read(tmp_path):
-    out = _built(tmp_path)
+def test_a_huge_output_file_is_compared_by_size_not_read(tmp_path, fig5_build):
+    out = _built(tmp_path, fig5_build)
     with open(out / "fig05.csv", "r+b") as handle:
         handle.truncate(4 << 30)                     # 4 GB, sparse
     with memory_cap(), no_hang(HANG):
@@ -171,8 +183,8 @@ class _Failing:
         raise OSError(28, "No space left on device")
 
 
-def test_temporaries_of_a_killed_run_are_swept(tmp_path):
-    out = _built(tmp_path)
+def test_temporaries_of_a_killed_run_are_swept(tmp_path, fig5_build):
+    out = _built(tmp_path, fig5_build)
     dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
                           capture_output=True, text=True).stdout.strip()
     stale = out / f".fig05.csv.{dead}.abcd1234.tmp"
@@ -613,10 +625,10 @@ def test_an_output_that_is_a_fifo_is_refused_not_replaced(tmp_path, name):
     assert os.listdir(out) == [name]                       # nothing else written either
 
 
-def test_a_fifo_as_the_manifest_is_neither_read_nor_replaced(tmp_path):
+def test_a_fifo_as_the_manifest_is_neither_read_nor_replaced(tmp_path, fig5_build):
     import stat
 
-    out = _built(tmp_path)
+    out = _built(tmp_path, fig5_build)
     (out / MANIFEST_NAME).unlink()
     os.mkfifo(out / MANIFEST_NAME)
     with no_hang(HANG):
@@ -654,8 +666,8 @@ def _save_manifest(out, data):
 
 
 @pytest.mark.parametrize("keep", [["fig05.csv"], []])
-def test_a_manifest_listing_fewer_files_never_hides_a_missing_one(tmp_path, keep):
-    out = _built(tmp_path)
+def test_a_manifest_listing_fewer_files_never_hides_a_missing_one(tmp_path, fig5_build, keep):
+    out = _built(tmp_path, fig5_build)
     data = _manifest(out)
     files = data["entries"]["5"]["files"]
     data["entries"]["5"]["files"] = {k: v for k, v in files.items() if k in keep}
@@ -679,8 +691,8 @@ def test_a_manifest_without_the_overlay_csv_rebuilds_it(tmp_path):
 
 
 @pytest.mark.parametrize("how", ["bytes", "entries"])
-def test_a_tampered_manifest_larger_than_glidecli_writes_is_no_manifest(tmp_path, how):
-    out = _built(tmp_path)
+def test_a_tampered_manifest_larger_than_glidecli_writes_is_no_manifest(tmp_path, fig5_build, how):
+    out = _built(tmp_path, fig5_build)
     data = _manifest(out)
     if how == "bytes":        # a valid entry, and 5 MB of padding beside it
         data["padding"] = "x" * (5 << 20)
