@@ -426,13 +426,34 @@ def test_the_notation_writes_mathml_by_element():
 
 
 # --------------------------------------------------------------------------- tables explained
+SCROLL_DIV = '<div class="scroll">'
+INTRO = re.compile(r"<p\b[^>]*>((?:(?!<p\b).)*?)</p>\s*$", flags=re.S)
+P_TAG = re.compile(r"<p\b")
+
+
+def _paragraph_before(shipped, end):
+    """The match of INTRO at the end of ``shipped[:end]`` (a scroll container's opening tag
+    just before ``end`` left out), or None.  The same match as INTRO.search(shipped[:end]):
+    a paragraph that ends the text holds no other <p, so it starts at the text's last <p
+    (searched there first, and in the whole text only where that finds none): the whole
+    text's search for each of the page's ~70 tables was seconds for a 5 MB page."""
+    tail = shipped[max(0, end - 4096):end]
+    if tail.rstrip().endswith(SCROLL_DIV):
+        end -= len(tail) - len(tail.rstrip()[:-len(SCROLL_DIV)].rstrip())
+    start = max((m.start() for m in P_TAG.finditer(shipped, max(0, end - 65536), end)),
+                default=None)
+    if start is not None:
+        found = INTRO.search(shipped[start:end])
+        if found:
+            return found
+    return INTRO.search(shipped[:end])
+
+
 def _tables_with_intros(shipped):
     """[(table's headings, the text of the paragraph just before it or None)] of the HTML."""
     out = []
     for m in re.finditer(r"<table\b.*?</table>", shipped, flags=re.S):
-        before = shipped[:m.start()]
-        before = re.sub(r'\s*<div class="scroll">\s*$', "", before)
-        intro = re.search(r"<p\b[^>]*>((?:(?!<p\b).)*?)</p>\s*$", before, flags=re.S)
+        intro = _paragraph_before(shipped, m.start())
         heads = [html.unescape(re.sub(r"<[^>]+>", "", h)).strip()
                  for h in re.findall(r"<th\b[^>]*>(.*?)</th>", m.group(), flags=re.S)]
         text = intro and " ".join(html.unescape(re.sub(r"<[^>]+>", "", intro.group(1))).split())
