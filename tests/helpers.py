@@ -527,9 +527,11 @@ def probe_in_chromium(page, tmp_path):
 # The report's HTML opened by headless Chromium, once for the session (conftest
 # ``report_layout``): the page itself as a reader opens it (a file; its errors, images,
 # sections and title, and what Chromium logs of it), the contents entries' boxes at each width
-# of CONTENTS_WIDTHS (the images blanked: they take no part in the contents' layout) and the
-# page's widths at PAGE_WIDTHS (a phone, a desktop; images in), each width in an iframe added
-# at the end of the page.  One Chromium run serves test_report and test_report_typeset.
+# of CONTENTS_WIDTHS and the page's widths at PAGE_WIDTHS (a phone, a desktop), measured in
+# one iframe added at the end of the page and set to each width in turn (each measure forces
+# a layout at that width: the boxes are those of an iframe made at that width, a document
+# parsed once instead of eight times).  One Chromium run serves test_report and
+# test_report_typeset.
 CONTENTS_WIDTHS = (390, 800, 1000, 1200, 1400, 1600)
 PAGE_WIDTHS = (390, 1200)
 ERROR_PROBE = """<script>
@@ -551,27 +553,36 @@ window.addEventListener("load", function () {
     images: Array.from(document.images).map(function (i) {
       return {alt: i.alt, complete: i.complete, w: i.naturalWidth, h: i.naturalHeight}; }),
     sections: document.querySelectorAll("section").length, title: document.title}};
-  Array.from(document.querySelectorAll("iframe[data-probe]")).forEach(function (f) {
-    var doc = f.contentDocument, root = doc.documentElement;
-    if (f.dataset.probe === "contents") {
-      out.contents[f.width] = Array.from(doc.querySelectorAll("nav#contents li")).map(
-        function (li) {
-          var r = li.getBoundingClientRect(), a = li.querySelector("a");
-          return {l: r.left, t: r.top, r: r.right, b: r.bottom, sw: a.scrollWidth,
-                  cw: a.clientWidth, text: li.textContent.slice(0, 40)};
-        });
-      return;
-    }
+  var f = document.querySelector("iframe[data-probe]"), doc = f.contentDocument,
+      root = doc.documentElement;
+  out.viewports = {};
+  function resize(width, height) {          // the viewport's size read back: laid out anew
+    f.width = String(width);
+    f.height = String(height);
+    out.viewports[width + "x" + height] = [doc.defaultView.innerWidth,
+                                           doc.defaultView.innerHeight];
+  }
+  %(contents_widths)s.forEach(function (width) {
+    resize(width, 900);
+    out.contents[width] = Array.from(doc.querySelectorAll("nav#contents li")).map(
+      function (li) {
+        var r = li.getBoundingClientRect(), a = li.querySelector("a");
+        return {l: r.left, t: r.top, r: r.right, b: r.bottom, sw: a.scrollWidth,
+                cw: a.clientWidth, text: li.textContent.slice(0, 40)};
+      });
+  });
+  %(page_widths)s.forEach(function (width) {
+    resize(width, 800);
     var wide = Array.from(doc.querySelectorAll("table")).filter(function (t) {
       var r = t.getBoundingClientRect();
       var box = t.parentElement.getBoundingClientRect();
       return r.right > root.clientWidth + 0.5 && t.parentElement.scrollWidth <=
         t.parentElement.clientWidth + 0.5 && box.right > root.clientWidth + 0.5;
     }).length;
-    out.page[f.width] = {doc: root.scrollWidth, body: doc.body.scrollWidth,
-                         client: root.clientWidth, spill: wide,
-                         imgs: Array.from(doc.images).map(function (i) {
-                           return i.getBoundingClientRect().right; })};
+    out.page[width] = {doc: root.scrollWidth, body: doc.body.scrollWidth,
+                       client: root.clientWidth, spill: wide,
+                       imgs: Array.from(doc.images).map(function (i) {
+                         return i.getBoundingClientRect().right; })};
   });
   var walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT), node,
       shown = [];
@@ -596,21 +607,22 @@ def report_layout(shipped, tmp_path):
     {width: [entry box]}, "page": {width: sizes}, "text": the text Chromium renders outside
     the MathML formulas} of the report HTML ``shipped`` (which has
     no script), opened as a file with a probe added: an error listener at the end of its
-    head, and at the end of its body an iframe per width and a script that writes what it
-    measured into the DOM for --dump-dom."""
+    head, and at the end of its body an iframe and a script that sets it to each width,
+    measures, and writes what it measured into the DOM for --dump-dom."""
     import html
 
     assert shipped.count("</head>") == 1 and shipped.count("</body>") == 1
-    light = re.sub(r'src="data:image/png;base64,[^"]*"', 'src=""', shipped)
-    frames = [f'<iframe data-probe="contents" width="{w}" height="900" '
-              f'srcdoc="{html.escape(light)}"></iframe>' for w in CONTENTS_WIDTHS]
-    frames += [f'<iframe data-probe="page" width="{w}" height="800" '
-               f'srcdoc="{html.escape(shipped)}"></iframe>' for w in PAGE_WIDTHS]
+    frame = (f'<iframe data-probe="widths" width="{CONTENTS_WIDTHS[0]}" height="900" '
+             f'srcdoc="{html.escape(shipped)}"></iframe>')
+    probe = LAYOUT_PROBE % {"frames": frame, "contents_widths": list(CONTENTS_WIDTHS),
+                            "page_widths": list(PAGE_WIDTHS)}
     probed = shipped.replace("</head>", ERROR_PROBE + "\n</head>").replace(
-        "</body>", LAYOUT_PROBE % {"frames": "\n".join(frames)} + "\n</body>")
+        "</body>", probe + "\n</body>")
     page = tmp_path / "report-probed.html"
     page.write_text(probed, encoding="utf-8")
     result, console = probe_in_chromium(page, tmp_path)
+    sizes = [(w, 900) for w in CONTENTS_WIDTHS] + [(w, 800) for w in PAGE_WIDTHS]
+    assert result.pop("viewports") == {f"{w}x{h}": [w, h] for w, h in sizes}, "not resized"
     return {**result, "console": console}
 
 
