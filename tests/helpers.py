@@ -166,6 +166,22 @@ def pdf_texts(path):
     return _PDF_TEXTS[key]
 
 
+_PDF_PLANS: dict = {}
+
+
+def pdf_plan_of(data):
+    """``report.pdf_plan(data)`` of a session's report build (a ReportData no test changes),
+    planned once for the session: eight tests read the plans of the two builds, ~0.2 CPU-s a
+    plan once its formulas are parsed (test_small_pdf_page_count_... holds this plan to
+    report.pdf_page_count's own)."""
+    from glidecli import report
+
+    kept = _PDF_PLANS.get(id(data))
+    if kept is None or kept[0] is not data:
+        kept = _PDF_PLANS[id(data)] = (data, report.pdf_plan(data))
+    return kept[1]
+
+
 # --------------------------------------------------------------------------- the command line
 def run_cli(*args):
     """Run ``glidecli ARGS`` in this process as the console script would (main() with its

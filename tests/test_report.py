@@ -27,6 +27,7 @@ from html.parser import HTMLParser
 import pytest
 from helpers import (
     CONTENTS_WIDTHS,
+    pdf_plan_of,
     pdf_texts,
     run_cli,
 )
@@ -225,7 +226,7 @@ def test_cli_report_writes_both_files(small_cli, small):
     data = small[0]
     assert (out / "report.html").read_bytes() == report.html_text(data).encode("utf-8")
     pages = pdf_texts(out / "report.pdf")
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     assert len(pages) == len(plan.pages)
     for k, page in enumerate(plan.pages):
         assert f"Page {k + 1} of {len(pages)}" in pages[k], k
@@ -494,7 +495,7 @@ def test_small_pdf_page_count_outline_and_determinism(small):
     data, out, _, _ = small
     raw = (out / "report.pdf").read_bytes()
     reader = pdf_reader(raw)
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     assert len(reader.pages) == report.pdf_page_count(data) == len(plan.pages)
     kinds = [p.kind for p in plan.pages]
     assert kinds.count("figure") == len(data.figures)
@@ -519,7 +520,7 @@ def test_small_pdf_page_count_outline_and_determinism(small):
 @pytest.mark.slow
 def test_pdf_tables_are_ruled_and_wrapped_not_monospace(small):
     data, _, _, _ = small
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     table_pages = [p for p in plan.pages if p.header in ("Verification", "Claims")]
     assert table_pages
     # every row item fits the page width; long cells wrap onto several lines

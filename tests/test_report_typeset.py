@@ -9,7 +9,7 @@ import pathlib
 import re
 
 import pytest
-from helpers import ASCII_FORMS, pdf_texts
+from helpers import ASCII_FORMS, pdf_plan_of, pdf_texts
 
 from glidecli import report
 from glidecli.spec import load_spec
@@ -40,7 +40,7 @@ def _found(text):
 def test_each_caption_once_per_figure_page(built):
     data, out = built
     pages = _pdf_pages(out)
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     for k, page in enumerate(plan.pages):
         if page.kind == "figure":
             caption = " ".join(page.entry.spec.caption.split())
@@ -62,7 +62,7 @@ def test_the_report_png_has_no_title():
 def test_pdf_text_has_no_ascii_notation(built):
     data, out = built
     pages = _pdf_pages(out)
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     appendix = next(k for k, p in enumerate(plan.pages) if p.header == "Appendix")
     assert appendix == len(plan.pages) - 1 or plan.pages[-1].header == "Appendix"
     for k, text in enumerate(pages[:appendix]):
@@ -483,7 +483,7 @@ def test_every_table_is_introduced_by_what_its_columns_are(full):
     assert all(f"<p>{report.notation.html(t)}</p>" in shipped for t in intros)
     verify_intro, claims_intro = (report.notation.plain(t) for t in intros)
     pages = [" ".join(t.split()) for t in pdf_texts(out / "report.pdf")]
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     for title, intro in (("Verification", verify_intro), ("Claims", claims_intro)):
         first = plan.targets[("table", title)]
         head = {"Verification": "fig curve quantity", "Claims": "claim Sec."}[title]
@@ -673,7 +673,7 @@ def test_each_map_is_introduced_by_what_its_cells_are(full):
 
     data, out = full
     shipped = (out / "report.html").read_text(encoding="utf-8")
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     maps = ((report.VALIDITY_TITLE, "validity", report.validity_intro()),
             (report.SECOND_ORDER_TITLE, "second-order",
              report.second_order_intro(data.second_order.cells)))
