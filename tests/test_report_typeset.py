@@ -9,7 +9,7 @@ import pathlib
 import re
 
 import pytest
-from helpers import ASCII_FORMS, pdf_texts
+from helpers import ASCII_FORMS, pdf_plan_of, pdf_texts
 
 from glidecli import report
 from glidecli.spec import load_spec
@@ -40,7 +40,7 @@ def _found(text):
 def test_each_caption_once_per_figure_page(built):
     data, out = built
     pages = _pdf_pages(out)
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     for k, page in enumerate(plan.pages):
         if page.kind == "figure":
             caption = " ".join(page.entry.spec.caption.split())
@@ -62,7 +62,7 @@ def test_the_report_png_has_no_title():
 def test_pdf_text_has_no_ascii_notation(built):
     data, out = built
     pages = _pdf_pages(out)
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     appendix = next(k for k, p in enumerate(plan.pages) if p.header == "Appendix")
     assert appendix == len(plan.pages) - 1 or plan.pages[-1].header == "Appendix"
     for k, text in enumerate(pages[:appendix]):
@@ -426,13 +426,34 @@ def test_the_notation_writes_mathml_by_element():
 
 
 # --------------------------------------------------------------------------- tables explained
+SCROLL_DIV = '<div class="scroll">'
+INTRO = re.compile(r"<p\b[^>]*>((?:(?!<p\b).)*?)</p>\s*$", flags=re.S)
+P_TAG = re.compile(r"<p\b")
+
+
+def _paragraph_before(shipped, end):
+    """The match of INTRO at the end of ``shipped[:end]`` (a scroll container's opening tag
+    just before ``end`` left out), or None.  The same match as INTRO.search(shipped[:end]):
+    a paragraph that ends the text holds no other <p, so it starts at the text's last <p
+    (searched there first, and in the whole text only where that finds none): the whole
+    text's search for each of the page's ~70 tables was seconds for a 5 MB page."""
+    tail = shipped[max(0, end - 4096):end]
+    if tail.rstrip().endswith(SCROLL_DIV):
+        end -= len(tail) - len(tail.rstrip()[:-len(SCROLL_DIV)].rstrip())
+    start = max((m.start() for m in P_TAG.finditer(shipped, max(0, end - 65536), end)),
+                default=None)
+    if start is not None:
+        found = INTRO.search(shipped[start:end])
+        if found:
+            return found
+    return INTRO.search(shipped[:end])
+
+
 def _tables_with_intros(shipped):
     """[(table's headings, the text of the paragraph just before it or None)] of the HTML."""
     out = []
     for m in re.finditer(r"<table\b.*?</table>", shipped, flags=re.S):
-        before = shipped[:m.start()]
-        before = re.sub(r'\s*<div class="scroll">\s*$', "", before)
-        intro = re.search(r"<p\b[^>]*>((?:(?!<p\b).)*?)</p>\s*$", before, flags=re.S)
+        intro = _paragraph_before(shipped, m.start())
         heads = [html.unescape(re.sub(r"<[^>]+>", "", h)).strip()
                  for h in re.findall(r"<th\b[^>]*>(.*?)</th>", m.group(), flags=re.S)]
         text = intro and " ".join(html.unescape(re.sub(r"<[^>]+>", "", intro.group(1))).split())
@@ -462,7 +483,7 @@ def test_every_table_is_introduced_by_what_its_columns_are(full):
     assert all(f"<p>{report.notation.html(t)}</p>" in shipped for t in intros)
     verify_intro, claims_intro = (report.notation.plain(t) for t in intros)
     pages = [" ".join(t.split()) for t in pdf_texts(out / "report.pdf")]
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     for title, intro in (("Verification", verify_intro), ("Claims", claims_intro)):
         first = plan.targets[("table", title)]
         head = {"Verification": "fig curve quantity", "Claims": "claim Sec."}[title]
@@ -652,7 +673,7 @@ def test_each_map_is_introduced_by_what_its_cells_are(full):
 
     data, out = full
     shipped = (out / "report.html").read_text(encoding="utf-8")
-    plan = report.pdf_plan(data)
+    plan = pdf_plan_of(data)
     maps = ((report.VALIDITY_TITLE, "validity", report.validity_intro()),
             (report.SECOND_ORDER_TITLE, "second-order",
              report.second_order_intro(data.second_order.cells)))
