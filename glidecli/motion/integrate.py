@@ -13,6 +13,15 @@ the event's state, one integration after the other, and the pieces are one :clas
 (its samples, events and dense output joined).
 
 scipy.integrate is imported inside :func:`integrate`, so importing this module stays cheap.
+
+The explicit Runge-Kutta methods (DOP853, RK45, RK23) are driven step by step here, by the
+loop of ``solve_ivp`` with less machinery per step (the same solver object, so the same steps
+and the same numbers, bit for bit): the right-hand side is called through one counting
+function, the events are evaluated once per step (from one shared state computation where the
+caller gives ``event_values``), and a step's dense output is built only when something
+evaluates it (an event's root, the caller's Trajectory).  The evaluation budget still counts
+the dense output's evaluations of every step, as ``solve_ivp``'s built them all: a budget ends
+the same runs as before.  Other methods, and ``t_eval``, go through ``solve_ivp`` itself.
 """
 from __future__ import annotations
 
@@ -174,6 +183,7 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
               dense: bool = False, what: str = "", max_step: float = math.inf,
               budget: int = DEFAULT_BUDGET, seconds: float = DEFAULT_SECONDS,
               require_terminal: bool = False, t_eval: ArrayLike | None = None,
+              event_values: Callable[..., Sequence[float]] | None = None,
               **overrides: Any) -> Trajectory:
     """Integrate ``y' = rhs(t, y, *args)`` over ``t_span`` from ``y0``; a :class:`Trajectory`.
 
@@ -191,6 +201,10 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
     seconds : float
         Largest CPU time of the integration, in seconds of this process's work (a stiff
         problem can spend minutes inside its evaluation budget); past it, IntegrationError.
+    event_values : callable, optional
+        ``event_values(t, y, *args)`` -> the values of all ``events``' functions at (t, y), in
+        their order and equal to them bit for bit (one computation of what they share,
+        evaluated once per step); the events' own functions still find their roots.
 
     Raises
     ------
@@ -206,6 +220,8 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
     settings.update(overrides)
     count = [0]
     deadline = time.process_time() + seconds
+    method = _stepped_method(settings["method"]) if t_eval is None else None
+    args = tuple(args)
 
     def counted(t: float, y: np.ndarray, *a: Any) -> Any:
         count[0] += 1
@@ -217,6 +233,21 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
                                   "evaluations of the equations (a stiff run)")
         return rhs(t, y, *a)
 
+    def charge(n: int) -> None:
+        """Count ``n`` evaluations not made (a dense output built only when used)."""
+        count[0] += n
+        if count[0] > budget:
+            raise _BudgetExceeded(f"more than {budget:,} evaluations of the equations (stiff or "
+                                  "endless run)")
+
+    def solver_fun(t: float, y: np.ndarray) -> np.ndarray:
+        """The solver's right-hand side: :func:`counted` without solve_ivp's wrappers."""
+        return np.asarray(counted(t, y, *args), dtype=float)
+
+    def plain_fun(t: float, y: np.ndarray) -> np.ndarray:
+        """The right-hand side of a dense output built after its step (not counted)."""
+        return np.asarray(rhs(t, y, *args), dtype=float)
+
     names = [ev.name for ev in events]
     wrapped = [_SolverEvent(ev) for ev in events]
     start, state = float(t_span[0]), np.asarray(y0, dtype=float)
@@ -226,9 +257,14 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
                                                                        t_span[1])
         try:
             with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-                sol = solve_ivp(counted, (start, t_span[1]), state, args=tuple(args),
-                                events=wrapped or None, dense_output=dense, max_step=max_step,
-                                t_eval=window, **settings)
+                if method is None:
+                    sol = solve_ivp(counted, (start, t_span[1]), state, args=args,
+                                    events=wrapped or None, dense_output=dense,
+                                    max_step=max_step, t_eval=window, **settings)
+                else:
+                    sol = _stepped(method, solver_fun, plain_fun, charge, (start, t_span[1]),
+                                   state, args, wrapped, event_values, dense,
+                                   dict(settings, max_step=max_step))
         except _BudgetExceeded as exceeded:
             raise IntegrationError(str(exceeded), what) from None
         if not sol.success:
@@ -304,3 +340,166 @@ def _stopped_by(sol: Any, events: Sequence[Event]) -> int | None:
 def _stacked(states: list[Any], n: int) -> np.ndarray:
     arrays = [np.asarray(s) for s in states if len(s)]
     return np.concatenate(arrays) if arrays else np.empty((0, n))
+
+
+# --------------------------------------------------------------------------- the stepped loop
+# solve_ivp's loop (scipy.integrate._ivp.ivp, scipy 1.15-1.17) for the explicit Runge-Kutta
+# methods, step for step: the same solver object takes the same steps, the events are found
+# by the same root finder on the same interpolants, so every float is the same.
+
+def _stepped_method(method: Any) -> Any:
+    """The scipy solver class of an explicit Runge-Kutta ``method`` (name or class), or None
+    (another method: solve_ivp drives it)."""
+    from scipy.integrate import DOP853, RK23, RK45
+
+    classes = {"DOP853": DOP853, "RK45": RK45, "RK23": RK23}
+    if isinstance(method, str):
+        return classes.get(method)
+    return method if method in classes.values() else None
+
+
+@dataclass
+class _Run:
+    """What :func:`integrate` reads of a ``solve_ivp`` result, from :func:`_stepped`."""
+    t: np.ndarray
+    y: np.ndarray
+    sol: Any
+    t_events: list[np.ndarray] | None
+    y_events: list[np.ndarray] | None
+    status: int
+    message: str
+    success: bool
+
+
+class _LazyDense:
+    """The dense output of one accepted step, built when first evaluated: the solver's state
+    after the step (its stages copied), replayed into a solver object of the same class whose
+    own ``dense_output`` builds the interpolant (the solver's code, so its numbers)."""
+
+    __slots__ = ("cls", "fun", "state", "built")
+
+    def __init__(self, solver: Any, fun: Callable[..., np.ndarray]) -> None:
+        self.cls, self.fun, self.built = type(solver), fun, None
+        stages = getattr(solver, "K_extended", None)
+        self.state = (solver.t_old, solver.t, solver.y, solver.y_old, solver.f,
+                      solver.h_previous, solver.n, solver.K.shape[0],
+                      (solver.K if stages is None else stages).copy())
+
+    def __call__(self, t: Any) -> np.ndarray:
+        if self.built is None:
+            t_old, t_new, y, y_old, f, h, n, rows, stages = self.state
+            replay = object.__new__(self.cls)
+            replay.t_old, replay.t, replay.y, replay.y_old, replay.f = t_old, t_new, y, y_old, f
+            replay.h_previous, replay.n, replay.fun = h, n, self.fun
+            replay.K_extended, replay.K = stages, stages[:rows]
+            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                self.built = replay.dense_output()
+            self.state = None
+        return self.built(t)
+
+
+def _dense_evaluations(solver: Any) -> int:
+    """Right-hand-side evaluations of the solver's dense output of its last step."""
+    if solver.t == solver.t_old:
+        return 0
+    stages = getattr(solver, "K_extended", None)
+    return 0 if stages is None else stages.shape[0] - solver.K.shape[0]
+
+
+def _active(g: Sequence[float], g_new: Sequence[float],
+            directions: Sequence[float]) -> list[int]:
+    """solve_ivp's find_active_events on Python floats: the events whose function changed
+    sign (or reached zero) in their direction over the step."""
+    out = []
+    for k, (a, b, d) in enumerate(zip(g, g_new, directions)):
+        up = a <= 0 and b >= 0
+        down = a >= 0 and b <= 0
+        if (up and d > 0) or (down and d < 0) or ((up or down) and d == 0):
+            out.append(k)
+    return out
+
+
+def _stepped(method: Any, fun: Callable[..., np.ndarray], plain: Callable[..., np.ndarray],
+             charge: Callable[[int], None], t_span: tuple[float, float], y0: np.ndarray,
+             args: tuple[Any, ...], events: list[_SolverEvent],
+             event_values: Callable[..., Sequence[float]] | None, dense: bool,
+             options: dict[str, Any]) -> _Run:
+    """``solve_ivp(fun, t_span, y0, method, dense_output=dense, events=events, args=args,
+    **options)`` for an explicit Runge-Kutta ``method``, as :class:`_Run`."""
+    from scipy.integrate import OdeSolution
+    from scipy.optimize import brentq
+
+    options = {key: value for key, value in options.items() if key != "method"}
+    t0, tf = map(float, t_span)
+    solver = method(fun, t0, y0, tf, vectorized=False, **options)
+    solver.fun = fun            # past its first evaluations: without the solver's wrappers
+    ts: list[Any] = [t0]
+    ys: list[Any] = [y0]
+    interpolants: list[Any] = []
+    eps4 = 4 * float(np.finfo(float).eps)
+
+    def values(t: Any, y: np.ndarray) -> list[float]:
+        if event_values is None:
+            return [ev(t, y, *args) for ev in events]
+        return [v - ev.offset if ev.offset else v
+                for v, ev in zip(event_values(t, y, *args), events)]
+
+    t_events: list[list[Any]] = [[] for _ in events]
+    y_events: list[list[Any]] = [[] for _ in events]
+    if events:
+        directions = [float(ev.direction) for ev in events]
+        max_events = np.array([1.0 if ev.terminal else np.inf for ev in events])
+        event_count = np.zeros(len(events))
+        g = values(t0, y0)
+    status = None
+    message = None
+    while status is None:
+        message = solver.step()
+        if solver.status == "finished":
+            status = 0
+        elif solver.status == "failed":
+            status = -1
+            break
+        t_old, t, y = solver.t_old, solver.t, solver.y
+        sol: Any = None
+        if dense:
+            charge(_dense_evaluations(solver))
+            sol = _LazyDense(solver, plain)
+            interpolants.append(sol)
+        if events:
+            g_new = values(t, y)
+            active = _active(g, g_new, directions)
+            if active:
+                if sol is None:
+                    sol = solver.dense_output()
+                found = np.asarray(active)
+                event_count[found] += 1
+                roots = np.asarray([brentq(lambda s, ev=events[k]: ev(s, sol(s), *args),
+                                           t_old, t, xtol=eps4, rtol=eps4) for k in active])
+                terminate = False
+                if np.any(event_count[found] >= max_events[found]):
+                    order = np.argsort(roots) if t > t_old else np.argsort(-roots)
+                    found, roots = found[order], roots[order]
+                    last = np.nonzero(event_count[found] >= max_events[found])[0][0]
+                    found, roots = found[:last + 1], roots[:last + 1]
+                    terminate = True
+                for k, te in zip(found, roots):
+                    t_events[k].append(te)
+                    y_events[k].append(sol(te))
+                if terminate:
+                    status = 1
+                    t = roots[-1]
+                    y = sol(t)
+            g = g_new
+        if not (len(ts) > 1 and ts[-1] == t and dense):
+            ts.append(t)
+            ys.append(y)
+        elif interpolants:
+            interpolants.pop()
+    messages = {0: "The solver successfully reached the end of the integration interval.",
+                1: "A termination event occurred."}
+    t_array = np.array(ts)
+    return _Run(t_array, np.vstack(ys).T, OdeSolution(t_array, interpolants) if dense else None,
+                [np.asarray(te) for te in t_events] if events else None,
+                [np.asarray(ye) for ye in y_events] if events else None,
+                status, messages.get(status, message or ""), status >= 0)

@@ -169,40 +169,51 @@ def solve(u1: float, Z1: float, gamma1: float, k: float, E: float, *, gravity: b
     Z, dZ = ch.initial_state(u1, Z1, gamma1, k)
     args = (k, E, gravity)
 
-    def turn(u, y, *a):
-        """(Z, Z', tan gamma dgamma/du) (the event functions' scalar form of
-        :func:`~glidecli.solver.chapman.log_deceleration_slope`)."""
-        Z_, dZ_, d2Z, s_, c_ = chapman_state(u, y, *a)
+    def turn(u, state):
+        """(Z, Z', tan gamma dgamma/du) from :func:`chapman_state` (the event functions'
+        scalar form of :func:`~glidecli.solver.chapman.log_deceleration_slope`)."""
+        Z_, dZ_, d2Z, s_, c_ = state
         curvature = d2Z - dZ_ / u + Z_ / (u * u)
         return Z_, dZ_, s_ * curvature / (k * c_ * c_) if c_ else math.inf
 
-    def decel_slope(u, y, *a):        # d ln(D/(m g))/du
-        Z_, dZ_, t = turn(u, y, *a)
+    def decel_slope(u, state, y):     # d ln(D/(m g))/du
+        Z_, dZ_, t = turn(u, state)
         return dZ_ / Z_ + 1.0 / u + 2.0 * t
 
-    def heat_slope(u, y, *a):         # d ln q/du
-        Z_, dZ_, t = turn(u, y, *a)
+    def heat_slope(u, state, y):      # d ln q/du
+        Z_, dZ_, t = turn(u, state)
         return 0.5 * dZ_ / Z_ + 2.5 / u + 3.0 * t
 
-    events: list[Event] = [
-        event("peak", decel_slope, direction=1),
-        event("heating", heat_slope, direction=1),
-        event("vertical", lambda u, y, *a: chapman_state(u, y, *a)[3] + VERTICAL_SINE,
-              terminal=True, direction=-1)]
+    # each event a function f(u, state, y) of the point and its chapman_state: each alone
+    # finds its root, and all of them at once (event_values) from one chapman_state per step
+    functions = [("peak", decel_slope, {"direction": 1}),
+                 ("heating", heat_slope, {"direction": 1}),
+                 ("vertical", lambda u, state, y: state[3] + VERTICAL_SINE,
+                  {"terminal": True, "direction": -1})]
     if ceiling is not None:
         # just below the entry's own value, so that the start (exactly on it) is no crossing
         level = ceiling * (1.0 - 1e-12)
-        events.append(event("ceiling", lambda u, y, *a: y[0] / u - level, terminal=True,
-                            direction=-1))
+        functions.append(("ceiling", lambda u, state, y: y[0] / u - level,
+                          {"terminal": True, "direction": -1}))
     if ground is not None:
-        events.append(event("ground", lambda u, y, *a: y[0] / u - ground, terminal=True,
-                            direction=1))
+        functions.append(("ground", lambda u, state, y: y[0] / u - ground,
+                          {"terminal": True, "direction": 1}))
     if slow is not None:
-        events.append(event("slow", lambda u, y, *a: u / chapman_state(u, y, *a)[4] - slow,
-                            terminal=True, direction=-1))
+        functions.append(("slow", lambda u, state, y: u / state[4] - slow,
+                          {"terminal": True, "direction": -1}))
+
+    def alone(f):
+        return lambda u, y, *a: f(u, chapman_state(u, y, *a), y)
+
+    def values(u, y, *a):
+        state = chapman_state(u, y, *a)
+        return [f(u, state, y) for _, f, _ in functions]
+
+    events: list[Event] = [event(name, alone(f), **options) for name, f, options in functions]
     end = u1 * U_END_FRACTION if u_end is None else u_end
     return integrate(chapman_rhs, (u1, end), [Z, dZ, 0.0, 0.0, 0.0], args=args,
-                     events=events, profile=profile, dense=True, what=what)
+                     events=events, event_values=values, profile=profile, dense=True,
+                     what=what)
 
 
 def not_evaluated(case: Case) -> str | None:
