@@ -35,8 +35,18 @@ def _second(u: float, Z: float, dZ: float, k: float, E: float, gravity: bool, c:
 def chapman_rhs(u: float, y: Vector, k: float, E: float,
                 gravity: bool = True) -> list[float]:
     """d/du of (Z, Z', tau, theta, w) along Eq. (C8); ``k`` = sqrt(r/H), ``E`` = L/D,
-    ``gravity`` False for the Allen-Eggers limit (no gravity or centrifugal term)."""
+    ``gravity`` False for the Allen-Eggers limit (no gravity or centrifugal term).  ``u``
+    is taken as a Python float (the integrator's is numpy's: the same number, a third of the
+    cost); where a division by zero stops the floats, in its own type (numpy's give inf)."""
     Z, dZ = float(y[0]), float(y[1])
+    try:
+        return _derivatives(float(u), Z, dZ, k, E, gravity)
+    except ZeroDivisionError:
+        return _derivatives(u, Z, dZ, k, E, gravity)
+
+
+def _derivatives(u: float, Z: float, dZ: float, k: float, E: float,
+                 gravity: bool) -> list[float]:
     _, c = _sine_cosine(u, Z, dZ, k)
     return [dZ, _second(u, Z, dZ, k, E, gravity, c), -c / (u * Z), -c / (k * Z),
             -u * math.sqrt(u / Z) / (c * c) if c else -math.inf]
@@ -44,7 +54,16 @@ def chapman_rhs(u: float, y: Vector, k: float, E: float,
 
 def chapman_state(u: float, y: Vector, k: float, E: float,
                   gravity: bool = True) -> tuple[float, float, float, float, float]:
-    """(Z, Z', Z'', sin gamma, cos gamma) at one point of a solution of Eq. (C8)."""
+    """(Z, Z', Z'', sin gamma, cos gamma) at one point of a solution of Eq. (C8) (``u`` as
+    in :func:`chapman_rhs`)."""
     Z, dZ = float(y[0]), float(y[1])
+    try:
+        return _state(float(u), Z, dZ, k, E, gravity)
+    except ZeroDivisionError:
+        return _state(u, Z, dZ, k, E, gravity)
+
+
+def _state(u: float, Z: float, dZ: float, k: float, E: float,
+           gravity: bool) -> tuple[float, float, float, float, float]:
     s, c = _sine_cosine(u, Z, dZ, k)
     return Z, dZ, _second(u, Z, dZ, k, E, gravity, c), s, c

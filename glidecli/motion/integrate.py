@@ -242,7 +242,11 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
 
     def solver_fun(t: float, y: np.ndarray) -> np.ndarray:
         """The solver's right-hand side: :func:`counted` without solve_ivp's wrappers."""
-        return np.asarray(counted(t, y, *args), dtype=float)
+        n = count[0] = count[0] + 1
+        if n > budget or n % _CLOCK_EVERY == 0:
+            count[0] -= 1
+            return np.asarray(counted(t, y, *args), dtype=float)
+        return np.asarray(rhs(t, y, *args), dtype=float)
 
     def plain_fun(t: float, y: np.ndarray) -> np.ndarray:
         """The right-hand side of a dense output built after its step (not counted)."""
