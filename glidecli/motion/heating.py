@@ -35,7 +35,8 @@ def with_heat_load(rhs: PlanetRHS, nose_radius: float, k: float) -> PlanetRHS:
     fifth state: dQ/dt = q (:func:`stagnation_heat_flux`)."""
     def heated(t: float, y: Vector, p: Params) -> list[float]:
         f = rhs(t, y[:4], p)
-        return [*f, stagnation_heat_flux(p.atmosphere.density(y[1]), y[2], nose_radius, k)]
+        h, V = float(y[1]), float(y[2])     # Python's floats: numpy's cost three times more
+        return [*f, stagnation_heat_flux(p.atmosphere.density(h), V, nose_radius, k)]
     return heated
 
 

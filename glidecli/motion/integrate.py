@@ -256,6 +256,7 @@ def integrate(rhs: Callable[..., Any], t_span: Sequence[float], y0: ArrayLike, *
     wrapped = [_SolverEvent(ev) for ev in events]
     start, state = float(t_span[0]), np.asarray(y0, dtype=float)
     segments: list[Any] = []
+    sol: Any
     while True:
         window = t_eval if t_eval is None or not segments else _window(t_eval, start,
                                                                        t_span[1])
@@ -384,6 +385,7 @@ class _LazyDense:
 
     def __init__(self, solver: Any, fun: Callable[..., np.ndarray]) -> None:
         self.cls, self.fun, self.built = type(solver), fun, None
+        self.state: tuple[Any, ...] | None
         stages = getattr(solver, "K_extended", None)
         self.state = (solver.t_old, solver.t, solver.y, solver.y_old, solver.f,
                       solver.h_previous, solver.n, solver.K.shape[0],
@@ -391,6 +393,7 @@ class _LazyDense:
 
     def __call__(self, t: Any) -> np.ndarray:
         if self.built is None:
+            assert self.state is not None
             t_old, t_new, y, y_old, f, h, n, rows, stages = self.state
             replay = object.__new__(self.cls)
             replay.t_old, replay.t, replay.y, replay.y_old, replay.f = t_old, t_new, y, y_old, f
@@ -478,7 +481,7 @@ def _stepped(method: Any, fun: Callable[..., np.ndarray], plain: Callable[..., n
                     sol = solver.dense_output()
                 found = np.asarray(active)
                 event_count[found] += 1
-                roots = np.asarray([brentq(lambda s, ev=events[k]: ev(s, sol(s), *args),
+                roots = np.asarray([brentq(lambda s, ev=events[k], sol=sol: ev(s, sol(s), *args),
                                            t_old, t, xtol=eps4, rtol=eps4) for k in active])
                 terminate = False
                 if np.any(event_count[found] >= max_events[found]):

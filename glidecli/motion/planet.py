@@ -50,16 +50,33 @@ def drag_accel(h: float, V: float, p: Params) -> float:
 
 
 def flat_rhs(t: float, y: Vector, p: Params) -> list[float]:
-    """The report's Eqs. (1)-(4) (flat Earth, constant gravity), dimensional."""
+    """The report's Eqs. (1)-(4) (flat Earth, constant gravity), dimensional.  The state is
+    taken as Python floats (an integrator's are numpy's: the same numbers at a third of the
+    cost); where a division by zero stops the floats, in its own type (numpy's give inf)."""
     _, h, V, gam = y
+    try:
+        return _flat(float(h), float(V), float(gam), p)
+    except ZeroDivisionError:
+        return _flat(h, V, gam, p)
+
+
+def _flat(h: float, V: float, gam: float, p: Params) -> list[float]:
     d = drag_accel(h, V, p)
     c, s = math.cos(gam), math.sin(gam)
     return [V * c, V * s, -d - p.gravity * s, (p.E * d - p.gravity * c) / V]
 
 
 def spherical_rhs(t: float, y: Vector, p: Params) -> list[float]:
-    """Non-rotating spherical Earth: inverse-square gravity and the centrifugal term V^2/r."""
+    """Non-rotating spherical Earth: inverse-square gravity and the centrifugal term V^2/r
+    (the state as Python floats, as in :func:`flat_rhs`)."""
     _, h, V, gam = y
+    try:
+        return _spherical(float(h), float(V), float(gam), p)
+    except ZeroDivisionError:
+        return _spherical(h, V, gam, p)
+
+
+def _spherical(h: float, V: float, gam: float, p: Params) -> list[float]:
     r = p.radius + h
     g = p.gravity * (p.radius / r) ** 2
     d = drag_accel(h, V, p)

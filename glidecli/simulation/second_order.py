@@ -186,30 +186,27 @@ def solve(u1: float, Z1: float, gamma1: float, k: float, E: float, *, gravity: b
 
     # each event a function f(u, state, y) of the point and its chapman_state: each alone
     # finds its root, and all of them at once (event_values) from one chapman_state per step
-    functions = [("peak", decel_slope, {"direction": 1}),
-                 ("heating", heat_slope, {"direction": 1}),
-                 ("vertical", lambda u, state, y: state[3] + VERTICAL_SINE,
-                  {"terminal": True, "direction": -1})]
+    # (name, f, terminal, direction)
+    functions = [("peak", decel_slope, False, 1), ("heating", heat_slope, False, 1),
+                 ("vertical", lambda u, state, y: state[3] + VERTICAL_SINE, True, -1)]
     if ceiling is not None:
         # just below the entry's own value, so that the start (exactly on it) is no crossing
         level = ceiling * (1.0 - 1e-12)
-        functions.append(("ceiling", lambda u, state, y: y[0] / u - level,
-                          {"terminal": True, "direction": -1}))
+        functions.append(("ceiling", lambda u, state, y: y[0] / u - level, True, -1))
     if ground is not None:
-        functions.append(("ground", lambda u, state, y: y[0] / u - ground,
-                          {"terminal": True, "direction": 1}))
+        functions.append(("ground", lambda u, state, y: y[0] / u - ground, True, 1))
     if slow is not None:
-        functions.append(("slow", lambda u, state, y: u / state[4] - slow,
-                          {"terminal": True, "direction": -1}))
+        functions.append(("slow", lambda u, state, y: u / state[4] - slow, True, -1))
 
     def alone(f):
         return lambda u, y, *a: f(u, chapman_state(u, y, *a), y)
 
     def values(u, y, *a):
         state = chapman_state(u, y, *a)
-        return [f(u, state, y) for _, f, _ in functions]
+        return [f(u, state, y) for _, f, _, _ in functions]
 
-    events: list[Event] = [event(name, alone(f), **options) for name, f, options in functions]
+    events: list[Event] = [event(name, alone(f), terminal=terminal, direction=direction)
+                           for name, f, terminal, direction in functions]
     end = u1 * U_END_FRACTION if u_end is None else u_end
     return integrate(chapman_rhs, (u1, end), [Z, dZ, 0.0, 0.0, 0.0], args=args,
                      events=events, event_values=values, profile=profile, dense=True,

@@ -1,0 +1,177 @@
+"""The one door's stepped loop (glidecli/motion/integrate.py) against solve_ivp itself.
+
+integrate() drives DOP853/RK45/RK23 step by step instead of through solve_ivp; its results
+must be solve_ivp's bit for bit.  The reference: the same call with the method given as a
+subclass of scipy's class (the same solver, which the door hands to solve_ivp, not to its own
+loop).  Same library, same operations: compared exactly, every float.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import DOP853, RK45
+
+from glidecli.motion.chapman import chapman_rhs, chapman_state
+from glidecli.motion.integrate import IntegrationError, event, integrate
+
+
+class ViaSolveIvp(DOP853):
+    """DOP853 as solve_ivp runs it (the door steps only scipy's own classes)."""
+
+
+class RK45ViaSolveIvp(RK45):
+    pass
+
+
+def oscillator(t, y, w):
+    return [y[1], -w * w * y[0] - 0.1 * y[1]]
+
+
+def oscillator_events():
+    return [event("up", lambda t, y, w: y[0], direction=1),
+            event("any", lambda t, y, w: y[1] - 0.2),
+            event("late", lambda t, y, w: t - 30.0, terminal=True, direction=1)]
+
+
+def same(a, b):
+    """Every float of two Trajectories the same (and the same events, stop, evaluations)."""
+    assert a.t.tobytes() == b.t.tobytes() and a.y.tobytes() == b.y.tobytes()
+    assert a.y.shape == b.y.shape
+    assert a.events.keys() == b.events.keys()
+    for name in a.events:
+        assert a.events[name][0].tobytes() == b.events[name][0].tobytes(), name
+        assert a.events[name][1].tobytes() == b.events[name][1].tobytes(), name
+    assert a.terminated_by == b.terminated_by
+    assert a.evaluations == b.evaluations
+
+
+@pytest.mark.parametrize("method,reference", [("DOP853", ViaSolveIvp),
+                                              ("RK45", RK45ViaSolveIvp)])
+@pytest.mark.parametrize("dense", [True, False])
+def test_the_stepped_loop_is_solve_ivps_bit_for_bit(method, reference, dense):
+    """Events in both directions and either, a terminal one, dense output or none: the
+    samples, the events' times and states, the stop, the evaluation count and the dense
+    output (between the steps) as solve_ivp gives them."""
+    kwargs = dict(args=(3.0,), events=oscillator_events(), dense=dense, profile="tight")
+    mine = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], method=method, **kwargs)
+    theirs = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], method=reference, **kwargs)
+    same(mine, theirs)
+    assert mine.terminated_by == "late" and len(mine.events["up"][0]) >= 2
+    if dense:
+        u = np.linspace(0.0, mine.t_final, 301)
+        assert mine(u).tobytes() == theirs(u).tobytes()
+        assert mine(1.2345).tobytes() == theirs(1.2345).tobytes()
+
+
+def test_event_values_give_the_events_of_their_functions():
+    """``event_values`` (all events from one computation) stands for the events' functions:
+    the same run as without it; with values that differ, a different one (it is used)."""
+    def values(t, y, w):
+        return [y[0], y[1] - 0.2, t - 30.0]
+
+    kwargs = dict(args=(3.0,), events=oscillator_events(), dense=True, profile="tight")
+    shared = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], event_values=values, **kwargs)
+    same(shared, integrate(oscillator, (0.0, 40.0), [1.0, 0.0], method=ViaSolveIvp, **kwargs))
+    blind = integrate(oscillator, (0.0, 40.0), [1.0, 0.0],
+                      event_values=lambda t, y, w: [y[0], y[1] - 0.2, -1.0], **kwargs)
+    assert shared.t_final == 30.0 and blind.t_final == 40.0 and blind.terminated_by is None
+
+
+def test_chapman_solve_shares_its_event_values_exactly(monkeypatch):
+    """second_order.solve() gives event_values: its run (events, stop, samples) is the run of
+    its events' own functions, evaluated one by one as solve_ivp does."""
+    from glidecli.simulation import second_order as so
+
+    calls = []
+    real = integrate
+
+    def spy(*a, **kw):
+        calls.append((a, kw))
+        return real(*a, **kw)
+
+    monkeypatch.setattr(so, "integrate", spy)
+    k = math.sqrt((6371000.0 + 120000.0) / 7200.0)
+    traj = so.solve(0.98, 1.2e-6, math.radians(-3.0), k, 0.3, ceiling=1.1e-6, ground=50.0,
+                    slow=0.05, profile="full")
+    (rhs, span, y0), kw = calls[0]
+    assert rhs is chapman_rhs and kw["event_values"] is not None
+    alone = real(rhs, span, y0, **dict(kw, event_values=None, method=ViaSolveIvp))
+    same(traj, alone)
+    assert traj.occurred("peak") and traj.terminated_by is not None
+    # and at the run's own points the shared values are the functions', bit for bit
+    for u, y in zip(traj.t, traj.y.T):
+        shared = kw["event_values"](u, y, *kw["args"])
+        assert shared == [ev.function(u, y, *kw["args"]) for ev in kw["events"]]
+
+
+def test_float_right_hand_sides_are_numpys_bit_for_bit():
+    """chapman_rhs/chapman_state take u and the state as Python floats: the same numbers as
+    numpy's scalars give (IEEE operations), and numpy's inf where a float would divide by 0."""
+    rng = np.random.default_rng(7)
+    for _ in range(300):
+        u = np.float64(rng.uniform(0.01, 1.5))
+        y = np.array([10 ** rng.uniform(-8, -1), rng.uniform(-1, 1) * 1e-2, 0.0, 0.0, 0.0])
+        k, E = rng.uniform(20, 40), rng.uniform(0, 2)
+        Z, dZ = y[0], y[1]              # numpy's scalars, the old arithmetic
+        s = (dZ - Z / u) / k
+        c = 0.0 if s <= -1.0 or s >= 1.0 else math.sqrt((1.0 - s) * (1.0 + s))
+        d2 = ((dZ - Z / u) + (1.0 - u * u) * c ** 4 / (u * Z) - k * E * c * c * c) / u
+        got = chapman_rhs(u, y, k, E)
+        assert got[1] == (((dZ - Z / u) + (1.0 - u * u) * (c * c) * (c * c) / (u * Z)
+                           - k * E * (c * c) * c) / u)
+        assert math.isclose(got[1], d2, rel_tol=1e-12, abs_tol=1e-300)
+        assert got[2] == -c / (u * Z) and chapman_state(u, y, k, E)[3] == s
+    with np.errstate(divide="ignore", invalid="ignore"):      # u = 0: numpy's inf, no raise
+        at_zero = chapman_rhs(np.float64(0.0), np.array([1e-3, 0.1, 0, 0, 0]), 30.0, 0.0)
+        state = chapman_state(np.float64(0.0), np.array([1e-3, 0.1, 0, 0, 0]), 30.0, 0.0)
+    assert math.isnan(at_zero[2]) and state[3] == -math.inf     # as numpy computed them
+
+
+def test_a_budget_ends_the_same_runs():
+    """The budget counts the dense output's evaluations of every step (built or not), as
+    solve_ivp's eager dense output made them: the run that fits and the run that does not are
+    the same as through solve_ivp, and so is the count."""
+    kwargs = dict(args=(3.0,), events=oscillator_events(), dense=True, profile="tight")
+    full = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], **kwargs)
+    fits = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], budget=full.evaluations, **kwargs)
+    assert fits.evaluations == full.evaluations
+    for method in ("DOP853", ViaSolveIvp):
+        with pytest.raises(IntegrationError, match=f"more than {full.evaluations - 1:,} eval"):
+            integrate(oscillator, (0.0, 40.0), [1.0, 0.0], budget=full.evaluations - 1,
+                      method=method, what="x", **kwargs)
+
+
+def test_the_doors_checks_hold_on_the_stepped_loop():
+    """Failure, a required event missed, no terminal event: each an
+    IntegrationError naming what was integrated, as through solve_ivp."""
+    def blow_up(t, y):
+        return [y[0] * y[0]]
+
+    for method in ("DOP853", ViaSolveIvp):
+        with pytest.raises(IntegrationError, match="^x: the integrator failed: Required step"):
+            integrate(blow_up, (0.0, 2.0), [1.0], what="x", method=method)
+        with pytest.raises(IntegrationError, match="expected event 'never' did not occur"):
+            integrate(oscillator, (0.0, 1.0), [1.0, 0.0], args=(3.0,), method=method,
+                      events=[event("never", lambda t, y, w: y[0] - 5, required=True)])
+        with pytest.raises(IntegrationError, match="no terminal event"):
+            integrate(oscillator, (0.0, 1.0), [1.0, 0.0], args=(3.0,), method=method,
+                      events=[event("low", lambda t, y, w: y[0] + 5, terminal=True)],
+                      require_terminal=True)
+
+
+def test_a_resumed_run_is_solve_ivps():
+    """stop_if resumes a run at an apogee that does not end it: the pieces joined the same."""
+    def ball(t, y):
+        return [y[1], -1.0 - 0.05 * y[1] * abs(y[1]) + (3.0 if y[0] < 0 else 0.0)]
+
+    apogee = event("apogee", lambda t, y: y[1], terminal=True, direction=-1,
+                   stop_if=lambda t, y: y[0] > 100.0)
+    kwargs = dict(events=[apogee], dense=True, profile="tight")
+    mine = integrate(ball, (0.0, 60.0), [0.0, 6.0], **kwargs)
+    theirs = integrate(ball, (0.0, 60.0), [0.0, 6.0], method=ViaSolveIvp, **kwargs)
+    same(mine, theirs)
+    assert len(mine.events["apogee"][0]) >= 2
+    u = np.linspace(0.0, mine.t_final, 200)
+    assert mine(u).tobytes() == theirs(u).tobytes()
