@@ -113,6 +113,25 @@ def plot_validation(spec):
     return run
 
 
+def integrations(cells=60):
+    """Two calls: the second-order theory (:func:`predict_second_order`, Chapman's Eq. C8
+    through the one door) and the spherical integration (``run_model``, validation profile)
+    of every tenth cell of the measured second-order map (60 of its 600)."""
+    from glidecli.simulation.run import run_model
+    from glidecli.simulation.second_order import map_case, map_cells, predict_second_order
+
+    cases = [map_case(*c) for c in map_cells()[::len(map_cells()) // cells]]
+
+    def theory():
+        for case in cases:
+            predict_second_order(case)
+
+    def spherical():
+        for case in cases:
+            run_model(case, "spherical", samples=2, profile="validation")
+    return len(cases), theory, spherical
+
+
 def alias_bombs(folder):
     """(refuse through main(), refuse through load_spec + the schema checks) for the specs of
     tests/helpers.py BOMB_FIELDS: each a ~400-byte spec whose value is a 9**9-leaf DAG of YAML
@@ -347,6 +366,11 @@ def main(argv=None):
         n_figs = len(numbers)
         row(f"validate_plot of the {n_figs} figures of the default spec (in-process)",
             in_process(plot_validation(load_spec()), args.runs), 0.02 * n_figs)
+        n_cells, theory, spherical = integrations()
+        row(f"`predict_second_order` of {n_cells} map cells (in-process)",
+            in_process(theory, args.runs))
+        row(f"spherical `run_model` of the same {n_cells} cells (in-process)",
+            in_process(spherical, args.runs))
         n_bombs, through_main, through_spec = alias_bombs(tmp)
         row(f"{n_bombs} alias-bomb specs refused by `glidecli fig` (in-process main())",
             in_process(through_main, args.runs), 2.0)
