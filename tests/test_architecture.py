@@ -593,20 +593,23 @@ def test_integrate_raises_when_the_solver_stops_early():
 
 
 def test_integrate_raises_on_a_reported_solver_failure(monkeypatch):
-    import scipy.integrate
+    """The solver's step reports failure: an IntegrationError, whether the door steps the
+    solver itself (DOP853) or hands it to solve_ivp (a class the door does not step)."""
+    from scipy.integrate import DOP853
 
     from glidecli.motion import IntegrationError, integrate
 
-    real = scipy.integrate.solve_ivp
+    class ViaSolveIvp(DOP853):
+        pass
 
-    def failing(*args, **kwargs):
-        sol = real(*args, **kwargs)
-        sol.success, sol.status, sol.message = False, -1, "Required step size is less than spacing"
-        return sol
+    def failing(self):
+        return False, "Required step size is less than spacing"
 
-    monkeypatch.setattr(scipy.integrate, "solve_ivp", failing)
-    with pytest.raises(IntegrationError, match="fig 22, E = 1: the integrator failed: Required"):
-        integrate(_decay, (0.0, 1.0), [1.0], what="fig 22, E = 1")
+    monkeypatch.setattr(DOP853, "_step_impl", failing)
+    for method in ("DOP853", ViaSolveIvp):
+        with pytest.raises(IntegrationError,
+                           match="fig 22, E = 1: the integrator failed: Required"):
+            integrate(_decay, (0.0, 1.0), [1.0], what="fig 22, E = 1", method=method)
 
 
 def test_verify_reports_a_failed_integration_as_a_failed_check(monkeypatch):
