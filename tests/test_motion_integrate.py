@@ -175,3 +175,25 @@ def test_a_resumed_run_is_solve_ivps():
     assert len(mine.events["apogee"][0]) >= 2
     u = np.linspace(0.0, mine.t_final, 200)
     assert mine(u).tobytes() == theirs(u).tobytes()
+
+
+def test_the_stepped_loop_runs_only_on_the_scipy_releases_it_reproduces(monkeypatch):
+    """The loop replays scipy's solver state, so it drives only the releases it was checked
+    against (STEPPED_SCIPY); with any other scipy, solve_ivp drives every method (the tests
+    above then compare solve_ivp with itself: they prove the loop on the releases it runs on)."""
+    import importlib
+
+    import scipy
+
+    door = importlib.import_module("glidecli.motion.integrate")
+
+    low, high = door.STEPPED_SCIPY
+    installed = door._scipy_release(scipy.__version__)
+    assert (door._stepped_method("DOP853") is DOP853) == (low <= installed <= high)
+    assert door._stepped_method("Radau") is None
+    for version, stepped in [("1.15.0", True), ("1.17.1", True), ("1.16.0rc1", True),
+                             ("1.14.1", False), ("1.18.0", False), ("2.0.0.dev0", False),
+                             ("nightly", False), ("1", False)]:
+        monkeypatch.setattr(scipy, "__version__", version)
+        assert (door._stepped_method("DOP853") is DOP853) is stepped, version
+        assert (door._stepped_method(RK45) is RK45) is stepped, version

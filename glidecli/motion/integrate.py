@@ -352,11 +352,30 @@ def _stacked(states: list[Any], n: int) -> np.ndarray:
 # methods, step for step: the same solver object takes the same steps, the events are found
 # by the same root finder on the same interpolants, so every float is the same.
 
+# The scipy releases whose solve_ivp loop and solver state the stepped loop reproduces (its
+# lazy dense output replays the solver's attributes): with another release solve_ivp drives
+# every method, the slower path, never a loop that may have drifted from scipy's own.
+STEPPED_SCIPY = ((1, 15), (1, 17))
+
+
+def _scipy_release(version: str) -> tuple[int, int] | None:
+    """(major, minor) of a scipy version string, or None if it is not of that form."""
+    parts = version.split(".")
+    try:
+        return int(parts[0]), int(parts[1])
+    except (IndexError, ValueError):
+        return None
+
+
 def _stepped_method(method: Any) -> Any:
     """The scipy solver class of an explicit Runge-Kutta ``method`` (name or class), or None
-    (another method: solve_ivp drives it)."""
+    (another method, or a scipy release outside :data:`STEPPED_SCIPY`: solve_ivp drives it)."""
+    import scipy
     from scipy.integrate import DOP853, RK23, RK45
 
+    release = _scipy_release(scipy.__version__)
+    if release is None or not STEPPED_SCIPY[0] <= release <= STEPPED_SCIPY[1]:
+        return None
     classes = {"DOP853": DOP853, "RK45": RK45, "RK23": RK23}
     if isinstance(method, str):
         return classes.get(method)
