@@ -375,15 +375,21 @@ def _dask_bin():
 
 
 @pytest.mark.slow
+@pytest.mark.filterwarnings("ignore:This process .* is multi-threaded:DeprecationWarning")
 def test_a_real_dask_cluster_gives_the_local_results(tmp_path):
     """`dask scheduler` and `dask worker` started as processes on 127.0.0.1; the per-sample
     table through them, through a LocalCluster of two workers and locally (--jobs 1): the
     same bytes.  Five samples in batches of two (three batches, the last one short, spread
     over the LocalCluster's two workers) are the fewest that part the work as a bigger run
     does; the worker without a nanny (one process fewer: what runs the samples is the same
-    worker).  Jobs and batches in this process: test_identical_results_whatever_the_jobs_and_
-    the_batches."""
+    worker).  The LocalCluster's two workers are forked from this process (Dask's
+    ``distributed.worker.multiprocessing-method: fork``), not spawned: real processes behind
+    their nannies all the same, without importing numpy, scipy and glidecli again each (~6
+    CPU-s); the command-line worker is the fresh interpreter that proves a worker needs no
+    state of the client's.  Jobs and batches in this process: test_identical_results_
+    whatever_the_jobs_and_the_batches."""
     pytest.importorskip("distributed")
+    import dask
     samples = 5
     case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS.replace("samples: 6",
                                                              f"samples: {samples}"))
@@ -408,8 +414,9 @@ def test_a_real_dask_cluster_gives_the_local_results(tmp_path):
                            ("local-cluster", ["--scheduler", "dask-local", "--jobs", "2",
                                               "--batch", "2"]),
                            ("jobs1", ["--jobs", "1"])):
-            status, _, err = run_cli("montecarlo", case, "--out", tmp_path / name, "-q",
-                                     "--format", "svg", *args)
+            with dask.config.set({"distributed.worker.multiprocessing-method": "fork"}):
+                status, _, err = run_cli("montecarlo", case, "--out", tmp_path / name, "-q",
+                                         "--format", "svg", *args)
             assert status == 0, (name, err)
             data = (tmp_path / name / "cheap-mc.csv").read_bytes()
             assert data.count(b"\n") == 1 + samples * 3
