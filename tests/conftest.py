@@ -165,28 +165,41 @@ def small_claims(small_spec_file):
 def examples_at_once(tmp_path_factory):
     """`glidecli simulate examples/*.yaml` in one call, in this process (the text summary):
     (click result, folder).  Each shipped example is simulated once (~12 CPU-s, most of it
-    entry_corridor's corridor search) for test_simulate's, test_api's and test_entry's tests;
-    ``.corridors``: {case name: (max_load, the CorridorResult)} of each corridor that run
-    searched (glidecli.simulation.corridor.corridor's own result, recorded as it returns)."""
+    entry_corridor's corridor search) for test_simulate's, test_api's, test_entry's and
+    test_simulate_pictures' tests; ``.corridors``: {case name: (max_load, the CorridorResult)}
+    of each corridor that run searched (glidecli.simulation.corridor.corridor's own result,
+    recorded as it returns); ``.drawings``: {example path: (case, runs, prediction, Figure)}
+    of each case's picture, the Figure that run saved as CASE.png (kept after its savefig:
+    glidecli.simulation.output.simulation_figure's own result, recorded as it returns)."""
     from click.testing import CliRunner
     from helpers import EXAMPLES
 
     import glidecli.simulation.corridor
+    import glidecli.simulation.output
     from glidecli.cli import cli
 
-    corridors = {}
+    corridors, drawings = {}, []
     search = glidecli.simulation.corridor.corridor
+    draw = glidecli.simulation.output.simulation_figure
 
     def recorded(case, max_load, *args, **kwargs):
         corridors[case.name] = (max_load, search(case, max_load, *args, **kwargs))
         return corridors[case.name][1]
 
+    def drawn(case, runs, pred, *args, **kwargs):
+        drawings.append((case, runs, pred, draw(case, runs, pred, *args, **kwargs)))
+        return drawings[-1][3]
+
     out = tmp_path_factory.mktemp("examples") / "out"
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(glidecli.simulation.corridor, "corridor", recorded)
+        patch.setattr(glidecli.simulation.output, "simulation_figure", drawn)
         result = CliRunner().invoke(cli, ["simulate", *map(str, EXAMPLES), "--out", str(out)])
     run = Build((result, out))
     run.corridors = corridors
+    # one picture a case, in the order of the files (the corridor's picture is drawn apart)
+    assert len(drawings) == len(EXAMPLES) or result.exit_code != 0, len(drawings)
+    run.drawings = dict(zip(EXAMPLES, drawings))
     return run
 
 
@@ -357,6 +370,7 @@ class Build(tuple):
     stamps: Any
     seconds: float
     corridors: dict
+    drawings: dict
 
 
 # `make test-fast` runs `pytest -m "not slow"`: a test that costs seconds of CPU (a real

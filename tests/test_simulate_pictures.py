@@ -37,9 +37,27 @@ def drawn(path):
 
 
 IDS = [e.stem for e in EXAMPLES]
-# every example simulated and drawn (~6 CPU-s): in make test, not in make test-fast; the
-# three examples that the other tests draw (capsule, jet transport, lunar return) stay fast
+# every example's picture, as the session's `glidecli simulate examples/*.yaml` drew it
+# (conftest ``examples_at_once``): in make test, not in make test-fast; the three examples
+# that the other tests draw here (capsule, jet transport, lunar return) stay fast
 slow = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def shipped(examples_at_once):
+    """{example path: (case, runs, prediction, Figure)}: the Figure that the session's
+    `glidecli simulate examples/*.yaml` saved as CASE.png (at its default dpi, DPI), kept
+    after its savefig (conftest ``examples_at_once``): the very picture that run wrote, not
+    one drawn again for the inspection."""
+    import glidecli
+
+    result, _ = examples_at_once
+    assert result.exit_code == 0, result.output
+    assert DPI == glidecli.SIMULATE_DPI
+    drawings = examples_at_once.drawings
+    assert list(drawings) == EXAMPLES
+    assert all(figure.dpi == DPI for *_, figure in drawings.values())
+    return drawings
 
 
 # --------------------------------------------------------------------------- the legend
@@ -94,11 +112,11 @@ def test_the_overlap_check_sees_points_segments_markers_and_texts():
 
 @slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
-def test_no_legend_covers_a_plotted_point(example):
+def test_no_legend_covers_a_plotted_point(shipped, example):
     """No legend of the simulate figure covers a line's point or segment, a marker (the
     peaks, the closed form's x), a text or another legend, on any panel; the figure's legend
     lies within the image."""
-    figure = drawn(example)[3]
+    figure = shipped[example][3]
     assert legend_overlaps(figure) == []
     page = figure.bbox
     for legend in figure.legends:                   # and it is on the page, whole
@@ -108,10 +126,10 @@ def test_no_legend_covers_a_plotted_point(example):
 
 @slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
-def test_every_marker_is_named_once(example):
+def test_every_marker_is_named_once(shipped, example):
     """Each labelled artist of every panel is in the legend, and the legend names each once
     (a label drawn on several panels is one entry)."""
-    figure = drawn(example)[3]
+    figure = shipped[example][3]
     labels = {ln.get_label() for ax in figure.axes for ln in (*ax.get_lines(), *ax.collections)
               if not ln.get_label().startswith("_")}
     legends = list(figure.legends) + [ax.get_legend() for ax in figure.axes
@@ -134,13 +152,13 @@ def _outside_math(text):
 
 @slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
-def test_titles_and_labels_are_typeset(example):
+def test_titles_and_labels_are_typeset(shipped, example):
     """Titles, axis labels and legend entries of the simulate figure: mathtext that parses,
     no code notation outside it (``_``, ``^``, gamma, sqrt(, helpers.ASCII_FORMS), the
     case's own name (the user's text, drawn as it is) aside."""
     from matplotlib.mathtext import MathTextParser
 
-    case, _, _, figure = drawn(example)
+    case, _, _, figure = shipped[example]
     parser = MathTextParser("path")
     texts = [t.get_text() for t in _texts(figure)]
     title = [t for t in texts if t.startswith(case.name + ":")]
