@@ -69,6 +69,11 @@ def _outside_math(text):
     return re.sub(r"\$[^$]*\$", "", text)
 
 
+# the mathtext strings that matplotlib's own parser (not glidecli's shared one) parsed in
+# this module: a label that several figures draw (an axis, a legend entry) is parsed once
+_PARSED = set()
+
+
 @pytest.mark.parametrize("n", NUMBERS)
 def test_every_text_is_typeset(drawn, n):
     from matplotlib.mathtext import MathTextParser
@@ -77,8 +82,9 @@ def test_every_text_is_typeset(drawn, n):
     _, _, figure = drawn[n]
     for artist in _texts(figure):
         text = artist.get_text()
-        if text.count("$") >= 2:
+        if text.count("$") >= 2 and text not in _PARSED:
             parser.parse(text, dpi=72)                      # raises if it is broken
+            _PARSED.add(text)
         plain = _outside_math(text)
         assert "_" not in plain, f"fig {n}: raw underscore in {text!r}"
         assert not re.search(r"(^|[\s(=])-\d", plain), f"fig {n}: hyphen-minus in {text!r}"
