@@ -231,6 +231,30 @@ def skip_path(u1: float, gamma1: float, K_L: float, K_D: float, eta1: float, *, 
                    run.occurred("ground"), run.occurred("apex"), run)
 
 
+# Figs. 25-31 plot seven quantities of the same paths (the same E, K_L, eta1 and entrance
+# angles in the default spec): verify integrates each path once per process, not once per
+# figure (the runs of a figure that raises are not kept: the next figure integrates again
+# and names itself).  Keyed by every input of the run, the budget and the functions it calls.
+ACCELERATION_RUNS = 512         # runs kept (the default spec's seven figures share 100)
+_acceleration_runs: dict[tuple[Any, ...], SkipRun] = {}
+
+
+def _acceleration_path(u1: float, gamma1: float, K_L: float, K_D: float, eta1: float, *,
+                       gravity: bool, what: str, need: Sequence[str] = ()) -> SkipRun:
+    """:func:`skip_path` of verify's Figs. 25-31 (profile "tight_small", no dense output),
+    each run integrated once per process; ``what`` names the figure whose call integrated it
+    (only a failed run's message shows it).  The SkipRun is shared: read it, never change it."""
+    key = (float(u1), float(gamma1), float(K_L), float(K_D), float(eta1), bool(gravity),
+           tuple(need), BUDGET, integrate, exponential_rhs)
+    run = _acceleration_runs.get(key)
+    if run is None:
+        run = skip_path(u1, gamma1, K_L, K_D, eta1, gravity=gravity, need=need, what=what)
+        if len(_acceleration_runs) >= ACCELERATION_RUNS:
+            _acceleration_runs.clear()
+        _acceleration_runs[key] = run
+    return run
+
+
 def _validation_state(V1_ft_s: float, const: Constants, K_L: float, E: float
                       ) -> tuple[float, float]:
     """(u1, K_D) of the validation entry: V1 / sqrt(lambda g) and K_L / E."""
@@ -480,17 +504,19 @@ def verify_acceleration(chk: AccelerationCheck, const: Constants) -> list[Check]
             g1 = g1_deg * DEG
             curve = f"{label}, gamma1 = {g1_deg:g} deg"
             # the report's normalisation is the limit sigma1 -> 0: an entry from far outside
-            m_far = _measured(skip_path(1.0, g1, K_L, K_D, far, gravity=False, need=_needed(q),
-                                        what=_model(number, f"{curve}, eta1 = {far:g}")),
+            m_far = _measured(_acceleration_path(1.0, g1, K_L, K_D, far, gravity=False,
+                                                 need=_needed(q), what=_model(
+                                                     number, f"{curve}, eta1 = {far:g}")),
                               K_L, K_D, q)
-            m_exact = _measured(skip_path(1.0, g1, K_L, K_D, p.eta1, gravity=False,
-                                          need=_needed(q), what=_model(number, curve)),
+            m_exact = _measured(_acceleration_path(1.0, g1, K_L, K_D, p.eta1, gravity=False,
+                                                   need=_needed(q), what=_model(number, curve)),
                                 K_L, K_D, q)
             assert m_far is not None and m_exact is not None   # their events were needed
             d_rep.append(_rel(_closed(q, g1, E, 0.0), m_far))
             d_exact.append(_rel(_closed(q, g1, E, s), m_exact))
-            m_full = _measured(skip_path(u1, g1, K_L, K_D, p.eta1, gravity=True,
-                                         what=_full(number, curve, p.V1_ft_s)), K_L, K_D, q)
+            m_full = _measured(_acceleration_path(u1, g1, K_L, K_D, p.eta1, gravity=True,
+                                                  what=_full(number, curve, p.V1_ft_s)),
+                               K_L, K_D, q)
             if m_full is not None:
                 v = _rel(_closed(q, g1, E, 0.0), m_full)
                 v_rep.append(v)
