@@ -22,7 +22,7 @@ baseline).  Compared:
 - `glidecli list`, `glidecli columns` and `glidecli claims` exactly.
 
 The costly inputs are the session's (conftest ``rendered``, ``examples_at_once``,
-``claim_results``); only the verify table is computed here (~20 CPU-s: every figure's checks,
+``claim_results``); only the verify table is computed here (~15 CPU-s: every figure's checks,
 which no other test runs whole).
 """
 from __future__ import annotations
@@ -146,7 +146,7 @@ def _fails(row):
     return value != "" and not float(value) <= 1e-7
 
 
-@pytest.mark.slow           # ~20 CPU-s: every figure's checks
+@pytest.mark.slow           # ~15 CPU-s: every figure's checks
 def test_verify_table_is_the_snapshot(tmp_path):
     from glidecli.checks import VERIFICATION_LIMIT
 
