@@ -5,8 +5,10 @@ point-mass equations typed out again, integrated by scipy's solve_ivp (DOP853, r
 max step 5 s), with every apogee (the flight-path angle falling through zero) recorded on
 the dense output; an entry skips out when it climbs through the ceiling or has an apogee at or
 above it.  Its peak load factor is the largest of the end points and of the roots of
-d ln(rho V^2)/dt = 0.  Its boundaries are bisected here to 1e-9 deg (skip flips) or solved
-by Brent's method (loads).
+d ln(rho V^2)/dt = 0.  A boundary of the product's is held to it by :func:`_brackets`: the
+reference integrated just either side of the product's angle, within the tolerance, has the
+classes the boundary names (two runs, where a bisection of the reference to 1e-9 deg took
+thirty: the same check, a root of the reference within the tolerance of the product's).
 """
 import csv
 import io
@@ -19,7 +21,6 @@ import numpy as np
 import pytest
 from helpers import legend_overlaps
 from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
 from glidecli.simulation.case import load_case
 from glidecli.simulation.corridor import (
@@ -79,16 +80,23 @@ def _reference(beta, E, h1, V1, gamma_deg, spherical=True):
     return skipped, float(tops.max()) - h1, load * math.sqrt(1 + E * E) / G0
 
 
-def _bisect_skip(args, skip_deg, capture_deg, tol=1e-9, **kw):
-    """(captured, skipping) angles of the reference, ``tol`` apart."""
-    assert _reference(*args, skip_deg, **kw)[0] and not _reference(*args, capture_deg, **kw)[0]
-    while abs(skip_deg - capture_deg) > tol:
-        mid = 0.5 * (skip_deg + capture_deg)
-        if _reference(*args, mid, **kw)[0]:
-            skip_deg = mid
-        else:
-            capture_deg = mid
-    return capture_deg, skip_deg
+def _classes(args, gamma_deg, max_load, **kw):
+    """The reference's class at ``gamma_deg``: "skip", "within" or "over" (``max_load``)."""
+    skipped, _, load = _reference(*args, gamma_deg, **kw)
+    return "skip" if skipped else ("within" if load <= max_load else "over")
+
+
+def _brackets(args, edge, max_load, tol=1e-5, **kw):
+    """The reference's boundary is within ``tol`` of the product's ``edge`` (a Boundary):
+    integrated at its angle +- d, d = tol - |bracket - angle| (a skip flip's other side;
+    0 for a load edge), the reference has the edge's shallower and steeper classes, so its
+    own boundary lies between, within d of the angle and within tol of the bracket."""
+    offset = abs(edge.bracket - edge.gamma_deg) if math.isfinite(edge.bracket) else 0.0
+    d = tol - offset
+    assert d > 0.5 * tol, (edge, tol)
+    shallower = _classes(args, edge.gamma_deg + d, max_load, **kw)
+    steeper = _classes(args, edge.gamma_deg - d, max_load, **kw)
+    assert (shallower, steeper) == (edge.shallower, edge.steeper), (edge, shallower, steeper)
 
 
 LUNAR = (5500.0 / (12.0 * 1.3), 0.3, 122000.0, 11000.0)      # beta, L/D, h1, V1
@@ -99,8 +107,21 @@ SKIP_VEHICLE = (400.0, 1.5, 100000.0, 7000.0)
 
 
 @pytest.fixture(scope="module")
-def lunar_overshoot():
-    return _bisect_skip(LUNAR, -7.10, -7.20)
+def lunar(examples_at_once):
+    """The lunar return's corridor at 12 g: examples/entry_corridor.yaml is the lunar return
+    (the same vehicle, entry, planet, atmosphere and ceiling; no nose radius, so no heating,
+    which no class or load depends on), and the session's ``glidecli simulate
+    examples/*.yaml`` searched it already (conftest ``examples_at_once``: its flat, spherical
+    and closed-form searches are corridor()'s own, model by model)."""
+    lunar_case = load_case(EXAMPLES / "lunar_return.yaml")
+    case = load_case(EXAMPLES / "entry_corridor.yaml")
+    same = ("units", "models", "radius", "g0", "atmosphere", "beta", "E", "h1", "V1",
+            "stop_altitude", "stop_speed", "ceiling", "ceiling_given")
+    assert all(getattr(case, k) == getattr(lunar_case, k) for k in same)
+    assert (case.beta, case.E, case.h1, case.V1) == LUNAR
+    max_load, result = examples_at_once.corridors["entry_corridor"]
+    assert max_load == 12.0 and set(NUMERICAL) <= set(result.models)
+    return lunar_case, result
 
 
 # --------------------------------------------------------------------------- the door
@@ -129,13 +150,15 @@ def test_integrate_resumes_where_a_stop_condition_does_not_hold():
 
 
 # --------------------------------------------------------------------------- the skip-out
-@pytest.mark.slow        # about 30 reference runs
-def test_a_skip_under_a_metre_above_the_ceiling_is_a_skip(lunar_overshoot):
+@pytest.mark.slow        # conftest ``examples_at_once``: every example simulated (shared)
+def test_a_skip_under_a_metre_above_the_ceiling_is_a_skip(lunar):
     """Just shallower than the lunar return's grazing angle the capsule climbs less than a
     metre above 122 km (a second or two there): a skip-out, though no step ends above the
-    ceiling; just steeper, its apogee stays below and it is captured."""
-    case = load_case(EXAMPLES / "lunar_return.yaml")
-    captured, skipping = lunar_overshoot
+    ceiling; just steeper, its apogee stays below and it is captured.  (The angles: 2e-6 deg
+    either side of the corridor's overshoot; the reference says what they are.)"""
+    case, result = lunar
+    (interval,) = result.of("spherical")
+    captured, skipping = interval.shallow.gamma_deg, interval.shallow.bracket
     shallow, steep = skipping + 2e-6, captured - 2e-6
     skips, above, _ = _reference(*LUNAR, shallow)
     assert skips and 0.0 <= above < 1.0, above          # the case the test is about
@@ -147,19 +170,18 @@ def test_a_skip_under_a_metre_above_the_ceiling_is_a_skip(lunar_overshoot):
     assert run_model(at_angle(case, steep), "spherical", samples=2).terminated_by == "ground"
 
 
-@pytest.mark.slow        # a corridor search (~8 CPU-s) and the reference's bisection
-def test_the_lunar_return_overshoot_is_the_reference_s(lunar_overshoot):
-    result = corridor(load_case(EXAMPLES / "lunar_return.yaml"), 12.0, models=NUMERICAL)
+@pytest.mark.slow        # conftest ``examples_at_once``: every example simulated (shared)
+def test_the_lunar_return_overshoot_is_the_reference_s(lunar):
+    case, result = lunar
     (interval,) = result.of("spherical")
     over = interval.shallow
     assert over.kind == "overshoot" and over.shallower == "skip" and over.steeper == "within"
-    reference = 0.5 * sum(lunar_overshoot)
-    assert abs(over.gamma_deg - reference) < 1e-5, (over.gamma_deg, reference)
-    assert abs(over.bracket - reference) < 1e-5
+    assert abs(over.bracket - over.gamma_deg) <= 1e-7
+    _brackets(LUNAR, over, 12.0)            # the reference's flip within 1e-5 of both sides
     assert math.isfinite(interval.width) and interval.steep.kind == "undershoot"
-    under = brentq(lambda g: _reference(*LUNAR, g)[2] - 12.0, -7.3, -7.4, xtol=1e-9)
-    assert abs(interval.steep.gamma_deg - under) < 1e-5, (interval.steep.gamma_deg, under)
-    fig = _figure(load_case(EXAMPLES / "lunar_return.yaml"), result)
+    _brackets(LUNAR, interval.steep, 12.0)  # the reference's 12 g within 1e-5
+    assert abs(interval.steep.peak_load / 12.0 - 1.0) < 1e-9
+    fig = _figure(case, result)
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert "spherical Earth overshoot -7.14 deg" in labels and not legend_overlaps(fig)
     assert "spherical Earth corridor 1: -7.14 to -7.36 deg" in labels
@@ -185,7 +207,7 @@ def skip_vehicle():
     return case, corridor(case, 10.0, models=NUMERICAL)
 
 
-@pytest.mark.slow        # a corridor search of two models (~13 CPU-s), the reference's
+@pytest.mark.slow        # a corridor search of two models (~13 CPU-s)
 def test_skip_vehicle_at_10_g_has_its_captured_intervals(skip_vehicle):
     """The vehicle (L/D 1.5) skips out only in a band of angles; the entries shallower than
     the band are captured within 10 g (spherical, to -3.526 deg) or up to the load (flat,
@@ -194,15 +216,13 @@ def test_skip_vehicle_at_10_g_has_its_captured_intervals(skip_vehicle):
     (sph,) = result.of("spherical")
     assert sph.shallow.kind == "search_limit" and sph.shallow.gamma_deg == -0.25
     assert sph.steep.kind == "skip_band_start"
-    onset = _bisect_skip(SKIP_VEHICLE, -3.7, -3.4)
-    assert abs(sph.steep.gamma_deg - 0.5 * sum(onset)) < 1e-5, (sph.steep.gamma_deg, onset)
+    assert abs(sph.steep.bracket - sph.steep.gamma_deg) <= 1e-7
+    _brackets(SKIP_VEHICLE, sph.steep, 10.0)        # within | skip, 1e-5 apart
     assert abs(sph.steep.gamma_deg + 3.526) < 1e-3
     (flat,) = result.of("flat")
     assert flat.shallow.kind == "search_limit" and flat.steep.kind == "undershoot"
-    under = brentq(lambda g: _reference(*SKIP_VEHICLE, g, spherical=False)[2] - 10.0,
-                   -5.5, -5.8, xtol=1e-9)
-    assert not _reference(*SKIP_VEHICLE, under, spherical=False)[0]
-    assert abs(flat.steep.gamma_deg - under) < 1e-5, (flat.steep.gamma_deg, under)
+    _brackets(SKIP_VEHICLE, flat.steep, 10.0, spherical=False)     # within | over
+    assert abs(flat.steep.peak_load / 10.0 - 1.0) < 1e-9
     assert abs(flat.steep.gamma_deg + 5.664) < 1e-3
     for g, spherical in ((-0.25, True), (-1.0, True), (-3.4, True), (-0.25, False),
                          (-3.0, False)):
@@ -213,8 +233,8 @@ def test_skip_vehicle_at_10_g_has_its_captured_intervals(skip_vehicle):
         assert _reference(*SKIP_VEHICLE, g)[0]
     (end,) = [b for b in result.boundaries if b.model == "spherical"
               and b.kind == "skip_band_end"]
-    band_end = _bisect_skip(SKIP_VEHICLE, -75.0, -76.0)
-    assert abs(end.gamma_deg - 0.5 * sum(band_end)) < 1e-5
+    assert (end.shallower, end.steeper) == ("skip", "over")
+    _brackets(SKIP_VEHICLE, end, 10.0)              # skip | over, 1e-5 apart
     skips, _, load = _reference(*SKIP_VEHICLE, end.gamma_deg - 1e-3)
     assert not skips and load > 10.0                   # captured beyond, over the load
     assert "no corridor" not in corridor_text(result).split("closed form")[0]
