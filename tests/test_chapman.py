@@ -187,7 +187,8 @@ def _spherical_peak(V1, gamma1, beta, E):
         return RHO0 * math.exp(-h / H) * V * V / (2 * beta * G0)
 
     t = np.linspace(sol.t[0], sol.t[-1], 20001)
-    n = [decel(x) for x in t]
+    h, V, _ = sol.sol(t)                            # the scan at once: one call, not 20001
+    n = RHO0 * np.exp(-h / H) * V * V / (2 * beta * G0)
     i = int(np.argmax(n))
     lo, hi = t[max(i - 1, 0)], t[min(i + 1, len(t) - 1)]
     return -minimize_scalar(lambda x: -decel(x), bounds=(lo, hi), method="bounded",
