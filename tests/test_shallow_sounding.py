@@ -65,9 +65,23 @@ def full_eqs(t, y, K_L, K_D):
     return [u * cos_g, u * sin_g, -sin_g - K_D * u * u * s, (-cos_g + K_L * u * u * s) / u, 1.0]
 
 
+_FULL_RUNS: dict = {}
+
+
 def full_from_shallow_state(u0, u_end, K_L, E, samples=20000):
     """Eqs. (45) from the shallow-path state at u0 (eta from Eq. 49, gamma from Eq. 50, both
-    written out here) until u = u_end or eta = 0; the run sampled densely in time."""
+    written out here) until u = u_end or eta = 0; the run sampled densely in time.  Kept per
+    arguments (read-only): Fig. 7's E = 5 run and its K_L = 100 curve (u from 1 to 0.1,
+    E = 10) are Fig. 8's E = 5 and E = 10 runs."""
+    key = tuple(float(a) for a in (u0, u_end, K_L, E)) + (samples,)
+    if key not in _FULL_RUNS:
+        run = _full_from_shallow_state(u0, u_end, K_L, E, samples)
+        run.setflags(write=False)
+        _FULL_RUNS[key] = run
+    return _FULL_RUNS[key]
+
+
+def _full_from_shallow_state(u0, u_end, K_L, E, samples):
     eta0 = np.log(K_L) + 2 * np.log(u0)
     g0 = -2 / (E * (2 + u0 * u0))
     slow = lambda t, y, *a: y[2] - u_end  # noqa: E731
