@@ -24,20 +24,29 @@ PLANETS = {"earth": (6371000.0, 9.80665, 1.225, 7200.0, 120000.0),
            "venus": (6051800.0, 8.87, 65.0, 15900.0, 250000.0)}
 
 
-def _text(planet, h1, V1, gamma, beta, E, stop_time=10800):
+# The zero-lift grid's Venus entries stop at 50 km: their peaks are all above 84 km (two
+# scale heights higher), and below 50 km the fall at terminal speed through the dense air
+# took ~5,000 s of flight, four fifths of the grid's integration, with no peak in it.  (With
+# the stop at the ground instead: the same verdicts, the same closed-form peaks and the same
+# spherical peak load and deceleration of every integrated entry, bit for bit.)  The run's
+# peak must be an interior maximum, so that no stop cuts a rising load.
+ZERO_LIFT_STOP = {"venus": 50000.0}
+
+
+def _text(planet, h1, V1, gamma, beta, E, stop_time=10800, stop_altitude=0):
     R, g0, rho0, H, _ = PLANETS[planet]
     return (f"planet: {{model: both, radius: {R!r}, g0: {g0!r}}}\n"
             f"atmosphere: {{model: exponential, rho0: {rho0!r}, scale_height: {H!r}}}\n"
             f"vehicle: {{ballistic_coefficient: {beta!r}, lift_to_drag: {E!r}}}\n"
             f"entry: {{altitude: {h1!r}, speed: {V1!r}, flight_path_angle_deg: {gamma!r}}}\n"
-            f"stop: {{altitude: 0, time: {stop_time}}}\n")
+            f"stop: {{altitude: {stop_altitude!r}, time: {stop_time}}}\n")
 
 
-def entry(planet, ratio, gamma, beta, E):
+def entry(planet, ratio, gamma, beta, E, stop_altitude=0):
     """An entry at ``ratio`` of the circular speed at the planet's entry altitude."""
     R, g0, _, _, h1 = PLANETS[planet]
     return parse_case(_text(planet, h1, ratio * math.sqrt(g0 * R * R / (R + h1)), gamma,
-                            beta, E))
+                            beta, E, stop_altitude=stop_altitude))
 
 
 def glide(planet, ratio, beta, E, off, dg):
@@ -61,6 +70,8 @@ def measured(case, profile="validation", pred=None):
     prediction, when the caller has it already."""
     pred = pred or predict(case)
     sph = run_model(case, "spherical", samples=2, profile=profile)
+    if case.stop_altitude > 0:
+        assert sph.peak_kind == "maximum" and sph.peak["h"] > case.stop_altitude, sph.notes
     v, out = pred.values, {}
     for d in pred.domains:
         if d.name == "Allen-Eggers":
@@ -104,7 +115,8 @@ def _hold(cases, least):
 def test_zero_lift_verdicts_hold_on_an_offset_grid():
     grid = itertools.product(("earth", "mars", "venus"), (0.4, 0.8, 0.95, 1.1, 1.35),
                              (-4, -6.5, -10, -15, -22, -33, -50, -72), (120, 800, 5000))
-    _hold(((p, entry(*p, 0.0)) for p in grid), {"Sec. 5.3": 40, "Allen-Eggers": 15})
+    _hold(((p, entry(*p, 0.0, ZERO_LIFT_STOP.get(p[0], 0))) for p in grid),
+          {"Sec. 5.3": 40, "Allen-Eggers": 15})
 
 
 @pytest.mark.slow        # 270 lifting entries, 28 integrated
