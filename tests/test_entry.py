@@ -178,13 +178,14 @@ def test_the_corridor_boundaries_hold_when_re_run(examples_at_once):
 
 @pytest.mark.slow        # a corridor search, two angles (~1 CPU-s)
 def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
-    """At 1 g nothing is captured within the load: the flat Earth exceeds it at both angles,
-    the spherical Earth and the second-order theory exceed it at -3 deg and skip out at -3.6
-    (their skip band starts at -3.53 and -3.57 deg: one edge each, found in a bracket of
-    0.6 deg), the closed form calls both skips.  Every model: no corridor, and why."""
+    """At 1 g nothing is captured within the load: the flat Earth and the second-order theory
+    exceed it at both angles (the theory's skip band starts at -3.566 deg), the spherical
+    Earth exceeds it at -3 deg and skips out at -3.55 (its skip band starts at -3.526 deg:
+    one edge, found in a bracket of 0.55 deg), the closed form calls both skips.  Every
+    model: no corridor, and why."""
     import glidecli.simulation.corridor as corridor
 
-    monkeypatch.setattr(corridor, "GRID_DEG", (-3.0, -3.6))
+    monkeypatch.setattr(corridor, "GRID_DEG", (-3.0, -3.55))
     path = tmp_path / "c.yaml"
     path.write_text("vehicle: {ballistic_coefficient: 400, lift_to_drag: 1.5}\n"
                     "entry: {altitude: 100000, speed: 7000, flight_path_angle_deg: -6}\n"
@@ -197,12 +198,13 @@ def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
     assert {r["model"] for r in empty} == {"flat", "spherical", "closed_form", "second_order"}
     assert all(r["note"].startswith("no corridor: ") and not r["width_deg"] for r in empty)
     why = {r["model"]: r["note"] for r in empty}
-    assert "every entry searched (3 to 3.6 deg) exceeds 1 g" in why["flat"]
-    assert "every entry searched (3 to 3.6 deg) skips out" in why["closed_form"]
-    for model in ("spherical", "second_order"):
-        assert "either skips out or exceeds 1 g" in why[model], why
-        (edge,) = [r for r in rows if r["model"] == model and r["boundary"] != "corridor"]
-        assert edge["boundary"] == "skip_band_start", edge
+    for model in ("flat", "second_order"):
+        assert "every entry searched (3 to 3.55 deg) exceeds 1 g" in why[model], why
+    assert "every entry searched (3 to 3.55 deg) skips out" in why["closed_form"]
+    assert "either skips out or exceeds 1 g" in why["spherical"], why
+    (edge,) = [r for r in rows if r["boundary"] != "corridor" and r["model"] != "closed_form"]
+    assert (edge["model"], edge["boundary"]) == ("spherical", "skip_band_start"), edge
+    assert abs(float(edge["gamma_deg"]) + 3.526) < 1e-3
 
 
 # --------------------------------------------------------------------------- domains
