@@ -176,11 +176,16 @@ def test_the_corridor_boundaries_hold_when_re_run(examples_at_once):
     assert abs(predict(at_angle(case, cf.gamma_deg)).values["peak_load"] / 12.0 - 1) < 1e-9
 
 
-@pytest.mark.slow        # a corridor search, three angles (~3 CPU-s)
+@pytest.mark.slow        # a corridor search, two angles (~1 CPU-s)
 def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
+    """At 1 g nothing is captured within the load: the flat Earth and the second-order theory
+    exceed it at both angles (the theory's skip band starts at -3.566 deg), the spherical
+    Earth exceeds it at -3 deg and skips out at -3.55 (its skip band starts at -3.526 deg:
+    one edge, found in a bracket of 0.55 deg), the closed form calls both skips.  Every
+    model: no corridor, and why."""
     import glidecli.simulation.corridor as corridor
 
-    monkeypatch.setattr(corridor, "GRID_DEG", (-1.0, -5.0, -20.0))
+    monkeypatch.setattr(corridor, "GRID_DEG", (-3.0, -3.55))
     path = tmp_path / "c.yaml"
     path.write_text("vehicle: {ballistic_coefficient: 400, lift_to_drag: 1.5}\n"
                     "entry: {altitude: 100000, speed: 7000, flight_path_angle_deg: -6}\n"
@@ -192,6 +197,14 @@ def test_an_empty_corridor_is_a_note_not_an_error(tmp_path, monkeypatch):
     empty = [r for r in rows if r["boundary"] == "corridor"]
     assert {r["model"] for r in empty} == {"flat", "spherical", "closed_form", "second_order"}
     assert all(r["note"].startswith("no corridor: ") and not r["width_deg"] for r in empty)
+    why = {r["model"]: r["note"] for r in empty}
+    for model in ("flat", "second_order"):
+        assert "every entry searched (3 to 3.55 deg) exceeds 1 g" in why[model], why
+    assert "every entry searched (3 to 3.55 deg) skips out" in why["closed_form"]
+    assert "either skips out or exceeds 1 g" in why["spherical"], why
+    (edge,) = [r for r in rows if r["boundary"] != "corridor" and r["model"] != "closed_form"]
+    assert (edge["model"], edge["boundary"]) == ("spherical", "skip_band_start"), edge
+    assert abs(float(edge["gamma_deg"]) + 3.526) < 1e-3
 
 
 # --------------------------------------------------------------------------- domains
