@@ -7,6 +7,12 @@ OUT    ?= out
 
 MC_SAMPLES ?= 2000
 
+# The suite's pytest, with Python's bytecode cache allowed (in .venv and the checkout's
+# __pycache__ folders, which git ignores): the set-up installs with --no-compile, so where
+# PYTHONDONTWRITEBYTECODE is set (sandboxes and CI images often set it) each of the hundreds
+# of processes the suite starts compiled numpy, scipy and matplotlib again (~25 CPU-s of make test).
+PYTEST := env -u PYTHONDONTWRITEBYTECODE $(BIN)/python -m pytest
+
 .PHONY: all-figures test test-fast test-baseline-cpu test-sdist fuzz lint docs docs-html docs-test golden snapshot bench report verify claims gallery clean
 
 $(STAMP): pyproject.toml
@@ -29,17 +35,17 @@ all-figures: $(STAMP)          ## every figure of the spec: $(OUT)/figNN.png + f
 	$(BIN)/glidecli all --out $(OUT)
 
 test: $(STAMP)                 ## the whole test suite (the site's build is make docs-test's)
-	$(BIN)/python -m pytest -q -m "not docs"
+	$(PYTEST) -q -m "not docs"
 
 fuzz: $(STAMP)                 ## the fuzzers with four times the examples of make test (CI runs it)
-	GLIDECLI_FUZZ=4 $(BIN)/python -m pytest -q -m fuzz
+	GLIDECLI_FUZZ=4 $(PYTEST) -q -m fuzz
 
 test-fast: $(STAMP)            ## the edit-run loop: everything but the slow tests (under a CPU-minute)
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(PYTEST) -q -m "not slow"
 
 test-baseline-cpu: $(STAMP)    ## test-fast again with numpy's SIMD dispatch limited to its baseline (CI runs it)
 	NPY_DISABLE_CPU_FEATURES="$$($(BIN)/python scripts/numpy_dispatch.py)" \
-	  $(BIN)/python -m pytest -q -m "not slow"
+	  $(PYTEST) -q -m "not slow"
 
 SDIST := build/sdist
 test-sdist: $(STAMP)           ## the source archive's own tests: unpacked, installed in a venv of its own (CI runs it)
