@@ -201,13 +201,26 @@ def _figure(case, result):
 
 
 # --------------------------------------------------------------------------- skip_vehicle
+# the skip vehicle's search on 15 of the span's angles instead of the product's 121 (~2.5x
+# fewer runs): one or more angles of each class between every two of its edges (-3.53, -5.66,
+# -6.48, -74.5, -75.4 deg), so that the same edges are found by the same bisections and Brent
+# steps, from wider brackets (to the same tolerances: on the full grid they agree within
+# 1e-7 deg, the load edge within 1e-10 deg); the full grid is examples_at_once's search
+SKIP_VEHICLE_GRID = (-0.25, -0.5, -1.0, -2.0, -3.0, -4.0, -5.0, -6.0, -7.0, -10.0, -20.0,
+                     -40.0, -70.0, -80.0, -89.0)
+
+
 @pytest.fixture(scope="module")
 def skip_vehicle():
+    import glidecli.simulation.corridor as module
+
     case = load_case(EXAMPLES / "skip_vehicle.yaml")
-    return case, corridor(case, 10.0, models=NUMERICAL)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(module, "GRID_DEG", SKIP_VEHICLE_GRID)
+        return case, corridor(case, 10.0, models=NUMERICAL)
 
 
-@pytest.mark.slow        # a corridor search of two models (~13 CPU-s)
+@pytest.mark.slow        # a corridor search of two models (~5 CPU-s)
 def test_skip_vehicle_at_10_g_has_its_captured_intervals(skip_vehicle):
     """The vehicle (L/D 1.5) skips out only in a band of angles; the entries shallower than
     the band are captured within 10 g (spherical, to -3.526 deg) or up to the load (flat,
