@@ -251,6 +251,18 @@ def test_skip_vehicle_at_10_g_has_its_captured_intervals(skip_vehicle):
     skips, _, load = _reference(*SKIP_VEHICLE, end.gamma_deg - 1e-3)
     assert not skips and load > 10.0                   # captured beyond, over the load
     assert "no corridor" not in corridor_text(result).split("closed form")[0]
+    # the product's own grid brackets the edges as the 15 angles do: between every two
+    # neighbouring edges (the classes change only there) either grid has an angle, or
+    # neither has (-75.4 to -74.5 deg lies inside one step of both), so the searches start
+    # from the same pattern of classes and this search stands for the product's
+    import glidecli.simulation.corridor as module
+
+    edges = sorted({b.gamma_deg for b in result.boundaries if b.kind != "search_limit"})
+    assert len(edges) >= 4 and module.GRID_DEG[0] == SKIP_VEHICLE_GRID[0]
+    assert module.GRID_DEG[-1] == SKIP_VEHICLE_GRID[-1]
+    for steep, shallow in zip(edges, edges[1:]):
+        assert (any(steep < g < shallow for g in module.GRID_DEG)
+                == any(steep < g < shallow for g in SKIP_VEHICLE_GRID)), (steep, shallow)
 
 
 @pytest.mark.slow        # reads the skip_vehicle search
