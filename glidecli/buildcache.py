@@ -68,11 +68,51 @@ def canonical(value, budget=None):
     return str(value)
 
 
+def installed_version(name):
+    """The version of the installed distribution ``name`` (None when none is found), as
+    ``importlib.metadata.version`` finds it: the first ``*.dist-info`` (or ``*.egg-info``)
+    folder of that name along ``sys.path``, its METADATA's ``Version:`` header.  Read here
+    with os.listdir and one small file: importing importlib.metadata (and the email parser it
+    brings) costs every cached run ~30-45 ms of CPU.  A distribution laid out otherwise (a
+    zipped egg, a custom finder) is asked of importlib.metadata itself."""
+    import re
+    import sys
+
+    wanted = re.sub(r"[-_.]+", "_", name).lower()
+    for entry in sys.path:
+        try:
+            listing = os.listdir(entry or ".")
+        except OSError:
+            continue
+        for folder in listing:
+            stem, dot, kind = folder.rpartition(".")
+            if kind not in ("dist-info", "egg-info") or not dot:
+                continue
+            project = re.sub(r"[-_.]+", "_", stem.split("-", 1)[0]).lower()
+            if project != wanted:
+                continue
+            meta = os.path.join(entry or ".", folder,
+                                "METADATA" if kind == "dist-info" else "PKG-INFO")
+            try:
+                with open(meta, encoding="utf-8", errors="replace") as handle:
+                    for line in handle:
+                        if not line.strip():
+                            break              # the end of the headers
+                        if line.startswith("Version:"):
+                            return line.split(":", 1)[1].strip()
+            except OSError:
+                pass
+    from importlib import metadata
+
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return None
+
+
 def code_fingerprint():
     """SHA-256 of glidecli's version, its source files and the library versions (cached)."""
     if "key" not in _CODE:
-        from importlib import metadata
-
         from . import __version__
 
         digest = hashlib.sha256(f"glidecli {__version__}\n".encode())
@@ -89,10 +129,7 @@ def code_fingerprint():
 
         digest.update(f"python {sys.version}\n".encode())
         for library in LIBRARIES:
-            try:
-                version = metadata.version(library)
-            except metadata.PackageNotFoundError:
-                version = "-"
+            version = installed_version(library) or "-"
             digest.update(f"{library} {version}\n".encode())
         _CODE["key"] = digest.hexdigest()
     return _CODE["key"]

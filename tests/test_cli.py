@@ -161,3 +161,17 @@ def test_a_failed_integration_is_one_line_and_status_1(monkeypatch, tmp_path):
     monkeypatch.setattr(pipeline, "render_figure", breaks)
     status, _, err = run_cli("fig", "5", "--out", tmp_path / "o")
     assert status != 0 and "numerical integration failed" not in err
+
+
+def test_the_code_fingerprint_reads_the_versions_importlib_metadata_reads():
+    """buildcache.installed_version finds each library's version without importing
+    importlib.metadata: the version it finds is the one importlib.metadata finds (a wrong
+    one would key the build cache on the wrong library, a None would key every version
+    alike), and an unknown name is None, not another distribution's version."""
+    from importlib import metadata
+
+    from glidecli.buildcache import LIBRARIES, installed_version
+
+    for library in (*LIBRARIES, "pip", "glidecli"):
+        assert installed_version(library) == metadata.version(library), library
+    assert installed_version("glidecli-no-such-distribution") is None
