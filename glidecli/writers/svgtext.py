@@ -10,7 +10,6 @@ on its group (``role="img"``, ``aria-label``) and names a generic family after e
 from __future__ import annotations
 
 import re
-from xml.sax.saxutils import quoteattr
 
 GREEK = {
     "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "eta": "η",
@@ -99,6 +98,10 @@ def readable_svg(svg, labels):
     """The SVG bytes ``svg`` with each labelled text's group named by its plain string
     (``role="img" aria-label="..."``: read once, in reading order) and a generic family after
     every font named alone."""
+    # imported here: xml.sax.saxutils imports urllib.request and http.client (~40 ms), which
+    # every fig/all process would pay for its PNGs alone
+    from xml.sax.saxutils import quoteattr
+
     text = svg.decode("utf-8")
     for gid, plain in labels.items():
         text = text.replace(f'<g id="{gid}">',
