@@ -207,33 +207,57 @@ def wait_for_no_process(folder, seconds=60):
         time.sleep(0.05)
 
 
-def kill_run(folder, moment, spec_file):
+def kill_run(folder, moment, spec_file, stopped=None):
     """Start ``glidecli all --spec spec_file --out folder`` and SIGKILL it at ``moment``; True
     if it was killed (False if it finished first).  Moments: a delay in seconds; 'write:0' = as
     soon as the first temporary file appears (phase 1 of the two-phase write); 'write:K' = once
     K visible files have been replaced or created (phase 2, the renames).  For these, the
     folder is watched every 0.5 ms (a run on a non-terminal prints nothing before its summary
-    line, so there is no earlier sign that the writes are near)."""
+    line, so there is no earlier sign that the writes are near).
+
+    ``stopped``: the run is first stopped (SIGSTOP) at 'write:0' and ``stopped()`` called, then
+    continued (SIGCONT) to ``moment``; returns (stopped at write:0, killed).  A stopped run
+    leaves the folder as a SIGKILL at that moment would (the writes are the main process's own,
+    after the workers have ended; a killed process writes nothing more, nor does a stopped
+    one): one run checks both moments."""
     start = inodes(folder)
     proc = subprocess.Popen(glidecli("all", "--spec", spec_file, "--out", folder),
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env(None))
+    was_stopped = False
+
+    def reached(k):
+        now = inodes(folder)
+        touched = [n for n, ino in now.items()
+                   if start.get(n) != ino and not n.startswith(".glidecli-check.")]
+        replaced = [n for n in touched if VISIBLE.match(n)]
+        return (touched and k == 0) or (k and len(replaced) >= k)
+
     try:
         if isinstance(moment, float):
             time.sleep(moment)
         else:
+            if stopped is not None:
+                while proc.poll() is None and not reached(0):
+                    time.sleep(0.0005)
+                proc.send_signal(signal.SIGSTOP)
+                if proc.poll() is None:
+                    was_stopped = True
+                    try:
+                        stopped()
+                    finally:
+                        proc.send_signal(signal.SIGCONT)
             k = int(moment.split(":")[1])
             while proc.poll() is None:
-                now = inodes(folder)
-                touched = [n for n, ino in now.items()
-                           if start.get(n) != ino and not n.startswith(".glidecli-check.")]
-                replaced = [n for n in touched if VISIBLE.match(n)]
-                if (touched and k == 0) or (k and len(replaced) >= k):
+                if reached(k):
                     break
                 time.sleep(0.0005)
         proc.send_signal(signal.SIGKILL)
     finally:
+        if proc.poll() is None:        # a failed check while stopped: end the run
+            proc.kill()
         proc.wait(timeout=PROCESS_TIMEOUT)
-    return proc.returncode == -signal.SIGKILL
+    killed = proc.returncode == -signal.SIGKILL
+    return (was_stopped, killed) if stopped is not None else killed
 
 
 def check_after_kill(folder, before, reference):
@@ -265,23 +289,39 @@ def check_after_kill(folder, before, reference):
 @pytest.mark.slow
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="finds leftover workers in /proc")
 def test_killed_runs_leave_old_or_complete_files(pngs, cheap_spec, tmp_path):
-    moments = [0.3, "write:0", "write:1"]
-    for i, moment in enumerate(moments):
-        for attempt in range(3):          # on a busy machine the run may finish first: retry
-            folder = tmp_path / f"k{i}-{attempt}"
-            before = prepare(folder)
-            killed = kill_run(folder, moment, cheap_spec)
-            if killed:
-                break
-        if moment == "write:1" and not killed:
-            continue       # the renames take microseconds: a kill may miss them; no claim
-        assert killed, f"could not kill glidecli all at {moment}"
-        wait_for_no_process(folder)
+    """Killed at 0.3 s (the compute phase), at 'write:0' (phase 1, temporaries only: every
+    visible file untouched) and at 'write:1' (phase 2, the renames).  The last two are one run:
+    stopped at 'write:0', the folder checked as a kill there would leave it, then continued
+    and killed at 'write:1' (see kill_run)."""
+    for attempt in range(3):          # on a busy machine the run may finish first: retry
+        folder = tmp_path / f"k0-{attempt}"
+        before = prepare(folder)
+        if kill_run(folder, 0.3, cheap_spec):
+            break
+    else:
+        raise AssertionError("could not kill glidecli all at 0.3 s")
+    wait_for_no_process(folder)
+    assert not leftover_processes(str(folder)), "worker processes outlived the killed run"
+    fresh, old = check_after_kill(folder, before, pngs)
+    assert fresh == 0, f"{fresh} files changed by a run killed at 0.3 s"
+
+    for attempt in range(3):
+        folder = tmp_path / f"k1-{attempt}"
+        before = prepare(folder)
+        at_write0 = []
+        was_stopped, killed = kill_run(
+            folder, "write:1", cheap_spec,
+            stopped=lambda f=folder, b=before, seen=at_write0: seen.append(
+                check_after_kill(f, b, pngs)))
+        if was_stopped:
+            break
+    assert was_stopped, "could not stop glidecli all at write:0"
+    # before or during phase 1 (temporaries only): every visible file is untouched
+    assert at_write0[0][0] == 0, f"{at_write0[0][0]} files changed by a run stopped at write:0"
+    if killed:        # the renames take microseconds: a kill may miss them (then the run
+        wait_for_no_process(folder)      # finished: every file is its complete new bytes)
         assert not leftover_processes(str(folder)), "worker processes outlived the killed run"
-        fresh, old = check_after_kill(folder, before, pngs)
-        if moment in (0.3, "write:0"):
-            # before or during phase 1 (temporaries only): every visible file is untouched
-            assert fresh == 0, f"{fresh} files changed by a run killed at {moment}"
+    check_after_kill(folder, before, pngs)
 
 
 # --------------------------------------------------------------------------- atomic writes
