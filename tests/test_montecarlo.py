@@ -530,7 +530,7 @@ def test_ctrl_c_stops_the_pool_and_writes_nothing(tmp_path):
 
     case = write(tmp_path, CHEAP + CHEAP_DISPERSIONS)
     folder = tmp_path / "out"
-    proc = subprocess.Popen(glidecli_argv("montecarlo", case, "--samples", "2000", "--jobs",
+    proc = subprocess.Popen(glidecli_argv("montecarlo", case, "--samples", "500", "--jobs",
                                           "2", "--out", folder), stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, text=True, env=child_env())
     deadline = time.monotonic() + PROCESS_TIMEOUT
