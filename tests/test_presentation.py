@@ -74,6 +74,29 @@ def _outside_math(text):
 _PARSED = set()
 
 
+@pytest.mark.parametrize("n", [6, 10, 14])      # a twin axis; secondary and inset; log-log
+def test_drawn_texts_are_findobj_texts_but_the_empty_tick_labels(figure, n):
+    """glidecli.writers.plot.drawn_texts, which the '=' spacing and the SVG labels walk before
+    drawing: every Text of ``findobj(Text)`` that is not a tick's, in findobj's order (the
+    SVG's text-label-N ids are numbered in it), and the tick labels it leaves out are empty
+    then (nothing to respace or to label)."""
+    from matplotlib.axis import Tick
+    from matplotlib.text import Text
+
+    from glidecli.writers.plot import draw, drawn_texts, style
+
+    drawing = draw(*figure(n), dpi=72)
+    with style():
+        mine = drawn_texts(drawing)
+        ticks = [t for tick in drawing.findobj(Tick) for t in tick.get_children()
+                 if isinstance(t, Text)]
+        tick_ids = {id(t) for t in ticks}
+        theirs = [t for t in drawing.findobj(Text) if id(t) not in tick_ids]
+    assert ticks and all(t.get_text() == "" for t in ticks)
+    assert [id(t) for t in mine] == [id(t) for t in theirs]
+    assert any("\n" in t.get_text() or "$" in t.get_text() for t in mine)
+
+
 @pytest.mark.parametrize("n", NUMBERS)
 def test_every_text_is_typeset(drawn, n):
     from matplotlib.mathtext import MathTextParser

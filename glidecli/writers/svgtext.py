@@ -77,10 +77,10 @@ def label_texts(figure):
     """Give every text artist of ``figure`` whose SVG would not read as its string an id
     (``text-label-N``, in drawing order): {id: plain-language string}.  Call before saving;
     the ids only name groups, the drawing is unchanged."""
-    from matplotlib.text import Text
+    from .plot import drawn_texts
 
     labels: dict[str, str] = {}
-    for artist in figure.findobj(Text):
+    for artist in drawn_texts(figure):
         text = artist.get_text()
         if artist.get_visible() and text.strip() and _needs_label(text):
             gid = f"text-label-{len(labels) + 1}"
