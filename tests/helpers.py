@@ -66,11 +66,13 @@ def legend_overlaps(figure):
     from matplotlib.text import Text
     from matplotlib.transforms import Bbox
 
-    figure.canvas.draw()
-    renderer = figure.canvas.get_renderer()
     every_axes = [a for ax in figure.axes for a in (ax, *ax.child_axes)]
     legends = [lg for ax in every_axes for lg in [ax.get_legend()] if lg is not None]
     legends += list(figure.legends)
+    if not legends:             # made by legend() calls, not by drawing: nothing can cover
+        return []
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
     in_legend = {id(a) for lg in legends for a in lg.findobj()}
     px = figure.dpi / 72.0          # pixels per point
     lines = [ln for ax in every_axes for ln in ax.get_lines()] + list(figure.lines)
