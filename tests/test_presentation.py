@@ -76,14 +76,15 @@ _PARSED = set()
 
 @pytest.mark.parametrize("n", [6, 10, 14])      # a twin axis; secondary and inset; log-log
 def test_drawn_texts_are_findobj_texts_but_the_empty_tick_labels(figure, n):
-    """glidecli.writers.plot.drawn_texts, which the '=' spacing and the SVG labels walk before
+    """glidecli.writers.svgtext.drawn_texts, which the '=' spacing and the SVG labels walk before
     drawing: every Text of ``findobj(Text)`` that is not a tick's, in findobj's order (the
     SVG's text-label-N ids are numbered in it), and the tick labels it leaves out are empty
     then (nothing to respace or to label)."""
     from matplotlib.axis import Tick
     from matplotlib.text import Text
 
-    from glidecli.writers.plot import draw, drawn_texts, style
+    from glidecli.writers.plot import draw, style
+    from glidecli.writers.svgtext import drawn_texts
 
     drawing = draw(*figure(n), dpi=72)
     with style():

@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 
 from .. import FIGURE_DPI, NOTEBOOK_DPI
 from .mathtext import share_mathtext
-from .svgtext import label_texts, readable_svg
+from .svgtext import drawn_texts, label_texts, readable_svg
 
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
@@ -218,29 +218,6 @@ def equals_as_text(figure):
         text = artist.get_text()
         if "=" in text or "\\approx" in text or "\u2248" in text:
             artist.set_text(text_equals(text))
-
-
-def drawn_texts(artist):
-    """The Text artists of ``artist`` and of its children, in the order of
-    ``artist.findobj(Text)`` (each artist's children first, then itself), the tick labels left
-    out: ``Axis.get_children`` makes the axis's Ticks (a line, a grid line and two Texts each)
-    before their time, and a tick label's text is empty until its formatter sets it when the
-    axis is drawn, so a caller that reads or names texts before drawing has nothing to find
-    there.  An Axis contributes its label and its offset text."""
-    from matplotlib.axis import Axis
-    from matplotlib.text import Text
-
-    found = []
-
-    def walk(each):
-        for child in ((each.label, each.offsetText) if isinstance(each, Axis)
-                      else each.get_children()):
-            walk(child)
-        if isinstance(each, Text):
-            found.append(each)
-
-    walk(artist)
-    return found
 
 
 def _label_short_log_axes(ax):

@@ -73,12 +73,33 @@ def _needs_label(text):
     return "\n" in text or text.count("$") - text.count("\\$") >= 2
 
 
+def drawn_texts(artist):
+    """The Text artists of ``artist`` and of its children, in the order of
+    ``artist.findobj(Text)`` (each artist's children first, then itself), the tick labels left
+    out: ``Axis.get_children`` makes the axis's Ticks (a line, a grid line and two Texts each)
+    before their time, and a tick label's text is empty until its formatter sets it when the
+    axis is drawn, so a caller that reads or names texts before drawing has nothing to find
+    there.  An Axis contributes its label and its offset text."""
+    from matplotlib.axis import Axis
+    from matplotlib.text import Text
+
+    found = []
+
+    def walk(each):
+        for child in ((each.label, each.offsetText) if isinstance(each, Axis)
+                      else each.get_children()):
+            walk(child)
+        if isinstance(each, Text):
+            found.append(each)
+
+    walk(artist)
+    return found
+
+
 def label_texts(figure):
     """Give every text artist of ``figure`` whose SVG would not read as its string an id
     (``text-label-N``, in drawing order): {id: plain-language string}.  Call before saving;
     the ids only name groups, the drawing is unchanged."""
-    from .plot import drawn_texts
-
     labels: dict[str, str] = {}
     for artist in drawn_texts(figure):
         text = artist.get_text()
