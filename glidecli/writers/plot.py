@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 
 from .. import FIGURE_DPI, NOTEBOOK_DPI
 from .mathtext import share_mathtext
-from .svgtext import label_texts, readable_svg
+from .svgtext import drawn_texts, label_texts, readable_svg
 
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
@@ -214,9 +214,7 @@ def _formula_or_number(piece):
 def equals_as_text(figure):
     """Every text drawn on ``figure`` (a Figure, a SubFigure or an Axes: labels, legend,
     notes, marks, annotations, insets) through :func:`text_equals`."""
-    from matplotlib.text import Text
-
-    for artist in figure.findobj(Text):
+    for artist in drawn_texts(figure):
         text = artist.get_text()
         if "=" in text or "\\approx" in text or "\u2248" in text:
             artist.set_text(text_equals(text))
