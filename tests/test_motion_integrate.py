@@ -106,6 +106,39 @@ def test_chapman_solve_shares_its_event_values_exactly(monkeypatch):
         assert shared == [ev.function(u, y, *kw["args"]) for ev in kw["events"]]
 
 
+@pytest.mark.parametrize("model", ["flat", "spherical"])
+def test_simulate_run_shares_its_event_values_exactly(monkeypatch, model):
+    """run_model() gives event_values (ground, ceiling, apogee, slow, peak, heating from one
+    evaluation of the equations): its run is the run of its events' own functions, evaluated
+    one by one as solve_ivp does, and at the run's points the shared values are theirs."""
+    from glidecli.simulation import run
+    from glidecli.simulation.case import parse_case
+
+    case = parse_case(
+        "atmosphere: {model: us1976}\n"
+        "vehicle: {ballistic_coefficient: 300, lift_to_drag: 0.3, nose_radius: 0.5}\n"
+        "entry: {altitude: 85000, speed: 7400, flight_path_angle_deg: -3}\n"
+        "stop: {altitude: 20000, speed: 600, time: 3000}\n", "<shared events>")
+    calls = []
+    real = integrate
+
+    def spy(*a, **kw):
+        calls.append((a, kw))
+        return real(*a, **kw)
+
+    monkeypatch.setattr(run, "integrate", spy)
+    mine = run.run_model(case, model, samples=2)
+    (rhs, span, y0), kw = calls[0]
+    assert kw["event_values"] is not None and len(kw["events"]) == 6
+    traj = real(rhs, span, y0, **kw)
+    alone = real(rhs, span, y0, **dict(kw, event_values=None, method=ViaSolveIvp))
+    same(traj, alone)
+    assert traj.occurred("peak") and traj.occurred("heating") and mine.terminated_by
+    for t, y in zip(traj.t, traj.y.T):
+        shared = kw["event_values"](t, y, *kw["args"])
+        assert shared == [ev.function(t, y, *kw["args"]) for ev in kw["events"]]
+
+
 def test_float_right_hand_sides_are_numpys_bit_for_bit():
     """chapman_rhs/chapman_state take u and the state as Python floats: the same numbers as
     numpy's scalars give (IEEE operations), and numpy's inf where a float would divide by 0."""

@@ -159,6 +159,35 @@ def _events(case, model, vertical):
     return events
 
 
+def _event_values(case, model):
+    """``event_values`` of a run that is not a vertical climb: the values of
+    :func:`_events`' functions, in their order and equal to them bit for bit, from one
+    evaluation of the equations, of d ln rho/dh and of sin gamma per state (the peak and the
+    heating events share them)."""
+    stop_speed = case.stop_speed
+    air = not case.atmosphere.vacuum
+    heating = air and case.nose_radius is not None
+    equations = RHS[model]
+
+    def values(t, y, p):
+        h = y[1]
+        out = [h - case.stop_altitude, h - case.ceiling, y[3]]
+        if stop_speed is not None:
+            out.append(y[2] - stop_speed)
+        if air:
+            y4 = y[:4]
+            _, h, V, gam = y4
+            dV = equations(0.0, y4, p)[2]
+            dlog, sine = p.atmosphere.dlog_density(h), math.sin(gam)
+            # deceleration_rate's and heat_flux_rate's own expressions, term by term
+            out.append(dlog * V * sine + 2.0 * dV / V)
+            if heating:
+                out.append(y[2] ** 2 * (0.5 * dlog * V * sine + 3.0 * dV / V)
+                           if y[2] else 0.0)
+        return out
+    return values
+
+
 def _log_rate(model, y, p):
     """d ln(decel)/dt on a vertical path, 0 at V = 0 (times V^2 it is the rate of V^2)."""
     _, h, V, gam = y[:4]
@@ -184,7 +213,8 @@ def _integrate(case, model, p, profile, overrides):
     if not is_vertical_climb(case):
         rhs = heated(RHS[model], case.nose_radius, case.heat_k)
         return Legs([integrate(rhs, (0.0, case.stop_time), y0, args=(p,),
-                               events=_events(case, model, False), profile=profile,
+                               events=_events(case, model, False),
+                               event_values=_event_values(case, model), profile=profile,
                                dense=True, what=what, **overrides)]), []
     rhs = heated(VERTICAL_RHS[model], case.nose_radius, case.heat_k)
     apex = event("apex", lambda t, y, p: y[2], terminal=True, direction=-1)
