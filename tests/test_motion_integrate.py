@@ -65,6 +65,33 @@ def test_the_stepped_loop_is_solve_ivps_bit_for_bit(method, reference, dense):
         assert mine(1.2345).tobytes() == theirs(1.2345).tobytes()
 
 
+@pytest.mark.parametrize("span", [(0.0, 40.0), (0.0, -25.0)])
+def test_the_dense_output_at_many_points_is_solve_ivps_bit_for_bit(span):
+    """The stepped run's dense output evaluates DOP853's interpolants at many t in one pass:
+    the floats of solve_ivp's OdeSolution, forwards and backwards in t, at unsorted and
+    repeated points, on the step boundaries themselves (the step chosen as OdeSolution
+    chooses it), at the ends, one point alone, and in calls that reach steps already built
+    and new ones; a run resumed at a stop_if event (its pieces joined) as well."""
+    kwargs = dict(args=(3.0,), dense=True, profile="tight")
+    mine = integrate(oscillator, span, [1.0, 0.0], **kwargs)
+    theirs = integrate(oscillator, span, [1.0, 0.0], method=ViaSolveIvp, **kwargs)
+    same(mine, theirs)
+    rng = np.random.default_rng(3)
+    lo, hi = sorted(span)
+    for points in (rng.uniform(lo, hi, 7), rng.uniform(lo, hi, 2000), mine.t, mine.t[::-3],
+                   np.array([lo, hi, lo, 0.5 * (lo + hi)]), np.array([mine.t[5]])):
+        assert mine(points).tobytes() == theirs(points).tobytes()
+    assert mine(mine.t[7]).tobytes() == theirs(mine.t[7]).tobytes()
+    bounce = [event("top", lambda t, y, w: y[1], terminal=True, direction=-1,
+                    stop_if=lambda t, y, w: t > 20.0)]
+    mine = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], events=bounce, **kwargs)
+    theirs = integrate(oscillator, (0.0, 40.0), [1.0, 0.0], events=bounce, method=ViaSolveIvp,
+                       **kwargs)
+    same(mine, theirs)
+    points = rng.uniform(0.0, mine.t_final, 999)
+    assert mine(points).tobytes() == theirs(points).tobytes()
+
+
 def test_event_values_give_the_events_of_their_functions():
     """``event_values`` (all events from one computation) stands for the events' functions:
     the same run as without it; with values that differ, a different one (it is used)."""

@@ -411,6 +411,10 @@ class _LazyDense:
                       (solver.K if stages is None else stages).copy())
 
     def __call__(self, t: Any) -> np.ndarray:
+        return self.build()(t)
+
+    def build(self) -> Any:
+        """The step's interpolant (built on the first call)."""
         if self.built is None:
             assert self.state is not None
             t_old, t_new, y, y_old, f, h, n, rows, stages = self.state
@@ -421,7 +425,68 @@ class _LazyDense:
             with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
                 self.built = replay.dense_output()
             self.state = None
-        return self.built(t)
+        return self.built
+
+
+class _Steps:
+    """The dense output of a stepped run: ``OdeSolution(ts, interpolants)`` (its attributes
+    t_min, t_max; its choice of the step of each t), which evaluates DOP853's interpolants at
+    many t in one pass of numpy instead of one call per step: each point the same operations
+    on the same numbers as its step's own interpolant (``Dop853DenseOutput``'s polynomial in
+    x = (t - t_old) / h, element by element), so the same floats.  A scalar t, and the other
+    methods' interpolants, go to the OdeSolution itself."""
+
+    def __init__(self, ts: np.ndarray, interpolants: list[Any]) -> None:
+        from scipy.integrate import OdeSolution
+
+        self.solution = OdeSolution(ts, interpolants)
+        self.t_min, self.t_max = self.solution.t_min, self.solution.t_max
+        self.interpolants = interpolants
+        self.coefficients: np.ndarray | None = None     # per step: F, then y_old, t_old, h
+        self.ready = np.zeros(len(interpolants), dtype=bool)
+
+    def _segments(self, t: np.ndarray) -> np.ndarray:
+        """OdeSolution.__call__'s step of each t."""
+        sol = self.solution
+        segments = np.searchsorted(sol.ts_sorted, t, side=sol.side) - 1
+        segments[segments < 0] = 0
+        segments[segments > sol.n_segments - 1] = sol.n_segments - 1
+        return segments if sol.ascending else sol.n_segments - 1 - segments
+
+    def __call__(self, t: Any) -> np.ndarray:
+        from scipy.integrate._ivp.rk import Dop853DenseOutput
+
+        t = np.asarray(t)
+        if t.ndim != 1 or not t.size or not self.interpolants:
+            return self.solution(t)
+        segments = self._segments(t)
+        wanted = np.unique(segments)
+        missing = wanted[~self.ready[wanted]]
+        for k in missing:
+            piece = self.interpolants[k]
+            built = piece.build() if isinstance(piece, _LazyDense) else piece
+            if type(built) is not Dop853DenseOutput:
+                return self.solution(t)
+            F = built.F
+            if self.coefficients is None:
+                rows, n = F.shape
+                self.coefficients = np.empty((len(self.interpolants), rows + 3, n))
+            c = self.coefficients
+            c[k, :-3], c[k, -3] = F, built.y_old
+            c[k, -2], c[k, -1] = built.t_old, built.h
+            self.ready[k] = True
+        assert self.coefficients is not None
+        c = self.coefficients[segments]
+        x = ((t - c[:, -2, 0]) / c[:, -1, 0])[:, None]
+        y = np.zeros((len(t), c.shape[2]))
+        for i, row in enumerate(range(c.shape[1] - 4, -1, -1)):
+            y += c[:, row]
+            if i % 2 == 0:
+                y *= x
+            else:
+                y *= 1 - x
+        y += c[:, -3]
+        return y.T
 
 
 def _dense_evaluations(solver: Any) -> int:
@@ -452,7 +517,6 @@ def _stepped(method: Any, fun: Callable[..., np.ndarray], plain: Callable[..., n
              options: dict[str, Any]) -> _Run:
     """``solve_ivp(fun, t_span, y0, method, dense_output=dense, events=events, args=args,
     **options)`` for an explicit Runge-Kutta ``method``, as :class:`_Run`."""
-    from scipy.integrate import OdeSolution
     from scipy.optimize import brentq
 
     options = {key: value for key, value in options.items() if key != "method"}
@@ -525,7 +589,7 @@ def _stepped(method: Any, fun: Callable[..., np.ndarray], plain: Callable[..., n
     messages = {0: "The solver successfully reached the end of the integration interval.",
                 1: "A termination event occurred."}
     t_array = np.array(ts)
-    return _Run(t_array, np.vstack(ys).T, OdeSolution(t_array, interpolants) if dense else None,
+    return _Run(t_array, np.vstack(ys).T, _Steps(t_array, interpolants) if dense else None,
                 [np.asarray(te) for te in t_events] if events else None,
                 [np.asarray(ye) for ye in y_events] if events else None,
                 status, messages.get(status, message or ""), status >= 0)
