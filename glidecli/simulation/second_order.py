@@ -296,14 +296,28 @@ def _point(case, sc, u, y):
             "load": decel * math.sqrt(1.0 + case.E ** 2), "flux": flux}
 
 
+def _value(case, sc, u, y, key):
+    """``_point(case, sc, u, y)[key]`` for "decel" or "flux", computed as it computes it but
+    without the rest of the point (the us1976 altitude is a root search)."""
+    Z, _, _, _, c = chapman_state(u, y, sc.k, case.E)
+    if key == "decel":
+        return float(ch.deceleration(u, Z, c, sc.k)) * sc.g / sc.g0
+    assert key == "flux"
+    if case.nose_radius is None:
+        return math.nan
+    return stagnation_heat_flux(float(sc.density(Z, u)), float(ch.speed(u, c, sc.g, sc.r)),
+                                case.nose_radius, case.heat_k)
+
+
 def _largest(case, sc, traj, name, key):
-    """The largest ``key`` among the event ``name``'s occurrences and the two ends."""
+    """The point (:func:`_point`, with u and kind) of the largest ``key`` among the event
+    ``name``'s occurrences and the two ends (the first of equals)."""
     candidates = [(float(traj.t[0]), traj.y[:, 0], "entry"),
                   (traj.t_final, traj.y_final, "stop")]
     candidates += [(u, y, "maximum") for u, y in zip(*traj.events[name])]
-    points = [dict(_point(case, sc, float(u), y), u=float(u), kind=kind)
-              for u, y, kind in candidates]
-    return max(points, key=lambda p: p[key])
+    values = [_value(case, sc, float(u), y, key) for u, y, _ in candidates]
+    u, y, kind = candidates[max(range(len(candidates)), key=values.__getitem__)]
+    return dict(_point(case, sc, float(u), y), u=float(u), kind=kind)
 
 
 def _fill(case, sc, traj, out):
