@@ -22,7 +22,8 @@ caller gives ``event_values``), and a step's dense output is built only when som
 evaluates it (an event's root, the caller's Trajectory); a Trajectory evaluated at many t
 evaluates DOP853's interpolants in one numpy pass (:class:`_Steps`, the same floats).  The
 evaluation budget still counts the dense output's evaluations of every step, as
-``solve_ivp``'s built them all: a budget ends the same runs as before.  Other methods, and ``t_eval``, go through ``solve_ivp`` itself.
+``solve_ivp``'s built them all: a budget ends the same runs as before.  Other methods, and
+``t_eval``, go through ``solve_ivp`` itself.
 """
 from __future__ import annotations
 
