@@ -31,6 +31,20 @@ SUBSET = (3, 6, 9, 11, 18, 20, 31)
 # The seven figures that are cheapest to render (~0.25 s each, at 150 dpi), for the runs where
 # only the files matter, not what they show (atomic writes, concurrent runs, signals).
 CHEAP = (2, 3, 4, 5, 18, 25, 26)
+
+# a cheap case file (a steep ballistic capsule with heating: a sample costs little), named
+# ``name``: the Monte Carlo tests' subject
+def cheap_case_text(name="cheap"):
+    return f"""\
+name: {name}
+units: SI
+planet: {{model: both}}
+atmosphere: {{model: exponential, rho0: 1.225, scale_height: 7200}}
+vehicle: {{mass: 2000, area: 2, cd: 1.2, cl: 0, nose_radius: 1.0}}
+entry: {{altitude: 120000, speed: 7000, flight_path_angle_deg: -30}}
+stop: {{altitude: 0}}
+"""
+
 # The small report's figures: the two cheapest to render and check (Sec. 4.4), no validity map.
 SMALL = (5, 6)
 # The figures whose PNG and CSV the session's own rendering must reproduce byte for byte

@@ -17,7 +17,14 @@ import zlib
 import numpy as np
 import pytest
 import yaml
-from helpers import PROCESS_TIMEOUT, child_env, glidecli_argv, leftover_processes, run_cli
+from helpers import (
+    PROCESS_TIMEOUT,
+    cheap_case_text,
+    child_env,
+    glidecli_argv,
+    leftover_processes,
+    run_cli,
+)
 from scipy import stats
 from scipy.special import ndtri
 
@@ -35,15 +42,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 LUNAR = ROOT / "examples" / "lunar_return.yaml"
 
 # a cheap case (a steep ballistic capsule with heating): a sample costs little
-CHEAP = """\
-name: cheap
-units: SI
-planet: {model: both}
-atmosphere: {model: exponential, rho0: 1.225, scale_height: 7200}
-vehicle: {mass: 2000, area: 2, cd: 1.2, cl: 0, nose_radius: 1.0}
-entry: {altitude: 120000, speed: 7000, flight_path_angle_deg: -30}
-stop: {altitude: 0}
-"""
+CHEAP = cheap_case_text()
 CHEAP_DISPERSIONS = """\
 dispersions:
   entry.flight_path_angle_deg: {dist: truncnormal, sigma: 2, low: -40, high: -25}

@@ -10,16 +10,9 @@ import os
 import tracemalloc
 
 import pytest
-from helpers import run_cli
+from helpers import cheap_case_text, run_cli
 
-CASE = """\
-name: memory
-units: SI
-planet: {model: both}
-atmosphere: {model: exponential, rho0: 1.225, scale_height: 7200}
-vehicle: {mass: 2000, area: 2, cd: 1.2, cl: 0, nose_radius: 1.0}
-entry: {altitude: 120000, speed: 7000, flight_path_angle_deg: -30}
-stop: {altitude: 0}
+CASE = cheap_case_text("memory") + """\
 dispersions:
   entry.flight_path_angle_deg: {dist: normal, sigma: 1}
   entry.speed: {dist: normal, sigma: 30}

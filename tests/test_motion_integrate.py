@@ -106,19 +106,25 @@ def test_event_values_give_the_events_of_their_functions():
     assert shared.t_final == 30.0 and blind.t_final == 40.0 and blind.terminated_by is None
 
 
+def _spied(monkeypatch, module):
+    """([(args, kwargs)] of each call of ``module.integrate``, the door itself): the door
+    recorded where ``module`` calls it."""
+    calls = []
+
+    def spy(*a, **kw):
+        calls.append((a, kw))
+        return integrate(*a, **kw)
+
+    monkeypatch.setattr(module, "integrate", spy)
+    return calls, integrate
+
+
 def test_chapman_solve_shares_its_event_values_exactly(monkeypatch):
     """second_order.solve() gives event_values: its run (events, stop, samples) is the run of
     its events' own functions, evaluated one by one as solve_ivp does."""
     from glidecli.simulation import second_order as so
 
-    calls = []
-    real = integrate
-
-    def spy(*a, **kw):
-        calls.append((a, kw))
-        return real(*a, **kw)
-
-    monkeypatch.setattr(so, "integrate", spy)
+    calls, real = _spied(monkeypatch, so)
     k = math.sqrt((6371000.0 + 120000.0) / 7200.0)
     traj = so.solve(0.98, 1.2e-6, math.radians(-3.0), k, 0.3, ceiling=1.1e-6, ground=50.0,
                     slow=0.05, profile="full")
@@ -146,14 +152,7 @@ def test_simulate_run_shares_its_event_values_exactly(monkeypatch, model):
         "vehicle: {ballistic_coefficient: 300, lift_to_drag: 0.3, nose_radius: 0.5}\n"
         "entry: {altitude: 85000, speed: 7400, flight_path_angle_deg: -3}\n"
         "stop: {altitude: 20000, speed: 600, time: 3000}\n", "<shared events>")
-    calls = []
-    real = integrate
-
-    def spy(*a, **kw):
-        calls.append((a, kw))
-        return real(*a, **kw)
-
-    monkeypatch.setattr(run, "integrate", spy)
+    calls, real = _spied(monkeypatch, run)
     mine = run.run_model(case, model, samples=2)
     (rhs, span, y0), kw = calls[0]
     assert kw["event_values"] is not None and len(kw["events"]) == 6
