@@ -18,11 +18,15 @@ PYTEST := env -u PYTHONDONTWRITEBYTECODE $(BIN)/python -m pytest
 $(STAMP): pyproject.toml
 	@echo "glidecli: setting up $(VENV) (first run, or pyproject.toml changed): 1-3 minutes"
 	@echo "glidecli: [1/3] creating the virtual environment $(VENV)"
-	$(PYTHON) -m venv $(VENV)
-	@echo "glidecli: [2/3] checking pip (upgraded only when older than 21.3: editable installs from pyproject.toml need 21.3)"
-	@# (the upgrade cost 2-3 CPU-s of every fresh set-up; Python 3.11 and newer bundle a newer pip)
-	$(BIN)/python -c "import sys, pip; sys.exit(tuple(int(p) for p in pip.__version__.split('.')[:2]) < (21, 3))" \
-	  || $(BIN)/python -m pip install --quiet --disable-pip-version-check --upgrade pip
+	$(PYTHON) -m venv --without-pip $(VENV)
+	@echo "glidecli: [2/3] putting a current pip (26 or newer) into it"
+	@# (pip 26 resolves the ~80 packages in half the CPU time of the pip that Python 3.11 bundles:
+	@# 10 against 21 CPU-s here; the Python's own pip installs it, 2 CPU-s, where ensurepip's copy
+	@# and an upgrade cost 6; a Python whose pip cannot (no pip, or one older than 22.3, which
+	@# lacks --python) gets ensurepip's, upgraded)
+	$(PYTHON) -m pip --python $(BIN)/python install --quiet --disable-pip-version-check 'pip>=26' 2>/dev/null \
+	  || { $(BIN)/python -m ensurepip --default-pip >/dev/null \
+	       && $(BIN)/python -m pip install --quiet --disable-pip-version-check --upgrade pip; }
 	@echo "glidecli: [3/3] installing glidecli with numpy, scipy, matplotlib, click, PyYAML, pypdf and the test tools (pip's progress follows)"
 	@# (the linters are make lint's own: $(LINT_STAMP))
 	@# --no-compile: Python compiles a module when it is first imported, not every file of ~40 packages
