@@ -58,6 +58,74 @@ def test_vector_images_parse_each_formula_once_per_process(figure, monkeypatch):
     assert len(parses) >= 3          # matplotlib alone: its formulas parsed again
 
 
+def test_png_images_parse_each_formula_once_per_process(figure, monkeypatch):
+    """Where Agg parses mathtext to glyph positions, as the vector renderers do (matplotlib
+    3.11 and newer), a PNG lends its Agg renderer the process's one parser too: a figure drawn
+    again by a new Renderer (a new canvas, a new Agg renderer) parses none of its formulas
+    again, and the bytes are those of a renderer with a parser of its own.  (matplotlib 3.10's
+    Agg parses to a raster of its own, which is left as it is: the same bytes either way.)"""
+    from matplotlib import _mathtext
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    import glidecli.writers.plot as plot
+
+    fig, result = figure(2)
+    first = plot.Renderer().render(fig, result, "png", 100)
+    parses = []
+    real = _mathtext.Parser.parse
+    monkeypatch.setattr(_mathtext.Parser, "parse",
+                        lambda self, s, *args: parses.append(s) or real(self, s, *args))
+    assert plot.Renderer().render(fig, result, "png", 100) == first
+    glyphs = getattr(RendererAgg(8, 8, 72).mathtext_parser, "_output_type", None) == "vector"
+    assert (parses == []) is glyphs, parses
+    _own_parsers(monkeypatch)
+    parses.clear()
+    assert plot.Renderer().render(fig, result, "png", 100) == first
+    assert parses                    # matplotlib alone: its formulas parsed again
+
+
+def _own_parsers(monkeypatch):
+    """Every renderer keeps matplotlib's own parser (nothing lends it the process's)."""
+    import glidecli.writers.mathtext as mathtext
+    import glidecli.writers.plot as plot
+
+    for module in (mathtext, plot):
+        monkeypatch.setattr(module, "lend_parser", lambda renderer: None)
+
+
+@pytest.mark.parametrize("fmt", ["png", "svg", "pdf"])
+def test_a_picture_is_the_same_with_the_shared_parser_or_matplotlibs_own(fmt, monkeypatch):
+    """writers.plot.image_bytes (simulate's, montecarlo's and the maps' pictures, the
+    report's PNGs) with the process's parser gives the bytes of matplotlib's own parse, even
+    when the shared parser has just parsed the same formulas at another size and dpi."""
+    import glidecli.writers.plot as plot
+
+    def picture(size, dpi):
+        figure = plot.new_figure(dpi, (3.0, 2.0))
+        figure.text(0.05, 0.5, r"entry at $\gamma_1 = -\sqrt{2}\,\bar{u}^{2}$ deg, $E = 0.3$",
+                    fontsize=size)
+        return plot.image_bytes(figure, fmt, dpi)
+
+    picture(11, 72)
+    shared = picture(9, 100)
+    _own_parsers(monkeypatch)
+    assert picture(9, 100) == shared
+    assert picture(11, 100) != shared
+
+
+def test_a_parse_is_keyed_by_the_hinting_factor_of_the_fonts():
+    """A parse depends on text.hinting_factor (the fonts' horizontal hinting) beside the
+    mathtext settings: the shared parser's key (math_setting) changes with it."""
+    import matplotlib
+
+    from glidecli.writers.mathtext import math_setting
+
+    here = math_setting()
+    with matplotlib.rc_context({"text.hinting_factor": 1}):
+        assert math_setting() != here
+    assert math_setting() == here
+
+
 def _texts(figure):
     from matplotlib.text import Text
 

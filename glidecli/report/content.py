@@ -107,15 +107,10 @@ def draw_untitled(fig_spec: FigureSpec, result: FigureResult, dpi: int, figure: 
 
 def untitled_png(fig_spec: FigureSpec, result: FigureResult, dpi: int = DPI) -> bytes:
     """The PNG of :func:`draw_untitled` (deterministic bytes)."""
-    import io
+    from ..writers.plot import image_bytes, new_figure, style
 
-    from ..writers.plot import METADATA, new_figure, style
-
-    buffer = io.BytesIO()
     with style():
-        figure = draw_untitled(fig_spec, result, dpi, new_figure(dpi))
-        figure.savefig(buffer, format="png", dpi=dpi, metadata=METADATA["png"])
-    return buffer.getvalue()
+        return image_bytes(draw_untitled(fig_spec, result, dpi, new_figure(dpi)), "png", dpi)
 
 
 def compute_figures(spec: Spec, numbers: Sequence[int], jobs: int = 1, dpi: int = DPI,

@@ -758,17 +758,13 @@ def draw_corridor(fig, case: Case, result: Corridor):
 def render_corridor(case: Case, result: Corridor, fmt: str = "png",
                     dpi: int = SIMULATE_DPI) -> bytes:
     """The plot of :func:`draw_corridor` as bytes (Agg, no pyplot, no metadata)."""
-    import io
-
-    from ..writers.plot import METADATA, new_figure, rc_style
+    from ..writers.plot import image_bytes, new_figure, rc_style
 
     with rc_style({"svg.hashsalt": "glidecli-corridor", "font.size": 8,
                    "path.simplify": False}):
         fig = new_figure(dpi, (10.0, 5.0))
         draw_corridor(fig, case, result)
-        buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
-    return buf.getvalue()
+        return image_bytes(fig, fmt, dpi)
 
 
 def _corridor_title(case):

@@ -6,7 +6,6 @@ being captured within the limits, the corridor under dispersions).  Agg, no pypl
 metadata (the same run gives the same bytes)."""
 from __future__ import annotations
 
-import io
 import math
 from typing import Any
 
@@ -162,11 +161,9 @@ def figure(outcome: Any, dpi: int = NOTEBOOK_DPI):
 def render(outcome: Any, fmt: str = "png", dpi: int = SIMULATE_DPI) -> bytes:
     import matplotlib
 
-    from ..writers.plot import METADATA
+    from ..writers.plot import image_bytes
     from .output import SIMULATE_RC
 
     with matplotlib.rc_context(SIMULATE_RC):
         fig = figure(outcome, dpi)
-        buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
-    return buf.getvalue()
+        return image_bytes(fig, fmt, dpi)

@@ -4,7 +4,6 @@ W/cm^2 or BTU/ft^2/s, heat load J/cm^2 or BTU/ft^2).  Empty field where a value 
 exist, never ``nan``; a relative difference beyond a factor of ten is printed as a ratio."""
 from __future__ import annotations
 
-import io
 import json
 import math
 from collections.abc import Mapping
@@ -392,13 +391,11 @@ def _title(case):
 def render_image(case, runs, pred, fmt="png", dpi=SIMULATE_DPI):
     """The figure of :func:`draw_simulation` as bytes (Agg, matplotlib.figure.Figure, no
     pyplot state; no timestamps or version metadata: the same case gives the same bytes)."""
-    from ..writers.plot import METADATA, rc_style
+    from ..writers.plot import image_bytes, rc_style
 
     with rc_style(SIMULATE_RC):
         fig = simulation_figure(case, runs, pred, dpi)
-        buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
-    return buf.getvalue()
+        return image_bytes(fig, fmt, dpi)
 
 
 SIMULATE_RC: dict[RcKeyType, Any] = {"svg.hashsalt": "glidecli-simulate", "font.size": 8,

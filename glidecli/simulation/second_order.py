@@ -639,17 +639,13 @@ def draw_map(figure: Any, cells: list[dict[str, Any]]) -> np.ndarray:
 def render_map(cells: list[dict[str, Any]], fmt: str = "png",
                dpi: int = SIMULATE_DPI) -> bytes:
     """The picture of :func:`draw_map` (deterministic bytes)."""
-    import io
-
-    from ..writers.plot import METADATA, new_figure, rc_style
+    from ..writers.plot import image_bytes, new_figure, rc_style
 
     lifts = len({c["E"] for c in cells})
     with rc_style({"svg.hashsalt": "glidecli-second-order", "font.size": 8}):
         fig = new_figure(dpi, (1.2 + 3.7 * lifts, 6.2))
         draw_map(fig, cells)
-        buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
-    return buf.getvalue()
+        return image_bytes(fig, fmt, dpi)
 
 
 def map_text(cells: list[dict[str, Any]]) -> str:

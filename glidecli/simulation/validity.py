@@ -217,16 +217,12 @@ def draw_map(figure, table):
 
 def render_map(table, fmt="png", dpi=SIMULATE_DPI):
     """Two panels of log10 |relative error| with the 1% and 10% contours (deterministic bytes)."""
-    import io
-
-    from ..writers.plot import METADATA, new_figure, rc_style
+    from ..writers.plot import image_bytes, new_figure, rc_style
 
     with rc_style({"svg.hashsalt": "glidecli-validity", "font.size": 8}):
         fig = new_figure(dpi, (10.0, 4.2))
         draw_map(fig, table)
-        buf = io.BytesIO()
-        fig.savefig(buf, format=fmt, dpi=dpi, metadata=METADATA[fmt])
-    return buf.getvalue()
+        return image_bytes(fig, fmt, dpi)
 
 
 def _spans(values, grid):

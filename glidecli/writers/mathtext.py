@@ -1,13 +1,14 @@
-"""One mathtext parser for the vector renderers of a process (SVG and PDF: figures and the
-report's pages).
+"""One mathtext parser for the renderers of a process (SVG, PDF and, with matplotlib 3.11 and
+newer, Agg's PNG: figures, pictures and the report's pages).
 
-matplotlib parses a mathtext string (~10 ms, most of it pyparsing) in the renderer that draws
-it, and every savefig makes a renderer whose parses start from nothing; an SVG renderer even
-parses each string three times (its size, its layout, its outline).  A figure or page that
-carries :func:`share_mathtext`'s artist lends its renderer the process's one TextToPath, whose
-parser keeps its parses (bounded): a formula is parsed once per process.  A parse is plain
-data (glyph positions in matplotlib's own cached fonts), so the files do not change.
-(Agg, the PNG renderer, keeps a parser of its own and is left as it is.)
+matplotlib parses a mathtext string (~5-10 ms, most of it pyparsing) in the renderer that draws
+it, and every savefig on a new canvas makes a renderer whose parses start from nothing (Agg
+keeps the last 50 of a renderer); an SVG renderer even parses each string three times (its
+size, its layout, its outline).  A figure that carries :func:`share_mathtext`'s artist lends
+its renderer the process's one parser (the parser of one TextToPath), which keeps its parses
+(bounded): a formula is parsed once per process.  A parse is plain data (glyph positions in
+matplotlib's own cached fonts), so the files do not change.  (matplotlib 3.10's Agg parses to
+a raster image of its own; it is left as it is.)
 """
 from __future__ import annotations
 
@@ -18,18 +19,25 @@ PARSES = 4096           # parses kept per process: the report draws ~1,000 formu
 Extent = tuple[float, float, float]     # a formula's (width, height, depth) in points
 
 
+# rcParams beside mathtext.* that a parse reads: the fonts' horizontal hinting factor, and
+# what matplotlib keys its own parses by (hinting, antialiasing)
+_TEXT_KEYS = ("text.antialiased", "text.hinting", "text.hinting_factor")
+
+
 @functools.lru_cache(maxsize=1)
 def _math_keys() -> tuple[str, ...]:
-    """The names of the mathtext rcParams (a fixed set: matplotlib validates every key)."""
+    """The names of the rcParams a parse depends on beside the font properties: every
+    mathtext one and :data:`_TEXT_KEYS` (a fixed set: matplotlib validates every key)."""
     from matplotlib import rcParams
 
-    return tuple(sorted(k for k in rcParams if k.startswith("mathtext.")))
+    return tuple(sorted(k for k in rcParams if k.startswith("mathtext.") or k in _TEXT_KEYS))
 
 
 def math_setting() -> tuple[tuple[str, str], ...]:
-    """The mathtext rcParams as they are now: part of a parse's key (a parse depends on them
-    beside the font properties).  Read on every parse, so by name and as the dict it is
-    (RcParams subclasses dict), not through its validating lookup: 3 us, not 1 ms, a call."""
+    """The rcParams of :func:`_math_keys` as they are now: part of a parse's key (a parse
+    depends on them beside the font properties).  Read on every parse, so by name and as the
+    dict it is (RcParams subclasses dict), not through its validating lookup: 3 us, not 1 ms,
+    a call."""
     from matplotlib import rcParams
 
     values: dict[str, Any] = rcParams      # type: ignore[assignment]
@@ -54,7 +62,9 @@ def text_to_path() -> Any:
 
         def _entry(self, s: str, dpi: float, prop: Any,
                    antialiased: bool | None) -> tuple[Any, Extent | None]:
-            key = (s, dpi, None if prop is None else prop.copy(), antialiased, math_setting())
+            # (not keyed by ``antialiased``: a parse to glyph positions does not read it, and
+            # Agg asks for a size without it, for the drawing with it)
+            key = (s, dpi, None if prop is None else prop.copy(), math_setting())
             found = self._parses.get(key)
             if found is None:
                 found = _parse_with_extent(self, s, dpi, prop)
@@ -109,24 +119,42 @@ def _parse_with_extent(parser: Any, s: str, dpi: float,
         return None
 
 
-def share_mathtext(figure: Any) -> None:
-    """Add to ``figure`` an invisible artist, drawn before all others, that hands the renderer
-    drawing it the process's TextToPath (:func:`text_to_path`).
+def lend_parser(renderer: Any) -> None:
+    """Hand ``renderer`` the process's TextToPath (:func:`text_to_path`), and an Agg renderer
+    that parses to glyph positions (matplotlib 3.11 and newer) the TextToPath's parser.
 
-    The renderer's ``_text2path`` is matplotlib's own attribute (there is no public way to
-    pass a parser); if a later matplotlib drops it, the artist leaves the renderer as it is:
-    the same file, only slower."""
+    The renderer's ``_text2path`` and Agg's ``mathtext_parser`` are matplotlib's own attributes
+    (there is no public way to pass a parser); where a matplotlib has neither, or an Agg parser
+    of another kind (3.10's raster one), the renderer is left as it is: the same file, only
+    slower."""
+    from matplotlib.mathtext import MathTextParser
+    from matplotlib.textpath import TextToPath
+
+    # a MixedModeRenderer's own vector renderer, else the renderer (Agg's ``_renderer`` is
+    # its C++ half)
+    inner: Any = getattr(renderer, "_renderer", None)
+    base: Any = inner if isinstance(getattr(inner, "_text2path", None), TextToPath) else renderer
+    if isinstance(getattr(base, "_text2path", None), TextToPath):
+        base._text2path = text_to_path()
+    own = getattr(base, "mathtext_parser", None)
+    # (the shared parser's output, "path", is what such a parser makes: the same parse)
+    if isinstance(own, MathTextParser) and getattr(own, "_output_type", None) == "vector":
+        base.mathtext_parser = text_to_path().mathtext_parser
+
+
+def share_mathtext(figure: Any) -> None:
+    """Add to ``figure`` an invisible artist, drawn before all others, that lends the renderer
+    drawing it the process's parser (:func:`lend_parser`): for SVG and PDF, whose renderers
+    exist only while a file is written (an Agg canvas of writers.plot lends its renderers the
+    parser when it makes them, before any text is measured)."""
     import math
 
     from matplotlib.artist import Artist
-    from matplotlib.textpath import TextToPath
 
     class ShareMathtext(Artist):
         zorder = -math.inf
 
         def draw(self, renderer: Any) -> None:
-            base = getattr(renderer, "_renderer", renderer)   # a MixedModeRenderer's own
-            if isinstance(getattr(base, "_text2path", None), TextToPath):
-                base._text2path = text_to_path()
+            lend_parser(renderer)
 
     figure.add_artist(ShareMathtext())

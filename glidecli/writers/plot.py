@@ -22,7 +22,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from .. import FIGURE_DPI, NOTEBOOK_DPI
-from .mathtext import share_mathtext
+from .mathtext import lend_parser, share_mathtext
 from .svgtext import drawn_texts, label_texts, readable_svg
 
 if TYPE_CHECKING:
@@ -73,8 +73,19 @@ def new_figure(dpi: float = NOTEBOOK_DPI, figsize: tuple[float, float] = FIGSIZE
     Python API alike.  ``shown``: a :class:`ShownFigure`, whose main Axes (:func:`draw`'s)
     are :class:`ShownAxes`, for a notebook to display."""
     figure = (ShownFigure if shown else Figure)(figsize=figsize, dpi=dpi)
-    FigureCanvasAgg(figure)
+    SharedParserCanvas(figure)
     return figure
+
+
+class SharedParserCanvas(FigureCanvasAgg):
+    """matplotlib's Agg canvas, whose renderers parse mathtext with the process's one parser
+    (writers.mathtext.lend_parser: the same pixels), from the first text measured: a formula
+    is parsed once per process, not once per figure."""
+
+    def get_renderer(self):
+        renderer = super().get_renderer()
+        lend_parser(renderer)
+        return renderer
 
 
 def png_bytes(figure, dpi=None, tight=False):
@@ -83,6 +94,16 @@ def png_bytes(figure, dpi=None, tight=False):
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=dpi or figure.dpi, metadata=METADATA["png"],
                    **({"bbox_inches": "tight"} if tight else {}))
+    return buffer.getvalue()
+
+
+def image_bytes(figure, fmt="png", dpi=FIGURE_DPI):
+    """A figure glidecli drew for a file (not one the caller keeps) as ``fmt`` bytes, with
+    no version metadata; its formulas parsed by the process's one parser (share_mathtext:
+    the same bytes)."""
+    buffer = io.BytesIO()
+    share_mathtext(figure)
+    figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt])
     return buffer.getvalue()
 
 
@@ -753,8 +774,7 @@ class Renderer:
             with style():
                 _draw(fig_spec, result, dpi, figure)
                 labels = label_texts(figure) if fmt == "svg" else {}
-                if fmt != "png":
-                    share_mathtext(figure)    # (Agg keeps a parser of its own)
+                share_mathtext(figure)
                 figure.savefig(buffer, format=fmt, dpi=dpi, metadata=METADATA[fmt],
                                **SAVE_KW.get(fmt, {}))
         except ValueError:
