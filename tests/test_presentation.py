@@ -116,13 +116,19 @@ def test_a_picture_is_the_same_with_the_shared_parser_or_matplotlibs_own(fmt, mo
 def test_a_parse_is_keyed_by_the_hinting_factor_of_the_fonts():
     """A parse depends on text.hinting_factor (the fonts' horizontal hinting) beside the
     mathtext settings: the shared parser's key (math_setting) changes with it."""
+    import warnings
+
     import matplotlib
 
     from glidecli.writers.mathtext import math_setting
 
+    if "text.hinting_factor" not in matplotlib.rcParams:      # gone (matplotlib 3.13)
+        pytest.skip("this matplotlib has no text.hinting_factor")
     here = math_setting()
-    with matplotlib.rc_context({"text.hinting_factor": 1}):
-        assert math_setting() != here
+    with warnings.catch_warnings():         # (deprecated in 3.11: glidecli never sets it)
+        warnings.simplefilter("ignore", matplotlib.MatplotlibDeprecationWarning)
+        with matplotlib.rc_context({"text.hinting_factor": 1}):
+            assert math_setting() != here
     assert math_setting() == here
 
 
