@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 import matplotlib
 from matplotlib.axes import Axes
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.figure import Figure
 
 from .. import FIGURE_DPI, NOTEBOOK_DPI
@@ -82,7 +82,7 @@ class SharedParserCanvas(FigureCanvasAgg):
     (writers.mathtext.lend_parser: the same pixels), from the first text measured: a formula
     is parsed once per process, not once per figure."""
 
-    def get_renderer(self):
+    def get_renderer(self) -> RendererAgg:
         renderer = super().get_renderer()
         lend_parser(renderer)
         return renderer
@@ -97,7 +97,7 @@ def png_bytes(figure, dpi=None, tight=False):
     return buffer.getvalue()
 
 
-def image_bytes(figure, fmt="png", dpi=FIGURE_DPI):
+def image_bytes(figure: Figure, fmt: str = "png", dpi: float = FIGURE_DPI) -> bytes:
     """A figure glidecli drew for a file (not one the caller keeps) as ``fmt`` bytes, with
     no version metadata; its formulas parsed by the process's one parser (share_mathtext:
     the same bytes)."""
