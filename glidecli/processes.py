@@ -87,59 +87,22 @@ def parallel_map(function: Callable[..., T], items: Iterable[Sequence[Any]], job
     first exception is raised in the caller, and an interruption (Ctrl-C, SIGTERM) kills the
     workers at once."""
     work = list(items)
-    if jobs <= 1 or len(work) <= 1:
-        results: list[T] = []
-        for item in work:
-            results.append(function(*item))
-            checkpoint()
-            if on_done:
-                on_done(item)
-        return results
-    import multiprocessing
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-
-    # The plotting stack is imported once here, before forking: the workers share it instead
-    # of each importing matplotlib again (~0.3 s of CPU per worker).  So is scipy.special,
-    # which the solver's special functions (E1, Ei) import on first use, so that a process
-    # that runs no worker and draws no figure of Secs. 5.2-5.3 never imports it.
-    import matplotlib.backends.backend_agg  # noqa: F401
-    import matplotlib.figure  # noqa: F401
-    import scipy.special  # noqa: F401
-
-    context = multiprocessing.get_context("fork")
-    pool = ProcessPoolExecutor(max_workers=min(jobs, len(work)), mp_context=context,
-                               initializer=worker_init, initargs=(os.getpid(),))
-    try:
-        futures = {pool.submit(function, *item): k for k, item in enumerate(work)}
-        done: list[Any] = [None] * len(work)
-        pending = set(futures)
-        while pending:
-            finished, pending = wait(pending, timeout=WAIT, return_when=FIRST_COMPLETED)
-            checkpoint()
-            if on_wait and not finished:
-                on_wait()
-            for future in sorted(finished, key=futures.__getitem__):
-                k = futures[future]
-                done[k] = future.result()
-                checkpoint()
-                if on_done:
-                    on_done(work[k])
-    except BaseException:
-        _kill_workers(pool)
-        raise
-    pool.shutdown(wait=True)
-    return done
+    # (every item handed out at once: the results are kept until all are done anyway)
+    return list(parallel_imap(function, work, jobs, ahead=len(work), on_done=on_done,
+                              on_wait=on_wait))
 
 
 def parallel_imap(function: Callable[..., T], items: Sequence[Sequence[Any]], jobs: int = 1,
                   ahead: int | None = None, on_done: Callable[[Any], object] | None = None,
                   on_wait: Callable[[], object] | None = None) -> Iterator[T]:
-    """:func:`parallel_map`, yielding each result in the order of ``items`` as soon as it and
-    those before it are done, with at most ``ahead`` items (default four per worker) handed
-    to the workers beyond the next one to yield: the results that wait for an earlier one
-    are never more than that, whatever the number of items (a caller that streams them holds
-    a bounded number).  ``on_done``, ``on_wait``, errors and interruptions as in
-    :func:`parallel_map`; closing the generator early kills the workers."""
+    """``function(*item)`` of each item, in ``jobs`` forked worker processes when jobs > 1,
+    yielded in the order of ``items`` as soon as it and those before it are done, with at
+    most ``ahead`` items (default four per worker) handed to the workers beyond the next one
+    to yield: the results that wait for an earlier one are never more than that, whatever
+    the number of items (a caller that streams them holds a bounded number).  ``on_done``,
+    ``on_wait``, errors and interruptions as :func:`parallel_map` describes them (its list
+    is this generator's, every item handed out at once); closing the generator early kills
+    the workers."""
     if jobs <= 1 or len(items) <= 1:
         for item in items:
             result = function(*item)
@@ -151,8 +114,13 @@ def parallel_imap(function: Callable[..., T], items: Sequence[Sequence[Any]], jo
     import multiprocessing
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    import matplotlib.backends.backend_agg  # noqa: F401  (as parallel_map: once, before forking)
+    # The plotting stack is imported once here, before forking: the workers share it instead
+    # of each importing matplotlib again (~0.3 s of CPU per worker).  So is scipy.special,
+    # which the solver's special functions (E1, Ei) import on first use, so that a process
+    # that runs no worker and draws no figure of Secs. 5.2-5.3 never imports it.
+    import matplotlib.backends.backend_agg  # noqa: F401
     import matplotlib.figure  # noqa: F401
+    import scipy.special  # noqa: F401
 
     window = max(1, ahead if ahead is not None else 4 * jobs)
     context = multiprocessing.get_context("fork")

@@ -186,17 +186,17 @@ def test_a_steep_fast_entry_is_inside_and_holds():
 
 def test_the_sec53_time_integrand_is_eq66_bit_for_bit():
     """closed_form's Sec. 5.3 time quadratures evaluate Eq. (66) at one float through a lean
-    path (_energy_at): it gives solver.reentry.energy's floats exactly (the same ufuncs on the
-    same numbers; one library, so compared bit for bit), on both sides of its asymptotic
-    range, at the entry's (tiny pi) and deep in the air, for C of either sign."""
+    path (solver.reentry.energy_of): it gives solver.reentry.energy's floats exactly (the
+    same ufuncs on the same numbers; one library, so compared bit for bit), on both sides of
+    its asymptotic range, at the entry's (tiny pi) and deep in the air, for C of either
+    sign."""
     import numpy as np
 
-    from glidecli.simulation.closed_form import _energy_at
     from glidecli.solver import reentry as r53
 
     rng = np.random.default_rng(66)
     for C in (-3.7, -1e-3, 0.0, 2.5e-4, 1.3, 47.0, 3e4):
-        energy = _energy_at(C)
+        energy = r53.energy_of(C)
         for pi in np.concatenate([10 ** rng.uniform(-14, 2.3, 400), [50.0, 50.5, 1e-300]]):
             expected = float(r53.energy(float(pi), C))
             got = energy(float(pi))

@@ -563,7 +563,7 @@ def test_the_figure_draws_what_it_says(tmp_path):
     # the heat flux: each model that has one, with its count (the closed form has one only
     # where Allen and Eggers' heating peak applies)
     names = {"flat": "flat Earth", "spherical": "spherical Earth", "closed_form": "closed form"}
-    counts = {m: sum(v == v for v in mc.column_values(outcome, m, "peak_heat_flux_W_cm2"))
+    counts = {m: sum(v == v for v in outcome.collected.column(m, "peak_heat_flux_W_cm2"))
               for m in outcome.models}
     assert counts["flat"] == counts["spherical"] == 5
     assert [t.get_text() for t in heat.get_legend().get_texts()] == [

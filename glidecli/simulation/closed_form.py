@@ -205,7 +205,7 @@ def _ballistic(case, pred):
     v["range"] = (case.h1 - case.stop_altitude) / math.tan(abs(case.gamma1))
     v["V_final"] = math.sqrt(2.0 * eps(pi2)) * VR
 
-    energy = _energy_at(C)
+    energy = r53.energy_of(C)
 
     def dt_dh(h):
         return 1.0 / (math.sqrt(2.0 * energy(K_B * math.exp(-h / H))) * VR * s1)
@@ -214,22 +214,6 @@ def _ballistic(case, pred):
     v["t_peak"] = quadrature(dt_dh, v["h_peak"], case.h1, "the Sec. 5.3 time")
     pred.notes.append("Sec. 5.3 assumes a straight path (steep entry, u^2 >> 1) and an "
                       "unchanged gravity; it is exact for neither.")
-
-
-def _energy_at(C):
-    """Eq. (66) at one float pi for the constant C, as :func:`glidecli.solver.reentry.energy`
-    gives it: up to its asymptotic range the same ufuncs on the same numbers,
-    (C + Ei(pi)) exp(-pi), without the array machinery that costs a quadrature's integrand ten
-    times more; beyond, that function itself."""
-    from scipy.special import expi
-
-    from ..solver import reentry as r53
-
-    def energy(pi):
-        if not pi <= r53._ASYMPTOTIC_FROM:
-            return float(r53.energy(pi, C))
-        return float((C + expi(pi)) * np.exp(-pi))
-    return energy
 
 
 AE_FINAL_SPEED_FLOOR = 1e-6     # of V1: below it the Allen-Eggers final speed is no result

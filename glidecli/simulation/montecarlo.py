@@ -425,10 +425,6 @@ def wilson(k: int, n: int, z: float = Z_95) -> tuple[float, float]:
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def column_values(outcome: Outcome, model: str, column: str) -> list[float]:
-    return outcome.collected.values[model][column].tolist()
-
-
 def statistics(outcome: Outcome) -> list[tuple[Any, ...]]:
     """[(quantity, unit, model, n, mean, std, min, p..., max)], NaN where a value does not
     exist (no sample has it; std of one value)."""

@@ -29,6 +29,8 @@ import numpy as np
 from .numerics import bisect
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
     from .types import ArrayLike, BoolArray, FloatArray
 
 EULER_GAMMA = float(np.euler_gamma)
@@ -197,6 +199,20 @@ def energy(pi: ArrayLike, C: ArrayLike) -> FloatArray:
     if not np.any(big):
         return direct
     return np.where(big, C * np.exp(-pi) + expi_scaled(pi), direct)
+
+
+def energy_of(C: float) -> Callable[[float], float]:
+    """Eq. (66) as a function of one float pi, for the constant ``C``: :func:`energy`'s float,
+    bit for bit (up to its asymptotic range the same ufuncs on the same numbers,
+    (C + Ei(pi)) exp(-pi); beyond, :func:`energy` itself), without the array machinery that
+    costs a quadrature's integrand ten times more."""
+    from scipy.special import expi as scipy_expi
+
+    def eps(pi: float) -> float:
+        if not pi <= _ASYMPTOTIC_FROM:
+            return float(energy(pi, C))
+        return float((C + scipy_expi(pi)) * np.exp(-pi))
+    return eps
 
 
 def velocity(pi: ArrayLike, C: ArrayLike) -> FloatArray:

@@ -35,6 +35,11 @@ if TYPE_CHECKING:
     from .types import ArrayLike, FloatArray
 
 EULER_GAMMA = 0.57721566490153286061
+SERIES_PI_MAX = 2.5        # power series of E1 differences up to this pi1, exp1 above
+SERIES_TERMS = 34          # 2.5^34 / (34 * 34!) ~ 1e-25
+NEWTON_ITERATIONS = 200
+
+
 def exp1(x: ArrayLike) -> FloatArray:
     """E1(x) = scipy.special.exp1 (the report's -Ei(-x), Eq. 60): scipy.special imported on
     first use, so that a process drawing no figure of Sec. 5.2 (``glidecli fig 5``, the
@@ -42,11 +47,6 @@ def exp1(x: ArrayLike) -> FloatArray:
     from scipy.special import exp1 as scipy_exp1
 
     return scipy_exp1(x)
-
-
-SERIES_PI_MAX = 2.5        # power series of E1 differences up to this pi1, exp1 above
-SERIES_TERMS = 34          # 2.5^34 / (34 * 34!) ~ 1e-25
-NEWTON_ITERATIONS = 200
 
 
 def initial_pi(K_D: ArrayLike, eta1: ArrayLike) -> FloatArray:

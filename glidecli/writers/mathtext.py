@@ -19,9 +19,9 @@ PARSES = 4096           # parses kept per process: the report draws ~1,000 formu
 Extent = tuple[float, float, float]     # a formula's (width, height, depth) in points
 
 
-# rcParams beside mathtext.* that a parse reads: the fonts' horizontal hinting factor, and
-# what matplotlib keys its own parses by (hinting, antialiasing)
-_TEXT_KEYS = ("text.antialiased", "text.hinting", "text.hinting_factor")
+# the rcParam beside mathtext.* that a parse to glyph positions reads: the fonts' horizontal
+# hinting factor (not text.hinting, which such a parse overrides, nor text.antialiased)
+_TEXT_KEYS = ("text.hinting_factor",)
 
 
 @functools.lru_cache(maxsize=1)
